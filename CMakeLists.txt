@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+
+project(accelnav
+    VERSION 0.1.0
+    DESCRIPTION "Navigation console for an accelerometer-only surgical pointer"
+    LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(ACCELNAV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(ACCELNAV_BUILD_GUI "Build the Qt Widgets console (accelnav_ui, accelnav)" ON)
+option(ACCELNAV_BUILD_TESTS "Build the Qt Test suite" ON)
+option(ACCELNAV_BUILD_BENCHMARKS "Build the accuracy, speed and latency benchmarks" ON)
+option(ACCELNAV_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(AccelnavWarnings)
+include(AccelnavSanitizers)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+if(ACCELNAV_BUILD_GUI)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets LinguistTools)
+    find_package(QCustomPlotQt6 REQUIRED)
+endif()
+if(ACCELNAV_BUILD_TESTS)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+endif()
+
+qt_standard_project_setup()
+
+# The session files, calibrations and fixtures the demo and the tests read.
+set(ACCELNAV_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+add_subdirectory(core)
+if(ACCELNAV_BUILD_GUI)
+    add_subdirectory(resources)
+    add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(ACCELNAV_BUILD_TESTS)
+    enable_testing()
+    include(AccelnavTest)
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,59 @@
+#pragma once
+
+// Applying a sensor calibration (seed §2.2.3, §3.3.1; SPEC §4.1). The fitting of a
+// calibration from still poses lives in calibration_fit.h.
+
+#include "dsp/types.h"
+
+#include <string>
+#include <vector>
+
+namespace accelnav::dsp {
+
+enum class CalibrationModel {
+    Identity,     ///< no calibration: raw counts are taken as g
+    SixPosition,  ///< corrected = (raw − bias) / scale per axis (seed eqs. 2.5–2.6)
+    Full,         ///< corrected = matrix · (raw − bias), 3×3 scale and cross-axis
+};
+
+/// One still pose that went into a calibration, kept so the fit can be recomputed.
+struct CalibrationPose {
+    std::string label;              ///< "x+", "y-", … or "pose 7" for free orientations
+    Vec3 meanRawG = Vec3::Zero();   ///< mean raw reading over the still window, g
+    double stdMg = 0.0;             ///< largest per-axis standard deviation in the window, mg
+    double startS = 0.0;            ///< start of the still window in the recording, s
+    double durationS = 0.0;         ///< length of the still window, s
+    std::size_t sampleCount = 0;
+    double residualMg = 0.0;        ///< |corrected| − gravity after the fit, mg
+};
+
+/// A calibration and the facts needed to judge whether it applies to a device.
+struct Calibration {
+    CalibrationModel model = CalibrationModel::Identity;
+    Vec3 biasG = Vec3::Zero();
+    Vec3 scale = Vec3::Ones();          ///< six-position model, g per g
+    Mat3 matrix = Mat3::Identity();     ///< full model
+    Vec3 misalignmentDeg = Vec3::Zero();///< seed eqs. 2.7–2.8, reported only
+    double gravityG = 1.0;              ///< local gravity magnitude the fit aimed at, in g
+    double residualMg = 0.0;            ///< RMS of the per-pose residuals
+    std::vector<CalibrationPose> poses;
+    std::string created;                ///< ISO 8601 UTC
+    std::string device;
+    double rangeG = 2.0;
+    std::string resolutionMode;         ///< e.g. "8-bit"
+    int sensorIndex = 0;
+
+    /// Raw reading in g to calibrated specific force in g.
+    [[nodiscard]] Vec3 apply(const Vec3& rawG) const;
+
+    /// The thesis's own calibration: Table 4.1 of the seed through eqs. 2.5–2.6.
+    [[nodiscard]] static Calibration fromSeedTable41();
+
+    /// Six-position model from the per-axis readings along (+) and against (−) gravity.
+    [[nodiscard]] static Calibration fromAxisExtremes(const Vec3& plusG, const Vec3& minusG);
+};
+
+[[nodiscard]] const char* toString(CalibrationModel model);
+[[nodiscard]] bool parseCalibrationModel(const std::string& text, CalibrationModel& out);
+
+} // namespace accelnav::dsp

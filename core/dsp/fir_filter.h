@@ -1,0 +1,59 @@
+#pragma once
+
+// Windowed-sinc FIR low-pass (seed §3.3.2; SPEC §4.2): order 20, 10 Hz at 120 Hz.
+
+#include "dsp/types.h"
+
+#include <vector>
+
+namespace accelnav::dsp {
+
+enum class FirWindow { Hamming, Hann, Blackman, Rectangular };
+
+/// Linear-phase low-pass FIR for three axes. Streaming (`update`) delays by
+/// groupDelaySamples(); `filterZeroDelay` compensates that delay offline.
+class FirFilter {
+public:
+    struct Settings {
+        int order = 20;                 ///< taps − 1; even so the delay is whole samples
+        double cutoffHz = 10.0;
+        double sampleRateHz = 120.0;
+        FirWindow window = FirWindow::Hamming;
+    };
+
+    struct Diagnostics {
+        int groupDelaySamples = 0;
+        double groupDelayS = 0.0;
+    };
+
+    explicit FirFilter(const Settings& settings = {});
+
+    /// Taps of the design, normalised to unit DC gain.
+    [[nodiscard]] static std::vector<double> design(const Settings& settings);
+
+    /// Magnitude response at a frequency, linear.
+    [[nodiscard]] double magnitudeAt(double frequencyHz) const;
+
+    void reset();
+    /// One streaming step; the output lags the input by the group delay. The history
+    /// starts filled with the first input, so a constant input passes unchanged.
+    [[nodiscard]] Vec3 update(const Vec3& x);
+
+    /// Offline: filter a whole block and shift it back by the group delay, holding
+    /// the first and last values beyond the ends, so the output lines up with the input.
+    void filterZeroDelay(const std::vector<Vec3>& in, std::vector<Vec3>& out) const;
+
+    [[nodiscard]] const std::vector<double>& taps() const { return m_taps; }
+    [[nodiscard]] Diagnostics diagnostics() const;
+
+private:
+    Settings m_settings;
+    std::vector<double> m_taps;
+    std::vector<Vec3> m_history;    ///< ring buffer of the last taps().size() inputs
+    std::size_t m_head = 0;
+    bool m_primed = false;
+};
+
+[[nodiscard]] const char* toString(FirWindow window);
+
+} // namespace accelnav::dsp

@@ -1,0 +1,45 @@
+#pragma once
+
+// The settings of the whole estimator pipeline and its two named presets (SPEC §4).
+
+#include "dsp/fir_filter.h"
+#include "dsp/integrator.h"
+#include "dsp/rotation.h"
+#include "dsp/segmentation.h"
+#include "dsp/tilt.h"
+#include "dsp/zvc.h"
+
+#include <string>
+
+namespace accelnav::dsp {
+
+enum class Preset {
+    Thesis,    ///< the seed's pipeline exactly as printed
+    Improved,  ///< the default: what the benchmark shows is better
+};
+
+struct PipelineSettings {
+    Preset preset = Preset::Improved;
+    double sampleRateHz = 120.0;
+    bool lowPassEnabled = true;
+    FirFilter::Settings lowPass;
+    SegmentationMode segmentation = SegmentationMode::Refined;
+    RefineSettings refine;
+    TiltEstimator::Settings tilt;
+    GravityRemover::Mode gravity = GravityRemover::Mode::Observed;
+    IntegratorKind integrator = IntegratorKind::Trapezoid;
+    ZvcMode zvc = ZvcMode::Constant;
+    double gravityMs2 = kStandardGravityMs2;  ///< value of 1 g used to convert g to m/s²
+    double countsPerG = 64.0;                 ///< sensor resolution, for the visibility check
+    double rangeG = 2.0;                      ///< full scale, for the saturation check
+    double noiseDensityUgPerRtHz = 350.0;     ///< seed eq. 2.9, for the error model
+    double segmentationSigmaS = 0.01;         ///< 1σ uncertainty of a refined edge
+    bool keepTraces = false;                  ///< keep per-sample traces for review plots
+};
+
+[[nodiscard]] PipelineSettings presetSettings(Preset preset, double sampleRateHz = 120.0);
+
+[[nodiscard]] const char* toString(Preset preset);
+[[nodiscard]] bool parsePreset(const std::string& text, Preset& out);
+
+} // namespace accelnav::dsp

@@ -1,0 +1,128 @@
+#pragma once
+
+// Stroke segmentation (seed §3.5, §5.5; SPEC §4.3). The streaming segmenter cuts a
+// continuous recording into stroke windows (rest, stroke, rest) so that memory stays
+// bounded however long a session is; `refineMotionBounds` then finds the motion
+// inside a window from the data.
+
+#include "dsp/types.h"
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace accelnav::dsp {
+
+enum class SegmentationMode {
+    Button,   ///< t1/t2 are the button edges (seed §3.5)
+    Refined,  ///< button window corrected from the data
+    Auto,     ///< no button: motion found from the data alone
+};
+
+[[nodiscard]] const char* toString(SegmentationMode mode);
+[[nodiscard]] bool parseSegmentationMode(const std::string& text, SegmentationMode& out);
+
+/// One stroke and the rest around it, in calibrated g.
+struct StrokeWindow {
+    std::vector<Sample> samples;
+    std::size_t pressIndex = 0;     ///< first sample of the nominal stroke (button down)
+    std::size_t releaseIndex = 0;   ///< first sample after it (button up)
+    double sampleRateHz = 120.0;
+    std::size_t droppedSamples = 0; ///< gaps in time larger than 1.5 periods, in samples
+    bool endOfData = false;         ///< the recording ended before the rest after was complete
+};
+
+/// Cuts a stream of calibrated samples into StrokeWindow values. Allocation is
+/// bounded by the longest stroke plus the two rest windows.
+class StrokeSegmenter {
+public:
+    struct Settings {
+        SegmentationMode mode = SegmentationMode::Refined;
+        double sampleRateHz = 120.0;
+        double restBeforeS = 1.5;     ///< history kept before the press
+        double restAfterS = 1.0;      ///< wait after the release before the window closes
+        double minStrokeS = 0.05;     ///< shorter button presses are ignored as bounces
+        double maxStrokeS = 20.0;     ///< longer strokes are cut off with a warning
+        // Auto mode only:
+        double autoThresholdSigma = 6.0;  ///< motion when the deviation exceeds this many rest σ
+        double autoMinThresholdG = 0.004; ///< floor of that threshold (quantised sensors read σ = 0)
+        double autoHoldS = 0.3;       ///< still this long ends a motion
+        double autoLearnS = 0.5;      ///< rest needed before the first motion can be found
+    };
+
+    struct Diagnostics {
+        std::size_t windowsEmitted = 0;
+        std::size_t strokesTooShort = 0;
+        std::size_t strokesTooLong = 0;
+    };
+
+    explicit StrokeSegmenter(const Settings& settings = {});
+
+    void reset();
+    /// Feed one sample; returns true when a window is complete (see takeWindow).
+    bool update(const Sample& sample);
+    /// End of data: closes a stroke in progress with whatever rest follows it.
+    bool finish();
+    [[nodiscard]] StrokeWindow takeWindow();
+
+    /// True while a stroke is in progress (button held, or motion in auto mode).
+    [[nodiscard]] bool inStroke() const { return m_inStroke; }
+    /// The samples of the stroke in progress, for a provisional estimate.
+    [[nodiscard]] StrokeWindow currentWindow() const;
+
+    [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }
+
+private:
+    [[nodiscard]] bool strokeEdge(const Sample& sample, bool& pressed);
+    void emitWindow(bool endOfData);
+
+    Settings m_settings;
+    Diagnostics m_diagnostics;
+    std::deque<Sample> m_buffer;       ///< rest before + stroke + rest after
+    std::size_t m_pressIndex = 0;
+    std::size_t m_releaseIndex = 0;
+    std::size_t m_maxBefore = 0;
+    std::size_t m_maxAfter = 0;
+    bool m_inStroke = false;
+    bool m_waitingAfter = false;
+    std::optional<StrokeWindow> m_ready;
+    // Auto-mode state: running estimate of the still gravity vector and its noise.
+    Vec3 m_restMeanG = Vec3::Zero();
+    Vec3 m_restVarG2 = Vec3::Zero();
+    std::size_t m_restCount = 0;
+    std::size_t m_stillRun = 0;
+    std::size_t m_moveRun = 0;
+};
+
+/// Settings of the data-driven search for the true motion around the button window.
+struct RefineSettings {
+    double searchBeforeS = 0.6;       ///< how far before the press the motion may start
+    double searchAfterS = 0.3;        ///< how far after the release it may end
+    double thresholdSigma = 5.0;      ///< departure from still gravity, in rest σ
+    double minThresholdG = 0.003;     ///< floor of the threshold, g
+    double paddingS = 0.05;           ///< margin kept on both sides of the found motion
+    double minRestS = 0.15;           ///< shortest usable rest window
+};
+
+/// Result of the refinement: the three ranges of a window.
+struct MotionBounds {
+    IndexRange restBefore;
+    IndexRange motion;          ///< [t1, t2)
+    IndexRange restAfter;
+    double thresholdG = 0.0;
+    double restNoiseG = 0.0;
+    bool refined = false;       ///< false: fell back to the button edges
+};
+
+/// Finds where the acceleration leaves and returns to the still gravity vector near
+/// the button edges, with a threshold from the noise of the rest (SPEC §4.3).
+[[nodiscard]] MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG,
+                                              std::size_t pressIndex, std::size_t releaseIndex,
+                                              double sampleRateHz, const RefineSettings& settings);
+
+/// The button edges as bounds, with rests of all the window before and after.
+[[nodiscard]] MotionBounds buttonMotionBounds(std::size_t windowSize, std::size_t pressIndex,
+                                              std::size_t releaseIndex);
+
+} // namespace accelnav::dsp

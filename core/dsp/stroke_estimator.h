@@ -1,0 +1,99 @@
+#pragma once
+
+// The stroke estimator: one StrokeWindow in, every output of SPEC §4.8 out.
+
+#include "dsp/pipeline_settings.h"
+#include "dsp/segmentation.h"
+#include "dsp/tilt.h"
+#include "dsp/types.h"
+
+#include <string>
+#include <vector>
+
+namespace accelnav::dsp {
+
+/// The terms of the uncertainty (seed ch. 5 error model), each a 1σ distance in cm.
+struct UncertaintyBreakdown {
+    double noiseCm = 0.0;          ///< white noise through the double integrator after ZVC
+    double tiltCm = 0.0;           ///< gravity leaking through the interpolated tilt (eqs. 5.32–5.33)
+    double biasCm = 0.0;           ///< residual bias / gravity magnitude (seed §5.3)
+    double segmentationCm = 0.0;   ///< uncertainty of t1 and t2 (δt0, δte, seed §5.5)
+    double resolutionCm = 0.0;     ///< motion the sensor's resolution may hide
+};
+
+/// Per-sample traces of one stroke, for the review figures (seed figs. 4.1–4.9).
+struct StrokeTraces {
+    std::vector<double> tS;
+    std::vector<Vec3> accelBodyG;       ///< calibrated
+    std::vector<Vec3> accelFilteredG;   ///< after the low-pass
+    std::vector<Tilt> tiltSample;       ///< per-sample roll/pitch from gravity
+    std::vector<Tilt> tiltEstimate;     ///< the estimator's interpolated tilt
+    std::vector<Vec3> accelNavMs2;      ///< transformed, gravity removed
+    // Over the motion range only:
+    std::vector<Vec3> velocityRawMs;      ///< before ZVC
+    std::vector<Vec3> accelCompensatedMs2;
+    std::vector<Vec3> velocityMs;         ///< after ZVC
+};
+
+/// Everything the pipeline says of one stroke.
+struct StrokeResult {
+    int index = 0;
+    double startS = 0.0;         ///< t1
+    double endS = 0.0;           ///< t2
+    double buttonStartS = 0.0;
+    double buttonEndS = 0.0;
+    Vec3 displacementM = Vec3::Zero();   ///< P_n(t2), navigation frame
+    double pathLengthM = 0.0;
+    double uncertaintyCm = 0.0;
+    UncertaintyBreakdown uncertainty;
+    Tilt tiltStart;
+    Tilt tiltEnd;
+    double tiltChangeDeg = 0.0;
+    double peakAccelMs2 = 0.0;           ///< largest |a_n| during the motion
+    std::vector<std::string> warnings;   ///< stable codes, see stroke_estimator.cpp
+    std::vector<double> trajectoryTS;    ///< times of the positions below
+    std::vector<Vec3> positionNavM;      ///< P_n(t) from t1 to t2
+    StrokeTraces traces;                 ///< filled when PipelineSettings::keepTraces
+
+    [[nodiscard]] double durationS() const { return endS - startS; }
+    [[nodiscard]] double distanceCm() const { return displacementM.norm() * 100.0; }
+    [[nodiscard]] double pathLengthCm() const { return pathLengthM * 100.0; }
+};
+
+/// Warning codes a stroke may carry.
+namespace warning {
+inline constexpr const char* kMovedDuringRest = "moved-during-rest";
+inline constexpr const char* kSaturated = "saturation";
+inline constexpr const char* kShortRest = "short-rest-window";
+inline constexpr const char* kDroppedSamples = "dropped-samples";
+inline constexpr const char* kBelowResolution = "below-resolution";
+inline constexpr const char* kNotRefined = "refinement-failed";
+inline constexpr const char* kLargeTiltChange = "large-tilt-change";
+inline constexpr const char* kTruncated = "truncated-by-end-of-data";
+} // namespace warning
+
+/// Runs calibration-corrected windows through filter, tilt, rotation, gravity
+/// removal, integration and ZVC. Reuses its buffers, so after the first strokes it
+/// does not allocate.
+class StrokeEstimator {
+public:
+    explicit StrokeEstimator(const PipelineSettings& settings = {});
+
+    [[nodiscard]] StrokeResult estimate(const StrokeWindow& window, int index);
+
+    [[nodiscard]] const PipelineSettings& settings() const { return m_settings; }
+
+private:
+    PipelineSettings m_settings;
+    std::vector<double> m_tS;
+    std::vector<Vec3> m_bodyG;
+    std::vector<Vec3> m_filteredG;
+    std::vector<Tilt> m_tilt;
+    std::vector<Vec3> m_navMs2;
+    std::vector<Vec3> m_motionMs2;
+    std::vector<Vec3> m_compensatedMs2;
+    std::vector<Vec3> m_velocityMs;
+    std::vector<Vec3> m_positionM;
+};
+
+} // namespace accelnav::dsp

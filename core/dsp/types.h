@@ -1,0 +1,34 @@
+#pragma once
+
+// Shared value types of the estimator pipeline. Plain C++ and Eigen: nothing in
+// core/dsp may include a Qt header, so the pipeline can run anywhere.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+
+namespace accelnav::dsp {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+/// Standard gravity in m/s² (SPEC §3); a calibration may carry a measured local value.
+inline constexpr double kStandardGravityMs2 = 9.80665;
+
+/// One accelerometer reading as a sensor or a session file delivers it.
+struct Sample {
+    double tS = 0.0;                ///< capture time in seconds
+    Vec3 accelG = Vec3::Zero();     ///< specific force in g (raw or calibrated, as the context says)
+    bool button = false;            ///< stroke switch held
+    std::uint8_t sensor = 0;        ///< board index 0–15
+};
+
+/// Half-open range of sample indices [begin, end).
+struct IndexRange {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    [[nodiscard]] std::size_t size() const { return end > begin ? end - begin : 0; }
+    [[nodiscard]] bool empty() const { return end <= begin; }
+};
+
+} // namespace accelnav::dsp

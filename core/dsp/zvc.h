@@ -1,0 +1,54 @@
+#pragma once
+
+// Zero-velocity compensation (seed §3.7 eq. 3.19, §5.4.2 eqs. 5.35–5.37; SPEC §4.7).
+
+#include "dsp/integrator.h"
+#include "dsp/types.h"
+
+#include <string>
+#include <vector>
+
+namespace accelnav::dsp {
+
+enum class ZvcMode {
+    None,
+    Constant,     ///< seed eq. 3.19: subtract (v(t2) − v(t1)) / (t2 − t1) over the stroke
+    LinearDrift,  ///< seed eq. 5.36: subtract k_a·t + b_a, fitted so that the velocity is
+                  ///< zero at t2 and stays zero, in least squares, through both rests
+};
+
+/// Removes the acceleration error that makes the velocity at the end of a stroke
+/// non-zero. Operates on the samples [motion.begin, motion.end) of a window; the
+/// pointer is at rest at motion.begin.
+class ZeroVelocityCompensator {
+public:
+    struct Settings {
+        ZvcMode mode = ZvcMode::Constant;
+        IntegratorKind integrator = IntegratorKind::Trapezoid;
+        double sampleRateHz = 120.0;
+    };
+
+    struct Diagnostics {
+        Vec3 endVelocityBeforeMs = Vec3::Zero();  ///< v(t2) − v(t1) before compensation
+        Vec3 endVelocityAfterMs = Vec3::Zero();   ///< the same after compensation
+        Vec3 constantTermMs2 = Vec3::Zero();      ///< b_a
+        Vec3 slopeTermMs3 = Vec3::Zero();         ///< k_a (0 for the constant model)
+    };
+
+    explicit ZeroVelocityCompensator(const Settings& settings = {});
+
+    /// Writes the compensated acceleration over the motion range (same length).
+    void process(const std::vector<Vec3>& accelNavMs2, IndexRange motion,
+                 std::vector<Vec3>& compensatedMs2);
+
+    [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }
+
+private:
+    Settings m_settings;
+    Diagnostics m_diagnostics;
+};
+
+[[nodiscard]] const char* toString(ZvcMode mode);
+[[nodiscard]] bool parseZvcMode(const std::string& text, ZvcMode& out);
+
+} // namespace accelnav::dsp
