@@ -1,0 +1,14 @@
+add_library(accelnav_dsp STATIC
+    calibration.cpp
+    fir_filter.cpp
+    integrator.cpp
+    tilt.cpp
+    rotation.cpp
+    zvc.cpp
+    segmentation.cpp
+    error_model.cpp
+    pipeline_settings.cpp
+    stroke_estimator.cpp
+)
+target_include_directories(accelnav_dsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(accelnav_dsp PUBLIC Eigen3::Eigen PRIVATE accelnav_warnings)
