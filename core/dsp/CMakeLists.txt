@@ -9,6 +9,7 @@ add_library(accelnav_dsp STATIC
     error_model.cpp
     pipeline_settings.cpp
     stroke_estimator.cpp
+    stroke_pipeline.cpp
 )
 target_include_directories(accelnav_dsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(accelnav_dsp PUBLIC Eigen3::Eigen PRIVATE accelnav_warnings)

@@ -22,6 +22,11 @@ double windowValue(FirWindow window, int n, int order)
 
 } // namespace
 
+FirFilter::FirFilter()
+    : FirFilter(Settings{})
+{
+}
+
 FirFilter::FirFilter(const Settings& settings)
     : m_settings(settings)
     , m_taps(design(settings))

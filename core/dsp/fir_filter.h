@@ -26,7 +26,8 @@ public:
         double groupDelayS = 0.0;
     };
 
-    explicit FirFilter(const Settings& settings = {});
+    FirFilter();
+    explicit FirFilter(const Settings& settings);
 
     /// Taps of the design, normalised to unit DC gain.
     [[nodiscard]] static std::vector<double> design(const Settings& settings);

@@ -2,6 +2,11 @@
 
 namespace accelnav::dsp {
 
+Integrator::Integrator()
+    : Integrator(Settings{})
+{
+}
+
 Integrator::Integrator(const Settings& settings)
     : m_settings(settings)
     , m_dtS(1.0 / settings.sampleRateHz)

@@ -28,7 +28,8 @@ public:
         double sampleRateHz = 120.0;
     };
 
-    explicit Integrator(const Settings& settings = {});
+    Integrator();
+    explicit Integrator(const Settings& settings);
 
     void reset();
     [[nodiscard]] Vec3 update(const Vec3& x);

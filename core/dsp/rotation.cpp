@@ -25,6 +25,11 @@ Vec3 rotateBodyToNav(const Tilt& tilt, const Vec3& vBody)
     return bodyToNav(tilt) * vBody;
 }
 
+GravityRemover::GravityRemover()
+    : GravityRemover(Settings{})
+{
+}
+
 GravityRemover::GravityRemover(const Settings& settings)
     : m_settings(settings)
 {

@@ -36,7 +36,8 @@ public:
         double gravityResidualMg = 0.0;  ///< |observed| − 1 g, mean of both windows
     };
 
-    explicit GravityRemover(const Settings& settings = {});
+    GravityRemover();
+    explicit GravityRemover(const Settings& settings);
 
     void process(const std::vector<double>& tS, const std::vector<Vec3>& accelBodyG,
                  const std::vector<Tilt>& tilt, IndexRange restBefore, IndexRange motion,

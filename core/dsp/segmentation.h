@@ -57,7 +57,8 @@ public:
         std::size_t strokesTooLong = 0;
     };
 
-    explicit StrokeSegmenter(const Settings& settings = {});
+    StrokeSegmenter();
+    explicit StrokeSegmenter(const Settings& settings);
 
     void reset();
     /// Feed one sample; returns true when a window is complete (see takeWindow).
@@ -74,7 +75,8 @@ public:
     [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }
 
 private:
-    [[nodiscard]] bool strokeEdge(const Sample& sample, bool& pressed);
+    /// Whether this sample belongs to a stroke: the button, or motion in auto mode.
+    [[nodiscard]] bool strokeHeld(const Sample& sample);
     void emitWindow(bool endOfData);
 
     Settings m_settings;
@@ -103,13 +105,15 @@ struct RefineSettings {
     double minThresholdG = 0.003;     ///< floor of the threshold, g
     double paddingS = 0.05;           ///< margin kept on both sides of the found motion
     double minRestS = 0.15;           ///< shortest usable rest window
+    double restUseS = 0.5;            ///< length of rest next to the motion used for gravity and tilt
 };
 
 /// Result of the refinement: the three ranges of a window.
 struct MotionBounds {
     IndexRange restBefore;
-    IndexRange motion;          ///< [t1, t2)
+    IndexRange motion;          ///< [t1, t2), padding included
     IndexRange restAfter;
+    IndexRange stillTail;       ///< the padding at the end of motion, where the pointer is still
     double thresholdG = 0.0;
     double restNoiseG = 0.0;
     bool refined = false;       ///< false: fell back to the button edges

@@ -1,10 +1,14 @@
 #pragma once
 
-// Simulator of the seed's experiment (SPEC §8), deterministic for a seed: minimum-jerk
-// strokes with rest windows, slow tilt drift, per-device bias/scale/cross-axis error,
-// white noise, quantisation with clipping, and a button lagging the motion.
+// Simulator of the seed's experiment (SPEC §8, seed §3.10), deterministic for a seed:
+// minimum-jerk strokes with rest windows, slow tilt drift, per-device bias/scale/cross-axis
+// error, white noise, quantisation with clipping, and a button lagging the motion.
+// Random numbers come from std::mt19937_64 through the simulator's own uniform and
+// Gaussian transforms (the std distributions differ between standard libraries), so a
+// seed gives the same session on every platform.
 
 #include "dsp/calibration.h"
+#include "dsp/tilt.h"
 #include "dsp/types.h"
 
 #include <cstdint>
@@ -29,11 +33,25 @@ struct GroundTruthStroke {
     double motionEndS = 0.0;
     double pressS = 0.0;
     double releaseS = 0.0;
-    Vec3 displacementCm = Vec3::Zero();   ///< navigation frame
+    Vec3 displacementCm = Vec3::Zero();   ///< navigation frame, exactly lengthCm × direction
     double lengthCm = 0.0;
-    double peakAccelG = 0.0;
+    double directionDeg = 0.0;            ///< in the horizontal plane, from nav x towards nav y
+    double peakAccelG = 0.0;              ///< 10/√3 · length / T², in standard g
+    Tilt tiltAtStart;                     ///< true roll/pitch at motionStartS
+    Tilt tiltAtEnd;                       ///< true roll/pitch at motionEndS
 };
 
+/// What the simulator knows about the sample it has just produced.
+struct SampleTruth {
+    Tilt tilt;                              ///< true roll/pitch, yaw 0
+    Vec3 positionNavM = Vec3::Zero();       ///< pointer tip, navigation frame
+    Vec3 accelNavMs2 = Vec3::Zero();        ///< motion acceleration a_n, navigation frame
+    Vec3 specificForceBodyG = Vec3::Zero(); ///< f_b before device errors, noise and quantisation
+    int strokeIndex = 0;                    ///< stroke whose cycle (rest, motion, rest) holds the sample
+    bool moving = false;                    ///< inside [motionStartS, motionEndS)
+};
+
+/// Settings of the stroke simulator; the defaults reproduce the seed's experiment.
 struct SimulatorSettings {
     std::uint64_t seed = 1;
     int strokes = 150;                    ///< 0: unbounded (live simulated pointer)
@@ -42,36 +60,41 @@ struct SimulatorSettings {
     double lengthSdCm = 0.0;
     double directionDeg = 90.0;           ///< in the horizontal plane, 90° = along y (seed §3.10)
     double directionSdDeg = 0.0;
+    bool alternateDirection = false;      ///< every other stroke goes back (direction + 180°)
     double durationMeanS = 0.5735;        ///< seed Table 4.2
     double durationSdS = 0.12;
     double durationMinS = 0.25;
     double durationMaxS = 1.2;
     double restBeforeS = 1.0;
-    double restAfterS = 1.0;
-    double restJitterS = 0.3;
+    double restAfterS = 1.0;              ///< never shorter than lagMaxS, so the button is released in it
+    double restJitterS = 0.3;             ///< rests vary uniformly by ± this
     double tiltStartDeg = 3.0;            ///< initial roll/pitch spread, uniform ± this
-    double tiltDriftDegPerS = 0.5;        ///< slow random drift of roll/pitch
+    double tiltDriftDegPerS = 0.5;        ///< slow random drift of roll/pitch, rate uniform ± this per stroke
+    double tiltReversionS = 30.0;         ///< time constant pulling the drift back to the initial tilt
+    double gravityG = 1.0;                ///< local gravity in standard g (9.80665 m/s²)
     double biasMaxG = 0.05;               ///< device bias, uniform ± this per axis
     double scaleErrorMax = 0.05;          ///< device scale, 1 ± this
     double crossAxisMax = 0.03;           ///< device cross-axis coupling, ± this
     double noiseMg = 4.0;                 ///< white noise, 1σ per axis per sample
     double countsPerG = 64.0;             ///< quantisation step 1/countsPerG g; 0 disables
-    double rangeG = 2.0;                  ///< clipping at ± this
+    double rangeG = 2.0;                  ///< clipping at ± this (see quantiseReading); 0 disables
     double pressLagMeanS = 0.10;          ///< button press after the motion starts
     double pressLagSdS = 0.05;
     double releaseLagMeanS = 0.10;        ///< button release after the motion ends
     double releaseLagSdS = 0.05;
-    double lagMaxS = 0.25;
+    double lagMaxS = 0.25;                ///< both lags are clamped to [0, lagMaxS]
 };
 
 /// Generates one sample at a time, so sessions of any length use constant memory and
 /// the live simulated pointer can run forever.
-class PointerSimulator {
+class PointerSimulator final {
 public:
     explicit PointerSimulator(const SimulatorSettings& settings = {});
 
     /// The next raw sample (accelG uncalibrated, in g); false when all strokes are done.
     bool next(Sample& out);
+    /// As next(out), also giving what the simulator knows about the sample.
+    bool next(Sample& out, SampleTruth& truth);
 
     [[nodiscard]] const DeviceErrors& device() const { return m_device; }
     /// Strokes whose motion has started so far (all of them once next() returned false).
@@ -79,25 +102,33 @@ public:
     [[nodiscard]] const SimulatorSettings& settings() const { return m_settings; }
 
 private:
-    struct PlannedStroke;
-    void planNextStroke();
+    /// One cycle: rest before, minimum-jerk motion, rest after; the tilt drifts linearly.
+    struct Cycle {
+        double startS = 0.0;
+        double endS = 0.0;
+        double rollStartRad = 0.0;
+        double pitchStartRad = 0.0;
+        double rollRateRadPerS = 0.0;
+        double pitchRateRadPerS = 0.0;
+        Vec3 originM = Vec3::Zero();
+        GroundTruthStroke stroke;
+    };
+
+    void planNextCycle();
+    [[nodiscard]] Tilt tiltAt(double tS) const;
 
     SimulatorSettings m_settings;
-    std::mt19937_64 m_rng;
+    std::mt19937_64 m_planRng;     ///< device, strokes, tilt: independent of the noise setting
+    std::mt19937_64 m_noiseRng;
+    double m_spareNormal = 0.0;
+    bool m_hasSpareNormal = false;
     DeviceErrors m_device;
     std::vector<GroundTruthStroke> m_strokes;
-    // generation state
+    Cycle m_cycle;
+    Tilt m_tiltCentre;
     std::int64_t m_sampleIndex = 0;
-    double m_strokeStartS = 0.0;
-    double m_strokeEndS = 0.0;
-    double m_segmentEndS = 0.0;
-    double m_durationS = 0.0;
-    Vec3 m_strokeOriginM = Vec3::Zero();
-    Vec3 m_strokeDeltaM = Vec3::Zero();
-    double m_rollRad = 0.0;
-    double m_pitchRad = 0.0;
-    double m_rollRateRad = 0.0;
-    double m_pitchRateRad = 0.0;
+    int m_plannedStrokes = 0;
+    bool m_strokeRecorded = false;
     bool m_finished = false;
 };
 
@@ -106,26 +137,53 @@ private:
 struct CalibrationRecordingSettings {
     std::uint64_t seed = 1;
     double sampleRateHz = 120.0;
-    double holdS = 3.0;
-    double transitionS = 1.5;
+    double holdS = 3.0;                   ///< each pose is held still this long
+    double transitionS = 1.5;             ///< smooth turn between poses, clearly moving
     double handTremorDeg = 1.0;           ///< poses are held within this of the ideal
-    double noiseMg = 4.0;
-    double countsPerG = 64.0;
-    double rangeG = 2.0;
-    double gravityG = 1.0;
+    double noiseMg = 4.0;                 ///< white noise, 1σ per axis per sample
+    double countsPerG = 64.0;             ///< quantisation step 1/countsPerG g; 0 disables
+    double rangeG = 2.0;                  ///< clipping at ± this; 0 disables
+    double gravityG = 1.0;                ///< local gravity in standard g
     std::vector<Vec3> poseDirections;     ///< empty: the six axis poses x+ x− y+ y− z+ z−
 };
+
+/// Ground truth of one pose of a simulated calibration recording.
+struct SimulatedPose {
+    Vec3 directionBody = Vec3::Zero();    ///< requested gravity direction (unit), body frame
+    Vec3 meanForceBodyG = Vec3::Zero();   ///< mean true specific force over the still window
+    double stillStartS = 0.0;             ///< still window [stillStartS, stillEndS)
+    double stillEndS = 0.0;
+};
+
+/// A simulated calibration recording and its ground truth.
+struct CalibrationRecording {
+    std::vector<Sample> samples;          ///< raw readings of the device, in g
+    std::vector<SimulatedPose> poses;
+};
+
+/// Simulates a calibration recording of the given device, with its ground truth.
+[[nodiscard]] CalibrationRecording simulateCalibrationSession(const DeviceErrors& device,
+                                                              const CalibrationRecordingSettings& settings);
 
 /// Simulates a calibration recording of the given device into samples.
 [[nodiscard]] std::vector<Sample> simulateCalibrationRecording(const DeviceErrors& device,
                                                                const CalibrationRecordingSettings& settings);
 
-/// A random device within the simulator's error bounds.
+/// A random device within the simulator's error bounds (bias uniform ± biasMaxG, scale
+/// 1 ± scaleErrorMax, cross-axis ± crossAxisMax). Always draws the same number of values.
 [[nodiscard]] DeviceErrors randomDevice(std::mt19937_64& rng, double biasMaxG, double scaleErrorMax,
                                         double crossAxisMax);
 
-/// Minimum-jerk position profile s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ and its second derivative.
+/// The ZSTAR3 reading of a specific force: rounded to 1/countsPerG g and clipped to the
+/// two's-complement range [−rangeG, rangeG − 1/countsPerG] (8-bit ±2 g: −128…127 counts).
+/// countsPerG ≤ 0 skips the rounding (then clipping is ±rangeG); rangeG ≤ 0 skips clipping.
+[[nodiscard]] Vec3 quantiseReading(const Vec3& rawG, double countsPerG, double rangeG);
+
+/// Minimum-jerk position profile s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ and its second derivative;
+/// s is 0 before τ = 0 and 1 after τ = 1, the acceleration 0 outside [0, 1].
 [[nodiscard]] double minimumJerkPosition(double tau);
 [[nodiscard]] double minimumJerkAcceleration(double tau);
+/// Largest |s''(τ)| = 10/√3, at τ = (3 ∓ √3)/6.
+inline constexpr double kMinimumJerkPeakAcceleration = 5.773502691896258;
 
 } // namespace accelnav::dsp

@@ -90,7 +90,7 @@ private:
     std::vector<Vec3> m_filteredG;
     std::vector<Tilt> m_tilt;
     std::vector<Vec3> m_navMs2;
-    std::vector<Vec3> m_motionMs2;
+    std::vector<Vec3> m_velocityRawMs;
     std::vector<Vec3> m_compensatedMs2;
     std::vector<Vec3> m_velocityMs;
     std::vector<Vec3> m_positionM;

@@ -29,6 +29,11 @@ Vec3 gravityInBody(const Tilt& tilt, double gravityMagnitude)
     return gravityMagnitude * Vec3(-sp, sr * cp, cr * cp);   // seed eqs. 5.12–5.14
 }
 
+TiltEstimator::TiltEstimator()
+    : TiltEstimator(Settings{})
+{
+}
+
 TiltEstimator::TiltEstimator(const Settings& settings)
     : m_settings(settings)
 {

@@ -41,7 +41,8 @@ public:
         double tiltChangeRad = 0.0;  ///< angle between the two gravity directions
     };
 
-    explicit TiltEstimator(const Settings& settings = {});
+    TiltEstimator();
+    explicit TiltEstimator(const Settings& settings);
 
     /// Per-sample tilt over the whole window: constant in the rests, linear from
     /// t1 to t2 (seed eqs. 3.9–3.14). `motion` is [t1, t2) in sample indices.

@@ -18,14 +18,15 @@ enum class ZvcMode {
 };
 
 /// Removes the acceleration error that makes the velocity at the end of a stroke
-/// non-zero. Operates on the samples [motion.begin, motion.end) of a window; the
-/// pointer is at rest at motion.begin.
+/// non-zero. Works on the samples `range` of a window (the pointer is at rest at
+/// range.begin and from stillAfter.begin on; stillAfter lies inside range or is empty).
 class ZeroVelocityCompensator {
 public:
     struct Settings {
         ZvcMode mode = ZvcMode::Constant;
         IntegratorKind integrator = IntegratorKind::Trapezoid;
         double sampleRateHz = 120.0;
+        std::size_t minStillSamples = 4;   ///< fewer still samples: LinearDrift falls back to Constant
     };
 
     struct Diagnostics {
@@ -33,19 +34,24 @@ public:
         Vec3 endVelocityAfterMs = Vec3::Zero();   ///< the same after compensation
         Vec3 constantTermMs2 = Vec3::Zero();      ///< b_a
         Vec3 slopeTermMs3 = Vec3::Zero();         ///< k_a (0 for the constant model)
+        bool fellBackToConstant = false;
     };
 
-    explicit ZeroVelocityCompensator(const Settings& settings = {});
+    ZeroVelocityCompensator();
+    explicit ZeroVelocityCompensator(const Settings& settings);
 
-    /// Writes the compensated acceleration over the motion range (same length).
-    void process(const std::vector<Vec3>& accelNavMs2, IndexRange motion,
-                 std::vector<Vec3>& compensatedMs2);
+    /// Writes, over `range` (range.size() values each), the compensated acceleration
+    /// and the velocity before and after compensation.
+    void process(const std::vector<Vec3>& accelNavMs2, IndexRange range, IndexRange stillAfter,
+                 std::vector<Vec3>& compensatedMs2, std::vector<Vec3>& velocityRawMs,
+                 std::vector<Vec3>& velocityMs);
 
     [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }
 
 private:
     Settings m_settings;
     Diagnostics m_diagnostics;
+    Integrator m_integrator;
 };
 
 [[nodiscard]] const char* toString(ZvcMode mode);

@@ -1,0 +1,45 @@
+#include "dsp/error_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace accelnav::dsp {
+
+UncertaintyBreakdown estimateUncertainty(const ErrorModelInputs& in, double& totalCm)
+{
+    UncertaintyBreakdown u;
+    const double tInt = std::max(in.integrationDurationS, 0.0);
+    const double tMotion = std::max(in.motionDurationS, 1.0 / in.sampleRateHz);
+    const double dtS = 1.0 / in.sampleRateHz;
+
+    // White acceleration noise q = σ²·dt; with the velocity pinned to zero at both ends
+    // (a Brownian bridge) the end position has variance q·T³/12.
+    u.noiseCm = 100.0 * in.noiseAxisMs2 * std::sqrt(dtS * tInt * tInt * tInt / 12.0);
+
+    // The linear tilt estimator (seed eqs. 5.32–5.33) may be off by about a quarter of
+    // the tilt change mid-stroke; an error that steps there leaves E·T²/8 after ZVC.
+    const double tiltErrorMs2 = in.gravityMs2 * std::sin(0.25 * in.tiltChangeRad);
+    u.tiltCm = 100.0 * tiltErrorMs2 * tInt * tInt / 8.0;
+
+    // A constant bias is removed by ZVC; what stays is the difference between the two
+    // rest estimates ramping through the stroke, which leaves E·T²/6.
+    const double restMeanSigma = in.restSamples > 0
+        ? in.noiseAxisMs2 / std::sqrt(static_cast<double>(in.restSamples) / 2.0) : in.noiseAxisMs2;
+    u.biasCm = 100.0 * (restMeanSigma + std::abs(in.gravityResidualMs2) * 0.1) * tInt * tInt / 6.0;
+
+    // Missing δ of a minimum-jerk motion at an edge leaves a velocity of 30·D/T·(δ/T)²
+    // there, which ZVC spreads into about half of it times T: 15·D·(δ/T)² per edge.
+    const double ratio = in.segmentationSigmaS / tMotion;
+    u.segmentationCm = 100.0 * std::sqrt(2.0) * 15.0 * in.distanceM * ratio * ratio;
+
+    // A motion whose peak stays within a couple of counts is partly invisible: a
+    // minimum-jerk stroke of duration T peaking at a_p covers a_p·T²/5.77.
+    if (in.resolutionMs2 > 0.0 && in.peakAccelMs2 < kVisiblePeakCounts * in.resolutionMs2)
+        u.resolutionCm = 100.0 * kVisiblePeakCounts * in.resolutionMs2 * tMotion * tMotion / (10.0 / std::sqrt(3.0));
+
+    totalCm = std::sqrt(u.noiseCm * u.noiseCm + u.tiltCm * u.tiltCm + u.biasCm * u.biasCm
+                        + u.segmentationCm * u.segmentationCm + u.resolutionCm * u.resolutionCm);
+    return u;
+}
+
+} // namespace accelnav::dsp

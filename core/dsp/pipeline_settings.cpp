@@ -1,0 +1,48 @@
+#include "dsp/pipeline_settings.h"
+
+namespace accelnav::dsp {
+
+PipelineSettings presetSettings(Preset preset, double sampleRateHz)
+{
+    PipelineSettings s;
+    s.preset = preset;
+    s.sampleRateHz = sampleRateHz;
+    s.lowPass.sampleRateHz = sampleRateHz;
+    if (preset == Preset::Thesis) {
+        // The seed's pipeline as printed (fig. 3.1): button window (§3.5), mean of the
+        // per-sample angles (eqs. 3.15–3.18), nominal 1 g removed (§3.6), Simpson 1/3 with
+        // the printed coefficients (eq. 2.25), constant ZVC (eq. 3.19).
+        s.segmentation = SegmentationMode::Button;
+        s.tilt.averaging = TiltEstimator::Averaging::MeanOfAngles;
+        s.gravity = GravityRemover::Mode::Nominal;
+        s.integrator = IntegratorKind::Simpson13Printed;
+        s.zvc = ZvcMode::Constant;
+        s.segmentationSigmaS = 0.1;   // seed §5.5: the operator lags by tens to hundreds of ms
+    } else {
+        s.segmentation = SegmentationMode::Refined;
+        s.tilt.averaging = TiltEstimator::Averaging::AngleOfMean;
+        s.gravity = GravityRemover::Mode::Observed;
+        s.integrator = IntegratorKind::Trapezoid;
+        s.zvc = ZvcMode::Constant;
+        s.segmentationSigmaS = 0.015;
+    }
+    return s;
+}
+
+const char* toString(Preset preset)
+{
+    return preset == Preset::Thesis ? "thesis" : "improved";
+}
+
+bool parsePreset(const std::string& text, Preset& out)
+{
+    if (text == "thesis")
+        out = Preset::Thesis;
+    else if (text == "improved")
+        out = Preset::Improved;
+    else
+        return false;
+    return true;
+}
+
+} // namespace accelnav::dsp

@@ -1,0 +1,306 @@
+#include "dsp/segmentation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace accelnav::dsp {
+
+const char* toString(SegmentationMode mode)
+{
+    switch (mode) {
+    case SegmentationMode::Button: return "button";
+    case SegmentationMode::Refined: return "refined";
+    case SegmentationMode::Auto: return "auto";
+    }
+    return "refined";
+}
+
+bool parseSegmentationMode(const std::string& text, SegmentationMode& out)
+{
+    for (SegmentationMode m : {SegmentationMode::Button, SegmentationMode::Refined, SegmentationMode::Auto}) {
+        if (text == toString(m)) {
+            out = m;
+            return true;
+        }
+    }
+    return false;
+}
+
+namespace {
+
+std::size_t samplesFor(double seconds, double rateHz)
+{
+    return static_cast<std::size_t>(std::max(0.0, std::round(seconds * rateHz)));
+}
+
+} // namespace
+
+StrokeSegmenter::StrokeSegmenter()
+    : StrokeSegmenter(Settings{})
+{
+}
+
+StrokeSegmenter::StrokeSegmenter(const Settings& settings)
+    : m_settings(settings)
+    , m_maxBefore(samplesFor(settings.restBeforeS, settings.sampleRateHz))
+    , m_maxAfter(samplesFor(settings.restAfterS, settings.sampleRateHz))
+{
+}
+
+void StrokeSegmenter::reset()
+{
+    m_buffer.clear();
+    m_inStroke = false;
+    m_waitingAfter = false;
+    m_ready.reset();
+    m_restCount = 0;
+    m_stillRun = 0;
+    m_moveRun = 0;
+    m_diagnostics = {};
+}
+
+bool StrokeSegmenter::strokeHeld(const Sample& sample)
+{
+    if (m_settings.mode != SegmentationMode::Auto)
+        return sample.button;
+    // Auto mode: a motion is a departure from the running still gravity vector by
+    // more than a threshold learnt from the rest noise; it ends after autoHoldS still.
+    const double alpha = 1.0 / std::max(1.0, m_settings.autoLearnS * m_settings.sampleRateHz);
+    const Vec3 deviation = sample.accelG - m_restMeanG;
+    const double sigma = std::sqrt(m_restVarG2.sum());
+    const double threshold = std::max(m_settings.autoThresholdSigma * sigma, m_settings.autoMinThresholdG);
+    const bool learnt = m_restCount >= samplesFor(m_settings.autoLearnS, m_settings.sampleRateHz);
+    const bool moving = learnt && deviation.norm() > threshold;
+
+    if (!m_inStroke) {
+        if (m_restCount == 0) {
+            m_restMeanG = sample.accelG;
+            m_restVarG2.setZero();
+        } else if (!moving) {
+            m_restMeanG += alpha * deviation;
+            m_restVarG2 = (1.0 - alpha) * m_restVarG2 + alpha * deviation.cwiseAbs2();
+        }
+        if (!moving)
+            ++m_restCount;
+        m_moveRun = moving ? m_moveRun + 1 : 0;
+        return m_moveRun >= 2;   // two samples in a row: not a single noise spike
+    }
+    m_stillRun = moving ? 0 : m_stillRun + 1;
+    const bool held = m_stillRun < samplesFor(m_settings.autoHoldS, m_settings.sampleRateHz);
+    if (!held) {
+        m_restCount = 1;   // relearn the rest around the new tilt
+        m_restMeanG = sample.accelG;
+        m_restVarG2.setZero();
+        m_moveRun = 0;
+    }
+    return held;
+}
+
+bool StrokeSegmenter::update(const Sample& sample)
+{
+    const bool pressed = strokeHeld(sample);
+    m_buffer.push_back(sample);
+    const std::size_t last = m_buffer.size() - 1;
+
+    if (m_waitingAfter && pressed && !m_inStroke) {
+        // A new stroke before the rest after the last one was complete: close the last
+        // window now; its rest after is what was seen so far.
+        m_buffer.pop_back();
+        emitWindow(false);
+        m_buffer.push_back(sample);
+    }
+
+    if (!m_inStroke && !m_waitingAfter) {
+        if (pressed) {
+            m_inStroke = true;
+            std::size_t back = 0;
+            if (m_settings.mode == SegmentationMode::Auto)
+                back = std::min<std::size_t>(1, last);   // the motion began a sample before it was sure
+            m_pressIndex = last - back;
+        } else {
+            while (m_buffer.size() > m_maxBefore)
+                m_buffer.pop_front();
+        }
+    } else if (m_inStroke) {
+        const std::size_t length = last - m_pressIndex;
+        if (!pressed) {
+            std::size_t release = last;
+            if (m_settings.mode == SegmentationMode::Auto)
+                release = last + 1 - std::min(last + 1 - m_pressIndex, m_stillRun);
+            m_inStroke = false;
+            if (static_cast<double>(release - m_pressIndex) < m_settings.minStrokeS * m_settings.sampleRateHz) {
+                ++m_diagnostics.strokesTooShort;   // a bounce of the switch, not a stroke
+            } else {
+                m_releaseIndex = release;
+                m_waitingAfter = true;
+            }
+        } else if (static_cast<double>(length) > m_settings.maxStrokeS * m_settings.sampleRateHz) {
+            ++m_diagnostics.strokesTooLong;
+            m_inStroke = false;
+            m_buffer.clear();
+        }
+    }
+
+    if (m_waitingAfter && m_buffer.size() - m_releaseIndex >= m_maxAfter)
+        emitWindow(false);
+    return m_ready.has_value();
+}
+
+bool StrokeSegmenter::finish()
+{
+    if (m_inStroke) {
+        m_releaseIndex = m_buffer.size();
+        m_inStroke = false;
+        m_waitingAfter = true;
+    }
+    if (m_waitingAfter)
+        emitWindow(true);
+    return m_ready.has_value();
+}
+
+void StrokeSegmenter::emitWindow(bool endOfData)
+{
+    StrokeWindow w;
+    w.samples.assign(m_buffer.begin(), m_buffer.end());
+    w.pressIndex = m_pressIndex;
+    w.releaseIndex = std::min(m_releaseIndex, w.samples.size());
+    w.sampleRateHz = m_settings.sampleRateHz;
+    w.endOfData = endOfData;
+    const double period = 1.0 / m_settings.sampleRateHz;
+    for (std::size_t k = 1; k < w.samples.size(); ++k) {
+        const double step = w.samples[k].tS - w.samples[k - 1].tS;
+        if (step > 1.5 * period)
+            w.droppedSamples += static_cast<std::size_t>(std::lround(step / period)) - 1;
+    }
+    m_ready = std::move(w);
+    ++m_diagnostics.windowsEmitted;
+    m_waitingAfter = false;
+    // What followed the release is the rest before whatever comes next.
+    const std::size_t keepFrom = std::min(m_releaseIndex, m_buffer.size());
+    m_buffer.erase(m_buffer.begin(), m_buffer.begin() + static_cast<std::ptrdiff_t>(keepFrom));
+    while (m_buffer.size() > m_maxBefore)
+        m_buffer.pop_front();
+}
+
+StrokeWindow StrokeSegmenter::takeWindow()
+{
+    StrokeWindow w = m_ready.value_or(StrokeWindow{});
+    m_ready.reset();
+    return w;
+}
+
+StrokeWindow StrokeSegmenter::currentWindow() const
+{
+    StrokeWindow w;
+    w.samples.assign(m_buffer.begin(), m_buffer.end());
+    w.pressIndex = std::min(m_pressIndex, w.samples.size());
+    w.releaseIndex = m_inStroke ? w.samples.size() : std::min(m_releaseIndex, w.samples.size());
+    w.sampleRateHz = m_settings.sampleRateHz;
+    return w;
+}
+
+MotionBounds buttonMotionBounds(std::size_t windowSize, std::size_t pressIndex, std::size_t releaseIndex)
+{
+    MotionBounds b;
+    const std::size_t press = std::min(pressIndex, windowSize);
+    const std::size_t release = std::clamp(releaseIndex, press, windowSize);
+    b.restBefore = {0, press};
+    b.motion = {press, release};
+    b.restAfter = {release, windowSize};
+    return b;
+}
+
+namespace {
+
+struct RestStats {
+    Vec3 meanG = Vec3::Zero();
+    double noiseG = 0.0;   ///< RMS of |a − mean|
+};
+
+RestStats restStats(const std::vector<Vec3>& a, IndexRange r)
+{
+    RestStats s;
+    if (r.empty())
+        return s;
+    for (std::size_t k = r.begin; k < r.end; ++k)
+        s.meanG += a[k];
+    s.meanG /= static_cast<double>(r.size());
+    double sum2 = 0.0;
+    for (std::size_t k = r.begin; k < r.end; ++k)
+        sum2 += (a[k] - s.meanG).squaredNorm();
+    s.noiseG = std::sqrt(sum2 / static_cast<double>(r.size()));
+    return s;
+}
+
+} // namespace
+
+MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG, std::size_t pressIndex,
+                                std::size_t releaseIndex, double sampleRateHz, const RefineSettings& settings)
+{
+    const std::size_t n = accelFilteredG.size();
+    MotionBounds fallback = buttonMotionBounds(n, pressIndex, releaseIndex);
+    const std::size_t press = fallback.motion.begin;
+    const std::size_t release = fallback.motion.end;
+    const std::size_t minRest = std::max<std::size_t>(2, samplesFor(settings.minRestS, sampleRateHz));
+
+    // The search range: where the motion may begin and end given the operator's lag.
+    std::size_t searchBegin = press - std::min(press, samplesFor(settings.searchBeforeS, sampleRateHz));
+    std::size_t searchEnd = std::min(n, release + samplesFor(settings.searchAfterS, sampleRateHz));
+    // Keep at least minRest of reference rest at both ends when the window allows it.
+    searchBegin = std::max(searchBegin, std::min(minRest, press));
+    searchEnd = std::min(searchEnd, n - std::min(minRest, n - release));
+
+    const IndexRange refBefore{searchBegin - std::min(searchBegin, samplesFor(settings.restUseS, sampleRateHz)),
+                               searchBegin};
+    const IndexRange refAfter{searchEnd, std::min(n, searchEnd + samplesFor(settings.restUseS, sampleRateHz))};
+    if (refBefore.size() < minRest && refAfter.size() < minRest)
+        return fallback;
+    const RestStats before = restStats(accelFilteredG, refBefore.size() >= minRest ? refBefore : refAfter);
+    const RestStats after = restStats(accelFilteredG, refAfter.size() >= minRest ? refAfter : refBefore);
+    const double noise = std::max(before.noiseG, after.noiseG);
+    const double threshold = std::max(settings.thresholdSigma * noise, settings.minThresholdG);
+
+    auto deviation = [&](std::size_t k) {
+        const double u = searchEnd > searchBegin
+            ? static_cast<double>(k - searchBegin) / static_cast<double>(searchEnd - searchBegin) : 0.0;
+        const Vec3 gravity = before.meanG + u * (after.meanG - before.meanG);
+        return (accelFilteredG[k] - gravity).norm();
+    };
+
+    std::size_t first = searchEnd;
+    std::size_t last = searchBegin;
+    for (std::size_t k = searchBegin; k < searchEnd; ++k) {
+        if (deviation(k) > threshold) {
+            first = std::min(first, k);
+            last = k;
+        }
+    }
+    if (first >= searchEnd) {
+        fallback.thresholdG = threshold;
+        fallback.restNoiseG = noise;
+        return fallback;
+    }
+    // Walk outwards from the first and last clear departures to where the signal is
+    // back within the noise: the edges of a smooth motion rise slowly.
+    const double low = threshold / 2.0;
+    while (first > searchBegin && deviation(first - 1) > low)
+        --first;
+    while (last + 1 < searchEnd && deviation(last + 1) > low)
+        ++last;
+
+    const std::size_t pad = samplesFor(settings.paddingS, sampleRateHz);
+    MotionBounds b;
+    b.refined = true;
+    b.thresholdG = threshold;
+    b.restNoiseG = noise;
+    const std::size_t t1 = first - std::min(first, pad);
+    const std::size_t t2 = std::min(n, last + 1 + pad);
+    b.motion = {t1, t2};
+    b.stillTail = {last + 1, t2};
+    const std::size_t restUse = samplesFor(settings.restUseS, sampleRateHz);
+    b.restBefore = {t1 - std::min(t1, restUse), t1};
+    b.restAfter = {t2, std::min(n, t2 + restUse)};
+    return b;
+}
+
+} // namespace accelnav::dsp

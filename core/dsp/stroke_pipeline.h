@@ -1,0 +1,56 @@
+#pragma once
+
+// The whole streaming pipeline: raw samples in, stroke results out. Shared by the
+// command line, file replay and the live worker, so every path computes the same.
+
+#include "dsp/calibration.h"
+#include "dsp/pipeline_settings.h"
+#include "dsp/segmentation.h"
+#include "dsp/stroke_estimator.h"
+
+#include <optional>
+
+namespace accelnav::dsp {
+
+/// Calibrates each raw sample, cuts strokes out of the stream and estimates them.
+class StrokePipeline {
+public:
+    struct Diagnostics {
+        std::size_t samples = 0;
+        std::size_t strokes = 0;
+        std::size_t timeGaps = 0;   ///< steps longer than 1.5 sample periods
+    };
+
+    StrokePipeline(const PipelineSettings& settings, const Calibration& calibration);
+
+    /// Feeds one raw sample; returns a result when it completed a stroke.
+    [[nodiscard]] std::optional<StrokeResult> push(const Sample& raw);
+    /// End of data: the result of a stroke still open, if any.
+    [[nodiscard]] std::optional<StrokeResult> finish();
+    /// A provisional estimate of the stroke in progress (for the live view), if any.
+    [[nodiscard]] std::optional<StrokeResult> provisional();
+
+    [[nodiscard]] bool inStroke() const { return m_segmenter.inStroke(); }
+    [[nodiscard]] const Sample& lastCalibrated() const { return m_last; }
+    [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }
+    [[nodiscard]] const PipelineSettings& settings() const { return m_estimator.settings(); }
+    [[nodiscard]] const Calibration& calibration() const { return m_calibration; }
+
+private:
+    [[nodiscard]] std::optional<StrokeResult> takeResult();
+
+    Calibration m_calibration;
+    StrokeSegmenter m_segmenter;
+    StrokeEstimator m_estimator;
+    Diagnostics m_diagnostics;
+    Sample m_last;
+    bool m_hasLast = false;
+};
+
+/// Segmenter settings that go with the pipeline settings.
+[[nodiscard]] StrokeSegmenter::Settings segmenterSettingsFor(const PipelineSettings& settings);
+
+/// The calibration as the thesis preset applies it: bias and per-axis scale only.
+[[nodiscard]] Calibration reduceToSixPosition(const Calibration& calibration);
+
+} // namespace accelnav::dsp
