@@ -7,6 +7,7 @@ add_library(accelnav_dsp STATIC
     zvc.cpp
     segmentation.cpp
     error_model.cpp
+    simulator.cpp
     pipeline_settings.cpp
     stroke_estimator.cpp
     stroke_pipeline.cpp

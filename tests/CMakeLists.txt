@@ -1,0 +1,25 @@
+# One Qt Test executable per unit (cmake/AccelnavTest.cmake). Labels group them:
+# dsp, io, calibration, acquisition (also run under ThreadSanitizer), cli, ui.
+
+# --- dsp: the estimator pipeline ---
+accelnav_add_test(NAME tst_integrator SOURCES tst_integrator.cpp LIBS accelnav_dsp LABELS dsp)
+
+# --- simulator ---
+accelnav_add_test(NAME tst_simulator SOURCES tst_simulator.cpp LIBS accelnav_dsp LABELS dsp)
+
+# --- io: session, calibration and result files ---
+
+# --- calibration fitting ---
+
+# --- decoders and acquisition ---
+
+# --- command line ---
+
+# --- ui ---
+
+if(ACCELNAV_BUILD_BENCHMARKS)
+    add_subdirectory(bench)
+endif()
+if(ACCELNAV_BUILD_FUZZERS)
+    add_subdirectory(fuzz)
+endif()
