@@ -212,24 +212,52 @@ MotionBounds buttonMotionBounds(std::size_t windowSize, std::size_t pressIndex, 
 
 namespace {
 
-struct RestStats {
-    Vec3 meanG = Vec3::Zero();
-    double noiseG = 0.0;   ///< RMS of |a − mean|
-};
-
-RestStats restStats(const std::vector<Vec3>& a, IndexRange r)
+/// Centred moving average of the departure from a gravity vector that moves linearly
+/// from `before` (at `from`) to `after` (at `to`): the detection signal of a motion.
+/// Averaging over a fraction of a stroke cancels the flicker of a quantised reading
+/// between two counts while keeping the slow swing of a hand-drawn stroke.
+void departureSignal(const std::vector<Vec3>& a, const Vec3& before, const Vec3& after, std::size_t from,
+                     std::size_t to, std::size_t halfWidth, std::vector<double>& out)
 {
-    RestStats s;
-    if (r.empty())
-        return s;
+    const std::size_t n = a.size();
+    std::vector<Vec3> d(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        double u = 0.0;
+        if (k >= to)
+            u = 1.0;
+        else if (k > from && to > from)
+            u = static_cast<double>(k - from) / static_cast<double>(to - from);
+        d[k] = a[k] - (before + u * (after - before));
+    }
+    out.assign(n, 0.0);
+    Vec3 sum = Vec3::Zero();
+    std::size_t lo = 0;
+    std::size_t hi = 0;   // the running sum covers [lo, hi)
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t wantLo = k > halfWidth ? k - halfWidth : 0;
+        const std::size_t wantHi = std::min(n, k + halfWidth + 1);
+        while (hi < wantHi)
+            sum += d[hi++];
+        while (lo < wantLo)
+            sum -= d[lo++];
+        out[k] = (sum / static_cast<double>(hi - lo)).norm();
+    }
+}
+
+Vec3 meanOf(const std::vector<Vec3>& a, IndexRange r)
+{
+    Vec3 sum = Vec3::Zero();
     for (std::size_t k = r.begin; k < r.end; ++k)
-        s.meanG += a[k];
-    s.meanG /= static_cast<double>(r.size());
+        sum += a[k];
+    return r.empty() ? sum : Vec3(sum / static_cast<double>(r.size()));
+}
+
+double rmsOf(const std::vector<double>& v, IndexRange r)
+{
     double sum2 = 0.0;
     for (std::size_t k = r.begin; k < r.end; ++k)
-        sum2 += (a[k] - s.meanG).squaredNorm();
-    s.noiseG = std::sqrt(sum2 / static_cast<double>(r.size()));
-    return s;
+        sum2 += v[k] * v[k];
+    return r.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(r.size()));
 }
 
 } // namespace
@@ -242,6 +270,7 @@ MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG, std::si
     const std::size_t press = fallback.motion.begin;
     const std::size_t release = fallback.motion.end;
     const std::size_t minRest = std::max<std::size_t>(2, samplesFor(settings.minRestS, sampleRateHz));
+    const std::size_t restUse = samplesFor(settings.restUseS, sampleRateHz);
 
     // The search range: where the motion may begin and end given the operator's lag.
     std::size_t searchBegin = press - std::min(press, samplesFor(settings.searchBeforeS, sampleRateHz));
@@ -250,42 +279,41 @@ MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG, std::si
     searchBegin = std::max(searchBegin, std::min(minRest, press));
     searchEnd = std::min(searchEnd, n - std::min(minRest, n - release));
 
-    const IndexRange refBefore{searchBegin - std::min(searchBegin, samplesFor(settings.restUseS, sampleRateHz)),
-                               searchBegin};
-    const IndexRange refAfter{searchEnd, std::min(n, searchEnd + samplesFor(settings.restUseS, sampleRateHz))};
+    const IndexRange refBefore{searchBegin - std::min(searchBegin, restUse), searchBegin};
+    const IndexRange refAfter{searchEnd, std::min(n, searchEnd + restUse)};
     if (refBefore.size() < minRest && refAfter.size() < minRest)
         return fallback;
-    const RestStats before = restStats(accelFilteredG, refBefore.size() >= minRest ? refBefore : refAfter);
-    const RestStats after = restStats(accelFilteredG, refAfter.size() >= minRest ? refAfter : refBefore);
-    const double noise = std::max(before.noiseG, after.noiseG);
+    const IndexRange useBefore = refBefore.size() >= minRest ? refBefore : refAfter;
+    const IndexRange useAfter = refAfter.size() >= minRest ? refAfter : refBefore;
+    const Vec3 before = meanOf(accelFilteredG, useBefore);
+    const Vec3 after = meanOf(accelFilteredG, useAfter);
+
+    std::vector<double> departure;
+    departureSignal(accelFilteredG, before, after, searchBegin, searchEnd,
+                    samplesFor(settings.smoothingS / 2.0, sampleRateHz), departure);
+    const double noise = std::max(rmsOf(departure, useBefore), rmsOf(departure, useAfter));
     const double threshold = std::max(settings.thresholdSigma * noise, settings.minThresholdG);
+    fallback.thresholdG = threshold;
+    fallback.restNoiseG = noise;
 
-    auto deviation = [&](std::size_t k) {
-        const double u = searchEnd > searchBegin
-            ? static_cast<double>(k - searchBegin) / static_cast<double>(searchEnd - searchBegin) : 0.0;
-        const Vec3 gravity = before.meanG + u * (after.meanG - before.meanG);
-        return (accelFilteredG[k] - gravity).norm();
-    };
-
+    // The motion spans from the first to the last clear departure; a stroke's
+    // acceleration passes through zero mid-way, so the span is not required to stay above.
     std::size_t first = searchEnd;
     std::size_t last = searchBegin;
     for (std::size_t k = searchBegin; k < searchEnd; ++k) {
-        if (deviation(k) > threshold) {
+        if (departure[k] > threshold) {
             first = std::min(first, k);
             last = k;
         }
     }
-    if (first >= searchEnd) {
-        fallback.thresholdG = threshold;
-        fallback.restNoiseG = noise;
+    if (first >= searchEnd)
         return fallback;
-    }
-    // Walk outwards from the first and last clear departures to where the signal is
-    // back within the noise: the edges of a smooth motion rise slowly.
-    const double low = threshold / 2.0;
-    while (first > searchBegin && deviation(first - 1) > low)
+    // Walk outwards to where the signal is back within the noise: the edges of a
+    // smooth motion rise slowly.
+    const double low = settings.edgeFraction * threshold;
+    while (first > searchBegin && departure[first - 1] > low)
         --first;
-    while (last + 1 < searchEnd && deviation(last + 1) > low)
+    while (last + 1 < searchEnd && departure[last + 1] > low)
         ++last;
 
     const std::size_t pad = samplesFor(settings.paddingS, sampleRateHz);
@@ -297,7 +325,6 @@ MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG, std::si
     const std::size_t t2 = std::min(n, last + 1 + pad);
     b.motion = {t1, t2};
     b.stillTail = {last + 1, t2};
-    const std::size_t restUse = samplesFor(settings.restUseS, sampleRateHz);
     b.restBefore = {t1 - std::min(t1, restUse), t1};
     b.restAfter = {t2, std::min(n, t2 + restUse)};
     return b;

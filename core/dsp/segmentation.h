@@ -101,8 +101,10 @@ private:
 struct RefineSettings {
     double searchBeforeS = 0.6;       ///< how far before the press the motion may start
     double searchAfterS = 0.3;        ///< how far after the release it may end
-    double thresholdSigma = 5.0;      ///< departure from still gravity, in rest σ
+    double thresholdSigma = 5.0;      ///< departure from still gravity, in rest σ of the detection signal
     double minThresholdG = 0.003;     ///< floor of the threshold, g
+    double smoothingS = 0.1;          ///< width of the moving average of the detection signal
+    double edgeFraction = 0.5;        ///< the edges are where the signal falls below this × threshold
     double paddingS = 0.05;           ///< margin kept on both sides of the found motion
     double minRestS = 0.15;           ///< shortest usable rest window
     double restUseS = 0.5;            ///< length of rest next to the motion used for gravity and tilt

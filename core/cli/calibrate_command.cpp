@@ -1,0 +1,137 @@
+// accelnav-cli calibrate: still poses of a raw recording → a judged calibration.
+
+#include "cli/cli.h"
+#include "cli/commands.h"
+#include "dsp/calibration_fit.h"
+#include "io/calibration_file.h"
+#include "io/session_reader.h"
+
+#include <QDateTime>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cstdio>
+#include <ostream>
+#include <string>
+
+namespace accelnav::cli {
+
+namespace {
+
+QJsonArray findingsToJson(const std::vector<dsp::CalibrationFinding>& findings)
+{
+    QJsonArray a;
+    for (const dsp::CalibrationFinding& f : findings) {
+        QJsonObject o;
+        o[QStringLiteral("issue")] = QString::fromLatin1(dsp::toString(f.issue));
+        o[QStringLiteral("message")] = QString::fromStdString(f.message);
+        if (!f.poseLabel.empty())
+            o[QStringLiteral("pose")] = QString::fromStdString(f.poseLabel);
+        a.append(o);
+    }
+    return a;
+}
+
+void printSummary(const dsp::CalibrationFitResult& fit, const std::string& input, std::ostream& out)
+{
+    const dsp::Calibration& c = fit.calibration;
+    char line[256];
+    out << input << ": " << fit.detectedPoses.size() << " still poses found (rest noise "
+        << fit.detection.restNoiseRaw * 1000.0 << " mg)\n";
+    std::snprintf(line, sizeof line, "  %-8s %9s %9s %9s %8s %7s %10s\n", "pose", "x g", "y g", "z g", "std mg",
+                  "hold s", "resid mg");
+    out << line;
+    for (const dsp::CalibrationPose& p : c.poses) {
+        std::snprintf(line, sizeof line, "  %-8s %9.5f %9.5f %9.5f %8.2f %7.2f %10.2f\n", p.label.c_str(),
+                      p.meanRawG.x(), p.meanRawG.y(), p.meanRawG.z(), p.stdMg, p.durationS, p.residualMg);
+        out << line;
+    }
+    out << "model " << dsp::toString(c.model) << '\n';
+    std::snprintf(line, sizeof line, "  bias g   %10.6f %10.6f %10.6f\n", c.biasG.x(), c.biasG.y(), c.biasG.z());
+    out << line;
+    if (c.model == dsp::CalibrationModel::SixPosition) {
+        std::snprintf(line, sizeof line, "  scale    %10.6f %10.6f %10.6f\n", c.scale.x(), c.scale.y(), c.scale.z());
+        out << line;
+        std::snprintf(line, sizeof line, "  misalignment deg %7.3f %7.3f %7.3f\n", c.misalignmentDeg.x(),
+                      c.misalignmentDeg.y(), c.misalignmentDeg.z());
+        out << line;
+    } else {
+        for (int r = 0; r < 3; ++r) {
+            std::snprintf(line, sizeof line, "  %s %10.6f %10.6f %10.6f\n", r == 0 ? "matrix" : "      ", c.matrix(r, 0),
+                          c.matrix(r, 1), c.matrix(r, 2));
+            out << line;
+        }
+    }
+    std::snprintf(line, sizeof line, "  RMS residual %.2f mg\n", c.residualMg);
+    out << line;
+    for (const dsp::CalibrationFinding& f : fit.verdict.warnings)
+        out << "  warning: " << f.message << '\n';
+    if (fit.verdict.accepted) {
+        out << "verdict: accepted\n";
+    } else {
+        out << "verdict: refused\n";
+        for (const dsp::CalibrationFinding& f : fit.verdict.reasons)
+            out << "  reason: " << f.message << '\n';
+    }
+}
+
+} // namespace
+
+int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
+{
+    // Raw data only: no --calibration option exists here, so an active calibration can
+    // never be applied to the data being calibrated.
+    const io::SessionData session = io::readSession(options.input);
+    if (session.error) {
+        err << "accelnav-cli: " << session.error->toString() << '\n';
+        return kExitUsage;
+    }
+    for (const io::FileWarning& w : session.warnings)
+        err << "accelnav-cli: warning: " << w.toString() << '\n';
+
+    dsp::CalibrationFitSettings settings;
+    (void)dsp::parseCalibrationModel(options.model, settings.model);
+    settings.gravityG = options.gravityG;
+    settings.detector.sampleRateHz = session.sampleRateHz;
+    dsp::CalibrationFitResult fit = dsp::fitCalibrationFromRecording(session.samples, settings);
+    dsp::Calibration& c = fit.calibration;
+    c.created = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+    c.device = session.metadata.device;
+    c.rangeG = session.metadata.rangeG.value_or(2.0);
+    if (const std::string* mode = session.metadata.find("resolution_mode"))
+        c.resolutionMode = *mode;
+    if (const std::string* sensor = session.metadata.find("sensor"))
+        c.sensorIndex = std::atoi(sensor->c_str());
+
+    if (options.format == OutputFormat::Json) {
+        QJsonObject doc;
+        QByteArray calibrationJson;
+        if (!io::calibrationToJson(c, calibrationJson))
+            doc[QStringLiteral("calibration")] = QJsonDocument::fromJson(calibrationJson).object();
+        QJsonObject verdict;
+        verdict[QStringLiteral("accepted")] = fit.verdict.accepted;
+        verdict[QStringLiteral("reasons")] = findingsToJson(fit.verdict.reasons);
+        verdict[QStringLiteral("warnings")] = findingsToJson(fit.verdict.warnings);
+        doc[QStringLiteral("verdict")] = verdict;
+        doc[QStringLiteral("poses_found")] = static_cast<int>(fit.detectedPoses.size());
+        out << QJsonDocument(doc).toJson(QJsonDocument::Indented).toStdString();
+    } else {
+        printSummary(fit, options.input, out);
+    }
+
+    if (!fit.verdict.accepted) {
+        err << "accelnav-cli: " << options.input << ": calibration refused";
+        for (const dsp::CalibrationFinding& f : fit.verdict.reasons)
+            err << "; " << f.message;
+        err << '\n';
+        return kExitFailed;
+    }
+    if (auto e = io::writeCalibration(options.output, c)) {
+        err << "accelnav-cli: " << e->toString() << '\n';
+        return kExitFailed;
+    }
+    return kExitOk;
+}
+
+} // namespace accelnav::cli

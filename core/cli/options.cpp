@@ -1,0 +1,267 @@
+#include "cli/options.h"
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <type_traits>
+
+namespace accelnav::cli {
+
+namespace {
+
+const std::map<std::string, std::string>& commandUsage()
+{
+    static const std::map<std::string, std::string> usage = {
+        {"process",
+         "accelnav-cli process SESSION.csv [--calibration CAL.json] [--preset improved|thesis]\n"
+         "             [--integrator running-sum|trapezoid|simpson13|simpson38|simpson13-printed|simpson38-printed]\n"
+         "             [--segmentation button|refined|auto] [--zvc none|constant|linear]\n"
+         "             [--json | --csv] [--trajectory] [-o OUT]\n"
+         "    Estimates every stroke of a recorded session and prints its distance,\n"
+         "    displacement, path length, uncertainty, tilt change and warnings.\n"},
+        {"calibrate",
+         "accelnav-cli calibrate CALIBRATION_SESSION.csv [--model six-position|full] [--gravity-g G]\n"
+         "             [--json] -o CAL.json\n"
+         "    Finds the still poses of a raw recording, fits the model and judges it;\n"
+         "    exits 1 when the calibration is refused.\n"},
+        {"simulate",
+         "accelnav-cli simulate [--strokes N] [--length-cm L] [--seed S] [--rate-hz 120] [--noise-mg M] -o DIR\n"
+         "    Writes DIR/session.csv, DIR/ground_truth.json, DIR/calibration_session.csv and\n"
+         "    DIR/calibration.json for the simulated device (SPEC §8).\n"},
+        {"record",
+         "accelnav-cli record --port DEV [--protocol zstar3|line] [--baud N] [--duration S] -o SESSION.csv\n"
+         "    Records a serial pointer to a session file until the duration or Ctrl-C.\n"},
+        {"live",
+         "accelnav-cli live (--port DEV | --replay FILE [--fast] | --simulate) [--protocol zstar3|line] [--baud N]\n"
+         "             [--duration S] [--calibration CAL.json] [--preset improved|thesis]\n"
+         "    Runs the live pipeline and prints one JSON line per finished stroke, then a summary line.\n"},
+    };
+    return usage;
+}
+
+bool parseDouble(const std::string& text, double& out)
+{
+    const char* first = text.data();
+    const char* last = first + text.size();
+    const auto [ptr, ec] = std::from_chars(first, last, out);
+    return ec == std::errc() && ptr == last && std::isfinite(out);
+}
+
+template <typename Int>
+bool parseInteger(const std::string& text, Int& out)
+{
+    const char* first = text.data();
+    const char* last = first + text.size();
+    const auto [ptr, ec] = std::from_chars(first, last, out);
+    return ec == std::errc() && ptr == last;
+}
+
+} // namespace
+
+std::string usageText(const std::string& topic)
+{
+    const auto& usage = commandUsage();
+    if (const auto it = usage.find(topic); it != usage.end())
+        return "usage: " + it->second;
+    std::string text =
+        "accelnav-cli: the accelnav estimator pipeline without the console\n\n"
+        "usage:\n";
+    for (const char* name : {"process", "calibrate", "simulate", "record", "live"})
+        text += "  " + usage.at(name);
+    text += "  accelnav-cli --help | --version\n\n"
+            "Exit codes: 0 success, 1 processing failed (e.g. calibration refused),\n"
+            "2 bad usage or unreadable input (the message names the file and line).\n";
+    return text;
+}
+
+ParseResult parseArguments(const std::vector<std::string>& args)
+{
+    ParseResult result;
+    Options o;
+    if (args.empty()) {
+        result.error = "no command given (try --help)";
+        return result;
+    }
+
+    const std::string& first = args.front();
+    static const std::map<std::string, Command> commands = {
+        {"process", Command::Process}, {"calibrate", Command::Calibrate}, {"simulate", Command::Simulate},
+        {"record", Command::Record},   {"live", Command::Live},
+    };
+    if (first == "--help" || first == "-h" || first == "help") {
+        o.command = Command::Help;
+        if (args.size() > 1)
+            o.helpTopic = args[1];
+        result.options = o;
+        return result;
+    }
+    if (first == "--version") {
+        o.command = Command::Version;
+        result.options = o;
+        return result;
+    }
+    const auto cmd = commands.find(first);
+    if (cmd == commands.end()) {
+        result.error = "unknown command '" + first + "' (try --help)";
+        return result;
+    }
+    o.command = cmd->second;
+
+    std::vector<std::string> positional;
+    int sources = 0;
+    for (std::size_t i = 1; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&](std::string& out) {
+            if (i + 1 >= args.size()) {
+                result.error = "option " + a + " needs a value";
+                return false;
+            }
+            out = args[++i];
+            return true;
+        };
+        auto number = [&](double& out, double min, double max) {
+            std::string text;
+            if (!value(text))
+                return false;
+            if (!parseDouble(text, out) || out < min || out > max) {
+                result.error = "option " + a + ": '" + text + "' is not a number from " + std::to_string(min)
+                    + " to " + std::to_string(max);
+                return false;
+            }
+            return true;
+        };
+        auto integer = [&](auto& out, long long min, long long max) {
+            std::string text;
+            if (!value(text))
+                return false;
+            long long v = 0;
+            if (!parseInteger(text, v) || v < min || v > max) {
+                result.error = "option " + a + ": '" + text + "' is not a whole number from " + std::to_string(min)
+                    + " to " + std::to_string(max);
+                return false;
+            }
+            out = static_cast<std::remove_reference_t<decltype(out)>>(v);
+            return true;
+        };
+        auto choice = [&](std::string& out, std::initializer_list<const char*> allowed) {
+            if (!value(out))
+                return false;
+            for (const char* c : allowed)
+                if (out == c)
+                    return true;
+            std::string list;
+            for (const char* c : allowed)
+                list += list.empty() ? std::string(c) : "|" + std::string(c);
+            result.error = "option " + a + ": '" + out + "' is not one of " + list;
+            return false;
+        };
+
+        bool ok = true;
+        const Command c = o.command;
+        if (a == "--help" || a == "-h") {
+            o.helpTopic = first;
+            o.command = Command::Help;
+            result.options = o;
+            return result;
+        } else if (a == "-o" || a == "--output") {
+            ok = value(o.output);
+        } else if (a == "--calibration" && (c == Command::Process || c == Command::Live)) {
+            ok = value(o.calibration);
+        } else if (a == "--preset" && (c == Command::Process || c == Command::Live)) {
+            ok = choice(o.preset, {"improved", "thesis"});
+        } else if (a == "--integrator" && (c == Command::Process || c == Command::Live)) {
+            std::string v;
+            ok = choice(v, {"running-sum", "trapezoid", "simpson13", "simpson38", "simpson13-printed", "simpson38-printed"});
+            o.integrator = v;
+        } else if (a == "--segmentation" && (c == Command::Process || c == Command::Live)) {
+            std::string v;
+            ok = choice(v, {"button", "refined", "auto"});
+            o.segmentation = v;
+        } else if (a == "--zvc" && (c == Command::Process || c == Command::Live)) {
+            std::string v;
+            ok = choice(v, {"none", "constant", "linear"});
+            o.zvc = v;
+        } else if (a == "--json" && (c == Command::Process || c == Command::Calibrate)) {
+            o.format = OutputFormat::Json;
+        } else if (a == "--csv" && c == Command::Process) {
+            o.format = OutputFormat::Csv;
+        } else if (a == "--trajectory" && c == Command::Process) {
+            o.trajectory = true;
+        } else if (a == "--model" && c == Command::Calibrate) {
+            ok = choice(o.model, {"six-position", "full"});
+        } else if (a == "--gravity-g" && c == Command::Calibrate) {
+            ok = number(o.gravityG, 0.5, 1.5);
+        } else if (a == "--strokes" && c == Command::Simulate) {
+            ok = integer(o.strokes, 1, 100000);
+        } else if (a == "--length-cm" && c == Command::Simulate) {
+            ok = number(o.lengthCm, 0.01, 100.0);
+        } else if (a == "--seed" && c == Command::Simulate) {
+            ok = integer(o.seed, 0, 1LL << 62);
+        } else if (a == "--rate-hz" && c == Command::Simulate) {
+            ok = number(o.rateHz, 10.0, 2000.0);
+        } else if (a == "--noise-mg" && c == Command::Simulate) {
+            double v = 0.0;
+            ok = number(v, 0.0, 500.0);
+            o.noiseMg = v;
+        } else if (a == "--port" && (c == Command::Record || c == Command::Live)) {
+            ok = value(o.port);
+            o.source = LiveSource::Port;
+            ++sources;
+        } else if (a == "--replay" && c == Command::Live) {
+            ok = value(o.replay);
+            o.source = LiveSource::Replay;
+            ++sources;
+        } else if (a == "--fast" && c == Command::Live) {
+            o.realTime = false;
+        } else if (a == "--simulate" && c == Command::Live) {
+            o.source = LiveSource::Simulate;
+            ++sources;
+        } else if (a == "--protocol" && (c == Command::Record || c == Command::Live)) {
+            ok = choice(o.protocol, {"zstar3", "line"});
+        } else if (a == "--baud" && (c == Command::Record || c == Command::Live)) {
+            ok = integer(o.baud, 300, 4000000);
+        } else if (a == "--duration" && (c == Command::Record || c == Command::Live)) {
+            ok = number(o.durationS, 0.0, 7.0 * 24 * 3600);
+        } else if (a.size() > 1 && a[0] == '-') {
+            result.error = "unknown option '" + a + "' for " + first + " (try accelnav-cli " + first + " --help)";
+            return result;
+        } else {
+            positional.push_back(a);
+        }
+        if (!ok)
+            return result;
+    }
+
+    const bool needsInput = o.command == Command::Process || o.command == Command::Calibrate;
+    if (needsInput) {
+        if (positional.size() != 1) {
+            result.error = first + " needs exactly one session file (try accelnav-cli " + first + " --help)";
+            return result;
+        }
+        o.input = positional.front();
+    } else if (!positional.empty()) {
+        result.error = "unexpected argument '" + positional.front() + "' for " + first;
+        return result;
+    }
+    if ((o.command == Command::Calibrate || o.command == Command::Simulate || o.command == Command::Record)
+        && o.output.empty()) {
+        result.error = first + " needs -o " + (o.command == Command::Simulate ? "DIR" : "FILE");
+        return result;
+    }
+    if (o.command == Command::Record && o.port.empty()) {
+        result.error = "record needs --port DEV";
+        return result;
+    }
+    if (o.command == Command::Live && sources > 1) {
+        result.error = "live takes only one of --port, --replay and --simulate";
+        return result;
+    }
+    if (o.command == Command::Live && o.source == LiveSource::None) {
+        result.error = "live needs one of --port DEV, --replay FILE or --simulate";
+        return result;
+    }
+    result.options = o;
+    return result;
+}
+
+} // namespace accelnav::cli

@@ -1,0 +1,62 @@
+#pragma once
+
+// Command-line grammar of accelnav-cli (SPEC §7), parsed into plain values with no
+// side effects, so it can be tested and fuzzed on its own.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace accelnav::cli {
+
+enum class Command { Help, Version, Process, Calibrate, Simulate, Record, Live };
+
+enum class OutputFormat { Text, Json, Csv };
+
+enum class LiveSource { None, Port, Replay, Simulate };
+
+/// Every option of every subcommand; each command reads the ones it owns.
+struct Options {
+    Command command = Command::Help;
+    std::string helpTopic;                 ///< `accelnav-cli help process`, `process --help`
+    // process / calibrate / record
+    std::string input;                     ///< SESSION.csv
+    std::string output;                    ///< -o: file or directory; empty = stdout
+    std::string calibration;               ///< --calibration CAL.json
+    std::string preset = "improved";
+    std::optional<std::string> integrator;
+    std::optional<std::string> segmentation;
+    std::optional<std::string> zvc;
+    OutputFormat format = OutputFormat::Text;
+    bool trajectory = false;
+    // calibrate
+    std::string model = "six-position";
+    double gravityG = 1.0;
+    // simulate
+    int strokes = 150;
+    double lengthCm = 3.0;
+    unsigned long long seed = 1;
+    double rateHz = 120.0;
+    std::optional<double> noiseMg;
+    // record / live
+    LiveSource source = LiveSource::None;
+    std::string port;
+    std::string replay;
+    std::string protocol = "zstar3";
+    int baud = 0;                          ///< 0: the protocol's default
+    double durationS = 0.0;                ///< 0: until interrupted
+    bool realTime = true;                  ///< replay at recorded speed
+};
+
+/// A parse either gives Options or a usage error to print (exit code 2).
+struct ParseResult {
+    std::optional<Options> options;
+    std::string error;
+};
+
+[[nodiscard]] ParseResult parseArguments(const std::vector<std::string>& args);
+
+/// The usage text, whole or for one subcommand.
+[[nodiscard]] std::string usageText(const std::string& topic = {});
+
+} // namespace accelnav::cli

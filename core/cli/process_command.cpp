@@ -1,0 +1,113 @@
+// accelnav-cli process: every stroke of a recorded session through the pipeline.
+
+#include "cli/cli.h"
+#include "cli/commands.h"
+#include "cli/pipeline_options.h"
+#include "dsp/stroke_pipeline.h"
+#include "io/result_file.h"
+#include "io/session_reader.h"
+
+#include <cstdio>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace accelnav::cli {
+
+namespace {
+
+void printTable(const std::vector<dsp::StrokeResult>& strokes, const std::string& preset, std::ostream& out)
+{
+    out << "preset " << preset << ", " << strokes.size() << " stroke" << (strokes.size() == 1 ? "" : "s") << '\n';
+    char line[256];
+    std::snprintf(line, sizeof line, "%5s %10s %8s %12s %10s %10s  %s\n", "#", "start s", "dur s", "distance cm",
+                  "± cm", "tilt deg", "warnings");
+    out << line;
+    for (const dsp::StrokeResult& r : strokes) {
+        std::string warnings;
+        for (const std::string& w : r.warnings)
+            warnings += (warnings.empty() ? "" : ",") + w;
+        std::snprintf(line, sizeof line, "%5d %10.3f %8.3f %12.3f %10.3f %10.2f  %s\n", r.index, r.startS,
+                      r.durationS(), r.distanceCm(), r.uncertaintyCm, r.tiltChangeDeg, warnings.c_str());
+        out << line;
+    }
+}
+
+} // namespace
+
+int runProcess(const Options& options, std::ostream& out, std::ostream& err)
+{
+    io::SessionReader reader;
+    if (!reader.open(options.input)) {
+        err << "accelnav-cli: " << (reader.error() ? reader.error()->toString() : options.input + ": cannot open")
+            << '\n';
+        return kExitUsage;
+    }
+    dsp::Calibration calibration;
+    std::string error;
+    if (!loadCalibration(options, calibration, error)) {
+        err << "accelnav-cli: " << error << '\n';
+        return kExitUsage;
+    }
+    std::vector<std::string> runWarnings;
+    if (options.calibration.empty())
+        runWarnings.emplace_back("no calibration given: raw readings are taken as calibrated");
+
+    const double rangeG = reader.metadata().rangeG.value_or(0.0);
+    const dsp::PipelineSettings settings = pipelineSettingsFrom(options, reader.sampleRateHz(), rangeG);
+    dsp::StrokePipeline pipeline(settings, calibration);
+
+    // Only the per-stroke results are kept, so memory follows the number of strokes,
+    // not the length of the session.
+    std::vector<dsp::StrokeResult> strokes;
+    auto keep = [&](dsp::StrokeResult&& r) {
+        if (!options.trajectory) {
+            r.trajectoryTS = {};
+            r.positionNavM = {};
+        }
+        strokes.push_back(std::move(r));
+    };
+    dsp::Sample sample;
+    while (reader.next(sample))
+        if (auto r = pipeline.push(sample))
+            keep(std::move(*r));
+    if (reader.error()) {
+        err << "accelnav-cli: " << reader.error()->toString() << '\n';
+        return kExitUsage;
+    }
+    if (auto r = pipeline.finish())
+        keep(std::move(*r));
+
+    for (const io::FileWarning& w : reader.warnings()) {
+        err << "accelnav-cli: warning: " << w.toString() << '\n';
+        runWarnings.push_back(w.toString());
+    }
+    if (pipeline.diagnostics().timeGaps > 0)
+        runWarnings.push_back(std::to_string(pipeline.diagnostics().timeGaps) + " gaps in the time stamps");
+
+    if (options.format == OutputFormat::Text && options.output.empty()) {
+        printTable(strokes, options.preset, out);
+        for (const std::string& w : runWarnings)
+            out << "warning: " << w << '\n';
+        return kExitOk;
+    }
+    io::ResultOptions resultOptions;
+    resultOptions.preset = options.preset;
+    resultOptions.sampleRateHz = settings.sampleRateHz;
+    resultOptions.trajectory = options.trajectory;
+    const io::ResultFormat format = options.format == OutputFormat::Csv ? io::ResultFormat::Csv : io::ResultFormat::Json;
+    out.flush();
+    io::ResultWriter writer(format, resultOptions);
+    std::optional<io::FileError> failure = writer.open(options.output.empty() ? "-" : options.output);
+    for (std::size_t i = 0; !failure && i < strokes.size(); ++i)
+        failure = writer.writeStroke(strokes[i]);
+    if (!failure)
+        failure = writer.finish(runWarnings);
+    if (failure) {
+        err << "accelnav-cli: " << failure->toString() << '\n';
+        return kExitFailed;
+    }
+    return kExitOk;
+}
+
+} // namespace accelnav::cli

@@ -1,0 +1,138 @@
+// accelnav-cli simulate: a session of the seed's experiment with its ground truth, and
+// a calibration recording of the same simulated device with the fitted calibration.
+
+#include "cli/cli.h"
+#include "cli/commands.h"
+#include "dsp/calibration_fit.h"
+#include "dsp/simulator.h"
+#include "io/calibration_file.h"
+#include "io/ground_truth_file.h"
+#include "io/session_writer.h"
+
+#include <QDir>
+#include <QString>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace accelnav::cli {
+
+namespace {
+
+io::SessionMetadata simulatedMetadata(double rateHz, std::uint64_t seed)
+{
+    io::SessionMetadata m;
+    m.formatVersion = 1;
+    m.sampleRateHz = rateHz;
+    m.device = "accelnav simulated pointer (64 counts/g)";
+    m.rangeG = 2.0;
+    m.set("simulator_seed", std::to_string(seed));
+    return m;
+}
+
+std::optional<io::FileError> writeSamples(const std::string& path, const io::SessionMetadata& metadata,
+                                          const std::vector<dsp::Sample>& samples)
+{
+    io::SessionWriter writer;
+    if (auto e = writer.open(path, metadata))
+        return e;
+    for (const dsp::Sample& s : samples)
+        if (auto e = writer.write(s))
+            return e;
+    return writer.close();
+}
+
+/// The six axis poses and the eight corners of the cube: enough orientations for the
+/// full model with redundancy (SPEC §4.1).
+std::vector<dsp::Vec3> calibrationPoseDirections()
+{
+    std::vector<dsp::Vec3> dirs;
+    for (int axis = 0; axis < 3; ++axis)
+        for (double sign : {1.0, -1.0}) {
+            dsp::Vec3 d = dsp::Vec3::Zero();
+            d[axis] = sign;
+            dirs.push_back(d);
+        }
+    for (double x : {1.0, -1.0})
+        for (double y : {1.0, -1.0})
+            for (double z : {1.0, -1.0})
+                dirs.push_back(dsp::Vec3(x, y, z).normalized());
+    return dirs;
+}
+
+} // namespace
+
+int runSimulate(const Options& options, std::ostream& out, std::ostream& err)
+{
+    if (!QDir().mkpath(QString::fromStdString(options.output))) {
+        err << "accelnav-cli: " << options.output << ": cannot create the directory\n";
+        return kExitUsage;
+    }
+    const std::string dir = options.output + "/";
+
+    dsp::SimulatorSettings settings;
+    settings.seed = options.seed;
+    settings.strokes = options.strokes;
+    settings.lengthCm = options.lengthCm;
+    settings.sampleRateHz = options.rateHz;
+    if (options.noiseMg)
+        settings.noiseMg = *options.noiseMg;
+    dsp::PointerSimulator simulator(settings);
+
+    const io::SessionMetadata metadata = simulatedMetadata(settings.sampleRateHz, settings.seed);
+    io::SessionWriter writer;
+    std::optional<io::FileError> failure = writer.open(dir + "session.csv", metadata);
+    dsp::Sample sample;
+    while (!failure && simulator.next(sample))
+        failure = writer.write(sample);
+    if (!failure)
+        failure = writer.close();
+    if (!failure)
+        failure = io::writeGroundTruth(dir + "ground_truth.json", io::groundTruthOf(simulator));
+
+    dsp::CalibrationRecordingSettings calSettings;
+    calSettings.seed = settings.seed + 1;
+    calSettings.sampleRateHz = settings.sampleRateHz;
+    calSettings.noiseMg = settings.noiseMg;
+    calSettings.countsPerG = settings.countsPerG;
+    calSettings.rangeG = settings.rangeG;
+    calSettings.poseDirections = calibrationPoseDirections();
+    const std::vector<dsp::Sample> calRecording = dsp::simulateCalibrationRecording(simulator.device(), calSettings);
+    if (!failure)
+        failure = writeSamples(dir + "calibration_session.csv", metadata, calRecording);
+    if (failure) {
+        err << "accelnav-cli: " << failure->toString() << '\n';
+        return kExitFailed;
+    }
+
+    dsp::CalibrationFitSettings fit;
+    fit.model = dsp::CalibrationModel::Full;
+    dsp::CalibrationFitResult calibration = dsp::fitCalibrationFromRecording(calRecording, fit);
+    calibration.calibration.device = metadata.device;
+    calibration.calibration.rangeG = settings.rangeG;
+    calibration.calibration.resolutionMode = "8-bit";
+    if (!calibration.verdict.accepted) {
+        err << "accelnav-cli: the simulated calibration recording was refused:";
+        for (const dsp::CalibrationFinding& f : calibration.verdict.reasons)
+            err << ' ' << f.message << ';';
+        err << '\n';
+        return kExitFailed;
+    }
+    if (auto e = io::writeCalibration(dir + "calibration.json", calibration.calibration)) {
+        err << "accelnav-cli: " << e->toString() << '\n';
+        return kExitFailed;
+    }
+
+    out << "simulated " << simulator.strokes().size() << " strokes of " << settings.lengthCm << " cm at "
+        << settings.sampleRateHz << " Hz (seed " << settings.seed << ") into " << options.output << ":\n"
+        << "  session.csv              the raw session\n"
+        << "  ground_truth.json        the true strokes and device errors\n"
+        << "  calibration_session.csv  a calibration recording of the same device ("
+        << calSettings.poseDirections.size() << " poses)\n"
+        << "  calibration.json         the full calibration fitted from it (residual "
+        << calibration.calibration.residualMg << " mg)\n";
+    return kExitOk;
+}
+
+} // namespace accelnav::cli

@@ -1,0 +1,3 @@
+# Benchmarks: executables that print figures (never timed tests).
+add_executable(bench_accuracy bench_accuracy.cpp)
+target_link_libraries(bench_accuracy PRIVATE accelnav_dsp accelnav_warnings)
