@@ -8,6 +8,7 @@ accelnav_add_test(NAME tst_integrator SOURCES tst_integrator.cpp LIBS accelnav_d
 accelnav_add_test(NAME tst_simulator SOURCES tst_simulator.cpp LIBS accelnav_dsp LABELS dsp)
 
 # --- io: session, calibration and result files ---
+accelnav_add_test(NAME tst_session_reader SOURCES tst_session_reader.cpp LIBS accelnav_core LABELS io)
 
 # --- calibration fitting ---
 

@@ -43,7 +43,8 @@ public:
         std::int64_t warnings = 0;        ///< all warnings, kept or not
     };
 
-    explicit SessionReader(const Settings& settings = {});
+    SessionReader();
+    explicit SessionReader(const Settings& settings);
     ~SessionReader();
     SessionReader(const SessionReader&) = delete;
     SessionReader& operator=(const SessionReader&) = delete;
@@ -78,6 +79,7 @@ private:
     enum class LineStatus { Line, End, Failed };
     enum class RowStatus { Sample, Skip, Stop, Truncated };
 
+    void resetState();
     bool start();
     LineStatus nextLine(std::string_view& line);
     bool refill();
@@ -121,6 +123,7 @@ private:
     std::vector<dsp::Sample> m_pending;   // read ahead by probeSampleRate()
     std::size_t m_pendingPos = 0;
     bool m_dataEnded = false;             // no more rows will be read from the source
+    bool m_inHeader = true;               // still before the first data row
     double m_lastTimeS = 0.0;
     bool m_haveLastTime = false;
     double m_sampleRateHz = 0.0;

@@ -1,0 +1,243 @@
+#include "io/calibration_file.h"
+
+#include "io/json_fields.h"
+
+#include <cmath>
+#include <limits>
+
+namespace accelnav::io {
+
+namespace {
+
+// A calibration matrix is near the identity (scale errors of a few per cent), so its
+// determinant is near 1; one this small maps distinct readings onto nearly the same one.
+constexpr double kMinAbsDeterminant = 1e-6;
+
+[[nodiscard]] std::string inQuotes(std::string_view text)
+{
+    return "\"" + std::string(text) + "\"";
+}
+
+[[nodiscard]] std::optional<FileError> refuse(FileErrorKind kind, const std::string& name, std::string reason)
+{
+    return makeFileError(kind, name, 0, std::move(reason));
+}
+
+[[nodiscard]] std::optional<FileError> requireFinite(double value, const std::string& name, const std::string& field)
+{
+    if (std::isfinite(value))
+        return std::nullopt;
+    return refuse(FileErrorKind::NonFinite, name, inQuotes(field) + " is not finite");
+}
+
+[[nodiscard]] std::optional<FileError> requirePositive(double value, const std::string& name, const std::string& field,
+                                                       bool allowZero)
+{
+    if (std::optional<FileError> problem = requireFinite(value, name, field))
+        return problem;
+    if (value > 0.0 || (allowZero && value == 0.0))
+        return std::nullopt;
+    return refuse(FileErrorKind::InvalidValue, name,
+                  inQuotes(field) + " must be " + (allowZero ? "zero or positive" : "positive") + ", found "
+                      + json::formatNumber(value));
+}
+
+} // namespace
+
+std::optional<FileError> validateCalibration(const dsp::Calibration& calibration, const std::string& name)
+{
+    if (calibration.model == dsp::CalibrationModel::Identity)
+        return refuse(FileErrorKind::InvalidValue, name,
+                      "model \"identity\" is not a calibration (expected \"six-position\" or \"full\")");
+    if (!calibration.biasG.allFinite())
+        return refuse(FileErrorKind::NonFinite, name, "\"bias_g\" is not finite");
+    if (calibration.model == dsp::CalibrationModel::SixPosition) {
+        // seed eq. 2.6: corrected = (raw − bias) / scale, so scale must be usable as a divisor.
+        for (Eigen::Index axis = 0; axis < 3; ++axis) {
+            if (std::optional<FileError> problem = requirePositive(
+                    calibration.scale[axis], name, "scale[" + std::to_string(axis) + "]", false))
+                return problem;
+        }
+    } else {
+        if (!calibration.scale.allFinite())
+            return refuse(FileErrorKind::NonFinite, name, "\"scale\" is not finite");
+        if (!calibration.matrix.allFinite())
+            return refuse(FileErrorKind::NonFinite, name, "\"matrix\" is not finite");
+        const double determinant = calibration.matrix.determinant();
+        if (!(std::abs(determinant) >= kMinAbsDeterminant))
+            return refuse(FileErrorKind::SingularMatrix, name,
+                          "\"matrix\" is singular (determinant " + json::formatNumber(determinant) + ")");
+    }
+    if (!calibration.misalignmentDeg.allFinite())
+        return refuse(FileErrorKind::NonFinite, name, "\"misalignment_deg\" is not finite");
+    if (std::optional<FileError> problem = requirePositive(calibration.gravityG, name, "gravity_g", false))
+        return problem;
+    if (std::optional<FileError> problem = requirePositive(calibration.residualMg, name, "residual_mg", true))
+        return problem;
+    if (std::optional<FileError> problem = requirePositive(calibration.rangeG, name, "range_g", false))
+        return problem;
+    if (calibration.sensorIndex < 0 || calibration.sensorIndex > 15)
+        return refuse(FileErrorKind::InvalidValue, name,
+                      "\"sensor_index\" must be from 0 to 15, found " + std::to_string(calibration.sensorIndex));
+    for (std::size_t i = 0; i < calibration.poses.size(); ++i) {
+        const dsp::CalibrationPose& pose = calibration.poses[i];
+        const std::string path = "poses[" + std::to_string(i) + "].";
+        if (!pose.meanRawG.allFinite())
+            return refuse(FileErrorKind::NonFinite, name, inQuotes(path + "mean_raw_g") + " is not finite");
+        if (std::optional<FileError> problem = requirePositive(pose.stdMg, name, path + "std_mg", true))
+            return problem;
+        if (std::optional<FileError> problem = requireFinite(pose.startS, name, path + "start_s"))
+            return problem;
+        if (std::optional<FileError> problem = requirePositive(pose.durationS, name, path + "duration_s", true))
+            return problem;
+        if (std::optional<FileError> problem = requireFinite(pose.residualMg, name, path + "residual_mg"))
+            return problem;
+    }
+    return std::nullopt;
+}
+
+std::optional<FileError> calibrationToJson(const dsp::Calibration& calibration, QByteArray& json,
+                                           const std::string& name)
+{
+    if (std::optional<FileError> problem = validateCalibration(calibration, name))
+        return problem;
+    json::TextWriter out;
+    out.beginObject();
+    out.key("format");
+    out.value(kCalibrationFormat);
+    out.key("version");
+    out.value(kCalibrationVersion);
+    out.key("model");
+    out.value(dsp::toString(calibration.model));
+    out.key("bias_g");
+    out.numbers(calibration.biasG);
+    out.key("scale");
+    out.numbers(calibration.scale);
+    if (calibration.model == dsp::CalibrationModel::Full) {
+        out.key("matrix");
+        out.numbers(calibration.matrix);
+    }
+    out.key("misalignment_deg");
+    out.numbers(calibration.misalignmentDeg);
+    out.key("gravity_g");
+    out.value(calibration.gravityG);
+    out.key("residual_mg");
+    out.value(calibration.residualMg);
+    out.key("poses");
+    out.beginArray();
+    for (const dsp::CalibrationPose& pose : calibration.poses) {
+        out.beginObject(true);
+        out.key("label");
+        out.value(pose.label);
+        out.key("mean_raw_g");
+        out.numbers(pose.meanRawG);
+        out.key("std_mg");
+        out.value(pose.stdMg);
+        out.key("start_s");
+        out.value(pose.startS);
+        out.key("duration_s");
+        out.value(pose.durationS);
+        out.key("samples");
+        out.value(static_cast<std::int64_t>(pose.sampleCount));
+        out.key("residual_mg");
+        out.value(pose.residualMg);
+        out.endObject();
+    }
+    out.endArray();
+    out.key("created");
+    out.value(calibration.created);
+    out.key("device");
+    out.value(calibration.device);
+    out.key("range_g");
+    out.value(calibration.rangeG);
+    out.key("resolution_mode");
+    out.value(calibration.resolutionMode);
+    out.key("sensor_index");
+    out.value(calibration.sensorIndex);
+    out.endObject();
+    json = QByteArray::fromStdString(out.text() + "\n");
+    return std::nullopt;
+}
+
+std::optional<FileError> writeCalibration(const std::string& path, const dsp::Calibration& calibration)
+{
+    QByteArray json;
+    if (std::optional<FileError> problem = calibrationToJson(calibration, json, path))
+        return problem;
+    return json::writeFileBytes(path, json);
+}
+
+std::optional<FileError> parseCalibration(const QByteArray& bytes, const std::string& name, dsp::Calibration& out)
+{
+    QJsonObject root;
+    if (std::optional<FileError> problem = json::parseObject(bytes, name, root))
+        return problem;
+    json::FieldReader read(name);
+    if (!read.formatAndVersion(root, kCalibrationFormat, kCalibrationVersion))
+        return read.error();
+
+    dsp::Calibration calibration;
+    std::string model;
+    if (!read.string(root, "", "model", model, json::Need::Required))
+        return read.error();
+    if (model == dsp::toString(dsp::CalibrationModel::Identity))
+        return refuse(FileErrorKind::InvalidValue, name,
+                      "model \"identity\" is not a calibration (expected \"six-position\" or \"full\")");
+    if (!dsp::parseCalibrationModel(model, calibration.model))
+        return refuse(FileErrorKind::InvalidValue, name,
+                      "model must be \"six-position\" or \"full\", found " + inQuotes(model));
+    const bool full = calibration.model == dsp::CalibrationModel::Full;
+
+    read.vec3(root, "", "bias_g", calibration.biasG, json::Need::Required);
+    read.vec3(root, "", "scale", calibration.scale, full ? json::Need::Optional : json::Need::Required);
+    read.mat3(root, "", "matrix", calibration.matrix, full ? json::Need::Required : json::Need::Optional);
+    read.vec3(root, "", "misalignment_deg", calibration.misalignmentDeg, json::Need::Optional);
+    read.number(root, "", "gravity_g", calibration.gravityG, json::Need::Optional);
+    read.number(root, "", "residual_mg", calibration.residualMg, json::Need::Optional);
+    read.string(root, "", "created", calibration.created, json::Need::Optional);
+    read.string(root, "", "device", calibration.device, json::Need::Optional);
+    read.number(root, "", "range_g", calibration.rangeG, json::Need::Optional);
+    read.string(root, "", "resolution_mode", calibration.resolutionMode, json::Need::Optional);
+    std::int64_t sensorIndex = 0;
+    if (read.integer(root, "", "sensor_index", sensorIndex, json::Need::Optional, 0, 15))
+        calibration.sensorIndex = static_cast<int>(sensorIndex);
+
+    QJsonArray poses;
+    read.array(root, "", "poses", poses, json::Need::Optional);
+    for (qsizetype i = 0; i < poses.size() && read.ok(); ++i) {
+        const std::string path = "poses[" + std::to_string(i) + "]";
+        if (!poses.at(i).isObject()) {
+            read.fail(FileErrorKind::WrongType, inQuotes(path) + " must be an object");
+            break;
+        }
+        const QJsonObject item = poses.at(i).toObject();
+        dsp::CalibrationPose pose;
+        read.string(item, path, "label", pose.label, json::Need::Required);
+        read.vec3(item, path, "mean_raw_g", pose.meanRawG, json::Need::Required);
+        read.number(item, path, "std_mg", pose.stdMg, json::Need::Optional);
+        read.number(item, path, "start_s", pose.startS, json::Need::Optional);
+        read.number(item, path, "duration_s", pose.durationS, json::Need::Optional);
+        std::int64_t samples = 0;
+        if (read.integer(item, path, "samples", samples, json::Need::Optional, 0,
+                         std::numeric_limits<std::int64_t>::max()))
+            pose.sampleCount = static_cast<std::size_t>(samples);
+        read.number(item, path, "residual_mg", pose.residualMg, json::Need::Optional);
+        calibration.poses.push_back(std::move(pose));
+    }
+    if (!read.ok())
+        return read.error();
+    if (std::optional<FileError> problem = validateCalibration(calibration, name))
+        return problem;
+    out = std::move(calibration);
+    return std::nullopt;
+}
+
+std::optional<FileError> readCalibration(const std::string& path, dsp::Calibration& out)
+{
+    QByteArray bytes;
+    if (std::optional<FileError> problem = json::readFileBytes(path, kCalibrationMaxBytes, bytes))
+        return problem;
+    return parseCalibration(bytes, path, out);
+}
+
+} // namespace accelnav::io

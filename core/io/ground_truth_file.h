@@ -1,0 +1,48 @@
+#pragma once
+
+// Ground truth of a simulated session (SPEC §8): the device's true errors and every
+// stroke's true timing and displacement, as "accelnav-ground-truth" JSON, version 1.
+// Numbers are written in their shortest exact form, so a read gives back the same bits.
+
+#include "dsp/simulator.h"
+#include "io/file_error.h"
+
+#include <QByteArray>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace accelnav::io {
+
+inline constexpr const char* kGroundTruthFormat = "accelnav-ground-truth";
+inline constexpr int kGroundTruthVersion = 1;
+inline constexpr qint64 kGroundTruthMaxBytes = 256 * 1024 * 1024;
+
+/// What the simulator knew while it generated a session.
+struct GroundTruth {
+    std::uint64_t seed = 0;
+    double sampleRateHz = 120.0;
+    dsp::DeviceErrors device;
+    std::vector<dsp::GroundTruthStroke> strokes;
+    /// The settings that generated the session, written when known so a run can be repeated.
+    std::optional<dsp::SimulatorSettings> settings;
+};
+
+/// The ground truth of a simulator after (or while) it ran.
+[[nodiscard]] GroundTruth groundTruthOf(const dsp::PointerSimulator& simulator);
+
+/// The JSON text of a ground truth (indented, strokes one per line).
+[[nodiscard]] std::optional<FileError> groundTruthToJson(const GroundTruth& truth, QByteArray& json,
+                                                         const std::string& name = "ground truth");
+/// Writes a ground truth file atomically.
+[[nodiscard]] std::optional<FileError> writeGroundTruth(const std::string& path, const GroundTruth& truth);
+
+/// Parses ground truth JSON held in memory; name stands for the file in messages.
+[[nodiscard]] std::optional<FileError> parseGroundTruth(const QByteArray& json, const std::string& name,
+                                                        GroundTruth& out);
+/// Reads a ground truth file; out is changed only on success.
+[[nodiscard]] std::optional<FileError> readGroundTruth(const std::string& path, GroundTruth& out);
+
+} // namespace accelnav::io

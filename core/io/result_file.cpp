@@ -1,0 +1,310 @@
+#include "io/result_file.h"
+
+#include "io/json_fields.h"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <numbers>
+#include <system_error>
+
+namespace accelnav::io {
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+constexpr double kCmPerM = 100.0;
+
+[[nodiscard]] std::string csvNumber(double value, int decimals)
+{
+    return std::isfinite(value) ? json::formatNumber(value, decimals) : std::string("nan");
+}
+
+[[nodiscard]] std::string csvText(const std::string& text)
+{
+    if (text.find_first_of(",\"\r\n") == std::string::npos)
+        return text;
+    std::string quoted = "\"";
+    for (const char c : text) {
+        if (c == '"')
+            quoted += '"';
+        quoted += c;
+    }
+    quoted += '"';
+    return quoted;
+}
+
+[[nodiscard]] std::string documentHead(const ResultOptions& options)
+{
+    return std::string("{\n  \"format\": ") + json::quoteString(kResultFormat) + ",\n  \"version\": "
+         + std::to_string(kResultVersion) + ",\n  \"preset\": " + json::quoteString(options.preset)
+         + ",\n  \"sample_rate_hz\": " + json::formatNumber(options.sampleRateHz, 6) + ",\n  \"strokes\": [";
+}
+
+[[nodiscard]] std::string documentEntry(const dsp::StrokeResult& stroke, bool first, bool trajectory)
+{
+    return std::string(first ? "" : ",") + "\n    " + strokeToJson(stroke, trajectory);
+}
+
+[[nodiscard]] std::string documentTail(int strokes, const std::vector<std::string>& warnings)
+{
+    std::string text = strokes > 0 ? "\n  ]," : "],";
+    text += "\n  \"warnings\": [";
+    for (std::size_t i = 0; i < warnings.size(); ++i) {
+        text += i == 0 ? "\n    " : ",\n    ";
+        text += json::quoteString(warnings[i]);
+    }
+    text += warnings.empty() ? "]" : "\n  ]";
+    text += "\n}\n";
+    return text;
+}
+
+} // namespace
+
+std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory)
+{
+    using namespace result_decimals;
+    json::TextWriter out(json::TextWriter::Layout::Compact);
+    out.beginObject();
+    out.key("index");
+    out.value(stroke.index);
+    out.key("start_s");
+    out.value(stroke.startS, kTimeS);
+    out.key("end_s");
+    out.value(stroke.endS, kTimeS);
+    out.key("duration_s");
+    out.value(stroke.durationS(), kTimeS);
+    out.key("distance_cm");
+    out.value(stroke.distanceCm(), kLengthCm);
+    out.key("displacement_cm");
+    const dsp::Vec3 displacementCm = stroke.displacementM * kCmPerM;
+    out.numbers(displacementCm, kLengthCm);
+    out.key("path_length_cm");
+    out.value(stroke.pathLengthCm(), kLengthCm);
+    out.key("uncertainty_cm");
+    out.value(stroke.uncertaintyCm, kLengthCm);
+    out.key("tilt_change_deg");
+    out.value(stroke.tiltChangeDeg, kAngleDeg);
+    out.key("warnings");
+    out.beginArray();
+    for (const std::string& warning : stroke.warnings)
+        out.value(warning);
+    out.endArray();
+    out.key("button_start_s");
+    out.value(stroke.buttonStartS, kTimeS);
+    out.key("button_end_s");
+    out.value(stroke.buttonEndS, kTimeS);
+    out.key("peak_accel_ms2");
+    out.value(stroke.peakAccelMs2, kAccelMs2);
+    out.key("roll_start_deg");
+    out.value(stroke.tiltStart.rollRad * kDegPerRad, kAngleDeg);
+    out.key("pitch_start_deg");
+    out.value(stroke.tiltStart.pitchRad * kDegPerRad, kAngleDeg);
+    out.key("roll_end_deg");
+    out.value(stroke.tiltEnd.rollRad * kDegPerRad, kAngleDeg);
+    out.key("pitch_end_deg");
+    out.value(stroke.tiltEnd.pitchRad * kDegPerRad, kAngleDeg);
+    out.key("uncertainty_terms_cm");
+    out.beginObject();
+    out.key("noise");
+    out.value(stroke.uncertainty.noiseCm, kLengthCm);
+    out.key("tilt");
+    out.value(stroke.uncertainty.tiltCm, kLengthCm);
+    out.key("bias");
+    out.value(stroke.uncertainty.biasCm, kLengthCm);
+    out.key("segmentation");
+    out.value(stroke.uncertainty.segmentationCm, kLengthCm);
+    out.key("resolution");
+    out.value(stroke.uncertainty.resolutionCm, kLengthCm);
+    out.endObject();
+    if (trajectory) {
+        const std::size_t count = std::min(stroke.trajectoryTS.size(), stroke.positionNavM.size());
+        out.key("trajectory");
+        out.beginObject();
+        out.key("t_s");
+        out.beginArray();
+        for (std::size_t i = 0; i < count; ++i)
+            out.value(stroke.trajectoryTS[i], kTimeS);
+        out.endArray();
+        const std::array<const char*, 3> axes = {"x_cm", "y_cm", "z_cm"};
+        for (Eigen::Index axis = 0; axis < 3; ++axis) {
+            out.key(axes[static_cast<std::size_t>(axis)]);
+            out.beginArray();
+            for (std::size_t i = 0; i < count; ++i)
+                out.value(stroke.positionNavM[i][axis] * kCmPerM, kLengthCm);
+            out.endArray();
+        }
+        out.endObject();
+    }
+    out.endObject();
+    return out.text();
+}
+
+std::string resultCsvHeader()
+{
+    return "index,start_s,end_s,duration_s,distance_cm,displacement_x_cm,displacement_y_cm,displacement_z_cm,"
+           "path_length_cm,uncertainty_cm,tilt_change_deg,button_start_s,button_end_s,peak_accel_ms2,"
+           "roll_start_deg,pitch_start_deg,roll_end_deg,pitch_end_deg,uncertainty_noise_cm,uncertainty_tilt_cm,"
+           "uncertainty_bias_cm,uncertainty_segmentation_cm,uncertainty_resolution_cm,warnings\n";
+}
+
+std::string strokeToCsvRow(const dsp::StrokeResult& stroke)
+{
+    using namespace result_decimals;
+    const dsp::Vec3 displacementCm = stroke.displacementM * kCmPerM;
+    std::string warnings;
+    for (std::size_t i = 0; i < stroke.warnings.size(); ++i) {
+        if (i > 0)
+            warnings += ';';
+        warnings += stroke.warnings[i];
+    }
+    const std::array<std::pair<double, int>, 22> numbers = {{
+        {stroke.startS, kTimeS},
+        {stroke.endS, kTimeS},
+        {stroke.durationS(), kTimeS},
+        {stroke.distanceCm(), kLengthCm},
+        {displacementCm.x(), kLengthCm},
+        {displacementCm.y(), kLengthCm},
+        {displacementCm.z(), kLengthCm},
+        {stroke.pathLengthCm(), kLengthCm},
+        {stroke.uncertaintyCm, kLengthCm},
+        {stroke.tiltChangeDeg, kAngleDeg},
+        {stroke.buttonStartS, kTimeS},
+        {stroke.buttonEndS, kTimeS},
+        {stroke.peakAccelMs2, kAccelMs2},
+        {stroke.tiltStart.rollRad * kDegPerRad, kAngleDeg},
+        {stroke.tiltStart.pitchRad * kDegPerRad, kAngleDeg},
+        {stroke.tiltEnd.rollRad * kDegPerRad, kAngleDeg},
+        {stroke.tiltEnd.pitchRad * kDegPerRad, kAngleDeg},
+        {stroke.uncertainty.noiseCm, kLengthCm},
+        {stroke.uncertainty.tiltCm, kLengthCm},
+        {stroke.uncertainty.biasCm, kLengthCm},
+        {stroke.uncertainty.segmentationCm, kLengthCm},
+        {stroke.uncertainty.resolutionCm, kLengthCm},
+    }};
+    std::string row = std::to_string(stroke.index);
+    for (const auto& [value, decimals] : numbers) {
+        row += ',';
+        row += csvNumber(value, decimals);
+    }
+    row += ',';
+    row += csvText(warnings);
+    row += '\n';
+    return row;
+}
+
+std::string resultToJson(const std::vector<dsp::StrokeResult>& strokes, const ResultOptions& options,
+                         const std::vector<std::string>& warnings)
+{
+    std::string text = documentHead(options);
+    for (std::size_t i = 0; i < strokes.size(); ++i)
+        text += documentEntry(strokes[i], i == 0, options.trajectory);
+    text += documentTail(static_cast<int>(strokes.size()), warnings);
+    return text;
+}
+
+ResultWriter::ResultWriter(ResultFormat format, ResultOptions options)
+    : m_format(format)
+    , m_options(std::move(options))
+{
+}
+
+ResultWriter::~ResultWriter()
+{
+    if (m_file != nullptr && m_ownsFile)
+        std::fclose(m_file);
+}
+
+std::optional<FileError> ResultWriter::ioError(const char* what)
+{
+    const int errorNumber = errno;
+    m_error = makeFileError(FileErrorKind::WriteFailed, m_path, 0,
+                            std::string(what) + ": "
+                                + (errorNumber != 0 ? std::generic_category().message(errorNumber)
+                                                    : std::string("unknown error")));
+    return m_error;
+}
+
+std::optional<FileError> ResultWriter::open(const std::string& path)
+{
+    m_path = path == "-" ? std::string("<stdout>") : path;
+    m_error.reset();
+    m_strokes = 0;
+    if (path == "-") {
+        m_file = stdout;
+        m_ownsFile = false;
+    } else {
+        errno = 0;
+        m_file = std::fopen(path.c_str(), "wb");
+        if (m_file == nullptr) {
+            const int errorNumber = errno;
+            m_error = makeFileError(FileErrorKind::OpenFailed, m_path, 0,
+                                    "cannot create: " + std::generic_category().message(errorNumber));
+            return m_error;
+        }
+        m_ownsFile = true;
+    }
+    switch (m_format) {
+    case ResultFormat::Json: return put(documentHead(m_options));
+    case ResultFormat::Csv: return put(resultCsvHeader());
+    case ResultFormat::JsonLines: return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+std::optional<FileError> ResultWriter::put(const std::string& text)
+{
+    if (m_error)
+        return m_error;
+    if (m_file == nullptr) {
+        m_error = makeFileError(FileErrorKind::NotOpen, m_path, 0, "the result file is not open");
+        return m_error;
+    }
+    errno = 0;
+    if (std::fwrite(text.data(), 1, text.size(), m_file) != text.size())
+        return ioError("cannot write");
+    return std::nullopt;
+}
+
+std::optional<FileError> ResultWriter::writeStroke(const dsp::StrokeResult& stroke)
+{
+    std::optional<FileError> problem;
+    switch (m_format) {
+    case ResultFormat::Json:
+        problem = put(documentEntry(stroke, m_strokes == 0, m_options.trajectory));
+        break;
+    case ResultFormat::Csv:
+        problem = put(strokeToCsvRow(stroke));
+        break;
+    case ResultFormat::JsonLines:
+        problem = put(strokeToJson(stroke, m_options.trajectory) + "\n");
+        if (!problem && std::fflush(m_file) != 0)
+            problem = ioError("cannot write");
+        break;
+    }
+    if (!problem)
+        ++m_strokes;
+    return problem;
+}
+
+std::optional<FileError> ResultWriter::finish(const std::vector<std::string>& warnings)
+{
+    std::optional<FileError> problem;
+    if (m_format == ResultFormat::Json)
+        problem = put(documentTail(m_strokes, warnings));
+    if (m_file == nullptr)
+        return problem ? problem : m_error;
+    errno = 0;
+    if (std::fflush(m_file) != 0 && !problem)
+        problem = ioError("cannot write");
+    if (m_ownsFile) {
+        errno = 0;
+        if (std::fclose(m_file) != 0 && !problem)
+            problem = ioError("cannot close");
+    }
+    m_file = nullptr;
+    return problem;
+}
+
+} // namespace accelnav::io
