@@ -3,6 +3,10 @@
 
 # --- dsp: the estimator pipeline ---
 accelnav_add_test(NAME tst_integrator SOURCES tst_integrator.cpp LIBS accelnav_dsp LABELS dsp)
+accelnav_add_test(NAME tst_fir_filter SOURCES tst_fir_filter.cpp LIBS accelnav_dsp LABELS dsp)
+accelnav_add_test(NAME tst_tilt SOURCES tst_tilt.cpp LIBS accelnav_dsp LABELS dsp)
+accelnav_add_test(NAME tst_rotation SOURCES tst_rotation.cpp LIBS accelnav_dsp LABELS dsp)
+accelnav_add_test(NAME tst_gravity_removal SOURCES tst_gravity_removal.cpp LIBS accelnav_dsp LABELS dsp)
 
 # --- simulator ---
 accelnav_add_test(NAME tst_simulator SOURCES tst_simulator.cpp LIBS accelnav_dsp LABELS dsp)
@@ -13,6 +17,9 @@ accelnav_add_test(NAME tst_session_reader SOURCES tst_session_reader.cpp LIBS ac
 # --- calibration fitting ---
 
 # --- decoders and acquisition ---
+accelnav_add_test(NAME tst_zstar3_decoder SOURCES tst_zstar3_decoder.cpp LIBS accelnav_core LABELS acquisition)
+accelnav_add_test(NAME tst_zstar3_protocol SOURCES tst_zstar3_protocol.cpp LIBS accelnav_core LABELS acquisition)
+accelnav_add_test(NAME tst_line_decoder SOURCES tst_line_decoder.cpp LIBS accelnav_core LABELS acquisition)
 
 # --- command line ---
 
