@@ -1,5 +1,8 @@
 # Sources of accelnav_core's io part.
 target_sources(accelnav_core PRIVATE
+    zstar3_protocol.cpp
+    zstar3_decoder.cpp
+    line_decoder.cpp
     session_reader.cpp
     session_writer.cpp
     json_fields.cpp

@@ -1,0 +1,218 @@
+#include "io/line_decoder.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+namespace accelnav::io {
+
+namespace {
+
+enum class NumberStatus : std::uint8_t { Ok, NotNumber, NotFinite };
+
+[[nodiscard]] std::string_view trimmed(std::string_view text)
+{
+    constexpr std::string_view kBlank = " \t\r";
+    const std::size_t first = text.find_first_not_of(kBlank);
+    if (first == std::string_view::npos)
+        return {};
+    const std::size_t last = text.find_last_not_of(kBlank);
+    return text.substr(first, last - first + 1);
+}
+
+/// Locale-independent decimal parse of a whole field ('.' decimal separator, SPEC §5).
+[[nodiscard]] NumberStatus parseNumber(std::string_view field, double& value)
+{
+    std::string_view text = trimmed(field);
+    if (text.size() > 1 && text.front() == '+' && text[1] != '-' && text[1] != '+')
+        text.remove_prefix(1);
+    if (text.empty())
+        return NumberStatus::NotNumber;
+    const char* end = text.data() + text.size();
+    const std::from_chars_result result = std::from_chars(text.data(), end, value, std::chars_format::general);
+    if (result.ptr != end)
+        return NumberStatus::NotNumber;
+    if (result.ec == std::errc::result_out_of_range)
+        return NumberStatus::NotFinite;
+    if (result.ec != std::errc{})
+        return NumberStatus::NotNumber;
+    return std::isfinite(value) ? NumberStatus::Ok : NumberStatus::NotFinite;
+}
+
+[[nodiscard]] QString quoted(std::string_view field)
+{
+    constexpr std::size_t kShown = 24;
+    const std::string_view text = trimmed(field);
+    const QString shown = QString::fromLatin1(text.data(), static_cast<qsizetype>(std::min(text.size(), kShown)));
+    return QStringLiteral("\"%1%2\"").arg(shown, text.size() > kShown ? QStringLiteral("…") : QString());
+}
+
+constexpr std::array<const char*, 5> kFieldNames = {"t_ms", "ax", "ay", "az", "button"};
+
+} // namespace
+
+LineDecoder::LineDecoder()
+    : LineDecoder(Settings{})
+{
+}
+
+LineDecoder::LineDecoder(const Settings& settings)
+    : m_settings(settings)
+{
+    m_settings.maxLineBytes = std::max<std::size_t>(1, m_settings.maxLineBytes);
+    m_line.reserve(m_settings.maxLineBytes);
+    reset();
+}
+
+void LineDecoder::reset()
+{
+    m_diagnostics = {};
+    m_line.clear();
+    m_offset = 0;
+    m_lineStart = 0;
+    m_lineNumber = 1;
+    m_timeStarted = false;
+    m_timeOriginS = 0.0;
+    m_phase = m_settings.startsMidLine ? Phase::DiscardingToNewline : Phase::InLine;
+}
+
+void LineDecoder::restartTime(double timeOriginS)
+{
+    m_diagnostics.bytesDiscarded += m_line.size();
+    m_line.clear();
+    m_lineStart = m_offset;
+    m_timeStarted = false;
+    m_timeOriginS = timeOriginS;
+    m_phase = m_settings.startsMidLine ? Phase::DiscardingToNewline : Phase::InLine;
+}
+
+DecodedBatch LineDecoder::feed(QByteArrayView bytes)
+{
+    DecodedBatch out;
+    feed(std::span<const char>(bytes.data(), static_cast<std::size_t>(bytes.size())), out);
+    return out;
+}
+
+void LineDecoder::feed(std::span<const char> bytes, DecodedBatch& out)
+{
+    for (char c : bytes) {
+        if (m_phase == Phase::DiscardingToNewline) {
+            ++m_diagnostics.bytesDiscarded;
+            if (c == '\n')
+                m_phase = Phase::InLine;
+        } else if (c == '\n') {
+            endLine(out);
+        } else if (m_line.size() >= m_settings.maxLineBytes) {
+            badLine(DecoderWarningKind::LineTooLong, m_line.size() + 1,
+                    QStringLiteral("no newline within %1 bytes; discarded up to the next newline")
+                        .arg(m_settings.maxLineBytes), out);
+            m_diagnostics.bytesDiscarded += m_line.size() + 1;
+            m_line.clear();
+            m_phase = Phase::DiscardingToNewline;
+        } else {
+            m_line.push_back(c);
+        }
+        ++m_offset;
+        if (c == '\n') {
+            ++m_lineNumber;
+            m_lineStart = m_offset;
+        }
+    }
+    m_diagnostics.bytesReceived += bytes.size();
+}
+
+void LineDecoder::endLine(DecodedBatch& out)
+{
+    if (!parseLine(std::string_view(m_line.data(), m_line.size()), out))
+        m_diagnostics.bytesDiscarded += m_line.size() + 1;  // with its '\n'
+    m_line.clear();
+}
+
+void LineDecoder::badLine(DecoderWarningKind kind, std::uint64_t byteCount, const QString& reason, DecodedBatch& out)
+{
+    ++m_diagnostics.badLines;
+    DecoderWarning warning;
+    warning.kind = kind;
+    warning.byteOffset = m_lineStart;
+    warning.byteCount = byteCount;
+    warning.lineNumber = m_lineNumber;
+    warning.reason = reason;
+    out.warnings.push_back(std::move(warning));
+}
+
+bool LineDecoder::parseLine(std::string_view line, DecodedBatch& out)
+{
+    if (trimmed(line).empty()) {
+        ++m_diagnostics.emptyLines;
+        return true;
+    }
+    const auto lineBytes = static_cast<std::uint64_t>(line.size() + 1);
+
+    constexpr std::size_t kMaxFields = 5;
+    std::array<std::string_view, kMaxFields> fields{};
+    std::size_t fieldCount = 0;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = line.find(',', start);
+        const std::string_view field = line.substr(start, comma == std::string_view::npos ? line.size() - start : comma - start);
+        if (fieldCount < kMaxFields)
+            fields[fieldCount] = field;
+        ++fieldCount;
+        if (comma == std::string_view::npos)
+            break;
+        start = comma + 1;
+    }
+    if (fieldCount != 4 && fieldCount != 5) {
+        badLine(DecoderWarningKind::WrongFieldCount, lineBytes,
+                QStringLiteral("%1 fields; expected t_ms,ax,ay,az[,button]").arg(fieldCount), out);
+        return false;
+    }
+
+    std::array<double, kMaxFields> values{};
+    for (std::size_t i = 0; i < fieldCount; ++i) {
+        switch (parseNumber(fields[i], values[i])) {
+        case NumberStatus::Ok:
+            break;
+        case NumberStatus::NotNumber:
+            badLine(DecoderWarningKind::NonNumericField, lineBytes,
+                    QStringLiteral("%1 %2 is not a number").arg(QLatin1String(kFieldNames[i]), quoted(fields[i])), out);
+            return false;
+        case NumberStatus::NotFinite:
+            badLine(DecoderWarningKind::NonFiniteValue, lineBytes,
+                    QStringLiteral("%1 %2 is not finite").arg(QLatin1String(kFieldNames[i]), quoted(fields[i])), out);
+            return false;
+        }
+    }
+    const bool hasButton = fieldCount == 5;
+    if (hasButton && values[4] != 0.0 && values[4] != 1.0) {
+        badLine(DecoderWarningKind::BadButtonField, lineBytes,
+                QStringLiteral("button %1 is neither 0 nor 1").arg(quoted(fields[4])), out);
+        return false;
+    }
+    const double timeMs = values[0];
+    if (m_timeStarted && timeMs < m_lastTimeMs) {
+        badLine(DecoderWarningKind::DecreasingTime, lineBytes,
+                QStringLiteral("t_ms %1 is before the previous line's %2").arg(timeMs).arg(m_lastTimeMs), out);
+        return false;
+    }
+
+    if (!m_timeStarted) {
+        m_timeStarted = true;
+        m_firstTimeMs = timeMs;
+    }
+    m_lastTimeMs = timeMs;
+    dsp::Sample sample;
+    sample.tS = m_timeOriginS + (timeMs - m_firstTimeMs) / 1000.0;
+    sample.accelG = dsp::Vec3(values[1], values[2], values[3]);
+    if (m_settings.units == Units::Counts)
+        sample.accelG = (sample.accelG - dsp::Vec3::Constant(m_settings.zeroGCounts)) / m_settings.countsPerG;
+    sample.button = hasButton && values[4] == 1.0;
+    sample.sensor = m_settings.sensor;
+    out.samples.push_back(sample);
+    ++m_diagnostics.linesOk;
+    return true;
+}
+
+} // namespace accelnav::io

@@ -1,0 +1,96 @@
+#pragma once
+
+// Streaming decoder of the line protocol of home-built pointers (SPEC §6): one sample per
+// line, `t_ms,ax,ay,az[,button]`, ended by "\n" or "\r\n". Values are in g, or raw counts
+// converted with a configured scale. Malformed lines are skipped with a typed warning
+// giving the line's byte offset; a line cut across reads is kept until its newline; a
+// line longer than maxLineBytes is discarded up to the next newline, so the buffer never
+// exceeds maxLineBytes.
+//
+// Time: t_ms is the device's clock. The first accepted line is at timeOriginS (0 after
+// reset()), the others at timeOriginS + (t_ms − first t_ms) / 1000. Equal times are
+// accepted (session files are non-decreasing), decreasing ones are not.
+
+#include "io/decoder_warning.h"
+
+#include <QByteArrayView>
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace accelnav::io {
+
+/// Line-protocol decoder: Settings / feed / Diagnostics.
+class LineDecoder final {
+public:
+    /// What the three acceleration fields hold.
+    enum class Units : std::uint8_t {
+        G,       ///< g, as SPEC §6 specifies by default
+        Counts,  ///< raw counts: g = (counts − zeroGCounts) / countsPerG
+    };
+
+    struct Settings {
+        Units units = Units::G;
+        double countsPerG = 64.0;        ///< counts per g when units is Counts (MMA7456L 8-bit at ±2 g)
+        double zeroGCounts = 0.0;        ///< counts at 0 g when units is Counts (e.g. 512 for an analog sensor on a 10-bit ADC)
+        std::size_t maxLineBytes = 256;  ///< bytes before the '\n' (a '\r' included) beyond which a line is discarded
+        std::uint8_t sensor = 0;         ///< board index given to every sample
+        bool startsMidLine = false;      ///< discard up to the first '\n' (a port opened while the device streams)
+    };
+
+    /// Running totals since reset(); restartTime() keeps them.
+    struct Diagnostics {
+        std::uint64_t bytesReceived = 0;
+        std::uint64_t linesOk = 0;
+        std::uint64_t badLines = 0;          ///< one per bad-line warning (isBadLine)
+        std::uint64_t emptyLines = 0;        ///< blank lines, skipped without a warning
+        std::uint64_t bytesDiscarded = 0;    ///< bytes of bad lines and of a skipped first partial line
+    };
+
+    LineDecoder();
+    explicit LineDecoder(const Settings& settings);
+
+    /// Forgets everything: partial line, time line (origin back to 0), statistics, offsets.
+    void reset();
+    /// After a reconnect: drops any partial line (its bytes count as discarded), forgets the
+    /// device clock and puts the next accepted line at `timeOriginS`; statistics and offsets
+    /// continue. startsMidLine applies again.
+    void restartTime(double timeOriginS);
+
+    /// Decodes `bytes`, appending samples and warnings to `out` (not cleared).
+    void feed(std::span<const char> bytes, DecodedBatch& out);
+    /// Convenience: decodes `bytes` into a fresh batch.
+    [[nodiscard]] DecodedBatch feed(QByteArrayView bytes);
+
+    [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }
+    [[nodiscard]] const Settings& settings() const { return m_settings; }
+    /// Bytes of a partial line held for the next call (never above maxLineBytes).
+    [[nodiscard]] std::size_t bufferedBytes() const { return m_line.size(); }
+    /// Offset of the next byte to be fed, counted since reset().
+    [[nodiscard]] std::uint64_t streamOffset() const { return m_offset; }
+
+private:
+    enum class Phase : std::uint8_t { InLine, DiscardingToNewline };
+
+    void endLine(DecodedBatch& out);
+    /// False if the line was bad (and a warning was added).
+    [[nodiscard]] bool parseLine(std::string_view line, DecodedBatch& out);
+    void badLine(DecoderWarningKind kind, std::uint64_t byteCount, const QString& reason, DecodedBatch& out);
+
+    Settings m_settings;
+    Diagnostics m_diagnostics;
+    Phase m_phase = Phase::InLine;
+    std::vector<char> m_line;          ///< reserved to maxLineBytes once; never grows beyond
+    std::uint64_t m_offset = 0;
+    std::uint64_t m_lineStart = 0;
+    std::uint64_t m_lineNumber = 1;
+    bool m_timeStarted = false;
+    double m_timeOriginS = 0.0;
+    double m_firstTimeMs = 0.0;
+    double m_lastTimeMs = 0.0;
+};
+
+} // namespace accelnav::io
