@@ -7,6 +7,10 @@
 // line longer than maxLineBytes is discarded up to the next newline, so the buffer never
 // exceeds maxLineBytes.
 //
+// Fields may carry blanks around them and a leading '+'; numbers use '.' as decimal
+// separator (std::from_chars, locale-independent); the button is 0 or 1 (1.0 accepted).
+// Blank lines are skipped without a warning.
+//
 // Time: t_ms is the device's clock. The first accepted line is at timeOriginS (0 after
 // reset()), the others at timeOriginS + (t_ms − first t_ms) / 1000. Equal times are
 // accepted (session files are non-decreasing), decreasing ones are not.

@@ -2,7 +2,9 @@
 
 // Streaming decoder of the ZSTAR3 burst-mode frames (SPEC §6): bytes in, time-stamped
 // samples and typed warnings out, never a port. It resynchronises on every '[' and keeps
-// at most one frame body (66 bytes), however much garbage arrives.
+// at most one frame body (66 bytes), however much garbage arrives. Hex digits of either
+// case are accepted; CR, LF, tab and space between frames are ignored, not counted as
+// garbage (a setting); anything else outside a frame is garbage, one warning per run.
 //
 // Time: the 24-bit receive-time counter (4 µs steps) is unwrapped into a monotonic
 // stream time. A frame's receive time stamps its LAST sample (the stick stamps a frame
@@ -11,7 +13,8 @@
 // frame's first sample is at timeOriginS (0 after reset()).
 //
 // Dropped frames: per sensor board, a counter gap above dropThresholdFrames frame
-// periods (a frame period = sample count / sampleRateHz, 1/30 s at 120 Hz) counts
+// periods (a frame period = the frame's sample count / sampleRateHz: 1/30 s for the
+// 4-sample frames at 120 Hz; sampleRateHz must match the stick's data rate) counts
 // round(gap / period) − 1 dropped frames of that frame's sample count. A counter step
 // back (a modular difference above 2^23 ticks, 33.5 s) cannot be a gap: the time line
 // is re-anchored one frame period after the previous frame and a warning says so.
