@@ -14,17 +14,20 @@ PipelineSettings presetSettings(Preset preset, double sampleRateHz)
         // the printed coefficients (eq. 2.25), constant ZVC (eq. 3.19).
         s.segmentation = SegmentationMode::Button;
         s.tilt.averaging = TiltEstimator::Averaging::MeanOfAngles;
-        s.gravity = GravityRemover::Mode::Nominal;
+        s.gravity = GravityReference::Nominal;
         s.integrator = IntegratorKind::Simpson13Printed;
         s.zvc = ZvcMode::Constant;
         s.segmentationSigmaS = 0.1;   // seed §5.5: the operator lags by tens to hundreds of ms
     } else {
         s.segmentation = SegmentationMode::Refined;
         s.tilt.averaging = TiltEstimator::Averaging::AngleOfMean;
-        s.gravity = GravityRemover::Mode::Observed;
+        s.gravity = GravityReference::ObservedTrend;
         s.integrator = IntegratorKind::Trapezoid;
-        s.zvc = ZvcMode::Constant;
+        s.zvc = ZvcMode::LinearDrift;
         s.segmentationSigmaS = 0.015;
+        // Below about one count the departure of a quantised reading is a flip between
+        // two levels, not a motion.
+        s.refine.minThresholdG = 1.0 / s.countsPerG;
     }
     return s;
 }
@@ -32,6 +35,27 @@ PipelineSettings presetSettings(Preset preset, double sampleRateHz)
 const char* toString(Preset preset)
 {
     return preset == Preset::Thesis ? "thesis" : "improved";
+}
+
+const char* toString(GravityReference gravity)
+{
+    switch (gravity) {
+    case GravityReference::Nominal: return "nominal";
+    case GravityReference::ObservedMeans: return "observed-means";
+    case GravityReference::ObservedTrend: return "observed-trend";
+    }
+    return "observed-trend";
+}
+
+bool parseGravityReference(const std::string& text, GravityReference& out)
+{
+    for (GravityReference g : {GravityReference::Nominal, GravityReference::ObservedMeans, GravityReference::ObservedTrend}) {
+        if (text == toString(g)) {
+            out = g;
+            return true;
+        }
+    }
+    return false;
 }
 
 bool parsePreset(const std::string& text, Preset& out)

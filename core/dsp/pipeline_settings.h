@@ -18,6 +18,13 @@ enum class Preset {
     Improved,  ///< the default: what the benchmark shows is better
 };
 
+/// What is taken as gravity and tilt through a stroke (SPEC §4.4–4.5).
+enum class GravityReference {
+    Nominal,        ///< tilt from the rests, interpolated; [0, 0, 1 g] subtracted (seed §3.4, §3.6)
+    ObservedMeans,  ///< tilt as above; the rests' mean gravity vectors subtracted, interpolated
+    ObservedTrend,  ///< a line through all rest samples gives tilt and gravity (gravity_trend.h)
+};
+
 struct PipelineSettings {
     Preset preset = Preset::Improved;
     double sampleRateHz = 120.0;
@@ -26,7 +33,7 @@ struct PipelineSettings {
     SegmentationMode segmentation = SegmentationMode::Refined;
     RefineSettings refine;
     TiltEstimator::Settings tilt;
-    GravityRemover::Mode gravity = GravityRemover::Mode::Observed;
+    GravityReference gravity = GravityReference::ObservedTrend;
     IntegratorKind integrator = IntegratorKind::Trapezoid;
     ZvcMode zvc = ZvcMode::Constant;
     double gravityMs2 = kStandardGravityMs2;  ///< value of 1 g used to convert g to m/s²
@@ -40,6 +47,8 @@ struct PipelineSettings {
 [[nodiscard]] PipelineSettings presetSettings(Preset preset, double sampleRateHz = 120.0);
 
 [[nodiscard]] const char* toString(Preset preset);
+[[nodiscard]] const char* toString(GravityReference gravity);
+[[nodiscard]] bool parseGravityReference(const std::string& text, GravityReference& out);
 [[nodiscard]] bool parsePreset(const std::string& text, Preset& out);
 
 } // namespace accelnav::dsp

@@ -55,7 +55,7 @@ void StrokeSegmenter::reset()
     m_ready.reset();
     m_restCount = 0;
     m_stillRun = 0;
-    m_moveRun = 0;
+    m_recent.clear();
     m_diagnostics = {};
 }
 
@@ -63,37 +63,52 @@ bool StrokeSegmenter::strokeHeld(const Sample& sample)
 {
     if (m_settings.mode != SegmentationMode::Auto)
         return sample.button;
-    // Auto mode: a motion is a departure from the running still gravity vector by
-    // more than a threshold learnt from the rest noise; it ends after autoHoldS still.
-    const double alpha = 1.0 / std::max(1.0, m_settings.autoLearnS * m_settings.sampleRateHz);
-    const Vec3 deviation = sample.accelG - m_restMeanG;
-    const double sigma = std::sqrt(m_restVarG2.sum());
-    const double threshold = std::max(m_settings.autoThresholdSigma * sigma, m_settings.autoMinThresholdG);
-    const bool learnt = m_restCount >= samplesFor(m_settings.autoLearnS, m_settings.sampleRateHz);
-    const bool moving = learnt && deviation.norm() > threshold;
+
+    // Auto mode works on a short moving average, which cancels the flicker of a
+    // quantised reading between two counts. A motion starts when the average leaves
+    // the running still gravity vector by more than a threshold learnt from the rest;
+    // it ends when the average has stayed on one plateau for autoHoldS, whatever the
+    // new tilt.
+    const std::size_t shortN = std::max<std::size_t>(2, samplesFor(m_settings.autoSmoothingS, m_settings.sampleRateHz));
+    const std::size_t holdN = std::max<std::size_t>(2, samplesFor(m_settings.autoHoldS, m_settings.sampleRateHz));
+    const std::size_t learnN = samplesFor(m_settings.autoLearnS, m_settings.sampleRateHz);
+    m_recent.push_back(sample.accelG);
+    while (m_recent.size() > shortN)
+        m_recent.pop_front();
+    Vec3 shortMean = Vec3::Zero();
+    for (const Vec3& a : m_recent)
+        shortMean += a;
+    shortMean /= static_cast<double>(m_recent.size());
+    const double threshold = std::max(m_settings.autoThresholdSigma * std::sqrt(m_restVarG2.sum()),
+                                      m_settings.autoMinThresholdG);
 
     if (!m_inStroke) {
-        if (m_restCount == 0) {
-            m_restMeanG = sample.accelG;
-            m_restVarG2.setZero();
-        } else if (!moving) {
+        if (m_restCount == 0)
+            m_restMeanG = shortMean;
+        const Vec3 deviation = shortMean - m_restMeanG;
+        const bool moving = m_restCount >= learnN && deviation.norm() > threshold;
+        // Learn only from what is clearly rest, or the slow start of a motion would
+        // teach the detector to ignore it.
+        if (deviation.norm() < 0.5 * threshold || m_restCount < learnN) {
+            const double alpha = 1.0 / std::max(1.0, static_cast<double>(learnN));
             m_restMeanG += alpha * deviation;
             m_restVarG2 = (1.0 - alpha) * m_restVarG2 + alpha * deviation.cwiseAbs2();
-        }
-        if (!moving)
             ++m_restCount;
-        m_moveRun = moving ? m_moveRun + 1 : 0;
-        return m_moveRun >= 2;   // two samples in a row: not a single noise spike
+        }
+        m_plateauG = shortMean;
+        m_stillRun = 0;
+        return moving;
     }
-    m_stillRun = moving ? 0 : m_stillRun + 1;
-    const bool held = m_stillRun < samplesFor(m_settings.autoHoldS, m_settings.sampleRateHz);
-    if (!held) {
-        m_restCount = 1;   // relearn the rest around the new tilt
-        m_restMeanG = sample.accelG;
-        m_restVarG2.setZero();
-        m_moveRun = 0;
+    if ((shortMean - m_plateauG).norm() <= threshold) {
+        ++m_stillRun;
+    } else {
+        m_plateauG = shortMean;
+        m_stillRun = 0;
     }
-    return held;
+    if (m_stillRun < holdN)
+        return true;
+    m_restMeanG = m_plateauG;   // the rest after the motion, at its new tilt
+    return false;
 }
 
 bool StrokeSegmenter::update(const Sample& sample)
@@ -114,8 +129,8 @@ bool StrokeSegmenter::update(const Sample& sample)
         if (pressed) {
             m_inStroke = true;
             std::size_t back = 0;
-            if (m_settings.mode == SegmentationMode::Auto)
-                back = std::min<std::size_t>(1, last);   // the motion began a sample before it was sure
+            if (m_settings.mode == SegmentationMode::Auto)   // the moving average lags by half its width
+                back = std::min(last, samplesFor(m_settings.autoSmoothingS / 2.0, m_settings.sampleRateHz));
             m_pressIndex = last - back;
         } else {
             while (m_buffer.size() > m_maxBefore)
@@ -126,7 +141,7 @@ bool StrokeSegmenter::update(const Sample& sample)
         if (!pressed) {
             std::size_t release = last;
             if (m_settings.mode == SegmentationMode::Auto)
-                release = last + 1 - std::min(last + 1 - m_pressIndex, m_stillRun);
+                release = last + 1 - std::min(last - m_pressIndex, m_stillRun);
             m_inStroke = false;
             if (static_cast<double>(release - m_pressIndex) < m_settings.minStrokeS * m_settings.sampleRateHz) {
                 ++m_diagnostics.strokesTooShort;   // a bounce of the switch, not a stroke
@@ -252,12 +267,20 @@ Vec3 meanOf(const std::vector<Vec3>& a, IndexRange r)
     return r.empty() ? sum : Vec3(sum / static_cast<double>(r.size()));
 }
 
-double rmsOf(const std::vector<double>& v, IndexRange r)
+/// Median of the values over two ranges: a robust noise level, which a quantised
+/// reading flipping once between two counts does not inflate as an RMS would.
+double medianOf(const std::vector<double>& v, IndexRange a, IndexRange b)
 {
-    double sum2 = 0.0;
-    for (std::size_t k = r.begin; k < r.end; ++k)
-        sum2 += v[k] * v[k];
-    return r.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(r.size()));
+    std::vector<double> values;
+    values.reserve(a.size() + b.size());
+    for (IndexRange r : {a, b})
+        for (std::size_t k = r.begin; k < r.end; ++k)
+            values.push_back(v[k]);
+    if (values.empty())
+        return 0.0;
+    const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), mid, values.end());
+    return *mid;
 }
 
 } // namespace
@@ -291,7 +314,7 @@ MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG, std::si
     std::vector<double> departure;
     departureSignal(accelFilteredG, before, after, searchBegin, searchEnd,
                     samplesFor(settings.smoothingS / 2.0, sampleRateHz), departure);
-    const double noise = std::max(rmsOf(departure, useBefore), rmsOf(departure, useAfter));
+    const double noise = medianOf(departure, useBefore, useAfter);
     const double threshold = std::max(settings.thresholdSigma * noise, settings.minThresholdG);
     fallback.thresholdG = threshold;
     fallback.restNoiseG = noise;

@@ -45,8 +45,9 @@ public:
         double minStrokeS = 0.05;     ///< shorter button presses are ignored as bounces
         double maxStrokeS = 20.0;     ///< longer strokes are cut off with a warning
         // Auto mode only:
-        double autoThresholdSigma = 6.0;  ///< motion when the deviation exceeds this many rest σ
-        double autoMinThresholdG = 0.004; ///< floor of that threshold (quantised sensors read σ = 0)
+        double autoThresholdSigma = 4.0;  ///< motion when the deviation exceeds this many rest σ
+        double autoMinThresholdG = 0.0156;///< floor of that threshold: one count of a 64 counts/g sensor
+        double autoSmoothingS = 0.1;  ///< moving average the detection works on
         double autoHoldS = 0.3;       ///< still this long ends a motion
         double autoLearnS = 0.5;      ///< rest needed before the first motion can be found
     };
@@ -94,20 +95,21 @@ private:
     Vec3 m_restVarG2 = Vec3::Zero();
     std::size_t m_restCount = 0;
     std::size_t m_stillRun = 0;
-    std::size_t m_moveRun = 0;
+    Vec3 m_plateauG = Vec3::Zero();    ///< level of the current still run during a motion
+    std::deque<Vec3> m_recent;         ///< the last autoSmoothingS of readings
 };
 
 /// Settings of the data-driven search for the true motion around the button window.
 struct RefineSettings {
     double searchBeforeS = 0.6;       ///< how far before the press the motion may start
     double searchAfterS = 0.3;        ///< how far after the release it may end
-    double thresholdSigma = 5.0;      ///< departure from still gravity, in rest σ of the detection signal
+    double thresholdSigma = 3.0;      ///< departure from still gravity, in rest noise (median) of the detection signal
     double minThresholdG = 0.003;     ///< floor of the threshold, g
     double smoothingS = 0.1;          ///< width of the moving average of the detection signal
-    double edgeFraction = 0.5;        ///< the edges are where the signal falls below this × threshold
+    double edgeFraction = 0.9;        ///< the edges are where the signal falls below this × threshold
     double paddingS = 0.05;           ///< margin kept on both sides of the found motion
     double minRestS = 0.15;           ///< shortest usable rest window
-    double restUseS = 0.5;            ///< length of rest next to the motion used for gravity and tilt
+    double restUseS = 0.4;            ///< length of rest next to the motion used for gravity and tilt
 };
 
 /// Result of the refinement: the three ranges of a window.

@@ -2,6 +2,7 @@
 
 #include "dsp/error_model.h"
 #include "dsp/fir_filter.h"
+#include "dsp/gravity_trend.h"
 #include "dsp/integrator.h"
 #include "dsp/rotation.h"
 #include "dsp/zvc.h"
@@ -98,17 +99,34 @@ StrokeResult StrokeEstimator::estimate(const StrokeWindow& window, int index)
         return r;
     }
 
-    // seed §3.4: tilt from the rests, linear through the stroke.
-    TiltEstimator tilt(s.tilt);
-    tilt.estimate(m_tS, m_filteredG, bounds.restBefore, bounds.motion, bounds.restAfter, m_tilt);
-
-    // seed §3.6: to the navigation frame, gravity out.
-    GravityRemover gravity({s.gravity, s.gravityMs2});
-    gravity.process(m_tS, m_filteredG, m_tilt, bounds.restBefore, bounds.motion, bounds.restAfter, m_navMs2);
+    // seed §3.4–3.6: tilt through the stroke, to the navigation frame, gravity out.
+    Tilt tiltBefore;
+    Tilt tiltAfter;
+    double gravityResidualMg = 0.0;
+    if (s.gravity == GravityReference::ObservedTrend) {
+        const GravityTrend trend = fitGravityTrend(m_tS, m_filteredG, bounds.restBefore, bounds.restAfter);
+        removeGravityTrend(m_tS, m_filteredG, trend, s.gravityMs2, m_tilt, m_navMs2);
+        tiltBefore = m_tilt[bounds.motion.begin];
+        tiltAfter = m_tilt[bounds.motion.end - 1];
+    } else {
+        TiltEstimator tilt(s.tilt);
+        tilt.estimate(m_tS, m_filteredG, bounds.restBefore, bounds.motion, bounds.restAfter, m_tilt);
+        GravityRemover::Settings gs;
+        gs.mode = s.gravity == GravityReference::Nominal ? GravityRemover::Mode::Nominal : GravityRemover::Mode::Observed;
+        gs.gravityMs2 = s.gravityMs2;
+        GravityRemover gravity(gs);
+        gravity.process(m_tS, m_filteredG, m_tilt, bounds.restBefore, bounds.motion, bounds.restAfter, m_navMs2);
+        tiltBefore = tilt.diagnostics().before;
+        tiltAfter = tilt.diagnostics().after;
+        gravityResidualMg = gravity.diagnostics().gravityResidualMg;
+    }
+    const double tiltChangeRad = std::acos(std::clamp(
+        gravityInBody(tiltBefore, 1.0).dot(gravityInBody(tiltAfter, 1.0)), -1.0, 1.0));
 
     // seed §3.7–3.8: ZVC and double integration over the motion.
     ZeroVelocityCompensator zvc({s.zvc, s.integrator, window.sampleRateHz});
-    zvc.process(m_navMs2, bounds.motion, bounds.stillTail, m_compensatedMs2, m_velocityRawMs, m_velocityMs);
+    zvc.process(m_navMs2, bounds.restBefore, bounds.motion, bounds.restAfter, m_compensatedMs2, m_velocityRawMs,
+                m_velocityMs);
     Integrator positionIntegrator({s.integrator, window.sampleRateHz});
     positionIntegrator.integrate(m_velocityMs, m_positionM);
 
@@ -126,10 +144,9 @@ StrokeResult StrokeEstimator::estimate(const StrokeWindow& window, int index)
     for (std::size_t k = 0; k < m; ++k)
         r.peakAccelMs2 = std::max(r.peakAccelMs2, m_compensatedMs2[k].norm());
 
-    const TiltEstimator::Diagnostics& td = tilt.diagnostics();
-    r.tiltStart = td.before;
-    r.tiltEnd = td.after;
-    r.tiltChangeDeg = td.tiltChangeRad * kRadToDeg;
+    r.tiltStart = tiltBefore;
+    r.tiltEnd = tiltAfter;
+    r.tiltChangeDeg = tiltChangeRad * kRadToDeg;
 
     // Warnings (SPEC §4.8).
     const double minRest = s.refine.minRestS * window.sampleRateHz;
@@ -160,10 +177,10 @@ StrokeResult StrokeEstimator::estimate(const StrokeWindow& window, int index)
     em.sampleRateHz = window.sampleRateHz;
     em.noiseAxisMs2 = s.gravityMs2 * std::max(restNoiseAxisG(m_bodyG, bounds.restBefore), restNoiseAxisG(m_bodyG, bounds.restAfter));
     em.restSamples = std::min(bounds.restBefore.size(), bounds.restAfter.size());
-    em.tiltChangeRad = td.tiltChangeRad;
+    em.tiltChangeRad = tiltChangeRad;
     em.gravityMs2 = s.gravityMs2;
-    if (s.gravity == GravityRemover::Mode::Nominal)
-        em.gravityResidualMs2 = gravity.diagnostics().gravityResidualMg * 1e-3 * s.gravityMs2;
+    if (s.gravity == GravityReference::Nominal)
+        em.gravityResidualMs2 = gravityResidualMg * 1e-3 * s.gravityMs2;
     em.segmentationSigmaS = s.segmentationSigmaS;
     em.distanceM = r.displacementM.norm();
     em.peakAccelMs2 = r.peakAccelMs2;

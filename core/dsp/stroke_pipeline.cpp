@@ -12,6 +12,7 @@ StrokeSegmenter::Settings segmenterSettingsFor(const PipelineSettings& settings)
     // The window must reach back past the earliest motion start the refinement searches.
     seg.restBeforeS = std::max(seg.restBeforeS, settings.refine.searchBeforeS + settings.refine.restUseS);
     seg.restAfterS = std::max(seg.restAfterS, settings.refine.searchAfterS + settings.refine.restUseS);
+    seg.autoMinThresholdG = settings.refine.minThresholdG;
     return seg;
 }
 

@@ -17,56 +17,59 @@ ZeroVelocityCompensator::ZeroVelocityCompensator(const Settings& settings)
 {
 }
 
-void ZeroVelocityCompensator::process(const std::vector<Vec3>& accelNavMs2, IndexRange range,
-                                      IndexRange stillAfter, std::vector<Vec3>& compensatedMs2,
+void ZeroVelocityCompensator::process(const std::vector<Vec3>& accelNavMs2, IndexRange restBefore,
+                                      IndexRange motion, IndexRange restAfter, std::vector<Vec3>& compensatedMs2,
                                       std::vector<Vec3>& velocityRawMs, std::vector<Vec3>& velocityMs)
 {
     m_diagnostics = {};
-    const std::size_t n = range.size();
-    compensatedMs2.assign(accelNavMs2.begin() + static_cast<std::ptrdiff_t>(range.begin),
-                          accelNavMs2.begin() + static_cast<std::ptrdiff_t>(range.end));
+    const std::size_t n = motion.size();
+    compensatedMs2.assign(accelNavMs2.begin() + static_cast<std::ptrdiff_t>(motion.begin),
+                          accelNavMs2.begin() + static_cast<std::ptrdiff_t>(motion.end));
     m_integrator.integrate(compensatedMs2, velocityRawMs);
     if (n < 2 || m_settings.mode == ZvcMode::None) {
         velocityMs = velocityRawMs;
         return;
     }
-    const Vec3 dv = velocityRawMs.back() - velocityRawMs.front();
-    m_diagnostics.endVelocityBeforeMs = dv;
-
+    m_diagnostics.endVelocityBeforeMs = velocityRawMs.back() - velocityRawMs.front();
     const double dtS = 1.0 / m_settings.sampleRateHz;
-    const double spanS = static_cast<double>(n - 1) * dtS;
-    Vec3 b = dv / spanS;   // seed eq. 3.19 / 5.37: constant error over [t1, t2]
-    Vec3 k = Vec3::Zero();
+    auto tau = [&](std::size_t k) {   // time since t1, for indices on either side of it
+        return (static_cast<double>(k) - static_cast<double>(motion.begin)) * dtS;
+    };
 
+    Vec3 slope = Vec3::Zero();
+    Vec3 offset = Vec3::Zero();
     if (m_settings.mode == ZvcMode::LinearDrift) {
-        // seed eq. 5.36: Δa(τ) = k·τ + b, so the velocity error is b·τ + k·τ²/2.
-        // Fit b and k in least squares to the velocity where the pointer is known still
-        // (the samples from stillAfter.begin to the end), v(t1) being zero by construction.
-        const std::size_t from = stillAfter.empty() ? range.end : std::max(stillAfter.begin, range.begin);
-        const std::size_t rows = range.end - from;
-        if (rows >= m_settings.minStillSamples) {
-            Eigen::MatrixXd a(rows, 2);
-            Eigen::MatrixXd y(rows, 3);
-            for (std::size_t r = 0; r < rows; ++r) {
-                const std::size_t idx = from - range.begin + r;
-                const double tau = static_cast<double>(idx) * dtS;
-                a(static_cast<Eigen::Index>(r), 0) = tau;
-                a(static_cast<Eigen::Index>(r), 1) = tau * tau / 2.0;
-                y.row(static_cast<Eigen::Index>(r)) = (velocityRawMs[idx] - velocityRawMs.front()).transpose();
-            }
-            const Eigen::MatrixXd coeffs = a.colPivHouseholderQr().solve(y);
-            b = coeffs.row(0).transpose();
-            k = coeffs.row(1).transpose();
+        // seed eq. 5.36: k_a and b_a from a_n in 0 ≤ t ≤ t1 and t2 ≤ t ≤ te, where the
+        // pointer is still and a_n is pure error.
+        if (restBefore.size() + restAfter.size() >= m_settings.minRestSamples && !restBefore.empty()
+            && !restAfter.empty()) {
+            Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
+            Eigen::Matrix<double, 2, 3> aty = Eigen::Matrix<double, 2, 3>::Zero();
+            for (IndexRange r : {restBefore, restAfter})
+                for (std::size_t k = r.begin; k < r.end; ++k) {
+                    const Eigen::Vector2d row(1.0, tau(k));
+                    ata += row * row.transpose();
+                    aty += row * accelNavMs2[k].transpose();
+                }
+            const Eigen::Matrix<double, 2, 3> coeffs = ata.ldlt().solve(aty);
+            offset = coeffs.row(0).transpose();
+            slope = coeffs.row(1).transpose();
         } else {
             m_diagnostics.fellBackToConstant = true;
         }
+        for (std::size_t i = 0; i < n; ++i)
+            compensatedMs2[i] -= offset + slope * tau(motion.begin + i);
+        m_integrator.integrate(compensatedMs2, velocityMs);
+    } else {
+        velocityMs = velocityRawMs;
     }
-    m_diagnostics.constantTermMs2 = b;
-    m_diagnostics.slopeTermMs3 = k;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double tau = static_cast<double>(i) * dtS;
-        compensatedMs2[i] -= b + k * tau;
-    }
+    // seed eq. 3.19 / 5.37: what velocity is left at t2 comes from a constant error.
+    const double spanS = static_cast<double>(n - 1) * dtS;
+    const Vec3 constant = (velocityMs.back() - velocityMs.front()) / spanS;
+    for (Vec3& a : compensatedMs2)
+        a -= constant;
+    m_diagnostics.constantTermMs2 = offset + constant;
+    m_diagnostics.slopeTermMs3 = slope;
     m_integrator.integrate(compensatedMs2, velocityMs);
     m_diagnostics.endVelocityAfterMs = velocityMs.back() - velocityMs.front();
 }

@@ -13,26 +13,26 @@ namespace accelnav::dsp {
 enum class ZvcMode {
     None,
     Constant,     ///< seed eq. 3.19: subtract (v(t2) − v(t1)) / (t2 − t1) over the stroke
-    LinearDrift,  ///< seed eq. 5.36: subtract k_a·t + b_a, fitted so that the velocity is
-                  ///< zero at t2 and stays zero, in least squares, through both rests
+    LinearDrift,  ///< seed eq. 5.36: subtract k_a·t + b_a fitted to a_n over both rests
+                  ///< (0 ≤ t ≤ t1, t2 ≤ t ≤ te), then the constant of eq. 3.19 for what remains
 };
 
 /// Removes the acceleration error that makes the velocity at the end of a stroke
-/// non-zero. Works on the samples `range` of a window (the pointer is at rest at
-/// range.begin and from stillAfter.begin on; stillAfter lies inside range or is empty).
+/// non-zero. Works on the samples `motion` of a window; the pointer is at rest in
+/// restBefore and restAfter (outside motion), where the linear model is fitted.
 class ZeroVelocityCompensator {
 public:
     struct Settings {
         ZvcMode mode = ZvcMode::Constant;
         IntegratorKind integrator = IntegratorKind::Trapezoid;
         double sampleRateHz = 120.0;
-        std::size_t minStillSamples = 4;   ///< fewer still samples: LinearDrift falls back to Constant
+        std::size_t minRestSamples = 8;    ///< fewer rest samples: LinearDrift falls back to Constant
     };
 
     struct Diagnostics {
         Vec3 endVelocityBeforeMs = Vec3::Zero();  ///< v(t2) − v(t1) before compensation
         Vec3 endVelocityAfterMs = Vec3::Zero();   ///< the same after compensation
-        Vec3 constantTermMs2 = Vec3::Zero();      ///< b_a
+        Vec3 constantTermMs2 = Vec3::Zero();      ///< b_a at t1, the rest fit and eq. 3.19's constant together
         Vec3 slopeTermMs3 = Vec3::Zero();         ///< k_a (0 for the constant model)
         bool fellBackToConstant = false;
     };
@@ -40,10 +40,10 @@ public:
     ZeroVelocityCompensator();
     explicit ZeroVelocityCompensator(const Settings& settings);
 
-    /// Writes, over `range` (range.size() values each), the compensated acceleration
+    /// Writes, over `motion` (motion.size() values each), the compensated acceleration
     /// and the velocity before and after compensation.
-    void process(const std::vector<Vec3>& accelNavMs2, IndexRange range, IndexRange stillAfter,
-                 std::vector<Vec3>& compensatedMs2, std::vector<Vec3>& velocityRawMs,
+    void process(const std::vector<Vec3>& accelNavMs2, IndexRange restBefore, IndexRange motion,
+                 IndexRange restAfter, std::vector<Vec3>& compensatedMs2, std::vector<Vec3>& velocityRawMs,
                  std::vector<Vec3>& velocityMs);
 
     [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }

@@ -95,9 +95,24 @@ int main(int argc, char** argv)
         variants.push_back({"improved, button window", v});
     }
     {
+        PipelineSettings v = presetSettings(Preset::Thesis, sim.sampleRateHz);
+        v.zvc = ZvcMode::LinearDrift;
+        variants.push_back({"thesis, ZVC eq. 5.36", v});
+    }
+    {
+        PipelineSettings v = presetSettings(Preset::Thesis, sim.sampleRateHz);
+        v.segmentation = SegmentationMode::Refined;
+        variants.push_back({"thesis, refined window", v});
+    }
+    {
+        PipelineSettings v = presetSettings(Preset::Improved, sim.sampleRateHz);
+        v.gravity = GravityReference::ObservedMeans;
+        variants.push_back({"improved, rest means", v});
+    }
+    {
         PipelineSettings v = presetSettings(Preset::Improved, sim.sampleRateHz);
         v.zvc = ZvcMode::LinearDrift;
-        variants.push_back({"improved, linear ZVC", v});
+        variants.push_back({"improved, ZVC eq. 5.36", v});
     }
     {
         PipelineSettings v = presetSettings(Preset::Improved, sim.sampleRateHz);
