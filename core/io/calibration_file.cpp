@@ -2,6 +2,8 @@
 
 #include "io/json_fields.h"
 
+#include <Eigen/LU>
+
 #include <cmath>
 #include <limits>
 

@@ -1,0 +1,345 @@
+// Tests of io::SessionWriter: the exact SPEC §5 text it writes, the round trip through
+// SessionReader to the printed precision, gap markers, refused samples, and every
+// operating-system failure (disk full, missing directory, permission) as a FileError.
+
+#include "io/session_reader.h"
+#include "io/session_writer.h"
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+using accelnav::dsp::Sample;
+using accelnav::dsp::Vec3;
+using accelnav::io::FileErrorKind;
+using accelnav::io::SessionMetadata;
+using accelnav::io::SessionReader;
+using accelnav::io::SessionWriter;
+
+namespace {
+
+std::string fileText(const std::string& path)
+{
+    QFile file(QString::fromStdString(path));
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    return file.readAll().toStdString();
+}
+
+QString text(const std::string& value)
+{
+    return QString::fromStdString(value);
+}
+
+SessionMetadata specMetadata()
+{
+    SessionMetadata metadata;
+    metadata.sampleRateHz = 120.0;
+    metadata.device = "ZSTAR3 MMA7456L";
+    metadata.rangeG = 2.0;
+    return metadata;
+}
+
+Sample makeSample(double tS, double x, double y, double z, bool button, int sensor = 0)
+{
+    Sample sample;
+    sample.tS = tS;
+    sample.accelG = Vec3(x, y, z);
+    sample.button = button;
+    sample.sensor = static_cast<std::uint8_t>(sensor);
+    return sample;
+}
+
+/// |value − written| is at most half a unit of the last printed decimal (plus the
+/// rounding of the decimal itself to binary).
+bool withinPrintedPrecision(double written, double read, int decimals)
+{
+    const double half = 0.5 * std::pow(10.0, -decimals);
+    return std::abs(written - read) <= half * (1.0 + 1e-9) + 1e-15 * std::abs(written);
+}
+
+} // namespace
+
+class TestSessionWriter final : public QObject {
+    Q_OBJECT
+
+private slots:
+    void writesTheSpecHeaderAndRows();
+    void writesExtraMetadataAndTheSensorColumnWhenAsked();
+    void roundTripIsExactToThePrintedPrecision();
+    void valuesOnTheSixDecimalGridComeBackBitExact();
+    void gapMarkerIsACommentTheReaderSkips();
+    void refusesSamplesTheReaderWouldRefuseAndStaysUsable();
+    void refusesMetadataThatWouldBreakTheHeader();
+    void diskFullIsReportedNotThrown();
+    void missingDirectoryIsAnOpenError();
+    void readOnlyDirectoryIsAnOpenError();
+    void useAfterCloseIsNotOpen();
+};
+
+void TestSessionWriter::writesTheSpecHeaderAndRows()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/spec.csv").toStdString();
+    SessionWriter writer;
+    QVERIFY(!writer.open(path, specMetadata()));
+    QVERIFY(!writer.write(makeSample(0.0, 0.015625, -0.03125, 1.0, false)));
+    QVERIFY(!writer.write(makeSample(1.0 / 120.0, 1.0 / 3.0, -2.0 / 3.0, 0.984375, true)));
+    QVERIFY(!writer.close());
+    QCOMPARE(writer.samplesWritten(), std::int64_t{2});
+    // SPEC §5's example, byte for byte; 1/120 s prints as 0.008333, 1/3 g as 0.333333.
+    QCOMPARE(text(fileText(path)), QStringLiteral("# accelnav-session: 1\n"
+                                                  "# sample_rate_hz: 120\n"
+                                                  "# device: ZSTAR3 MMA7456L\n"
+                                                  "# range_g: 2\n"
+                                                  "t_s,ax_g,ay_g,az_g,button\n"
+                                                  "0.000000,0.015625,-0.031250,1.000000,0\n"
+                                                  "0.008333,0.333333,-0.666667,0.984375,1\n"));
+}
+
+void TestSessionWriter::writesExtraMetadataAndTheSensorColumnWhenAsked()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/extra.csv").toStdString();
+    SessionWriter::Settings settings;
+    settings.sensorColumn = true;
+    settings.accelDecimals = 8;
+    SessionWriter writer(settings);
+    SessionMetadata metadata = specMetadata();
+    metadata.set("operator", "bench 3");
+    metadata.set("sample_rate_hz", "999");   // typed field wins over a stray entry
+    QVERIFY(!writer.open(path, metadata));
+    QVERIFY(!writer.write(makeSample(2.5, 0.00006103515625, 0.0, 1.0, false, 15)));
+    QVERIFY(!writer.close());
+    QCOMPARE(text(fileText(path)), QStringLiteral("# accelnav-session: 1\n"
+                                                  "# sample_rate_hz: 120\n"
+                                                  "# device: ZSTAR3 MMA7456L\n"
+                                                  "# range_g: 2\n"
+                                                  "# operator: bench 3\n"
+                                                  "t_s,ax_g,ay_g,az_g,button,sensor\n"
+                                                  "2.500000,0.00006104,0.00000000,1.00000000,0,15\n"));
+    SessionReader reader;
+    QVERIFY(reader.open(path));
+    const std::string* operatorName = reader.metadata().find("operator");
+    QCOMPARE(text(operatorName != nullptr ? *operatorName : std::string()), QStringLiteral("bench 3"));
+    Sample sample;
+    QVERIFY(reader.next(sample));
+    QCOMPARE(sample.sensor, std::uint8_t{15});
+}
+
+void TestSessionWriter::roundTripIsExactToThePrintedPrecision()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/random.csv").toStdString();
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> accel(-2.0, 2.0);
+    std::uniform_real_distribution<double> step(0.0, 0.02);
+    std::vector<Sample> written;
+    double tS = 100.0;
+    for (int i = 0; i < 5000; ++i) {
+        tS += step(rng);
+        written.push_back(makeSample(tS, accel(rng), accel(rng), accel(rng), rng() % 2 == 0,
+                                     static_cast<int>(rng() % 16)));
+    }
+    SessionWriter::Settings settings;
+    settings.sensorColumn = true;
+    SessionWriter writer(settings);
+    QVERIFY(!writer.open(path, specMetadata()));
+    for (const Sample& sample : written)
+        QVERIFY(!writer.write(sample));
+    QVERIFY(!writer.close());
+
+    const accelnav::io::SessionData data = accelnav::io::readSession(path);
+    QVERIFY(!data.error);
+    QCOMPARE(data.samples.size(), written.size());
+    for (std::size_t i = 0; i < written.size(); ++i) {
+        const Sample& a = written[i];
+        const Sample& b = data.samples[i];
+        QVERIFY(withinPrintedPrecision(a.tS, b.tS, 6));
+        for (Eigen::Index axis = 0; axis < 3; ++axis)
+            QVERIFY(withinPrintedPrecision(a.accelG[axis], b.accelG[axis], 6));
+        QCOMPARE(b.button, a.button);
+        QCOMPARE(b.sensor, a.sensor);
+        // What was read is a 6-decimal number: writing it again gives the same bits back.
+        QCOMPARE(std::round(b.tS * 1e6) / 1e6, b.tS);
+    }
+}
+
+void TestSessionWriter::valuesOnTheSixDecimalGridComeBackBitExact()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/grid.csv").toStdString();
+    // ZSTAR3 8-bit readings are multiples of 1/64 g, exact in 6 decimals and in binary.
+    SessionWriter writer;
+    QVERIFY(!writer.open(path, specMetadata()));
+    for (int count = -128; count < 128; ++count)
+        QVERIFY(!writer.write(makeSample((count + 128) * 0.125, count / 64.0, -count / 64.0, 1.0 + count / 64.0, false)));
+    QVERIFY(!writer.close());
+    const accelnav::io::SessionData data = accelnav::io::readSession(path);
+    QVERIFY(!data.error);
+    QCOMPARE(data.samples.size(), std::size_t{256});
+    for (int i = 0; i < 256; ++i) {
+        const int count = i - 128;
+        const Sample& sample = data.samples[static_cast<std::size_t>(i)];
+        QVERIFY(sample.tS == i * 0.125);
+        QVERIFY(sample.accelG.x() == count / 64.0);
+        QVERIFY(sample.accelG.y() == -count / 64.0);
+        QVERIFY(sample.accelG.z() == 1.0 + count / 64.0);
+    }
+}
+
+void TestSessionWriter::gapMarkerIsACommentTheReaderSkips()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/gap.csv").toStdString();
+    SessionWriter writer;
+    QVERIFY(!writer.open(path, specMetadata()));
+    QVERIFY(!writer.write(makeSample(1.0, 0.0, 0.0, 1.0, false)));
+    QVERIFY(!writer.writeGap(1.0, 1.5));
+    QVERIFY(!writer.write(makeSample(1.5, 0.0, 0.0, 1.0, false)));
+    QVERIFY(!writer.close());
+    const std::string written = fileText(path);
+    QVERIFY(written.find("\n# gap: 1.000000 1.500000\n") != std::string::npos);
+
+    SessionReader reader;
+    QVERIFY(reader.open(path));
+    Sample sample;
+    int count = 0;
+    while (reader.next(sample))
+        ++count;
+    QVERIFY(!reader.error());
+    QCOMPARE(count, 2);
+    QCOMPARE(reader.diagnostics().gapMarkers, std::int64_t{1});
+}
+
+void TestSessionWriter::refusesSamplesTheReaderWouldRefuseAndStaysUsable()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/refuse.csv").toStdString();
+    SessionWriter writer;
+    QVERIFY(!writer.open(path, specMetadata()));
+    QVERIFY(!writer.write(makeSample(1.0, 0.0, 0.0, 1.0, false)));
+
+    const std::optional<accelnav::io::FileError> nan = writer.write(makeSample(1.1, std::nan(""), 0.0, 1.0, false));
+    QVERIFY(nan);
+    QCOMPARE(nan->kind, FileErrorKind::InvalidValue);
+    QCOMPARE(text(nan->toString()), text(path) + ": sample 2 not written: not finite");
+
+    const std::optional<accelnav::io::FileError> back = writer.write(makeSample(0.5, 0.0, 0.0, 1.0, false));
+    QVERIFY(back);
+    QCOMPARE(text(back->toString()), text(path) + ": sample 2 not written: time goes backwards (0.5 s after 1 s)");
+
+    const std::optional<accelnav::io::FileError> sensor = writer.write(makeSample(1.2, 0.0, 0.0, 1.0, false, 16));
+    QVERIFY(sensor);
+    QCOMPARE(text(sensor->reason), QStringLiteral("sample 2 not written: sensor 16 is above 15"));
+
+    QVERIFY(!writer.error());
+    QVERIFY(!writer.write(makeSample(1.3, 0.0, 0.0, 1.0, true)));
+    QVERIFY(!writer.close());
+    const accelnav::io::SessionData data = accelnav::io::readSession(path);
+    QVERIFY(!data.error);
+    QCOMPARE(data.samples.size(), std::size_t{2});
+    QCOMPARE(data.samples[1].tS, 1.3);
+}
+
+void TestSessionWriter::refusesMetadataThatWouldBreakTheHeader()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/meta.csv").toStdString();
+    SessionWriter writer;
+    SessionMetadata metadata = specMetadata();
+    metadata.set("note", "two\nlines");
+    const std::optional<accelnav::io::FileError> lineBreak = writer.open(path, metadata);
+    QVERIFY(lineBreak);
+    QCOMPARE(text(lineBreak->toString()), text(path) + ": metadata value of 'note' holds a line break");
+    QVERIFY(!writer.isOpen());
+    QVERIFY(!QFile::exists(QString::fromStdString(path)));
+
+    SessionMetadata colon = specMetadata();
+    colon.set("a:b", "c");
+    const std::optional<accelnav::io::FileError> badKey = writer.open(path, colon);
+    QVERIFY(badKey);
+    QCOMPARE(text(badKey->reason), QStringLiteral("metadata key 'a:b' is empty or holds ':' or a line break"));
+}
+
+void TestSessionWriter::diskFullIsReportedNotThrown()
+{
+    if (!QFile::exists(QStringLiteral("/dev/full")))
+        QSKIP("no /dev/full on this system");
+    // /dev/full accepts the open and fails every write with ENOSPC, as a full disk does.
+    SessionWriter::Settings settings;
+    settings.bufferBytes = 4096;
+    SessionWriter writer(settings);
+    QVERIFY(!writer.open("/dev/full", specMetadata()));
+    std::optional<accelnav::io::FileError> failure;
+    for (int i = 0; i < 1000 && !failure; ++i)
+        failure = writer.write(makeSample(i / 120.0, 0.0, 0.0, 1.0, false));
+    QVERIFY(failure);
+    QCOMPARE(failure->kind, FileErrorKind::WriteFailed);
+    QCOMPARE(text(failure->toString()), QStringLiteral("/dev/full: cannot write: No space left on device"));
+    // The first failure sticks: later calls report it instead of writing.
+    const std::optional<accelnav::io::FileError> again = writer.write(makeSample(100.0, 0.0, 0.0, 1.0, false));
+    QVERIFY(again);
+    QCOMPARE(again->kind, FileErrorKind::WriteFailed);
+    const std::optional<accelnav::io::FileError> closed = writer.close();
+    QVERIFY(closed);
+    QCOMPARE(closed->kind, FileErrorKind::WriteFailed);
+
+    SessionWriter flushed;
+    QVERIFY(!flushed.open("/dev/full", specMetadata()));
+    const std::optional<accelnav::io::FileError> flushFailure = flushed.flush();
+    QVERIFY(flushFailure);
+    QCOMPARE(text(flushFailure->reason), QStringLiteral("cannot write: No space left on device"));
+}
+
+void TestSessionWriter::missingDirectoryIsAnOpenError()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/no/such/dir/s.csv").toStdString();
+    SessionWriter writer;
+    const std::optional<accelnav::io::FileError> failure = writer.open(path, specMetadata());
+    QVERIFY(failure);
+    QCOMPARE(failure->kind, FileErrorKind::OpenFailed);
+    QCOMPARE(text(failure->toString()), text(path) + ": cannot create: No such file or directory");
+    const std::optional<accelnav::io::FileError> write = writer.write(makeSample(0.0, 0.0, 0.0, 1.0, false));
+    QVERIFY(write);
+    QCOMPARE(write->kind, FileErrorKind::NotOpen);
+}
+
+void TestSessionWriter::readOnlyDirectoryIsAnOpenError()
+{
+    if (::geteuid() == 0)
+        QSKIP("root ignores directory permissions");
+    QTemporaryDir dir;
+    QVERIFY(QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::ExeOwner));
+    const std::string path = (dir.path() + "/s.csv").toStdString();
+    SessionWriter writer;
+    const std::optional<accelnav::io::FileError> failure = writer.open(path, specMetadata());
+    QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    QVERIFY(failure);
+    QCOMPARE(text(failure->toString()), text(path) + ": cannot create: Permission denied");
+}
+
+void TestSessionWriter::useAfterCloseIsNotOpen()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/closed.csv").toStdString();
+    SessionWriter writer;
+    QVERIFY(!writer.open(path, specMetadata()));
+    QVERIFY(!writer.sync());
+    QVERIFY(!writer.close());
+    QVERIFY(!writer.isOpen());
+    const std::optional<accelnav::io::FileError> late = writer.write(makeSample(0.0, 0.0, 0.0, 1.0, false));
+    QVERIFY(late);
+    QCOMPARE(text(late->toString()), text(path) + ": the session file is not open");
+    QVERIFY(!writer.close());   // closing twice is harmless
+}
+
+QTEST_APPLESS_MAIN(TestSessionWriter)
+#include "tst_session_writer.moc"
