@@ -32,10 +32,15 @@ UncertaintyBreakdown estimateUncertainty(const ErrorModelInputs& in, double& tot
     const double ratio = in.segmentationSigmaS / tMotion;
     u.segmentationCm = 100.0 * std::sqrt(2.0) * 15.0 * in.distanceM * ratio * ratio;
 
-    // A motion whose peak stays within a couple of counts is partly invisible: a
-    // minimum-jerk stroke of duration T peaking at a_p covers a_p·T²/5.77.
-    if (in.resolutionMs2 > 0.0 && in.peakAccelMs2 < kVisiblePeakCounts * in.resolutionMs2)
-        u.resolutionCm = 100.0 * kVisiblePeakCounts * in.resolutionMs2 * tMotion * tMotion / (10.0 / std::sqrt(3.0));
+    // A motion whose peak stays within a count or so is partly invisible: a
+    // minimum-jerk stroke of duration T peaking at one count covers count·T²/5.77,
+    // all of which the sensor may miss.
+    // The motion found in the data may be only the visible part of it, so the longer
+    // of it and the button window is taken.
+    if (in.resolutionMs2 > 0.0 && in.peakAccelMs2 < kVisiblePeakCounts * in.resolutionMs2) {
+        const double t = std::max(tMotion, in.buttonDurationS);
+        u.resolutionCm = 100.0 * in.resolutionMs2 * t * t / (10.0 / std::sqrt(3.0));
+    }
 
     totalCm = std::sqrt(u.noiseCm * u.noiseCm + u.tiltCm * u.tiltCm + u.biasCm * u.biasCm
                         + u.segmentationCm * u.segmentationCm + u.resolutionCm * u.resolutionCm);

@@ -10,6 +10,7 @@ namespace accelnav::dsp {
 
 struct ErrorModelInputs {
     double motionDurationS = 0.0;       ///< t2 − t1 of the motion itself
+    double buttonDurationS = 0.0;       ///< the button window, which bounds a motion too faint to find
     double integrationDurationS = 0.0;  ///< length of the integrated range
     double sampleRateHz = 120.0;
     double noiseAxisMs2 = 0.0;          ///< per-axis white-noise σ of one sample, m/s²
@@ -26,7 +27,8 @@ struct ErrorModelInputs {
 /// The 1σ terms and, in `total`, their root sum of squares.
 [[nodiscard]] UncertaintyBreakdown estimateUncertainty(const ErrorModelInputs& in, double& totalCm);
 
-/// Smallest peak acceleration the sensor resolves reliably, in counts.
-inline constexpr double kVisiblePeakCounts = 2.0;
+/// Below this peak acceleration, in counts, a stroke is partly hidden by the
+/// sensor's resolution (the measured peak includes noise, hence the margin over 1).
+inline constexpr double kVisiblePeakCounts = 1.5;
 
 } // namespace accelnav::dsp

@@ -173,6 +173,7 @@ StrokeResult StrokeEstimator::estimate(const StrokeWindow& window, int index)
     const IndexRange motionOnly{bounds.motion.begin, bounds.stillTail.empty() ? bounds.motion.end : bounds.stillTail.begin};
     ErrorModelInputs em;
     em.motionDurationS = (static_cast<double>(motionOnly.size()) - 1.0) / window.sampleRateHz;
+    em.buttonDurationS = r.buttonEndS - r.buttonStartS;
     em.integrationDurationS = (static_cast<double>(m) - 1.0) / window.sampleRateHz;
     em.sampleRateHz = window.sampleRateHz;
     em.noiseAxisMs2 = s.gravityMs2 * std::max(restNoiseAxisG(m_bodyG, bounds.restBefore), restNoiseAxisG(m_bodyG, bounds.restAfter));

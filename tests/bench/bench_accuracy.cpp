@@ -13,6 +13,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -39,11 +41,41 @@ Run runPipeline(const PipelineSettings& settings, const Calibration& calibration
     return run;
 }
 
-void printRow(const char* name, const AccuracySummary& s)
+/// The seed's per-stroke Appendix A (data/thesis/appendix_a.csv): every stroke's
+/// estimated distance and error against the nominal 3 cm, summarised as ours are.
+bool seedAppendixSummary(const std::string& path, AccuracySummary& out)
 {
-    std::printf("%-28s %6zu %8.3f %8.3f %8.3f %8.3f %7.0f%% %9.3f %8.0f%%\n", name, s.strokes, s.rmsErrorCm,
-                s.meanErrorCm, s.medianErrorCm, s.maxErrorCm, 100.0 * s.shareUnder1Cm, s.meanEstimatedCm,
-                100.0 * s.coveredByUncertainty);
+    std::ifstream in(path);
+    std::string line;
+    std::vector<StrokeMatch> rows;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line.rfind("stroke,", 0) == 0)
+            continue;
+        std::stringstream fields(line);
+        std::string f;
+        std::vector<double> v;
+        while (std::getline(fields, f, ','))
+            v.push_back(std::atof(f.c_str()));
+        if (v.size() < 6)
+            return false;
+        StrokeMatch m;
+        m.trueLengthCm = 3.0;
+        m.trueDurationS = v[1];
+        m.estimatedCm = v[4];
+        m.errorCm = v[5];
+        rows.push_back(m);
+    }
+    out = summarise(rows, rows.size(), rows.size());
+    return !rows.empty();
+}
+
+void printRow(const char* name, const AccuracySummary& s, bool hasUncertainty = true)
+{
+    char covered[16] = "-";
+    if (hasUncertainty)
+        std::snprintf(covered, sizeof covered, "%.0f%%", 100.0 * s.coveredByUncertainty);
+    std::printf("%-28s %6zu %8.3f %8.3f %8.3f %8.3f %7.0f%% %9.3f %9s\n", name, s.strokes, s.rmsErrorCm,
+                s.meanErrorCm, s.medianErrorCm, s.maxErrorCm, 100.0 * s.shareUnder1Cm, s.meanEstimatedCm, covered);
 }
 
 } // namespace
@@ -76,10 +108,12 @@ int main(int argc, char** argv)
     std::printf("%zu samples (%.1f s of recording)\n\n", samples.size(), static_cast<double>(samples.size()) / sim.sampleRateHz);
     std::printf("%-28s %6s %8s %8s %8s %8s %8s %9s %9s\n", "pipeline", "n", "RMS cm", "mean cm", "median", "max cm",
                 "<1 cm", "mean est", "covered");
+    // seed Table 4.3 (errors) and Table 4.2 (mean distance), and the 62 % of §4.2, as printed.
     std::printf("%-28s %6d %8.3f %8.3f %8s %8.3f %7.0f%% %9.3f %9s\n", "seed Table 4.3 (printed)", 150, 1.2897,
                 1.0713, "-", 2.9571, 62.0, 2.5723, "-");
-    std::printf("%-28s %6d %8.3f %8.3f %8s %8.3f %7.0f%% %9.3f %9s\n", "seed Appendix A (per stroke)", 150, 1.62,
-                1.23, "-", 7.02, 51.0, 2.59, "-");
+    AccuracySummary appendix;
+    if (seedAppendixSummary(std::string(ACCELNAV_DATA_DIR) + "/thesis/appendix_a.csv", appendix))
+        printRow("seed Appendix A (per stroke)", appendix, false);
 
     double throughput = 0.0;
     struct Variant {
