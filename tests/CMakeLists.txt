@@ -2,6 +2,7 @@
 # dsp, io, calibration, acquisition (also run under ThreadSanitizer), cli, ui.
 
 # --- dsp: the estimator pipeline ---
+accelnav_add_test(NAME tst_stroke_pipeline SOURCES tst_stroke_pipeline.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_integrator SOURCES tst_integrator.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_fir_filter SOURCES tst_fir_filter.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_tilt SOURCES tst_tilt.cpp LIBS accelnav_dsp LABELS dsp)
