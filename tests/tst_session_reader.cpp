@@ -104,6 +104,7 @@ private slots:
     void reportsEachBadFileWithFileLineAndReason_data();
     void reportsEachBadFileWithFileLineAndReason();
     void skipPolicyCountsBadLinesAsWarnings();
+    void keptWarningsAreBoundedButAllAreCounted();
     void truncatedLastLineIsAWarningAndEarlierLinesArrive_data();
     void truncatedLastLineIsAWarningAndEarlierLinesArrive();
     void completeLastLineWithoutNewlineIsRead();
@@ -304,6 +305,26 @@ void TestSessionReader::skipPolicyCountsBadLinesAsWarnings()
     QVERIFY(stopped.error);
     QCOMPARE(stopped.error->line, std::int64_t{4});
     QCOMPARE(stopped.samples.size(), std::size_t{1});
+}
+
+void TestSessionReader::keptWarningsAreBoundedButAllAreCounted()
+{
+    // An eight-hour recording with a bad line every second must not grow a list of
+    // 28,800 warnings; it keeps the first few and counts the rest.
+    std::string session = "# sample_rate_hz: 10\nt_s,ax_g,ay_g,az_g\n";
+    for (int i = 0; i < 2000; ++i)
+        session += std::to_string(i) + (i % 2 == 0 ? ",0,0,1\n" : ",0,x,1\n");
+    SessionReader::Settings settings;
+    settings.badLines = BadLinePolicy::Skip;
+    settings.maxKeptWarnings = 25;
+    SessionReader reader(settings);
+    const ReadOutcome outcome = readBytes(reader, session, "many.csv");
+    QVERIFY(!outcome.error);
+    QCOMPARE(outcome.samples.size(), std::size_t{1000});
+    QCOMPARE(outcome.warnings.size(), std::size_t{25});
+    QCOMPARE(reader.diagnostics().warnings, std::int64_t{1000});
+    QCOMPARE(reader.diagnostics().skippedLines, std::int64_t{1000});
+    QCOMPARE(outcome.warnings.back().line, std::int64_t{2 + 2 * 25});
 }
 
 void TestSessionReader::truncatedLastLineIsAWarningAndEarlierLinesArrive_data()

@@ -17,7 +17,12 @@ constexpr double kMinAbsDeterminant = 1e-6;
 
 [[nodiscard]] std::string inQuotes(std::string_view text)
 {
-    return "\"" + std::string(text) + "\"";
+    std::string out;
+    out.reserve(text.size() + 2);
+    out += '"';
+    out.append(text);
+    out += '"';
+    return out;
 }
 
 [[nodiscard]] std::optional<FileError> refuse(FileErrorKind kind, const std::string& name, std::string reason)

@@ -56,7 +56,9 @@ void writeSeed(json::TextWriter& out, std::uint64_t seed)
 bool readSeed(json::FieldReader& read, const QJsonObject& object, const std::string& path, std::uint64_t& out)
 {
     const QJsonValue value = object.value(QStringLiteral("seed"));
-    const std::string where = "\"" + json::FieldReader::join(path, "seed") + "\"";
+    std::string where = "\"";
+    where += json::FieldReader::join(path, "seed");
+    where += '"';
     if (value.isUndefined())
         return read.fail(FileErrorKind::MissingField, "missing field " + where);
     if (value.isString()) {

@@ -25,7 +25,12 @@ namespace {
 
 [[nodiscard]] std::string inQuotes(std::string_view text)
 {
-    return "\"" + std::string(text) + "\"";
+    std::string out;
+    out.reserve(text.size() + 2);
+    out += '"';
+    out.append(text);
+    out += '"';
+    return out;
 }
 
 /// Qt's parse errors in accelnav's words, so messages do not change with the Qt version.

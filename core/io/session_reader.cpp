@@ -623,18 +623,20 @@ SessionReader::RowStatus SessionReader::parseRow(std::string_view line, dsp::Sam
                            + ") and there is no final newline; the line is ignored");
             return RowStatus::Truncated;
         }
-        const std::string where = "field " + std::to_string(column + 1) + " (" + m_columnNames[column] + ")";
+        const auto where = [this, column] {
+            return "field " + std::to_string(column + 1) + " (" + m_columnNames[column] + ")";
+        };
         switch (role) {
         case Role::Time:
         case Role::Ax:
         case Role::Ay:
         case Role::Az:
             if (status == NumberStatus::NotNumber)
-                return skipOrStop(FileErrorKind::NonNumeric, where + " is not a number: " + inQuotes(trim(field)));
+                return skipOrStop(FileErrorKind::NonNumeric, where() + " is not a number: " + inQuotes(trim(field)));
             if (status == NumberStatus::NotFinite)
-                return skipOrStop(FileErrorKind::NonFinite, where + " is not finite: " + inQuotes(trim(field)));
+                return skipOrStop(FileErrorKind::NonFinite, where() + " is not finite: " + inQuotes(trim(field)));
             if (status == NumberStatus::OutOfRange)
-                return skipOrStop(FileErrorKind::NonFinite, where + " is out of range: " + inQuotes(trim(field)));
+                return skipOrStop(FileErrorKind::NonFinite, where() + " is out of range: " + inQuotes(trim(field)));
             if (role == Role::Time)
                 sample.tS = value;
             else
