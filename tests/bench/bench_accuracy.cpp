@@ -145,8 +145,8 @@ int main(int argc, char** argv)
     }
     {
         PipelineSettings v = presetSettings(Preset::Improved, sim.sampleRateHz);
-        v.zvc = ZvcMode::LinearDrift;
-        variants.push_back({"improved, ZVC eq. 5.36", v});
+        v.zvc = ZvcMode::Constant;
+        variants.push_back({"improved, ZVC eq. 3.19", v});
     }
     {
         PipelineSettings v = presetSettings(Preset::Improved, sim.sampleRateHz);

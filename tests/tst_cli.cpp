@@ -1,0 +1,253 @@
+// accelnav-cli as a user runs it: a separate process, its exit code and its output
+// (SPEC §7), on the bundled demo session and on the broken-file fixtures.
+
+#include "io/ground_truth_file.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+class TestCli final : public QObject {
+    Q_OBJECT
+
+private:
+    struct Result {
+        int exitCode = -1;
+        QByteArray out;
+        QByteArray err;
+    };
+
+    static Result run(const QStringList& args)
+    {
+        QProcess p;
+        p.start(QStringLiteral(ACCELNAV_CLI), args);
+        Result r;
+        if (!p.waitForFinished(120000) || p.exitStatus() != QProcess::NormalExit)
+            return r;
+        r.exitCode = p.exitCode();
+        r.out = p.readAllStandardOutput();
+        r.err = p.readAllStandardError();
+        return r;
+    }
+
+    static QString data(const char* path) { return QStringLiteral(ACCELNAV_DATA_DIR "/") + QLatin1String(path); }
+    static QString fixture(const char* name)
+    {
+        return QStringLiteral(ACCELNAV_TEST_FIXTURES "/sessions/") + QLatin1String(name);
+    }
+
+private slots:
+    void helpAndVersionExitZero()
+    {
+        const Result help = run({QStringLiteral("--help")});
+        QCOMPARE(help.exitCode, 0);
+        for (const char* command : {"process", "calibrate", "simulate", "record", "live"})
+            QVERIFY2(help.out.contains(command), command);
+        const Result version = run({QStringLiteral("--version")});
+        QCOMPARE(version.exitCode, 0);
+        QVERIFY(version.out.startsWith("accelnav-cli "));
+        const Result processHelp = run({QStringLiteral("process"), QStringLiteral("--help")});
+        QCOMPARE(processHelp.exitCode, 0);
+        QVERIFY(processHelp.out.contains("--segmentation button|refined|auto"));
+    }
+
+    void badUsageExitsTwo_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("nothing") << QStringList{} << QStringLiteral("no command");
+        QTest::newRow("unknown command") << QStringList{QStringLiteral("fly")} << QStringLiteral("unknown command 'fly'");
+        QTest::newRow("unknown option") << QStringList{QStringLiteral("process"), QStringLiteral("a.csv"), QStringLiteral("--colour")}
+                                        << QStringLiteral("unknown option '--colour'");
+        QTest::newRow("bad preset") << QStringList{QStringLiteral("process"), QStringLiteral("a.csv"), QStringLiteral("--preset"), QStringLiteral("best")}
+                                    << QStringLiteral("'best' is not one of improved|thesis");
+        QTest::newRow("missing value") << QStringList{QStringLiteral("process"), QStringLiteral("a.csv"), QStringLiteral("--integrator")}
+                                       << QStringLiteral("needs a value");
+        QTest::newRow("no input") << QStringList{QStringLiteral("process")} << QStringLiteral("needs exactly one session file");
+        QTest::newRow("simulate without -o") << QStringList{QStringLiteral("simulate")} << QStringLiteral("needs -o DIR");
+        QTest::newRow("bad number") << QStringList{QStringLiteral("simulate"), QStringLiteral("--strokes"), QStringLiteral("many"), QStringLiteral("-o"), QStringLiteral("x")}
+                                    << QStringLiteral("'many' is not a whole number");
+        QTest::newRow("two live sources") << QStringList{QStringLiteral("live"), QStringLiteral("--simulate"), QStringLiteral("--replay"), QStringLiteral("a.csv")}
+                                          << QStringLiteral("only one of");
+    }
+
+    void badUsageExitsTwo()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const Result r = run(args);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(QString::fromUtf8(r.err).contains(message), r.err.constData());
+    }
+
+    void processMeasuresTheDemoSessionAgainstItsGroundTruth()
+    {
+        const Result r = run({QStringLiteral("process"), data("demo/session.csv"), QStringLiteral("--calibration"),
+                              data("demo/calibration.json"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        QJsonParseError error;
+        const QJsonObject doc = QJsonDocument::fromJson(r.out, &error).object();
+        QCOMPARE(error.error, QJsonParseError::NoError);
+        QCOMPARE(doc.value(QStringLiteral("format")).toString(), QStringLiteral("accelnav-result"));
+        QCOMPARE(doc.value(QStringLiteral("version")).toInt(), 1);
+        QCOMPARE(doc.value(QStringLiteral("preset")).toString(), QStringLiteral("improved"));
+        QCOMPARE(doc.value(QStringLiteral("sample_rate_hz")).toDouble(), 120.0);
+
+        accelnav::io::GroundTruth truth;
+        QVERIFY(!accelnav::io::readGroundTruth(data("demo/ground_truth.json").toStdString(), truth));
+        const QJsonArray strokes = doc.value(QStringLiteral("strokes")).toArray();
+        QCOMPARE(strokes.size(), qsizetype(truth.strokes.size()));
+        double sum2 = 0.0;
+        for (qsizetype i = 0; i < strokes.size(); ++i) {
+            const QJsonObject s = strokes[i].toObject();
+            const double d = s.value(QStringLiteral("distance_cm")).toDouble();
+            const QJsonArray disp = s.value(QStringLiteral("displacement_cm")).toArray();
+            QCOMPARE(disp.size(), qsizetype(3));
+            // distance_cm is the length of displacement_cm (rounded to 1e-4 cm in the file).
+            QVERIFY(std::abs(std::hypot(disp[0].toDouble(), disp[1].toDouble(), disp[2].toDouble()) - d) < 2e-4);
+            const double errorCm = d - truth.strokes[static_cast<std::size_t>(i)].lengthCm;
+            sum2 += errorCm * errorCm;
+            QVERIFY2(std::abs(errorCm) < 0.5, qPrintable(QStringLiteral("stroke %1: %2 cm").arg(i).arg(d)));
+            // the stroke runs along +y, as simulated (seed §3.10)
+            QVERIFY(disp[1].toDouble() > 2.0);
+            QVERIFY(s.value(QStringLiteral("uncertainty_cm")).toDouble() > 0.0);
+        }
+        QVERIFY(std::sqrt(sum2 / static_cast<double>(strokes.size())) < 0.25);
+    }
+
+    void csvAndTrajectoryOutputs()
+    {
+        const Result csv = run({QStringLiteral("process"), data("demo/session.csv"), QStringLiteral("--calibration"),
+                                data("demo/calibration.json"), QStringLiteral("--csv")});
+        QCOMPARE(csv.exitCode, 0);
+        const QList<QByteArray> lines = csv.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), qsizetype(21));   // header + 20 strokes
+        QVERIFY(lines.front().startsWith("index,"));
+
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("result.json"));
+        const Result traj = run({QStringLiteral("process"), data("demo/session.csv"), QStringLiteral("--calibration"),
+                                 data("demo/calibration.json"), QStringLiteral("--json"), QStringLiteral("--trajectory"),
+                                 QStringLiteral("-o"), out});
+        QCOMPARE(traj.exitCode, 0);
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject first = QJsonDocument::fromJson(f.readAll()).object()[QStringLiteral("strokes")].toArray()[0].toObject();
+        const QJsonObject t = first[QStringLiteral("trajectory")].toObject();
+        const qsizetype n = t[QStringLiteral("t_s")].toArray().size();
+        QVERIFY(n > 30);
+        QCOMPARE(t[QStringLiteral("y_cm")].toArray().size(), n);
+        // The trajectory ends where the displacement says.
+        QVERIFY(std::abs(t[QStringLiteral("y_cm")].toArray()[n - 1].toDouble()
+                         - first[QStringLiteral("displacement_cm")].toArray()[1].toDouble()) < 1e-3);
+    }
+
+    void thesisPresetUnderestimatesLikeTheSeed()
+    {
+        const Result r = run({QStringLiteral("process"), data("demo/session.csv"), QStringLiteral("--calibration"),
+                              data("demo/calibration.json"), QStringLiteral("--json"), QStringLiteral("--preset"),
+                              QStringLiteral("thesis")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonArray strokes = QJsonDocument::fromJson(r.out).object()[QStringLiteral("strokes")].toArray();
+        QVERIFY(!strokes.isEmpty());
+        double sum = 0.0;
+        for (const QJsonValue& s : strokes)
+            sum += s.toObject()[QStringLiteral("distance_cm")].toDouble();
+        QVERIFY(sum / static_cast<double>(strokes.size()) < 2.85);
+    }
+
+    void brokenSessionsExitTwoNamingFileAndLine_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("line");
+        QTest::newRow("missing header") << QStringLiteral("missing_header.csv") << 3;
+        QTest::newRow("non-numeric") << QStringLiteral("non_numeric.csv") << 8;
+        QTest::newRow("decreasing time") << QStringLiteral("decreasing_time.csv") << 0;
+        QTest::newRow("nan") << QStringLiteral("nan_value.csv") << 0;
+        QTest::newRow("empty") << QStringLiteral("empty.csv") << -1;
+        QTest::newRow("binary garbage") << QStringLiteral("binary_garbage.csv") << 0;
+        QTest::newRow("missing file") << QStringLiteral("does_not_exist.csv") << -1;
+    }
+
+    void brokenSessionsExitTwoNamingFileAndLine()
+    {
+        QFETCH(QString, file);
+        QFETCH(int, line);
+        const QString path = fixture(file.toLatin1().constData());
+        const Result r = run({QStringLiteral("process"), path});
+        QCOMPARE(r.exitCode, 2);
+        const QString err = QString::fromUtf8(r.err);
+        QVERIFY2(err.contains(path), r.err.constData());
+        // "file:line: reason" where the problem has a line (0 here: any line).
+        if (line >= 0) {
+            const QRegularExpression re(QRegularExpression::escape(path) + QStringLiteral(":(\\d+): \\S"));
+            const QRegularExpressionMatch m = re.match(err);
+            QVERIFY2(m.hasMatch(), r.err.constData());
+            if (line > 0)
+                QCOMPARE(m.captured(1).toInt(), line);
+        }
+        QVERIFY(r.out.isEmpty());
+    }
+
+    void truncatedLastLineIsAWarningAndTheRestIsProcessed()
+    {
+        const QString path = fixture("truncated_last_line.csv");
+        const Result r = run({QStringLiteral("process"), path, QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(QString::fromUtf8(r.err).contains(QStringLiteral("warning: ") + path + QLatin1Char(':')),
+                 r.err.constData());
+        const QJsonObject doc = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(doc[QStringLiteral("format")].toString(), QStringLiteral("accelnav-result"));
+        QVERIFY(!doc[QStringLiteral("warnings")].toArray().isEmpty());
+    }
+
+    void simulateWritesSessionTruthAndCalibration()
+    {
+        QTemporaryDir dir;
+        const Result r = run({QStringLiteral("simulate"), QStringLiteral("--strokes"), QStringLiteral("3"),
+                              QStringLiteral("--seed"), QStringLiteral("9"), QStringLiteral("-o"), dir.path()});
+        QCOMPARE(r.exitCode, 0);
+        for (const char* name : {"session.csv", "ground_truth.json", "calibration_session.csv", "calibration.json"})
+            QVERIFY2(QFile::exists(dir.filePath(QLatin1String(name))), name);
+        accelnav::io::GroundTruth truth;
+        QVERIFY(!accelnav::io::readGroundTruth(dir.filePath(QStringLiteral("ground_truth.json")).toStdString(), truth));
+        QCOMPARE(truth.strokes.size(), std::size_t(3));
+        QCOMPARE(truth.seed, quint64(9));
+    }
+
+    void calibrateFitsTheDemoRecordingAndRefusesAMissingPose()
+    {
+        QTemporaryDir dir;
+        const QString cal = dir.filePath(QStringLiteral("cal.json"));
+        for (const char* model : {"six-position", "full"}) {
+            const Result r = run({QStringLiteral("calibrate"), data("demo/calibration_session.csv"), QStringLiteral("--model"),
+                                  QLatin1String(model), QStringLiteral("-o"), cal});
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            QVERIFY(r.out.contains("verdict: accepted"));
+            QVERIFY(QFile::exists(cal));
+            QFile::remove(cal);
+        }
+        // Keep only the first third of the recording: the last axis poses are missing.
+        QFile in(data("demo/calibration_session.csv"));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        const QByteArray all = in.readAll();
+        QFile cut(dir.filePath(QStringLiteral("cut.csv")));
+        QVERIFY(cut.open(QIODevice::WriteOnly));
+        cut.write(all.left(all.lastIndexOf('\n', all.size() / 3) + 1));
+        cut.close();
+        const Result refused = run({QStringLiteral("calibrate"), cut.fileName(), QStringLiteral("-o"), cal});
+        QCOMPARE(refused.exitCode, 1);
+        QVERIFY(refused.err.contains("calibration refused"));
+        QVERIFY(!QFile::exists(cal));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "tst_cli.moc"
