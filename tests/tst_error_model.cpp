@@ -196,36 +196,44 @@ void TestErrorModel::segmentationTermGrowsWithTheSquareOfTheLag()
     QCOMPARE(total, u.segmentationCm);
 }
 
-// One count of the ±2 g, 64 counts/g sensor is 9.80665/64 = 0.153229 m/s²; the limit is
-// kVisiblePeakCounts = 2 counts. Below it: 2·res·T_m²/(10/√3) = 100·0.306458·0.25/5.773503
-// = 1.32700 cm for T_m = 0.5 s; at or above it, nothing.
+// One count of the ±2 g, 64 counts/g sensor is 9.80665/64 = 0.153229 m/s². A stroke
+// whose peak stays below kVisiblePeakCounts counts may be hidden by up to one count of a
+// minimum-jerk stroke: res·T²/(10/√3) with T the longer of the found motion and the
+// button window: 100·0.153229·0.25/5.773503 = 0.663501 cm for T = 0.5 s, 1.300461 cm
+// for a 0.7 s button window. At or above the limit, nothing.
 void TestErrorModel::resolutionTermAppearsOnlyBelowTheVisibilityLimit_data()
 {
     QTest::addColumn<double>("peakCounts");
     QTest::addColumn<double>("resolutionMs2");
+    QTest::addColumn<double>("buttonS");
     QTest::addColumn<double>("expectedCm");
     const double res = kG / 64.0;
-    QTest::newRow("peak 0.5 count") << 0.5 << res << 1.32700;
-    QTest::newRow("peak just under 2 counts") << 1.999 << res << 1.32700;
-    QTest::newRow("peak at 2 counts") << 2.0 << res << 0.0;
-    QTest::newRow("peak 4.5 counts (a 3 cm stroke)") << 4.5 << res << 0.0;
-    QTest::newRow("no resolution given") << 0.5 << 0.0 << 0.0;
+    const double limit = accelnav::dsp::kVisiblePeakCounts;
+    QTest::newRow("peak 0.5 count") << 0.5 << res << 0.0 << 0.663501;
+    QTest::newRow("peak just under the limit") << 0.999 * limit << res << 0.0 << 0.663501;
+    QTest::newRow("peak just under, longer button window") << 0.999 * limit << res << 0.7 << 1.300461;
+    QTest::newRow("peak just under, shorter button window") << 0.999 * limit << res << 0.3 << 0.663501;
+    QTest::newRow("peak at the limit") << limit << res << 0.7 << 0.0;
+    QTest::newRow("peak 4.5 counts (a 3 cm stroke)") << 4.5 << res << 0.7 << 0.0;
+    QTest::newRow("no resolution given") << 0.5 << 0.0 << 0.7 << 0.0;
 }
 
 void TestErrorModel::resolutionTermAppearsOnlyBelowTheVisibilityLimit()
 {
     QFETCH(double, peakCounts);
     QFETCH(double, resolutionMs2);
+    QFETCH(double, buttonS);
     QFETCH(double, expectedCm);
     ErrorModelInputs in;
     in.resolutionMs2 = resolutionMs2;
     in.peakAccelMs2 = peakCounts * kG / 64.0;
     in.motionDurationS = 0.5;
+    in.buttonDurationS = buttonS;
     in.integrationDurationS = 0.6;
     double total = 0.0;
     const UncertaintyBreakdown u = run(in, total);
-    QVERIFY2(std::abs(u.resolutionCm - expectedCm) < 1e-5, qPrintable(QString::number(u.resolutionCm, 'g', 10)));
-    QCOMPARE(accelnav::dsp::kVisiblePeakCounts, 2.0);
+    QVERIFY2(std::abs(u.resolutionCm - expectedCm) < 1e-6, qPrintable(QString::number(u.resolutionCm, 'g', 10)));
+    QVERIFY(accelnav::dsp::kVisiblePeakCounts >= 1.0);   // below one count nothing is visible at all
 }
 
 void TestErrorModel::totalIsTheRootSumOfSquares()
