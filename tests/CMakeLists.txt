@@ -24,6 +24,8 @@ accelnav_add_test(NAME tst_result_file SOURCES tst_result_file.cpp LIBS accelnav
 accelnav_add_test(NAME tst_ground_truth_file SOURCES tst_ground_truth_file.cpp LIBS accelnav_core LABELS io)
 
 # --- calibration fitting ---
+accelnav_add_test(NAME tst_still_pose_detector SOURCES tst_still_pose_detector.cpp LIBS accelnav_dsp LABELS calibration)
+accelnav_add_test(NAME tst_calibration_fit SOURCES tst_calibration_fit.cpp LIBS accelnav_dsp LABELS calibration)
 
 # --- decoders and acquisition ---
 accelnav_add_test(NAME tst_zstar3_decoder SOURCES tst_zstar3_decoder.cpp LIBS accelnav_core LABELS acquisition)

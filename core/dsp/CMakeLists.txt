@@ -1,5 +1,7 @@
 add_library(accelnav_dsp STATIC
     calibration.cpp
+    still_pose_detector.cpp
+    calibration_fit.cpp
     fir_filter.cpp
     integrator.cpp
     tilt.cpp

@@ -1,0 +1,128 @@
+#pragma once
+
+// Fitting a calibration from still poses (seed §2.2.3, §3.3.1, eqs. 2.5–2.8; SPEC §4.1)
+// and judging whether it can be trusted. A pure function from poses to a model: the
+// input is raw (uncalibrated) readings in any unit; an active calibration is never
+// applied to calibration input.
+//
+// Units. `CalibrationPose::meanRawG`, `Calibration::biasG` and `Calibration::scale` are
+// in the recording's raw units (g for accelnav sessions, counts for a foreign IMU);
+// `scale` is raw units per g and `matrix` g per raw unit, so `Calibration::apply` always
+// returns g. `rawPerG` (1 for sessions in g) only serves the plausibility check.
+
+#include "dsp/calibration.h"
+#include "dsp/still_pose_detector.h"
+#include "dsp/types.h"
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace accelnav::dsp {
+
+/// What can make a calibration untrustworthy (refusals) or worth a second look (warnings).
+enum class CalibrationIssue {
+    NoPoses,            ///< no still pose at all
+    UnsupportedModel,   ///< the identity model was asked for: nothing to fit
+    MissingPose,        ///< six-position: an axis direction has no pose
+    TooFewPoses,        ///< full: fewer poses than the 9 parameters
+    PoorlyConditioned,  ///< full: the poses' orientations cannot separate the parameters
+    DidNotConverge,     ///< full: the least-squares iteration did not settle
+    PoseNotStill,       ///< a pose's standard deviation exceeds the limit
+    AxisInverted,       ///< a scale is negative: the axis reads −g where +g was expected
+    ImplausibleScale,   ///< a scale outside the plausible band
+    ResidualTooLarge,   ///< |corrected| differs from gravity by more than the limit
+    PoseFarFromAxis,    ///< warning: an axis pose is far from its ideal orientation
+    LowRedundancy,      ///< warning: barely more poses than parameters, the residual says little
+    DuplicatePose,      ///< warning: several poses carry the same label, the one closest to its axis was used
+    DetectionWarning,   ///< warning passed on from the still-pose detector
+};
+
+/// One reason or warning with the pose it concerns, if any.
+struct CalibrationFinding {
+    CalibrationIssue issue = CalibrationIssue::NoPoses;
+    std::string message;
+    std::string poseLabel;
+};
+
+/// Whether a fitted calibration may be used, and why not.
+struct CalibrationVerdict {
+    bool accepted = false;
+    std::vector<CalibrationFinding> reasons;    ///< why it was refused (empty when accepted)
+    std::vector<CalibrationFinding> warnings;   ///< accepted or not, things worth knowing
+
+    /// True when one of the refusal reasons is this issue.
+    [[nodiscard]] bool refusedFor(CalibrationIssue issue) const;
+    /// True when one of the warnings is this issue.
+    [[nodiscard]] bool warned(CalibrationIssue issue) const;
+};
+
+/// Settings of the fit and of its verdict.
+struct CalibrationFitSettings {
+    CalibrationModel model = CalibrationModel::SixPosition;
+    double gravityG = 1.0;             ///< local gravity magnitude the fit aims at, g
+    double rawPerG = 1.0;              ///< nominal raw units per g (1 for sessions in g, e.g. 2048 counts/g)
+    double maxPoseStdMg = 25.0;        ///< a pose noisier than this was not still, mg
+    double maxResidualRmsMg = 10.0;    ///< refuse above this RMS of the per-pose residuals, mg
+    double maxPoseResidualMg = 20.0;   ///< refuse when a single pose's |residual| exceeds this, mg
+    double minScale = 0.7;             ///< plausible sensitivity band, g per g (scale / rawPerG)
+    double maxScale = 1.3;
+    double poseAxisWarnDeg = 10.0;     ///< an axis pose farther than this from its axis is warned about, deg
+    int minFullPoses = 9;              ///< full model: 9 parameters, one constraint per pose
+    int redundantPosesWanted = 3;      ///< full model: warn with fewer poses than parameters + this
+    double minReciprocalCondition = 1e-3; ///< full model: σmin/σmax of the column-scaled Jacobian
+    double maxPredictedErrorMg = 5.0;  ///< full model: refuse when |corrected| is this uncertain (1σ) in some direction, mg
+    double poseMeanAccuracyMg = 0.5;   ///< full model: the least error assumed of a pose mean, mg
+    int maxIterations = 200;           ///< full model: Levenberg–Marquardt iterations
+    /// Recordings only: the full model takes the pose means freed of the quantiser's bias
+    /// (StillPose::meanRawUnquantised); the six-position model always takes the plain
+    /// means, as the seed does (§3.3.1: "el promedio de las mediciones").
+    bool unquantisedMeansForFull = true;
+    StillPoseDetector::Settings detector;  ///< used by fitCalibrationFromRecording only
+};
+
+/// Numbers of the fit itself, for the user who wants to know how it went.
+struct CalibrationFitDiagnostics {
+    int iterations = 0;
+    bool converged = false;
+    double reciprocalCondition = 0.0;  ///< full model, see CalibrationFitSettings
+    double predictedMagnitudeErrorMg = 0.0;  ///< full model: worst 1σ error of |corrected| over all directions
+    Vec3 predictedBiasErrorMg = Vec3::Zero();  ///< full model: 1σ of the bias
+    std::size_t posesUsed = 0;
+    double maxAbsResidualMg = 0.0;
+};
+
+/// Everything a caller (CLI, wizard) shows: the model, the verdict and how it was found.
+struct CalibrationFitResult {
+    Calibration calibration;                     ///< filled as far as the fit got, even when refused
+    CalibrationVerdict verdict;
+    CalibrationFitDiagnostics fit;
+    std::vector<StillPose> detectedPoses;        ///< fitCalibrationFromRecording only
+    StillPoseDetector::Diagnostics detection;    ///< fitCalibrationFromRecording only
+};
+
+/// Summarises a still stretch as a calibration pose (the plain or the unquantised mean);
+/// stdMg is taken relative to the stretch's own magnitude, which is 1 g (gravityG)
+/// whatever the raw unit.
+[[nodiscard]] CalibrationPose calibrationPoseFrom(const StillPose& pose, double gravityG = 1.0,
+                                                  bool unquantisedMean = false);
+
+/// Raw samples captured live (e.g. by the wizard) as a pose; `quantisationStep` (raw
+/// units, 0 = none) selects the unquantised mean.
+[[nodiscard]] CalibrationPose summarisePose(std::span<const Sample> samples, const std::string& label,
+                                            double gravityG = 1.0, double quantisationStep = 0.0);
+
+/// Fits the chosen model to poses captured elsewhere and judges it.
+[[nodiscard]] CalibrationFitResult fitCalibration(const std::vector<CalibrationPose>& poses,
+                                                  const CalibrationFitSettings& settings = {});
+
+/// Detects the still poses of a raw recording, fits the chosen model, judges it.
+[[nodiscard]] CalibrationFitResult fitCalibrationFromRecording(std::span<const Sample> samples,
+                                                               const CalibrationFitSettings& settings = {});
+
+/// Per-pose residual, mg of gravity: 1000 · (|corrected| − g) / g.
+[[nodiscard]] double poseResidualMg(const Calibration& calibration, const Vec3& rawReading, double gravityG);
+
+[[nodiscard]] const char* toString(CalibrationIssue issue);
+
+} // namespace accelnav::dsp
