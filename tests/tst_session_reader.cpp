@@ -10,8 +10,10 @@
 #include <QTest>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -115,6 +117,7 @@ private slots:
     void directoryIsAReadError();
     void lineLongerThanTheBufferIsRefusedOrSkipped();
     void tinyBufferGivesTheSameSamplesAsALargeOne();
+    void numbersReadAreTheDoublesFromCharsGives();
     void mutatedFilesNeverCrashOrInventData();
     void longSessionStreamsInBoundedMemory();
 };
@@ -505,6 +508,50 @@ void TestSessionReader::tinyBufferGivesTheSameSamplesAsALargeOne()
         QVERIFY(outcome.samples[i].accelG == reference.samples[i].accelG);
     }
     QCOMPARE(text(small.metadata().device), QStringLiteral("ZSTAR3 MMA7456L"));
+}
+
+void TestSessionReader::numbersReadAreTheDoublesFromCharsGives()
+{
+    // The reader has a fast path for plain decimals; whatever the text, each value must
+    // be bit for bit what std::from_chars makes of it (correct rounding).
+    std::mt19937_64 rng(314159);
+    std::vector<std::string> fields;
+    std::string session = "t_s,ax_g,ay_g,az_g\n";
+    const auto randomNumber = [&rng](int maxDigits) {
+        std::string number = rng() % 2 == 0 ? "-" : "";
+        const int digits = 1 + static_cast<int>(rng() % static_cast<std::uint64_t>(maxDigits));
+        const int point = static_cast<int>(rng() % static_cast<std::uint64_t>(digits + 1));
+        for (int d = 0; d < digits; ++d) {
+            if (d == point && d > 0)
+                number += '.';
+            number += static_cast<char>('0' + rng() % 10);
+        }
+        if (rng() % 5 == 0)
+            number += "e" + std::to_string(static_cast<int>(rng() % 40) - 20);
+        return number;
+    };
+    for (int i = 0; i < 20000; ++i) {
+        const std::string ax = randomNumber(i % 3 == 0 ? 24 : 17);
+        const std::string ay = randomNumber(9);
+        const std::string az = randomNumber(22);
+        session += std::to_string(i) + "," + ax + "," + ay + "," + az + "\n";
+        fields.push_back(ax);
+        fields.push_back(ay);
+        fields.push_back(az);
+    }
+    SessionReader reader;
+    const ReadOutcome outcome = readBytes(reader, session, "numbers.csv");
+    QVERIFY2(!outcome.error, outcome.error ? outcome.error->toString().c_str() : "");
+    QCOMPARE(outcome.samples.size(), std::size_t{20000});
+    for (std::size_t i = 0; i < outcome.samples.size(); ++i) {
+        for (Eigen::Index axis = 0; axis < 3; ++axis) {
+            const std::string& field = fields[3 * i + static_cast<std::size_t>(axis)];
+            double expected = 0.0;
+            std::from_chars(field.data(), field.data() + field.size(), expected);
+            const double read = outcome.samples[i].accelG[axis];
+            QVERIFY2(std::memcmp(&read, &expected, sizeof read) == 0, field.c_str());
+        }
+    }
 }
 
 void TestSessionReader::mutatedFilesNeverCrashOrInventData()

@@ -54,8 +54,49 @@ constexpr std::size_t kMaxQuotedChars = 32;
 enum class NumberStatus { Ok, NotNumber, NotFinite, OutOfRange };
 
 /// std::from_chars over a trimmed field; a leading '+' is accepted as spreadsheets write it.
+/// Plain decimals ("-0.031250") of at most 19 digits whose digits form an integer below
+/// 2^53 with at most 22 after the point: m / 10^k of two exact doubles, which IEEE
+/// division rounds correctly, so the result is the same double std::from_chars gives
+/// (Clinger's fast path). Anything else (exponents, long mantissas) returns false.
+[[nodiscard]] bool parsePlainDecimal(std::string_view text, double& out)
+{
+    static constexpr std::array<double, 23> kPowersOfTen = {
+        1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+        1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    constexpr std::uint64_t kMaxExactInteger = std::uint64_t{1} << 53;
+    std::size_t i = 0;
+    const bool negative = !text.empty() && text[0] == '-';
+    if (negative)
+        ++i;
+    std::uint64_t mantissa = 0;
+    int digits = 0;
+    int fractionDigits = 0;
+    bool point = false;
+    for (; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c >= '0' && c <= '9') {
+            if (++digits > 19)
+                return false;
+            mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
+            if (point)
+                ++fractionDigits;
+        } else if (c == '.' && !point) {
+            point = true;
+        } else {
+            return false;
+        }
+    }
+    if (digits == 0 || mantissa > kMaxExactInteger || fractionDigits >= static_cast<int>(kPowersOfTen.size()))
+        return false;
+    const double value = static_cast<double>(mantissa) / kPowersOfTen[static_cast<std::size_t>(fractionDigits)];
+    out = negative ? -value : value;
+    return true;
+}
+
 [[nodiscard]] NumberStatus parseNumber(std::string_view text, double& out)
 {
+    if (parsePlainDecimal(text, out))
+        return NumberStatus::Ok;
     text = trim(text);
     if (text.size() > 1 && text.front() == '+' && text[1] != '-' && text[1] != '+')
         text.remove_prefix(1);
@@ -327,7 +368,20 @@ SessionReader::LineStatus SessionReader::nextLine(std::string_view& line)
 
 bool SessionReader::checkText(std::string_view line)
 {
-    for (std::size_t i = 0; i < line.size(); ++i) {
+    // Eight bytes at a time while all are printable ASCII (the whole of a normal
+    // session); the first word holding anything else is looked at byte by byte.
+    constexpr std::uint64_t kOnes = 0x0101010101010101ULL;
+    constexpr std::uint64_t kHighBits = 0x8080808080808080ULL;
+    std::size_t start = 0;
+    for (; start + 8 <= line.size(); start += 8) {
+        std::uint64_t word = 0;
+        std::memcpy(&word, line.data() + start, sizeof word);
+        const std::uint64_t belowSpace = (word - 0x20 * kOnes) & ~word & kHighBits;
+        const std::uint64_t delOrHigh = ((word + kOnes) | word) & kHighBits;
+        if ((belowSpace | delOrHigh) != 0)
+            break;
+    }
+    for (std::size_t i = start; i < line.size(); ++i) {
         const auto c = static_cast<unsigned char>(line[i]);
         if (c >= 0x20 && c < 0x7F)
             continue;
