@@ -247,6 +247,9 @@ void TestSessionReader::reportsEachBadFileWithFileLineAndReason_data()
                                  << ":1: not text: invalid UTF-8 at column 1" << 0;
     QTest::newRow("invalid UTF-8") << "invalid_utf8.csv" << FileErrorKind::BinaryData
                                    << ":1: not text: invalid UTF-8 at column 14" << 0;
+    QTest::newRow("CR-only line ends")
+        << "cr_only_line_ends.csv" << FileErrorKind::BinaryData
+        << ":1: carriage return inside a line at column 22 (lines must end with LF or CRLF)" << 0;
     QTest::newRow("bad sample rate") << "bad_sample_rate.csv" << FileErrorKind::BadMetadata
                                      << ":2: sample_rate_hz must be a positive number, found 'fast'" << 0;
     QTest::newRow("unsupported version")

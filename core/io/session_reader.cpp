@@ -385,8 +385,12 @@ bool SessionReader::checkText(std::string_view line)
         const auto c = static_cast<unsigned char>(line[i]);
         if (c >= 0x20 && c < 0x7F)
             continue;
-        if (c == '\t' || c == '\r')
+        if (c == '\t')
             continue;
+        if (c == '\r')   // a final CR is already gone: this one is inside the line
+            return reportBadLine(FileErrorKind::BinaryData, "carriage return inside a line at column "
+                                                                + std::to_string(i + 1)
+                                                                + " (lines must end with LF or CRLF)");
         if (c >= 0x80) {
             const std::size_t length = utf8SequenceLength(line, i);
             if (length > 0) {
