@@ -34,6 +34,9 @@ accelnav_add_test(NAME tst_zstar3_protocol SOURCES tst_zstar3_protocol.cpp LIBS 
 accelnav_add_test(NAME tst_line_decoder SOURCES tst_line_decoder.cpp LIBS accelnav_core LABELS acquisition)
 
 # --- command line ---
+accelnav_add_test(NAME tst_cli SOURCES tst_cli.cpp LIBS accelnav_core LABELS cli)
+target_compile_definitions(tst_cli PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
+add_dependencies(tst_cli accelnav-cli)
 
 # --- ui ---
 

@@ -6,6 +6,7 @@ add_library(accelnav_dsp STATIC
     integrator.cpp
     tilt.cpp
     rotation.cpp
+    gravity_trend.cpp
     zvc.cpp
     segmentation.cpp
     error_model.cpp
@@ -13,6 +14,7 @@ add_library(accelnav_dsp STATIC
     pipeline_settings.cpp
     stroke_estimator.cpp
     stroke_pipeline.cpp
+    accuracy.cpp
 )
 target_include_directories(accelnav_dsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(accelnav_dsp PUBLIC Eigen3::Eigen PRIVATE accelnav_warnings)
