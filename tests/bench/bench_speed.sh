@@ -89,7 +89,7 @@ reps = int(os.environ["BENCH_REPS"])
 gnu_time = os.environ["BENCH_GNU_TIME"]
 
 def run(argv):
-    """Wall seconds, peak RSS in KiB, stderr text of one run."""
+    """Wall seconds, peak RSS in KiB, stderr text, CPU seconds (user + system) of one run."""
     began = time.perf_counter()
     child = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     err = child.stderr.read().decode()
@@ -98,7 +98,7 @@ def run(argv):
     child.returncode = os.waitstatus_to_exitcode(status)
     if child.returncode != 0:
         sys.exit(f"bench_speed: {' '.join(argv)} failed ({child.returncode}): {err}")
-    return wall, usage.ru_maxrss, err
+    return wall, usage.ru_maxrss, err, usage.ru_utime + usage.ru_stime
 
 def cli_argv(session):
     d = os.path.join(work, session)
@@ -132,18 +132,20 @@ n1, n8 = samples("hour1"), samples("hour8")
 best = lambda runs: min(r[0] for r in runs)
 median = lambda runs: statistics.median(r[0] for r in runs)
 rss = lambda runs: max(r[1] for r in runs) / 1024.0
+cpu = lambda runs: statistics.median(r[3] for r in runs)
 print()
 print(f"one-hour session: {n1:,} samples, 1412 strokes; eight-hour session: {n8:,} samples, 11300 strokes")
 print(f"{reps} alternating runs on the one-hour session, 3 accelnav-cli runs and 1 numpy run on the eight-hour one")
 print()
-print(f"{'':38} {'best s':>8} {'median s':>9} {'peak RSS MiB':>13}")
-print(f"{'accelnav-cli process, 1 h':38} {best(cli_runs):8.3f} {median(cli_runs):9.3f} {rss(cli_runs):13.1f}")
-print(f"{'process_numpy.py, 1 h (whole command)':38} {best(numpy_runs):8.3f} {median(numpy_runs):9.3f} {rss(numpy_runs):13.1f}")
+print(f"{'':38} {'best s':>8} {'median s':>9} {'peak RSS MiB':>13} {'median CPU s':>13}")
+print(f"{'accelnav-cli process, 1 h':38} {best(cli_runs):8.3f} {median(cli_runs):9.3f} {rss(cli_runs):13.1f} {cpu(cli_runs):13.3f}")
+print(f"{'process_numpy.py, 1 h (whole command)':38} {best(numpy_runs):8.3f} {median(numpy_runs):9.3f} {rss(numpy_runs):13.1f} {cpu(numpy_runs):13.3f}")
 print(f"{'process_numpy.py, 1 h (after imports)':38} {min(inproc):8.3f} {statistics.median(inproc):9.3f} {'':>13}")
-print(f"{'speed-up, whole command':38} {best(numpy_runs) / best(cli_runs):7.1f}x {median(numpy_runs) / median(cli_runs):8.1f}x")
+print(f"{'speed-up, whole command':38} {best(numpy_runs) / best(cli_runs):7.1f}x {median(numpy_runs) / median(cli_runs):8.1f}x "
+      f"{'':>13} {cpu(numpy_runs) / cpu(cli_runs):12.1f}x")
 print(f"{'speed-up, numpy after imports':38} {min(inproc) / best(cli_runs):7.1f}x {statistics.median(inproc) / median(cli_runs):8.1f}x")
-print(f"{'accelnav-cli process, 8 h':38} {best(cli8):8.3f} {median(cli8):9.3f} {rss(cli8):13.1f}")
-print(f"{'process_numpy.py, 8 h':38} {numpy8[0]:8.3f} {'':>9} {numpy8[1] / 1024.0:13.1f}")
+print(f"{'accelnav-cli process, 8 h':38} {best(cli8):8.3f} {median(cli8):9.3f} {rss(cli8):13.1f} {cpu(cli8):13.3f}")
+print(f"{'process_numpy.py, 8 h':38} {numpy8[0]:8.3f} {'':>9} {numpy8[1] / 1024.0:13.1f} {numpy8[3]:13.3f}")
 if gnu_rss8 is not None:
     print(f"{'accelnav-cli 8 h, GNU time %M':38} {'':>8} {'':>9} {gnu_rss8 / 1024.0:13.1f}")
 print()
