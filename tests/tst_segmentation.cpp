@@ -187,9 +187,9 @@ void TestSegmentation::releaseBounceDoesNotCutTheRestAfter()
     QCOMPARE(globalIndex(w, w.releaseIndex), std::size_t{370});
     const bool intact = out.size() == 1 && segmenter.diagnostics().strokesTooShort == 1
         && segmenter.diagnostics().strokesTooLong == 0 && w.samples.size() - w.releaseIndex == kRestAfter;
-    QEXPECT_FAIL("", "segmentation: a press while waiting for the rest after closes the window at once, before "
-                     "it is known to be more than a bounce, and the next stroke then starts from a stale index "
-                     "(see strokesCloserThanTheRestWindowsShareTheirRest)", Continue);
+    QEXPECT_FAIL("", "segmentation: a press while waiting for the rest after closes the window at once "
+                     "(StrokeSegmenter::update, m_waitingAfter && pressed), before the press is known to last "
+                     "minStrokeS; a release bounce leaves the stroke 1 sample of rest after instead of 120", Continue);
     QVERIFY2(intact, qPrintable(QStringLiteral("%1 windows, rest after %2 samples, %3 too short, %4 too long")
                                     .arg(out.size()).arg(w.samples.size() - w.releaseIndex)
                                     .arg(segmenter.diagnostics().strokesTooShort).arg(segmenter.diagnostics().strokesTooLong)));
@@ -218,7 +218,8 @@ void TestSegmentation::strokesCloserThanTheRestWindowsShareTheirRest()
     QEXPECT_FAIL("", "segmentation bug: StrokeSegmenter::update() computes `last` before the early emitWindow() "
                      "that erases the buffer up to the release, then sets m_pressIndex = last (stale, past the "
                      "new buffer); `last - m_pressIndex` underflows, the stroke is dropped as too long and "
-                     "restarts with no rest before. Fix: recompute last after the early emit", Continue);
+                     "restarts with no rest before. Fix: push the sample and take `last` after the early emit; "
+                     "then delete this QEXPECT_FAIL", Continue);
     QVERIFY2(secondIntact, qPrintable(QStringLiteral("%1 windows; second: press %2 (want 50), %3 too long")
                                           .arg(out.size()).arg(second.pressIndex).arg(segmenter.diagnostics().strokesTooLong)));
 }
@@ -382,8 +383,8 @@ void TestSegmentation::autoModeStaysQuietAroundStrokesInNoise()
     qInfo("auto mode, 4 mg noise, 64 counts/g: %d of %d sessions segmented cleanly", clean, kSeeds);
     QEXPECT_FAIL("", "segmentation: in auto mode the detector re-arms right after a stroke against the plateau "
                      "mean (m_restMeanG = m_plateauG), which may sit up to one threshold from the new rest; noise "
-                     "then re-triggers it, the early close cuts the rest after and the stale-index bug adds a "
-                     "phantom stroke (measured: 141 of 200 sessions clean)", Continue);
+                     "then re-triggers it and the early close cuts the rest after (measured: 141 of 200 sessions "
+                     "clean, edges up to 1.6 s off)", Continue);
     QCOMPARE(clean, kSeeds);
 }
 
