@@ -121,6 +121,35 @@ private slots:
         }
     }
 
+    void strokesCloserThanTheRestWindowsAreAllMeasured()
+    {
+        // An operator working fast: the next press comes well before the segmenter's
+        // rest-after window is complete, so each window is closed early.
+        SimulatorSettings sim;
+        sim.seed = 31;
+        sim.strokes = 20;
+        sim.restBeforeS = 0.5;
+        sim.restAfterS = 0.5;
+        sim.restJitterS = 0.0;
+        PointerSimulator simulator(sim);
+        std::vector<Sample> samples;
+        Sample s;
+        while (simulator.next(s))
+            samples.push_back(s);
+        StrokePipeline pipeline(presetSettings(Preset::Improved), simulator.device().trueCalibration());
+        std::vector<StrokeResult> results;
+        for (const Sample& x : samples)
+            if (auto r = pipeline.push(x))
+                results.push_back(std::move(*r));
+        if (auto r = pipeline.finish())
+            results.push_back(std::move(*r));
+        const std::vector<StrokeMatch> matches = matchStrokes(simulator.strokes(), results);
+        QCOMPARE(results.size(), std::size_t(20));
+        QCOMPARE(matches.size(), std::size_t(20));
+        for (const StrokeMatch& m : matches)
+            QVERIFY2(m.errorCm < 0.6, qPrintable(QStringLiteral("stroke %1: %2 cm").arg(m.truthIndex).arg(m.estimatedCm)));
+    }
+
     void provisionalEstimateFollowsTheStrokeInProgress()
     {
         SimulatorSettings sim;

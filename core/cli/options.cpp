@@ -150,8 +150,11 @@ ParseResult parseArguments(const std::vector<std::string>& args)
                 if (out == c)
                     return true;
             std::string list;
-            for (const char* c : allowed)
-                list += list.empty() ? std::string(c) : "|" + std::string(c);
+            for (const char* c : allowed) {
+                if (!list.empty())
+                    list += '|';
+                list += c;
+            }
             result.error = "option " + a + ": '" + out + "' is not one of " + list;
             return false;
         };

@@ -62,8 +62,9 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
     std::vector<dsp::StrokeResult> strokes;
     auto keep = [&](dsp::StrokeResult&& r) {
         if (!options.trajectory) {
-            r.trajectoryTS = {};
-            r.positionNavM = {};
+            // Assigning {} would keep the capacity; swapping with empties frees it.
+            std::vector<double>().swap(r.trajectoryTS);
+            std::vector<dsp::Vec3>().swap(r.positionNavM);
         }
         strokes.push_back(std::move(r));
     };

@@ -114,16 +114,13 @@ bool StrokeSegmenter::strokeHeld(const Sample& sample)
 bool StrokeSegmenter::update(const Sample& sample)
 {
     const bool pressed = strokeHeld(sample);
-    m_buffer.push_back(sample);
-    const std::size_t last = m_buffer.size() - 1;
-
     if (m_waitingAfter && pressed && !m_inStroke) {
         // A new stroke before the rest after the last one was complete: close the last
         // window now; its rest after is what was seen so far.
-        m_buffer.pop_back();
         emitWindow(false);
-        m_buffer.push_back(sample);
     }
+    m_buffer.push_back(sample);
+    const std::size_t last = m_buffer.size() - 1;   // after emitWindow(), which shrinks the buffer
 
     if (!m_inStroke && !m_waitingAfter) {
         if (pressed) {
