@@ -187,9 +187,6 @@ void TestSegmentation::releaseBounceDoesNotCutTheRestAfter()
     QCOMPARE(globalIndex(w, w.releaseIndex), std::size_t{370});
     const bool intact = out.size() == 1 && segmenter.diagnostics().strokesTooShort == 1
         && segmenter.diagnostics().strokesTooLong == 0 && w.samples.size() - w.releaseIndex == kRestAfter;
-    QEXPECT_FAIL("", "segmentation: a press while waiting for the rest after closes the window at once "
-                     "(StrokeSegmenter::update, m_waitingAfter && pressed), before the press is known to last "
-                     "minStrokeS; a release bounce leaves the stroke 1 sample of rest after instead of 120", Continue);
     QVERIFY2(intact, qPrintable(QStringLiteral("%1 windows, rest after %2 samples, %3 too short, %4 too long")
                                     .arg(out.size()).arg(w.samples.size() - w.releaseIndex)
                                     .arg(segmenter.diagnostics().strokesTooShort).arg(segmenter.diagnostics().strokesTooLong)));
@@ -204,7 +201,9 @@ void TestSegmentation::strokesCloserThanTheRestWindowsShareTheirRest()
     const std::vector<Emitted> out = segment(buttonSession(900, {{300, 360}, {410, 480}}), segmenter);
     QVERIFY(!out.empty());
     const StrokeWindow& first = out[0].window;
-    QCOMPARE(out[0].atSample, std::size_t{410});
+    // The first window closes once the second press has lasted minStrokeS (6 samples),
+    // so that a bounce of the switch cannot cut its rest short.
+    QCOMPARE(out[0].atSample, std::size_t{415});
     QCOMPARE(globalIndex(first, first.pressIndex), std::size_t{300});
     QCOMPARE(globalIndex(first, first.releaseIndex), std::size_t{360});
     QCOMPARE(first.samples.size() - first.releaseIndex, std::size_t{50});
@@ -215,11 +214,6 @@ void TestSegmentation::strokesCloserThanTheRestWindowsShareTheirRest()
     const bool secondIntact = two && second.pressIndex == 50 && globalIndex(second, 0) == 360
         && globalIndex(second, second.pressIndex) == 410 && globalIndex(second, second.releaseIndex) == 480
         && second.samples.size() - second.releaseIndex == kRestAfter && segmenter.diagnostics().strokesTooLong == 0;
-    QEXPECT_FAIL("", "segmentation bug: StrokeSegmenter::update() computes `last` before the early emitWindow() "
-                     "that erases the buffer up to the release, then sets m_pressIndex = last (stale, past the "
-                     "new buffer); `last - m_pressIndex` underflows, the stroke is dropped as too long and "
-                     "restarts with no rest before. Fix: push the sample and take `last` after the early emit; "
-                     "then delete this QEXPECT_FAIL", Continue);
     QVERIFY2(secondIntact, qPrintable(QStringLiteral("%1 windows; second: press %2 (want 50), %3 too long")
                                           .arg(out.size()).arg(second.pressIndex).arg(segmenter.diagnostics().strokesTooLong)));
 }
@@ -381,10 +375,6 @@ void TestSegmentation::autoModeStaysQuietAroundStrokesInNoise()
         clean += ok ? 1 : 0;
     }
     qInfo("auto mode, 4 mg noise, 64 counts/g: %d of %d sessions segmented cleanly", clean, kSeeds);
-    QEXPECT_FAIL("", "segmentation: in auto mode the detector re-arms right after a stroke against the plateau "
-                     "mean (m_restMeanG = m_plateauG), which may sit up to one threshold from the new rest; noise "
-                     "then re-triggers it and the early close cuts the rest after (measured: 141 of 200 sessions "
-                     "clean, edges up to 1.6 s off)", Continue);
     QCOMPARE(clean, kSeeds);
 }
 
@@ -462,9 +452,6 @@ void TestSegmentation::refineDefaultsStayOnTheMotionUnderNoise()
         }
     }
     qInfo("RefineSettings{} at 4 mg: %d of %d windows within 6 samples", good, trials);
-    QEXPECT_FAIL("", "segmentation: RefineSettings defaults (thresholdSigma 3 on the median, minThresholdG 3 mg) "
-                     "trigger on filtered 4 mg noise; measured 744 of 900 within 6 samples, edges up to 55 samples "
-                     "early and 60 late. thresholdSigma 5 gives 893 of 900; the improved preset's one-count floor 900 of 900", Continue);
     QVERIFY2(good >= (99 * trials) / 100, qPrintable(QStringLiteral("%1 of %2").arg(good).arg(trials)));
 }
 

@@ -52,6 +52,7 @@ void StrokeSegmenter::reset()
     m_buffer.clear();
     m_inStroke = false;
     m_waitingAfter = false;
+    m_pendingPress.reset();
     m_ready.reset();
     m_restCount = 0;
     m_stillRun = 0;
@@ -90,7 +91,8 @@ bool StrokeSegmenter::strokeHeld(const Sample& sample)
         // Learn only from what is clearly rest, or the slow start of a motion would
         // teach the detector to ignore it.
         if (deviation.norm() < 0.5 * threshold || m_restCount < learnN) {
-            const double alpha = 1.0 / std::max(1.0, static_cast<double>(learnN));
+            // A running mean while learning, then an exponential one that follows slow drift.
+            const double alpha = 1.0 / static_cast<double>(std::min(m_restCount + 1, std::max<std::size_t>(learnN, 1)));
             m_restMeanG += alpha * deviation;
             m_restVarG2 = (1.0 - alpha) * m_restVarG2 + alpha * deviation.cwiseAbs2();
             ++m_restCount;
@@ -107,22 +109,44 @@ bool StrokeSegmenter::strokeHeld(const Sample& sample)
     }
     if (m_stillRun < holdN)
         return true;
-    m_restMeanG = m_plateauG;   // the rest after the motion, at its new tilt
+    // Relearn the rest at its new tilt before looking for the next motion: the plateau
+    // level may sit up to a threshold away from it.
+    m_restMeanG = m_plateauG;
+    m_restCount = 1;
     return false;
 }
 
 bool StrokeSegmenter::update(const Sample& sample)
 {
     const bool pressed = strokeHeld(sample);
-    if (m_waitingAfter && pressed && !m_inStroke) {
-        // A new stroke before the rest after the last one was complete: close the last
-        // window now; its rest after is what was seen so far.
-        emitWindow(false);
-    }
     m_buffer.push_back(sample);
-    const std::size_t last = m_buffer.size() - 1;   // after emitWindow(), which shrinks the buffer
+    const std::size_t last = m_buffer.size() - 1;
+    const double minStroke = m_settings.minStrokeS * m_settings.sampleRateHz;
 
-    if (!m_inStroke && !m_waitingAfter) {
+    if (m_waitingAfter) {
+        // A press during the rest after the last stroke is either a bounce of the switch
+        // (shorter than minStrokeS: ignored) or the next stroke, which closes the last
+        // window at the press with whatever rest came before it.
+        if (pressed) {
+            if (!m_pendingPress)
+                m_pendingPress = last;
+            if (static_cast<double>(last + 1 - *m_pendingPress) >= minStroke) {
+                const std::size_t press = *m_pendingPress;
+                m_pendingPress.reset();
+                const std::size_t erased = emitWindow(false, press);
+                m_pressIndex = press - erased;
+                m_inStroke = true;
+            }
+        } else if (m_pendingPress) {
+            ++m_diagnostics.strokesTooShort;
+            m_pendingPress.reset();
+        }
+        if (m_waitingAfter && !m_pendingPress && m_buffer.size() - m_releaseIndex >= m_maxAfter)
+            emitWindow(false, m_buffer.size());
+        return m_ready.has_value();
+    }
+
+    if (!m_inStroke) {
         if (pressed) {
             m_inStroke = true;
             std::size_t back = 0;
@@ -133,29 +157,26 @@ bool StrokeSegmenter::update(const Sample& sample)
             while (m_buffer.size() > m_maxBefore)
                 m_buffer.pop_front();
         }
-    } else if (m_inStroke) {
-        const std::size_t length = last - m_pressIndex;
-        if (!pressed) {
-            std::size_t release = last;
-            if (m_settings.mode == SegmentationMode::Auto)
-                release = last + 1 - std::min(last - m_pressIndex, m_stillRun);
-            m_inStroke = false;
-            if (static_cast<double>(release - m_pressIndex) < m_settings.minStrokeS * m_settings.sampleRateHz) {
-                ++m_diagnostics.strokesTooShort;   // a bounce of the switch, not a stroke
-            } else {
-                m_releaseIndex = release;
-                m_waitingAfter = true;
-            }
-        } else if (static_cast<double>(length) > m_settings.maxStrokeS * m_settings.sampleRateHz) {
-            ++m_diagnostics.strokesTooLong;
-            m_inStroke = false;
-            m_buffer.clear();
-        }
+        return false;
     }
 
-    if (m_waitingAfter && m_buffer.size() - m_releaseIndex >= m_maxAfter)
-        emitWindow(false);
-    return m_ready.has_value();
+    if (!pressed) {
+        std::size_t release = last;
+        if (m_settings.mode == SegmentationMode::Auto)
+            release = last + 1 - std::min(last - m_pressIndex, m_stillRun);
+        m_inStroke = false;
+        if (static_cast<double>(release - m_pressIndex) < minStroke) {
+            ++m_diagnostics.strokesTooShort;   // a bounce of the switch, not a stroke
+        } else {
+            m_releaseIndex = release;
+            m_waitingAfter = true;
+        }
+    } else if (static_cast<double>(last - m_pressIndex) > m_settings.maxStrokeS * m_settings.sampleRateHz) {
+        ++m_diagnostics.strokesTooLong;
+        m_inStroke = false;
+        m_buffer.clear();
+    }
+    return false;
 }
 
 bool StrokeSegmenter::finish()
@@ -165,15 +186,16 @@ bool StrokeSegmenter::finish()
         m_inStroke = false;
         m_waitingAfter = true;
     }
+    m_pendingPress.reset();
     if (m_waitingAfter)
-        emitWindow(true);
+        emitWindow(true, m_buffer.size());
     return m_ready.has_value();
 }
 
-void StrokeSegmenter::emitWindow(bool endOfData)
+std::size_t StrokeSegmenter::emitWindow(bool endOfData, std::size_t windowEnd)
 {
     StrokeWindow w;
-    w.samples.assign(m_buffer.begin(), m_buffer.end());
+    w.samples.assign(m_buffer.begin(), m_buffer.begin() + static_cast<std::ptrdiff_t>(windowEnd));
     w.pressIndex = m_pressIndex;
     w.releaseIndex = std::min(m_releaseIndex, w.samples.size());
     w.sampleRateHz = m_settings.sampleRateHz;
@@ -187,11 +209,12 @@ void StrokeSegmenter::emitWindow(bool endOfData)
     m_ready = std::move(w);
     ++m_diagnostics.windowsEmitted;
     m_waitingAfter = false;
-    // What followed the release is the rest before whatever comes next.
-    const std::size_t keepFrom = std::min(m_releaseIndex, m_buffer.size());
+    // What followed the release is the rest before whatever comes next, at most
+    // m_maxBefore samples of it before windowEnd.
+    const std::size_t keepFrom = std::max(std::min(m_releaseIndex, m_buffer.size()),
+                                          windowEnd > m_maxBefore ? windowEnd - m_maxBefore : 0);
     m_buffer.erase(m_buffer.begin(), m_buffer.begin() + static_cast<std::ptrdiff_t>(keepFrom));
-    while (m_buffer.size() > m_maxBefore)
-        m_buffer.pop_front();
+    return keepFrom;
 }
 
 StrokeWindow StrokeSegmenter::takeWindow()

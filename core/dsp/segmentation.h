@@ -78,7 +78,9 @@ public:
 private:
     /// Whether this sample belongs to a stroke: the button, or motion in auto mode.
     [[nodiscard]] bool strokeHeld(const Sample& sample);
-    void emitWindow(bool endOfData);
+    /// Closes the window [0, windowEnd) of the buffer; returns how many samples it
+    /// dropped from the front of the buffer.
+    std::size_t emitWindow(bool endOfData, std::size_t windowEnd);
 
     Settings m_settings;
     Diagnostics m_diagnostics;
@@ -89,6 +91,7 @@ private:
     std::size_t m_maxAfter = 0;
     bool m_inStroke = false;
     bool m_waitingAfter = false;
+    std::optional<std::size_t> m_pendingPress;   ///< a press during the rest after, not yet minStrokeS long
     std::optional<StrokeWindow> m_ready;
     // Auto-mode state: running estimate of the still gravity vector and its noise.
     Vec3 m_restMeanG = Vec3::Zero();
@@ -104,7 +107,7 @@ struct RefineSettings {
     double searchBeforeS = 0.6;       ///< how far before the press the motion may start
     double searchAfterS = 0.3;        ///< how far after the release it may end
     double thresholdSigma = 3.0;      ///< departure from still gravity, in rest noise (median) of the detection signal
-    double minThresholdG = 0.003;     ///< floor of the threshold, g
+    double minThresholdG = 0.015625;  ///< floor of the threshold: one count of a 64 counts/g sensor (presets set it from countsPerG)
     double smoothingS = 0.1;          ///< width of the moving average of the detection signal
     double edgeFraction = 0.9;        ///< the edges are where the signal falls below this × threshold
     double paddingS = 0.05;           ///< margin kept on both sides of the found motion
