@@ -32,6 +32,25 @@ accelnav_add_test(NAME tst_calibration_fit SOURCES tst_calibration_fit.cpp LIBS 
 accelnav_add_test(NAME tst_zstar3_decoder SOURCES tst_zstar3_decoder.cpp LIBS accelnav_core LABELS acquisition)
 accelnav_add_test(NAME tst_zstar3_protocol SOURCES tst_zstar3_protocol.cpp LIBS accelnav_core LABELS acquisition)
 accelnav_add_test(NAME tst_line_decoder SOURCES tst_line_decoder.cpp LIBS accelnav_core LABELS acquisition)
+# A ZSTAR3 stick stand-in on a pseudo-terminal, shared by the acquisition tests and bench_latency.
+add_library(accelnav_fake_zstar3_stick STATIC fake_zstar3_stick.cpp fake_zstar3_stick.h)
+target_include_directories(accelnav_fake_zstar3_stick PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(accelnav_fake_zstar3_stick PUBLIC accelnav_core PRIVATE accelnav_warnings)
+accelnav_add_test(NAME tst_serial_source SOURCES tst_serial_source.cpp
+    LIBS accelnav_core accelnav_fake_zstar3_stick LABELS acquisition TIMEOUT 120)
+accelnav_add_test(NAME tst_acquisition_worker SOURCES tst_acquisition_worker.cpp
+    LIBS accelnav_core accelnav_fake_zstar3_stick LABELS acquisition TIMEOUT 120)
+accelnav_add_test(NAME tst_recorder SOURCES tst_recorder.cpp
+    LIBS accelnav_core accelnav_fake_zstar3_stick LABELS acquisition TIMEOUT 120)
+# The SIGKILL and SIGINT cases run the real accelnav-cli record in a child process.
+target_compile_definitions(tst_recorder PRIVATE ACCELNAV_CLI_PATH="$<TARGET_FILE:accelnav-cli>")
+add_dependencies(tst_recorder accelnav-cli)
+accelnav_add_test(NAME tst_file_replay_source SOURCES tst_file_replay_source.cpp
+    LIBS accelnav_core LABELS acquisition TIMEOUT 120)
+accelnav_add_test(NAME tst_simulated_source SOURCES tst_simulated_source.cpp
+    LIBS accelnav_core LABELS acquisition TIMEOUT 120)
+accelnav_add_test(NAME tst_cli_live SOURCES tst_cli_live.cpp
+    LIBS accelnav_core accelnav_fake_zstar3_stick LABELS acquisition cli TIMEOUT 120)
 
 # --- command line ---
 accelnav_add_test(NAME tst_cli SOURCES tst_cli.cpp LIBS accelnav_core LABELS cli)

@@ -1,3 +1,24 @@
-# Sources of accelnav_core's acquisition part.
+# Sources of accelnav_core's acquisition part. Headers with Q_OBJECT are listed so AUTOMOC
+# runs on them.
 target_sources(accelnav_core PRIVATE
+    live_types.h
+    live_types.cpp
+    sample_source.h
+    sample_source.cpp
+    paced_source.h
+    paced_source.cpp
+    serial_source.h
+    serial_source.cpp
+    file_replay_source.h
+    file_replay_source.cpp
+    simulated_source.h
+    simulated_source.cpp
+    raw_byte_recorder.h
+    raw_byte_recorder.cpp
+    session_recorder.h
+    session_recorder.cpp
+    acquisition_worker.h
+    acquisition_worker.cpp
+    acquisition_controller.h
+    acquisition_controller.cpp
 )

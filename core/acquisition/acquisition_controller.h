@@ -3,6 +3,7 @@
 // GUI-side owner of the acquisition thread (STYLE: the controller owns the QThread,
 // the worker is created without a parent and moved to it, commands go queued).
 
+#include "acquisition/acquisition_worker.h"
 #include "acquisition/live_types.h"
 #include "dsp/calibration.h"
 #include "dsp/pipeline_settings.h"
@@ -13,15 +14,17 @@ class QThread;
 
 namespace accelnav::acquisition {
 
-class AcquisitionWorker;
-
 /// Starts and stops acquisition on a worker thread and relays its results as
 /// signals on the thread that created the controller.
 class AcquisitionController final : public QObject {
     Q_OBJECT
 public:
+    /// Bounded wait for the worker thread at destruction, ms.
+    static constexpr int kThreadStopTimeoutMs = 5000;
+
     explicit AcquisitionController(QObject* parent = nullptr);
-    ~AcquisitionController() override;   ///< stops the worker: quit, bounded wait, delete
+    explicit AcquisitionController(const AcquisitionWorker::Settings& workerSettings, QObject* parent = nullptr);
+    ~AcquisitionController() override;   ///< stops the worker: stop, quit, bounded wait, delete
 
 public slots:
     void start(const accelnav::acquisition::SourceConfig& config);

@@ -3,6 +3,8 @@
 // What the acquisition worker hands to the GUI side: blocks of recent samples at
 // 20–50 Hz, link health, and finished strokes. Plain values, copied across threads.
 
+#include "dsp/calibration.h"
+#include "dsp/pipeline_settings.h"
 #include "dsp/stroke_estimator.h"
 #include "dsp/tilt.h"
 #include "dsp/types.h"
@@ -15,18 +17,34 @@
 
 namespace accelnav::acquisition {
 
-/// Where the samples come from.
+/// Where the samples come from, and how the link to them is watched.
 struct SourceConfig {
     enum class Kind { Simulated, Serial, Replay };
     enum class Protocol { Zstar3, Line };
 
     Kind kind = Kind::Simulated;
-    QString portName;              ///< device path, a symbolic link to a tty allowed
+
+    // Serial (SPEC §6)
+    QString portName;              ///< device path, a symbolic link to a tty allowed (never resolved)
     Protocol protocol = Protocol::Zstar3;
-    int baud = 0;                  ///< 0: the protocol's default (ZSTAR3 38400, line 115200)
+    int baud = 0;                  ///< 0: the protocol's default (ZSTAR3 38400, unverified; line 115200)
+    double sampleRateHz = 120.0;   ///< data rate the pointer is set to (ZSTAR3: spacing of the samples in a frame), Hz
+    quint16 sensorMask = 0x0001;   ///< ZSTAR3 boards to stream and record, bit i = board i
+    bool zstar3SixteenBit = true;  ///< ZSTAR3 session mode: 16-bit ('r') or 8-bit ('R') samples
+    int reconnectIntervalMs = 1000;///< retry period of the same path after a disconnect, ms
+
+    // Replay of a session file
     QString replayPath;
     bool replayRealTime = true;    ///< false: as fast as possible
+
+    // Simulated pointer (the default source)
     quint64 simulatorSeed = 1;
+    int simulatorStrokes = 0;      ///< 0: strokes forever; N: the source finishes after N strokes
+    bool simulatorRealTime = true; ///< false: as fast as possible (tests, demos)
+
+    // Worker
+    int pipelineSensor = 0;        ///< board whose samples run through the stroke pipeline and the plots (0–15)
+    double staleAfterS = 1.0;      ///< watchdog: this long without a sample while connected → Stale, s
 };
 
 /// State of the link to the pointer, as the status bar shows it.
@@ -35,36 +53,43 @@ struct LinkHealth {
 
     State state = State::Stopped;
     QString sourceName;            ///< port path, file name or "simulated pointer"
-    double measuredRateHz = 0.0;   ///< over the last second
-    quint64 samples = 0;
-    quint64 badFrames = 0;
-    quint64 droppedSamples = 0;
-    double lastSampleAgeS = 0.0;   ///< since the last sample arrived (steady clock)
-    int reconnects = 0;
+    double measuredRateHz = 0.0;   ///< samples of the pipeline's sensor per second, over the last second
+    quint64 samples = 0;           ///< samples received, all sensors
+    quint64 badFrames = 0;         ///< ZSTAR3 bad frames or malformed protocol lines
+    quint64 droppedSamples = 0;    ///< samples missing in the time line (receive counter or time stamps)
+    double lastSampleAgeS = 0.0;   ///< steady-clock time since the last sample arrived (since connecting before any)
+    int reconnects = 0;            ///< times the link came back after a disconnect
     QString message;               ///< last error or note, human readable
+    bool sourceFailed = false;     ///< the source ended on an error (a replay file that stopped parsing); message says why
 };
 
-/// Recent samples since the previous block, for the live plots.
+/// Recent samples of the pipeline's sensor since the previous block, for the live plots.
 struct LiveBlock {
     std::vector<double> tS;
     std::vector<dsp::Vec3> rawG;        ///< as received
-    std::vector<dsp::Vec3> filteredG;   ///< calibrated and low-passed (streaming, delayed by the FIR)
-    std::vector<dsp::Tilt> tilt;        ///< roll/pitch of the filtered samples
+    std::vector<dsp::Vec3> filteredG;   ///< calibrated and low-passed (streaming, delayed by the FIR's group delay)
+    std::vector<dsp::Tilt> tilt;        ///< roll/pitch of the filtered samples (seed eqs. 5.15–5.16)
     std::vector<bool> button;
+    double filterDelayS = 0.0;          ///< group delay of filteredG and tilt behind tS
     bool inStroke = false;
-    std::optional<dsp::StrokeResult> provisional;   ///< the stroke in progress, estimated so far
+    std::optional<dsp::StrokeResult> provisional;   ///< the stroke in progress, estimated so far (trajectory included)
     LinkHealth health;
 };
 
 /// State of the session recording.
 struct RecorderStatus {
     bool recording = false;
-    QString path;
+    QString path;                  ///< the session CSV
+    QString rawPath;               ///< the raw byte stream beside it, empty when not recorded
     quint64 samplesWritten = 0;
-    QString error;                 ///< last write error; acquisition goes on regardless
+    quint64 gapsMarked = 0;        ///< "# gap:" lines written (reconnects)
+    QString error;                 ///< first write error, naming the file; acquisition goes on regardless
 };
 
 [[nodiscard]] QString toString(LinkHealth::State state);
+
+/// Registers the types above for queued connections (idempotent; the controller calls it).
+void registerLiveTypes();
 
 } // namespace accelnav::acquisition
 
@@ -73,3 +98,5 @@ Q_DECLARE_METATYPE(accelnav::acquisition::LinkHealth)
 Q_DECLARE_METATYPE(accelnav::acquisition::LiveBlock)
 Q_DECLARE_METATYPE(accelnav::acquisition::RecorderStatus)
 Q_DECLARE_METATYPE(accelnav::dsp::StrokeResult)
+Q_DECLARE_METATYPE(accelnav::dsp::Calibration)
+Q_DECLARE_METATYPE(accelnav::dsp::PipelineSettings)

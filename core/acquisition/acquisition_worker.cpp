@@ -1,0 +1,402 @@
+#include "acquisition/acquisition_worker.h"
+
+#include "acquisition/file_replay_source.h"
+#include "acquisition/sample_source.h"
+#include "acquisition/serial_source.h"
+#include "acquisition/simulated_source.h"
+#include "dsp/tilt.h"
+#include "io/zstar3_protocol.h"
+
+#include <QDateTime>
+#include <QTimer>
+
+#include <algorithm>
+#include <cmath>
+
+namespace accelnav::acquisition {
+
+namespace {
+
+constexpr std::int64_t kNsPerMs = 1'000'000;
+
+[[nodiscard]] double secondsBetween(std::int64_t fromNs, std::int64_t toNs)
+{
+    return static_cast<double>(toNs - fromNs) * 1e-9;
+}
+
+} // namespace
+
+AcquisitionWorker::AcquisitionWorker()
+    : AcquisitionWorker(Settings{})
+{
+}
+
+AcquisitionWorker::AcquisitionWorker(const Settings& settings)
+    : QObject(nullptr)
+    , m_settings(settings)
+    , m_pipelineSettings(dsp::presetSettings(dsp::Preset::Improved))
+{
+    m_settings.minBlockIntervalMs = std::max(1, m_settings.minBlockIntervalMs);
+    m_settings.maxBlockIntervalMs = std::max(m_settings.minBlockIntervalMs, m_settings.maxBlockIntervalMs);
+    m_settings.flushIntervalMs = std::max(1, m_settings.flushIntervalMs);
+    m_settings.healthIntervalMs = std::max(1, m_settings.healthIntervalMs);
+    m_settings.maxBlockSamples = std::max<std::size_t>(16, m_settings.maxBlockSamples);
+    // Children move with the worker to its thread; they are only started there.
+    m_tickTimer = new QTimer(this);
+    m_tickTimer->setTimerType(Qt::PreciseTimer);
+    connect(m_tickTimer, &QTimer::timeout, this, &AcquisitionWorker::onTick);
+    m_blockTimer = new QTimer(this);
+    m_blockTimer->setSingleShot(true);
+    m_blockTimer->setTimerType(Qt::PreciseTimer);
+    connect(m_blockTimer, &QTimer::timeout, this, &AcquisitionWorker::emitBlock);
+}
+
+AcquisitionWorker::~AcquisitionWorker()
+{
+    if (m_source) {
+        m_source->stop();
+        disconnect(m_source, nullptr, this, nullptr);
+    }
+    m_recorder.close();
+}
+
+SampleSource* AcquisitionWorker::createSource(const SourceConfig& config, QObject* parent)
+{
+    switch (config.kind) {
+    case SourceConfig::Kind::Serial:
+        if (!config.portName.isEmpty())
+            return new SerialSource(SerialSource::settingsFrom(config), parent);
+        break;   // no port configured: the simulated pointer (SPEC §6)
+    case SourceConfig::Kind::Replay: {
+        FileReplaySource::Settings s;
+        s.path = config.replayPath;
+        s.pacing.realTime = config.replayRealTime;
+        return new FileReplaySource(s, parent);
+    }
+    case SourceConfig::Kind::Simulated:
+        break;
+    }
+    return new SimulatedSource(SimulatedSource::settingsFrom(config), parent);
+}
+
+void AcquisitionWorker::start(const SourceConfig& config)
+{
+    if (m_source)
+        stopSource(LinkHealth::State::Stopped, false);
+    m_config = config;
+    m_config.pipelineSensor = std::clamp(config.pipelineSensor, 0, 15);
+    m_source = createSource(m_config, this);
+    connect(m_source, &SampleSource::samplesCaptured, this, &AcquisitionWorker::onSamples);
+    connect(m_source, &SampleSource::rawBytesReceived, this, &AcquisitionWorker::onRawBytes);
+    connect(m_source, &SampleSource::gapDetected, this, &AcquisitionWorker::onGap);
+    connect(m_source, &SampleSource::stateChanged, this, &AcquisitionWorker::onSourceState);
+
+    const std::int64_t nowNs = steadyNowNs();
+    m_health = LinkHealth{};
+    m_health.sourceName = m_source->name();
+    m_health.state = LinkHealth::State::Connecting;
+    m_sourceState = LinkHealth::State::Connecting;
+    m_block = LiveBlock{};
+    m_lastSampleNs = nowNs;
+    m_lastBlockNs = nowNs;
+    m_lastFlushNs = nowNs;
+    m_rateWindowStartNs = nowNs;
+    m_rateWindowSamples = 0;
+    m_finishing = false;
+    m_tickTimer->start(std::max(1, m_settings.maxBlockIntervalMs / 2));
+    emit linkHealthChanged(m_health);
+
+    // The source opens its device or file here; nothing arrives before the event loop runs
+    // again, so the pipeline and the recording below see the first sample.
+    m_source->start();
+    rebuildPipeline();
+    if (m_recordingRequested && !m_source->failed())
+        openRecording();
+}
+
+void AcquisitionWorker::stop()
+{
+    stopSource(LinkHealth::State::Stopped, true);
+}
+
+void AcquisitionWorker::stopSource(LinkHealth::State finalState, bool emitStopped)
+{
+    m_finishing = false;
+    if (!m_source) {
+        if (emitStopped)
+            emit stopped();
+        return;
+    }
+    SampleSource* source = m_source;
+    source->stop();   // a ZSTAR3 burst-off may still deliver frames to onSamples
+    const std::int64_t nowNs = steadyNowNs();
+    refreshHealth(nowNs);
+    m_health.sourceFailed = source->failed();
+    disconnect(source, nullptr, this, nullptr);
+    m_source = nullptr;
+    delete source;
+
+    if (m_pipeline) {
+        if (std::optional<dsp::StrokeResult> last = m_pipeline->finish())
+            emitStroke(std::move(*last));
+    }
+    emitBlock();
+    closeRecording();
+    m_tickTimer->stop();
+    m_blockTimer->stop();
+    m_health.state = finalState;
+    m_sourceState = finalState;
+    m_health.measuredRateHz = 0.0;
+    emit linkHealthChanged(m_health);
+    if (emitStopped)
+        emit stopped();
+}
+
+void AcquisitionWorker::rebuildPipeline()
+{
+    dsp::PipelineSettings s = m_pipelineSettings;
+    const double rateHz = m_source ? m_source->nominalRateHz() : s.sampleRateHz;
+    if (rateHz > 0.0 && rateHz != s.sampleRateHz) {
+        s.sampleRateHz = rateHz;
+        s.lowPass.sampleRateHz = rateHz;
+    }
+    if (m_source) {
+        const io::SessionMetadata metadata = m_source->sessionMetadata();
+        if (metadata.rangeG && *metadata.rangeG > 0.0)
+            s.rangeG = *metadata.rangeG;
+    }
+    m_pipeline.emplace(s, m_calibration);
+    m_displayFilter = dsp::FirFilter(s.lowPass);
+    m_block.filterDelayS = m_displayFilter.diagnostics().groupDelayS;
+}
+
+void AcquisitionWorker::setCalibration(const dsp::Calibration& calibration)
+{
+    m_calibration = calibration;
+    if (m_source)
+        rebuildPipeline();
+}
+
+void AcquisitionWorker::setPipelineSettings(const dsp::PipelineSettings& settings)
+{
+    m_pipelineSettings = settings;
+    if (m_source)
+        rebuildPipeline();
+}
+
+void AcquisitionWorker::startRecording(const QString& path, bool recordRawBytes)
+{
+    m_recordingRequested = true;
+    m_recordingPath = path;
+    m_recordRawBytes = recordRawBytes;
+    if (m_source && !m_source->failed())
+        openRecording();
+}
+
+void AcquisitionWorker::stopRecording()
+{
+    m_recordingRequested = false;
+    closeRecording();
+}
+
+void AcquisitionWorker::openRecording()
+{
+    m_recordingRequested = false;
+    if (m_recorder.isOpen())
+        m_recorder.close();
+    SessionRecorder::Settings s;
+    s.sensorColumn = m_source->hasSeveralSensors();
+    s.recordRawBytes = m_recordRawBytes && m_source->hasRawBytes();
+    // A ZSTAR3 frame reaches back (samples − 1) periods before its receive time, so boards'
+    // samples can interleave by that much; one period more of margin.
+    if (s.sensorColumn)
+        s.reorderWindowS = static_cast<double>(io::kZstar3MaxSamplesPerFrame + 1) / m_source->nominalRateHz();
+    io::SessionMetadata metadata = m_source->sessionMetadata();
+    metadata.set("recorded_utc", QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString());
+    static_cast<void>(m_recorder.open(m_recordingPath, metadata, s));
+    m_lastFlushNs = steadyNowNs();
+    emitRecorderStatus();
+}
+
+void AcquisitionWorker::closeRecording()
+{
+    if (!m_recorder.isOpen())
+        return;
+    m_recorder.close();
+    emitRecorderStatus();
+}
+
+void AcquisitionWorker::emitRecorderStatus()
+{
+    emit recorderStatusChanged(m_recorder.status());
+}
+
+void AcquisitionWorker::onSamples(const std::vector<dsp::Sample>& samples, qint64 captureNs)
+{
+    if (!m_pipeline || samples.empty())
+        return;
+    const bool recording = m_recorder.isWriting();
+    const auto sensor = static_cast<std::uint8_t>(m_config.pipelineSensor);
+    for (const dsp::Sample& sample : samples) {
+        if (recording)
+            m_recorder.write(sample);
+        if (sample.sensor != sensor)
+            continue;
+        ++m_rateWindowSamples;
+        std::optional<dsp::StrokeResult> finished = m_pipeline->push(sample);
+        const dsp::Vec3 filteredG = m_displayFilter.update(m_pipeline->lastCalibrated().accelG);
+        m_block.tS.push_back(sample.tS);
+        m_block.rawG.push_back(sample.accelG);
+        m_block.filteredG.push_back(filteredG);
+        m_block.tilt.push_back(dsp::tiltFromGravity(filteredG));
+        m_block.button.push_back(sample.button);
+        if (finished)
+            emitStroke(std::move(*finished));
+    }
+    // A bounded window: a fast replay must not grow one block without limit.
+    if (m_block.tS.size() > m_settings.maxBlockSamples) {
+        const auto excess = static_cast<std::ptrdiff_t>(m_block.tS.size() - m_settings.maxBlockSamples);
+        m_block.tS.erase(m_block.tS.begin(), m_block.tS.begin() + excess);
+        m_block.rawG.erase(m_block.rawG.begin(), m_block.rawG.begin() + excess);
+        m_block.filteredG.erase(m_block.filteredG.begin(), m_block.filteredG.begin() + excess);
+        m_block.tilt.erase(m_block.tilt.begin(), m_block.tilt.begin() + excess);
+        m_block.button.erase(m_block.button.begin(), m_block.button.begin() + excess);
+    }
+    m_lastSampleNs = captureNs;
+    if (m_health.state == LinkHealth::State::Stale && m_sourceState == LinkHealth::State::Connected) {
+        m_health.message = QStringLiteral("%1: data again").arg(m_health.sourceName);
+        setState(LinkHealth::State::Connected);
+    }
+    if (recording && !m_recorder.isWriting())
+        emitRecorderStatus();   // the write failed: say so at once
+    scheduleBlock(steadyNowNs());
+}
+
+void AcquisitionWorker::emitStroke(dsp::StrokeResult result)
+{
+    emit strokeFinished(result);
+    // A finished stroke is the moment a user would least like to lose.
+    if (m_recorder.isWriting()) {
+        m_recorder.flush();
+        m_lastFlushNs = steadyNowNs();
+        if (!m_recorder.isWriting())
+            emitRecorderStatus();
+    }
+}
+
+void AcquisitionWorker::onRawBytes(const QByteArray& bytes)
+{
+    m_recorder.writeRaw(bytes);
+}
+
+void AcquisitionWorker::onGap(double fromS, double toS)
+{
+    m_recorder.markGap(fromS, toS);
+}
+
+void AcquisitionWorker::onSourceState(LinkHealth::State state, const QString& message)
+{
+    m_sourceState = state;
+    m_health.message = message;
+    if (state == LinkHealth::State::Finished) {
+        // Not from inside the source's own call: stop it once control is back in the loop.
+        m_finishing = true;
+        QTimer::singleShot(0, this, [this] {
+            if (m_finishing)
+                stopSource(LinkHealth::State::Finished, true);
+        });
+        return;
+    }
+    if (state == LinkHealth::State::Connected)
+        m_lastSampleNs = steadyNowNs();   // the watchdog counts from the connection
+    m_health.state = state;
+    refreshHealth(steadyNowNs());
+    emit linkHealthChanged(m_health);
+}
+
+void AcquisitionWorker::setState(LinkHealth::State state)
+{
+    if (m_health.state == state)
+        return;
+    m_health.state = state;
+    refreshHealth(steadyNowNs());
+    emit linkHealthChanged(m_health);
+}
+
+void AcquisitionWorker::refreshHealth(std::int64_t nowNs)
+{
+    if (m_source) {
+        const SampleSource::Counters& c = m_source->counters();
+        m_health.samples = c.samples;
+        m_health.badFrames = c.badFrames;
+        m_health.droppedSamples = c.droppedSamples;
+        m_health.reconnects = c.reconnects;
+    }
+    m_health.lastSampleAgeS = std::max(0.0, secondsBetween(m_lastSampleNs, nowNs));
+}
+
+void AcquisitionWorker::scheduleBlock(std::int64_t nowNs)
+{
+    const std::int64_t sinceMs = (nowNs - m_lastBlockNs) / kNsPerMs;
+    if (sinceMs >= m_settings.minBlockIntervalMs) {
+        emitBlock();
+        return;
+    }
+    if (!m_blockTimer->isActive())
+        m_blockTimer->start(static_cast<int>(m_settings.minBlockIntervalMs - sinceMs));
+}
+
+void AcquisitionWorker::emitBlock()
+{
+    const std::int64_t nowNs = steadyNowNs();
+    m_blockTimer->stop();
+    refreshHealth(nowNs);
+    m_block.health = m_health;
+    m_block.inStroke = m_pipeline && m_pipeline->inStroke();
+    m_block.provisional = m_block.inStroke ? m_pipeline->provisional() : std::nullopt;
+    emit blockReady(m_block);
+    m_block.tS.clear();
+    m_block.rawG.clear();
+    m_block.filteredG.clear();
+    m_block.tilt.clear();
+    m_block.button.clear();
+    m_block.provisional.reset();
+    m_lastBlockNs = nowNs;
+}
+
+void AcquisitionWorker::onTick()
+{
+    if (!m_source)
+        return;
+    const std::int64_t nowNs = steadyNowNs();
+    refreshHealth(nowNs);
+
+    // The stale-data watchdog: connected, but nothing for staleAfterS.
+    if (m_sourceState == LinkHealth::State::Connected && m_health.state == LinkHealth::State::Connected
+        && m_health.lastSampleAgeS > m_config.staleAfterS) {
+        m_health.message = QStringLiteral("%1: no data for %2 s").arg(m_health.sourceName).arg(m_health.lastSampleAgeS, 0, 'f', 1);
+        setState(LinkHealth::State::Stale);
+    }
+
+    if ((nowNs - m_lastBlockNs) / kNsPerMs >= m_settings.maxBlockIntervalMs)
+        emitBlock();
+
+    if (m_recorder.isWriting() && (nowNs - m_lastFlushNs) / kNsPerMs >= m_settings.flushIntervalMs) {
+        m_recorder.flush();
+        m_lastFlushNs = nowNs;
+        if (!m_recorder.isWriting())
+            emitRecorderStatus();
+    }
+
+    const std::int64_t windowNs = nowNs - m_rateWindowStartNs;
+    if (windowNs / kNsPerMs >= m_settings.healthIntervalMs) {
+        m_health.measuredRateHz = static_cast<double>(m_rateWindowSamples) / (static_cast<double>(windowNs) * 1e-9);
+        m_rateWindowSamples = 0;
+        m_rateWindowStartNs = nowNs;
+        emit linkHealthChanged(m_health);
+        if (m_recorder.isOpen())
+            emitRecorderStatus();
+    }
+}
+
+} // namespace accelnav::acquisition

@@ -1,0 +1,122 @@
+#pragma once
+
+// The acquisition worker: lives on its own thread (AcquisitionController owns it), creates
+// the source there, and runs every sample through the recorder, a display filter and the
+// streaming stroke pipeline. The GUI side gets blocks at 20–50 Hz, never a signal per sample:
+// a block goes out as soon as samples arrive unless one went out less than
+// minBlockIntervalMs ago, and an empty one at least every maxBlockIntervalMs to carry the
+// link health. A finished stroke goes out at once, and the recording is flushed with it.
+//
+// Link health: the source reports Connecting/Connected/Disconnected/Finished; the worker adds
+// Stale when a connected source has sent nothing for staleAfterS (the watchdog), the measured
+// rate over the last second, the counters and the age of the last sample.
+
+#include "acquisition/live_types.h"
+#include "acquisition/session_recorder.h"
+#include "dsp/calibration.h"
+#include "dsp/fir_filter.h"
+#include "dsp/pipeline_settings.h"
+#include "dsp/stroke_pipeline.h"
+
+#include <QObject>
+#include <QString>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+class QTimer;
+
+namespace accelnav::acquisition {
+
+class SampleSource;
+
+/// Runs one source through the pipeline and the recorder on the thread it lives on.
+class AcquisitionWorker final : public QObject {
+    Q_OBJECT
+public:
+    struct Settings {
+        int minBlockIntervalMs = 20;    ///< blocks at most 50 Hz
+        int maxBlockIntervalMs = 50;    ///< and at least 20 Hz while running (empty ones carry the health)
+        int flushIntervalMs = 200;      ///< the recording reaches the OS at least this often (SPEC: 250 ms)
+        int healthIntervalMs = 1000;    ///< measured-rate window and linkHealthChanged/recorderStatusChanged period
+        std::size_t maxBlockSamples = 8192;  ///< a block keeps at most the newest this many samples (fast replay)
+    };
+
+    /// Created without a parent, then moved to its thread.
+    AcquisitionWorker();
+    explicit AcquisitionWorker(const Settings& settings);
+    ~AcquisitionWorker() override;
+
+    /// The source built for a configuration (the QSerialPort of a serial one is created by its start()).
+    [[nodiscard]] static SampleSource* createSource(const SourceConfig& config, QObject* parent);
+
+    [[nodiscard]] bool isRunning() const { return m_source != nullptr; }
+    [[nodiscard]] const Settings& settings() const { return m_settings; }
+
+public slots:
+    /// Stops any running source, builds the new one and starts it (and a pending recording).
+    void start(const accelnav::acquisition::SourceConfig& config);
+    /// Stops the source, closes the last stroke and the recording, then emits stopped().
+    void stop();
+    /// Records every sample from now on (a pending request if nothing runs yet: it opens at start()).
+    void startRecording(const QString& path, bool recordRawBytes = false);
+    void stopRecording();
+    /// Applies from the next sample; a stroke in progress is dropped.
+    void setCalibration(const accelnav::dsp::Calibration& calibration);
+    /// Applies from the next sample (the rate follows the source); a stroke in progress is dropped.
+    void setPipelineSettings(const accelnav::dsp::PipelineSettings& settings);
+
+signals:
+    void blockReady(const accelnav::acquisition::LiveBlock& block);
+    void strokeFinished(const accelnav::dsp::StrokeResult& result);
+    void linkHealthChanged(const accelnav::acquisition::LinkHealth& health);
+    void recorderStatusChanged(const accelnav::acquisition::RecorderStatus& status);
+    /// The source stopped (asked, or the end of a replay/simulation); everything is closed.
+    void stopped();
+
+private:
+    void onSamples(const std::vector<dsp::Sample>& samples, qint64 captureNs);
+    void onRawBytes(const QByteArray& bytes);
+    void onGap(double fromS, double toS);
+    void onSourceState(LinkHealth::State state, const QString& message);
+    void onTick();
+    void stopSource(LinkHealth::State finalState, bool emitStopped);
+    void rebuildPipeline();
+    void openRecording();
+    void closeRecording();
+    void emitBlock();
+    void scheduleBlock(std::int64_t nowNs);
+    void emitStroke(dsp::StrokeResult result);
+    void setState(LinkHealth::State state);
+    void refreshHealth(std::int64_t nowNs);
+    void emitRecorderStatus();
+
+    Settings m_settings;
+    SourceConfig m_config;
+    SampleSource* m_source = nullptr;
+    QTimer* m_tickTimer = nullptr;
+    QTimer* m_blockTimer = nullptr;
+
+    dsp::Calibration m_calibration;
+    dsp::PipelineSettings m_pipelineSettings;
+    std::optional<dsp::StrokePipeline> m_pipeline;
+    dsp::FirFilter m_displayFilter;
+
+    LiveBlock m_block;
+    LinkHealth m_health;
+    LinkHealth::State m_sourceState = LinkHealth::State::Stopped;
+    std::int64_t m_lastBlockNs = 0;
+    std::int64_t m_lastSampleNs = 0;   ///< capture time of the newest sample, or of the connection before any
+    std::int64_t m_lastFlushNs = 0;
+    std::int64_t m_rateWindowStartNs = 0;
+    quint64 m_rateWindowSamples = 0;
+    bool m_finishing = false;
+
+    SessionRecorder m_recorder;
+    bool m_recordingRequested = false;
+    QString m_recordingPath;
+    bool m_recordRawBytes = false;
+};
+
+} // namespace accelnav::acquisition

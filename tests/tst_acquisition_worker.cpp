@@ -1,0 +1,340 @@
+// The acquisition worker on its thread, through AcquisitionController: strokes from the
+// stand-in ZSTAR3 stick against the simulator's ground truth, blocks, the stale watchdog,
+// unplug/replug with the recording going on, unwritable recording targets, and stopping
+// in the middle of a stroke.
+
+#include "acquisition/acquisition_controller.h"
+#include "acquisition/acquisition_worker.h"
+#include "acquisition/serial_source.h"
+#include "acquisition/simulated_source.h"
+#include "acquisition_test_support.h"
+#include "fake_zstar3_stick.h"
+#include "io/session_reader.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <memory>
+
+using namespace accelnav;
+using accelnav::acquisition::AcquisitionController;
+using accelnav::acquisition::AcquisitionWorker;
+using accelnav::acquisition::LinkHealth;
+using accelnav::acquisition::SourceConfig;
+using accelnav::testing::ControllerLog;
+using accelnav::testing::FakeZstar3Stick;
+
+namespace {
+
+[[nodiscard]] SourceConfig serialConfig(const std::string& path)
+{
+    SourceConfig config;
+    config.kind = SourceConfig::Kind::Serial;
+    config.portName = QString::fromStdString(path);
+    config.reconnectIntervalMs = 200;
+    return config;
+}
+
+[[nodiscard]] SourceConfig simulatedConfig(int strokes, bool realTime, std::uint64_t seed = 5)
+{
+    SourceConfig config;
+    config.kind = SourceConfig::Kind::Simulated;
+    config.simulatorStrokes = strokes;
+    config.simulatorRealTime = realTime;
+    config.simulatorSeed = seed;
+    return config;
+}
+
+/// The simulator SimulatedSource runs for a config, for its device and ground truth.
+[[nodiscard]] dsp::PointerSimulator simulatorFor(const SourceConfig& config)
+{
+    return dsp::PointerSimulator(acquisition::SimulatedSource::settingsFrom(config).simulator);
+}
+
+} // namespace
+
+class TestAcquisitionWorker final : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { acquisition::registerLiveTypes(); }
+
+    void strokesFromTheStickMatchGroundTruthAndTheDirectPipeline()
+    {
+        QTemporaryDir dir;
+        FakeZstar3Stick::Settings stick;
+        stick.simulator = testing::shortSimulation(3);
+        stick.speedFactor = 8.0;
+        FakeZstar3Stick fake(testing::linkPathIn(dir, "zstar3"), stick);
+        QVERIFY(fake.plug());
+        const dsp::Calibration calibration = fake.device().trueCalibration();
+
+        AcquisitionController controller;
+        ControllerLog log;
+        log.attach(controller, this);
+        controller.setCalibration(calibration);
+        controller.start(serialConfig(fake.linkPath()));
+        QTRY_VERIFY_WITH_TIMEOUT(fake.streamEnded(), 20000);
+        const std::vector<dsp::Sample> sent = fake.sentSamples();
+        QTRY_COMPARE_WITH_TIMEOUT(log.lastBlockHealth.samples, quint64{sent.size()}, 10000);
+        controller.stop();
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 5000);
+
+        // The last stroke's rest is cut by the end of the stream: stop() closes it.
+        const std::vector<dsp::GroundTruthStroke> truth = fake.groundTruth();
+        QCOMPARE(truth.size(), std::size_t{3});
+        QCOMPARE(log.strokes.size(), truth.size());
+        for (std::size_t i = 0; i < truth.size(); ++i) {
+            // The improved preset on the seed's simulated experiment with the device's true
+            // calibration: within 0.5 cm of the 3 cm strokes (SPEC §8 counts < 1 cm as good).
+            const double errorCm = log.strokes[i].distanceCm() - truth[i].lengthCm;
+            QVERIFY2(std::abs(errorCm) < 0.5, qPrintable(QStringLiteral("stroke %1: %2 cm").arg(i).arg(errorCm)));
+            QVERIFY(log.strokes[i].startS < truth[i].motionEndS && log.strokes[i].endS > truth[i].motionStartS);
+        }
+        // The same samples through StrokePipeline directly: the worker adds nothing and loses
+        // nothing (the decoded times differ from the simulator's by the 4 µs counter step).
+        const std::vector<dsp::StrokeResult> direct =
+            testing::strokesOf(sent, dsp::presetSettings(dsp::Preset::Improved), calibration);
+        QCOMPARE(direct.size(), log.strokes.size());
+        for (std::size_t i = 0; i < direct.size(); ++i)
+            QVERIFY2(std::abs(direct[i].distanceCm() - log.strokes[i].distanceCm()) < 1e-3,
+                     qPrintable(QStringLiteral("%1 vs %2").arg(direct[i].distanceCm()).arg(log.strokes[i].distanceCm())));
+        ACCELNAV_COMPARE_STATE(log.state(), LinkHealth::State::Stopped);
+        QCOMPARE(log.health.back().badFrames, quint64{0});
+        QCOMPARE(log.health.back().droppedSamples, quint64{0});
+        QCOMPARE(fake.burstStops(), 1);
+    }
+
+    void blocksCarryEverySampleAndTheProvisionalStroke()
+    {
+        AcquisitionWorker::Settings settings;
+        settings.maxBlockSamples = 1'000'000;
+        AcquisitionController controller(settings);
+        ControllerLog log;
+        log.attach(controller, this);
+        // In real time, so that blocks go out while the stroke is in progress.
+        const SourceConfig config = simulatedConfig(1, true);
+        controller.setCalibration(simulatorFor(config).device().trueCalibration());
+        controller.start(config);
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 20000);
+
+        // Count the simulator's samples for the same settings.
+        dsp::PointerSimulator simulator = simulatorFor(config);
+        std::size_t expected = 0;
+        dsp::Sample s;
+        while (simulator.next(s))
+            ++expected;
+        QCOMPARE(log.blockSamples, expected);
+        QCOMPARE(log.strokes.size(), std::size_t{1});
+        QVERIFY(log.blocksInStroke > 0);
+        QVERIFY(log.blocksWithTrajectory > 0);
+        ACCELNAV_COMPARE_STATE(log.state(), LinkHealth::State::Finished);
+        QVERIFY(!log.health.back().sourceFailed);
+    }
+
+    void blocksNeverComeFasterThanFiftyHertz()
+    {
+        AcquisitionController controller;
+        ControllerLog log;
+        log.attach(controller, this);
+        QElapsedTimer clock;
+        clock.start();
+        controller.start(simulatedConfig(0, true));
+        QTRY_VERIFY_WITH_TIMEOUT(log.blockSamples >= 60, 10000);
+        QTest::qWait(300);
+        controller.stop();
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 5000);
+        // Blocks are at least minBlockIntervalMs (20 ms) apart by construction, at 120 Hz
+        // samples arriving every 10 ms tick: never a signal per sample.
+        const auto bound = static_cast<std::size_t>(clock.elapsed() / 20 + 2);
+        QVERIFY2(log.blocks <= bound, qPrintable(QStringLiteral("%1 blocks in %2 ms").arg(log.blocks).arg(clock.elapsed())));
+        QVERIFY(log.blocks < log.blockSamples);
+    }
+
+    void aStalledStickTurnsStaleAndStopsWithoutHanging()
+    {
+        QTemporaryDir dir;
+        FakeZstar3Stick::Settings stick;
+        stick.simulator = testing::shortSimulation(0);
+        stick.speedFactor = 2.0;
+        FakeZstar3Stick fake(testing::linkPathIn(dir, "zstar3"), stick);
+        QVERIFY(fake.plug());
+
+        AcquisitionController controller;
+        ControllerLog log;
+        log.attach(controller, this);
+        SourceConfig config = serialConfig(fake.linkPath());
+        config.staleAfterS = 0.3;
+        controller.start(config);
+        QTRY_VERIFY_WITH_TIMEOUT(log.lastBlockHealth.samples >= 40, 10000);
+        ACCELNAV_COMPARE_STATE(log.state(), LinkHealth::State::Connected);
+
+        fake.setStalled(true);
+        QTRY_VERIFY_WITH_TIMEOUT(log.state() == LinkHealth::State::Stale, 5000);
+        QVERIFY(log.health.back().lastSampleAgeS > 0.3);
+        QVERIFY(log.health.back().message.contains(QStringLiteral("no data")));
+        // Empty blocks keep coming with the growing age of the last sample.
+        const std::size_t emptyBefore = log.emptyBlocks;
+        QTRY_VERIFY_WITH_TIMEOUT(log.emptyBlocks >= emptyBefore + 3, 5000);
+
+        fake.setStalled(false);
+        QTRY_VERIFY_WITH_TIMEOUT(log.state() == LinkHealth::State::Connected, 5000);
+
+        // A stick that stops answering altogether: stop() waits only for its bounded timeout.
+        fake.setStalled(true);
+        controller.stop();
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 5000);
+        ACCELNAV_COMPARE_STATE(log.state(), LinkHealth::State::Stopped);
+    }
+
+    void unplugAndReplugRecordIntoTheSameSessionWithAGapMarker()
+    {
+        QTemporaryDir dir;
+        FakeZstar3Stick::Settings stick;
+        stick.simulator = testing::shortSimulation(0);
+        stick.speedFactor = 2.0;
+        FakeZstar3Stick fake(testing::linkPathIn(dir, "zstar3"), stick);
+        QVERIFY(fake.plug());
+        const QString session = dir.filePath(QStringLiteral("session.csv"));
+
+        AcquisitionController controller;
+        ControllerLog log;
+        log.attach(controller, this);
+        controller.startRecording(session);
+        controller.start(serialConfig(fake.linkPath()));
+        QTRY_VERIFY_WITH_TIMEOUT(log.lastBlockHealth.samples >= 60, 10000);
+
+        fake.unplug();
+        QTRY_VERIFY_WITH_TIMEOUT(log.state() == LinkHealth::State::Disconnected, 5000);
+        const quint64 before = log.health.back().samples;
+        QTest::qWait(300);   // the link stays down over a few retries
+        QVERIFY(fake.plug());
+        const long disconnectedAt = log.indexOf(LinkHealth::State::Disconnected);
+        QTRY_VERIFY_WITH_TIMEOUT(log.indexOf(LinkHealth::State::Connected, static_cast<std::size_t>(disconnectedAt)) > 0, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(log.lastBlockHealth.samples >= before + 60, 10000);
+        controller.stop();
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 5000);
+
+        QCOMPARE(log.health.back().reconnects, 1);
+        QVERIFY(!log.recorder.empty());
+        QCOMPARE(log.recorder.back().gapsMarked, quint64{1});
+        QVERIFY(log.recorder.back().error.isEmpty());
+
+        io::SessionReader reader;
+        QVERIFY(reader.open(session.toStdString()));
+        std::vector<dsp::Sample> samples;
+        dsp::Sample s;
+        while (reader.next(s))
+            samples.push_back(s);
+        QVERIFY2(!reader.error(), reader.error() ? reader.error()->toString().c_str() : "");
+        QCOMPARE(reader.diagnostics().gapMarkers, std::int64_t{1});
+        QCOMPARE(quint64{samples.size()}, log.health.back().samples);
+        QCOMPARE(quint64{samples.size()}, log.recorder.back().samplesWritten);
+        QCOMPARE(samples.size(), fake.sentSampleCount());
+        // One time line through the gap: later than the wall time the link was down.
+        double largestStepS = 0.0;
+        for (std::size_t i = 1; i < samples.size(); ++i) {
+            QVERIFY(samples[i].tS > samples[i - 1].tS);
+            largestStepS = std::max(largestStepS, samples[i].tS - samples[i - 1].tS);
+        }
+        QVERIFY2(largestStepS >= 0.3, qPrintable(QString::number(largestStepS)));
+        QCOMPARE(reader.metadata().device, std::string("ZSTAR3 MMA7456L"));
+        QCOMPARE(reader.sampleRateHz(), 120.0);
+    }
+
+    void anUnwritableRecordingTargetIsReportedAndAcquisitionGoesOn_data()
+    {
+        QTest::addColumn<QString>("target");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("disk full (/dev/full)") << QStringLiteral("/dev/full") << QStringLiteral("No space left");
+        QTest::newRow("missing directory") << QStringLiteral("@/missing/dir/session.csv") << QStringLiteral("No such file");
+        QTest::newRow("a directory") << QStringLiteral("@") << QStringLiteral("Is a directory");
+        if (::geteuid() != 0)   // root writes anywhere
+            QTest::newRow("read-only directory") << QStringLiteral("@/readonly/session.csv") << QStringLiteral("Permission denied");
+    }
+
+    void anUnwritableRecordingTargetIsReportedAndAcquisitionGoesOn()
+    {
+        QFETCH(QString, target);
+        QFETCH(QString, reason);
+        QTemporaryDir dir;
+        QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("readonly")));
+        QVERIFY(::chmod(qPrintable(dir.filePath(QStringLiteral("readonly"))), 0500) == 0);
+        target.replace(QLatin1Char('@'), dir.path());
+
+        AcquisitionController controller;
+        ControllerLog log;
+        log.attach(controller, this);
+        const SourceConfig config = simulatedConfig(0, false);
+        controller.startRecording(target);
+        controller.start(config);
+        QTRY_VERIFY_WITH_TIMEOUT(!log.recorder.empty() && !log.recorder.back().error.isEmpty(), 10000);
+        const QString error = log.recorder.back().error;
+        QVERIFY2(error.contains(target), qPrintable(error));
+        QVERIFY2(error.contains(reason), qPrintable(error));
+        // Acquisition goes on: samples keep coming and strokes are still found.
+        const std::size_t samplesAtError = log.blockSamples;
+        QTRY_VERIFY_WITH_TIMEOUT(log.blockSamples > samplesAtError + 1000 && log.strokes.size() >= 2, 20000);
+        controller.stop();
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 5000);
+        QVERIFY(!log.recorder.back().recording);
+        QVERIFY(!log.recorder.back().error.isEmpty());
+        ::chmod(qPrintable(dir.filePath(QStringLiteral("readonly"))), 0700);
+    }
+
+    void stoppingDuringAStrokeClosesItAndTheRecording()
+    {
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("cut.csv"));
+        AcquisitionController controller;
+        ControllerLog log;
+        log.attach(controller, this);
+        const SourceConfig config = simulatedConfig(0, true, 9);
+        controller.setCalibration(simulatorFor(config).device().trueCalibration());
+        controller.startRecording(session);
+        controller.start(config);
+        QTRY_VERIFY_WITH_TIMEOUT(log.blocksInStroke > 0, 10000);
+        controller.stop();
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 5000);
+
+        // The stroke in progress is closed as a truncated stroke, as `process` would at the end of the file.
+        QCOMPARE(log.strokes.size(), std::size_t{1});
+        const std::vector<std::string>& warnings = log.strokes.front().warnings;
+        QVERIFY(std::find(warnings.begin(), warnings.end(), std::string(dsp::warning::kTruncated)) != warnings.end());
+        QVERIFY(!log.recorder.back().recording);
+        const io::SessionData data = io::readSession(session.toStdString());
+        QVERIFY(!data.error);
+        QCOMPARE(quint64{data.samples.size()}, log.recorder.back().samplesWritten);
+        QCOMPARE(data.samples.size(), log.blockSamples);
+        // The recorded file gives the same truncated stroke.
+        const std::vector<dsp::StrokeResult> replayed =
+            testing::strokesOf(data.samples, dsp::presetSettings(dsp::Preset::Improved), simulatorFor(config).device().trueCalibration());
+        QCOMPARE(replayed.size(), std::size_t{1});
+        QVERIFY(std::abs(replayed.front().distanceCm() - log.strokes.front().distanceCm()) < 1e-3);
+    }
+
+    void destroyingARunningControllerStopsItsThread()
+    {
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("destroyed.csv"));
+        auto controller = std::make_unique<AcquisitionController>();
+        ControllerLog log;
+        log.attach(*controller, this);
+        controller->startRecording(session);
+        controller->start(simulatedConfig(0, true));
+        QTRY_VERIFY_WITH_TIMEOUT(log.blockSamples > 20, 10000);
+        controller.reset();   // stop, quit, bounded wait, delete: the file is closed
+        const io::SessionData data = io::readSession(session.toStdString());
+        QVERIFY(!data.error);
+        QVERIFY(data.samples.size() >= log.blockSamples);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestAcquisitionWorker)
+#include "tst_acquisition_worker.moc"

@@ -1,0 +1,241 @@
+// accelnav-cli live and record, run in-process: one JSON line per stroke and a summary line,
+// the same distances as `process` on the recorded file, exit codes, and Ctrl-C.
+
+#include "acquisition_test_support.h"
+#include "cli/cli.h"
+#include "dsp/simulator.h"
+#include "fake_zstar3_stick.h"
+#include "io/calibration_file.h"
+#include "io/result_file.h"
+#include "io/session_reader.h"
+#include "io/session_writer.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QStringList>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QElapsedTimer>
+#include <QTimer>
+
+#include <signal.h>
+
+#include <sstream>
+
+using namespace accelnav;
+using accelnav::testing::FakeZstar3Stick;
+
+namespace {
+
+struct CliRun {
+    int exitCode = -1;
+    std::string out;
+    std::string err;
+    [[nodiscard]] QList<QByteArray> lines() const { return QByteArray::fromStdString(out).trimmed().split('\n'); }
+    [[nodiscard]] QJsonObject summary() const { return QJsonDocument::fromJson(lines().back()).object(); }
+};
+
+[[nodiscard]] CliRun runCli(const std::vector<std::string>& args)
+{
+    std::ostringstream out;
+    std::ostringstream err;
+    CliRun run;
+    run.exitCode = cli::run(args, out, err);
+    run.out = out.str();
+    run.err = err.str();
+    return run;
+}
+
+/// A simulated session and its device's true calibration, as files.
+void writeSimulation(const QTemporaryDir& dir, int strokes, std::string& session, std::string& calibrationPath)
+{
+    session = dir.filePath(QStringLiteral("session.csv")).toStdString();
+    calibrationPath = dir.filePath(QStringLiteral("calibration.json")).toStdString();
+    dsp::PointerSimulator simulator(testing::shortSimulation(strokes, 31));
+    io::SessionWriter writer;
+    io::SessionMetadata metadata;
+    metadata.sampleRateHz = 120.0;
+    metadata.rangeG = 2.0;
+    QVERIFY(!writer.open(session, metadata));
+    dsp::Sample s;
+    while (simulator.next(s))
+        QVERIFY(!writer.write(s));
+    QVERIFY(!writer.close());
+    dsp::Calibration calibration = simulator.device().trueCalibration();
+    QVERIFY(!io::writeCalibration(calibrationPath, calibration));
+}
+
+/// The stroke objects of `process --json`.
+[[nodiscard]] QJsonArray processedStrokes(const std::string& session, const std::string& calibration)
+{
+    const std::string result = session + ".result.json";
+    const CliRun run = runCli({"process", session, "--calibration", calibration, "--json", "-o", result});
+    QFile file(QString::fromStdString(result));
+    if (run.exitCode != 0 || !file.open(QIODevice::ReadOnly))
+        return {};
+    return QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("strokes")).toArray();
+}
+
+} // namespace
+
+class TestCliLive final : public QObject {
+    Q_OBJECT
+
+private slots:
+    void liveReplayPrintsOneJsonLinePerStrokeLikeProcess()
+    {
+        QTemporaryDir dir;
+        std::string session;
+        std::string calibration;
+        writeSimulation(dir, 3, session, calibration);
+        const QJsonArray processed = processedStrokes(session, calibration);
+        QCOMPARE(processed.size(), 3);
+
+        const CliRun run = runCli({"live", "--replay", session, "--fast", "--calibration", calibration});
+        QVERIFY2(run.exitCode == 0, run.err.c_str());
+        const QList<QByteArray> lines = run.lines();
+        QCOMPARE(lines.size(), 4);   // three strokes and the summary
+        for (int i = 0; i < 3; ++i) {
+            const QJsonObject stroke = QJsonDocument::fromJson(lines[i]).object();
+            QCOMPARE(stroke, processed[i].toObject());   // the stroke object of SPEC §5, as `process` prints it
+        }
+        const QJsonObject summary = run.summary();
+        QCOMPARE(summary.value(QStringLiteral("format")).toString(), QStringLiteral("accelnav-live-summary"));
+        QCOMPARE(summary.value(QStringLiteral("strokes")).toInt(), 3);
+        QCOMPARE(summary.value(QStringLiteral("samples")).toInteger(), qint64(io::readSession(session).samples.size()));
+        QCOMPARE(summary.value(QStringLiteral("bad_frames")).toInt(), 0);
+        QCOMPARE(summary.value(QStringLiteral("reconnects")).toInt(), 0);
+        const double streamS = summary.value(QStringLiteral("stream_duration_s")).toDouble();
+        const std::vector<dsp::Sample> samples = io::readSession(session).samples;
+        QVERIFY(std::abs(streamS - (samples.back().tS - samples.front().tS)) < 1e-6);
+    }
+
+    void livePortReportsTheDistancesOfProcessOnTheRecordedFile()
+    {
+        QTemporaryDir dir;
+        FakeZstar3Stick::Settings stick;
+        stick.simulator = testing::shortSimulation(2, 41);
+        stick.speedFactor = 4.0;
+        FakeZstar3Stick fake(testing::linkPathIn(dir, "zstar3"), stick);
+        QVERIFY(fake.plug());
+        const std::string calibration = dir.filePath(QStringLiteral("cal.json")).toStdString();
+        QVERIFY(!io::writeCalibration(calibration, fake.device().trueCalibration()));
+        const std::string recorded = dir.filePath(QStringLiteral("live.csv")).toStdString();
+
+        // Two strokes of ~2.6 s at 4× take ~1.3 s; the live run lasts longer than that.
+        const CliRun run = runCli({"live", "--port", fake.linkPath(), "--duration", "3", "--calibration", calibration,
+                                   "-o", recorded});
+        QVERIFY2(run.exitCode == 0, run.err.c_str());
+        QVERIFY(fake.streamEnded());
+        const QList<QByteArray> lines = run.lines();
+        QCOMPARE(lines.size(), 3);
+        const QJsonArray processed = processedStrokes(recorded, calibration);
+        QCOMPARE(processed.size(), 2);
+        for (int i = 0; i < 2; ++i) {
+            const QJsonObject live = QJsonDocument::fromJson(lines[i]).object();
+            QCOMPARE(live.value(QStringLiteral("distance_cm")).toDouble(),
+                     processed[i].toObject().value(QStringLiteral("distance_cm")).toDouble());
+            QCOMPARE(live.value(QStringLiteral("displacement_cm")), processed[i].toObject().value(QStringLiteral("displacement_cm")));
+            // The file holds the times to 1 µs (SPEC §5: 6 decimals), the live run had them exactly.
+            for (const char* key : {"start_s", "end_s", "duration_s"})
+                QVERIFY(std::abs(live.value(QLatin1String(key)).toDouble() - processed[i].toObject().value(QLatin1String(key)).toDouble()) <= 2e-6);
+        }
+        QCOMPARE(run.summary().value(QStringLiteral("samples")).toInteger(), qint64(fake.sentSampleCount()));
+        QCOMPARE(qint64(io::readSession(recorded).samples.size()), qint64(fake.sentSampleCount()));
+    }
+
+    void aPortThatNeverOpensExitsWithOne_data()
+    {
+        QTest::addColumn<QString>("command");
+        QTest::newRow("live") << QStringLiteral("live");
+        QTest::newRow("record") << QStringLiteral("record");
+    }
+
+    void aPortThatNeverOpensExitsWithOne()
+    {
+        QFETCH(QString, command);
+        QTemporaryDir dir;
+        const std::string out = dir.filePath(QStringLiteral("never.csv")).toStdString();
+        std::vector<std::string> args = {command.toStdString(), "--port", "/nonexistent/ttyACCELNAV"};
+        if (command == QStringLiteral("record"))
+            args.insert(args.end(), {"-o", out});
+        const CliRun run = runCli(args);
+        QCOMPARE(run.exitCode, cli::kExitFailed);
+        QVERIFY2(run.err.find("/nonexistent/ttyACCELNAV") != std::string::npos, run.err.c_str());
+        QVERIFY(run.err.find("never opened") != std::string::npos);
+    }
+
+    void unreadableInputIsAUsageError_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("named");
+        QTest::newRow("missing replay file") << QStringList{QStringLiteral("live"), QStringLiteral("--replay"), QStringLiteral("/nonexistent/s.csv")}
+                                             << QStringLiteral("/nonexistent/s.csv");
+        QTest::newRow("bad replay file") << QStringList{QStringLiteral("live"), QStringLiteral("--replay"),
+                                                        QStringLiteral(ACCELNAV_TEST_FIXTURES "/sessions/missing_header.csv")}
+                                         << QStringLiteral("missing_header.csv");
+        QTest::newRow("missing calibration") << QStringList{QStringLiteral("live"), QStringLiteral("--simulate"),
+                                                            QStringLiteral("--calibration"), QStringLiteral("/nonexistent/c.json")}
+                                             << QStringLiteral("/nonexistent/c.json");
+    }
+
+    void unreadableInputIsAUsageError()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, named);
+        std::vector<std::string> argv;
+        for (const QString& a : args)
+            argv.push_back(a.toStdString());
+        const CliRun run = runCli(argv);
+        QCOMPARE(run.exitCode, cli::kExitUsage);
+        QVERIFY2(run.err.find(named.toStdString()) != std::string::npos, run.err.c_str());
+    }
+
+    void aReplayThatStopsParsingExitsWithTwoAfterItsStrokes()
+    {
+        const std::string path = ACCELNAV_TEST_FIXTURES "/sessions/decreasing_time.csv";
+        const CliRun run = runCli({"live", "--replay", path, "--fast"});
+        QCOMPARE(run.exitCode, cli::kExitUsage);
+        QVERIFY2(run.err.find("decreasing_time.csv:") != std::string::npos, run.err.c_str());
+        QCOMPARE(run.summary().value(QStringLiteral("format")).toString(), QStringLiteral("accelnav-live-summary"));
+    }
+
+    void sigintEndsALiveRunCleanly()
+    {
+        QTemporaryDir dir;
+        const std::string recorded = dir.filePath(QStringLiteral("sim.csv")).toStdString();
+        struct sigaction before {};
+        QCOMPARE(::sigaction(SIGINT, nullptr, &before), 0);
+        // The handler only writes to a pipe; the event loop turns it into a stop.
+        QTimer::singleShot(600, [] { ::raise(SIGINT); });
+        const CliRun run = runCli({"live", "--simulate", "-o", recorded});
+        QVERIFY2(run.exitCode == 0, run.err.c_str());
+        QVERIFY(run.err.find("interrupted") != std::string::npos);
+        const qint64 samples = run.summary().value(QStringLiteral("samples")).toInteger();
+        QVERIFY(samples > 0);
+        const io::SessionData data = io::readSession(recorded);
+        QVERIFY(!data.error);
+        QCOMPARE(qint64(data.samples.size()), samples);
+        // The handler is gone afterwards: the one from before is back.
+        struct sigaction after {};
+        QCOMPARE(::sigaction(SIGINT, nullptr, &after), 0);
+        QVERIFY(after.sa_handler == before.sa_handler);
+    }
+
+    void liveSimulateRunsForTheGivenDuration()
+    {
+        QElapsedTimer clock;
+        clock.start();
+        const CliRun run = runCli({"live", "--simulate", "--duration", "0.5"});
+        QVERIFY2(run.exitCode == 0, run.err.c_str());
+        QVERIFY(clock.elapsed() >= 500);
+        const QJsonObject summary = run.summary();
+        QCOMPARE(summary.value(QStringLiteral("source")).toString(), QStringLiteral("simulated pointer"));
+        QVERIFY(summary.value(QStringLiteral("samples")).toInteger() > 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliLive)
+#include "tst_cli_live.moc"

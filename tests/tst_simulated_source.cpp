@@ -1,0 +1,140 @@
+// The simulated pointer as a live source: the simulator's samples with its own time and
+// button, paced in real time or as fast as possible, strokes of the simulated length through
+// the worker, and the default source when no port is configured.
+
+#include "acquisition/acquisition_controller.h"
+#include "acquisition/acquisition_worker.h"
+#include "acquisition/serial_source.h"
+#include "acquisition/simulated_source.h"
+#include "acquisition_test_support.h"
+
+#include <QElapsedTimer>
+#include <QTest>
+
+#include <memory>
+
+using namespace accelnav;
+using accelnav::acquisition::AcquisitionController;
+using accelnav::acquisition::LinkHealth;
+using accelnav::acquisition::SimulatedSource;
+using accelnav::acquisition::SourceConfig;
+using accelnav::testing::ControllerLog;
+
+namespace {
+
+[[nodiscard]] SourceConfig simulated(int strokes, bool realTime, std::uint64_t seed)
+{
+    SourceConfig config;
+    config.kind = SourceConfig::Kind::Simulated;
+    config.simulatorStrokes = strokes;
+    config.simulatorRealTime = realTime;
+    config.simulatorSeed = seed;
+    return config;
+}
+
+} // namespace
+
+class TestSimulatedSource final : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { acquisition::registerLiveTypes(); }
+
+    void samplesAreTheSimulatorsWithItsTimeAndButton()
+    {
+        const SourceConfig config = simulated(2, false, 3);
+        SimulatedSource source(SimulatedSource::settingsFrom(config));
+        std::vector<dsp::Sample> got;
+        bool finished = false;
+        connect(&source, &acquisition::SampleSource::samplesCaptured, this,
+                [&](const std::vector<dsp::Sample>& s, qint64) { got.insert(got.end(), s.begin(), s.end()); });
+        connect(&source, &acquisition::SampleSource::stateChanged, this,
+                [&](LinkHealth::State state, const QString&) { finished = finished || state == LinkHealth::State::Finished; });
+        source.start();
+        QTRY_VERIFY_WITH_TIMEOUT(finished, 10000);
+
+        dsp::PointerSimulator reference(SimulatedSource::settingsFrom(config).simulator);
+        std::vector<dsp::Sample> expected;
+        dsp::Sample s;
+        while (reference.next(s))
+            expected.push_back(s);
+        QCOMPARE(got.size(), expected.size());
+        std::size_t pressed = 0;
+        for (std::size_t i = 0; i < got.size(); ++i) {
+            QCOMPARE(got[i].tS, static_cast<double>(i) / 120.0);   // simulated time, not the wall clock
+            QCOMPARE(got[i].accelG, expected[i].accelG);
+            QCOMPARE(got[i].button, expected[i].button);
+            pressed += got[i].button ? 1 : 0;
+        }
+        // The button is held for each of the two strokes: about their 0.57 s each (seed Table 4.2).
+        QVERIFY2(pressed > 60 && pressed < 360, qPrintable(QString::number(pressed)));
+        QCOMPARE(source.sessionMetadata().sampleRateHz.value_or(0.0), 120.0);
+        QCOMPARE(source.counters().samples, quint64{got.size()});
+    }
+
+    void realTimePacingNeverRunsAheadOfTheClock()
+    {
+        SimulatedSource source(SimulatedSource::settingsFrom(simulated(0, true, 3)));
+        std::size_t count = 0;
+        double lastS = 0.0;
+        QElapsedTimer clock;
+        connect(&source, &acquisition::SampleSource::samplesCaptured, this, [&](const std::vector<dsp::Sample>& s, qint64) {
+            count += s.size();
+            lastS = s.back().tS;
+            // Sample k is out no earlier than k/120 s after the start.
+            QVERIFY(lastS <= static_cast<double>(clock.nsecsElapsed()) * 1e-9 + 1e-3);
+        });
+        clock.start();
+        source.start();
+        QTRY_VERIFY_WITH_TIMEOUT(count >= 36, 10000);   // 0.3 s
+        source.stop();
+        const double elapsedS = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+        QVERIFY2(static_cast<double>(count) <= elapsedS * 120.0 + 2.0,
+                 qPrintable(QStringLiteral("%1 samples in %2 s").arg(count).arg(elapsedS)));
+    }
+
+    void strokesThroughTheWorkerHaveTheSimulatedLength()
+    {
+        const SourceConfig config = simulated(4, false, 17);
+        dsp::PointerSimulator reference(SimulatedSource::settingsFrom(config).simulator);
+        AcquisitionController controller;
+        ControllerLog log;
+        log.attach(controller, this);
+        controller.setCalibration(reference.device().trueCalibration());
+        controller.start(config);
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 20000);
+
+        dsp::Sample s;
+        while (reference.next(s)) {
+        }
+        const std::vector<dsp::GroundTruthStroke>& truth = reference.strokes();
+        QCOMPARE(log.strokes.size(), truth.size());
+        for (std::size_t i = 0; i < truth.size(); ++i) {
+            const double errorCm = log.strokes[i].distanceCm() - truth[i].lengthCm;
+            // The improved preset with the true calibration: within 0.5 cm of 3 cm (SPEC §8).
+            QVERIFY2(std::abs(errorCm) < 0.5, qPrintable(QStringLiteral("stroke %1: %2 cm").arg(i).arg(errorCm)));
+            // Along nav y as simulated (direction 90°): the y component dominates.
+            QVERIFY(std::abs(log.strokes[i].displacementM.y()) > 3.0 * std::abs(log.strokes[i].displacementM.x()));
+        }
+        ACCELNAV_COMPARE_STATE(log.state(), LinkHealth::State::Finished);
+        QCOMPARE(log.health.front().sourceName, QStringLiteral("simulated pointer"));
+    }
+
+    void theSimulatedPointerIsTheDefaultWithoutAPort()
+    {
+        SourceConfig config;
+        config.kind = SourceConfig::Kind::Serial;   // but no port configured
+        std::unique_ptr<acquisition::SampleSource> source(acquisition::AcquisitionWorker::createSource(config, nullptr));
+        QVERIFY(qobject_cast<SimulatedSource*>(source.get()) != nullptr);
+        QVERIFY(qobject_cast<acquisition::SerialSource*>(source.get()) == nullptr);
+        QCOMPARE(SourceConfig{}.kind, SourceConfig::Kind::Simulated);
+
+        config.portName = QStringLiteral("/dev/ttyUSB0");
+        std::unique_ptr<acquisition::SampleSource> serial(acquisition::AcquisitionWorker::createSource(config, nullptr));
+        QVERIFY(qobject_cast<acquisition::SerialSource*>(serial.get()) != nullptr);
+        QCOMPARE(serial->name(), QStringLiteral("/dev/ttyUSB0"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSimulatedSource)
+#include "tst_simulated_source.moc"
