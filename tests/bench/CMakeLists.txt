@@ -2,3 +2,6 @@
 add_executable(bench_accuracy bench_accuracy.cpp)
 target_link_libraries(bench_accuracy PRIVATE accelnav_dsp accelnav_warnings)
 target_compile_definitions(bench_accuracy PRIVATE ACCELNAV_DATA_DIR="${ACCELNAV_DATA_DIR}")
+# Live acquisition latency and CPU on the pseudo-terminal ZSTAR3 stand-in of the tests.
+add_executable(bench_latency bench_latency.cpp)
+target_link_libraries(bench_latency PRIVATE accelnav_core accelnav_fake_zstar3_stick accelnav_warnings)
