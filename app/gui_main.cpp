@@ -1,0 +1,146 @@
+// accelnav: the console. Opens on the simulated pointer unless a port, a replay or a
+// saved source says otherwise; --screenshot saves a PNG of the window and quits.
+
+#include "acquisition/live_types.h"
+#include "ui/app_icon.h"
+#include "ui/app_settings.h"
+#include "ui/main_window.h"
+#include "ui/translations.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QSettings>
+#include <QTimer>
+
+#include <cstdio>
+
+namespace {
+
+using accelnav::acquisition::SourceConfig;
+
+/// Reads the options; false with a message when they make no sense.
+bool sourceFromOptions(const QCommandLineParser& parser, SourceConfig& config, QString& error)
+{
+    if (parser.isSet(QStringLiteral("replay")) && parser.isSet(QStringLiteral("port"))) {
+        error = QStringLiteral("--replay and --port exclude each other");
+        return false;
+    }
+    if (parser.isSet(QStringLiteral("replay"))) {
+        config.kind = SourceConfig::Kind::Replay;
+        config.replayPath = parser.value(QStringLiteral("replay"));
+        if (!QFileInfo::exists(config.replayPath)) {
+            error = config.replayPath + QStringLiteral(": no such file");
+            return false;
+        }
+    } else if (parser.isSet(QStringLiteral("port"))) {
+        config.kind = SourceConfig::Kind::Serial;
+        config.portName = parser.value(QStringLiteral("port"));
+    } else if (parser.isSet(QStringLiteral("simulate"))) {
+        config.kind = SourceConfig::Kind::Simulated;
+    }
+    if (parser.isSet(QStringLiteral("protocol"))) {
+        const QString protocol = parser.value(QStringLiteral("protocol"));
+        if (protocol == QLatin1String("zstar3"))
+            config.protocol = SourceConfig::Protocol::Zstar3;
+        else if (protocol == QLatin1String("line"))
+            config.protocol = SourceConfig::Protocol::Line;
+        else {
+            error = QStringLiteral("--protocol: zstar3 or line, not ") + protocol;
+            return false;
+        }
+    }
+    if (parser.isSet(QStringLiteral("baud"))) {
+        bool ok = false;
+        config.baud = parser.value(QStringLiteral("baud")).toInt(&ok);
+        if (!ok || config.baud <= 0) {
+            error = QStringLiteral("--baud: a positive number");
+            return false;
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    QApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("accelnav"));
+    QCoreApplication::setApplicationName(QStringLiteral("accelnav"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(ACCELNAV_VERSION));
+    QApplication::setWindowIcon(accelnav::ui::appIcon());
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("accelnav navigation console for an accelerometer-only surgical pointer"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addOptions({
+        {QStringLiteral("replay"), QStringLiteral("Replay a session file as the source."), QStringLiteral("FILE")},
+        {QStringLiteral("port"), QStringLiteral("Read the pointer from a serial port."), QStringLiteral("DEV")},
+        {QStringLiteral("protocol"), QStringLiteral("Serial protocol: zstar3 or line."), QStringLiteral("NAME")},
+        {QStringLiteral("baud"), QStringLiteral("Serial baud rate."), QStringLiteral("N")},
+        {QStringLiteral("simulate"), QStringLiteral("Use the simulated pointer (the default).")},
+        {QStringLiteral("calibration"), QStringLiteral("Make a calibration file the active one."), QStringLiteral("CAL.json")},
+        {QStringLiteral("review"), QStringLiteral("Open a session in the review window."), QStringLiteral("FILE")},
+        {QStringLiteral("language"), QStringLiteral("Language: en or es (default: the system's)."), QStringLiteral("CODE")},
+        {QStringLiteral("screenshot"), QStringLiteral("Save a PNG of the main window (with --quit-after)."), QStringLiteral("PATH")},
+        {QStringLiteral("quit-after"), QStringLiteral("Quit after this many seconds."), QStringLiteral("SECONDS")},
+    });
+    parser.process(app);
+
+    QSettings store;
+    accelnav::ui::AppSettings settings(store);
+    const QString language = parser.isSet(QStringLiteral("language")) ? parser.value(QStringLiteral("language"))
+                                                                       : settings.language();
+    accelnav::ui::installTranslations(app, language);
+
+    SourceConfig source = settings.sourceConfig();
+    QString error;
+    if (!sourceFromOptions(parser, source, error)) {
+        std::fprintf(stderr, "accelnav: %s\n", qPrintable(error));
+        return 2;
+    }
+    double quitAfterS = 0.0;
+    if (parser.isSet(QStringLiteral("quit-after"))) {
+        bool ok = false;
+        quitAfterS = parser.value(QStringLiteral("quit-after")).toDouble(&ok);
+        if (!ok || quitAfterS <= 0.0) {
+            std::fprintf(stderr, "accelnav: --quit-after: a positive number of seconds\n");
+            return 2;
+        }
+    }
+    const QString screenshot = parser.value(QStringLiteral("screenshot"));
+    if (!screenshot.isEmpty() && quitAfterS <= 0.0)
+        quitAfterS = 8.0;
+
+    accelnav::ui::MainWindow window(settings);
+    if (parser.isSet(QStringLiteral("calibration"))) {
+        if (!window.loadCalibration(parser.value(QStringLiteral("calibration")), error)) {
+            std::fprintf(stderr, "accelnav: %s\n", qPrintable(error));
+            return 2;
+        }
+    }
+    window.show();
+    window.connectSource(source);
+    if (parser.isSet(QStringLiteral("review")))
+        window.openSessionReview(parser.value(QStringLiteral("review")));
+
+    int exitCode = 0;
+    if (quitAfterS > 0.0) {
+        QTimer::singleShot(static_cast<int>(quitAfterS * 1000.0), &window, [&] {
+            if (!screenshot.isEmpty()) {
+                if (window.saveScreenshot(screenshot)) {
+                    std::printf("accelnav: screenshot written to %s\n", qPrintable(screenshot));
+                } else {
+                    std::fprintf(stderr, "accelnav: %s: the screenshot could not be written\n", qPrintable(screenshot));
+                    exitCode = 1;
+                }
+            }
+            window.close();
+            QCoreApplication::exit(exitCode);
+        });
+    }
+    const int code = QApplication::exec();
+    return exitCode != 0 ? exitCode : code;
+}

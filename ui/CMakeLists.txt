@@ -1,0 +1,47 @@
+# accelnav_ui: the console's widgets over accelnav_core (Qt Widgets and QCustomPlot).
+# QCustomPlotQt6's target (found at the top level) names Qt6::PrintSupport in its
+# interface, so that target must exist in every directory that links it.
+find_package(Qt6 6.4 REQUIRED COMPONENTS PrintSupport)
+set_target_properties(Qt6::PrintSupport PROPERTIES IMPORTED_GLOBAL TRUE)
+
+add_library(accelnav_ui STATIC
+    app_icon.cpp
+    app_settings.cpp
+    calibration_check_page.cpp
+    calibration_intro_page.cpp
+    calibration_poses_page.cpp
+    calibration_result_page.cpp
+    calibration_status.cpp
+    calibration_wizard.cpp
+    controller_sample_feed.cpp
+    live_plots.cpp
+    main_window.cpp
+    plot_refresher.cpp
+    plot_style.cpp
+    pose_capture.cpp
+    pose_picture.cpp
+    raw_sample_feed.cpp
+    review_figures.cpp
+    review_job.cpp
+    session_review.cpp
+    source_panel.cpp
+    stroke_readout.cpp
+    stroke_table_model.cpp
+    stroke_warnings.cpp
+    trajectory_view.cpp
+    translations.cpp
+)
+target_include_directories(accelnav_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(accelnav_ui
+    PUBLIC accelnav_core Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
+    PRIVATE accelnav_warnings)
+target_compile_definitions(accelnav_ui PRIVATE QT_NO_CAST_FROM_ASCII)
+# QCustomPlot's header and QtWidgets dominate the compile time of every file here.
+target_precompile_headers(accelnav_ui PRIVATE <qcustomplot.h> <QtWidgets>)
+
+# Spanish translation: lupdate scans this target's sources; the .qm files are embedded
+# under :/i18n and picked by locale (translations.cpp).
+qt_add_translations(accelnav_ui
+    TS_FILES ${ACCELNAV_TS_FILES}
+    RESOURCE_PREFIX /i18n
+    LUPDATE_OPTIONS -no-obsolete -locations none)

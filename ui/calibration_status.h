@@ -1,0 +1,55 @@
+#pragma once
+
+// The active calibration, always in view: model, date, device and range, with a
+// warning when there is none or it was made for another device or range than the
+// connected one.
+
+#include "dsp/calibration.h"
+
+#include <QString>
+#include <QWidget>
+
+class QLabel;
+class QPushButton;
+
+namespace accelnav::ui {
+
+/// What the console knows of the connected pointer, to check the calibration against.
+struct ConnectedDevice {
+    QString name;          ///< empty: unknown (a line-protocol pointer says nothing)
+    double rangeG = 0.0;   ///< 0: unknown
+};
+
+/// Whether a calibration fits a device: an empty text when it does (or cannot be told),
+/// else the translated reason.
+[[nodiscard]] QString calibrationMismatch(const dsp::Calibration& calibration, const ConnectedDevice& device);
+
+/// The calibration bar of the main window.
+class CalibrationStatus final : public QWidget {
+    Q_OBJECT
+public:
+    explicit CalibrationStatus(QWidget* parent = nullptr);
+
+    /// The active calibration and the file it came from (Identity: none active).
+    void setCalibration(const dsp::Calibration& calibration, const QString& path);
+    void setConnectedDevice(const ConnectedDevice& device);
+
+    [[nodiscard]] QString summaryText() const;
+    /// The warning shown (no calibration, device or range mismatch); empty when none.
+    [[nodiscard]] QString warningText() const;
+
+signals:
+    void loadRequested();
+    void wizardRequested();
+
+private:
+    void refresh();
+
+    dsp::Calibration m_calibration;
+    QString m_path;
+    ConnectedDevice m_device;
+    QLabel* m_summary;
+    QLabel* m_warning;
+};
+
+} // namespace accelnav::ui

@@ -1,0 +1,141 @@
+#pragma once
+
+// The console's main window for live use: the source picker and connect button, the
+// record toggle with its file, the active calibration, the live acceleration and tilt
+// plots, the trajectory view, the stroke table, the large readout of the last stroke,
+// and a status bar with the link health and a visible stale-data warning.
+
+#include "acquisition/live_types.h"
+#include "dsp/calibration.h"
+#include "ui/calibration_status.h"
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <QPointer>
+#include <QString>
+
+class QAction;
+class QLabel;
+class QTableView;
+class QTimer;
+
+namespace accelnav::acquisition {
+class AcquisitionController;
+}
+
+namespace accelnav::ui {
+
+class AppSettings;
+class CalibrationWizard;
+class ControllerSampleFeed;
+class LivePlots;
+class PlotRefresher;
+class SessionReviewWindow;
+class SourcePanel;
+class StrokeReadout;
+class StrokeTableModel;
+class TrajectoryView;
+
+/// The live console.
+class MainWindow final : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(AppSettings& settings, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Starts acquisition from a source (and remembers it in the settings).
+    void connectSource(const acquisition::SourceConfig& config);
+    void disconnectSource();
+    [[nodiscard]] bool isConnected() const { return m_connected; }
+
+    /// Reads a calibration file and makes it active; false with a "file: reason" message.
+    [[nodiscard]] bool loadCalibration(const QString& path, QString& error);
+    /// Makes a calibration active (Identity: none) for the live pipeline and the review.
+    void setActiveCalibration(const dsp::Calibration& calibration, const QString& path);
+    [[nodiscard]] const dsp::Calibration& activeCalibration() const { return m_calibration; }
+
+    /// Opens the calibration wizard on the live samples (modeless).
+    CalibrationWizard* openCalibrationWizard();
+    /// Opens (or raises) the session review, optionally on a file.
+    SessionReviewWindow* openSessionReview(const QString& path = {});
+
+    /// Replots everything now and writes a PNG of the window.
+    [[nodiscard]] bool saveScreenshot(const QString& path);
+
+    [[nodiscard]] StrokeTableModel* strokeModel() const { return m_strokes; }
+    [[nodiscard]] QTableView* strokeView() const { return m_table; }
+    [[nodiscard]] TrajectoryView* trajectoryView() const { return m_trajectory; }
+    [[nodiscard]] StrokeReadout* readout() const { return m_readout; }
+    [[nodiscard]] LivePlots* livePlots() const { return m_plots; }
+    [[nodiscard]] CalibrationStatus* calibrationStatus() const { return m_calibrationStatus; }
+    [[nodiscard]] SourcePanel* sourcePanel() const { return m_sourcePanel; }
+    [[nodiscard]] PlotRefresher* refresher() const { return m_refresher; }
+    [[nodiscard]] const acquisition::LinkHealth& linkHealth() const { return m_health; }
+    [[nodiscard]] const ConnectedDevice& connectedDevice() const { return m_device; }
+    /// The stale-data warning as shown, empty while data flows.
+    [[nodiscard]] QString staleWarningText() const;
+    [[nodiscard]] QString recordingText() const;
+    /// Strokes finished since the window opened (the table may hold fewer).
+    [[nodiscard]] int strokesFinished() const { return m_strokesFinished; }
+
+public slots:
+    void takeBlock(const accelnav::acquisition::LiveBlock& block);
+    void takeStroke(const accelnav::dsp::StrokeResult& stroke);
+    void takeHealth(const accelnav::acquisition::LinkHealth& health);
+    void takeRecorderStatus(const accelnav::acquisition::RecorderStatus& status);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildMenus();
+    void buildStatusBar();
+    void sourceStopped();
+    void toggleRecording(bool on);
+    void chooseCalibrationFile();
+    void chooseReplay();
+    void chooseReview();
+    void chooseRecordDirectory();
+    void setLivePreset(dsp::Preset preset);
+    void setLanguage(const QString& language);
+    void showAbout();
+    void checkStale();
+    void showHealth();
+    [[nodiscard]] ConnectedDevice deviceFor(const acquisition::SourceConfig& config) const;
+    [[nodiscard]] dsp::PipelineSettings livePipelineSettings() const;
+
+    AppSettings& m_settings;
+    acquisition::AcquisitionController* m_controller;
+    ControllerSampleFeed* m_feed;
+    PlotRefresher* m_refresher;
+    SourcePanel* m_sourcePanel;
+    CalibrationStatus* m_calibrationStatus;
+    LivePlots* m_plots;
+    TrajectoryView* m_trajectory;
+    StrokeReadout* m_readout;
+    StrokeTableModel* m_strokes;
+    QTableView* m_table;
+    QAction* m_recordAction = nullptr;
+    QAction* m_connectAction = nullptr;
+    QLabel* m_recordLabel;
+    QLabel* m_linkState;
+    QLabel* m_linkStats;
+    QLabel* m_stale;
+    QLabel* m_presetLabel;
+    QTimer* m_watchdog;
+    QElapsedTimer m_sinceHealth;
+    QElapsedTimer m_sinceHealthShown;
+    QPointer<SessionReviewWindow> m_review;
+    QPointer<CalibrationWizard> m_wizard;
+
+    dsp::Calibration m_calibration;
+    QString m_calibrationPath;
+    acquisition::LinkHealth m_health;
+    acquisition::SourceConfig m_source;
+    ConnectedDevice m_device;
+    bool m_connected = false;
+    bool m_provisionalShown = false;
+    int m_strokesFinished = 0;
+};
+
+} // namespace accelnav::ui

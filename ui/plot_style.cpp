@@ -1,0 +1,90 @@
+#include "ui/plot_style.h"
+
+#include <qcustomplot.h>
+
+#include <algorithm>
+#include <array>
+
+namespace accelnav::ui {
+
+QColor componentColour(int axis)
+{
+    static const std::array<QColor, 3> colours{QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c),
+                                               QColor(0x1f, 0x77, 0xb4)};
+    return colours[static_cast<std::size_t>(std::clamp(axis, 0, 2))];
+}
+
+QColor tiltColour(int angle)
+{
+    return angle == 0 ? QColor(0x94, 0x67, 0xbd) : QColor(0xff, 0x7f, 0x0e);
+}
+
+QString componentName(int axis)
+{
+    static const std::array<QString, 3> names{QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")};
+    return names[static_cast<std::size_t>(std::clamp(axis, 0, 2))];
+}
+
+QCPTextElement* setupPlot(QCustomPlot& plot, const QString& title)
+{
+    plot.setAntialiasedElements(QCP::aePlottables | QCP::aeItems);
+    plot.setNoAntialiasingOnDrag(true);
+    QFont tickFont = plot.font();
+    tickFont.setPointSizeF(std::max(7.0, tickFont.pointSizeF() * 0.85));
+    for (QCPAxis* axis : {plot.xAxis, plot.yAxis}) {
+        axis->setTickLabelFont(tickFont);
+        axis->setLabelFont(plot.font());
+        axis->grid()->setPen(QPen(QColor(0, 0, 0, 40), 0, Qt::SolidLine));
+        axis->grid()->setSubGridPen(QPen(QColor(0, 0, 0, 18), 0, Qt::DotLine));
+    }
+    plot.legend->setVisible(true);
+    plot.legend->setFont(tickFont);
+    plot.legend->setBrush(QColor(255, 255, 255, 200));
+    plot.legend->setBorderPen(QPen(QColor(0, 0, 0, 60)));
+    plot.legend->setRowSpacing(0);
+    plot.legend->setIconSize(16, 8);
+    plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    if (title.isEmpty())
+        return nullptr;
+    plot.plotLayout()->insertRow(0);
+    QFont titleFont = plot.font();
+    titleFont.setBold(true);
+    auto* element = new QCPTextElement(&plot, title, titleFont);
+    plot.plotLayout()->addElement(0, 0, element);
+    return element;
+}
+
+QCPGraph* addComponentGraph(QCustomPlot& plot, const QColor& colour, const QString& name, double width)
+{
+    QCPGraph* graph = plot.addGraph();
+    graph->setPen(QPen(colour, width));
+    graph->setName(name);
+    graph->setAdaptiveSampling(true);
+    return graph;
+}
+
+void fitValueAxis(QCustomPlot& plot, double minSpan)
+{
+    bool haveRange = false;
+    QCPRange total;
+    const QCPRange keys = plot.xAxis->range();
+    for (int i = 0; i < plot.graphCount(); ++i) {
+        QCPGraph* graph = plot.graph(i);
+        if (!graph->visible() || graph->valueAxis() != plot.yAxis)
+            continue;
+        bool found = false;
+        const QCPRange r = graph->getValueRange(found, QCP::sdBoth, keys);
+        if (!found)
+            continue;
+        total = haveRange ? QCPRange(std::min(total.lower, r.lower), std::max(total.upper, r.upper)) : r;
+        haveRange = true;
+    }
+    if (!haveRange)
+        return;
+    double span = std::max(total.size(), minSpan);
+    const double centre = total.center();
+    span *= 1.15;
+    plot.yAxis->setRange(centre - span / 2.0, centre + span / 2.0);
+}
+
+} // namespace accelnav::ui

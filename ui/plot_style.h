@@ -1,0 +1,33 @@
+#pragma once
+
+// The shared look of the console's plots: component colours, title, fonts and margins,
+// so that x, y and z mean the same colour in every panel and figure.
+
+#include <QColor>
+#include <QString>
+
+class QCustomPlot;
+class QCPGraph;
+class QCPTextElement;
+
+namespace accelnav::ui {
+
+/// Colour of a vector component (0 = x red, 1 = y green, 2 = z blue).
+[[nodiscard]] QColor componentColour(int axis);
+/// Colour of roll (0) and pitch (1) in the tilt plots.
+[[nodiscard]] QColor tiltColour(int angle);
+/// Name of a vector component: "x", "y" or "z".
+[[nodiscard]] QString componentName(int axis);
+
+/// Fonts, margins, antialiasing and a legend every plot of the console uses; adds a
+/// title row when title is not empty and returns its element (nullptr otherwise).
+QCPTextElement* setupPlot(QCustomPlot& plot, const QString& title = {});
+
+/// A line graph of one component in its colour; `width` in pixels.
+QCPGraph* addComponentGraph(QCustomPlot& plot, const QColor& colour, const QString& name, double width = 1.2);
+
+/// Fits the value axis to the graphs' visible data (within the key range) with a margin,
+/// never narrower than minSpan, so a still signal does not fill the plot with noise.
+void fitValueAxis(QCustomPlot& plot, double minSpan);
+
+} // namespace accelnav::ui

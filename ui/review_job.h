@@ -1,0 +1,115 @@
+#pragma once
+
+// The session review's work off the GUI thread: reading a session file and running it
+// through the streaming pipeline, exactly as `accelnav-cli process` does, with progress
+// and cancellation for long files. One stroke's per-sample traces (the seed's figures
+// 4.1–4.9) are recomputed on demand, so a long session keeps only its strokes' results.
+
+#include "dsp/calibration.h"
+#include "dsp/pipeline_settings.h"
+#include "dsp/stroke_estimator.h"
+#include "io/file_error.h"
+#include "io/session_format.h"
+
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+class QThread;
+class QTimer;
+
+namespace accelnav::ui {
+
+/// A session file in memory, as the review needs it.
+struct ReviewSession {
+    QString path;
+    io::SessionMetadata metadata;
+    double sampleRateHz = 0.0;
+    bool sampleRateEstimated = false;
+    std::vector<dsp::Sample> samples;      ///< raw readings
+    std::vector<io::FileWarning> warnings;
+    std::int64_t warningCount = 0;         ///< all warnings, kept or not
+};
+
+/// The pipeline choices of a run: a preset and what is changed from it (SPEC §7 options).
+struct ReviewChoice {
+    dsp::Preset preset = dsp::Preset::Improved;
+    std::optional<dsp::IntegratorKind> integrator;
+    std::optional<dsp::SegmentationMode> segmentation;
+    std::optional<dsp::ZvcMode> zvc;
+
+    /// "improved", or "thesis · simpson38 · auto" when something was changed.
+    [[nodiscard]] QString label() const;
+    /// The pipeline settings, as accelnav-cli builds them from the same options.
+    [[nodiscard]] dsp::PipelineSettings settingsFor(double sampleRateHz, double rangeG) const;
+};
+
+/// Where one stroke's window lies in the session, to recompute its traces.
+struct StrokeSpan {
+    bool valid = false;
+    std::size_t first = 0;          ///< index of the window's first sample in the session
+    std::size_t count = 0;
+    std::size_t pressIndex = 0;     ///< within the window
+    std::size_t releaseIndex = 0;
+    bool endOfData = false;
+};
+
+/// One run of the pipeline over a session.
+struct ReviewRun {
+    ReviewChoice choice;
+    dsp::PipelineSettings settings;
+    dsp::Calibration calibration;          ///< as given; the pipeline may reduce it (thesis)
+    std::vector<dsp::StrokeResult> strokes;   ///< without traces, trajectories kept
+    std::vector<StrokeSpan> spans;            ///< per stroke
+    std::vector<std::string> warnings;        ///< of the run, as accelnav-cli reports them
+    double elapsedS = 0.0;
+
+    /// The stroke with its per-sample traces, recomputed from the session (figures 4.1–4.9).
+    [[nodiscard]] std::optional<dsp::StrokeResult> strokeWithTraces(const ReviewSession& session, std::size_t stroke) const;
+};
+
+/// Runs one load or pipeline run at a time on a worker thread.
+class ReviewJob final : public QObject {
+    Q_OBJECT
+public:
+    explicit ReviewJob(QObject* parent = nullptr);
+    ~ReviewJob() override;   ///< cancels and waits for the worker
+
+    /// Reads the file, then runs the pipeline on it.
+    void load(const QString& path, const ReviewChoice& choice, const dsp::Calibration& calibration);
+    /// Runs the pipeline on a session already read.
+    void run(std::shared_ptr<const ReviewSession> session, const ReviewChoice& choice,
+             const dsp::Calibration& calibration);
+    void cancel();
+
+    [[nodiscard]] bool busy() const { return m_thread != nullptr; }
+
+    /// The whole run of a session, synchronously (tests, the CLI comparison).
+    [[nodiscard]] static ReviewRun runNow(const ReviewSession& session, const ReviewChoice& choice,
+                                          const dsp::Calibration& calibration);
+
+signals:
+    /// fraction 0 … 1 of the current stage ("reading" or "processing").
+    void progressChanged(double fraction, const QString& stage);
+    void loaded(std::shared_ptr<const accelnav::ui::ReviewSession> session);
+    void finished(std::shared_ptr<const accelnav::ui::ReviewRun> run);
+    void failed(const QString& message);
+    void cancelled();
+
+private:
+    struct Shared;
+    void start(std::shared_ptr<Shared> shared);
+    void workerDone();
+    void poll();
+
+    std::shared_ptr<Shared> m_shared;
+    QThread* m_thread = nullptr;
+    QTimer* m_poll;
+};
+
+} // namespace accelnav::ui
