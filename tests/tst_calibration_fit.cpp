@@ -5,6 +5,7 @@
 // gives the calibration published with it.
 
 #include "dsp/calibration_fit.h"
+#include "dsp/simulator.h"
 
 #include "calibration_test_data.h"
 
@@ -17,6 +18,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -130,6 +132,9 @@ private slots:
     void misalignmentIsTheResponseToGravityAlongAnotherAxis();
     void fullRecoversBiasAndMagnitudeFromTwelvePoses_data();
     void fullRecoversBiasAndMagnitudeFromTwelvePoses();
+    void projectSimulatorRecordingsMeetTheTargets_data();
+    void projectSimulatorRecordingsMeetTheTargets();
+    void fullNeedsNoAxisPoses_data();
     void fullNeedsNoAxisPoses();
     void fullBeatsSixPositionOnACrossAxisDevice();
     void fullCorrectionIsUpperTriangularUpToARotation();
@@ -137,6 +142,8 @@ private slots:
     void localGravityIsTheTargetMagnitude();
     void fitIsAPureFunctionOfThePoses();
     void unquantisedMeanRemovesTheQuantiserBias();
+    void fullTakesTheUnquantisedPoseMeans();
+    void coarseQuantisationWidensThePredictedError();
     void missingPoseIsRefused();
     void poseTakenWhileMovingIsRefused();
     void noisyPoseIsRefusedAsNotStill();
@@ -145,6 +152,7 @@ private slots:
     void implausibleScaleIsRefused_data();
     void implausibleScaleIsRefused();
     void largeResidualIsRefused();
+    void posesCrowdedInOneDirectionAreRefused_data();
     void posesCrowdedInOneDirectionAreRefused();
     void poseFarFromItsAxisIsWarned();
     void imucalConventionIsTheRowNormOfThePoseDifferences();
@@ -283,13 +291,90 @@ void TestCalibrationFit::fullRecoversBiasAndMagnitudeFromTwelvePoses()
     QVERIFY(1000.0 * magnitudeError < 3.0 * result.fit.predictedMagnitudeErrorMg);
 }
 
+void TestCalibrationFit::projectSimulatorRecordingsMeetTheTargets_data()
+{
+    QTest::addColumn<quint64>("seed");
+    QTest::addColumn<double>("tremorDeg");
+    for (quint64 seed : {1u, 2u, 3u, 4u, 5u, 6u})
+        QTest::newRow(("device " + std::to_string(seed)).c_str()) << seed << (seed % 2 == 0 ? 2.0 : 1.0);
+}
+
+void TestCalibrationFit::projectSimulatorRecordingsMeetTheTargets()
+{
+    // The project's own simulator (dsp/simulator.h), independent of this file's generator:
+    // devices at the acceptance bounds, ZSTAR3 noise and quantisation, poses held by hand
+    // within 1–2°. Twelve poses, full model: bias within 2 mg, |corrected| within 0.75 %.
+    QFETCH(quint64, seed);
+    QFETCH(double, tremorDeg);
+    std::mt19937_64 rng(4000 + seed);
+    const DeviceErrors device = randomDevice(rng, 0.05, 0.05, 0.03);
+    SyntheticDevice asSynthetic;
+    asSynthetic.sensor = device.sensorMatrix;
+    asSynthetic.biasG = device.biasG;
+    CalibrationRecordingSettings settings;
+    settings.seed = seed;
+    settings.handTremorDeg = tremorDeg;
+    for (const SyntheticPose& p : twelvePoses())
+        settings.poseDirections.push_back(p.upBody);
+    const CalibrationRecording twelve = simulateCalibrationSession(device, settings);
+    CalibrationFitSettings full;
+    full.model = CalibrationModel::Full;
+    const CalibrationFitResult fullResult = fitCalibrationFromRecording(twelve.samples, full);
+    QVERIFY2(fullResult.verdict.accepted, fullResult.verdict.reasons.empty() ? "" : fullResult.verdict.reasons[0].message.c_str());
+    QVERIFY((fullResult.calibration.biasG - device.biasG).cwiseAbs().maxCoeff() < 2e-3);
+    QVERIFY(worstMagnitudeError(fullResult.calibration, asSynthetic) < 7.5e-3);
+    // The device's own inverse (what a perfect fit gives) and ours agree on |corrected|.
+    const Calibration truth = device.trueCalibration();
+    for (const SimulatedPose& pose : twelve.poses) {
+        const Vec3 raw = device.sensorMatrix * pose.meanForceBodyG + device.biasG;
+        QVERIFY(std::abs(fullResult.calibration.apply(raw).norm() - truth.apply(raw).norm()) < 7.5e-3);
+    }
+
+    // Six axis poses: six-position is eqs. 2.5–2.6 on the pose means (within 1 mg, 0.2 %),
+    // and the full model refuses them.
+    settings.poseDirections.clear();
+    const CalibrationRecording six = simulateCalibrationSession(device, settings);
+    QCOMPARE(six.poses.size(), std::size_t(6));
+    const CalibrationFitResult sixResult = fitCalibrationFromRecording(six.samples);
+    QVERIFY(sixResult.verdict.accepted);
+    for (int axis = 0; axis < 3; ++axis) {
+        std::array<double, 2> means{};
+        for (std::size_t sign = 0; sign < 2; ++sign) {
+            const SimulatedPose& pose = six.poses[static_cast<std::size_t>(2 * axis) + sign];
+            double sum = 0.0;
+            int count = 0;
+            for (const Sample& sample : six.samples) {
+                if (sample.tS >= pose.stillStartS && sample.tS < pose.stillEndS) {
+                    sum += sample.accelG[axis];
+                    ++count;
+                }
+            }
+            means[sign] = sum / count;
+        }
+        QVERIFY(std::abs(sixResult.calibration.biasG[axis] - (means[0] + means[1]) / 2.0) < 1e-3);
+        QVERIFY(std::abs(sixResult.calibration.scale[axis] / ((means[0] - means[1]) / 2.0) - 1.0) < 2e-3);
+    }
+    QVERIFY(fitCalibrationFromRecording(six.samples, full).verdict.refusedFor(CalibrationIssue::TooFewPoses));
+}
+
+void TestCalibrationFit::fullNeedsNoAxisPoses_data()
+{
+    QTest::addColumn<bool>("strong");
+    QTest::newRow("device within the acceptance bounds") << false;
+    QTest::newRow("0.4 g of bias, scales 0.75 and 1.25") << true;
+}
+
 void TestCalibrationFit::fullNeedsNoAxisPoses()
 {
-    // Twelve orientations at random, none near an axis needed: the fit starts from an
-    // algebraic ellipsoid instead of the six-position solution.
+    // Twelve orientations, none near an axis: the fit starts from an algebraic ellipsoid
+    // instead of the six-position solution, close enough for a few Gauss–Newton steps.
+    QFETCH(bool, strong);
     std::mt19937_64 rng(77);
-    const SyntheticDevice device = randomSyntheticDevice(rng);
-    std::normal_distribution<double> gauss(0.0, 1.0);
+    SyntheticDevice device = randomSyntheticDevice(rng);
+    if (strong) {
+        device.biasG = Vec3(0.4, -0.3, 0.35);
+        device.sensor << 0.75, 0.05, 0.0, 0.0, 1.25, -0.04, 0.03, 0.0, 0.8;
+    }
     std::vector<SyntheticPose> poses;
     const std::vector<Vec3> directions = {Vec3(1, 1, 1),   Vec3(-1, 1, 1), Vec3(1, -1, 1),  Vec3(1, 1, -1),
                                           Vec3(-1, -1, 1), Vec3(-1, 1, -1), Vec3(1, -1, -1), Vec3(-1, -1, -1),
@@ -301,15 +386,15 @@ void TestCalibrationFit::fullNeedsNoAxisPoses()
     }
     SyntheticSettings s;
     s.seed = 78;
+    s.rangeG = 4.0;
     const SyntheticRecording rec = synthesiseRecording(device, poses, s);
     CalibrationFitSettings settings;
     settings.model = CalibrationModel::Full;
     const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples, settings);
     QVERIFY2(result.verdict.accepted, result.verdict.reasons.empty() ? "" : result.verdict.reasons[0].message.c_str());
-    const std::size_t axisPoses = static_cast<std::size_t>(std::count_if(
-        result.calibration.poses.begin(), result.calibration.poses.end(),
-        [](const CalibrationPose& p) { return p.label.rfind("pose", 0) != 0; }));
-    QCOMPARE(axisPoses, std::size_t(0));
+    // No six-position solution to start from.
+    QVERIFY(fitCalibration(result.calibration.poses).verdict.refusedFor(CalibrationIssue::MissingPose));
+    QVERIFY2(result.fit.iterations <= 6, std::to_string(result.fit.iterations).c_str());
     QVERIFY((result.calibration.biasG - device.biasG).cwiseAbs().maxCoeff() < 2e-3);
     QVERIFY(worstMagnitudeError(result.calibration, device) < 7.5e-3);
 }
@@ -475,6 +560,65 @@ void TestCalibrationFit::unquantisedMeanRemovesTheQuantiserBias()
     QCOMPARE(unquantisedMean({1.0, 3.0, 5.0, 7.0}, 1.0), 4.0);
 }
 
+void TestCalibrationFit::fullTakesTheUnquantisedPoseMeans()
+{
+    std::mt19937_64 rng(71);
+    const SyntheticDevice device = randomSyntheticDevice(rng);
+    SyntheticSettings s;
+    const SyntheticRecording rec = synthesiseRecording(device, twelvePoses(), s);
+    for (CalibrationModel model : {CalibrationModel::SixPosition, CalibrationModel::Full}) {
+        CalibrationFitSettings settings;
+        settings.model = model;
+        const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples, settings);
+        QCOMPARE(result.calibration.poses.size(), result.detectedPoses.size());
+        double differenceG = 0.0;
+        for (std::size_t k = 0; k < result.detectedPoses.size(); ++k) {
+            const StillPose& detected = result.detectedPoses[k];
+            // Six-position: the seed's plain averages; full: the quantiser's bias removed.
+            const Vec3& expected = model == CalibrationModel::Full ? detected.meanRawUnquantised : detected.meanRaw;
+            QVERIFY((result.calibration.poses[k].meanRawG - expected).norm() == 0.0);
+            differenceG = std::max(differenceG, (detected.meanRawUnquantised - detected.meanRaw).cwiseAbs().maxCoeff());
+        }
+        QVERIFY(differenceG > 2e-4);   // the two means do differ at 64 counts/g
+    }
+}
+
+void TestCalibrationFit::coarseQuantisationWidensThePredictedError()
+{
+    // 0.3 mg of noise behind a 15.6 mg step: a pose's reading along gravity never leaves
+    // its level, so its mean is only known to ±step/√12 = 4.5 mg whatever the sample count.
+    std::mt19937_64 rng(81);
+    const SyntheticDevice device = randomSyntheticDevice(rng);
+    SyntheticSettings s;
+    s.noiseMg = 0.3;
+    s.tremorAccelMg = 0.0;
+    s.wobbleDeg = 0.1;
+    const SyntheticRecording rec = synthesiseRecording(device, twelvePoses(), s);
+    StillPoseDetector detector;
+    const std::vector<StillPose> poses = detector.process(rec.samples);
+    QCOMPARE(poses.size(), std::size_t(12));
+    const double accuracyMg = quantisationAccuracyMg(poses, detector.diagnostics().quantisationStepRaw);
+    const double stepMg = 1000.0 / 64.0;
+    // (mg of the pose's own magnitude, which a scale of 1 ± 5 % makes up to 5 % more than of 1 g)
+    QVERIFY2(accuracyMg > 0.6 * stepMg / std::sqrt(12.0) && accuracyMg < 1.06 * stepMg / std::sqrt(12.0),
+             std::to_string(accuracyMg).c_str());
+    // Well dithered (4 mg behind a 3.9 mg step) the quantiser costs nothing.
+    SyntheticSettings fine;
+    fine.countsPerG = 256.0;
+    const SyntheticRecording fineRec = synthesiseRecording(device, twelvePoses(), fine);
+    StillPoseDetector fineDetector;
+    const std::vector<StillPose> finePoses = fineDetector.process(fineRec.samples);
+    QVERIFY(quantisationAccuracyMg(finePoses, fineDetector.diagnostics().quantisationStepRaw) < 0.01);
+
+    // The fit's predicted error owns up to it: at least the real error in the worst direction.
+    CalibrationFitSettings settings;
+    settings.model = CalibrationModel::Full;
+    const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples, settings);
+    const double worstMg = 1000.0 * worstMagnitudeError(result.calibration, device);
+    QVERIFY2(result.fit.predictedMagnitudeErrorMg > worstMg,
+             (std::to_string(result.fit.predictedMagnitudeErrorMg) + " vs " + std::to_string(worstMg)).c_str());
+}
+
 void TestCalibrationFit::missingPoseIsRefused()
 {
     std::mt19937_64 rng(41);
@@ -533,20 +677,28 @@ void TestCalibrationFit::noisyPoseIsRefusedAsNotStill()
 void TestCalibrationFit::invertedAxisIsRefused_data()
 {
     QTest::addColumn<int>("model");
-    QTest::newRow("six-position") << static_cast<int>(CalibrationModel::SixPosition);
-    QTest::newRow("full") << static_cast<int>(CalibrationModel::Full);
+    QTest::addColumn<bool>("withoutYDown");
+    QTest::addColumn<QString>("evidence");
+    QTest::newRow("six-position") << static_cast<int>(CalibrationModel::SixPosition) << false << "scale -0.99";
+    QTest::newRow("full") << static_cast<int>(CalibrationModel::Full) << false << "scale -0.99";
+    // Without y- no six-position solution exists: the labelled y+ pose's corrected reading tells.
+    QTest::newRow("full, no six-position") << static_cast<int>(CalibrationModel::Full) << true << "reads -";
 }
 
 void TestCalibrationFit::invertedAxisIsRefused()
 {
     QFETCH(int, model);
+    QFETCH(bool, withoutYDown);
+    QFETCH(QString, evidence);
     // The sensor's y axis is wired the wrong way round: holding y up reads −1 g. The
     // gravity readings alone cannot see it; the labels of what was held can.
     SyntheticDevice device;
     device.biasG = Vec3(0.01, 0.02, -0.01);
     device.sensor = Vec3(1.01, -0.99, 1.0).asDiagonal();
     SyntheticSettings s;
-    const std::vector<SyntheticPose> held = twelvePoses();
+    std::vector<SyntheticPose> held = twelvePoses();
+    if (withoutYDown)
+        held.erase(held.begin() + 3);
     const SyntheticRecording rec = synthesiseRecording(device, held, s);
     CalibrationFitSettings settings;
     settings.model = static_cast<CalibrationModel>(model);
@@ -556,12 +708,16 @@ void TestCalibrationFit::invertedAxisIsRefused()
     const auto reason = std::find_if(result.verdict.reasons.begin(), result.verdict.reasons.end(),
                                      [](const CalibrationFinding& f) { return f.issue == CalibrationIssue::AxisInverted; });
     QCOMPARE(reason->poseLabel, std::string("y+"));
-    QVERIFY(reason->message.find("-0.99") != std::string::npos);
+    QVERIFY2(reason->message.find(evidence.toStdString()) != std::string::npos, reason->message.c_str());
+    QCOMPARE(std::count_if(result.verdict.reasons.begin(), result.verdict.reasons.end(),
+                           [](const CalibrationFinding& f) { return f.issue == CalibrationIssue::AxisInverted; }),
+             std::ptrdiff_t(1));
 
     // The same device wired correctly is accepted.
     device.sensor = Vec3(1.01, 0.99, 1.0).asDiagonal();
     const SyntheticRecording good = synthesiseRecording(device, held, s);
-    QVERIFY(fitCalibration(posesLabelledByIntent(good, held), settings).verdict.accepted);
+    const CalibrationFitResult fine = fitCalibration(posesLabelledByIntent(good, held), settings);
+    QVERIFY2(fine.verdict.accepted, fine.verdict.reasons.empty() ? "" : fine.verdict.reasons[0].message.c_str());
 }
 
 void TestCalibrationFit::implausibleScaleIsRefused_data()
@@ -617,15 +773,26 @@ void TestCalibrationFit::largeResidualIsRefused()
     QVERIFY(fitCalibrationFromRecording(rec.samples, settings).verdict.refusedFor(CalibrationIssue::ResidualTooLarge));
 }
 
+void TestCalibrationFit::posesCrowdedInOneDirectionAreRefused_data()
+{
+    QTest::addColumn<double>("capDeg");
+    QTest::addColumn<bool>("singular");
+    // Within 40° of z up the bias along z and the scales cannot be told apart (the
+    // Jacobian is near singular); over a hemisphere they can, but the directions never
+    // held are extrapolated, and the predicted error there is what refuses them.
+    QTest::newRow("40° cap") << 40.0 << true;
+    QTest::newRow("hemisphere") << 85.0 << false;
+}
+
 void TestCalibrationFit::posesCrowdedInOneDirectionAreRefused()
 {
-    // Twelve poses all within 40° of z up: the bias along z and the scale cannot be told
-    // apart, so the full model would be guesswork in the directions never held.
+    QFETCH(double, capDeg);
+    QFETCH(bool, singular);
     std::mt19937_64 rng(51);
     const SyntheticDevice device = randomSyntheticDevice(rng);
     std::vector<SyntheticPose> poses;
     for (int k = 0; k < 12; ++k) {
-        const double tilt = 40.0 / kRadToDeg * (k % 2 == 0 ? 1.0 : 0.5);
+        const double tilt = capDeg / kRadToDeg * (k % 2 == 0 ? 1.0 : 0.5);
         const double azimuth = 2.0 * std::numbers::pi * k / 12.0;
         SyntheticPose p;
         p.upBody = Vec3(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), std::cos(tilt));
@@ -636,9 +803,17 @@ void TestCalibrationFit::posesCrowdedInOneDirectionAreRefused()
     CalibrationFitSettings settings;
     settings.model = CalibrationModel::Full;
     const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples, settings);
+    QCOMPARE(result.calibration.poses.size(), std::size_t(12));
     QVERIFY(!result.verdict.accepted);
     QVERIFY(result.verdict.refusedFor(CalibrationIssue::PoorlyConditioned));
+    QCOMPARE(result.fit.reciprocalCondition < settings.minReciprocalCondition, singular);
+    QCOMPARE(std::any_of(result.verdict.reasons.begin(), result.verdict.reasons.end(),
+                         [](const CalibrationFinding& f) { return f.message.find("reciprocal condition") != std::string::npos; }),
+             singular);
     QVERIFY(result.fit.predictedMagnitudeErrorMg > settings.maxPredictedErrorMg);
+    // Rightly: the refused fit is off by more than the 0.75 % target somewhere.
+    QVERIFY2(worstMagnitudeError(result.calibration, device) > 7.5e-3,
+             std::to_string(worstMagnitudeError(result.calibration, device)).c_str());
 }
 
 void TestCalibrationFit::poseFarFromItsAxisIsWarned()

@@ -67,6 +67,8 @@ private slots:
     void axisLabelsFollowTheSignOfGravity_data();
     void axisLabelsFollowTheSignOfGravity();
     void imucalRecordingYieldsItsSixPosesWithoutLabels();
+    void unquantisedMeansAreCloserToTheTruth_data();
+    void unquantisedMeansAreCloserToTheTruth();
     void degenerateInputGivesNoPoseAndAWarning();
 };
 
@@ -179,7 +181,7 @@ void TestStillPoseDetector::holdsShorterThanTheHoldTimeAreOnlyReported()
 {
     std::vector<SyntheticPose> poses = sixAxisPoses();
     poses[2].holdS = 1.0;    // y+ held 1.0 s: too short for the 1.5 s hold time
-    poses[4].holdS = 2.0;    // z+ held 2.0 s: long enough
+    poses[4].holdS = 1.6;    // z+ held 1.6 s: long enough
     SyntheticSettings s;
     s.seed = 21;
     const SyntheticRecording rec = synthesiseRecording(mildDevice(), poses, s);
@@ -188,18 +190,26 @@ void TestStillPoseDetector::holdsShorterThanTheHoldTimeAreOnlyReported()
     QCOMPARE(found.size(), std::size_t(5));
     for (const StillPose& pose : found)
         QVERIFY(pose.label != "y+");
+    // The still time counts the edges kept out of the mean (activity window and guard,
+    // 0.2 s at each end) and the gentle ends of the minimum-jerk turns, which are still
+    // within the noise: the true hold, less 0.1 s, plus 0.25 s at most.
     const auto z = std::find_if(found.begin(), found.end(), [](const StillPose& p) { return p.label == "z+"; });
     QVERIFY(z != found.end());
-    QVERIFY(z->durationS >= 1.5 && z->durationS <= 2.0);
+    QVERIFY2(z->stillS >= 1.5 && z->stillS <= 1.6 + 0.25, std::to_string(z->stillS).c_str());
+    QVERIFY(z->durationS < z->stillS - 0.3);
+    for (const StillPose& pose : found) {
+        if (pose.label != "z+")
+            QVERIFY2(pose.stillS > 3.0 - 0.1 && pose.stillS < 3.0 + 0.25, std::to_string(pose.stillS).c_str());
+    }
     const auto& shortWindows = detector.diagnostics().shortWindows;
     const auto y = std::find_if(shortWindows.begin(), shortWindows.end(),
                                 [](const StillPoseDetector::ShortWindow& w) { return w.nearestAxis == "y+"; });
     QVERIFY(y != shortWindows.end());
-    QVERIFY2(y->durationS > 0.5 && y->durationS <= 1.0, std::to_string(y->durationS).c_str());
+    QVERIFY2(y->durationS > 1.0 - 0.1 && y->durationS < 1.0 + 0.25, std::to_string(y->durationS).c_str());
 
     // A shorter hold time accepts it.
     StillPoseDetector::Settings relaxed;
-    relaxed.holdS = 0.5;
+    relaxed.holdS = 0.8;
     StillPoseDetector lenient(relaxed);
     QCOMPARE(lenient.process(rec.samples).size(), std::size_t(6));
 }
@@ -407,6 +417,58 @@ void TestStillPoseDetector::imucalRecordingYieldsItsSixPosesWithoutLabels()
     // The rotation sections (x_rot, y_rot, z_rot) hold no 1.5 s of stillness.
     for (const StillPoseDetector::ShortWindow& w : detector.diagnostics().shortWindows)
         QVERIFY(w.durationS < 1.5);
+}
+
+void TestStillPoseDetector::unquantisedMeansAreCloserToTheTruth_data()
+{
+    QTest::addColumn<double>("noiseMg");
+    QTest::addColumn<double>("countsPerG");
+    QTest::addColumn<double>("gain");
+    // Noise below the ZSTAR3's 15.6 mg step: the plain mean is biased by the quantiser.
+    QTest::newRow("2.5 mg, 64 counts/g") << 2.5 << 64.0 << 0.6;
+    QTest::newRow("4 mg, 64 counts/g") << 4.0 << 64.0 << 0.75;
+    // Noise about a step (1/256 g = 3.9 mg): the quantiser's bias is ≈ step·e^(−2π²)/π,
+    // nothing to correct, and the two means agree.
+    QTest::newRow("4 mg, 256 counts/g") << 4.0 << 256.0 << 1.0;
+}
+
+void TestStillPoseDetector::unquantisedMeansAreCloserToTheTruth()
+{
+    QFETCH(double, noiseMg);
+    QFETCH(double, countsPerG);
+    QFETCH(double, gain);
+    double plainSquares = 0.0;
+    double unquantisedSquares = 0.0;
+    int count = 0;
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        SyntheticSettings s;
+        s.seed = seed;
+        s.noiseMg = noiseMg;
+        s.countsPerG = countsPerG;
+        const SyntheticRecording rec = synthesiseRecording(mildDevice(), twelvePoses(), s);
+        // The same motion without noise or quantiser: the truth of each window's mean.
+        s.noiseMg = 0.0;
+        s.countsPerG = 0.0;
+        const SyntheticRecording clean = synthesiseRecording(mildDevice(), twelvePoses(), s);
+        StillPoseDetector detector;
+        const std::vector<StillPose> poses = detector.process(rec.samples);
+        QCOMPARE(poses.size(), std::size_t(12));
+        for (const StillPose& pose : poses) {
+            const Vec3 truth = meanOver(clean.samples, pose.range);
+            plainSquares += (pose.meanRaw - truth).squaredNorm();
+            unquantisedSquares += (pose.meanRawUnquantised - truth).squaredNorm();
+            count += 3;
+        }
+    }
+    const double plainMg = 1000.0 * std::sqrt(plainSquares / count);
+    const double unquantisedMg = 1000.0 * std::sqrt(unquantisedSquares / count);
+    qInfo("RMS error of pose means: plain %.3f mg, unquantised %.3f mg", plainMg, unquantisedMg);
+    if (gain < 1.0) {
+        QVERIFY(plainMg > 0.4);
+        QVERIFY2(unquantisedMg < gain * plainMg, std::to_string(unquantisedMg).c_str());
+    } else {
+        QVERIFY2(std::abs(unquantisedMg - plainMg) < 0.005, std::to_string(unquantisedMg - plainMg).c_str());
+    }
 }
 
 void TestStillPoseDetector::degenerateInputGivesNoPoseAndAWarning()

@@ -447,8 +447,15 @@ void checkInversion(const std::vector<CalibrationPose>& poses, const Calibration
                     const Calibration* sixPosition, CalibrationFitResult& result)
 {
     std::array<bool, 3> inverted{};
+    std::array<std::string, 3> evidence;
     for (std::size_t axis = 0; axis < 3; ++axis) {
-        inverted[axis] = sixPosition != nullptr && sixPosition->scale[static_cast<Eigen::Index>(axis)] < 0.0;
+        const double scale = sixPosition != nullptr ? sixPosition->scale[static_cast<Eigen::Index>(axis)] : 0.0;
+        if (scale < 0.0) {
+            inverted[axis] = true;
+            const std::string name = kAxisNames[axis];
+            evidence[axis] = "the " + name + "+ pose reads below the " + name + "- pose (six-position scale "
+                + number(scale, 4) + ")";
+        }
     }
     for (const CalibrationPose& pose : poses) {
         Vec3 axisVector;
@@ -457,19 +464,19 @@ void checkInversion(const std::vector<CalibrationPose>& poses, const Calibration
         const Vec3 corrected = calibration.apply(pose.meanRawG);
         Eigen::Index axis = 0;
         axisVector.cwiseAbs().maxCoeff(&axis);
-        if (corrected[axis] * axisVector[axis] < 0.0)
-            inverted[static_cast<std::size_t>(axis)] = true;
+        const auto index = static_cast<std::size_t>(axis);
+        if (corrected[axis] * axisVector[axis] < 0.0 && !inverted[index]) {
+            inverted[index] = true;
+            evidence[index] = "the pose labelled " + pose.label + " reads " + number(corrected[axis], 3) + " g on "
+                + kAxisNames[index] + " after calibration";
+        }
     }
     for (std::size_t axis = 0; axis < 3; ++axis) {
         if (!inverted[axis])
             continue;
         const std::string name = kAxisNames[axis];
-        const double scale = sixPosition != nullptr ? sixPosition->scale[static_cast<Eigen::Index>(axis)]
-                                                    : calibration.scale[static_cast<Eigen::Index>(axis)];
         refuse(result, CalibrationIssue::AxisInverted,
-               name + " axis is inverted: the " + name + "+ pose reads below the " + name + "- pose (six-position scale "
-                   + number(scale, 4) + "); check the axis wiring or the pose labels",
-               name + "+");
+               name + " axis is inverted: " + evidence[axis] + "; check the axis wiring or the pose labels", name + "+");
     }
 }
 
@@ -643,6 +650,31 @@ CalibrationFitResult fitCalibration(const std::vector<CalibrationPose>& poses, c
     return result;
 }
 
+double quantisationAccuracyMg(const std::vector<StillPose>& poses, double step, double gravityG)
+{
+    if (poses.empty() || !(step > 0.0))
+        return 0.0;
+    // A reading whose noise is well below a step sits on one level: its mean is only known
+    // to ±step/√12. Noise dithers the quantiser and the uncertainty falls off as the
+    // quantiser's bias does, exp(−2π²σ²/step²). What matters to |corrected| is the part
+    // along the reading, so the axes are weighted by the pose's direction.
+    double sumSquares = 0.0;
+    for (const StillPose& pose : poses) {
+        const double magnitude = pose.meanRaw.norm();
+        if (!(magnitude > 0.0))
+            continue;
+        const Vec3 direction = pose.meanRaw / magnitude;
+        double alongSquares = 0.0;
+        for (int axis = 0; axis < 3; ++axis) {
+            const double ratio = pose.stdRaw[axis] / step;
+            const double accuracy = step / std::sqrt(12.0) * std::exp(-2.0 * std::numbers::pi * std::numbers::pi * ratio * ratio);
+            alongSquares += accuracy * accuracy * direction[axis] * direction[axis];
+        }
+        sumSquares += alongSquares / (magnitude * magnitude);
+    }
+    return 1000.0 * gravityG * std::sqrt(sumSquares / static_cast<double>(poses.size()));
+}
+
 CalibrationFitResult fitCalibrationFromRecording(std::span<const Sample> samples, const CalibrationFitSettings& settings)
 {
     StillPoseDetector detector(settings.detector);
@@ -653,7 +685,10 @@ CalibrationFitResult fitCalibrationFromRecording(std::span<const Sample> samples
         poses.push_back(calibrationPoseFrom(
             pose, settings.gravityG, settings.model == CalibrationModel::Full && settings.unquantisedMeansForFull));
 
-    CalibrationFitResult result = fitCalibration(poses, settings);
+    CalibrationFitSettings fitSettings = settings;
+    fitSettings.poseMeanAccuracyMg = std::max(
+        settings.poseMeanAccuracyMg, quantisationAccuracyMg(detected, detector.diagnostics().quantisationStepRaw, settings.gravityG));
+    CalibrationFitResult result = fitCalibration(poses, fitSettings);
     result.detectedPoses = std::move(detected);
     result.detection = detector.diagnostics();
     for (const std::string& message : result.detection.warnings)

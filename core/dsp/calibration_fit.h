@@ -72,7 +72,7 @@ struct CalibrationFitSettings {
     int redundantPosesWanted = 3;      ///< full model: warn with fewer poses than parameters + this
     double minReciprocalCondition = 1e-3; ///< full model: σmin/σmax of the column-scaled Jacobian
     double maxPredictedErrorMg = 5.0;  ///< full model: refuse when |corrected| is this uncertain (1σ) in some direction, mg
-    double poseMeanAccuracyMg = 0.5;   ///< full model: the least error assumed of a pose mean, mg
+    double poseMeanAccuracyMg = 0.5;   ///< full model: the least error assumed of a pose mean (1σ), mg
     int maxIterations = 200;           ///< full model: Levenberg–Marquardt iterations
     /// Recordings only: the full model takes the pose means freed of the quantiser's bias
     /// (StillPose::meanRawUnquantised); the six-position model always takes the plain
@@ -111,6 +111,11 @@ struct CalibrationFitResult {
 /// units, 0 = none) selects the unquantised mean.
 [[nodiscard]] CalibrationPose summarisePose(std::span<const Sample> samples, const std::string& label,
                                             double gravityG = 1.0, double quantisationStep = 0.0);
+
+/// How well quantised pose means can be known (1σ along each pose's reading, RMS over the
+/// poses, mg): step/√12 for a reading that never leaves its level, less as noise dithers
+/// the quantiser. fitCalibrationFromRecording raises poseMeanAccuracyMg to it.
+[[nodiscard]] double quantisationAccuracyMg(const std::vector<StillPose>& poses, double step, double gravityG = 1.0);
 
 /// Fits the chosen model to poses captured elsewhere and judges it.
 [[nodiscard]] CalibrationFitResult fitCalibration(const std::vector<CalibrationPose>& poses,

@@ -291,8 +291,10 @@ StillPose pooled(const std::vector<StillPose>& windows)
     Vec3 sum = Vec3::Zero();
     Vec3 sumUnquantised = Vec3::Zero();
     double durationS = 0.0;
+    double stillS = 0.0;
     for (const StillPose& w : windows) {
         const double nk = static_cast<double>(w.sampleCount);
+        stillS += w.stillS;
         sum += nk * w.meanRaw;
         sumUnquantised += nk * w.meanRawUnquantised;
         n += nk;
@@ -310,6 +312,7 @@ StillPose pooled(const std::vector<StillPose>& windows)
     out.stdRaw = n > 1.0 ? Vec3((sumSquares / (n - 1.0)).cwiseSqrt()) : Vec3(Vec3::Zero());
     out.sampleCount = static_cast<std::size_t>(n);
     out.durationS = durationS;
+    out.stillS = stillS;
     out.windowCount = windows.size();
     for (const StillPose& w : windows) {
         if (w.startS < out.startS) {
@@ -465,27 +468,41 @@ std::vector<StillPose> StillPoseDetector::process(std::span<const Sample> sample
         pose.range = range;
         return pose;
     };
-    std::vector<IndexRange> pending;
+    // A stretch of a quiet run; at the run's own ends the activity window and the guard
+    // have already kept `margin` samples of stillness out, which count towards the hold.
+    struct Stretch {
+        IndexRange range;
+        bool runBegin = false;
+        bool runEnd = false;
+    };
+    const std::size_t margin = guard + half;
+    std::vector<Stretch> pending;
     for (const IndexRange& run : runs) {
         if (run.size() > 2 * guard)
-            pending.push_back({run.begin + guard, run.end - guard});
+            pending.push_back({{run.begin + guard, run.end - guard}, true, true});
     }
     while (!pending.empty()) {
-        const IndexRange stretch = pending.back();
+        const Stretch stretch = pending.back();
         pending.pop_back();
-        if (stretch.size() < shortSamples)
+        if (stretch.range.size() < shortSamples)
             continue;
-        const IndexRange best = longestWithinBand(localMean, stretch, m_diagnostics.bandWidthRaw);
-        if (best.size() < holdSamples) {
+        const IndexRange best = longestWithinBand(localMean, stretch.range, m_diagnostics.bandWidthRaw);
+        const bool atBegin = stretch.runBegin && best.begin == stretch.range.begin;
+        const bool atEnd = stretch.runEnd && best.end == stretch.range.end;
+        const std::size_t stillSamples = best.size() + (atBegin ? margin : 0) + (atEnd ? margin : 0);
+        const double stillS = static_cast<double>(stillSamples) / rateHz;
+        if (stillSamples < holdSamples) {
             if (best.size() >= shortSamples) {
                 const StillPose pose = describe(best);
-                m_diagnostics.shortWindows.push_back({pose.nearestAxis, pose.startS, pose.durationS});
+                m_diagnostics.shortWindows.push_back({pose.nearestAxis, pose.startS, stillS});
             }
             continue;
         }
-        windows.push_back(describe(trimMotionAtEdges(magnitudes, best, 2 * half + 1, restNoise, holdSamples)));
-        pending.push_back({stretch.begin, best.begin});
-        pending.push_back({best.end, stretch.end});
+        StillPose pose = describe(trimMotionAtEdges(magnitudes, best, 2 * half + 1, restNoise, holdSamples / 2));
+        pose.stillS = stillS;
+        windows.push_back(pose);
+        pending.push_back({{stretch.range.begin, best.begin}, stretch.runBegin, false});
+        pending.push_back({{best.end, stretch.range.end}, false, stretch.runEnd});
     }
     std::sort(m_diagnostics.shortWindows.begin(), m_diagnostics.shortWindows.end(),
               [](const ShortWindow& a, const ShortWindow& b) { return a.startS < b.startS; });

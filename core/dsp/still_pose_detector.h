@@ -23,7 +23,8 @@ struct StillPose {
     Vec3 meanRawUnquantised = Vec3::Zero();  ///< the mean freed of the quantiser's bias (see unquantisedMean)
     Vec3 stdRaw = Vec3::Zero();   ///< per-axis sample standard deviation, raw units
     double startS = 0.0;          ///< time of the first sample of the window, s
-    double durationS = 0.0;       ///< still time, s (sum over windows when merged)
+    double durationS = 0.0;       ///< time of the samples averaged, s (sum over windows when merged)
+    double stillS = 0.0;          ///< time the pointer was still, with the edges kept out of the mean, s
     std::size_t sampleCount = 0;
     IndexRange range;             ///< sample indices of the window (of the first one when merged)
     std::size_t windowCount = 1;  ///< still windows that went into this pose
@@ -42,7 +43,7 @@ enum class RepeatedPosePolicy {
 class StillPoseDetector final {
 public:
     struct Settings {
-        double holdS = 1.5;                ///< shortest still window that counts as a pose, s
+        double holdS = 1.5;                ///< shortest stillness that counts as a pose, s
         double activityWindowS = 0.2;      ///< window of the local mean and standard deviation, s
         double restNoisePercentile = 20.0; ///< percentile of the local std taken as the rest noise, %
         double enterFactor = 2.5;          ///< still begins when the local std < this × rest noise
@@ -60,7 +61,7 @@ public:
     struct ShortWindow {
         std::string nearestAxis;
         double startS = 0.0;
-        double durationS = 0.0;
+        double durationS = 0.0;   ///< time it was still, s (as StillPose::stillS)
     };
 
     struct Diagnostics {
