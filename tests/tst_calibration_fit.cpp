@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <string>
@@ -634,6 +635,14 @@ void TestCalibrationFit::missingPoseIsRefused()
     QCOMPARE(result.verdict.reasons.front().poseLabel, std::string("y-"));
     QVERIFY(result.verdict.reasons.front().message.find("y-") != std::string::npos);
     QVERIFY(fitCalibration({}).verdict.refusedFor(CalibrationIssue::NoPoses));
+    // A pose whose mean is not a number is refused, not fitted into a NaN calibration.
+    std::vector<CalibrationPose> captured =
+        fitCalibrationFromRecording(synthesiseRecording(device, sixAxisPoses(), s).samples).calibration.poses;
+    QCOMPARE(captured.size(), std::size_t(6));
+    captured[2].meanRawG.x() = std::numeric_limits<double>::quiet_NaN();
+    const CalibrationFitResult invalid = fitCalibration(captured);
+    QVERIFY(!invalid.verdict.accepted);
+    QVERIFY(invalid.verdict.refusedFor(CalibrationIssue::InvalidPose));
 }
 
 void TestCalibrationFit::poseTakenWhileMovingIsRefused()

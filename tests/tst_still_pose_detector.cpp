@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <string>
@@ -488,6 +489,11 @@ void TestStillPoseDetector::degenerateInputGivesNoPoseAndAWarning()
     QCOMPARE(one.size(), std::size_t(1));
     QCOMPARE(one.front().label, std::string("z+"));
     QVERIFY(detector.diagnostics().restNoiseRaw > 0.0);
+    // A reading that is not a number stops the detector with a warning naming it.
+    frozenClock[57].accelG.y() = std::numeric_limits<double>::quiet_NaN();
+    QVERIFY(detector.process(frozenClock).empty());
+    QCOMPARE(detector.diagnostics().warnings.size(), std::size_t(1));
+    QVERIFY(detector.diagnostics().warnings.front().find("57") != std::string::npos);
 }
 
 QTEST_APPLESS_MAIN(TestStillPoseDetector)

@@ -122,7 +122,9 @@ bool sixPositionModel(const std::vector<CalibrationPose>& poses, double gravityG
 }
 
 /// Axis poses far from their axis: the six-position model takes their readings as ±g.
-void warnFarFromAxis(const std::vector<CalibrationPose>& poses, double warnDeg, CalibrationFitResult& result)
+/// The angle is that of the calibrated reading, so a bias does not pass for a tilt.
+void warnFarFromAxis(const std::vector<CalibrationPose>& poses, const Calibration& calibration, double warnDeg,
+                     CalibrationFitResult& result)
 {
     for (const CalibrationPose& pose : poses) {
         Vec3 axisVector;
@@ -130,7 +132,7 @@ void warnFarFromAxis(const std::vector<CalibrationPose>& poses, double warnDeg, 
             continue;
         Eigen::Index axis = 0;
         axisVector.cwiseAbs().maxCoeff(&axis);
-        const double angleDeg = angleToAxisLineDeg(pose.meanRawG, static_cast<int>(axis));
+        const double angleDeg = angleToAxisLineDeg(calibration.apply(pose.meanRawG), static_cast<int>(axis));
         if (angleDeg > warnDeg) {
             warn(result, CalibrationIssue::PoseFarFromAxis,
                  "pose " + pose.label + " is " + number(angleDeg, 1) + "° from its axis (limit " + number(warnDeg, 1) + "°)",
@@ -616,6 +618,13 @@ CalibrationFitResult fitCalibration(const std::vector<CalibrationPose>& poses, c
         refuse(result, CalibrationIssue::ImplausibleScale, "gravity and nominal raw units per g must be positive");
         return result;
     }
+    for (const CalibrationPose& pose : poses) {
+        if (!pose.meanRawG.allFinite() || !std::isfinite(pose.stdMg)) {
+            refuse(result, CalibrationIssue::InvalidPose, "pose " + pose.label + " has a reading that is not a number",
+                   pose.label);
+            return result;
+        }
+    }
     checkStillness(poses, settings.maxPoseStdMg, result);
 
     // The six-position solution: the model itself, or the full model's starting point.
@@ -630,7 +639,7 @@ CalibrationFitResult fitCalibration(const std::vector<CalibrationPose>& poses, c
         fitted = haveSix;
         if (fitted) {
             calibration = sixPosition;
-            warnFarFromAxis(poses, settings.poseAxisWarnDeg, result);
+            warnFarFromAxis(poses, calibration, settings.poseAxisWarnDeg, result);
         }
     } else if (settings.model == CalibrationModel::Full) {
         fitted = fullModel(poses, settings, haveSix ? &sixPosition : nullptr, result, calibration);
@@ -645,6 +654,9 @@ CalibrationFitResult fitCalibration(const std::vector<CalibrationPose>& poses, c
             fillResiduals(settings, result);
     } else if (haveSix) {
         checkInversion(poses, sixPosition, &sixPosition, result);
+    }
+    if (fitted && !(calibration.biasG.allFinite() && calibration.scale.allFinite() && calibration.matrix.allFinite())) {
+        refuse(result, CalibrationIssue::ImplausibleScale, "the fitted model is not finite (a scale of zero?)");
     }
     result.verdict.accepted = fitted && result.verdict.reasons.empty();
     return result;
@@ -716,6 +728,7 @@ const char* toString(CalibrationIssue issue)
     switch (issue) {
     case CalibrationIssue::NoPoses: return "no-poses";
     case CalibrationIssue::UnsupportedModel: return "unsupported-model";
+    case CalibrationIssue::InvalidPose: return "invalid-pose";
     case CalibrationIssue::MissingPose: return "missing-pose";
     case CalibrationIssue::TooFewPoses: return "too-few-poses";
     case CalibrationIssue::PoorlyConditioned: return "poorly-conditioned";

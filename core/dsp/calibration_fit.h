@@ -9,6 +9,22 @@
 // in the recording's raw units (g for accelnav sessions, counts for a foreign IMU);
 // `scale` is raw units per g and `matrix` g per raw unit, so `Calibration::apply` always
 // returns g. `rawPerG` (1 for sessions in g) only serves the plausibility check.
+//
+// Six-position model (seed eqs. 2.5–2.6), from the poses labelled x+ … z- ("x+" = x axis
+// up, reading +g): bias_i = (g+_i + g−_i)/2, scale_i = (g+_i − g−_i)/(2·gravityG), where
+// g±_i is the i component of the mean of the i± pose. Misalignment (eqs. 2.7–2.8,
+// θ = asin(f/g)), reported only: θx = asin((x(z+) − x(z−)) / (2·scale_x·gravityG)), the
+// x axis's bias-free response to gravity along z, in g; θy likewise of y with z along
+// gravity; θz of z with x along gravity. (imucal's R_a(0,2), R_a(1,2), R_a(2,0).)
+//
+// Full model: corrected = M·(raw − b), M upper triangular with a positive diagonal (a
+// correction is only defined up to a rotation, so 3 + 6 parameters), fitted by
+// Levenberg–Marquardt on |M(raw − b)| − gravityG over all poses, started from the
+// six-position solution (or an algebraic ellipsoid fit when there is none). `scale` is
+// then the row norms of M⁻¹ and the misalignment is read from M⁻¹ the same way (θz = 0:
+// the fitted frame's z is the sensor's z).
+//
+// Residual of a pose: 1000 · (|corrected| − gravityG) / gravityG, mg.
 
 #include "dsp/calibration.h"
 #include "dsp/still_pose_detector.h"
@@ -24,6 +40,7 @@ namespace accelnav::dsp {
 enum class CalibrationIssue {
     NoPoses,            ///< no still pose at all
     UnsupportedModel,   ///< the identity model was asked for: nothing to fit
+    InvalidPose,        ///< a pose's mean or spread is not a finite number
     MissingPose,        ///< six-position: an axis direction has no pose
     TooFewPoses,        ///< full: fewer poses than the 9 parameters
     PoorlyConditioned,  ///< full: the poses' orientations cannot separate the parameters

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <deque>
 #include <map>
-#include <cmath>
 #include <numbers>
 
 namespace accelnav::dsp {
@@ -181,10 +181,6 @@ double goldenMinimum(F f, double lo, double hi, int iterations)
     return (a + b) / 2.0;
 }
 
-} // namespace
-
-namespace {
-
 /// Readings of one window on the grid of a quantiser, as counts per level (in steps).
 struct QuantisedWindow {
     std::map<long long, double> counts;
@@ -239,51 +235,6 @@ struct QuantisedWindow {
 constexpr double kMinSigmaSteps = 0.05;
 constexpr double kMaxSigmaSteps = 1.5;
 
-} // namespace
-
-double quantisedNoiseSigma(const std::vector<std::vector<double>>& windows, double step)
-{
-    std::vector<QuantisedWindow> usable;
-    for (const std::vector<double>& values : windows) {
-        QuantisedWindow w(values, step);
-        if (w.underDithered)
-            usable.push_back(std::move(w));
-    }
-    if (usable.empty())
-        return 0.0;
-    // One σ for all windows (the sensor's noise), each window its own μ: a window seen on
-    // two levels only cannot tell μ from σ by itself.
-    const double logSigma = goldenMinimum(
-        [&](double ls) {
-            const double sigma = std::exp(ls);
-            double total = 0.0;
-            for (const QuantisedWindow& w : usable)
-                total += w.negativeLogLikelihood(w.bestMean(sigma), sigma);
-            return total;
-        },
-        std::log(kMinSigmaSteps), std::log(kMaxSigmaSteps), 40);
-    return std::exp(logSigma) * step;
-}
-
-double unquantisedMean(const std::vector<double>& values, double step, double noiseSigma)
-{
-    if (values.empty())
-        return 0.0;
-    double sum = 0.0;
-    for (double v : values)
-        sum += v;
-    const double mean = sum / static_cast<double>(values.size());
-    const QuantisedWindow w(values, step);
-    if (!w.underDithered)
-        return mean;
-    double sigmaSteps = noiseSigma / step;
-    if (!(noiseSigma > 0.0))
-        sigmaSteps = quantisedNoiseSigma({values}, step) / step;
-    return w.bestMean(std::clamp(sigmaSteps, kMinSigmaSteps, kMaxSigmaSteps)) * step;
-}
-
-namespace {
-
 StillPose pooled(const std::vector<StillPose>& windows)
 {
     StillPose out = windows.front();
@@ -324,6 +275,48 @@ StillPose pooled(const std::vector<StillPose>& windows)
 }
 
 } // namespace
+
+double quantisedNoiseSigma(const std::vector<std::vector<double>>& windows, double step)
+{
+    std::vector<QuantisedWindow> usable;
+    for (const std::vector<double>& values : windows) {
+        QuantisedWindow w(values, step);
+        if (w.underDithered)
+            usable.push_back(std::move(w));
+    }
+    if (usable.empty())
+        return 0.0;
+    // One σ for all windows (the sensor's noise), each window its own μ: a window seen on
+    // two levels only cannot tell μ from σ by itself. A hand's sway adds a little to some
+    // windows' spread and not to others'; one σ is the compromise that keeps μ determined.
+    const double logSigma = goldenMinimum(
+        [&](double ls) {
+            const double sigma = std::exp(ls);
+            double total = 0.0;
+            for (const QuantisedWindow& w : usable)
+                total += w.negativeLogLikelihood(w.bestMean(sigma), sigma);
+            return total;
+        },
+        std::log(kMinSigmaSteps), std::log(kMaxSigmaSteps), 40);
+    return std::exp(logSigma) * step;
+}
+
+double unquantisedMean(const std::vector<double>& values, double step, double noiseSigma)
+{
+    if (values.empty())
+        return 0.0;
+    double sum = 0.0;
+    for (double v : values)
+        sum += v;
+    const double mean = sum / static_cast<double>(values.size());
+    const QuantisedWindow w(values, step);
+    if (!w.underDithered)
+        return mean;
+    double sigmaSteps = noiseSigma / step;
+    if (!(noiseSigma > 0.0))
+        sigmaSteps = quantisedNoiseSigma({values}, step) / step;
+    return w.bestMean(std::clamp(sigmaSteps, kMinSigmaSteps, kMaxSigmaSteps)) * step;
+}
 
 std::string nearestAxisLabel(const Vec3& reading)
 {
@@ -373,6 +366,13 @@ std::vector<StillPose> StillPoseDetector::process(std::span<const Sample> sample
     if (n < 3) {
         m_diagnostics.warnings.push_back("recording has fewer than 3 samples");
         return poses;
+    }
+
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!samples[i].accelG.allFinite() || !std::isfinite(samples[i].tS)) {
+            m_diagnostics.warnings.push_back("sample " + std::to_string(i) + " is not a finite number");
+            return poses;
+        }
     }
 
     double rateHz = m_settings.sampleRateHz;

@@ -4,7 +4,7 @@
 // windows of a continuous raw recording in which the pointer was held still, and which
 // axis pointed up in each. Raw, uncalibrated input in any unit (g for accelnav
 // sessions, counts for foreign IMUs): every threshold is a multiple of the recording's
-// own rest noise, so nothing here assumes a unit.
+// own rest noise or of its own gravity magnitude, so nothing here assumes a unit.
 
 #include "dsp/types.h"
 
