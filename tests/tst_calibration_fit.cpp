@@ -600,7 +600,7 @@ void TestCalibrationFit::coarseQuantisationWidensThePredictedError()
     QCOMPARE(poses.size(), std::size_t(12));
     const double accuracyMg = quantisationAccuracyMg(poses, detector.diagnostics().quantisationStepRaw);
     const double stepMg = 1000.0 / 64.0;
-    // (mg of the pose's own magnitude, which a scale of 1 ± 5 % makes up to 5 % more than of 1 g)
+    // (in mg of each pose's own magnitude, which a device scale of 1 ± 5 % shifts by up to 5 %)
     QVERIFY2(accuracyMg > 0.6 * stepMg / std::sqrt(12.0) && accuracyMg < 1.06 * stepMg / std::sqrt(12.0),
              std::to_string(accuracyMg).c_str());
     // Well dithered (4 mg behind a 3.9 mg step) the quantiser costs nothing.
