@@ -46,3 +46,8 @@ if(ACCELNAV_BUILD_TESTS)
     include(AccelnavTest)
     add_subdirectory(tests)
 endif()
+# The fuzz checks, and with ACCELNAV_BUILD_FUZZERS the libFuzzer targets; entered here
+# rather than from tests/ because the `fuzz` preset builds no tests.
+if(ACCELNAV_BUILD_TESTS OR ACCELNAV_BUILD_FUZZERS)
+    add_subdirectory(tests/fuzz)
+endif()

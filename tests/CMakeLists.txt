@@ -62,6 +62,4 @@ add_dependencies(tst_cli accelnav-cli)
 if(ACCELNAV_BUILD_BENCHMARKS)
     add_subdirectory(bench)
 endif()
-if(ACCELNAV_BUILD_FUZZERS)
-    add_subdirectory(fuzz)
-endif()
+# tests/fuzz (the fuzz checks and the libFuzzer targets) is entered from the top level.

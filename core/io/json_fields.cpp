@@ -281,7 +281,8 @@ std::optional<FileError> parseObject(const QByteArray& bytes, const std::string&
     if (parseError.error != QJsonParseError::NoError) {
         FileError error = makeFileError(FileErrorKind::InvalidJson, fileName, lineAt(bytes, parseError.offset),
                                         std::string("invalid JSON: ") + describe(parseError.error));
-        error.byteOffset = parseError.offset;
+        // Qt puts an unterminated string one past the end; the message names a byte of the file.
+        error.byteOffset = std::clamp<qsizetype>(parseError.offset, 0, bytes.size());
         return error;
     }
     if (!document.isObject())

@@ -198,13 +198,20 @@ bool LineDecoder::parseLine(std::string_view line, DecodedBatch& out)
         return false;
     }
 
+    // Two finite stamps can still be too far apart for their difference to be a number.
+    const double tS = m_timeStarted ? m_timeOriginS + (timeMs - m_firstTimeMs) / 1000.0 : m_timeOriginS;
+    if (!std::isfinite(tS)) {
+        badLine(DecoderWarningKind::NonFiniteValue, lineBytes,
+                QStringLiteral("t_ms %1 is too far from the first line's %2").arg(timeMs).arg(m_firstTimeMs), out);
+        return false;
+    }
     if (!m_timeStarted) {
         m_timeStarted = true;
         m_firstTimeMs = timeMs;
     }
     m_lastTimeMs = timeMs;
     dsp::Sample sample;
-    sample.tS = m_timeOriginS + (timeMs - m_firstTimeMs) / 1000.0;
+    sample.tS = tS;
     sample.accelG = dsp::Vec3(values[1], values[2], values[3]);
     if (m_settings.units == Units::Counts)
         sample.accelG = (sample.accelG - dsp::Vec3::Constant(m_settings.zeroGCounts)) / m_settings.countsPerG;

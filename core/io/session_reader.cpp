@@ -13,6 +13,9 @@ namespace accelnav::io {
 namespace {
 
 constexpr std::size_t kMinBufferBytes = 64;
+/// No accelerometer session runs at a megahertz; above it the pipeline's windows
+/// (seconds × rate samples) stop being countable, so a larger rate is refused.
+constexpr double kMaxSampleRateHz = 1.0e6;
 constexpr std::size_t kMaxQuotedChars = 32;
 
 [[nodiscard]] bool isBlank(char c)
@@ -467,6 +470,11 @@ bool SessionReader::parseMetadataLine(std::string_view body)
         if (parseNumber(value, number) != NumberStatus::Ok || number <= 0.0)
             return reportBadLine(FileErrorKind::BadMetadata,
                                  std::string(key) + " must be a positive number, found " + inQuotes(value));
+        if (key == session_key::kSampleRateHz && number > kMaxSampleRateHz)
+            return reportBadLine(FileErrorKind::BadMetadata,
+                                 std::string(key) + " must be at most "
+                                     + std::to_string(static_cast<long long>(kMaxSampleRateHz)) + " Hz, found "
+                                     + inQuotes(value));
         if (key == session_key::kSampleRateHz)
             m_metadata.sampleRateHz = number;
         else
@@ -572,7 +580,15 @@ void SessionReader::probeSampleRate()
             ++count;
         }
     }
-    m_sampleRateHz = static_cast<double>(count) / sumS;
+    const double estimateHz = static_cast<double>(count) / sumS;
+    if (!(estimateHz > 0.0 && estimateHz <= kMaxSampleRateHz)) {
+        // Steps too small (or stamps too far apart) to stand for a sampling rate.
+        addWarning(FileErrorKind::SampleRateEstimated, 0,
+                   "sample_rate_hz missing and the time steps (median " + shortest(medianS)
+                       + " s) give no usable rate");
+        return;
+    }
+    m_sampleRateHz = estimateHz;
     m_sampleRateEstimated = true;
     std::array<char, 32> rate{};
     const std::to_chars_result printed = std::to_chars(rate.data(), rate.data() + rate.size(), m_sampleRateHz,

@@ -1,0 +1,112 @@
+// The argument parser's promises on any argv (core/cli/options.h, SPEC §7): it gives either
+// options or a one-line usage error (exit code 2), never both and never neither; what it
+// accepts is within the ranges the commands rely on and has what each command needs.
+
+#include "fuzz_checks.h"
+#include "fuzz_support.h"
+
+#include "cli/options.h"
+
+#include <cmath>
+#include <string>
+
+namespace accelnav::fuzz {
+
+namespace {
+
+using cli::Command;
+
+/// argv from NUL-separated words; at most 64, so a long input stays a fast input.
+[[nodiscard]] std::vector<std::string> splitArguments(std::span<const std::uint8_t> input)
+{
+    constexpr std::size_t kMaxArguments = 64;
+    std::vector<std::string> args;
+    std::string current;
+    for (const std::uint8_t byte : input) {
+        if (byte == 0) {
+            args.push_back(current);
+            current.clear();
+            if (args.size() == kMaxArguments)
+                return args;
+        } else {
+            current.push_back(static_cast<char>(byte));
+        }
+    }
+    if (!current.empty() || (!input.empty() && input.back() != 0))
+        args.push_back(current);
+    return args;
+}
+
+[[nodiscard]] bool within(double value, double low, double high)
+{
+    return std::isfinite(value) && value >= low && value <= high;
+}
+
+} // namespace
+
+FuzzVerdict checkCliOptions(std::span<const std::uint8_t> input)
+{
+    FuzzVerdict verdict;
+    const std::vector<std::string> args = splitArguments(input);
+    const cli::ParseResult parsed = cli::parseArguments(args);
+    if (!parsed.options) {
+        verdict.refusal = parsed.error;
+        verdict.expect(!parsed.error.empty(), "refused without a message");
+        return verdict;
+    }
+    verdict.accepted = args.size();
+    verdict.expect(parsed.error.empty(), "options and an error at once");
+    const cli::Options& o = *parsed.options;
+
+    verdict.expect(o.preset == "improved" || o.preset == "thesis", "preset '" + o.preset + "' accepted");
+    verdict.expect(o.model == "six-position" || o.model == "full", "model '" + o.model + "' accepted");
+    verdict.expect(o.protocol == "zstar3" || o.protocol == "line", "protocol '" + o.protocol + "' accepted");
+    verdict.expect(o.strokes >= 1 && o.strokes <= 100000, "strokes out of range");
+    verdict.expect(within(o.lengthCm, 0.01, 100.0), "length out of range");
+    verdict.expect(within(o.rateHz, 10.0, 2000.0), "rate out of range");
+    verdict.expect(within(o.gravityG, 0.5, 1.5), "gravity out of range");
+    verdict.expect(within(o.durationS, 0.0, 7.0 * 24 * 3600), "duration out of range");
+    verdict.expect(o.baud == 0 || (o.baud >= 300 && o.baud <= 4000000), "baud out of range");
+    verdict.expect(o.seed <= (1ULL << 62), "seed out of range");
+    if (o.noiseMg)
+        verdict.expect(within(*o.noiseMg, 0.0, 500.0), "noise out of range");
+    if (o.integrator) {
+        const std::string& i = *o.integrator;
+        verdict.expect(i == "running-sum" || i == "trapezoid" || i == "simpson13" || i == "simpson38"
+                           || i == "simpson13-printed" || i == "simpson38-printed",
+                       "integrator '" + i + "' accepted");
+    }
+    if (o.segmentation)
+        verdict.expect(*o.segmentation == "button" || *o.segmentation == "refined" || *o.segmentation == "auto",
+                       "segmentation '" + *o.segmentation + "' accepted");
+    if (o.zvc)
+        verdict.expect(*o.zvc == "none" || *o.zvc == "constant" || *o.zvc == "linear", "zvc '" + *o.zvc + "' accepted");
+
+    switch (o.command) {
+    case Command::Process:
+    case Command::Calibrate:
+        verdict.expect(args.size() >= 2, "a file command accepted without its file");
+        if (o.command == Command::Calibrate)
+            verdict.expect(!o.output.empty(), "calibrate accepted without -o");
+        break;
+    case Command::Simulate:
+        verdict.expect(!o.output.empty(), "simulate accepted without -o");
+        break;
+    case Command::Record:
+        verdict.expect(!o.output.empty() && !o.port.empty(), "record accepted without -o or --port");
+        break;
+    case Command::Live:
+        verdict.expect(o.source != cli::LiveSource::None, "live accepted without a source");
+        if (o.source == cli::LiveSource::Port)
+            verdict.expect(args.size() >= 3, "live --port accepted without a device");
+        break;
+    case Command::Help:
+        verdict.expect(!cli::usageText(o.helpTopic).empty(), "an empty usage text");
+        break;
+    case Command::Version:
+        break;
+    }
+    return verdict;
+}
+
+} // namespace accelnav::fuzz
