@@ -247,6 +247,44 @@ private slots:
         QVERIFY(refused.err.contains("calibration refused"));
         QVERIFY(!QFile::exists(cal));
     }
+    void calibrateAcceptsARealRecordingInRawCounts()
+    {
+        // The imucal recording (data/imucal, MIT licence): a real IMU in raw counts at
+        // 204.8 Hz, written as an accelnav session without converting the counts to g.
+        QFile in(data("imucal/annotated_session.csv"));
+        QVERIFY(in.open(QIODevice::ReadOnly | QIODevice::Text));
+        QTemporaryDir dir;
+        QFile session(dir.filePath(QStringLiteral("imucal.csv")));
+        QVERIFY(session.open(QIODevice::WriteOnly | QIODevice::Text));
+        session.write("# accelnav-session: 1\n# sample_rate_hz: 204.8\nt_s,ax_g,ay_g,az_g\n");
+        const QList<QByteArray> header = in.readLine().trimmed().split(',');
+        const qsizetype ax = header.indexOf("acc_x");
+        QVERIFY(ax >= 0);
+        int n = 0;
+        while (!in.atEnd()) {
+            const QList<QByteArray> f = in.readLine().trimmed().split(',');
+            session.write(QByteArray::number(n++ / 204.8, 'f', 6) + ',' + f[ax] + ',' + f[ax + 1] + ',' + f[ax + 2] + '\n');
+        }
+        session.close();
+
+        const QString cal = dir.filePath(QStringLiteral("cal.json"));
+        const Result r = run({QStringLiteral("calibrate"), session.fileName(), QStringLiteral("--json"), QStringLiteral("-o"), cal});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY(r.err.contains("units per g"));
+        const QJsonObject c = QJsonDocument::fromJson(r.out).object()[QStringLiteral("calibration")].toObject();
+        const QJsonArray bias = c[QStringLiteral("bias_g")].toArray();
+        const QJsonArray scale = c[QStringLiteral("scale")].toArray();
+        // imucal's published answer (example_cal.json): b_a in counts; its scale in counts
+        // per g is K_a·9.81 (imucal's g), the diagonal below.
+        const double publishedBias[3] = {-6.018868019671572, -48.287874016760156, -28.96636637224333};
+        const double publishedScale[3] = {208.54567263762615 * 9.81, 208.0011341167055 * 9.81, 214.78455364603022 * 9.81};
+        for (int i = 0; i < 3; ++i) {
+            QVERIFY2(std::abs(scale[i].toDouble() / publishedScale[i] - 1.0) < 0.005, qPrintable(QString::number(scale[i].toDouble())));
+            // within 0.5 % of one g of that axis
+            QVERIFY2(std::abs(bias[i].toDouble() - publishedBias[i]) < 0.005 * publishedScale[i],
+                     qPrintable(QString::number(bias[i].toDouble())));
+        }
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCli)

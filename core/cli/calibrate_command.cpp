@@ -11,6 +11,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cstdio>
 #include <ostream>
 #include <string>
@@ -33,22 +34,29 @@ QJsonArray findingsToJson(const std::vector<dsp::CalibrationFinding>& findings)
     return a;
 }
 
-void printSummary(const dsp::CalibrationFitResult& fit, const std::string& input, std::ostream& out)
+void printSummary(const dsp::CalibrationFitResult& fit, const std::string& input, double rawPerG, std::ostream& out)
 {
     const dsp::Calibration& c = fit.calibration;
+    const char* unit = rawPerG == 1.0 ? "g" : "raw";
     char line[256];
     out << input << ": " << fit.detectedPoses.size() << " still poses found (rest noise "
-        << fit.detection.restNoiseRaw * 1000.0 << " mg)\n";
-    std::snprintf(line, sizeof line, "  %-8s %9s %9s %9s %8s %7s %10s\n", "pose", "x g", "y g", "z g", "std mg",
-                  "hold s", "resid mg");
+        << fit.detection.restNoiseRaw / rawPerG * 1000.0 << " mg)\n";
+    char x[16];
+    char y[16];
+    char z[16];
+    std::snprintf(x, sizeof x, "x %s", unit);
+    std::snprintf(y, sizeof y, "y %s", unit);
+    std::snprintf(z, sizeof z, "z %s", unit);
+    std::snprintf(line, sizeof line, "  %-8s %11s %11s %11s %8s %7s %10s\n", "pose", x, y, z, "std mg", "hold s",
+                  "resid mg");
     out << line;
     for (const dsp::CalibrationPose& p : c.poses) {
-        std::snprintf(line, sizeof line, "  %-8s %9.5f %9.5f %9.5f %8.2f %7.2f %10.2f\n", p.label.c_str(),
+        std::snprintf(line, sizeof line, "  %-8s %11.5f %11.5f %11.5f %8.2f %7.2f %10.2f\n", p.label.c_str(),
                       p.meanRawG.x(), p.meanRawG.y(), p.meanRawG.z(), p.stdMg, p.durationS, p.residualMg);
         out << line;
     }
     out << "model " << dsp::toString(c.model) << '\n';
-    std::snprintf(line, sizeof line, "  bias g   %10.6f %10.6f %10.6f\n", c.biasG.x(), c.biasG.y(), c.biasG.z());
+    std::snprintf(line, sizeof line, "  bias %-4s %10.6f %10.6f %10.6f\n", unit, c.biasG.x(), c.biasG.y(), c.biasG.z());
     out << line;
     if (c.model == dsp::CalibrationModel::SixPosition) {
         std::snprintf(line, sizeof line, "  scale    %10.6f %10.6f %10.6f\n", c.scale.x(), c.scale.y(), c.scale.z());
@@ -76,6 +84,19 @@ void printSummary(const dsp::CalibrationFitResult& fit, const std::string& input
     }
 }
 
+double medianMagnitude(const std::vector<dsp::Sample>& samples)
+{
+    std::vector<double> norms;
+    norms.reserve(samples.size());
+    for (const dsp::Sample& s : samples)
+        norms.push_back(s.accelG.norm());
+    if (norms.empty())
+        return 1.0;
+    const auto mid = norms.begin() + static_cast<std::ptrdiff_t>(norms.size() / 2);
+    std::nth_element(norms.begin(), mid, norms.end());
+    return *mid;
+}
+
 } // namespace
 
 int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
@@ -94,6 +115,15 @@ int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
     (void)dsp::parseCalibrationModel(options.model, settings.model);
     settings.gravityG = options.gravityG;
     settings.detector.sampleRateHz = session.sampleRateHz;
+    // A recording exported in raw counts (a foreign IMU, a logger that skipped the
+    // scaling) still calibrates: the plausibility band is then taken around its own
+    // gravity magnitude, and bias and scale come out in counts.
+    const double magnitude = medianMagnitude(session.samples);
+    if (magnitude > 2.0 * options.gravityG || magnitude < 0.5 * options.gravityG) {
+        settings.rawPerG = magnitude / options.gravityG;
+        err << "accelnav-cli: note: " << options.input << ": readings are about " << settings.rawPerG
+            << " units per g, not g; bias and scale are given in those units\n";
+    }
     dsp::CalibrationFitResult fit = dsp::fitCalibrationFromRecording(session.samples, settings);
     dsp::Calibration& c = fit.calibration;
     c.created = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
@@ -117,7 +147,7 @@ int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
         doc[QStringLiteral("poses_found")] = static_cast<int>(fit.detectedPoses.size());
         out << QJsonDocument(doc).toJson(QJsonDocument::Indented).toStdString();
     } else {
-        printSummary(fit, options.input, out);
+        printSummary(fit, options.input, settings.rawPerG, out);
     }
 
     if (!fit.verdict.accepted) {
