@@ -164,7 +164,23 @@ private slots:
         const CliRun run = runCli(args);
         QCOMPARE(run.exitCode, cli::kExitFailed);
         QVERIFY2(run.err.find("/nonexistent/ttyACCELNAV") != std::string::npos, run.err.c_str());
-        QVERIFY(run.err.find("never opened") != std::string::npos);
+        QVERIFY(run.err.find("could not connect") != std::string::npos);
+        QVERIFY(run.err.find("cannot open") != std::string::npos);   // the port's own reason
+    }
+
+    void recordToAnUnwritableFileExitsWithOneNamingIt()
+    {
+        QTemporaryDir dir;
+        FakeZstar3Stick::Settings stick;
+        stick.simulator = testing::shortSimulation(0);
+        stick.speedFactor = 4.0;
+        FakeZstar3Stick fake(testing::linkPathIn(dir, "zstar3"), stick);
+        QVERIFY(fake.plug());
+        const std::string target = dir.filePath(QStringLiteral("missing/dir/rec.csv")).toStdString();
+        const CliRun run = runCli({"record", "--port", fake.linkPath(), "--duration", "5", "-o", target});
+        QCOMPARE(run.exitCode, cli::kExitFailed);
+        QVERIFY2(run.err.find(target) != std::string::npos, run.err.c_str());
+        QVERIFY(run.err.find("No such file or directory") != std::string::npos);
     }
 
     void unreadableInputIsAUsageError_data()

@@ -66,6 +66,19 @@ namespace {
     return count;
 }
 
+extern "C" const char* __tsan_default_options();
+
+/// Starts `accelnav-cli record`; under ThreadSanitizer the child gets this test's options.
+void startRecord(QProcess& process, const QStringList& args)
+{
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    const QString options = environment.value(QStringLiteral("TSAN_OPTIONS"));
+    environment.insert(QStringLiteral("TSAN_OPTIONS"), QString::fromLatin1(__tsan_default_options())
+                                                           + (options.isEmpty() ? QString() : QLatin1Char(':') + options));
+    process.setProcessEnvironment(environment);
+    process.start(QStringLiteral(ACCELNAV_CLI_PATH), args);
+}
+
 [[nodiscard]] FakeZstar3Stick::Settings realTimeStick()
 {
     FakeZstar3Stick::Settings s;
@@ -216,8 +229,8 @@ private slots:
         const QString session = dir.filePath(QStringLiteral("killed.csv"));
 
         QProcess record;
-        record.start(QStringLiteral(ACCELNAV_CLI_PATH),
-                     {QStringLiteral("record"), QStringLiteral("--port"), QString::fromStdString(fake.linkPath()),
+        startRecord(record,
+                    {QStringLiteral("record"), QStringLiteral("--port"), QString::fromStdString(fake.linkPath()),
                       QStringLiteral("-o"), session});
         QVERIFY(record.waitForStarted(5000));
         QTRY_VERIFY_WITH_TIMEOUT(fake.sentSampleCount() >= 240, 15000);   // 2 s at 120 Hz
@@ -264,8 +277,8 @@ private slots:
         const QString session = dir.filePath(QStringLiteral("interrupted.csv"));
 
         QProcess record;
-        record.start(QStringLiteral(ACCELNAV_CLI_PATH),
-                     {QStringLiteral("record"), QStringLiteral("--port"), QString::fromStdString(fake.linkPath()),
+        startRecord(record,
+                    {QStringLiteral("record"), QStringLiteral("--port"), QString::fromStdString(fake.linkPath()),
                       QStringLiteral("-o"), session});
         QVERIFY(record.waitForStarted(5000));
         QTRY_VERIFY_WITH_TIMEOUT(fake.sentSampleCount() >= 200, 15000);
@@ -308,8 +321,8 @@ private slots:
         QVERIFY(fake.plug());
         const QString session = dir.filePath(QStringLiteral("timed.csv"));
         QProcess record;
-        record.start(QStringLiteral(ACCELNAV_CLI_PATH),
-                     {QStringLiteral("record"), QStringLiteral("--port"), QString::fromStdString(fake.linkPath()),
+        startRecord(record,
+                    {QStringLiteral("record"), QStringLiteral("--port"), QString::fromStdString(fake.linkPath()),
                       QStringLiteral("--duration"), QStringLiteral("1"), QStringLiteral("-o"), session});
         QVERIFY(record.waitForFinished(15000));
         QCOMPARE(record.exitCode(), 0);

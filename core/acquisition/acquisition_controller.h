@@ -2,6 +2,12 @@
 
 // GUI-side owner of the acquisition thread (STYLE: the controller owns the QThread,
 // the worker is created without a parent and moved to it, commands go queued).
+//
+// Both directions go through one mailbox guarded by a std::mutex: a command or a result is
+// put in it, then a queued, argument-free signal wakes the other side, which takes out
+// everything waiting, in order. So the values never cross the thread inside a Qt event, the
+// hand-over is visible to ThreadSanitizer even with a Qt that is not instrumented, and a
+// burst of results costs one wake-up.
 
 #include "acquisition/acquisition_worker.h"
 #include "acquisition/live_types.h"
@@ -9,6 +15,8 @@
 #include "dsp/pipeline_settings.h"
 
 #include <QObject>
+
+#include <memory>
 
 class QThread;
 
@@ -41,9 +49,19 @@ signals:
     void recorderStatusChanged(const accelnav::acquisition::RecorderStatus& status);
     void stopped();
 
+    /// Wake-ups across the thread (no arguments; the values wait in the mailbox).
+    void commandsPosted(QPrivateSignal);
+    void resultsPosted(QPrivateSignal);
+
 private:
+    struct Mailbox;
+
+    void post(std::function<void(AcquisitionWorker&)> command);
+    void deliverResults();
+
     QThread* m_thread = nullptr;
     AcquisitionWorker* m_worker = nullptr;
+    std::shared_ptr<Mailbox> m_mailbox;
 };
 
 } // namespace accelnav::acquisition

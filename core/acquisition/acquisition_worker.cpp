@@ -372,8 +372,8 @@ void AcquisitionWorker::onTick()
     refreshHealth(nowNs);
 
     // The stale-data watchdog: connected, but nothing for staleAfterS.
-    if (m_sourceState == LinkHealth::State::Connected && m_health.state == LinkHealth::State::Connected
-        && m_health.lastSampleAgeS > m_config.staleAfterS) {
+    if (m_config.staleAfterS > 0.0 && m_sourceState == LinkHealth::State::Connected
+        && m_health.state == LinkHealth::State::Connected && m_health.lastSampleAgeS > m_config.staleAfterS) {
         m_health.message = QStringLiteral("%1: no data for %2 s").arg(m_health.sourceName).arg(m_health.lastSampleAgeS, 0, 'f', 1);
         setState(LinkHealth::State::Stale);
     }

@@ -55,7 +55,8 @@ public:
     [[nodiscard]] const Settings& settings() const { return m_settings; }
 
 public slots:
-    /// Stops any running source, builds the new one and starts it (and a pending recording).
+    /// Stops any running source (ending its recording), builds the new one and starts it, and
+    /// opens a recording requested before.
     void start(const accelnav::acquisition::SourceConfig& config);
     /// Stops the source, closes the last stroke and the recording, then emits stopped().
     void stop();

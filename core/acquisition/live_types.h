@@ -44,7 +44,7 @@ struct SourceConfig {
 
     // Worker
     int pipelineSensor = 0;        ///< board whose samples run through the stroke pipeline and the plots (0–15)
-    double staleAfterS = 1.0;      ///< watchdog: this long without a sample while connected → Stale, s
+    double staleAfterS = 1.0;      ///< watchdog: this long without a sample while connected → Stale, s (≤ 0: off)
 };
 
 /// State of the link to the pointer, as the status bar shows it.

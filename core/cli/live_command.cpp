@@ -239,7 +239,7 @@ int runAcquisition(const Options& options, Mode mode, std::ostream& out, std::os
                              totals.everConnected = true;
                          if (health.state == LinkHealth::State::Disconnected && !totals.everConnected
                              && config.kind == SourceConfig::Kind::Serial && !stopRequested) {
-                             err << "accelnav-cli: " << name << ": " << options.port << " never opened\n";
+                             err << "accelnav-cli: " << name << ": could not connect to " << options.port << '\n';
                              exitCode = kExitFailed;
                              requestStop();
                          }
