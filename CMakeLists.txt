@@ -10,7 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(ACCELNAV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
-option(ACCELNAV_BUILD_GUI "Build the Qt Widgets console (accelnav_ui, accelnav)" OFF)
+option(ACCELNAV_BUILD_GUI "Build the Qt Widgets console (accelnav_ui, accelnav)" ON)
 option(ACCELNAV_BUILD_TESTS "Build the Qt Test suite" ON)
 option(ACCELNAV_BUILD_BENCHMARKS "Build the accuracy, speed and latency benchmarks" ON)
 option(ACCELNAV_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)

@@ -59,6 +59,33 @@ target_compile_definitions(tst_cli PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-
 add_dependencies(tst_cli accelnav-cli)
 
 # --- ui ---
+if(ACCELNAV_BUILD_GUI)
+    accelnav_add_test(NAME tst_pose_capture SOURCES tst_pose_capture.cpp console_test_support.h LIBS accelnav_ui LABELS ui)
+    accelnav_add_test(NAME tst_trajectory_view SOURCES tst_trajectory_view.cpp console_test_support.h
+        LIBS accelnav_ui GUI LABELS ui)
+    accelnav_add_test(NAME tst_calibration_wizard SOURCES tst_calibration_wizard.cpp console_test_support.h
+        LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
+    target_compile_definitions(tst_calibration_wizard PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
+    add_dependencies(tst_calibration_wizard accelnav-cli)
+    accelnav_add_test(NAME tst_session_review SOURCES tst_session_review.cpp console_test_support.h
+        LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
+    target_compile_definitions(tst_session_review PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
+    add_dependencies(tst_session_review accelnav-cli)
+    accelnav_add_test(NAME tst_main_window SOURCES tst_main_window.cpp console_test_support.h
+        LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
+    accelnav_add_test(NAME tst_screenshots SOURCES tst_screenshots.cpp console_test_support.h
+        LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
+    accelnav_add_test(NAME tst_translations SOURCES tst_translations.cpp console_test_support.h
+        LIBS accelnav_ui GUI LABELS ui)
+    target_compile_definitions(tst_translations PRIVATE ACCELNAV_TS_FILE="${PROJECT_SOURCE_DIR}/resources/translations/accelnav_es.ts")
+    # The screenshots land in the build tree, never in the sources.
+    target_compile_definitions(tst_screenshots PRIVATE ACCELNAV_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+    if(ACCELNAV_BUILD_BENCHMARKS)
+        # GUI event-loop latency at 120 Hz x 16 boards (a benchmark, not a test).
+        add_executable(bench_console_latency bench/bench_console_latency.cpp)
+        target_link_libraries(bench_console_latency PRIVATE accelnav_ui accelnav_fake_zstar3_stick accelnav_warnings)
+    endif()
+endif()
 
 if(ACCELNAV_BUILD_BENCHMARKS)
     add_subdirectory(bench)

@@ -12,6 +12,7 @@
 #include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -36,6 +37,7 @@ CalibrationPosesPage::CalibrationPosesPage(CalibrationWizard& wizard)
     , m_missing(new QLabel(this))
     , m_retakeChoice(new QComboBox(this))
     , m_retake(new QPushButton(tr("Retake"), this))
+    , m_refreshTimer(new QTimer(this))
 {
     setTitle(tr("Hold the pointer still in each pose"));
     setSubTitle(tr("Any order. A pose is taken after it has been still for the hold time; keep holding to refine it."));
@@ -90,9 +92,13 @@ CalibrationPosesPage::CalibrationPosesPage(CalibrationWizard& wizard)
     m_retake->setEnabled(false);
     m_retake->setToolTip(tr("Forget the chosen pose and take it again"));
     connect(m_retake, &QPushButton::clicked, this, &CalibrationPosesPage::retake);
+    // The live numbers are redrawn at about 12 Hz however fast samples come.
+    m_refreshTimer->setSingleShot(true);
+    m_refreshTimer->setInterval(80);
+    connect(m_refreshTimer, &QTimer::timeout, this, &CalibrationPosesPage::refreshLive);
     connect(&wizard, &CalibrationWizard::samplesProcessed, this, [this] {
-        if (!m_sinceRefresh.isValid() || m_sinceRefresh.elapsed() >= 80)
-            refreshLive();
+        if (!m_refreshTimer->isActive())
+            m_refreshTimer->start();
     });
     connect(&wizard, &CalibrationWizard::posesChanged, this, [this] {
         refreshPoses();
@@ -153,7 +159,6 @@ void CalibrationPosesPage::addMessage(const QString& label, const QString& text,
 
 void CalibrationPosesPage::refreshLive()
 {
-    m_sinceRefresh.restart();
     const PoseCaptureStatus& st = m_wizard.capture().status();
     const PoseCaptureSettings& settings = m_wizard.capture().settings();
     const QLocale locale;
@@ -170,10 +175,10 @@ void CalibrationPosesPage::refreshLive()
                                locale.toString(st.meanG.z(), 'f', 3).rightJustified(7),
                                locale.toString(st.magnitudeG, 'f', 3)));
     const bool nearAxis = st.axisAngleDeg <= settings.axisMaxDeg;
-    m_orientation->setText(nearAxis ? tr("%1 up, %2° off").arg(QString::fromStdString(st.nearestAxis),
+    m_orientation->setText(nearAxis ? tr("%1 up, %2° off").arg(displayPoseLabel(st.nearestAxis),
                                                                locale.toString(st.axisAngleDeg, 'f', 1))
                                     : tr("between axes (%1° from %2)")
-                                          .arg(locale.toString(st.axisAngleDeg, 'f', 0), QString::fromStdString(st.nearestAxis)));
+                                          .arg(locale.toString(st.axisAngleDeg, 'f', 0), displayPoseLabel(st.nearestAxis)));
     // 100 % perfectly still, 50 % at the limit.
     const double stillness = std::clamp(1.0 - st.windowStdMg / (2.0 * settings.stillStdMg), 0.0, 1.0);
     m_stillness->setValue(static_cast<int>(stillness * 100.0));
@@ -182,8 +187,8 @@ void CalibrationPosesPage::refreshLive()
                                         : QStringLiteral("QProgressBar::chunk { background: #ff7f0e; }"));
     m_hold->setValue(static_cast<int>(st.holdProgress * 100.0));
     m_hold->setFormat(st.holdingLabel.empty() ? QString()
-                      : m_wizard.capture().refining() ? tr("%1: refining").arg(QString::fromStdString(st.holdingLabel))
-                                                      : tr("%1: %p%").arg(QString::fromStdString(st.holdingLabel)));
+                      : m_wizard.capture().refining() ? tr("%1: refining").arg(displayPoseLabel(st.holdingLabel))
+                                                      : tr("%1: %p%").arg(displayPoseLabel(st.holdingLabel)));
     refreshPoses();
 }
 
@@ -227,7 +232,7 @@ void CalibrationPosesPage::refreshPoses()
     int freePoses = 0;
     QStringList captured;
     for (const dsp::CalibrationPose& p : capture.poses()) {
-        captured.append(QString::fromStdString(p.label));
+        captured.append(displayPoseLabel(p.label));
         if (p.label.rfind("pose ", 0) == 0)
             ++freePoses;
     }
@@ -250,12 +255,14 @@ void CalibrationPosesPage::refreshPoses()
 
 void CalibrationPosesPage::retake()
 {
-    const QString label = m_retakeChoice->currentText();
-    if (label.isEmpty())
+    const int index = m_retakeChoice->currentIndex();
+    if (index < 0 || static_cast<std::size_t>(index) >= m_wizard.capture().poses().size())
         return;
-    m_wizard.capture().removePose(label.toStdString());
+    const std::string pose = m_wizard.capture().poses()[static_cast<std::size_t>(index)].label;
+    const QString label = displayPoseLabel(pose);
+    m_wizard.capture().removePose(pose);
     m_wizard.refit();
-    addMessage(label, tr("%1 removed: hold it again to retake it.").arg(label), false);
+    addMessage(QString::fromStdString(pose), tr("%1 removed: hold it again to retake it.").arg(label), false);
     emit m_wizard.posesChanged();
 }
 

@@ -4,7 +4,6 @@
 // the live gravity vector, a stillness bar and the hold progress; poses are recognised
 // and captured by PoseCapture, refusals are shown with their reason.
 
-#include <QElapsedTimer>
 #include <QString>
 #include <QWizardPage>
 
@@ -16,6 +15,7 @@ class QLabel;
 class QListWidget;
 class QProgressBar;
 class QPushButton;
+class QTimer;
 
 namespace accelnav::ui {
 
@@ -53,7 +53,7 @@ private:
     QLabel* m_missing;
     QComboBox* m_retakeChoice;
     QPushButton* m_retake;
-    QElapsedTimer m_sinceRefresh;
+    QTimer* m_refreshTimer;
     QString m_lastRefusedLabel;
     QString m_lastRefusalText;
     QStringList m_capturedLabels;

@@ -42,9 +42,11 @@ CalibrationResultPage::CalibrationResultPage(CalibrationWizard& wizard)
     m_parameters->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     middle->addWidget(m_parameters, 2);
     m_poses->setColumnCount(7);
-    m_poses->setHorizontalHeaderLabels({tr("Pose"), tr("x (g)"), tr("y (g)"), tr("z (g)"), tr("std (mg)"), tr("held (s)"),
-                                        tr("residual (mg)")});
+    m_poses->setHorizontalHeaderLabels({tr("Pose"), tr("mean x (g)"), tr("mean y (g)"), tr("mean z (g)"), tr("noise (mg)"),
+                                        tr("still (s)"), tr("residual (mg)")});
     m_poses->verticalHeader()->setVisible(false);
+    m_poses->verticalHeader()->setDefaultSectionSize(22);
+    m_poses->horizontalHeader()->setStretchLastSection(true);
     m_poses->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_poses->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     middle->addWidget(m_poses, 3);
@@ -64,6 +66,7 @@ CalibrationResultPage::CalibrationResultPage(CalibrationWizard& wizard)
     layout->addLayout(saveRow);
     m_activate->setChecked(true);
     layout->addWidget(m_activate);
+    setButtonText(QWizard::NextButton, tr("Save and check >"));
 
     connect(browse, &QToolButton::clicked, this, &CalibrationResultPage::browse);
     connect(m_path, &QLineEdit::textChanged, this, &CalibrationResultPage::completeChanged);
@@ -114,7 +117,7 @@ void CalibrationResultPage::initializePage()
     for (std::size_t i = 0; i < c.poses.size(); ++i) {
         const dsp::CalibrationPose& p = c.poses[i];
         const int r = static_cast<int>(i);
-        const QStringList cells{QString::fromStdString(p.label), num(p.meanRawG.x(), 4), num(p.meanRawG.y(), 4),
+        const QStringList cells{displayPoseLabel(p.label), num(p.meanRawG.x(), 4), num(p.meanRawG.y(), 4),
                                 num(p.meanRawG.z(), 4), num(p.stdMg, 1), num(p.durationS, 1), num(p.residualMg, 2)};
         for (int col = 0; col < cells.size(); ++col) {
             auto* item = new QTableWidgetItem(cells[col]);

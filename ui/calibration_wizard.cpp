@@ -22,6 +22,14 @@ const std::array<const char*, 6> kAxisLabels{"x+", "x-", "y+", "y-", "z+", "z-"}
 
 } // namespace
 
+QString displayPoseLabel(const std::string& label)
+{
+    QString text = QString::fromStdString(label);
+    if (text.size() == 2 && text.endsWith(QLatin1Char('-')))
+        text[1] = QChar(0x2212);
+    return text;
+}
+
 CalibrationWizard::CalibrationWizard(RawSampleFeed& feed, const CalibrationWizardOptions& options, QWidget* parent)
     : QWizard(parent)
     , m_feed(feed)
@@ -98,7 +106,7 @@ QString CalibrationWizard::posesMissingText() const
     QStringList missing;
     for (const char* label : kAxisLabels) {
         if (!m_capture.hasPose(label))
-            missing.append(QString::fromLatin1(label));
+            missing.append(displayPoseLabel(label));
     }
     return missing.isEmpty() ? QString() : tr("still to take: %1").arg(missing.join(QStringLiteral(", ")));
 }
@@ -139,9 +147,13 @@ void CalibrationWizard::takeSamples(const std::vector<dsp::Sample>& samples)
     if (currentId() == PosesPageId) {
         m_capture.push(samples);
         const std::vector<PoseEvent> events = m_capture.takeEvents();
-        for (const PoseEvent& e : events)
-            emit poseMessage(QString::fromStdString(e.label), describe(e, m_capture.settings()),
+        for (const PoseEvent& e : events) {
+            const auto pose = std::find_if(m_capture.poses().begin(), m_capture.poses().end(),
+                                           [&](const dsp::CalibrationPose& p) { return p.label == e.label; });
+            emit poseMessage(QString::fromStdString(e.label),
+                             describe(e, m_capture.settings(), pose != m_capture.poses().end() ? &*pose : nullptr),
                              e.kind == PoseEvent::Kind::Refused);
+        }
         const double nowS = samples.back().tS;
         const bool changed = m_capture.poses().size() != m_posesAtLastFit
             || std::any_of(events.begin(), events.end(), [](const PoseEvent& e) { return e.kind != PoseEvent::Kind::Refused; });
@@ -154,14 +166,18 @@ void CalibrationWizard::takeSamples(const std::vector<dsp::Sample>& samples)
     emit samplesProcessed(samples);
 }
 
-QString CalibrationWizard::describe(const PoseEvent& event, const PoseCaptureSettings& settings)
+QString CalibrationWizard::describe(const PoseEvent& event, const PoseCaptureSettings& settings,
+                                   const dsp::CalibrationPose* pose)
 {
     const QLocale locale;
-    const QString label = QString::fromStdString(event.label);
+    const QString label = displayPoseLabel(event.label);
     switch (event.kind) {
     case PoseEvent::Kind::Captured:
         return tr("%1 captured. Keep still to refine it, or turn to the next pose.").arg(label);
     case PoseEvent::Kind::Finalised:
+        if (pose != nullptr)
+            return tr("%1 done: %2 s still, %3 mg noise.")
+                .arg(label, locale.toString(pose->durationS, 'f', 1), locale.toString(pose->stdMg, 'f', 1));
         return tr("%1 done.").arg(label);
     case PoseEvent::Kind::Refused:
         break;
@@ -188,6 +204,7 @@ QString CalibrationWizard::issueTitle(dsp::CalibrationIssue issue)
     switch (issue) {
     case I::NoPoses: return tr("No poses");
     case I::UnsupportedModel: return tr("Unsupported model");
+    case I::InvalidPose: return tr("Invalid pose");
     case I::MissingPose: return tr("Missing pose");
     case I::TooFewPoses: return tr("Too few poses");
     case I::PoorlyConditioned: return tr("Poses too alike");
@@ -200,8 +217,9 @@ QString CalibrationWizard::issueTitle(dsp::CalibrationIssue issue)
     case I::LowRedundancy: return tr("Few spare poses");
     case I::DuplicatePose: return tr("Repeated pose");
     case I::DetectionWarning: return tr("Detection");
+    default: break;   // an issue newer than this console: its stable code
     }
-    return {};
+    return QString::fromLatin1(dsp::toString(issue));
 }
 
 } // namespace accelnav::ui

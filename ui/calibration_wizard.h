@@ -24,6 +24,9 @@ class CalibrationPosesPage;
 class CalibrationResultPage;
 class CalibrationCheckPage;
 
+/// A pose label as the user reads it: "x−" with a minus sign, "pose 7".
+[[nodiscard]] QString displayPoseLabel(const std::string& label);
+
 /// What the wizard is told about the pointer and where to save.
 struct CalibrationWizardOptions {
     QString deviceName;                 ///< written into the calibration ("device")
@@ -70,8 +73,9 @@ public:
     [[nodiscard]] CalibrationResultPage* resultPage() const { return m_resultPage; }
     [[nodiscard]] CalibrationCheckPage* checkPage() const { return m_checkPage; }
 
-    /// A pose event as the user reads it.
-    [[nodiscard]] static QString describe(const PoseEvent& event, const PoseCaptureSettings& settings);
+    /// A pose event as the user reads it; `pose` is the pose concerned, when captured.
+    [[nodiscard]] static QString describe(const PoseEvent& event, const PoseCaptureSettings& settings,
+                                          const dsp::CalibrationPose* pose = nullptr);
     /// A calibration issue's name as the user reads it.
     [[nodiscard]] static QString issueTitle(dsp::CalibrationIssue issue);
 

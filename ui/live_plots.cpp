@@ -61,10 +61,8 @@ LivePlots::LivePlots(PlotRefresher& refresher, QWidget* parent)
         m_tiltSample[k] = addComponentGraph(*m_tilt, light, names[k], 1.0);
         m_tiltEstimate[k] = addComponentGraph(*m_tilt, colour.darker(130), tr("%1 estimate").arg(names[k]), 2.6);
     }
-    m_tilt->legend->setFillOrder(QCPLegend::foColumnsFirst);
-    m_tilt->legend->setWrap(2);
-    m_accel->legend->setFillOrder(QCPLegend::foColumnsFirst);
-    m_accel->legend->setWrap(4);
+    placeLegendBelow(*m_accel);
+    placeLegendBelow(*m_tilt);
     setShowFiltered(true);
 }
 
@@ -93,6 +91,8 @@ void LivePlots::appendBlock(const acquisition::LiveBlock& block)
         if (k < block.button.size())
             m_button->addData(t, block.button[k] ? 1.0 : 0.0);
     }
+    if (!m_haveData)
+        m_firstS = block.tS.front();
     m_latestS = std::max(m_latestS, block.tS.back());
     m_haveData = true;
     trim();
@@ -187,6 +187,7 @@ void LivePlots::clear()
     m_strokeBands.clear();
     m_haveData = false;
     m_latestS = 0.0;
+    m_firstS = 0.0;
     m_refresher.markDirty(m_accel);
     m_refresher.markDirty(m_tilt);
 }
@@ -215,8 +216,10 @@ void LivePlots::updateAxes()
 {
     if (!m_haveData)
         return;
+    // Until the window is full it starts at the first sample, so nothing is empty on the left.
+    const double lowerS = std::max(m_firstS, m_latestS - m_historyS);
     for (QCustomPlot* plot : {m_accel, m_tilt})
-        plot->xAxis->setRange(m_latestS - m_historyS, m_latestS);
+        plot->xAxis->setRange(lowerS, lowerS + m_historyS);
     fitValueAxis(*m_accel, 0.25);
     fitValueAxis(*m_tilt, 4.0);
 }

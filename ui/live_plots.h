@@ -62,6 +62,7 @@ private:
     std::deque<QCPItemRect*> m_strokeBands;
     double m_historyS = 10.0;
     double m_latestS = 0.0;
+    double m_firstS = 0.0;
     bool m_haveData = false;
     bool m_showFiltered = true;
 };

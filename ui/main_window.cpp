@@ -121,13 +121,7 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
 
     // Centre: plots and table on the left, the readout and the trajectory on the right.
     m_table->setModel(m_strokes);
-    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
-    m_table->verticalHeader()->setVisible(false);
-    m_table->verticalHeader()->setDefaultSectionSize(22);
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_table->horizontalHeader()->setStretchLastSection(true);
-    m_table->setAlternatingRowColors(true);
+    configureStrokeView(*m_table);
     m_table->setColumnHidden(StrokeTableModel::Previous, true);
     m_table->setColumnHidden(StrokeTableModel::Difference, true);
     m_table->setObjectName(QStringLiteral("strokeTable"));
@@ -454,7 +448,8 @@ void MainWindow::showHealth()
     m_linkState->setText(stateText(m_health.state));
     m_linkState->setStyleSheet(stateStyle(m_health.state));
     QStringList parts;
-    if (!m_health.sourceName.isEmpty())
+    // The source's note often names the source already ("simulated pointer (seed 1)").
+    if (!m_health.sourceName.isEmpty() && !m_health.message.startsWith(m_health.sourceName))
         parts.append(m_health.sourceName);
     parts.append(tr("%1 Hz").arg(locale.toString(m_health.measuredRateHz, 'f', 1)));
     parts.append(tr("%1 samples").arg(m_health.samples));

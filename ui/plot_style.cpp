@@ -54,6 +54,32 @@ QCPTextElement* setupPlot(QCustomPlot& plot, const QString& title)
     return element;
 }
 
+void placeLegendBelow(QCustomPlot& plot, int columns)
+{
+    // The legend lives in the axis rect's inset layout by default; take it out and give
+    // it a row under the plot, centred between two empty cells that take the spare width.
+    QCPLegend* legend = plot.legend;
+    if (legend->layout() != nullptr)
+        legend->layout()->take(legend);
+    auto* row = new QCPLayoutGrid;
+    const int r = plot.plotLayout()->rowCount();
+    plot.plotLayout()->addElement(r, 0, row);
+    plot.plotLayout()->setRowStretchFactor(r, 0.001);
+    plot.plotLayout()->setRowSpacing(0);
+    row->addElement(0, 0, new QCPLayoutElement(&plot));
+    row->addElement(0, 1, legend);
+    row->addElement(0, 2, new QCPLayoutElement(&plot));
+    row->setColumnStretchFactor(0, 1.0);
+    row->setColumnStretchFactor(1, 0.001);
+    row->setColumnStretchFactor(2, 1.0);
+    legend->setFillOrder(QCPLegend::foColumnsFirst);
+    legend->setWrap(columns);
+    legend->setBorderPen(Qt::NoPen);
+    legend->setBrush(Qt::NoBrush);
+    legend->setMargins(QMargins(4, 0, 4, 2));
+    legend->setColumnSpacing(14);
+}
+
 QCPGraph* addComponentGraph(QCustomPlot& plot, const QColor& colour, const QString& name, double width)
 {
     QCPGraph* graph = plot.addGraph();

@@ -23,6 +23,10 @@ namespace accelnav::ui {
 /// title row when title is not empty and returns its element (nullptr otherwise).
 QCPTextElement* setupPlot(QCustomPlot& plot, const QString& title = {});
 
+/// Moves the legend out of the data, into a row of its own under the axis rect, with
+/// at most `columns` items side by side (0: all in one row).
+void placeLegendBelow(QCustomPlot& plot, int columns = 0);
+
 /// A line graph of one component in its colour; `width` in pixels.
 QCPGraph* addComponentGraph(QCustomPlot& plot, const QColor& colour, const QString& name, double width = 1.2);
 

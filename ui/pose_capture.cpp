@@ -43,6 +43,7 @@ void PoseCapture::reset()
     m_run = {};
     m_episode = {};
     m_poses.clear();
+    m_poseSamples.clear();
     m_events.clear();
     m_freePoseCount = 0;
     m_smallestStep = 0.0;
@@ -71,7 +72,12 @@ bool PoseCapture::hasPose(const std::string& label) const
 
 void PoseCapture::removePose(const std::string& label)
 {
-    std::erase_if(m_poses, [&](const dsp::CalibrationPose& p) { return p.label == label; });
+    for (std::size_t p = m_poses.size(); p-- > 0;) {
+        if (m_poses[p].label == label) {
+            m_poses.erase(m_poses.begin() + static_cast<std::ptrdiff_t>(p));
+            m_poseSamples.erase(m_poseSamples.begin() + static_cast<std::ptrdiff_t>(p));
+        }
+    }
     // The hold in progress may have been that pose: it must be held again from the start.
     m_run = {};
     m_episode = {};
@@ -83,9 +89,24 @@ std::string PoseCapture::labelFor(const dsp::Vec3& meanG, double& angleDeg) cons
     return angleDeg <= m_settings.axisMaxDeg ? dsp::nearestAxisLabel(meanG) : std::string();
 }
 
-double PoseCapture::quantisationStep() const
+void PoseCapture::unquantiseMeans()
 {
-    return m_settings.unquantisedMean ? m_smallestStep : 0.0;
+    // As the command line's detector does (still_pose_detector.cpp), axis by axis.
+    if (!(m_smallestStep > 0.0))
+        return;
+    for (int axis = 0; axis < 3; ++axis) {
+        std::vector<std::vector<double>> windows(m_poseSamples.size());
+        for (std::size_t p = 0; p < m_poseSamples.size(); ++p) {
+            windows[p].reserve(m_poseSamples[p].size());
+            for (const dsp::Sample& s : m_poseSamples[p])
+                windows[p].push_back(s.accelG[axis]);
+        }
+        const double sigma = dsp::quantisedNoiseSigma(windows, m_smallestStep);
+        if (!(sigma > 0.0))
+            continue;
+        for (std::size_t p = 0; p < m_poses.size(); ++p)
+            m_poses[p].meanRawG[axis] = dsp::unquantisedMean(windows[p], m_smallestStep, sigma);
+    }
 }
 
 void PoseCapture::update(const dsp::Sample& sample)
@@ -201,6 +222,7 @@ void PoseCapture::decide(double nowS)
         label = "pose " + std::to_string(++m_freePoseCount);
     m_run.label = label;
     m_poses.push_back({});
+    m_poseSamples.emplace_back();
     m_run.capturedIndex = m_poses.size() - 1;
     m_run.lastSummaryS = nowS;
     summariseRun(false);
@@ -222,7 +244,12 @@ void PoseCapture::summariseRun(bool trimEnd)
     std::span<const dsp::Sample> used(m_run.samples);
     if (last - first >= 10)
         used = std::span<const dsp::Sample>(&*first, static_cast<std::size_t>(last - first));
-    m_poses[*m_run.capturedIndex] = dsp::summarisePose(used, m_run.label, m_settings.gravityG, quantisationStep());
+    const std::size_t index = *m_run.capturedIndex;
+    m_poses[index] = dsp::summarisePose(used, m_run.label, m_settings.gravityG);
+    if (m_settings.unquantisedMean) {
+        m_poseSamples[index].assign(used.begin(), used.end());
+        unquantiseMeans();
+    }
 }
 
 void PoseCapture::endRun(bool finalise)

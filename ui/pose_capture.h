@@ -115,7 +115,9 @@ private:
     void summariseRun(bool trimEnd);
     void watchEpisode(double nowS, double runS);
     [[nodiscard]] std::string labelFor(const dsp::Vec3& meanG, double& angleDeg) const;
-    [[nodiscard]] double quantisationStep() const;
+    /// Full model: every pose's mean freed of the quantiser's bias with one noise σ
+    /// shared by all poses (a window on two levels cannot tell its mean from σ alone).
+    void unquantiseMeans();
 
     PoseCaptureSettings m_settings;
     std::deque<dsp::Sample> m_window;
@@ -123,6 +125,7 @@ private:
     Run m_run;
     Episode m_episode;
     std::vector<dsp::CalibrationPose> m_poses;
+    std::vector<std::vector<dsp::Sample>> m_poseSamples;   ///< the samples behind each pose
     std::vector<PoseEvent> m_events;
     int m_freePoseCount = 0;
     double m_smallestStep = 0.0;   ///< smallest change seen between readings, raw units

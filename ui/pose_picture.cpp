@@ -1,5 +1,7 @@
 #include "ui/pose_picture.h"
 
+#include "ui/calibration_wizard.h"
+
 #include <QPainter>
 #include <QPainterPath>
 
@@ -238,7 +240,7 @@ void PosePicture::paintEvent(QPaintEvent*)
     p.setFont(bold);
     p.setPen(QColor(30, 30, 30));
     const QRectF caption(area.left() + 4, area.bottom() - captionH, area.width() - 8, captionH / 2.0);
-    p.drawText(caption, Qt::AlignCenter, tr("%1 up").arg(m_label));
+    p.drawText(caption, Qt::AlignCenter, tr("%1 up").arg(displayPoseLabel(m_label.toStdString())));
     p.setFont(font());
     p.setPen(m_state == State::Refused ? QColor(0xb0, 0x1e, 0x1e) : QColor(70, 70, 70));
     p.drawText(caption.translated(0, captionH / 2.0), Qt::AlignCenter | Qt::TextSingleLine,

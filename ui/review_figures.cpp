@@ -60,11 +60,10 @@ ReviewFigures::ReviewFigures(QWidget* parent)
     : QWidget(parent)
     , m_trajectory(new TrajectoryView(nullptr, this))
 {
-    const std::array<QString, 8> titles{
-        tr("Fig. 4.1 Acceleration, calibrated"),        tr("Fig. 4.2 Acceleration, low-pass filtered"),
-        tr("Fig. 4.3 Roll and pitch and their estimate"), tr("Fig. 4.4 Transformed acceleration, gravity removed"),
-        tr("Fig. 4.5 Motion acceleration, uncompensated"), tr("Fig. 4.6 Velocity, uncompensated"),
-        tr("Fig. 4.7 Motion acceleration, compensated"),   tr("Fig. 4.8 Velocity, compensated")};
+    const std::array<QString, 8> titles{tr("Fig. 4.1 Acceleration, calibrated"),   tr("Fig. 4.2 Acceleration, filtered"),
+                                        tr("Fig. 4.3 Roll, pitch, estimate"),      tr("Fig. 4.4 Transformed acceleration"),
+                                        tr("Fig. 4.5 Acceleration, uncompensated"), tr("Fig. 4.6 Velocity, uncompensated"),
+                                        tr("Fig. 4.7 Acceleration, compensated"),  tr("Fig. 4.8 Velocity, compensated")};
     const std::array<QString, 8> units{tr("g"), tr("g"), tr("°"), tr("m/s²"), tr("m/s²"), tr("cm/s"), tr("m/s²"), tr("cm/s")};
     auto* grid = new QGridLayout(this);
     grid->setContentsMargins(0, 0, 0, 0);
@@ -76,6 +75,7 @@ ReviewFigures::ReviewFigures(QWidget* parent)
         plot->yAxis->setLabel(units[k]);
         plot->setMinimumSize(280, 210);
         plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+        placeLegendBelow(*plot, k == 2 ? 2 : 0);
         m_plots[k] = plot;
         grid->addWidget(plot, static_cast<int>(k / 3), static_cast<int>(k % 3));
     }

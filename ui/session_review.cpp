@@ -76,13 +76,7 @@ SessionReviewWindow::SessionReviewWindow(AppSettings& settings, QWidget* parent)
     m_summary->setObjectName(QStringLiteral("reviewSummary"));
     leftLayout->addWidget(m_summary);
     m_table->setModel(m_model);
-    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
-    m_table->verticalHeader()->setVisible(false);
-    m_table->verticalHeader()->setDefaultSectionSize(22);
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_table->horizontalHeader()->setStretchLastSection(true);
-    m_table->setAlternatingRowColors(true);
+    configureStrokeView(*m_table);
     m_table->setColumnHidden(StrokeTableModel::Previous, true);
     m_table->setColumnHidden(StrokeTableModel::Difference, true);
     leftLayout->addWidget(m_table, 1);
@@ -95,7 +89,7 @@ SessionReviewWindow::SessionReviewWindow(AppSettings& settings, QWidget* parent)
     splitter->addWidget(scroll);
     splitter->setStretchFactor(0, 2);
     splitter->setStretchFactor(1, 5);
-    splitter->setSizes({470, 1000});
+    splitter->setSizes({600, 900});
     setCentralWidget(splitter);
     statusBar()->addPermanentWidget(m_calibrationLabel);
     resize(1500, 900);
@@ -323,6 +317,11 @@ void SessionReviewWindow::selectStroke(int row)
 {
     if (!m_run || !m_session || row < 0 || row >= static_cast<int>(m_run->strokes.size()))
         return;
+    if (m_table->currentIndex().row() != row) {
+        m_table->selectRow(row);   // comes back here through currentRowChanged
+        if (m_table->currentIndex().row() == row)
+            return;
+    }
     m_selected = row;
     const std::optional<dsp::StrokeResult> stroke = m_run->strokeWithTraces(*m_session, static_cast<std::size_t>(row));
     if (!stroke) {

@@ -3,10 +3,13 @@
 #include "ui/stroke_warnings.h"
 
 #include <QBrush>
+#include <QHeaderView>
+#include <QTableView>
 #include <QColor>
 #include <QLocale>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace accelnav::ui {
@@ -35,6 +38,39 @@ QString formatClockS(double timeS)
     if (seconds < 10.0)
         secondsText.prepend(QLatin1Char('0'));
     return QStringLiteral("%1:%2").arg(minutes).arg(secondsText);
+}
+
+void configureStrokeView(QTableView& view)
+{
+    view.setSelectionBehavior(QAbstractItemView::SelectRows);
+    view.setSelectionMode(QAbstractItemView::SingleSelection);
+    view.verticalHeader()->setVisible(false);
+    view.verticalHeader()->setDefaultSectionSize(22);
+    view.setAlternatingRowColors(true);
+    QHeaderView* header = view.horizontalHeader();
+    header->setStretchLastSection(true);
+    header->setSectionResizeMode(QHeaderView::Interactive);
+    // Wide enough for the longest value a column takes (an hour-long session, a 99 cm
+    // stroke) or its title, whichever is wider.
+    const QFontMetrics values(view.font());
+    const QFontMetrics titles(header->font());
+    const QLocale locale;
+    const std::array<std::pair<int, QString>, 8> widest{{
+        {StrokeTableModel::Index, QStringLiteral("99999")},
+        {StrokeTableModel::Start, formatClockS(3599.9)},
+        {StrokeTableModel::Duration, locale.toString(19.99, 'f', 2)},
+        {StrokeTableModel::Distance, locale.toString(-99.99, 'f', 2)},
+        {StrokeTableModel::Uncertainty, locale.toString(99.99, 'f', 2)},
+        {StrokeTableModel::Previous, locale.toString(99.99, 'f', 2) + QStringLiteral(" ± ") + locale.toString(9.99, 'f', 2)},
+        {StrokeTableModel::Difference, locale.toString(-99.99, 'f', 2)},
+        {StrokeTableModel::TiltChange, locale.toString(99.9, 'f', 1)},
+    }};
+    QAbstractItemModel* model = view.model();
+    for (const auto& [column, text] : widest) {
+        const QString title = model != nullptr ? model->headerData(column, Qt::Horizontal).toString() : QString();
+        const int width = std::max(values.horizontalAdvance(text), titles.horizontalAdvance(title)) + 18;
+        header->resizeSection(column, width);
+    }
 }
 
 StrokeTableModel::StrokeTableModel(QObject* parent)
@@ -130,7 +166,7 @@ QVariant StrokeTableModel::headerData(int section, Qt::Orientation orientation, 
     if (role == Qt::ToolTipRole) {
         switch (section) {
         case Start: return tr("Start of the motion, seconds since the source started (t1)");
-        case Distance: return tr("Length of the net displacement P_n(t2)");
+        case Distance: return tr("Length of the net displacement Pn(t2)");
         case Uncertainty: return tr("1σ uncertainty of the distance from the error model");
         case TiltChange: return tr("Angle between the gravity directions before and after the stroke");
         case Previous: return tr("The same stroke in the previous run");

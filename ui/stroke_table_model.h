@@ -7,6 +7,8 @@
 #include "dsp/stroke_estimator.h"
 
 #include <QAbstractTableModel>
+
+class QTableView;
 #include <QString>
 
 #include <deque>
@@ -78,5 +80,9 @@ private:
 
 /// A duration in seconds as the table shows a time: "12.34 s" or "3:05.2".
 [[nodiscard]] QString formatClockS(double timeS);
+
+/// Sets up a view of the stroke table: column widths that fit their longest values
+/// from the start (no elided times as the session grows), rows, selection.
+void configureStrokeView(QTableView& view);
 
 } // namespace accelnav::ui

@@ -58,11 +58,12 @@ TrajectoryView::TrajectoryView(PlotRefresher* refresher, QWidget* parent)
         axis->grid()->setSubGridVisible(true);
         axis->grid()->setZeroLinePen(QPen(QColor(0, 0, 0, 90), 0));
     }
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+    placeLegendBelow(*m_plot, 3);
 
-    m_comparisonPath = makeCurve(m_plot, QPen(QColor(120, 120, 120), 2.0, Qt::DashLine), tr("previous"));
     m_provisionalPath = makeCurve(m_plot, QPen(QColor(0xff, 0x7f, 0x0e), 2.0, Qt::DashLine), tr("provisional"));
     m_path = makeCurve(m_plot, QPen(QColor(0x1f, 0x77, 0xb4), 3.0), tr("compensated path"));
+    // Over the current path, so it shows where the two runs agree.
+    m_comparisonPath = makeCurve(m_plot, QPen(QColor(60, 60, 60, 200), 2.0, Qt::DashLine), tr("previous"));
     m_startMarker = makeMarker(m_plot, QColor(0x2c, 0xa0, 0x2c), QCPScatterStyle::ssCircle, tr("start"));
     m_endMarker = makeMarker(m_plot, QColor(0xd6, 0x27, 0x28), QCPScatterStyle::ssDiamond, tr("end"));
 
@@ -167,14 +168,12 @@ void TrajectoryView::showComparison(const dsp::StrokeResult& stroke, const QStri
 {
     setPath(m_comparisonPath, stroke);
     m_comparisonPath->setName(tr("%1: %2 cm").arg(label, QLocale().toString(stroke.distanceCm(), 'f', 2)));
-    m_comparisonPath->addToLegend();
     changed();
 }
 
 void TrajectoryView::clearComparison()
 {
     m_comparisonPath->data()->clear();
-    m_comparisonPath->removeFromLegend();
     changed();
 }
 
@@ -185,7 +184,6 @@ void TrajectoryView::clear()
     m_path->data()->clear();
     m_provisionalPath->data()->clear();
     m_comparisonPath->data()->clear();
-    m_comparisonPath->removeFromLegend();
     m_startMarker->data()->clear();
     m_endMarker->data()->clear();
     m_circle->setVisible(false);
@@ -268,6 +266,16 @@ void TrajectoryView::checkLayout()
 
 void TrajectoryView::changed()
 {
+    // The legend names only what is drawn.
+    for (QCPAbstractPlottable* p : {static_cast<QCPAbstractPlottable*>(m_provisionalPath), static_cast<QCPAbstractPlottable*>(m_path),
+                                    static_cast<QCPAbstractPlottable*>(m_comparisonPath), static_cast<QCPAbstractPlottable*>(m_startMarker),
+                                    static_cast<QCPAbstractPlottable*>(m_endMarker)}) {
+        const bool drawn = p->interface1D() != nullptr && p->interface1D()->dataCount() > 0;
+        if (drawn)
+            p->addToLegend();
+        else
+            p->removeFromLegend();
+    }
     updateBounds();
     if (m_refresher != nullptr)
         m_refresher->markDirty(m_plot);

@@ -1,0 +1,223 @@
+// The main window on the simulated pointer (the default source): finished strokes appear
+// in the table, the trajectory view and the readout within seconds; a fast replay of the
+// demo session lists its 20 strokes as the pipeline computes them; stale data and a
+// calibration made for another device are shown; the plot history stays bounded; the
+// source and calibration are remembered.
+
+#include "acquisition/acquisition_controller.h"
+#include "dsp/stroke_pipeline.h"
+#include "io/calibration_file.h"
+#include "io/session_reader.h"
+#include "ui/app_settings.h"
+#include "ui/calibration_status.h"
+#include "ui/live_plots.h"
+#include "ui/main_window.h"
+#include "ui/plot_refresher.h"
+#include "ui/source_panel.h"
+#include "ui/stroke_readout.h"
+#include "ui/stroke_table_model.h"
+#include "ui/trajectory_view.h"
+#include "console_test_support.h"
+
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTest>
+
+#include <cmath>
+
+using namespace accelnav;
+using accelnav::acquisition::LinkHealth;
+using accelnav::acquisition::SourceConfig;
+using accelnav::ui::MainWindow;
+using accelnav::ui::StrokeTableModel;
+
+namespace {
+
+const QString kDemoSession = QStringLiteral(ACCELNAV_DATA_DIR "/demo/session.csv");
+const QString kDemoCalibration = QStringLiteral(ACCELNAV_DATA_DIR "/demo/calibration.json");
+
+} // namespace
+
+class TestMainWindow final : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void simulatedPointerShowsAFinishedStrokeWithinFifteenSeconds()
+    {
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        QCOMPARE(int(settings.sourceConfig().kind), int(SourceConfig::Kind::Simulated));   // the default
+        MainWindow window(settings);
+        window.show();
+        window.connectSource(settings.sourceConfig());
+        QVERIFY(window.isConnected());
+        QTRY_VERIFY_WITH_TIMEOUT(window.strokeModel()->rowCount() >= 1, 15000);
+
+        // The stroke in the table is the one in the trajectory view and the readout.
+        const StrokeTableModel& model = *window.strokeModel();
+        const double distanceCm = model.data(model.index(0, StrokeTableModel::Distance), StrokeTableModel::kValueRole).toDouble();
+        const double uncertaintyCm =
+            model.data(model.index(0, StrokeTableModel::Uncertainty), StrokeTableModel::kValueRole).toDouble();
+        QVERIFY(window.trajectoryView()->hasStroke());
+        QVERIFY(window.trajectoryView()->pathPointCount() > 20);
+        const QPointF end = window.trajectoryView()->endPointCm();
+        // The view draws P_nx/P_ny; the distance is |P_n(t2)| with z, which is small.
+        QVERIFY(std::hypot(end.x(), end.y()) <= distanceCm + 1e-9);
+        QVERIFY(std::hypot(end.x(), end.y()) > 0.9 * distanceCm);
+        QCOMPARE(window.trajectoryView()->uncertaintyRadiusCm(), uncertaintyCm);
+        QVERIFY2(window.readout()->valueText().contains(QLocale().toString(distanceCm, 'f', 2)),
+                 qPrintable(window.readout()->valueText()));
+        // The simulated pointer draws 3 cm strokes (SPEC §8).
+        QVERIFY2(distanceCm > 1.5 && distanceCm < 4.5, qPrintable(QString::number(distanceCm)));
+
+        // Live plots and link health: samples at 120 Hz, nothing stale.
+        QVERIFY(window.livePlots()->heldSamples() > 120);
+        QCOMPARE(int(window.linkHealth().state), int(LinkHealth::State::Connected));
+        QVERIFY2(std::abs(window.linkHealth().measuredRateHz - 120.0) < 12.0,
+                 qPrintable(QString::number(window.linkHealth().measuredRateHz)));
+        QVERIFY(window.staleWarningText().isEmpty());
+        QVERIFY(window.refresher()->replots() > 10);
+        window.disconnectSource();
+        QTRY_VERIFY(!window.isConnected());
+    }
+
+    void fastReplayListsTheSessionsStrokes()
+    {
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        MainWindow window(settings);
+        QString error;
+        QVERIFY2(window.loadCalibration(kDemoCalibration, error), qPrintable(error));
+        window.show();
+        SourceConfig replay;
+        replay.kind = SourceConfig::Kind::Replay;
+        replay.replayPath = kDemoSession;
+        replay.replayRealTime = false;
+        window.connectSource(replay);
+        QTRY_COMPARE_WITH_TIMEOUT(window.strokesFinished(), 20, 20000);
+
+        // The same strokes as the pipeline on the file (what accelnav-cli process runs).
+        const io::SessionData session = io::readSession(kDemoSession.toStdString());
+        dsp::Calibration calibration;
+        QVERIFY(!io::readCalibration(kDemoCalibration.toStdString(), calibration));
+        dsp::StrokePipeline pipeline(dsp::presetSettings(dsp::Preset::Improved, session.sampleRateHz), calibration);
+        std::vector<double> expected;
+        for (const dsp::Sample& s : session.samples)
+            if (auto r = pipeline.push(s))
+                expected.push_back(r->distanceCm());
+        if (auto r = pipeline.finish())
+            expected.push_back(r->distanceCm());
+        QCOMPARE(expected.size(), std::size_t(20));
+        const StrokeTableModel& model = *window.strokeModel();
+        QCOMPARE(model.rowCount(), 20);
+        for (int r = 0; r < 20; ++r)
+            QVERIFY(std::abs(model.data(model.index(r, StrokeTableModel::Distance), StrokeTableModel::kValueRole).toDouble()
+                             - expected[static_cast<std::size_t>(r)])
+                    < 1e-9);
+        QTRY_VERIFY_WITH_TIMEOUT(!window.isConnected(), 10000);   // the replay finished
+        QCOMPARE(int(window.linkHealth().state), int(LinkHealth::State::Finished));
+    }
+
+    void calibrationForAnotherDeviceIsFlagged()
+    {
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        MainWindow window(settings);
+        window.show();
+        QVERIFY(window.calibrationStatus()->warningText().contains(QStringLiteral("No calibration")));
+        dsp::Calibration demo;
+        QVERIFY(!io::readCalibration(kDemoCalibration.toStdString(), demo));
+        window.connectSource(SourceConfig{});
+        window.setActiveCalibration(demo, kDemoCalibration);
+        // "accelnav simulated pointer (64 counts/g)" is the simulated pointer: no warning.
+        QVERIFY2(window.calibrationStatus()->warningText().isEmpty(), qPrintable(window.calibrationStatus()->warningText()));
+        QVERIFY(window.calibrationStatus()->summaryText().contains(QStringLiteral("accelnav simulated pointer")));
+        QVERIFY(window.calibrationStatus()->summaryText().contains(QStringLiteral("full model")));
+        dsp::Calibration other = demo;
+        other.device = "ZSTAR3 MMA7456L";
+        other.rangeG = 4.0;
+        window.setActiveCalibration(other, kDemoCalibration);
+        const QString warning = window.calibrationStatus()->warningText();
+        QVERIFY2(warning.contains(QStringLiteral("ZSTAR3 MMA7456L")) && warning.contains(QStringLiteral("±4 g"))
+                     && warning.contains(QStringLiteral("±2 g")),
+                 qPrintable(warning));
+        QCOMPARE(settings.calibrationPath(), kDemoCalibration);
+        window.disconnectSource();
+    }
+
+    void staleDataIsShown()
+    {
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        MainWindow window(settings);
+        window.show();
+        window.connectSource(SourceConfig{});
+        LinkHealth health;
+        health.state = LinkHealth::State::Stale;
+        health.lastSampleAgeS = 3.2;
+        window.takeHealth(health);
+        QVERIFY2(window.staleWarningText().contains(QStringLiteral("NO DATA")) &&
+                     window.staleWarningText().contains(QLocale().toString(3.2, 'f', 1)),
+                 qPrintable(window.staleWarningText()));
+        health.state = LinkHealth::State::Connected;
+        window.takeHealth(health);
+        QVERIFY(window.staleWarningText().isEmpty());
+        window.disconnectSource();
+    }
+
+    void plotHistoryStaysBounded()
+    {
+        // A minute of 120 Hz blocks of 4 samples: the plots keep the window and a second.
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        settings.setPlotHistoryS(10.0);
+        MainWindow window(settings);
+        acquisition::LiveBlock block;
+        for (int b = 0; b < 60 * 30; ++b) {
+            block.tS.clear();
+            block.rawG.assign(4, dsp::Vec3(0.0, 0.0, 1.0));
+            block.filteredG.assign(4, dsp::Vec3(0.0, 0.0, 1.0));
+            block.tilt.assign(4, dsp::Tilt{});
+            block.button.assign(4, false);
+            for (int k = 0; k < 4; ++k)
+                block.tS.push_back((b * 4 + k) / 120.0);
+            window.takeBlock(block);
+        }
+        QVERIFY2(window.livePlots()->heldSamples() <= static_cast<int>(11.0 * 120.0) + 4,
+                 qPrintable(QString::number(window.livePlots()->heldSamples())));
+        QVERIFY(window.livePlots()->heldSamples() >= static_cast<int>(10.0 * 120.0));
+        QCOMPARE(window.livePlots()->latestTimeS(), (60 * 30 * 4 - 1) / 120.0);
+    }
+
+    void sourceAndSettingsAreRemembered()
+    {
+        test::TestSettings store;
+        {
+            ui::AppSettings settings(*store.store);
+            MainWindow window(settings);
+            SourceConfig c;
+            c.kind = SourceConfig::Kind::Serial;
+            c.portName = QStringLiteral("/dev/ttyACM7");
+            c.protocol = SourceConfig::Protocol::Line;
+            c.baud = 57600;
+            window.sourcePanel()->setConfig(c);
+            window.close();
+        }
+        store.store->sync();
+        QSettings reread(store.dir.filePath(QStringLiteral("accelnav.ini")), QSettings::IniFormat);
+        ui::AppSettings settings(reread);
+        const SourceConfig c = settings.sourceConfig();
+        QCOMPARE(int(c.kind), int(SourceConfig::Kind::Serial));
+        QCOMPARE(c.portName, QStringLiteral("/dev/ttyACM7"));
+        QCOMPARE(int(c.protocol), int(SourceConfig::Protocol::Line));
+        QCOMPARE(c.baud, 57600);
+        MainWindow again(settings);
+        QCOMPARE(again.sourcePanel()->config().portName, QStringLiteral("/dev/ttyACM7"));
+        QCOMPARE(again.sourcePanel()->config().baud, 57600);
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_main_window.moc"
