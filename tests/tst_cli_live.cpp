@@ -158,7 +158,8 @@ private slots:
         QFETCH(QString, command);
         QTemporaryDir dir;
         const std::string out = dir.filePath(QStringLiteral("never.csv")).toStdString();
-        std::vector<std::string> args = {command.toStdString(), "--port", "/nonexistent/ttyACCELNAV"};
+        // Within --duration (or 5 s) the path never appears.
+        std::vector<std::string> args = {command.toStdString(), "--port", "/nonexistent/ttyACCELNAV", "--duration", "0.5"};
         if (command == QStringLiteral("record"))
             args.insert(args.end(), {"-o", out});
         const CliRun run = runCli(args);
@@ -166,6 +167,24 @@ private slots:
         QVERIFY2(run.err.find("/nonexistent/ttyACCELNAV") != std::string::npos, run.err.c_str());
         QVERIFY(run.err.find("could not connect") != std::string::npos);
         QVERIFY(run.err.find("cannot open") != std::string::npos);   // the port's own reason
+    }
+
+    void aPortThatAppearsLateIsFoundByTheRetries()
+    {
+        QTemporaryDir dir;
+        FakeZstar3Stick::Settings stick;
+        stick.simulator = testing::shortSimulation(0);
+        stick.speedFactor = 4.0;
+        FakeZstar3Stick fake(testing::linkPathIn(dir, "late"), stick);
+        const std::string recorded = dir.filePath(QStringLiteral("late.csv")).toStdString();
+        QTimer::singleShot(500, [&fake] { QVERIFY(fake.plug()); });   // plugged in after the command started
+        const CliRun run = runCli({"record", "--port", fake.linkPath(), "--duration", "2.5", "-o", recorded});
+        QVERIFY2(run.exitCode == 0, run.err.c_str());
+        QVERIFY(run.err.find("cannot open") != std::string::npos);   // the first attempt was reported
+        const io::SessionData data = io::readSession(recorded);
+        QVERIFY(!data.error);
+        QCOMPARE(data.samples.size(), fake.sentSampleCount());
+        QVERIFY(data.samples.size() > 100);
     }
 
     void recordToAnUnwritableFileExitsWithOneNamingIt()

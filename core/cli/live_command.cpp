@@ -98,6 +98,9 @@ private:
 
 enum class Mode { Record, Live };
 
+/// How long record/live wait for a serial port to connect before they give up, ms.
+constexpr int kConnectTimeoutMs = 5000;
+
 /// The source a command line stands for.
 [[nodiscard]] SourceConfig sourceConfigFrom(const Options& options)
 {
@@ -237,12 +240,6 @@ int runAcquisition(const Options& options, Mode mode, std::ostream& out, std::os
                                  << ": " << health.message.toStdString() << '\n';
                          if (health.state == LinkHealth::State::Connected)
                              totals.everConnected = true;
-                         if (health.state == LinkHealth::State::Disconnected && !totals.everConnected
-                             && config.kind == SourceConfig::Kind::Serial && !stopRequested) {
-                             err << "accelnav-cli: " << name << ": could not connect to " << options.port << '\n';
-                             exitCode = kExitFailed;
-                             requestStop();
-                         }
                          if (health.state == LinkHealth::State::Finished && health.sourceFailed)
                              exitCode = kExitUsage;
                      });
@@ -276,6 +273,13 @@ int runAcquisition(const Options& options, Mode mode, std::ostream& out, std::os
     }
     if (options.durationS > 0.0)
         QTimer::singleShot(static_cast<int>(options.durationS * 1000.0 + 0.5), &loop, requestStop);
+    // A stick plugged in a moment after the command started is found by the retries; one
+    // that is not there within kConnectTimeoutMs ends the run.
+    if (config.kind == SourceConfig::Kind::Serial)
+        QTimer::singleShot(kConnectTimeoutMs, &loop, [&] {
+            if (!totals.everConnected && !stopRequested)
+                requestStop();
+        });
 
     controller.setCalibration(calibration);
     controller.setPipelineSettings(settings);
@@ -284,6 +288,10 @@ int runAcquisition(const Options& options, Mode mode, std::ostream& out, std::os
     controller.start(config);
     loop.exec();
 
+    if (config.kind == SourceConfig::Kind::Serial && !totals.everConnected) {
+        err << "accelnav-cli: " << name << ": could not connect to " << options.port << '\n';
+        exitCode = kExitFailed;
+    }
     const double wallS = static_cast<double>(wall.nsecsElapsed()) * 1e-9;
     out << summaryJson(totals, wallS, mode) << '\n' << std::flush;
     if (!options.output.empty() && totals.recorderError.isEmpty() && exitCode == kExitOk && totals.samplesRecorded == 0
