@@ -23,6 +23,9 @@ accelnav_add_test(NAME tst_session_writer SOURCES tst_session_writer.cpp LIBS ac
 accelnav_add_test(NAME tst_calibration_file SOURCES tst_calibration_file.cpp LIBS accelnav_core LABELS io)
 accelnav_add_test(NAME tst_result_file SOURCES tst_result_file.cpp LIBS accelnav_core LABELS io)
 accelnav_add_test(NAME tst_ground_truth_file SOURCES tst_ground_truth_file.cpp LIBS accelnav_core LABELS io)
+# The fuzz targets' checks on the inputs that once broke them (tests/fuzz/regressions) and on the seed corpus.
+accelnav_add_test(NAME tst_fuzz_regressions SOURCES tst_fuzz_regressions.cpp LIBS accelnav_fuzz_checks LABELS io)
+target_compile_definitions(tst_fuzz_regressions PRIVATE ACCELNAV_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 
 # --- calibration fitting ---
 accelnav_add_test(NAME tst_still_pose_detector SOURCES tst_still_pose_detector.cpp LIBS accelnav_dsp LABELS calibration)
@@ -57,6 +60,10 @@ accelnav_add_test(NAME tst_cli_live SOURCES tst_cli_live.cpp tsan_defaults.cpp
 accelnav_add_test(NAME tst_cli SOURCES tst_cli.cpp LIBS accelnav_core LABELS cli)
 target_compile_definitions(tst_cli PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
 add_dependencies(tst_cli accelnav-cli)
+# Mutated sessions, calibrations and recordings through the real accelnav-cli; mutated serial streams through the decoders.
+accelnav_add_test(NAME tst_malformed_inputs SOURCES tst_malformed_inputs.cpp LIBS accelnav_core LABELS cli TIMEOUT 600)
+target_compile_definitions(tst_malformed_inputs PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
+add_dependencies(tst_malformed_inputs accelnav-cli)
 
 # --- ui ---
 if(ACCELNAV_BUILD_GUI)

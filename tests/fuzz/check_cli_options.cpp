@@ -50,7 +50,7 @@ FuzzVerdict checkCliOptions(std::span<const std::uint8_t> input)
     const std::vector<std::string> args = splitArguments(input);
     const cli::ParseResult parsed = cli::parseArguments(args);
     if (!parsed.options) {
-        verdict.refusal = parsed.error;
+        verdict.report = parsed.error;
         verdict.expect(!parsed.error.empty(), "refused without a message");
         return verdict;
     }

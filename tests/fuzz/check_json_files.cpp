@@ -25,7 +25,7 @@ using io::FileErrorKind;
 void checkRefusal(const FileError& problem, const std::string& name, std::size_t size, FuzzVerdict& verdict)
 {
     const std::string text = problem.toString();
-    verdict.refusal = text;
+    verdict.report = text;
     if (problem.file != name)
         verdict.violate("'" + text + "' does not name the file");
     if (problem.reason.empty())

@@ -151,6 +151,8 @@ FuzzVerdict checkLineDecoder(std::span<const std::uint8_t> input)
     compareDecodes(variedWhole, variedSplit, verdict);
 
     verdict.accepted = whole.batch.samples.size();
+    if (!whole.batch.warnings.empty())
+        verdict.report = whole.batch.warnings.front().toString().toStdString();
     return verdict;
 }
 

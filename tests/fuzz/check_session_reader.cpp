@@ -185,7 +185,9 @@ FuzzVerdict checkSessionReader(std::span<const std::uint8_t> input)
 
     verdict.accepted = strict.samples.size();
     if (strict.error)
-        verdict.refusal = strict.error->toString();
+        verdict.report = strict.error->toString();
+    else if (!strict.warnings.empty())
+        verdict.report = strict.warnings.front().toString();
     return verdict;
 }
 

@@ -237,6 +237,8 @@ FuzzVerdict checkZstar3Decoder(std::span<const std::uint8_t> input)
     }
 
     verdict.accepted = whole.batch.samples.size();
+    if (!whole.batch.warnings.empty())
+        verdict.report = whole.batch.warnings.front().toString().toStdString();
     return verdict;
 }
 

@@ -23,7 +23,7 @@ namespace accelnav::fuzz {
 /// What one input did to one entry point.
 struct FuzzVerdict {
     std::vector<std::string> violations;   ///< promises the code broke on this input; empty = handled correctly
-    std::optional<std::string> refusal;    ///< the typed error the input was refused with ("file:line: reason")
+    std::optional<std::string> report;     ///< the first typed error or warning the input drew, as printed
     std::size_t accepted = 0;              ///< samples, frames or fields the input gave (for statistics)
 
     /// Records a broken promise (the fuzzer aborts on any; tests print them).

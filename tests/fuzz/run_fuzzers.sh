@@ -41,8 +41,9 @@ done
 [ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
 
 if [ "$build" -eq 1 ]; then
+    # Only the fuzz executables: accelnav-cli and the seed generator are not needed here.
     cmake --preset fuzz >/dev/null
-    cmake --build --preset fuzz
+    cmake --build --preset fuzz --target "${targets[@]/#/fuzz_}"
 fi
 
 bin_dir=build/fuzz/tests/fuzz
