@@ -18,8 +18,12 @@
 #include "ui/stroke_table_model.h"
 #include "ui/trajectory_view.h"
 #include "console_test_support.h"
+#include "fake_zstar3_stick.h"
 
+#include <QAction>
+#include <QDir>
 #include <QSettings>
+#include <QTemporaryDir>
 #include <QStandardPaths>
 #include <QTest>
 
@@ -189,6 +193,76 @@ private slots:
                  qPrintable(QString::number(window.livePlots()->heldSamples())));
         QVERIFY(window.livePlots()->heldSamples() >= static_cast<int>(10.0 * 120.0));
         QCOMPARE(window.livePlots()->latestTimeS(), (60 * 30 * 4 - 1) / 120.0);
+    }
+
+    void zstar3StickWithSixteenBoardsShowsStrokesAndLinkTrouble()
+    {
+        // The pseudo-terminal ZSTAR3 stand-in of the acquisition tests, all 16 boards at 120 Hz.
+        QTemporaryDir dir;
+        testing::FakeZstar3Stick::Settings stick;
+        stick.simulator.strokes = 0;
+        stick.boardMask = 0xFFFF;
+        testing::FakeZstar3Stick fake(dir.filePath(QStringLiteral("zstar3")).toStdString(), stick);
+        QVERIFY2(fake.plug(), fake.error().c_str());
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        MainWindow window(settings);
+        window.show();
+        SourceConfig serial;
+        serial.kind = SourceConfig::Kind::Serial;
+        serial.portName = QString::fromStdString(fake.linkPath());
+        serial.sensorMask = 0xFFFF;
+        window.connectSource(serial);
+        QCOMPARE(window.connectedDevice().name, QStringLiteral("ZSTAR3"));
+        QTRY_VERIFY_WITH_TIMEOUT(window.strokesFinished() >= 1, 15000);
+        QVERIFY(window.trajectoryView()->hasStroke());
+        // Board 0 at 120 Hz is plotted; all 16 boards are counted.
+        QVERIFY2(std::abs(window.linkHealth().measuredRateHz - 120.0) < 12.0,
+                 qPrintable(QString::number(window.linkHealth().measuredRateHz)));
+        const double boards = static_cast<double>(window.linkHealth().samples) / window.livePlots()->heldSamples();
+        QVERIFY2(boards > 13.0 && boards < 17.5, qPrintable(QString::number(boards)));
+        QVERIFY(window.staleWarningText().isEmpty());
+
+        // A stick that goes quiet: the warning shows, and goes when data flows again.
+        fake.setStalled(true);
+        QTRY_VERIFY_WITH_TIMEOUT(window.staleWarningText().contains(QStringLiteral("NO DATA")), 5000);
+        fake.setStalled(false);
+        QTRY_VERIFY_WITH_TIMEOUT(window.staleWarningText().isEmpty(), 5000);
+        // Pulled out and plugged back: disconnected, then reconnected on the same path.
+        fake.unplug();
+        QTRY_VERIFY_WITH_TIMEOUT(!window.staleWarningText().isEmpty(), 5000);
+        QVERIFY(fake.plug());
+        QTRY_VERIFY_WITH_TIMEOUT(window.linkHealth().reconnects >= 1 && window.staleWarningText().isEmpty(), 10000);
+        window.disconnectSource();
+        QTRY_VERIFY(!window.isConnected());
+    }
+
+    void recordingWritesTheSessionAndShowsItsFile()
+    {
+        QTemporaryDir dir;
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        settings.setRecordDirectory(dir.path());
+        MainWindow window(settings);
+        window.show();
+        window.connectSource(SourceConfig{});
+        auto* record = window.findChild<QAction*>(QStringLiteral("recordAction"));
+        QVERIFY(record != nullptr);
+        record->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(window.recordingText().contains(QStringLiteral("samples")), 5000);
+        QVERIFY(window.recordingText().contains(QDir::toNativeSeparators(dir.path())));
+        QTest::qWait(1500);
+        record->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(window.recordingText().startsWith(QStringLiteral("saved")), 5000);
+        const QStringList files = QDir(dir.path()).entryList({QStringLiteral("accelnav-*.csv")});
+        QCOMPARE(files.size(), 1);
+        const io::SessionData session = io::readSession(QDir(dir.path()).filePath(files.front()).toStdString());
+        QVERIFY(!session.error);
+        // About 1.5 s at 120 Hz, with the time it took to start and stop.
+        QVERIFY2(session.samples.size() > 120 && session.samples.size() < 1200, qPrintable(QString::number(session.samples.size())));
+        QCOMPARE(session.sampleRateHz, 120.0);
+        QVERIFY(QString::fromStdString(session.metadata.device).startsWith(QStringLiteral("accelnav simulated pointer")));
+        window.disconnectSource();
     }
 
     void sourceAndSettingsAreRemembered()

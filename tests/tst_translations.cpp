@@ -30,10 +30,20 @@ private slots:
         int messages = 0;
         int unfinished = 0;
         int empty = 0;
+        QStringList strayContexts;
         while (!xml.atEnd()) {
             xml.readNext();
             if (!xml.isStartElement())
                 continue;
+            // A context is the class tr() runs in: "accelnav::ui::MainWindow", or a
+            // Q_DECLARE_TR_FUNCTIONS name. Anything else is lupdate guessing wrong, and
+            // those texts would never be found at run time.
+            if (xml.name() == QLatin1String("name")) {
+                const QString context = xml.readElementText();
+                if (!context.startsWith(QStringLiteral("accelnav::ui::")) && context != QLatin1String("StrokeWarnings"))
+                    strayContexts.append(context);
+                continue;
+            }
             if (xml.name() == QLatin1String("message"))
                 ++messages;
             if (xml.name() == QLatin1String("translation")) {
@@ -45,6 +55,7 @@ private slots:
             }
         }
         QVERIFY(!xml.hasError());
+        QVERIFY2(strayContexts.isEmpty(), qPrintable(strayContexts.join(QStringLiteral(", "))));
         QVERIFY2(messages > 300, qPrintable(QString::number(messages)));
         QCOMPARE(unfinished, 0);
         QCOMPARE(empty, 0);

@@ -44,20 +44,8 @@ using acquisition::LinkHealth;
 using acquisition::SourceConfig;
 
 constexpr int kMaxTableRows = 10000;
+constexpr std::size_t kRecentStrokes = 500;   ///< strokes whose path can be shown again from the table
 constexpr double kGuiStaleS = 2.0;   ///< no health from the worker this long: the console says so itself
-
-QString stateText(LinkHealth::State state)
-{
-    switch (state) {
-    case LinkHealth::State::Stopped: return MainWindow::tr("Stopped");
-    case LinkHealth::State::Connecting: return MainWindow::tr("Connecting…");
-    case LinkHealth::State::Connected: return MainWindow::tr("Connected");
-    case LinkHealth::State::Stale: return MainWindow::tr("No data");
-    case LinkHealth::State::Disconnected: return MainWindow::tr("Disconnected");
-    case LinkHealth::State::Finished: return MainWindow::tr("Finished");
-    }
-    return {};
-}
 
 QString stateStyle(LinkHealth::State state)
 {
@@ -75,6 +63,19 @@ QString stateStyle(LinkHealth::State state)
 }
 
 } // namespace
+
+QString MainWindow::stateText(LinkHealth::State state)
+{
+    switch (state) {
+    case LinkHealth::State::Stopped: return tr("Stopped");
+    case LinkHealth::State::Connecting: return tr("Connecting…");
+    case LinkHealth::State::Connected: return tr("Connected");
+    case LinkHealth::State::Stale: return tr("No data");
+    case LinkHealth::State::Disconnected: return tr("Disconnected");
+    case LinkHealth::State::Finished: return tr("Finished");
+    }
+    return {};
+}
 
 MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     : QMainWindow(parent)
@@ -166,6 +167,7 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
             &MainWindow::takeRecorderStatus);
     connect(m_controller, &acquisition::AcquisitionController::stopped, this, &MainWindow::sourceStopped);
     connect(m_strokes, &QAbstractItemModel::rowsInserted, m_table, [this] { m_table->scrollToBottom(); });
+    connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &MainWindow::showSelectedStroke);
     connect(m_watchdog, &QTimer::timeout, this, &MainWindow::checkStale);
     m_watchdog->start(250);
 
@@ -237,6 +239,7 @@ void MainWindow::buildMenus()
     }
     view->addAction(tr("&Clear strokes"), this, [this] {
         m_strokes->clear();
+        m_recentStrokes.clear();
         m_trajectory->clear();
         m_readout->clear();
     });
@@ -393,8 +396,29 @@ void MainWindow::takeStroke(const dsp::StrokeResult& stroke)
     m_trajectory->showStroke(stroke);
     m_readout->showStroke(stroke);
     m_provisionalShown = false;
-    // The table keeps the numbers only: the per-sample traces went to the plots.
+    // The table keeps the numbers only: the per-sample traces went to the plots; the
+    // newest paths are kept so a row can be shown again.
     m_strokes->append(stroke);
+    dsp::StrokeResult kept = stroke;
+    kept.traces = {};
+    m_recentStrokes.push_back(std::move(kept));
+    while (m_recentStrokes.size() > kRecentStrokes)
+        m_recentStrokes.pop_front();
+}
+
+void MainWindow::showSelectedStroke()
+{
+    const QModelIndex current = m_table->currentIndex();
+    if (!current.isValid())
+        return;
+    const int index = m_strokes->row(current.row()).index;
+    for (const dsp::StrokeResult& s : m_recentStrokes) {
+        if (s.index == index) {
+            m_trajectory->showStroke(s);
+            m_readout->showStroke(s);
+            return;
+        }
+    }
 }
 
 void MainWindow::takeHealth(const LinkHealth& health)

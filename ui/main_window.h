@@ -14,6 +14,8 @@
 #include <QPointer>
 #include <QString>
 
+#include <deque>
+
 class QAction;
 class QLabel;
 class QTableView;
@@ -100,7 +102,10 @@ private:
     void setLanguage(const QString& language);
     void showAbout();
     void checkStale();
+    void showSelectedStroke();
     void showHealth();
+    /// The link state as the status bar names it.
+    [[nodiscard]] static QString stateText(acquisition::LinkHealth::State state);
     [[nodiscard]] ConnectedDevice deviceFor(const acquisition::SourceConfig& config) const;
     [[nodiscard]] dsp::PipelineSettings livePipelineSettings() const;
 
@@ -134,6 +139,7 @@ private:
     acquisition::SourceConfig m_source;
     ConnectedDevice m_device;
     bool m_connected = false;
+    std::deque<dsp::StrokeResult> m_recentStrokes;   ///< the newest strokes with their paths, for the table
     bool m_provisionalShown = false;
     int m_strokesFinished = 0;
 };

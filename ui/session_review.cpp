@@ -351,7 +351,7 @@ void SessionReviewWindow::refreshSummary()
                             m_calibration.model == dsp::CalibrationModel::Full ? tr("full") : tr("six-position"));
     m_calibrationLabel->setText(tr("Calibration: %1").arg(calibration));
     if (!m_session) {
-        m_summary->setText(m_job->busy() ? tr("Reading…") : tr("Open a session file (File ▸ Open session…)."));
+        m_summary->setText(m_job->busy() ? tr("Reading…") : tr("Open a session file with “Open session…”."));
         return;
     }
     const std::vector<dsp::Sample>& s = m_session->samples;

@@ -634,30 +634,6 @@ z %3 g
 <context>
     <name>accelnav::ui::MainWindow</name>
     <message>
-        <source>Stopped</source>
-        <translation>Detenido</translation>
-    </message>
-    <message>
-        <source>Connecting…</source>
-        <translation>Conectando…</translation>
-    </message>
-    <message>
-        <source>Connected</source>
-        <translation>Conectado</translation>
-    </message>
-    <message>
-        <source>No data</source>
-        <translation>Sin datos</translation>
-    </message>
-    <message>
-        <source>Disconnected</source>
-        <translation>Desconectado</translation>
-    </message>
-    <message>
-        <source>Finished</source>
-        <translation>Terminado</translation>
-    </message>
-    <message>
         <source>accelnav — navigation console</source>
         <translation>accelnav — consola de navegación</translation>
     </message>
@@ -901,6 +877,30 @@ z %3 g
         <source>&lt;h3&gt;accelnav %1&lt;/h3&gt;&lt;p&gt;Navigation console for a hand-held surgical pointer with a 3-axis MEMS accelerometer: calibration, live strokes with their length and uncertainty, and offline review.&lt;/p&gt;&lt;p&gt;After the thesis “Localizador espacial para cirugía basado en acelerometría MEMS”.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;accelnav %1&lt;/h3&gt;&lt;p&gt;Consola de navegación para un apuntador quirúrgico de mano con un acelerómetro MEMS de 3 ejes: calibración, trazos en vivo con su longitud e incertidumbre, y revisión posterior.&lt;/p&gt;&lt;p&gt;Basada en la tesis «Localizador espacial para cirugía basado en acelerometría MEMS».&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Detenido</translation>
+    </message>
+    <message>
+        <source>Connecting…</source>
+        <translation>Conectando…</translation>
+    </message>
+    <message>
+        <source>Connected</source>
+        <translation>Conectado</translation>
+    </message>
+    <message>
+        <source>No data</source>
+        <translation>Sin datos</translation>
+    </message>
+    <message>
+        <source>Disconnected</source>
+        <translation>Desconectado</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Terminado</translation>
+    </message>
 </context>
 <context>
     <name>accelnav::ui::PosePicture</name>
@@ -1114,10 +1114,6 @@ z %3 g
         <translation>Leyendo…</translation>
     </message>
     <message>
-        <source>Open a session file (File ▸ Open session…).</source>
-        <translation>Abra un archivo de sesión (Abrir sesión…).</translation>
-    </message>
-    <message>
         <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2 samples · %3 s · %4 Hz%5 · %6</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2 muestras · %3 s · %4 Hz%5 · %6</translation>
     </message>
@@ -1196,6 +1192,10 @@ z %3 g
     <message>
         <source>Figures written to %1</source>
         <translation>Figuras escritas en %1</translation>
+    </message>
+    <message>
+        <source>Open a session file with “Open session…”.</source>
+        <translation>Abra un archivo de sesión con «Abrir sesión…».</translation>
     </message>
 </context>
 <context>

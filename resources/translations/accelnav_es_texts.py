@@ -307,7 +307,7 @@ T['accelnav::ui::SessionReviewWindow'] = {
 'six-position': 'seis posiciones',
 'Calibration: %1': 'Calibración: %1',
 'Reading…': 'Leyendo…',
-'Open a session file (File ▸ Open session…).': 'Abra un archivo de sesión (Abrir sesión…).',
+'Open a session file with “Open session…”.': 'Abra un archivo de sesión con «Abrir sesión…».',
 '<b>%1</b><br>%2 samples · %3 s · %4 Hz%5 · %6': '<b>%1</b><br>%2 muestras · %3 s · %4 Hz%5 · %6',
 ' (estimated)': ' (estimada)',
 '<br>Calibration: %1': '<br>Calibración: %1',
