@@ -5,6 +5,8 @@ target_sources(accelnav_core PRIVATE
     live_types.cpp
     sample_source.h
     sample_source.cpp
+    drop_counter.h
+    drop_counter.cpp
     paced_source.h
     paced_source.cpp
     serial_source.h

@@ -5,6 +5,7 @@
 // any length replays in constant memory; a row that does not parse ends the replay with its
 // "file:line: reason".
 
+#include "acquisition/drop_counter.h"
 #include "acquisition/paced_source.h"
 #include "io/session_reader.h"
 

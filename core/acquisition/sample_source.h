@@ -13,7 +13,6 @@
 #include <QObject>
 #include <QString>
 
-#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -21,23 +20,6 @@ namespace accelnav::acquisition {
 
 /// Steady-clock time in nanoseconds (the capture stamp of every batch).
 [[nodiscard]] std::int64_t steadyNowNs();
-
-/// Counts samples missing from a time line: a step above 1.5 sample periods on a board
-/// stands for round(step · rate) − 1 lost samples (as the ZSTAR3 decoder counts frames).
-class DropCounter final {
-public:
-    explicit DropCounter(double sampleRateHz = 120.0);
-
-    /// Forgets the last times (a new time line after a reconnect).
-    void reset();
-    /// Samples missing before `sample` on its board.
-    [[nodiscard]] std::uint64_t update(const dsp::Sample& sample);
-
-private:
-    double m_sampleRateHz;
-    std::array<double, 16> m_lastTimeS{};
-    std::array<bool, 16> m_seen{};
-};
 
 /// A place samples come from; created, started and stopped on the worker thread.
 class SampleSource : public QObject {

@@ -12,6 +12,7 @@
 // path opens again the ZSTAR3 handshake runs again and the decoder starts a new time line
 // where the old one stopped plus the wall time missed, and gapDetected marks the hole.
 
+#include "acquisition/drop_counter.h"
 #include "acquisition/sample_source.h"
 #include "io/line_decoder.h"
 #include "io/zstar3_decoder.h"
