@@ -98,6 +98,10 @@ private slots:
         ui::CalibrationWizard wizard(feed, options);
         wizard.resize(1000, 700);
         wizard.show();
+        QCoreApplication::processEvents();
+        const QString intro = shotPath(QStringLiteral("calibration_wizard_intro.png"));
+        QVERIFY(wizard.grab().save(intro));
+        checkPicture(intro, wizard.size());
         wizard.next();
         const dsp::DeviceErrors device = test::randomTestDevice(41);
         dsp::CalibrationRecordingSettings rs;
@@ -119,6 +123,18 @@ private slots:
         const QString result = shotPath(QStringLiteral("calibration_wizard_result.png"));
         QVERIFY(wizard.grab().save(result));
         checkPicture(result, wizard.size());
+
+        // The live check on a second recording of the same device, half way through.
+        wizard.next();
+        QCOMPARE(wizard.currentId(), int(ui::CalibrationWizard::CheckPageId));
+        dsp::CalibrationRecordingSettings again;
+        again.seed = 42;
+        const std::vector<dsp::Sample> check = dsp::simulateCalibrationRecording(device, again);
+        publish(feed, check, 0, check.size() / 2);
+        QCoreApplication::processEvents();
+        const QString checkShot = shotPath(QStringLiteral("calibration_wizard_check.png"));
+        QVERIFY(wizard.grab().save(checkShot));
+        checkPicture(checkShot, wizard.size());
     }
 
     void sessionReviewOfTheDemo()

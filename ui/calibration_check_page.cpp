@@ -66,6 +66,7 @@ void CalibrationCheckPage::takeSamples(const std::vector<dsp::Sample>& samples)
     if (m_wizard.currentId() != CalibrationWizard::CheckPageId)
         return;
     const dsp::Calibration& calibration = m_wizard.savedCalibration();
+    bool still = false;
     for (const dsp::Sample& raw : samples) {
         dsp::Sample s = raw;
         s.accelG = calibration.apply(raw.accelG);
@@ -82,7 +83,7 @@ void CalibrationCheckPage::takeSamples(const std::vector<dsp::Sample>& samples)
             worst = std::max(worst, (w.accelG - mean).cwiseAbs().maxCoeff());
         m_magnitudeG = mean.norm();
         // The largest departure over the window, about 2.5 σ of still noise.
-        const bool still = m_window.size() >= 10 && worst * 1000.0 < 2.5 * kStillStdMg;
+        still = m_window.size() >= 10 && worst * 1000.0 < 2.5 * kStillStdMg;
         if (!still) {
             m_stillSinceS = -1.0;
             continue;
@@ -110,7 +111,7 @@ void CalibrationCheckPage::takeSamples(const std::vector<dsp::Sample>& samples)
         auto* item = new QListWidgetItem(tr("%1 %2: |a| = %3 g (%4 mg)")
                                              .arg(pass ? QStringLiteral("✓") : QStringLiteral("✗"),
                                                   c.orientation == "tilted" ? tr("tilted")
-                                                                            : tr("%1 up").arg(QString::fromStdString(c.orientation)),
+                                                                            : tr("%1 up").arg(displayPoseLabel(c.orientation)),
                                                   locale.toString(c.magnitudeG, 'f', 4),
                                                   locale.toString(deviationMg, 'f', 1)));
         item->setForeground(pass ? QColor(0x1e, 0x70, 0x1e) : QColor(0xb0, 0x1e, 0x1e));
@@ -121,6 +122,12 @@ void CalibrationCheckPage::takeSamples(const std::vector<dsp::Sample>& samples)
     const QLocale locale;
     const double deviationMg = (m_magnitudeG - 1.0) * 1000.0;
     m_magnitude->setText(tr("|a| = %1 g").arg(locale.toString(m_magnitudeG, 'f', 3)));
+    // While the pointer moves |a| is gravity plus the motion: only a still reading counts.
+    if (!still) {
+        m_deviation->setText(tr("moving: hold the pointer still to read it"));
+        m_magnitude->setStyleSheet(QStringLiteral("color: #9a9a9a;"));
+        return;
+    }
     m_deviation->setText(tr("%1 mg from 1 g").arg(locale.toString(deviationMg, 'f', 1)));
     m_magnitude->setStyleSheet(std::abs(deviationMg) <= kToleranceMg ? QStringLiteral("color: #1e7a1e;")
                                                                       : QStringLiteral("color: #8a5a00;"));

@@ -49,6 +49,7 @@ CalibrationIntroPage::CalibrationIntroPage(CalibrationWizard& wizard)
     m_holdS->setSingleStep(0.5);
     m_holdS->setDecimals(1);
     m_holdS->setSuffix(tr(" s"));
+    m_holdS->setMaximumWidth(120);
     form->addRow(tr("Hold each pose still for"), m_holdS);
     form->addRow(tr("Samples from"), m_feed);
     layout->addLayout(form);

@@ -190,7 +190,15 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     showHealth();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The windows that feed on the live data go first, then the acquisition, so that no
+    // signal reaches a half-destroyed window.
+    delete m_wizard;
+    delete m_review;
+    disconnect(m_controller, nullptr, this, nullptr);
+    delete m_controller;
+}
 
 void MainWindow::buildMenus()
 {

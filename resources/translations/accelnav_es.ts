@@ -106,6 +106,10 @@
         <source>%1 mg from 1 g</source>
         <translation>%1 mg respecto a 1 g</translation>
     </message>
+    <message>
+        <source>moving: hold the pointer still to read it</source>
+        <translation>en movimiento: mantenga quieto el apuntador para leerlo</translation>
+    </message>
 </context>
 <context>
     <name>accelnav::ui::CalibrationIntroPage</name>

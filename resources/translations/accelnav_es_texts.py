@@ -37,6 +37,7 @@ T['accelnav::ui::CalibrationCheckPage'] = {
 '%1 up': '%1 hacia arriba',
 '|a| = %1 g': '|a| = %1 g',
 '%1 mg from 1 g': '%1 mg respecto a 1 g',
+'moving: hold the pointer still to read it': 'en movimiento: mantenga quieto el apuntador para leerlo',
 }
 T['accelnav::ui::CalibrationIntroPage'] = {
 'Six-position (seed §2.2.3): bias and scale per axis from the six axis poses':
