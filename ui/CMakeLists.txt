@@ -1,8 +1,5 @@
-# accelnav_ui: the console's widgets over accelnav_core (Qt Widgets and QCustomPlot).
-# QCustomPlotQt6's target (found at the top level) names Qt6::PrintSupport in its
-# interface, so that target must exist in every directory that links it.
-find_package(Qt6 6.4 REQUIRED COMPONENTS PrintSupport)
-set_target_properties(Qt6::PrintSupport PROPERTIES IMPORTED_GLOBAL TRUE)
+# accelnav_ui: the console's widgets over accelnav_core (Qt Widgets and QCustomPlot;
+# QCustomPlotQt6's target names Qt6::PrintSupport, found at the top level for it).
 
 add_library(accelnav_ui STATIC
     app_icon.cpp
