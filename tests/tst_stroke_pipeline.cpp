@@ -35,6 +35,15 @@ private:
         return results;
     }
 
+    static std::vector<Sample> allSamples(PointerSimulator& simulator)
+    {
+        std::vector<Sample> samples;
+        Sample s;
+        while (simulator.next(s))
+            samples.push_back(s);
+        return samples;
+    }
+
     static Run simulate(std::uint64_t seed, double noiseMg)
     {
         SimulatorSettings sim;
@@ -42,10 +51,7 @@ private:
         sim.noiseMg = noiseMg;
         sim.strokes = 150;
         PointerSimulator simulator(sim);
-        std::vector<Sample> samples;
-        Sample s;
-        while (simulator.next(s))
-            samples.push_back(s);
+        const std::vector<Sample> samples = allSamples(simulator);
         // The calibration a user would have: fitted from a simulated recording of the
         // same device would do too; the exact inverse keeps this test about the pipeline.
         const Calibration calibration = simulator.device().trueCalibration();
@@ -105,12 +111,8 @@ private slots:
         sim.durationMinS = 1.5;
         sim.durationMaxS = 2.5;
         PointerSimulator simulator(sim);
-        std::vector<Sample> samples;
-        Sample s;
-        while (simulator.next(s))
-            samples.push_back(s);
         const std::vector<StrokeResult> results =
-            runPipeline(presetSettings(Preset::Improved), simulator.device().trueCalibration(), samples);
+            runPipeline(presetSettings(Preset::Improved), simulator.device().trueCalibration(), allSamples(simulator));
         const std::vector<StrokeMatch> matches = matchStrokes(simulator.strokes(), results);
         QCOMPARE(matches.size(), std::size_t(40));
         for (const StrokeMatch& m : matches) {
@@ -132,17 +134,8 @@ private slots:
         sim.restAfterS = 0.5;
         sim.restJitterS = 0.0;
         PointerSimulator simulator(sim);
-        std::vector<Sample> samples;
-        Sample s;
-        while (simulator.next(s))
-            samples.push_back(s);
-        StrokePipeline pipeline(presetSettings(Preset::Improved), simulator.device().trueCalibration());
-        std::vector<StrokeResult> results;
-        for (const Sample& x : samples)
-            if (auto r = pipeline.push(x))
-                results.push_back(std::move(*r));
-        if (auto r = pipeline.finish())
-            results.push_back(std::move(*r));
+        const std::vector<StrokeResult> results =
+            runPipeline(presetSettings(Preset::Improved), simulator.device().trueCalibration(), allSamples(simulator));
         const std::vector<StrokeMatch> matches = matchStrokes(simulator.strokes(), results);
         QCOMPARE(results.size(), std::size_t(20));
         QCOMPARE(matches.size(), std::size_t(20));
