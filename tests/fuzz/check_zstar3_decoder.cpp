@@ -8,6 +8,7 @@
 
 #include "io/zstar3_decoder.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
