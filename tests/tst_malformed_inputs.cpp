@@ -424,27 +424,15 @@ private slots:
         const QString file = path(QStringLiteral("extreme.csv"));
         QVERIFY(writeFile(file, lines.join('\n')));
 
-        // Known defect (reported): a rate below twice the 10 Hz low-pass cut-off makes the FIR
-        // design throw std::invalid_argument (core/dsp/fir_filter.cpp), which live lets escape
-        // from a Qt event handler in AcquisitionWorker (std::terminate) and process reports as
-        // "internal error" (exit 1) instead of a typed error naming the session (exit 2).
-        bool isNumber = false;
-        const double number = value.toDouble(&isNumber);
-        const bool belowFilterRate = find.contains(QStringLiteral("sample_rate_hz")) && isNumber && number > 0.0
-            && number < 20.0;
-
+        // A rate below twice the 10 Hz low-pass cut-off once made the FIR design throw
+        // (std::terminate in live, "internal error" in process); the filter now fits its
+        // cut-off to the rate, so these rows are ordinary inputs.
         const CliRun live = run({QStringLiteral("live"), QStringLiteral("--replay"), file, QStringLiteral("--fast")});
         const QString liveProblem = brokenPromise(live, {file});
-        if (belowFilterRate)
-            QEXPECT_FAIL("", "live --replay: the FIR design's exception escapes AcquisitionWorker (std::terminate)",
-                         Continue);
         QVERIFY2(liveProblem.isEmpty(), qPrintable(QStringLiteral("live --replay: ") + liveProblem));
 
         const CliRun processed = run({QStringLiteral("process"), file, QStringLiteral("--json")});
         const QString processProblem = brokenPromise(processed, {file});
-        if (belowFilterRate)
-            QEXPECT_FAIL("", "process: 'internal error: FIR cut-off must lie between 0 and the Nyquist frequency'",
-                         Continue);
         QVERIFY2(processProblem.isEmpty(), qPrintable(QStringLiteral("process: ") + processProblem));
     }
 

@@ -28,10 +28,17 @@ FirFilter::FirFilter()
 }
 
 FirFilter::FirFilter(const Settings& settings)
-    : m_settings(settings)
-    , m_taps(design(settings))
+    : m_settings(fitToRate(settings))
+    , m_taps(design(m_settings))
     , m_history(m_taps.size(), Vec3::Zero())
 {
+}
+
+FirFilter::Settings FirFilter::fitToRate(Settings settings)
+{
+    if (settings.sampleRateHz > 0.0 && !(settings.cutoffHz < settings.sampleRateHz / 2.0))
+        settings.cutoffHz = 0.4 * settings.sampleRateHz;
+    return settings;
 }
 
 std::vector<double> FirFilter::design(const Settings& settings)
@@ -117,6 +124,7 @@ FirFilter::Diagnostics FirFilter::diagnostics() const
     Diagnostics d;
     d.groupDelaySamples = m_settings.order / 2;
     d.groupDelayS = d.groupDelaySamples / m_settings.sampleRateHz;
+    d.cutoffHz = m_settings.cutoffHz;
     return d;
 }
 

@@ -24,10 +24,16 @@ public:
     struct Diagnostics {
         int groupDelaySamples = 0;
         double groupDelayS = 0.0;
+        double cutoffHz = 0.0;      ///< the cut-off in use (see fitToRate)
     };
 
     FirFilter();
     explicit FirFilter(const Settings& settings);
+
+    /// The settings with the cut-off lowered to 0.4 × the sample rate when it is not below
+    /// the Nyquist frequency: a recording that slow has nothing above it to remove, and
+    /// a session's rate comes from its file. The constructor applies it.
+    [[nodiscard]] static Settings fitToRate(Settings settings);
 
     /// Taps of the design, normalised to unit DC gain.
     [[nodiscard]] static std::vector<double> design(const Settings& settings);

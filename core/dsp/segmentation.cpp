@@ -30,7 +30,10 @@ namespace {
 
 std::size_t samplesFor(double seconds, double rateHz)
 {
-    return static_cast<std::size_t>(std::max(0.0, std::round(seconds * rateHz)));
+    // Saturates, so an absurd rate cannot make the conversion undefined.
+    constexpr double kMaxSamples = 1e12;
+    const double n = std::round(seconds * rateHz);
+    return static_cast<std::size_t>(std::isfinite(n) ? std::clamp(n, 0.0, kMaxSamples) : 0.0);
 }
 
 } // namespace

@@ -16,6 +16,9 @@ constexpr std::size_t kMinBufferBytes = 64;
 /// No accelerometer session runs at a megahertz; above it the pipeline's windows
 /// (seconds × rate samples) stop being countable, so a larger rate is refused.
 constexpr double kMaxSampleRateHz = 1.0e6;
+/// Nor below a millihertz, where the same windows round to nothing and the filter's
+/// cut-off underflows.
+constexpr double kMinSampleRateHz = 1.0e-3;
 constexpr std::size_t kMaxQuotedChars = 32;
 
 [[nodiscard]] bool isBlank(char c)
@@ -475,6 +478,9 @@ bool SessionReader::parseMetadataLine(std::string_view body)
                                  std::string(key) + " must be at most "
                                      + std::to_string(static_cast<long long>(kMaxSampleRateHz)) + " Hz, found "
                                      + inQuotes(value));
+        if (key == session_key::kSampleRateHz && number < kMinSampleRateHz)
+            return reportBadLine(FileErrorKind::BadMetadata,
+                                 std::string(key) + " must be at least 0.001 Hz, found " + inQuotes(value));
         if (key == session_key::kSampleRateHz)
             m_metadata.sampleRateHz = number;
         else
@@ -581,7 +587,7 @@ void SessionReader::probeSampleRate()
         }
     }
     const double estimateHz = static_cast<double>(count) / sumS;
-    if (!(estimateHz > 0.0 && estimateHz <= kMaxSampleRateHz)) {
+    if (!(estimateHz >= kMinSampleRateHz && estimateHz <= kMaxSampleRateHz)) {
         // Steps too small (or stamps too far apart) to stand for a sampling rate.
         addWarning(FileErrorKind::SampleRateEstimated, 0,
                    "sample_rate_hz missing and the time steps (median " + shortest(medianS)
