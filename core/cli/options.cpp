@@ -1,5 +1,7 @@
 #include "cli/options.h"
 
+#include "dsp/simulator_scenarios.h"
+
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -25,9 +27,12 @@ const std::map<std::string, std::string>& commandUsage()
          "    Finds the still poses of a raw recording, fits the model and judges it;\n"
          "    exits 1 when the calibration is refused.\n"},
         {"simulate",
-         "accelnav-cli simulate [--strokes N] [--length-cm L] [--seed S] [--rate-hz 120] [--noise-mg M] -o DIR\n"
+         "accelnav-cli simulate [--strokes N] [--length-cm L] [--seed S] [--rate-hz 120] [--noise-mg M]\n"
+         "             [--scenario NAME] -o DIR\n"
          "    Writes DIR/session.csv, DIR/ground_truth.json, DIR/calibration_session.csv and\n"
-         "    DIR/calibration.json for the simulated device (SPEC §8).\n"},
+         "    DIR/calibration.json for the simulated device (SPEC §8). --scenario picks a family\n"
+         "    of pointer behaviour (docs/simulator.md): seed, drift, turn-linear, turn-progress,\n"
+         "    drift-turn, tremor, sixteen-bit, thesis-hand.\n"},
         {"record",
          "accelnav-cli record --port DEV [--protocol zstar3|line] [--baud N] [--duration S] -o SESSION.csv\n"
          "    Records a serial pointer to a session file until the duration or Ctrl-C.\n"},
@@ -202,6 +207,15 @@ ParseResult parseArguments(const std::vector<std::string>& args)
             ok = integer(o.seed, 0, 1LL << 62);
         } else if (a == "--rate-hz" && c == Command::Simulate) {
             ok = number(o.rateHz, 10.0, 2000.0);
+        } else if (a == "--scenario" && c == Command::Simulate) {
+            ok = value(o.scenario);
+            if (ok && !dsp::scenarioSettings(o.scenario, 1, 1)) {
+                std::string names;
+                for (const dsp::SimulatorScenario& sc : dsp::simulatorScenarios())
+                    names += (names.empty() ? "" : "|") + std::string(sc.name);
+                result.error = "option --scenario: '" + o.scenario + "' is not one of " + names;
+                ok = false;
+            }
         } else if (a == "--noise-mg" && c == Command::Simulate) {
             double v = 0.0;
             ok = number(v, 0.0, 500.0);

@@ -38,6 +38,7 @@ struct Options {
     unsigned long long seed = 1;
     double rateHz = 120.0;
     std::optional<double> noiseMg;
+    std::string scenario;                  ///< --scenario: a family of simulator_scenarios.h; empty = the seed's experiment
     // record / live
     LiveSource source = LiveSource::None;
     std::string port;

@@ -5,12 +5,15 @@
 #include "cli/commands.h"
 #include "dsp/calibration_fit.h"
 #include "dsp/simulator.h"
+#include "dsp/simulator_scenarios.h"
 #include "io/calibration_file.h"
 #include "io/ground_truth_file.h"
 #include "io/session_writer.h"
 
 #include <QDir>
 #include <QString>
+
+#include <cstdio>
 
 #include <ostream>
 #include <string>
@@ -20,14 +23,18 @@ namespace accelnav::cli {
 
 namespace {
 
-io::SessionMetadata simulatedMetadata(double rateHz, std::uint64_t seed)
+io::SessionMetadata simulatedMetadata(const dsp::SimulatorSettings& settings, const std::string& scenario)
 {
     io::SessionMetadata m;
     m.formatVersion = 1;
-    m.sampleRateHz = rateHz;
-    m.device = "accelnav simulated pointer (64 counts/g)";
-    m.rangeG = 2.0;
-    m.set("simulator_seed", std::to_string(seed));
+    m.sampleRateHz = settings.sampleRateHz;
+    char device[96];
+    std::snprintf(device, sizeof device, "accelnav simulated pointer (%.0f counts/g)", settings.countsPerG);
+    m.device = device;
+    m.rangeG = settings.rangeG;
+    m.set("simulator_seed", std::to_string(settings.seed));
+    if (!scenario.empty())
+        m.set("simulator_scenario", scenario);
     return m;
 }
 
@@ -43,24 +50,6 @@ std::optional<io::FileError> writeSamples(const std::string& path, const io::Ses
     return writer.close();
 }
 
-/// The six axis poses and the eight corners of the cube: enough orientations for the
-/// full model with redundancy (SPEC §4.1).
-std::vector<dsp::Vec3> calibrationPoseDirections()
-{
-    std::vector<dsp::Vec3> dirs;
-    for (int axis = 0; axis < 3; ++axis)
-        for (double sign : {1.0, -1.0}) {
-            dsp::Vec3 d = dsp::Vec3::Zero();
-            d[axis] = sign;
-            dirs.push_back(d);
-        }
-    for (double x : {1.0, -1.0})
-        for (double y : {1.0, -1.0})
-            for (double z : {1.0, -1.0})
-                dirs.push_back(dsp::Vec3(x, y, z).normalized());
-    return dirs;
-}
-
 } // namespace
 
 int runSimulate(const Options& options, std::ostream& out, std::ostream& err)
@@ -72,15 +61,18 @@ int runSimulate(const Options& options, std::ostream& out, std::ostream& err)
     const std::string dir = options.output + "/";
 
     dsp::SimulatorSettings settings;
+    if (!options.scenario.empty())
+        settings = dsp::scenarioSettings(options.scenario, options.seed, options.strokes).value_or(settings);
+    else
+        settings.lengthCm = options.lengthCm;
     settings.seed = options.seed;
     settings.strokes = options.strokes;
-    settings.lengthCm = options.lengthCm;
     settings.sampleRateHz = options.rateHz;
     if (options.noiseMg)
         settings.noiseMg = *options.noiseMg;
     dsp::PointerSimulator simulator(settings);
 
-    const io::SessionMetadata metadata = simulatedMetadata(settings.sampleRateHz, settings.seed);
+    const io::SessionMetadata metadata = simulatedMetadata(settings, options.scenario);
     io::SessionWriter writer;
     std::optional<io::FileError> failure = writer.open(dir + "session.csv", metadata);
     dsp::Sample sample;
@@ -97,7 +89,7 @@ int runSimulate(const Options& options, std::ostream& out, std::ostream& err)
     calSettings.noiseMg = settings.noiseMg;
     calSettings.countsPerG = settings.countsPerG;
     calSettings.rangeG = settings.rangeG;
-    calSettings.poseDirections = calibrationPoseDirections();
+    calSettings.poseDirections = dsp::fullCalibrationPoseDirections();
     const std::vector<dsp::Sample> calRecording = dsp::simulateCalibrationRecording(simulator.device(), calSettings);
     if (!failure)
         failure = writeSamples(dir + "calibration_session.csv", metadata, calRecording);
@@ -111,7 +103,7 @@ int runSimulate(const Options& options, std::ostream& out, std::ostream& err)
     dsp::CalibrationFitResult calibration = dsp::fitCalibrationFromRecording(calRecording, fit);
     calibration.calibration.device = metadata.device;
     calibration.calibration.rangeG = settings.rangeG;
-    calibration.calibration.resolutionMode = "8-bit";
+    calibration.calibration.resolutionMode = settings.countsPerG > 64.0 ? "16-bit" : "8-bit";
     if (!calibration.verdict.accepted) {
         err << "accelnav-cli: the simulated calibration recording was refused:";
         for (const dsp::CalibrationFinding& f : calibration.verdict.reasons)
@@ -124,8 +116,12 @@ int runSimulate(const Options& options, std::ostream& out, std::ostream& err)
         return kExitFailed;
     }
 
-    out << "simulated " << simulator.strokes().size() << " strokes of " << settings.lengthCm << " cm at "
-        << settings.sampleRateHz << " Hz (seed " << settings.seed << ") into " << options.output << ":\n"
+    out << "simulated " << simulator.strokes().size() << " strokes";
+    if (options.scenario.empty())
+        out << " of " << settings.lengthCm << " cm";
+    else
+        out << " of the " << options.scenario << " scenario";
+    out << " at " << settings.sampleRateHz << " Hz (seed " << settings.seed << ") into " << options.output << ":\n"
         << "  session.csv              the raw session\n"
         << "  ground_truth.json        the true strokes and device errors\n"
         << "  calibration_session.csv  a calibration recording of the same device ("

@@ -7,10 +7,12 @@ add_library(accelnav_dsp STATIC
     tilt.cpp
     rotation.cpp
     gravity_trend.cpp
+    rest_levels.cpp
     zvc.cpp
     segmentation.cpp
     error_model.cpp
     simulator.cpp
+    simulator_scenarios.cpp
     pipeline_settings.cpp
     stroke_estimator.cpp
     stroke_pipeline.cpp

@@ -39,6 +39,7 @@ AccuracySummary summarise(const std::vector<StrokeMatch>& matches, std::size_t t
     double sum2 = 0.0;
     double sumEst = 0.0;
     std::size_t covered = 0;
+    std::size_t covered1 = 0;
     for (const StrokeMatch& m : matches) {
         if (m.trueDurationS > maxDurationS)
             continue;
@@ -48,6 +49,10 @@ AccuracySummary summarise(const std::vector<StrokeMatch>& matches, std::size_t t
         s.maxErrorCm = std::max(s.maxErrorCm, m.errorCm);
         if (m.errorCm <= 2.0 * m.uncertaintyCm)
             ++covered;
+        if (m.errorCm <= m.uncertaintyCm)
+            ++covered1;
+        if (m.errorCm > 1.0)
+            ++s.over1Cm;
     }
     s.strokes = errors.size();
     s.missed = truthCount - std::min(truthCount, matches.size());
@@ -66,6 +71,7 @@ AccuracySummary summarise(const std::vector<StrokeMatch>& matches, std::size_t t
     s.shareUnder1Cm = static_cast<double>(under) / n;
     s.meanEstimatedCm = sumEst / n;
     s.coveredByUncertainty = static_cast<double>(covered) / n;
+    s.coveredBy1Sigma = static_cast<double>(covered1) / n;
     std::sort(errors.begin(), errors.end());
     const std::size_t mid = errors.size() / 2;
     s.medianErrorCm = errors.size() % 2 ? errors[mid] : (errors[mid - 1] + errors[mid]) / 2.0;

@@ -33,6 +33,8 @@ struct AccuracySummary {
     double shareUnder1Cm = 0.0;    ///< 0–1
     double meanEstimatedCm = 0.0;
     double coveredByUncertainty = 0.0;   ///< share with error ≤ 2·uncertainty
+    double coveredBy1Sigma = 0.0;        ///< share with error ≤ uncertainty (1σ: about 68 % if it is honest)
+    std::size_t over1Cm = 0;             ///< strokes off by more than 1 cm
 };
 
 /// Pairs each true stroke with the estimate whose button window overlaps its press–release.

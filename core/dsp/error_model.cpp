@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace accelnav::dsp {
 
@@ -16,10 +17,17 @@ UncertaintyBreakdown estimateUncertainty(const ErrorModelInputs& in, double& tot
     // (a Brownian bridge) the end position has variance q·T³/12.
     u.noiseCm = 100.0 * in.noiseAxisMs2 * std::sqrt(dtS * tInt * tInt * tInt / 12.0);
 
-    // The linear tilt estimator (seed eqs. 5.32–5.33) may be off by about a quarter of
-    // the tilt change mid-stroke; an error that steps there leaves E·T²/8 after ZVC.
-    const double tiltErrorMs2 = in.gravityMs2 * std::sin(0.25 * in.tiltChangeRad);
-    u.tiltCm = 100.0 * tiltErrorMs2 * tInt * tInt / 8.0;
+    if (in.turnPath) {
+        // The rests say how far the hand turned, not when: a hand that followed either
+        // shape of the blend leaves the rest of the difference between the shapes.
+        const double weight = std::clamp(in.turnLinearWeight, 0.0, 1.0);
+        u.tiltCm = 100.0 * in.turnMs2 * tInt * tInt * kTurnShapeDifference * std::max(weight, 1.0 - weight);
+    } else {
+        // The linear tilt estimator (seed eqs. 5.32–5.33) may be off by about a quarter of
+        // the tilt change mid-stroke; an error that steps there leaves E·T²/8 after ZVC.
+        const double tiltErrorMs2 = in.gravityMs2 * std::sin(0.25 * in.tiltChangeRad);
+        u.tiltCm = 100.0 * tiltErrorMs2 * tInt * tInt / 8.0;
+    }
 
     // A constant bias is removed by ZVC; what stays is the difference between the two
     // rest estimates ramping through the stroke, which leaves E·T²/6.
@@ -42,8 +50,22 @@ UncertaintyBreakdown estimateUncertainty(const ErrorModelInputs& in, double& tot
         u.resolutionCm = 100.0 * in.resolutionMs2 * t * t / (10.0 / std::sqrt(3.0));
     }
 
+    // A rest level read through a quantiser is biased towards the nearest count unless
+    // noise dithers it: the bias's first harmonic has RMS q/(π√2)·exp(−2π²σ²/q²) per
+    // level (σ the noise before quantisation, from the measured one by Sheppard's
+    // correction). The two levels' biases differ when the tilt has moved between them,
+    // and a difference ramping through the stroke leaves δ·T²/12 after ZVC.
+    if (in.resolutionMs2 > 0.0) {
+        const double q = in.resolutionMs2;
+        const double sigma2 = std::max(0.0, in.noiseAxisMs2 * in.noiseAxisMs2 - q * q / 12.0);
+        const double levelBiasMs2 = q / (std::numbers::pi * std::sqrt(2.0))
+            * std::exp(-2.0 * std::numbers::pi * std::numbers::pi * sigma2 / (q * q));
+        u.quantisationCm = 100.0 * std::sqrt(2.0) * levelBiasMs2 * tInt * tInt / 12.0;
+    }
+
     totalCm = std::sqrt(u.noiseCm * u.noiseCm + u.tiltCm * u.tiltCm + u.biasCm * u.biasCm
-                        + u.segmentationCm * u.segmentationCm + u.resolutionCm * u.resolutionCm);
+                        + u.segmentationCm * u.segmentationCm + u.resolutionCm * u.resolutionCm
+                        + u.quantisationCm * u.quantisationCm);
     return u;
 }
 

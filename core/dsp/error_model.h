@@ -22,6 +22,11 @@ struct ErrorModelInputs {
     double distanceM = 0.0;             ///< the estimate itself
     double peakAccelMs2 = 0.0;
     double resolutionMs2 = 0.0;         ///< one count of the sensor
+    // Gravity from the rest levels (rest_levels.h):
+    bool turnPath = false;              ///< the tilt term is the unknown path of the turn
+    double turnMs2 = 0.0;               ///< horizontal change of gravity between the rests beyond the drift
+    double turnLinearWeight = 0.5;      ///< the blend of the two path shapes the estimate took
+    bool buttonWindow = false;          ///< measured over the widened button window (no motion found)
 };
 
 /// The 1σ terms and, in `total`, their root sum of squares.
@@ -30,5 +35,10 @@ struct ErrorModelInputs {
 /// Below this peak acceleration, in counts, a stroke is partly hidden by the
 /// sensor's resolution (the measured peak includes noise, hence the margin over 1).
 inline constexpr double kVisiblePeakCounts = 1.5;
+
+/// ∫₀¹ (1 − τ)(s(τ) − τ) dτ for the minimum-jerk progress s: how much a turn that
+/// follows the motion's progress and one linear in time differ in the end position,
+/// per unit of turn and squared duration, once ZVC has removed the velocity.
+inline constexpr double kTurnShapeDifference = 1.0 / 42.0;
 
 } // namespace accelnav::dsp

@@ -21,13 +21,27 @@ PipelineSettings presetSettings(Preset preset, double sampleRateHz)
     } else {
         s.segmentation = SegmentationMode::Refined;
         s.tilt.averaging = TiltEstimator::Averaging::AngleOfMean;
-        s.gravity = GravityReference::ObservedTrend;
+        s.gravity = GravityReference::RestLevels;
         s.integrator = IntegratorKind::Trapezoid;
-        s.zvc = ZvcMode::LinearDrift;
+        s.zvc = ZvcMode::Constant;
         s.segmentationSigmaS = 0.015;
         // Below about one count the departure of a quantised reading is a flip between
         // two levels, not a motion.
         s.refine.minThresholdG = 1.0 / s.countsPerG;
+        // A hand presses up to about 0.35 s after the motion starts and releases up to
+        // 0.15 s before it ends: when no motion can be found, the widened button window
+        // still holds all of it.
+        s.refine.fallbackLeadS = 0.4;
+        s.refine.fallbackLagS = 0.2;
+        s.refine.restUseS = 0.6;
+        s.refine.minButtonShare = 0.5;
+        // A fine resolution (the 16-bit format) does not make a few mg of drift or
+        // tremor a motion: a 3 cm stroke of 1 s still peaks at 18 mg.
+        s.refine.minMotionG = 0.005;
+        s.neighbourLagS = 0.2;
+        s.neighbourLeadS = 0.4;
+        s.refine.faintSmoothingS = 0.3;
+        s.refine.faintFloorShare = 0.4;
     }
     return s;
 }
@@ -43,13 +57,15 @@ const char* toString(GravityReference gravity)
     case GravityReference::Nominal: return "nominal";
     case GravityReference::ObservedMeans: return "observed-means";
     case GravityReference::ObservedTrend: return "observed-trend";
+    case GravityReference::RestLevels: return "rest-levels";
     }
     return "observed-trend";
 }
 
 bool parseGravityReference(const std::string& text, GravityReference& out)
 {
-    for (GravityReference g : {GravityReference::Nominal, GravityReference::ObservedMeans, GravityReference::ObservedTrend}) {
+    for (GravityReference g : {GravityReference::Nominal, GravityReference::ObservedMeans, GravityReference::ObservedTrend,
+                               GravityReference::RestLevels}) {
         if (text == toString(g)) {
             out = g;
             return true;

@@ -4,6 +4,7 @@
 
 #include "dsp/fir_filter.h"
 #include "dsp/integrator.h"
+#include "dsp/rest_levels.h"
 #include "dsp/rotation.h"
 #include "dsp/segmentation.h"
 #include "dsp/tilt.h"
@@ -23,6 +24,7 @@ enum class GravityReference {
     Nominal,        ///< tilt from the rests, interpolated; [0, 0, 1 g] subtracted (seed §3.4, §3.6)
     ObservedMeans,  ///< tilt as above; the rests' mean gravity vectors subtracted, interpolated
     ObservedTrend,  ///< a line through all rest samples gives tilt and gravity (gravity_trend.h)
+    RestLevels,     ///< each rest's own level, a common drift, the turn spread over the stroke (rest_levels.h)
 };
 
 struct PipelineSettings {
@@ -33,7 +35,9 @@ struct PipelineSettings {
     SegmentationMode segmentation = SegmentationMode::Refined;
     RefineSettings refine;
     TiltEstimator::Settings tilt;
-    GravityReference gravity = GravityReference::ObservedTrend;
+    GravityReference gravity = GravityReference::RestLevels;
+    RestLevelSettings restLevels;
+    double turnLinearWeight = 0.5;            ///< RestLevels: share of the turn path taken as linear in time (rest: the motion's progress)
     IntegratorKind integrator = IntegratorKind::Trapezoid;
     ZvcMode zvc = ZvcMode::Constant;
     double gravityMs2 = kStandardGravityMs2;  ///< value of 1 g used to convert g to m/s²
@@ -41,6 +45,9 @@ struct PipelineSettings {
     double rangeG = 2.0;                      ///< full scale, for the saturation check
     double noiseDensityUgPerRtHz = 350.0;     ///< seed eq. 2.9, for the error model
     double segmentationSigmaS = 0.01;         ///< 1σ uncertainty of a refined edge
+    double neighbourLagS = 0.0;               ///< left out after the last stroke's release: its motion may not be over
+    double neighbourLeadS = 0.0;              ///< left out before the next stroke's press: its motion may have begun
+    double refineFloorCounts = 1.0;           ///< floor of the refinement threshold, in counts of the sensor
     bool keepTraces = false;                  ///< keep per-sample traces for review plots
 };
 

@@ -35,18 +35,6 @@ GravityRemover::GravityRemover(const Settings& settings)
 {
 }
 
-namespace {
-
-Vec3 meanOver(const std::vector<Vec3>& v, IndexRange range)
-{
-    Vec3 sum = Vec3::Zero();
-    for (std::size_t k = range.begin; k < range.end; ++k)
-        sum += v[k];
-    return range.empty() ? sum : Vec3(sum / static_cast<double>(range.size()));
-}
-
-} // namespace
-
 void GravityRemover::process(const std::vector<double>& tS, const std::vector<Vec3>& accelBodyG,
                              const std::vector<Tilt>& tilt, IndexRange restBefore, IndexRange motion,
                              IndexRange restAfter, std::vector<Vec3>& accelNavMs2)

@@ -1,5 +1,7 @@
 #include "dsp/segmentation.h"
 
+#include "dsp/rest_levels.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -60,6 +62,7 @@ void StrokeSegmenter::reset()
     m_restCount = 0;
     m_stillRun = 0;
     m_recent.clear();
+    m_startsAtRelease = false;
     m_diagnostics = {};
 }
 
@@ -157,8 +160,10 @@ bool StrokeSegmenter::update(const Sample& sample)
                 back = std::min(last, samplesFor(m_settings.autoSmoothingS / 2.0, m_settings.sampleRateHz));
             m_pressIndex = last - back;
         } else {
-            while (m_buffer.size() > m_maxBefore)
+            while (m_buffer.size() > m_maxBefore) {
                 m_buffer.pop_front();
+                m_startsAtRelease = false;
+            }
         }
         return false;
     }
@@ -203,6 +208,8 @@ std::size_t StrokeSegmenter::emitWindow(bool endOfData, std::size_t windowEnd)
     w.releaseIndex = std::min(m_releaseIndex, w.samples.size());
     w.sampleRateHz = m_settings.sampleRateHz;
     w.endOfData = endOfData;
+    w.startsAtPreviousRelease = m_startsAtRelease;
+    w.endsAtNextPress = windowEnd < m_buffer.size();
     const double period = 1.0 / m_settings.sampleRateHz;
     for (std::size_t k = 1; k < w.samples.size(); ++k) {
         const double step = w.samples[k].tS - w.samples[k - 1].tS;
@@ -216,6 +223,7 @@ std::size_t StrokeSegmenter::emitWindow(bool endOfData, std::size_t windowEnd)
     // m_maxBefore samples of it before windowEnd.
     const std::size_t keepFrom = std::max(std::min(m_releaseIndex, m_buffer.size()),
                                           windowEnd > m_maxBefore ? windowEnd - m_maxBefore : 0);
+    m_startsAtRelease = keepFrom == std::min(m_releaseIndex, m_buffer.size());
     m_buffer.erase(m_buffer.begin(), m_buffer.begin() + static_cast<std::ptrdiff_t>(keepFrom));
     return keepFrom;
 }
@@ -244,29 +252,24 @@ MotionBounds buttonMotionBounds(std::size_t windowSize, std::size_t pressIndex, 
     const std::size_t release = std::clamp(releaseIndex, press, windowSize);
     b.restBefore = {0, press};
     b.motion = {press, release};
+    b.found = b.motion;
     b.restAfter = {release, windowSize};
     return b;
 }
 
 namespace {
 
-/// Centred moving average of the departure from a gravity vector that moves linearly
-/// from `before` (at `from`) to `after` (at `to`): the detection signal of a motion.
-/// Averaging over a fraction of a stroke cancels the flicker of a quantised reading
-/// between two counts while keeping the slow swing of a hand-drawn stroke.
-void departureSignal(const std::vector<Vec3>& a, const Vec3& before, const Vec3& after, std::size_t from,
-                     std::size_t to, std::size_t halfWidth, std::vector<double>& out)
+/// Centred moving average of the departure from a still reading model, as a norm: the
+/// detection signal of a motion. Averaging over a fraction of a stroke cancels the
+/// flicker of a quantised reading between two counts while keeping the slow swing of a
+/// hand-drawn stroke.
+template <typename StillAt>
+void departureSignal(const std::vector<Vec3>& a, StillAt stillAt, std::size_t halfWidth, std::vector<double>& out)
 {
     const std::size_t n = a.size();
     std::vector<Vec3> d(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        double u = 0.0;
-        if (k >= to)
-            u = 1.0;
-        else if (k > from && to > from)
-            u = static_cast<double>(k - from) / static_cast<double>(to - from);
-        d[k] = a[k] - (before + u * (after - before));
-    }
+    for (std::size_t k = 0; k < n; ++k)
+        d[k] = a[k] - stillAt(k);
     out.assign(n, 0.0);
     Vec3 sum = Vec3::Zero();
     std::size_t lo = 0;
@@ -282,28 +285,71 @@ void departureSignal(const std::vector<Vec3>& a, const Vec3& before, const Vec3&
     }
 }
 
-Vec3 meanOf(const std::vector<Vec3>& a, IndexRange r)
-{
-    Vec3 sum = Vec3::Zero();
-    for (std::size_t k = r.begin; k < r.end; ++k)
-        sum += a[k];
-    return r.empty() ? sum : Vec3(sum / static_cast<double>(r.size()));
-}
-
 /// Median of the values over two ranges: a robust noise level, which a quantised
 /// reading flipping once between two counts does not inflate as an RMS would.
-double medianOf(const std::vector<double>& v, IndexRange a, IndexRange b)
+double medianOf(const std::vector<double>& before, IndexRange a, const std::vector<double>& after, IndexRange b)
 {
     std::vector<double> values;
     values.reserve(a.size() + b.size());
-    for (IndexRange r : {a, b})
-        for (std::size_t k = r.begin; k < r.end; ++k)
-            values.push_back(v[k]);
+    for (std::size_t k = a.begin; k < a.end; ++k)
+        values.push_back(before[k]);
+    for (std::size_t k = b.begin; k < b.end; ++k)
+        values.push_back(after[k]);
     if (values.empty())
         return 0.0;
     const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
     std::nth_element(values.begin(), mid, values.end());
     return *mid;
+}
+
+/// Where a motion departs from the rest before and returns to the rest after.
+struct MotionSpan {
+    bool found = false;
+    std::size_t first = 0;
+    std::size_t last = 0;    ///< inclusive
+    double thresholdG = 0.0;
+    double noiseG = 0.0;
+};
+
+MotionSpan findSpan(const std::vector<Vec3>& a, const std::vector<double>& tS, const RestLevels& still,
+                    IndexRange useBefore, IndexRange useAfter, std::size_t searchBegin, std::size_t searchEnd,
+                    std::size_t halfWidth, double floorG, const RefineSettings& settings)
+{
+    std::vector<double> departureBefore;
+    std::vector<double> departureAfter;
+    departureSignal(a, [&](std::size_t k) { return still.beforeAt(tS[k]); }, halfWidth, departureBefore);
+    departureSignal(a, [&](std::size_t k) { return still.afterAt(tS[k]); }, halfWidth, departureAfter);
+    MotionSpan span;
+    span.noiseG = medianOf(departureBefore, useBefore, departureAfter, useAfter);
+    span.thresholdG = std::max(settings.thresholdSigma * span.noiseG, floorG);
+
+    // The motion spans from the first departure from the rest before to the last from
+    // the rest after; a stroke's acceleration passes through zero mid-way, so the span
+    // is not required to stay above.
+    std::size_t first = searchEnd;
+    for (std::size_t k = searchBegin; k < searchEnd && first == searchEnd; ++k)
+        if (departureBefore[k] > span.thresholdG)
+            first = k;
+    std::size_t last = searchBegin;
+    bool foundLast = false;
+    for (std::size_t k = searchEnd; k > searchBegin && !foundLast; --k)
+        if (departureAfter[k - 1] > span.thresholdG) {
+            last = k - 1;
+            foundLast = true;
+        }
+    if (first >= searchEnd || !foundLast || last < first)
+        return span;
+    // Walk outwards to where the signal is back within the noise: the edges of a
+    // smooth motion rise slowly.
+    const double low = settings.edgeFraction * span.thresholdG;
+    while (first > searchBegin && departureBefore[first - 1] > low)
+        --first;
+    while (last + 1 < searchEnd && departureAfter[last + 1] > low)
+        ++last;
+    span.found = true;
+    span.first = first;
+    span.last = last;
+    return span;
 }
 
 } // namespace
@@ -312,11 +358,25 @@ MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG, std::si
                                 std::size_t releaseIndex, double sampleRateHz, const RefineSettings& settings)
 {
     const std::size_t n = accelFilteredG.size();
-    MotionBounds fallback = buttonMotionBounds(n, pressIndex, releaseIndex);
-    const std::size_t press = fallback.motion.begin;
-    const std::size_t release = fallback.motion.end;
+    const MotionBounds button = buttonMotionBounds(n, pressIndex, releaseIndex);
+    const std::size_t press = button.motion.begin;
+    const std::size_t release = button.motion.end;
     const std::size_t minRest = std::max<std::size_t>(2, samplesFor(settings.minRestS, sampleRateHz));
     const std::size_t restUse = samplesFor(settings.restUseS, sampleRateHz);
+    // Where no motion is found, the button window widened by the operator's lead and
+    // lag holds the motion wherever it was, with rests next to it as long as the
+    // refined ones would be.
+    MotionBounds fallback = button;
+    {
+        const std::size_t begin = press - std::min(press, samplesFor(settings.fallbackLeadS, sampleRateHz));
+        const std::size_t end = std::min(n, release + samplesFor(settings.fallbackLagS, sampleRateHz));
+        const std::size_t t1 = std::min(press, std::max(begin, std::min(minRest, press)));
+        const std::size_t t2 = std::max(release, std::min(end, n - std::min(minRest, n - release)));
+        fallback.motion = {t1, t2};
+        fallback.found = fallback.motion;
+        fallback.restBefore = {t1 - std::min(t1, restUse), t1};
+        fallback.restAfter = {t2, std::min(n, t2 + restUse)};
+    }
 
     // The search range: where the motion may begin and end given the operator's lag.
     std::size_t searchBegin = press - std::min(press, samplesFor(settings.searchBeforeS, sampleRateHz));
@@ -329,38 +389,48 @@ MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG, std::si
     const IndexRange refAfter{searchEnd, std::min(n, searchEnd + restUse)};
     if (refBefore.size() < minRest && refAfter.size() < minRest)
         return fallback;
-    const IndexRange useBefore = refBefore.size() >= minRest ? refBefore : refAfter;
-    const IndexRange useAfter = refAfter.size() >= minRest ? refAfter : refBefore;
-    const Vec3 before = meanOf(accelFilteredG, useBefore);
-    const Vec3 after = meanOf(accelFilteredG, useAfter);
+    const IndexRange useBefore = refBefore.size() >= minRest ? refBefore : IndexRange{};
+    const IndexRange useAfter = refAfter.size() >= minRest ? refAfter : IndexRange{};
 
-    std::vector<double> departure;
-    departureSignal(accelFilteredG, before, after, searchBegin, searchEnd,
-                    samplesFor(settings.smoothingS / 2.0, sampleRateHz), departure);
-    const double noise = medianOf(departure, useBefore, useAfter);
-    const double threshold = std::max(settings.thresholdSigma * noise, settings.minThresholdG);
-    fallback.thresholdG = threshold;
-    fallback.restNoiseG = noise;
-
-    // The motion spans from the first to the last clear departure; a stroke's
-    // acceleration passes through zero mid-way, so the span is not required to stay above.
-    std::size_t first = searchEnd;
-    std::size_t last = searchBegin;
-    for (std::size_t k = searchBegin; k < searchEnd; ++k) {
-        if (departure[k] > threshold) {
-            first = std::min(first, k);
-            last = k;
-        }
+    // Each side is compared with its own still reading (its level and the drift both
+    // rests share, rest_levels.h), so a tilt that changes only while the pointer moves
+    // does not look like motion in the rest next to it.
+    std::vector<double> tS(n);
+    for (std::size_t k = 0; k < n; ++k)
+        tS[k] = static_cast<double>(k) / sampleRateHz;
+    // Each side's own level, with a drift kept small: a single line through both would
+    // carry a turn into the rests and make them look as if they moved.
+    RestLevelSettings sides;
+    sides.compareWithLine = false;
+    sides.driftPriorGPerS = settings.detectionDriftPriorGPerS;
+    const RestLevels still = fitRestLevels(tS, accelFilteredG, useBefore, useAfter, tS[searchBegin],
+                                           tS[std::max(searchEnd, searchBegin + 1) - 1]);
+    // A clear stroke is found on a short average; a slow, faint one only on a longer
+    // one that lifts it out of the noise, with a lower floor (the rest model has
+    // sub-count levels, so a long average of a flickering reading is not a motion).
+    const MotionSpan clear = findSpan(accelFilteredG, tS, still, useBefore, useAfter, searchBegin, searchEnd,
+                                      samplesFor(settings.smoothingS / 2.0, sampleRateHz), settings.minThresholdG,
+                                      settings);
+    fallback.thresholdG = clear.thresholdG;
+    fallback.restNoiseG = clear.noiseG;
+    // A hand holds the button for about as long as it moves; a motion found much
+    // shorter is a glimpse of a stroke too faint to see whole.
+    const auto plausible = [&](const MotionSpan& span) {
+        return span.found
+            && static_cast<double>(span.last + 1 - span.first) >= settings.minButtonShare * static_cast<double>(release - press);
+    };
+    MotionSpan span = clear;
+    if (!plausible(span) && settings.faintSmoothingS > 0.0) {
+        span = findSpan(accelFilteredG, tS, still, useBefore, useAfter, searchBegin, searchEnd,
+                        samplesFor(settings.faintSmoothingS / 2.0, sampleRateHz),
+                        settings.faintFloorShare * settings.minThresholdG, settings);
     }
-    if (first >= searchEnd)
+    if (!plausible(span))
         return fallback;
-    // Walk outwards to where the signal is back within the noise: the edges of a
-    // smooth motion rise slowly.
-    const double low = settings.edgeFraction * threshold;
-    while (first > searchBegin && departure[first - 1] > low)
-        --first;
-    while (last + 1 < searchEnd && departure[last + 1] > low)
-        ++last;
+    const std::size_t first = span.first;
+    const std::size_t last = span.last;
+    const double threshold = span.thresholdG;
+    const double noise = span.noiseG;
 
     const std::size_t pad = samplesFor(settings.paddingS, sampleRateHz);
     MotionBounds b;
@@ -371,6 +441,7 @@ MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG, std::si
     const std::size_t t2 = std::min(n, last + 1 + pad);
     b.motion = {t1, t2};
     b.stillTail = {last + 1, t2};
+    b.found = {first, last + 1};
     b.restBefore = {t1 - std::min(t1, restUse), t1};
     b.restAfter = {t2, std::min(n, t2 + restUse)};
     return b;

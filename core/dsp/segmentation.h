@@ -31,6 +31,9 @@ struct StrokeWindow {
     double sampleRateHz = 120.0;
     std::size_t droppedSamples = 0; ///< gaps in time larger than 1.5 periods, in samples
     bool endOfData = false;         ///< the recording ended before the rest after was complete
+    double resolutionG = 0.0;       ///< smallest step of the calibrated readings (0: unknown, take the settings')
+    bool startsAtPreviousRelease = false;   ///< the first sample is the release of the stroke before
+    bool endsAtNextPress = false;           ///< the window was closed by the press of the next stroke
 };
 
 /// Cuts a stream of calibrated samples into StrokeWindow values. Allocation is
@@ -100,6 +103,7 @@ private:
     std::size_t m_stillRun = 0;
     Vec3 m_plateauG = Vec3::Zero();    ///< level of the current still run during a motion
     std::deque<Vec3> m_recent;         ///< the last autoSmoothingS of readings
+    bool m_startsAtRelease = false;    ///< the buffer begins at the last stroke's release
 };
 
 /// Settings of the data-driven search for the true motion around the button window.
@@ -113,6 +117,13 @@ struct RefineSettings {
     double paddingS = 0.05;           ///< margin kept on both sides of the found motion
     double minRestS = 0.15;           ///< shortest usable rest window
     double restUseS = 0.4;            ///< length of rest next to the motion used for gravity and tilt
+    double minMotionG = 0.0;          ///< a floor of the threshold whatever the resolution: slower than this is not a hand's stroke
+    double detectionDriftPriorGPerS = 0.004;   ///< 1σ drift the rest models of the detection allow (about 0.25 °/s)
+    double faintSmoothingS = 0.0;     ///< a second, longer average for a stroke not found on the first (0: none)
+    double faintFloorShare = 0.5;     ///< its floor, as a share of minThresholdG
+    double minButtonShare = 0.0;      ///< a motion found shorter than this share of the button window is doubtful
+    double fallbackLeadS = 0.0;       ///< not refined: the button window widened by this before the press…
+    double fallbackLagS = 0.0;        ///< …and this after the release
 };
 
 /// Result of the refinement: the three ranges of a window.
@@ -121,6 +132,7 @@ struct MotionBounds {
     IndexRange motion;          ///< [t1, t2), padding included
     IndexRange restAfter;
     IndexRange stillTail;       ///< the padding at the end of motion, where the pointer is still
+    IndexRange found;           ///< the motion as detected, before padding (the motion range when not refined)
     double thresholdG = 0.0;
     double restNoiseG = 0.0;
     bool refined = false;       ///< false: fell back to the button edges

@@ -18,6 +18,12 @@ constexpr double kShortestMotionS = 1.0e-3;
 // The noise stream is seeded apart from the plan, so changing the noise setting keeps
 // the same strokes, tilt and device (the benchmark compares noise levels on them).
 constexpr std::uint64_t kNoiseStreamSalt = 0x9E3779B97F4A7C15ULL;
+// Likewise the draws beyond the seed's experiment, so turning them on leaves the
+// seed's strokes, device and noise as they were.
+constexpr std::uint64_t kHandStreamSalt = 0xD1B54A32D192ED03ULL;
+constexpr std::uint64_t kJitterStreamSalt = 0x8CB92BA72F3D8DD7ULL;
+// A press and a release drawn independently are kept at least this far apart.
+constexpr double kShortestButtonS = 0.1;
 // A turn between two poses closer than twice this swings out by the difference, so
 // that every transition is clearly a movement.
 constexpr double kMinimumTurnRad = 30.0 * kDegToRad;
@@ -217,6 +223,8 @@ double minimumJerkAcceleration(double tau)
 PointerSimulator::PointerSimulator(const SimulatorSettings& settings)
     : m_settings(settings)
     , m_planRng(settings.seed)
+    , m_handRng(settings.seed ^ kHandStreamSalt)
+    , m_jitterRng(settings.seed ^ kJitterStreamSalt)
     , m_noiseRng(settings.seed ^ kNoiseStreamSalt)
 {
     m_device = randomDevice(m_planRng, settings.biasMaxG, settings.scaleErrorMax, settings.crossAxisMax);
@@ -232,10 +240,65 @@ PointerSimulator::PointerSimulator(const SimulatorSettings& settings)
 Tilt PointerSimulator::tiltAt(double tS) const
 {
     const double dtS = tS - m_cycle.startS;
+    const GroundTruthStroke& g = m_cycle.stroke;
+    const double durationS = g.motionEndS - g.motionStartS;
+    const double tau = durationS > 0.0 ? std::clamp((tS - g.motionStartS) / durationS, 0.0, 1.0) : 0.0;
+    const double turned = m_cycle.turnFollowsProgress ? minimumJerkPosition(tau) : tau;
     Tilt t;
-    t.rollRad = m_cycle.rollStartRad + m_cycle.rollRateRadPerS * dtS;
-    t.pitchRad = m_cycle.pitchStartRad + m_cycle.pitchRateRadPerS * dtS;
+    t.rollRad = m_cycle.rollStartRad + m_cycle.rollRateRadPerS * dtS + turned * m_cycle.turn.rollRad;
+    t.pitchRad = m_cycle.pitchStartRad + m_cycle.pitchRateRadPerS * dtS + turned * m_cycle.turn.pitchRad;
     return t;
+}
+
+Vec3 PointerSimulator::tremorAt(double tS) const
+{
+    const GroundTruthStroke& g = m_cycle.stroke;
+    if (m_settings.tremorMg <= 0.0 || (tS >= g.motionStartS && tS < g.motionEndS))
+        return Vec3::Zero();
+    const double phase = 2.0 * std::numbers::pi * m_cycle.tremorHz * (tS - m_cycle.startS) + m_cycle.tremorPhaseRad;
+    return (m_settings.tremorMg / 1000.0 * std::sin(phase)) * m_cycle.tremorDirection;
+}
+
+void PointerSimulator::planHandBehaviour(Cycle& next, double& durationS, double& lengthCm, double& directionDeg,
+                                         double& pressLagS, double& releaseLagS)
+{
+    const SimulatorSettings& s = m_settings;
+    // Always the same draws, whatever is switched on (see planNextCycle).
+    const double durationU = uniform01(m_handRng);
+    const double lengthU = uniform01(m_handRng);
+    const double directionU = uniform01(m_handRng);
+    const double pressU = uniform01(m_handRng);
+    const double releaseU = uniform01(m_handRng);
+    const double turnU = uniform01(m_handRng);
+    const double turnAzimuthU = uniform01(m_handRng);
+    const double turnShapeU = uniform01(m_handRng);
+    const double tremorHzU = uniform01(m_handRng);
+    const double tremorPhaseU = uniform01(m_handRng);
+    const Vec3 tremorDirection(standardNormal(m_handRng), standardNormal(m_handRng), standardNormal(m_handRng));
+
+    const double minDurationS = std::max({s.durationMinS, kShortestMotionS, 2.0 / s.sampleRateHz});
+    if (s.durationSpread == Spread::Uniform)
+        durationS = minDurationS + durationU * std::max(0.0, s.durationMaxS - minDurationS);
+    if (s.lengthSpread == Spread::Uniform)
+        lengthCm = std::max(0.0, s.lengthMinCm + lengthU * (s.lengthMaxCm - s.lengthMinCm));
+    if (s.directionSpread == Spread::Uniform)
+        directionDeg = 360.0 * directionU;
+    if (s.buttonSpread == Spread::Uniform) {
+        // A press before the motion comes from the rest before; a release may come
+        // before the motion has ended, but never right after the press.
+        pressLagS = std::min(s.pressLagMinS + pressU * (s.pressLagMaxS - s.pressLagMinS), durationS);
+        releaseLagS = s.releaseLagMinS + releaseU * (s.releaseLagMaxS - s.releaseLagMinS);
+        releaseLagS = std::max(releaseLagS, pressLagS + kShortestButtonS - durationS);
+    }
+    const double turnRad = (s.motionTurnMinDeg + turnU * (s.motionTurnMaxDeg - s.motionTurnMinDeg)) * kDegToRad;
+    const double azimuthRad = 2.0 * std::numbers::pi * turnAzimuthU;
+    next.turn.rollRad = turnRad * std::cos(azimuthRad);
+    next.turn.pitchRad = turnRad * std::sin(azimuthRad);
+    next.turnFollowsProgress = turnShapeU < s.motionTurnProgressShare;
+    next.tremorHz = s.tremorMinHz + tremorHzU * (s.tremorMaxHz - s.tremorMinHz);
+    next.tremorPhaseRad = 2.0 * std::numbers::pi * tremorPhaseU;
+    if (tremorDirection.norm() > 1e-9)
+        next.tremorDirection = tremorDirection.normalized();
 }
 
 void PointerSimulator::planNextCycle()
@@ -274,24 +337,27 @@ void PointerSimulator::planNextCycle()
     const double pitchDrift = uniformIn(m_planRng, -1.0, 1.0);
 
     const double minDurationS = std::max({s.durationMinS, kShortestMotionS, 2.0 / s.sampleRateHz});
-    const double durationS = std::clamp(s.durationMeanS + s.durationSdS * durationZ, minDurationS,
-                                        std::max(minDurationS, s.durationMaxS));
-    const double restBeforeS = std::max(0.0, s.restBeforeS + s.restJitterS * restBeforeJitter);
-    const double lagMaxS = std::max(0.0, s.lagMaxS);
-    // The button must be released before the next motion can start.
-    const double restAfterS = std::max({lagMaxS + 1.0 / s.sampleRateHz, s.restAfterS + s.restJitterS * restAfterJitter});
-    const double lengthCm = std::max(0.0, s.lengthCm + s.lengthSdCm * lengthZ);
+    double durationS = std::clamp(s.durationMeanS + s.durationSdS * durationZ, minDurationS,
+                                  std::max(minDurationS, s.durationMaxS));
+    double lengthCm = std::max(0.0, s.lengthCm + s.lengthSdCm * lengthZ);
     double directionDeg = s.directionDeg + s.directionSdDeg * directionZ;
+    const double lagMaxS = std::max(0.0, s.lagMaxS);
+    // The press cannot come after the motion has ended.
+    double pressLagS = std::clamp(s.pressLagMeanS + s.pressLagSdS * pressZ, 0.0, std::min(lagMaxS, durationS));
+    double releaseLagS = std::clamp(s.releaseLagMeanS + s.releaseLagSdS * releaseZ, 0.0, lagMaxS);
+    planHandBehaviour(next, durationS, lengthCm, directionDeg, pressLagS, releaseLagS);
     if (s.alternateDirection && m_plannedStrokes % 2 == 1)
         directionDeg += 180.0;
+    // The button is pressed within the rest before and released before the next motion.
+    const double restBeforeS = std::max(-std::min(0.0, pressLagS) + 1.0 / s.sampleRateHz,
+                                        s.restBeforeS + s.restJitterS * restBeforeJitter);
+    const double releaseLagBoundS = s.buttonSpread == Spread::Uniform ? std::max(0.0, s.releaseLagMaxS) : lagMaxS;
+    const double restAfterS = std::max({releaseLagBoundS + 1.0 / s.sampleRateHz, s.restAfterS + s.restJitterS * restAfterJitter});
 
     GroundTruthStroke& g = next.stroke;
     g.index = m_plannedStrokes;
     g.motionStartS = next.startS + restBeforeS;
     g.motionEndS = g.motionStartS + durationS;
-    // The press cannot come after the motion has ended.
-    const double pressLagS = std::clamp(s.pressLagMeanS + s.pressLagSdS * pressZ, 0.0, std::min(lagMaxS, durationS));
-    const double releaseLagS = std::clamp(s.releaseLagMeanS + s.releaseLagSdS * releaseZ, 0.0, lagMaxS);
     g.pressS = g.motionStartS + pressLagS;
     g.releaseS = g.motionEndS + releaseLagS;
     g.lengthCm = lengthCm;
@@ -324,7 +390,12 @@ bool PointerSimulator::next(Sample& out, SampleTruth& truth)
 {
     if (m_finished)
         return false;
-    const double tS = static_cast<double>(m_sampleIndex) / m_settings.sampleRateHz;
+    double tS = static_cast<double>(m_sampleIndex) / m_settings.sampleRateHz;
+    if (m_settings.sampleJitterS > 0.0) {
+        // Within half a period, so the instants stay in order.
+        const double jitterS = std::min(m_settings.sampleJitterS, 0.49 / m_settings.sampleRateHz);
+        tS = std::max(0.0, tS + uniformIn(m_jitterRng, -jitterS, jitterS));
+    }
     while (tS >= m_cycle.endS) {
         planNextCycle();
         if (m_finished)
@@ -349,7 +420,7 @@ bool PointerSimulator::next(Sample& out, SampleTruth& truth)
 
     // SPEC §3: f_b = (C_b^n)^T (a_n + [0, 0, g]), in g.
     const Mat3 bodyToNavigation = bodyToNav(truth.tilt);
-    const Vec3 forceNavG = truth.accelNavMs2 / kStandardGravityMs2 + Vec3(0.0, 0.0, m_settings.gravityG);
+    const Vec3 forceNavG = truth.accelNavMs2 / kStandardGravityMs2 + Vec3(0.0, 0.0, m_settings.gravityG) + tremorAt(tS);
     truth.specificForceBodyG = bodyToNavigation.transpose() * forceNavG;
 
     const Vec3 noiseG = noiseVector(m_noiseRng, m_settings.noiseMg / 1000.0, m_spareNormal, m_hasSpareNormal);

@@ -51,7 +51,15 @@ struct SampleTruth {
     bool moving = false;                    ///< inside [motionStartS, motionEndS)
 };
 
+/// How a quantity drawn afresh for each stroke varies.
+enum class Spread {
+    Normal,   ///< mean ± sd, clamped to the bounds (the seed's experiment)
+    Uniform,  ///< uniform between the bounds, as a varied hand would be
+};
+
 /// Settings of the stroke simulator; the defaults reproduce the seed's experiment.
+/// Everything beyond it (uniform spreads, turns while moving, tremor, jitter) is off by
+/// default and drawn from its own random stream, so the seed's sessions stay as they were.
 struct SimulatorSettings {
     std::uint64_t seed = 1;
     int strokes = 150;                    ///< 0: unbounded (live simulated pointer)
@@ -83,6 +91,25 @@ struct SimulatorSettings {
     double releaseLagMeanS = 0.10;        ///< button release after the motion ends
     double releaseLagSdS = 0.05;
     double lagMaxS = 0.25;                ///< both lags are clamped to [0, lagMaxS]
+
+    // Beyond the seed's experiment (the scenario families of simulator_scenarios.h).
+    Spread durationSpread = Spread::Normal;   ///< Uniform: durationMinS…durationMaxS
+    Spread lengthSpread = Spread::Normal;     ///< Uniform: lengthMinCm…lengthMaxCm
+    double lengthMinCm = 1.0;
+    double lengthMaxCm = 6.0;
+    Spread directionSpread = Spread::Normal;  ///< Uniform: any horizontal direction
+    Spread buttonSpread = Spread::Normal;     ///< Uniform: the lag bounds below (negative = before)
+    double pressLagMinS = -0.15;              ///< press from this after the motion starts…
+    double pressLagMaxS = 0.35;               ///< …to this
+    double releaseLagMinS = -0.15;            ///< release from this after the motion ends…
+    double releaseLagMaxS = 0.35;             ///< …to this
+    double motionTurnMinDeg = 0.0;            ///< the hand turns the pointer while it moves: total
+    double motionTurnMaxDeg = 0.0;            ///< angle uniform in this range, random (roll, pitch) direction
+    double motionTurnProgressShare = 0.0;     ///< share of strokes whose turn follows the motion's progress (the rest: linear in time)
+    double tremorMg = 0.0;                    ///< physiological tremor in the rests, acceleration amplitude
+    double tremorMinHz = 8.0;                 ///< its frequency, uniform per rest in this band
+    double tremorMaxHz = 12.0;
+    double sampleJitterS = 0.0;               ///< sampling instants uniform within ± this of the grid
 };
 
 /// Generates one sample at a time, so sessions of any length use constant memory and
@@ -102,7 +129,8 @@ public:
     [[nodiscard]] const SimulatorSettings& settings() const { return m_settings; }
 
 private:
-    /// One cycle: rest before, minimum-jerk motion, rest after; the tilt drifts linearly.
+    /// One cycle: rest before, minimum-jerk motion, rest after; the tilt drifts linearly
+    /// and, while the pointer moves, may turn by `turn` along one of two paths.
     struct Cycle {
         double startS = 0.0;
         double endS = 0.0;
@@ -110,15 +138,26 @@ private:
         double pitchStartRad = 0.0;
         double rollRateRadPerS = 0.0;
         double pitchRateRadPerS = 0.0;
+        Tilt turn;                     ///< total extra roll/pitch over the motion
+        bool turnFollowsProgress = false;   ///< false: linear in time over the motion
+        Vec3 tremorDirection = Vec3::UnitX();
+        double tremorHz = 0.0;
+        double tremorPhaseRad = 0.0;
         Vec3 originM = Vec3::Zero();
         GroundTruthStroke stroke;
     };
 
     void planNextCycle();
+    /// The draws beyond the seed's experiment, from their own stream.
+    void planHandBehaviour(Cycle& next, double& durationS, double& lengthCm, double& directionDeg,
+                           double& pressLagS, double& releaseLagS);
     [[nodiscard]] Tilt tiltAt(double tS) const;
+    [[nodiscard]] Vec3 tremorAt(double tS) const;
 
     SimulatorSettings m_settings;
     std::mt19937_64 m_planRng;     ///< device, strokes, tilt: independent of the noise setting
+    std::mt19937_64 m_handRng;     ///< uniform spreads, turns, tremor
+    std::mt19937_64 m_jitterRng;   ///< sampling instants
     std::mt19937_64 m_noiseRng;
     double m_spareNormal = 0.0;
     bool m_hasSpareNormal = false;

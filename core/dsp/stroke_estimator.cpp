@@ -23,10 +23,7 @@ double restNoiseAxisG(const std::vector<Vec3>& a, IndexRange r)
 {
     if (r.size() < 2)
         return 0.0;
-    Vec3 mean = Vec3::Zero();
-    for (std::size_t k = r.begin; k < r.end; ++k)
-        mean += a[k];
-    mean /= static_cast<double>(r.size());
+    const Vec3 mean = meanOver(a, r);
     double sum2 = 0.0;
     for (std::size_t k = r.begin; k < r.end; ++k)
         sum2 += (a[k] - mean).squaredNorm();
@@ -37,10 +34,7 @@ double maxDeviationG(const std::vector<Vec3>& a, IndexRange r)
 {
     if (r.empty())
         return 0.0;
-    Vec3 mean = Vec3::Zero();
-    for (std::size_t k = r.begin; k < r.end; ++k)
-        mean += a[k];
-    mean /= static_cast<double>(r.size());
+    const Vec3 mean = meanOver(a, r);
     double worst = 0.0;
     for (std::size_t k = r.begin; k < r.end; ++k)
         worst = std::max(worst, (a[k] - mean).norm());
@@ -53,6 +47,16 @@ void addWarning(std::vector<std::string>& warnings, const char* code)
         warnings.emplace_back(code);
 }
 
+/// The part of v at right angles to the direction of gravity g: what tilts the
+/// navigation frame's horizontal plane.
+double horizontalPart(const Vec3& v, const Vec3& gravityG)
+{
+    const double g2 = gravityG.squaredNorm();
+    if (!(g2 > 0.0))
+        return v.norm();
+    return (v - (v.dot(gravityG) / g2) * gravityG).norm();
+}
+
 } // namespace
 
 StrokeEstimator::StrokeEstimator(const PipelineSettings& settings)
@@ -60,11 +64,59 @@ StrokeEstimator::StrokeEstimator(const PipelineSettings& settings)
 {
 }
 
-StrokeResult StrokeEstimator::estimate(const StrokeWindow& window, int index)
+StrokeResult StrokeEstimator::estimate(const StrokeWindow& fullWindow, int index)
 {
-    const PipelineSettings& s = m_settings;
     StrokeResult r;
     r.index = index;
+    const StrokeWindow window = trimNeighbours(fullWindow);
+    loadWindow(window);
+    if (m_tS.size() < 2) {
+        addWarning(r.warnings, warning::kShortRest);
+        return r;
+    }
+    lowPass(window.sampleRateHz);
+    const double resolutionG = window.resolutionG > 0.0 ? window.resolutionG
+        : (m_settings.countsPerG > 0.0 ? 1.0 / m_settings.countsPerG : 0.0);
+    const MotionBounds bounds = findMotion(window, resolutionG, r.warnings);
+    if (bounds.motion.size() < 2) {
+        addWarning(r.warnings, warning::kShortRest);
+        return r;
+    }
+    const GravityOutcome gravity = removeGravity(bounds, window.sampleRateHz);
+    compensateAndIntegrate(bounds, window.sampleRateHz);
+    describe(window, bounds, gravity, r);
+    addWarnings(window, bounds, r);
+    addUncertainty(window, bounds, gravity, resolutionG, r);
+    if (m_settings.keepTraces)
+        keepTraces(r);
+    return r;
+}
+
+StrokeWindow StrokeEstimator::trimNeighbours(const StrokeWindow& window) const
+{
+    // A hand may finish a stroke after releasing the button and start the next before
+    // pressing it: next to a neighbour's button edge the "rest" may still be moving.
+    const double rateHz = window.sampleRateHz;
+    const std::size_t n = window.samples.size();
+    std::size_t begin = 0;
+    std::size_t end = n;
+    const auto samples = [rateHz](double seconds) { return static_cast<std::size_t>(std::lround(std::max(0.0, seconds) * rateHz)); };
+    if (window.startsAtPreviousRelease)
+        begin = std::min(samples(m_settings.neighbourLagS), window.pressIndex / 2);
+    if (window.endsAtNextPress)
+        end = n - std::min(samples(m_settings.neighbourLeadS), (n - std::min(n, window.releaseIndex)) / 2);
+    if (begin == 0 && end == n)
+        return window;
+    StrokeWindow trimmed = window;
+    trimmed.samples.assign(window.samples.begin() + static_cast<std::ptrdiff_t>(begin),
+                           window.samples.begin() + static_cast<std::ptrdiff_t>(end));
+    trimmed.pressIndex = window.pressIndex - begin;
+    trimmed.releaseIndex = std::min(window.releaseIndex, end) - begin;
+    return trimmed;
+}
+
+void StrokeEstimator::loadWindow(const StrokeWindow& window)
+{
     const std::size_t n = window.samples.size();
     m_tS.resize(n);
     m_bodyG.resize(n);
@@ -72,64 +124,116 @@ StrokeResult StrokeEstimator::estimate(const StrokeWindow& window, int index)
         m_tS[k] = window.samples[k].tS;
         m_bodyG[k] = window.samples[k].accelG;
     }
-    if (n < 2) {
-        addWarning(r.warnings, warning::kShortRest);
-        return r;
-    }
+}
 
+void StrokeEstimator::lowPass(double sampleRateHz)
+{
     // seed §3.3.2: low-pass, offline without the group delay.
-    if (s.lowPassEnabled) {
-        FirFilter::Settings fir = s.lowPass;
-        fir.sampleRateHz = window.sampleRateHz;
-        FirFilter(fir).filterZeroDelay(m_bodyG, m_filteredG);
-    } else {
+    if (!m_settings.lowPassEnabled) {
         m_filteredG = m_bodyG;
+        return;
     }
+    FirFilter::Settings fir = m_settings.lowPass;
+    fir.sampleRateHz = sampleRateHz;
+    FirFilter(fir).filterZeroDelay(m_bodyG, m_filteredG);
+}
 
-    // seed §3.5 / SPEC §4.3: where the motion is.
-    MotionBounds bounds = buttonMotionBounds(n, window.pressIndex, window.releaseIndex);
-    if (s.segmentation != SegmentationMode::Button) {
-        RefineSettings refine = s.refine;
-        bounds = refineMotionBounds(m_filteredG, window.pressIndex, window.releaseIndex, window.sampleRateHz, refine);
-        if (!bounds.refined)
-            addWarning(r.warnings, warning::kNotRefined);
+MotionBounds StrokeEstimator::findMotion(const StrokeWindow& window, double resolutionG,
+                                         std::vector<std::string>& warnings) const
+{
+    // seed §3.5 / docs/pipeline.md: where the motion is.
+    const std::size_t n = m_tS.size();
+    if (m_settings.segmentation == SegmentationMode::Button)
+        return buttonMotionBounds(n, window.pressIndex, window.releaseIndex);
+    RefineSettings refine = m_settings.refine;
+    if (resolutionG > 0.0 && m_settings.refineFloorCounts > 0.0)
+        refine.minThresholdG = std::max(m_settings.refineFloorCounts * resolutionG, refine.minMotionG);
+    const MotionBounds bounds = refineMotionBounds(m_filteredG, window.pressIndex, window.releaseIndex,
+                                                   window.sampleRateHz, refine);
+    if (!bounds.refined) {
+        addWarning(warnings, warning::kNotRefined);
+        if (refine.fallbackLeadS > 0.0 || refine.fallbackLagS > 0.0)
+            addWarning(warnings, warning::kButtonWindow);
     }
-    if (bounds.motion.size() < 2) {
-        addWarning(r.warnings, warning::kShortRest);
-        return r;
-    }
+    return bounds;
+}
 
+StrokeEstimator::GravityOutcome StrokeEstimator::removeGravity(const MotionBounds& bounds, double sampleRateHz)
+{
     // seed §3.4–3.6: tilt through the stroke, to the navigation frame, gravity out.
-    Tilt tiltBefore;
-    Tilt tiltAfter;
-    double gravityResidualMg = 0.0;
+    const PipelineSettings& s = m_settings;
+    GravityOutcome out;
+    if (s.gravity == GravityReference::RestLevels)
+        return removeRestLevelGravity(bounds, sampleRateHz);
     if (s.gravity == GravityReference::ObservedTrend) {
         const GravityTrend trend = fitGravityTrend(m_tS, m_filteredG, bounds.restBefore, bounds.restAfter);
         removeGravityTrend(m_tS, m_filteredG, trend, s.gravityMs2, m_tilt, m_navMs2);
-        tiltBefore = m_tilt[bounds.motion.begin];
-        tiltAfter = m_tilt[bounds.motion.end - 1];
-    } else {
-        TiltEstimator tilt(s.tilt);
-        tilt.estimate(m_tS, m_filteredG, bounds.restBefore, bounds.motion, bounds.restAfter, m_tilt);
-        GravityRemover::Settings gs;
-        gs.mode = s.gravity == GravityReference::Nominal ? GravityRemover::Mode::Nominal : GravityRemover::Mode::Observed;
-        gs.gravityMs2 = s.gravityMs2;
-        GravityRemover gravity(gs);
-        gravity.process(m_tS, m_filteredG, m_tilt, bounds.restBefore, bounds.motion, bounds.restAfter, m_navMs2);
-        tiltBefore = tilt.diagnostics().before;
-        tiltAfter = tilt.diagnostics().after;
-        gravityResidualMg = gravity.diagnostics().gravityResidualMg;
+        out.before = m_tilt[bounds.motion.begin];
+        out.after = m_tilt[bounds.motion.end - 1];
+        return out;
     }
-    const double tiltChangeRad = std::acos(std::clamp(
-        gravityInBody(tiltBefore, 1.0).dot(gravityInBody(tiltAfter, 1.0)), -1.0, 1.0));
+    TiltEstimator tilt(s.tilt);
+    tilt.estimate(m_tS, m_filteredG, bounds.restBefore, bounds.motion, bounds.restAfter, m_tilt);
+    GravityRemover::Settings gs;
+    gs.mode = s.gravity == GravityReference::Nominal ? GravityRemover::Mode::Nominal : GravityRemover::Mode::Observed;
+    gs.gravityMs2 = s.gravityMs2;
+    GravityRemover gravity(gs);
+    gravity.process(m_tS, m_filteredG, m_tilt, bounds.restBefore, bounds.motion, bounds.restAfter, m_navMs2);
+    out.before = tilt.diagnostics().before;
+    out.after = tilt.diagnostics().after;
+    out.residualMg = gravity.diagnostics().gravityResidualMg;
+    return out;
+}
 
+StrokeEstimator::GravityOutcome StrokeEstimator::removeRestLevelGravity(const MotionBounds& bounds,
+                                                                        double sampleRateHz)
+{
+    const PipelineSettings& s = m_settings;
+    const std::size_t guard = static_cast<std::size_t>(std::lround(std::max(0.0, s.restLevels.guardS) * sampleRateHz));
+    const auto awayFromMotion = [guard](IndexRange rest, bool before) {
+        // Keep at least half of a short rest.
+        const std::size_t cut = std::min(guard, rest.size() / 2);
+        return before ? IndexRange{rest.begin, rest.end - cut} : IndexRange{rest.begin + cut, rest.end};
+    };
+    // Fitted to the readings before the low-pass: their samples are independent, as the
+    // comparison of the two models in fitRestLevels assumes, and the filter has not
+    // smeared the motion's edges into them.
+    const RestLevels levels = fitRestLevels(m_tS, m_bodyG, awayFromMotion(bounds.restBefore, true),
+                                            awayFromMotion(bounds.restAfter, false), m_tS[bounds.motion.begin],
+                                            m_tS[bounds.motion.end - 1], s.restLevels);
+    // A first pass spreads the turn linearly in time; its trajectory gives the motion's
+    // progress, and the second pass spreads the turn over the blend of both shapes.
+    turnShare(m_tS, bounds.motion, bounds.found, {}, 1.0, m_turnShare);
+    removeRestLevels(m_tS, m_filteredG, levels, m_turnShare, s.gravityMs2, m_tilt, m_navMs2);
+    const Vec3 turn = levels.turnG();
+    if (s.turnLinearWeight < 1.0 && turn.squaredNorm() > 0.0) {
+        compensateAndIntegrate(bounds, sampleRateHz);
+        progressAlong(m_positionM, m_progress);
+        turnShare(m_tS, bounds.motion, bounds.found, m_progress, s.turnLinearWeight, m_turnShare);
+        removeRestLevels(m_tS, m_filteredG, levels, m_turnShare, s.gravityMs2, m_tilt, m_navMs2);
+    }
+    GravityOutcome out;
+    out.before = m_tilt[bounds.motion.begin];
+    out.after = m_tilt[bounds.motion.end - 1];
+    out.turnMs2 = s.gravityMs2 * horizontalPart(turn, levels.beforeG);
+    out.driftMs2PerS = s.gravityMs2 * horizontalPart(levels.driftGPerS, levels.beforeG);
+    return out;
+}
+
+void StrokeEstimator::compensateAndIntegrate(const MotionBounds& bounds, double sampleRateHz)
+{
     // seed §3.7–3.8: ZVC and double integration over the motion.
-    ZeroVelocityCompensator zvc({s.zvc, s.integrator, window.sampleRateHz});
+    ZeroVelocityCompensator zvc({m_settings.zvc, m_settings.integrator, sampleRateHz});
     zvc.process(m_navMs2, bounds.restBefore, bounds.motion, bounds.restAfter, m_compensatedMs2, m_velocityRawMs,
                 m_velocityMs);
-    Integrator positionIntegrator({s.integrator, window.sampleRateHz});
+    Integrator positionIntegrator({m_settings.integrator, sampleRateHz});
     positionIntegrator.integrate(m_velocityMs, m_positionM);
+}
 
+void StrokeEstimator::describe(const StrokeWindow& window, const MotionBounds& bounds, const GravityOutcome& gravity,
+                               StrokeResult& r) const
+{
+    const std::size_t n = m_tS.size();
     const std::size_t m = bounds.motion.size();
     r.startS = m_tS[bounds.motion.begin];
     r.endS = m_tS[bounds.motion.end - 1];
@@ -143,12 +247,16 @@ StrokeResult StrokeEstimator::estimate(const StrokeWindow& window, int index)
         r.pathLengthM += (m_positionM[k] - m_positionM[k - 1]).norm();
     for (std::size_t k = 0; k < m; ++k)
         r.peakAccelMs2 = std::max(r.peakAccelMs2, m_compensatedMs2[k].norm());
+    r.tiltStart = gravity.before;
+    r.tiltEnd = gravity.after;
+    r.tiltChangeDeg = kRadToDeg * std::acos(std::clamp(
+        gravityInBody(gravity.before, 1.0).dot(gravityInBody(gravity.after, 1.0)), -1.0, 1.0));
+}
 
-    r.tiltStart = tiltBefore;
-    r.tiltEnd = tiltAfter;
-    r.tiltChangeDeg = tiltChangeRad * kRadToDeg;
-
-    // Warnings (SPEC §4.8).
+void StrokeEstimator::addWarnings(const StrokeWindow& window, const MotionBounds& bounds, StrokeResult& r) const
+{
+    // SPEC §4.8 / docs/pipeline.md.
+    const PipelineSettings& s = m_settings;
     const double minRest = s.refine.minRestS * window.sampleRateHz;
     if (static_cast<double>(bounds.restBefore.size()) < minRest || static_cast<double>(bounds.restAfter.size()) < minRest)
         addWarning(r.warnings, warning::kShortRest);
@@ -168,43 +276,55 @@ StrokeResult StrokeEstimator::estimate(const StrokeWindow& window, int index)
         addWarning(r.warnings, warning::kLargeTiltChange);
     if (window.endOfData && static_cast<double>(bounds.restAfter.size()) < minRest)
         addWarning(r.warnings, warning::kTruncated);
+}
 
-    // Uncertainty (seed ch. 5).
+void StrokeEstimator::addUncertainty(const StrokeWindow& window, const MotionBounds& bounds,
+                                     const GravityOutcome& gravity, double resolutionG, StrokeResult& r) const
+{
+    // Uncertainty (seed ch. 5, docs/pipeline.md "Uncertainty").
+    const PipelineSettings& s = m_settings;
+    const double rateHz = window.sampleRateHz;
     const IndexRange motionOnly{bounds.motion.begin, bounds.stillTail.empty() ? bounds.motion.end : bounds.stillTail.begin};
     ErrorModelInputs em;
-    em.motionDurationS = (static_cast<double>(motionOnly.size()) - 1.0) / window.sampleRateHz;
+    em.motionDurationS = (static_cast<double>(motionOnly.size()) - 1.0) / rateHz;
     em.buttonDurationS = r.buttonEndS - r.buttonStartS;
-    em.integrationDurationS = (static_cast<double>(m) - 1.0) / window.sampleRateHz;
-    em.sampleRateHz = window.sampleRateHz;
+    em.integrationDurationS = (static_cast<double>(bounds.motion.size()) - 1.0) / rateHz;
+    em.sampleRateHz = rateHz;
     em.noiseAxisMs2 = s.gravityMs2 * std::max(restNoiseAxisG(m_bodyG, bounds.restBefore), restNoiseAxisG(m_bodyG, bounds.restAfter));
     em.restSamples = std::min(bounds.restBefore.size(), bounds.restAfter.size());
-    em.tiltChangeRad = tiltChangeRad;
+    em.tiltChangeRad = r.tiltChangeDeg / kRadToDeg;
     em.gravityMs2 = s.gravityMs2;
     if (s.gravity == GravityReference::Nominal)
-        em.gravityResidualMs2 = gravityResidualMg * 1e-3 * s.gravityMs2;
+        em.gravityResidualMs2 = gravity.residualMg * 1e-3 * s.gravityMs2;
     em.segmentationSigmaS = s.segmentationSigmaS;
     em.distanceM = r.displacementM.norm();
     em.peakAccelMs2 = r.peakAccelMs2;
-    em.resolutionMs2 = s.countsPerG > 0.0 ? s.gravityMs2 / s.countsPerG : 0.0;
+    em.resolutionMs2 = s.gravityMs2 * resolutionG;
+    if (s.gravity == GravityReference::RestLevels) {
+        em.turnPath = true;
+        em.turnMs2 = gravity.turnMs2;
+        em.turnLinearWeight = s.turnLinearWeight;
+    }
+    em.buttonWindow = std::find(r.warnings.begin(), r.warnings.end(), warning::kButtonWindow) != r.warnings.end();
     r.uncertainty = estimateUncertainty(em, r.uncertaintyCm);
     if (r.uncertainty.resolutionCm > 0.0)
         addWarning(r.warnings, warning::kBelowResolution);
+}
 
-    if (s.keepTraces) {
-        StrokeTraces& tr = r.traces;
-        tr.tS = m_tS;
-        tr.accelBodyG = m_bodyG;
-        tr.accelFilteredG = m_filteredG;
-        tr.tiltSample.resize(n);
-        for (std::size_t k = 0; k < n; ++k)
-            tr.tiltSample[k] = tiltFromGravity(m_filteredG[k]);
-        tr.tiltEstimate = m_tilt;
-        tr.accelNavMs2 = m_navMs2;
-        tr.velocityRawMs = m_velocityRawMs;
-        tr.accelCompensatedMs2 = m_compensatedMs2;
-        tr.velocityMs = m_velocityMs;
-    }
-    return r;
+void StrokeEstimator::keepTraces(StrokeResult& r) const
+{
+    StrokeTraces& tr = r.traces;
+    tr.tS = m_tS;
+    tr.accelBodyG = m_bodyG;
+    tr.accelFilteredG = m_filteredG;
+    tr.tiltSample.resize(m_tS.size());
+    for (std::size_t k = 0; k < m_tS.size(); ++k)
+        tr.tiltSample[k] = tiltFromGravity(m_filteredG[k]);
+    tr.tiltEstimate = m_tilt;
+    tr.accelNavMs2 = m_navMs2;
+    tr.velocityRawMs = m_velocityRawMs;
+    tr.accelCompensatedMs2 = m_compensatedMs2;
+    tr.velocityMs = m_velocityMs;
 }
 
 } // namespace accelnav::dsp

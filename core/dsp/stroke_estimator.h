@@ -19,6 +19,7 @@ struct UncertaintyBreakdown {
     double biasCm = 0.0;           ///< residual bias / gravity magnitude (seed §5.3)
     double segmentationCm = 0.0;   ///< uncertainty of t1 and t2 (δt0, δte, seed §5.5)
     double resolutionCm = 0.0;     ///< motion the sensor's resolution may hide
+    double quantisationCm = 0.0;   ///< rest levels read through a coarse quantiser with little noise to dither it
 };
 
 /// Per-sample traces of one stroke, for the review figures (seed figs. 4.1–4.9).
@@ -70,6 +71,7 @@ inline constexpr const char* kBelowResolution = "below-resolution";
 inline constexpr const char* kNotRefined = "refinement-failed";
 inline constexpr const char* kLargeTiltChange = "large-tilt-change";
 inline constexpr const char* kTruncated = "truncated-by-end-of-data";
+inline constexpr const char* kButtonWindow = "button-window";   ///< refinement doubtful: measured over the widened button window
 } // namespace warning
 
 /// Runs calibration-corrected windows through filter, tilt, rotation, gravity
@@ -84,6 +86,30 @@ public:
     [[nodiscard]] const PipelineSettings& settings() const { return m_settings; }
 
 private:
+    /// What the gravity stage found, for the description and the error model.
+    struct GravityOutcome {
+        Tilt before;
+        Tilt after;
+        double residualMg = 0.0;      ///< nominal removal: |observed| − 1 g
+        double turnMs2 = 0.0;         ///< rest levels: horizontal change beyond the drift
+        double driftMs2PerS = 0.0;    ///< rest levels: horizontal drift rate
+    };
+
+    [[nodiscard]] StrokeWindow trimNeighbours(const StrokeWindow& window) const;
+    void loadWindow(const StrokeWindow& window);
+    void lowPass(double sampleRateHz);
+    [[nodiscard]] MotionBounds findMotion(const StrokeWindow& window, double resolutionG,
+                                          std::vector<std::string>& warnings) const;
+    [[nodiscard]] GravityOutcome removeGravity(const MotionBounds& bounds, double sampleRateHz);
+    [[nodiscard]] GravityOutcome removeRestLevelGravity(const MotionBounds& bounds, double sampleRateHz);
+    void compensateAndIntegrate(const MotionBounds& bounds, double sampleRateHz);
+    void describe(const StrokeWindow& window, const MotionBounds& bounds, const GravityOutcome& gravity,
+                  StrokeResult& r) const;
+    void addWarnings(const StrokeWindow& window, const MotionBounds& bounds, StrokeResult& r) const;
+    void addUncertainty(const StrokeWindow& window, const MotionBounds& bounds, const GravityOutcome& gravity,
+                        double resolutionG, StrokeResult& r) const;
+    void keepTraces(StrokeResult& r) const;
+
     PipelineSettings m_settings;
     std::vector<double> m_tS;
     std::vector<Vec3> m_bodyG;
@@ -94,6 +120,8 @@ private:
     std::vector<Vec3> m_compensatedMs2;
     std::vector<Vec3> m_velocityMs;
     std::vector<Vec3> m_positionM;
+    std::vector<double> m_turnShare;
+    std::vector<double> m_progress;
 };
 
 } // namespace accelnav::dsp

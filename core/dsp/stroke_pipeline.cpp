@@ -1,6 +1,7 @@
 #include "dsp/stroke_pipeline.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace accelnav::dsp {
 
@@ -38,6 +39,7 @@ std::optional<StrokeResult> StrokePipeline::push(const Sample& raw)
 {
     Sample s = raw;
     s.accelG = m_calibration.apply(raw.accelG);
+    learnResolution(raw.accelG);
     if (m_hasLast && s.tS - m_last.tS > 1.5 / settings().sampleRateHz)
         ++m_diagnostics.timeGaps;
     m_last = s;
@@ -59,12 +61,42 @@ std::optional<StrokeResult> StrokePipeline::provisional()
 {
     if (!m_segmenter.inStroke())
         return std::nullopt;
-    return m_estimator.estimate(m_segmenter.currentWindow(), static_cast<int>(m_diagnostics.strokes));
+    StrokeWindow window = m_segmenter.currentWindow();
+    window.resolutionG = resolutionG();
+    return m_estimator.estimate(window, static_cast<int>(m_diagnostics.strokes));
+}
+
+void StrokePipeline::learnResolution(const Vec3& rawG)
+{
+    // A quantised reading moves by whole steps, so the smallest change seen is one step.
+    // Changes below a micro-g are the rounding of a text file, not the sensor's.
+    constexpr double kSmallestStepG = 1e-6;
+    if (m_hasLast) {
+        for (int i = 0; i < 3; ++i) {
+            const double step = std::abs(rawG[i] - m_lastRawG[i]);
+            if (step > kSmallestStepG && (m_rawStepG[i] == 0.0 || step < m_rawStepG[i]))
+                m_rawStepG[i] = step;
+        }
+    }
+    m_lastRawG = rawG;
+}
+
+double StrokePipeline::resolutionG() const
+{
+    // Through the calibration's gain on each axis; the coarsest axis stands for all.
+    const Mat3 gain = m_calibration.model == CalibrationModel::Full ? m_calibration.matrix
+        : m_calibration.model == CalibrationModel::SixPosition ? Mat3(m_calibration.scale.cwiseInverse().asDiagonal())
+                                                               : Mat3::Identity();
+    double resolution = 0.0;
+    for (int i = 0; i < 3; ++i)
+        resolution = std::max(resolution, m_rawStepG[i] * std::abs(gain(i, i)));
+    return resolution;
 }
 
 std::optional<StrokeResult> StrokePipeline::takeResult()
 {
-    const StrokeWindow window = m_segmenter.takeWindow();
+    StrokeWindow window = m_segmenter.takeWindow();
+    window.resolutionG = resolutionG();
     StrokeResult r = m_estimator.estimate(window, static_cast<int>(m_diagnostics.strokes));
     ++m_diagnostics.strokes;
     return r;

@@ -36,8 +36,13 @@ public:
     [[nodiscard]] const PipelineSettings& settings() const { return m_estimator.settings(); }
     [[nodiscard]] const Calibration& calibration() const { return m_calibration; }
 
+    /// Smallest step of the calibrated readings seen so far (the sensor's resolution;
+    /// 0 until two different readings have been seen).
+    [[nodiscard]] double resolutionG() const;
+
 private:
     [[nodiscard]] std::optional<StrokeResult> takeResult();
+    void learnResolution(const Vec3& rawG);
 
     Calibration m_calibration;
     StrokeSegmenter m_segmenter;
@@ -45,6 +50,8 @@ private:
     Diagnostics m_diagnostics;
     Sample m_last;
     bool m_hasLast = false;
+    Vec3 m_lastRawG = Vec3::Zero();
+    Vec3 m_rawStepG = Vec3::Zero();   ///< per axis, 0 = not seen yet
 };
 
 /// Segmenter settings that go with the pipeline settings.

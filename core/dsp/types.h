@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <vector>
 
 namespace accelnav::dsp {
 
@@ -30,5 +31,14 @@ struct IndexRange {
     [[nodiscard]] std::size_t size() const { return end > begin ? end - begin : 0; }
     [[nodiscard]] bool empty() const { return end <= begin; }
 };
+
+/// Mean of v over range (zero for an empty range).
+[[nodiscard]] inline Vec3 meanOver(const std::vector<Vec3>& v, IndexRange range)
+{
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t k = range.begin; k < range.end; ++k)
+        sum += v[k];
+    return range.empty() ? sum : Vec3(sum / static_cast<double>(range.size()));
+}
 
 } // namespace accelnav::dsp

@@ -117,6 +117,8 @@ std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory)
     out.value(stroke.uncertainty.segmentationCm, kLengthCm);
     out.key("resolution");
     out.value(stroke.uncertainty.resolutionCm, kLengthCm);
+    out.key("quantisation");
+    out.value(stroke.uncertainty.quantisationCm, kLengthCm);
     out.endObject();
     if (trajectory) {
         const std::size_t count = std::min(stroke.trajectoryTS.size(), stroke.positionNavM.size());

@@ -5,3 +5,6 @@ target_compile_definitions(bench_accuracy PRIVATE ACCELNAV_DATA_DIR="${ACCELNAV_
 # Live acquisition latency and CPU on the pseudo-terminal ZSTAR3 stand-in of the tests.
 add_executable(bench_latency bench_latency.cpp)
 target_link_libraries(bench_latency PRIVATE accelnav_core accelnav_fake_zstar3_stick accelnav_warnings)
+# The same variants on a folder of sessions with ground truth (e.g. independent_sim's sets).
+add_executable(bench_sessions bench_sessions.cpp)
+target_link_libraries(bench_sessions PRIVATE accelnav_core accelnav_warnings)

@@ -1,19 +1,26 @@
-// Accuracy and speed report (SPEC §8): both presets on the same simulated strokes,
-// side by side with the seed's Table 4.3 and Appendix A, and the pipeline's
-// throughput. A benchmark that prints figures, not a timed test.
+// Accuracy of every preset and variant on every simulated family (simulator_scenarios.h),
+// and on all families pooled, beside the seed's Table 4.3 and Appendix A. Each family
+// is several sessions, each with its own device, noise and calibration fitted from a
+// simulated calibration recording (six-position and full in turn), as a user would
+// have them. A benchmark that prints figures, not a timed test.
 //
-//   bench_accuracy [--strokes N] [--seed S] [--noise-mg M] [--length-cm L]
+//   bench_accuracy [--sessions K] [--strokes M] [--seed S] [--family NAME] [--markdown]
+//
+// --markdown prints the README's table (default preset, strokes of at most 1 s).
 
 #include "dsp/accuracy.h"
 #include "dsp/pipeline_settings.h"
-#include "dsp/simulator.h"
+#include "dsp/simulator_scenarios.h"
 #include "dsp/stroke_pipeline.h"
+#include "bench_variants.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,24 +29,68 @@ using namespace accelnav::dsp;
 
 namespace {
 
-struct Run {
-    std::vector<StrokeResult> results;
-    double seconds = 0.0;
+struct BenchOptions {
+    int sessions = 8;
+    int strokes = 25;
+    std::uint64_t seed = 1;
+    std::string family;   ///< empty: all
+    bool markdown = false;
+    int worst = 0;        ///< print this many worst strokes of the default preset per family
 };
 
-Run runPipeline(const PipelineSettings& settings, const Calibration& calibration, const std::vector<Sample>& samples)
+BenchOptions parseOptions(int argc, char** argv)
 {
-    Run run;
-    const auto start = std::chrono::steady_clock::now();
-    StrokePipeline pipeline(settings, calibration);
-    for (const Sample& s : samples)
-        if (auto r = pipeline.push(s))
-            run.results.push_back(std::move(*r));
-    if (auto r = pipeline.finish())
-        run.results.push_back(std::move(*r));
-    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return run;
+    BenchOptions o;
+    for (int i = 1; i < argc; ++i) {
+        const bool hasValue = i + 1 < argc;
+        if (!std::strcmp(argv[i], "--sessions") && hasValue)
+            o.sessions = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--strokes") && hasValue)
+            o.strokes = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--seed") && hasValue)
+            o.seed = std::strtoull(argv[++i], nullptr, 10);
+        else if (!std::strcmp(argv[i], "--family") && hasValue)
+            o.family = argv[++i];
+        else if (!std::strcmp(argv[i], "--worst") && hasValue)
+            o.worst = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--markdown"))
+            o.markdown = true;
+    }
+    return o;
 }
+
+std::vector<StrokeResult> runPipeline(const PipelineSettings& settings, const SimulatedSession& session)
+{
+    PipelineSettings s = settings;
+    s.sampleRateHz = session.settings.sampleRateHz;
+    s.lowPass.sampleRateHz = session.settings.sampleRateHz;
+    StrokePipeline pipeline(s, session.calibration);
+    std::vector<StrokeResult> results;
+    for (const Sample& sample : session.samples)
+        if (auto r = pipeline.push(sample))
+            results.push_back(std::move(*r));
+    if (auto r = pipeline.finish())
+        results.push_back(std::move(*r));
+    return results;
+}
+
+/// All matches of one variant over a family's sessions, and the counts behind them.
+struct Pooled {
+    std::vector<StrokeMatch> matches;
+    std::size_t truth = 0;
+    std::size_t results = 0;
+
+    void add(const Pooled& other)
+    {
+        matches.insert(matches.end(), other.matches.begin(), other.matches.end());
+        truth += other.truth;
+        results += other.results;
+    }
+    [[nodiscard]] AccuracySummary summary(double maxDurationS = 1e9) const
+    {
+        return summarise(matches, truth, results, maxDurationS);
+    }
+};
 
 /// The seed's per-stroke Appendix A (data/thesis/appendix_a.csv): every stroke's
 /// estimated distance and error against the nominal 3 cm, summarised as ours are.
@@ -69,107 +120,145 @@ bool seedAppendixSummary(const std::string& path, AccuracySummary& out)
     return !rows.empty();
 }
 
-void printRow(const char* name, const AccuracySummary& s, bool hasUncertainty = true)
+void printHeader()
 {
-    char covered[16] = "-";
-    if (hasUncertainty)
-        std::snprintf(covered, sizeof covered, "%.0f%%", 100.0 * s.coveredByUncertainty);
-    std::printf("%-28s %6zu %8.3f %8.3f %8.3f %8.3f %7.0f%% %9.3f %9s\n", name, s.strokes, s.rmsErrorCm,
-                s.meanErrorCm, s.medianErrorCm, s.maxErrorCm, 100.0 * s.shareUnder1Cm, s.meanEstimatedCm, covered);
+    std::printf("  %-31s %5s %7s %7s %7s %5s %6s %6s | %7s %5s %8s\n", "pipeline (strokes <= 1 s | all)", "n",
+                "RMS cm", "median", "max cm", ">1cm", "1sigma", "2sigma", "RMS cm", "n", "mean est");
+}
+
+void printRow(const std::string& name, const AccuracySummary& fast, const AccuracySummary& all, bool hasUncertainty = true)
+{
+    char one[16] = "-";
+    char two[16] = "-";
+    if (hasUncertainty) {
+        std::snprintf(one, sizeof one, "%.0f%%", 100.0 * fast.coveredBy1Sigma);
+        std::snprintf(two, sizeof two, "%.0f%%", 100.0 * fast.coveredByUncertainty);
+    }
+    std::printf("  %-31s %5zu %7.3f %7.3f %7.3f %5zu %6s %6s | %7.3f %5zu %8.3f\n", name.c_str(), fast.strokes,
+                fast.rmsErrorCm, fast.medianErrorCm, fast.maxErrorCm, fast.over1Cm, one, two, all.rmsErrorCm,
+                all.strokes, all.meanEstimatedCm);
+}
+
+void printMarkdown(const std::vector<std::string>& names, const std::vector<Pooled>& improved, const Pooled& pooled)
+{
+    std::printf("| family | what it models | strokes ≤ 1 s | RMS cm | median cm | max cm | > 1 cm | within 1σ | within 2σ |\n");
+    std::printf("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+    auto row = [](const std::string& name, std::string_view models, const AccuracySummary& s) {
+        std::printf("| %s | %.*s | %zu | %.3f | %.3f | %.3f | %zu | %.0f %% | %.0f %% |\n", name.c_str(),
+                    static_cast<int>(models.size()), models.data(), s.strokes, s.rmsErrorCm, s.medianErrorCm,
+                    s.maxErrorCm, s.over1Cm, 100.0 * s.coveredBy1Sigma, 100.0 * s.coveredByUncertainty);
+    };
+    for (std::size_t f = 0; f < names.size(); ++f) {
+        std::string_view models;
+        for (const SimulatorScenario& s : simulatorScenarios())
+            if (s.name == names[f])
+                models = s.models;
+        row(names[f], models, improved[f].summary(1.0));
+    }
+    row("all pooled", "", pooled.summary(1.0));
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-    SimulatorSettings sim;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        if (!std::strcmp(argv[i], "--strokes"))
-            sim.strokes = std::atoi(argv[i + 1]);
-        else if (!std::strcmp(argv[i], "--seed"))
-            sim.seed = std::strtoull(argv[i + 1], nullptr, 10);
-        else if (!std::strcmp(argv[i], "--noise-mg"))
-            sim.noiseMg = std::atof(argv[i + 1]);
-        else if (!std::strcmp(argv[i], "--length-cm"))
-            sim.lengthCm = std::atof(argv[i + 1]);
+    const BenchOptions options = parseOptions(argc, argv);
+    const std::vector<accelnav::bench::Variant> list = accelnav::bench::variants();
+
+    std::printf("accelnav accuracy benchmark: %d sessions x %d strokes per family, seed %llu\n\n", options.sessions,
+                options.strokes, static_cast<unsigned long long>(options.seed));
+    if (!options.markdown) {
+        std::printf("the seed (3 cm strokes, button lag, its own calibration):\n");
+        printHeader();
+        AccuracySummary appendix;
+        if (seedAppendixSummary(std::string(ACCELNAV_DATA_DIR) + "/thesis/appendix_a.csv", appendix))
+            printRow("seed Appendix A (per stroke)", appendix, appendix, false);
+        std::printf("  seed Table 4.3 as printed: RMS 1.290 cm, mean 1.071, max 2.957, 62 %% under 1 cm, mean estimate 2.572 cm\n\n");
     }
 
-    PointerSimulator simulator(sim);
-    std::vector<Sample> samples;
-    Sample s;
-    while (simulator.next(s))
-        samples.push_back(s);
-    const Calibration calibration = simulator.device().trueCalibration();
-    const std::vector<GroundTruthStroke>& truth = simulator.strokes();
+    std::vector<Pooled> pooled(list.size());
+    std::vector<std::string> familyNames;
+    std::vector<Pooled> improvedPerFamily;
+    double pipelineSeconds = 0.0;
+    std::size_t pipelineSamples = 0;
+    for (std::size_t f = 0; f < simulatorScenarios().size(); ++f) {
+        const SimulatorScenario& scenario = simulatorScenarios()[f];
+        if (!options.family.empty() && scenario.name != options.family)
+            continue;
+        std::vector<Pooled> family(list.size());
+        struct Detail {
+            double errorCm;
+            std::string text;
+        };
+        std::vector<Detail> details;
+        int refused = 0;
+        for (int i = 0; i < options.sessions; ++i) {
+            const std::uint64_t seed = options.seed * 1000003ULL + 1000ULL * f + static_cast<std::uint64_t>(i);
+            const SimulatorSettings settings = *scenarioSettings(scenario.name, seed, options.strokes);
+            const CalibrationModel model = i % 2 == 0 ? CalibrationModel::SixPosition : CalibrationModel::Full;
+            const SimulatedSession session = simulateSession(settings, model);
+            refused += session.calibrationFitted ? 0 : 1;
+            for (std::size_t v = 0; v < list.size(); ++v) {
+                const auto start = std::chrono::steady_clock::now();
+                const std::vector<StrokeResult> results = runPipeline(list[v].settings, session);
+                if (v == 0) {
+                    pipelineSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                    pipelineSamples += session.samples.size();
+                }
+                Pooled p;
+                p.matches = matchStrokes(session.truth, results);
+                if (v == 0 && options.worst > 0) {
+                    for (const StrokeMatch& m : p.matches) {
+                        const GroundTruthStroke& t = session.truth[static_cast<std::size_t>(m.truthIndex)];
+                        const StrokeResult& r = results[static_cast<std::size_t>(m.resultIndex)];
+                        char line[512];
+                        std::string warnings;
+                        for (const std::string& w : r.warnings)
+                            warnings += w + " ";
+                        std::snprintf(line, sizeof line,
+                                      "seed %llu stroke %d: true %.2f cm in %.2f s (motion %.3f-%.3f, button %.3f-%.3f), "
+                                      "est %.2f ± %.2f cm, window %.3f-%.3f, tilt change %.2f deg, noise %.1f mg %s",
+                                      static_cast<unsigned long long>(seed), t.index, t.lengthCm,
+                                      t.motionEndS - t.motionStartS, t.motionStartS, t.motionEndS, t.pressS, t.releaseS,
+                                      m.estimatedCm, m.uncertaintyCm, r.startS, r.endS, r.tiltChangeDeg,
+                                      settings.noiseMg, warnings.c_str());
+                        details.push_back({m.errorCm, line});
+                    }
+                }
+                p.truth = session.truth.size();
+                p.results = results.size();
+                family[v].add(p);
+            }
+        }
+        for (std::size_t v = 0; v < list.size(); ++v)
+            pooled[v].add(family[v]);
+        familyNames.emplace_back(scenario.name);
+        improvedPerFamily.push_back(family[0]);
+        if (options.markdown)
+            continue;
+        std::printf("%.*s: %.*s", static_cast<int>(scenario.name.size()), scenario.name.data(),
+                    static_cast<int>(scenario.models.size()), scenario.models.data());
+        std::printf("%s\n", refused ? " (some calibrations refused: true inverse used)" : "");
+        printHeader();
+        for (std::size_t v = 0; v < list.size(); ++v)
+            printRow(list[v].name, family[v].summary(1.0), family[v].summary());
+        std::sort(details.begin(), details.end(), [](const Detail& a, const Detail& b) { return a.errorCm > b.errorCm; });
+        for (std::size_t k = 0; k < details.size() && k < static_cast<std::size_t>(options.worst); ++k)
+            std::printf("    worst: %s\n", details[k].text.c_str());
+        std::printf("\n");
+    }
 
-    std::printf("accelnav accuracy benchmark: %d simulated strokes of %.1f cm, %.0f Hz, %.0f counts/g, noise %.1f mg, seed %llu\n",
-                sim.strokes, sim.lengthCm, sim.sampleRateHz, sim.countsPerG, sim.noiseMg,
-                static_cast<unsigned long long>(sim.seed));
-    std::printf("%zu samples (%.1f s of recording)\n\n", samples.size(), static_cast<double>(samples.size()) / sim.sampleRateHz);
-    std::printf("%-28s %6s %8s %8s %8s %8s %8s %9s %9s\n", "pipeline", "n", "RMS cm", "mean cm", "median", "max cm",
-                "<1 cm", "mean est", "covered");
-    // seed Table 4.3 (errors) and Table 4.2 (mean distance), and the 62 % of §4.2, as printed.
-    std::printf("%-28s %6d %8.3f %8.3f %8s %8.3f %7.0f%% %9.3f %9s\n", "seed Table 4.3 (printed)", 150, 1.2897,
-                1.0713, "-", 2.9571, 62.0, 2.5723, "-");
-    AccuracySummary appendix;
-    if (seedAppendixSummary(std::string(ACCELNAV_DATA_DIR) + "/thesis/appendix_a.csv", appendix))
-        printRow("seed Appendix A (per stroke)", appendix, false);
-
-    double throughput = 0.0;
-    struct Variant {
-        const char* name;
-        PipelineSettings settings;
-    };
-    std::vector<Variant> variants;
-    variants.push_back({"thesis", presetSettings(Preset::Thesis, sim.sampleRateHz)});
-    variants.push_back({"improved", presetSettings(Preset::Improved, sim.sampleRateHz)});
-    {
-        PipelineSettings v = presetSettings(Preset::Improved, sim.sampleRateHz);
-        v.segmentation = SegmentationMode::Button;
-        variants.push_back({"improved, button window", v});
+    if (options.markdown) {
+        printMarkdown(familyNames, improvedPerFamily, pooled[0]);
+        return 0;
     }
-    {
-        PipelineSettings v = presetSettings(Preset::Thesis, sim.sampleRateHz);
-        v.zvc = ZvcMode::LinearDrift;
-        variants.push_back({"thesis, ZVC eq. 5.36", v});
-    }
-    {
-        PipelineSettings v = presetSettings(Preset::Thesis, sim.sampleRateHz);
-        v.segmentation = SegmentationMode::Refined;
-        variants.push_back({"thesis, refined window", v});
-    }
-    {
-        PipelineSettings v = presetSettings(Preset::Improved, sim.sampleRateHz);
-        v.gravity = GravityReference::ObservedMeans;
-        variants.push_back({"improved, rest means", v});
-    }
-    {
-        PipelineSettings v = presetSettings(Preset::Improved, sim.sampleRateHz);
-        v.zvc = ZvcMode::Constant;
-        variants.push_back({"improved, ZVC eq. 3.19", v});
-    }
-    {
-        PipelineSettings v = presetSettings(Preset::Improved, sim.sampleRateHz);
-        v.segmentation = SegmentationMode::Auto;
-        variants.push_back({"improved, auto (no button)", v});
-    }
-    std::vector<AccuracySummary> all;
-    std::vector<AccuracySummary> fast;
-    for (const Variant& v : variants) {
-        const Run run = runPipeline(v.settings, calibration, samples);
-        const std::vector<StrokeMatch> matches = matchStrokes(truth, run.results);
-        all.push_back(summarise(matches, truth.size(), run.results.size()));
-        printRow(v.name, all.back());
-        fast.push_back(summarise(matches, truth.size(), run.results.size(), 1.0));
-        if (std::string(v.name) == "improved")
-            throughput = static_cast<double>(samples.size()) / run.seconds;
-    }
-    std::printf("\nstrokes lasting at most 1 s:\n");
-    for (std::size_t i = 0; i < variants.size(); ++i)
-        printRow(variants[i].name, fast[i]);
-    std::printf("\nimproved RMS / thesis RMS (all strokes): %.3f\n",
-                all[0].rmsErrorCm > 0.0 ? all[1].rmsErrorCm / all[0].rmsErrorCm : 0.0);
-    std::printf("throughput of the improved pipeline: %.3g samples/s (%.0f× real time at %.0f Hz)\n", throughput,
-                throughput / sim.sampleRateHz, sim.sampleRateHz);
+    std::printf("all families pooled:\n");
+    printHeader();
+    for (std::size_t v = 0; v < list.size(); ++v)
+        printRow(list[v].name, pooled[v].summary(1.0), pooled[v].summary());
+    if (pipelineSeconds > 0.0)
+        std::printf("\nthroughput of the improved pipeline: %.3g samples/s (%.0fx real time at 120 Hz)\n",
+                    static_cast<double>(pipelineSamples) / pipelineSeconds,
+                    static_cast<double>(pipelineSamples) / pipelineSeconds / 120.0);
     return 0;
 }
