@@ -38,10 +38,6 @@ struct RestLevels {
 };
 
 struct RestLevelSettings {
-    /// Rest samples this close to the motion are left out of the fit: the low-pass
-    /// smears the motion's slow start and end into them, and at the inner end of a rest
-    /// they would tilt its drift most.
-    double guardS = 0.0;
     /// Prior spread of the drift rate (1σ, g/s): keeps a rate fitted on two short or
     /// noisy rests from running wild. 0.017 g/s is about 1 °/s of tilt.
     double driftPriorGPerS = 0.008;

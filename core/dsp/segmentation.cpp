@@ -354,6 +354,29 @@ MotionSpan findSpan(const std::vector<Vec3>& a, const std::vector<double>& tS, c
 
 } // namespace
 
+MotionBounds widenedButtonBounds(std::size_t windowSize, std::size_t pressIndex, std::size_t releaseIndex,
+                                 double sampleRateHz, const RefineSettings& settings)
+{
+    // Where no motion is found, the button window widened by the operator's lead and
+    // lag holds the motion wherever it was, with rests next to it as long as the
+    // refined ones would be.
+    const std::size_t n = windowSize;
+    MotionBounds b = buttonMotionBounds(n, pressIndex, releaseIndex);
+    const std::size_t press = b.motion.begin;
+    const std::size_t release = b.motion.end;
+    const std::size_t minRest = std::max<std::size_t>(2, samplesFor(settings.minRestS, sampleRateHz));
+    const std::size_t restUse = samplesFor(settings.restUseS, sampleRateHz);
+    const std::size_t begin = press - std::min(press, samplesFor(settings.fallbackLeadS, sampleRateHz));
+    const std::size_t end = std::min(n, release + samplesFor(settings.fallbackLagS, sampleRateHz));
+    const std::size_t t1 = std::min(press, std::max(begin, std::min(minRest, press)));
+    const std::size_t t2 = std::max(release, std::min(end, n - std::min(minRest, n - release)));
+    b.motion = {t1, t2};
+    b.found = b.motion;
+    b.restBefore = {t1 - std::min(t1, restUse), t1};
+    b.restAfter = {t2, std::min(n, t2 + restUse)};
+    return b;
+}
+
 MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG, std::size_t pressIndex,
                                 std::size_t releaseIndex, double sampleRateHz, const RefineSettings& settings)
 {
@@ -363,21 +386,7 @@ MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG, std::si
     const std::size_t release = button.motion.end;
     const std::size_t minRest = std::max<std::size_t>(2, samplesFor(settings.minRestS, sampleRateHz));
     const std::size_t restUse = samplesFor(settings.restUseS, sampleRateHz);
-    // Where no motion is found, the button window widened by the operator's lead and
-    // lag holds the motion wherever it was, with rests next to it as long as the
-    // refined ones would be.
-    MotionBounds fallback = button;
-    {
-        const std::size_t begin = press - std::min(press, samplesFor(settings.fallbackLeadS, sampleRateHz));
-        const std::size_t end = std::min(n, release + samplesFor(settings.fallbackLagS, sampleRateHz));
-        const std::size_t t1 = std::min(press, std::max(begin, std::min(minRest, press)));
-        const std::size_t t2 = std::max(release, std::min(end, n - std::min(minRest, n - release)));
-        fallback.motion = {t1, t2};
-        fallback.found = fallback.motion;
-        fallback.restBefore = {t1 - std::min(t1, restUse), t1};
-        fallback.restAfter = {t2, std::min(n, t2 + restUse)};
-    }
-
+    MotionBounds fallback = widenedButtonBounds(n, pressIndex, releaseIndex, sampleRateHz, settings);
     // The search range: where the motion may begin and end given the operator's lag.
     std::size_t searchBegin = press - std::min(press, samplesFor(settings.searchBeforeS, sampleRateHz));
     std::size_t searchEnd = std::min(n, release + samplesFor(settings.searchAfterS, sampleRateHz));

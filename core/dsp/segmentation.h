@@ -144,6 +144,12 @@ struct MotionBounds {
                                               std::size_t pressIndex, std::size_t releaseIndex,
                                               double sampleRateHz, const RefineSettings& settings);
 
+/// The button window widened by RefineSettings::fallbackLeadS / fallbackLagS: where a
+/// motion that could not be found must lie.
+[[nodiscard]] MotionBounds widenedButtonBounds(std::size_t windowSize, std::size_t pressIndex,
+                                               std::size_t releaseIndex, double sampleRateHz,
+                                               const RefineSettings& settings);
+
 /// The button edges as bounds, with rests of all the window before and after.
 [[nodiscard]] MotionBounds buttonMotionBounds(std::size_t windowSize, std::size_t pressIndex,
                                               std::size_t releaseIndex);

@@ -189,17 +189,10 @@ StrokeEstimator::GravityOutcome StrokeEstimator::removeRestLevelGravity(const Mo
                                                                         double sampleRateHz)
 {
     const PipelineSettings& s = m_settings;
-    const std::size_t guard = static_cast<std::size_t>(std::lround(std::max(0.0, s.restLevels.guardS) * sampleRateHz));
-    const auto awayFromMotion = [guard](IndexRange rest, bool before) {
-        // Keep at least half of a short rest.
-        const std::size_t cut = std::min(guard, rest.size() / 2);
-        return before ? IndexRange{rest.begin, rest.end - cut} : IndexRange{rest.begin + cut, rest.end};
-    };
     // Fitted to the readings before the low-pass: their samples are independent, as the
     // comparison of the two models in fitRestLevels assumes, and the filter has not
     // smeared the motion's edges into them.
-    const RestLevels levels = fitRestLevels(m_tS, m_bodyG, awayFromMotion(bounds.restBefore, true),
-                                            awayFromMotion(bounds.restAfter, false), m_tS[bounds.motion.begin],
+    const RestLevels levels = fitRestLevels(m_tS, m_bodyG, bounds.restBefore, bounds.restAfter, m_tS[bounds.motion.begin],
                                             m_tS[bounds.motion.end - 1], s.restLevels);
     // A first pass spreads the turn linearly in time; its trajectory gives the motion's
     // progress, and the second pass spreads the turn over the blend of both shapes.

@@ -33,7 +33,7 @@ inline std::vector<Variant> variants()
                     v.segmentation = dsp::SegmentationMode::Refined;
                     v.integrator = dsp::IntegratorKind::Trapezoid;
                 }),
-        variant("improved, one gravity line", dsp::Preset::Improved,
+        variant("improved, one gravity line (before)", dsp::Preset::Improved,
                 [](dsp::PipelineSettings& v) {
                     v.gravity = dsp::GravityReference::ObservedTrend;
                     v.zvc = dsp::ZvcMode::LinearDrift;
@@ -43,11 +43,15 @@ inline std::vector<Variant> variants()
         variant("improved, turn linear", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.turnLinearWeight = 1.0; }),
         variant("improved, turn with progress", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.turnLinearWeight = 0.0; }),
         variant("improved, two levels always", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.restLevels.compareWithLine = false; }),
-        variant("improved, line cost 2 (AIC)", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.restLevels.complexityPerUnknown = 2.0; }),
-        variant("improved, line cost 3", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.restLevels.complexityPerUnknown = 3.0; }),
-        variant("improved, line cost 4", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.restLevels.complexityPerUnknown = 4.0; }),
-        variant("improved, cost 3, pad 0.025", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.restLevels.complexityPerUnknown = 3.0; v.refine.paddingS = 0.025; }),
-        variant("improved, cost 3, prior 8", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.restLevels.complexityPerUnknown = 3.0; v.restLevels.driftPriorGPerS = 0.008; }),
+        variant("improved, line weighed by AIC", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.restLevels.complexityPerUnknown = 2.0; }),
+        variant("improved, line weighed by BIC", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.restLevels.complexityPerUnknown = 0.0; }),
+        variant("improved, rests of 1 s", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.refine.restUseS = 1.0; }),
+        variant("improved, padding 0.1 s", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.refine.paddingS = 0.1; }),
+        variant("improved, neighbours kept", dsp::Preset::Improved,
+                [](dsp::PipelineSettings& v) {
+                    v.neighbourLagS = 0.0;
+                    v.neighbourLeadS = 0.0;
+                }),
         variant("improved, button window", dsp::Preset::Improved,
                 [](dsp::PipelineSettings& v) { v.segmentation = dsp::SegmentationMode::Button; }),
         variant("improved, no widened fallback", dsp::Preset::Improved,
@@ -56,8 +60,6 @@ inline std::vector<Variant> variants()
                     v.refine.fallbackLagS = 0.0;
                 }),
         variant("improved, no faint pass", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.refine.faintSmoothingS = 0.0; }),
-        variant("improved, faint floor 0.7", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.refine.faintFloorShare = 0.7; }),
-        variant("improved, faint 0.2 s", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.refine.faintSmoothingS = 0.2; }),
         variant("improved, ZVC eq. 5.36", dsp::Preset::Improved, [](dsp::PipelineSettings& v) { v.zvc = dsp::ZvcMode::LinearDrift; }),
         variant("improved, auto (no button)", dsp::Preset::Improved,
                 [](dsp::PipelineSettings& v) { v.segmentation = dsp::SegmentationMode::Auto; }),

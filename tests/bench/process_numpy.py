@@ -1,14 +1,26 @@
 #!/usr/bin/env python3
 """accelnav's `improved` pipeline as a vectorised numpy/pandas script.
 
-The reference against which bench_speed.sh times `accelnav-cli process`: the same
-work, written the way a numpy user would write it. The whole session is read with
-pandas and calibrated with one matrix product; the button edges come from np.diff;
-then each stroke window is processed with whole-array operations (the 21-tap Hamming
-FIR by np.convolve with the edge samples repeated, the refined motion bounds
-(segmentation.cpp), the gravity trend line (gravity_trend.cpp), the rotation to the
-navigation frame, trapezoid integration by np.cumsum, the seed eq. 5.36 ZVC plus
-the constant of eq. 3.19, and the error model of seed ch. 5).
+The reference against which bench_speed.sh times `accelnav-cli process`, and an
+independent check of it: the same work, written from docs/pipeline.md the way a numpy
+user would write it. The whole session is read with pandas and calibrated with one
+matrix product (the full 3×3 model when the calibration has it); the button edges come
+from np.diff; the stroke windows are trimmed next to a neighbouring stroke; then each
+window is processed with whole-array operations:
+
+- the 21-tap Hamming FIR (10 Hz) by np.convolve with the edge samples repeated;
+- the motion found near the button (refineMotionBounds): departures from the still
+  models of the two reference rests, in two tries (a short and a long moving average),
+  with the widened button window as the fallback;
+- the rest levels (fitRestLevels): a line through both rests against two levels with a
+  shared, ridge-damped drift, weighed by their information criteria;
+- the turn between the levels spread over the stroke by the blend of a linear share
+  and the motion's own progress (turnShare), in two passes;
+- the reading minus the still reading rotated to the navigation frame
+  (removeRestLevels), trapezoid integration by np.cumsum and the constant ZVC of seed
+  eq. 3.19;
+- the error model of seed ch. 5 with the terms of the rest levels (noise, turn path,
+  rest-level bias, segmentation, resolution, quantisation), and the warnings.
 
     process_numpy.py SESSION.csv [--calibration CAL.json] [--json | --csv] [-o OUT]
                      [--timing]
@@ -28,33 +40,43 @@ import pandas as pd
 
 STANDARD_GRAVITY_MS2 = 9.80665  # SPEC §3
 
-# The `improved` preset (pipeline_settings.cpp) and the defaults it keeps.
+# The `improved` preset (docs/pipeline.md) and the defaults it keeps.
 FIR_ORDER = 20
 FIR_CUTOFF_HZ = 10.0
-REST_BEFORE_S = 1.5        # StrokeSegmenter: max(1.5, searchBefore + restUse)
-REST_AFTER_S = 1.0         # max(1.0, searchAfter + restUse)
+REST_BEFORE_S = 1.5        # the segmenter's window before a press
+REST_AFTER_S = 1.0         # and after a release
 MIN_STROKE_S = 0.05
 MAX_STROKE_S = 20.0
+TRIM_AFTER_RELEASE_S = 0.2   # dropped from a window that begins at the previous release
+TRIM_BEFORE_PRESS_S = 0.4    # dropped from a window closed by the next press
 SEARCH_BEFORE_S = 0.6
 SEARCH_AFTER_S = 0.3
+MIN_REST_S = 0.15
+REST_USE_S = 0.6
 THRESHOLD_SIGMA = 3.0
-COUNTS_PER_G = 64.0
-MIN_THRESHOLD_G = 1.0 / COUNTS_PER_G
-SMOOTHING_S = 0.1
+DEFAULT_COUNT_G = 1.0 / 64.0   # one count until the data show one
+MIN_FLOOR_G = 0.005
+SMOOTHING_SHORT_S = 0.05   # half-widths of the two tries
+SMOOTHING_LONG_S = 0.15
+LONG_FLOOR_FRACTION = 0.4
 EDGE_FRACTION = 0.9
 PADDING_S = 0.05
-MIN_REST_S = 0.15
-REST_USE_S = 0.4
-ZVC_MIN_REST_SAMPLES = 8
+WIDEN_BEFORE_S = 0.4
+WIDEN_AFTER_S = 0.2
+STILL_DRIFT_PRIOR_G_S = 0.004  # the still models of the reference rests
+LEVEL_NOISE_G = 0.006          # σ_n of the rest levels
+LEVEL_DRIFT_PRIOR_G_S = 0.008  # σ_s of the rest levels
+TURN_BLEND = 0.5
 SEGMENTATION_SIGMA_S = 0.015
 DEFAULT_RANGE_G = 2.0
+COUNTS_PER_G = 64.0            # the saturation margin of the ZSTAR3 format
 MOVED_DURING_REST_G = 0.03
 LARGE_TILT_CHANGE_DEG = 5.0
 VISIBLE_PEAK_COUNTS = 1.5
 
 
 def samples_for(seconds, rate_hz):
-    # C++ std::round rounds halves away from zero; Python's round() would not.
+    # C++-style rounding, halves away from zero; Python's round() would not.
     return int(math.floor(max(0.0, seconds * rate_hz) + 0.5))
 
 
@@ -96,21 +118,35 @@ def read_session(path):
 
 
 def calibrate(raw, path):
-    """corrected = M·(raw − bias) (full) or (raw − bias)/scale (six-position), all samples at once."""
+    """corrected = M·(raw − bias) (full) or (raw − bias)/scale (six-position), all samples
+    at once; also each raw axis's gain (1/scale, or the matrix's diagonal)."""
     if path is None:
-        return raw
+        return raw, np.ones(3)
     with open(path, "r", encoding="utf-8") as f:
         cal = json.load(f)
     bias = np.asarray(cal.get("bias_g", [0.0, 0.0, 0.0]), dtype=np.float64)
     if cal.get("model") == "full":
         matrix = np.asarray(cal["matrix"], dtype=np.float64)
-        return (raw - bias) @ matrix.T
+        return (raw - bias) @ matrix.T, np.abs(np.diag(matrix))
     scale = np.asarray(cal.get("scale", [1.0, 1.0, 1.0]), dtype=np.float64)
-    return (raw - bias) / scale
+    return (raw - bias) / scale, 1.0 / np.abs(scale)
+
+
+def count_of(raw, gains):
+    """One count in g: the smallest step between consecutive raw readings on any axis,
+    through the calibration's gain (the largest axis gain: the coarsest calibrated
+    step); 1/64 g when the data show no step."""
+    if len(raw) < 2:
+        return DEFAULT_COUNT_G
+    steps = np.abs(np.diff(raw, axis=0))
+    steps = steps[steps > 1e-12]
+    if len(steps) == 0:
+        return DEFAULT_COUNT_G
+    return float(steps.min()) * float(gains.max())
 
 
 def fir_design(order, cutoff_hz, rate_hz):
-    """Windowed sinc with a Hamming window, unit DC gain (fir_filter.cpp)."""
+    """Windowed sinc with a Hamming window, unit DC gain (fir_filter)."""
     n = np.arange(order + 1, dtype=np.float64)
     m = n - order / 2.0
     fc = cutoff_hz / rate_hz
@@ -129,27 +165,29 @@ def fir_zero_delay(x, taps):
 
 
 def stroke_windows(button, n_total, rate_hz):
-    """The windows StrokeSegmenter emits: (start, press, release, end, end_of_data) in
-    session indices, from the button edges. A press less than REST_AFTER_S after the
-    previous release starts its stroke at the press, as segmentation.h documents; the
-    C++ segmenter of this revision takes a stale index there and starts that stroke two
-    samples late without a rest before (reported with the benchmark)."""
+    """The stroke windows from the button edges: (start, press, release, end, end_of_data,
+    after_previous, before_next) in session indices. A window reaches REST_BEFORE_S
+    before its press, but never back before the previous stroke's release
+    (after_previous: it begins there), and REST_AFTER_S after its release, but never
+    past the next stroke's press (before_next: that press closed it)."""
     max_before = samples_for(REST_BEFORE_S, rate_hz)
     max_after = samples_for(REST_AFTER_S, rate_hz)
     edges = np.diff(button.astype(np.int8), prepend=np.int8(0))
     presses = np.flatnonzero(edges == 1)
     releases = np.flatnonzero(edges == -1)
     windows = []
-    floor = 0          # the segmenter's buffer never reaches back before this sample
-    pending = None     # (start, press, release) of a stroke waiting for its rest after
+    floor = 0            # no window reaches back before this sample
+    floor_is_release = False
+    pending = None       # (start, press, release, after_previous) waiting for its rest after
     for i, press in enumerate(presses):
         press = int(press)
         release = int(releases[i]) if i < len(releases) else None
         if pending is not None:
             # A press closes the previous window, complete or not.
-            start, p, r = pending
-            windows.append((start, p, r, min(r + max_after, press), False))
-            floor = r
+            start, p, r, after_previous = pending
+            windows.append((start, p, r, min(r + max_after, press), False, after_previous,
+                            press < r + max_after))
+            floor, floor_is_release = r, True
             pending = None
         # A stroke longer than MAX_STROKE_S is dropped and, if the button is still
         # held, the next sample starts a new one with an empty history.
@@ -157,94 +195,185 @@ def stroke_windows(button, n_total, rate_hz):
         end_of_stroke = release if release is not None else n_total
         while end_of_stroke - press - 1 > limit:
             press = press + int(math.floor(limit)) + 2
-            floor = press
+            floor, floor_is_release = press, False
         if press >= end_of_stroke:
             continue
         start = max(floor, press - max_before)
+        after_previous = floor_is_release and start == floor
         if release is None:
-            windows.append((start, press, n_total, n_total, True))
+            windows.append((start, press, n_total, n_total, True, after_previous, False))
             break
         if release - press < MIN_STROKE_S * rate_hz:
             continue   # a bounce of the switch
-        pending = (start, press, release)
+        pending = (start, press, release, after_previous)
     if pending is not None:
-        start, p, r = pending
-        windows.append((start, p, r, min(r + max_after, n_total), r + max_after > n_total))
+        start, p, r, after_previous = pending
+        windows.append((start, p, r, min(r + max_after, n_total), r + max_after > n_total,
+                        after_previous, False))
     return windows
 
 
-def refine_motion_bounds(f, press, release, rate_hz):
-    """refineMotionBounds: (rest_before, motion, rest_after, still_tail, refined) as
-    (begin, end) pairs in window indices."""
-    n = len(f)
-    press = min(press, n)
-    release = min(max(release, press), n)
-    fallback = ((0, press), (press, release), (release, n), (0, 0), False)
-    min_rest = max(2, samples_for(MIN_REST_S, rate_hz))
-    rest_use = samples_for(REST_USE_S, rate_hz)
+def trim_window(window, rate_hz):
+    """Next to a neighbouring stroke the window loses its first TRIM_AFTER_RELEASE_S (at
+    most half of what precedes the press) or its last TRIM_BEFORE_PRESS_S (at most half
+    of what follows the release)."""
+    start, press, release, end, end_of_data, after_previous, before_next = window
+    if after_previous:
+        start += min(samples_for(TRIM_AFTER_RELEASE_S, rate_hz), (press - start) // 2)
+    if before_next:
+        end -= min(samples_for(TRIM_BEFORE_PRESS_S, rate_hz), (end - release) // 2)
+    return start, press, release, end, end_of_data
 
-    search_begin = press - min(press, samples_for(SEARCH_BEFORE_S, rate_hz))
-    search_end = min(n, release + samples_for(SEARCH_AFTER_S, rate_hz))
-    search_begin = max(search_begin, min(min_rest, press))
-    search_end = min(search_end, n - min(min_rest, n - release))
 
-    ref_before = (search_begin - min(search_begin, rest_use), search_begin)
-    ref_after = (search_end, min(n, search_end + rest_use))
-    size_before = ref_before[1] - ref_before[0]
-    size_after = max(0, ref_after[1] - ref_after[0])
-    if size_before < min_rest and size_after < min_rest:
-        return fallback
-    use_before = ref_before if size_before >= min_rest else ref_after
-    use_after = ref_after if size_after >= min_rest else ref_before
-    before = f[use_before[0]:use_before[1]].mean(axis=0)
-    after = f[use_after[0]:use_after[1]].mean(axis=0)
+def level_fit(t_b, a_b, t_a, a_a, t1, t2, ridge):
+    """The levels model: a = L_b + s·(t − t1) on the rest before, L_a + s·(t − t2) on the
+    rest after, least squares over the three axes with `ridge` added to the s-s entry of
+    the normal equations. Returns L_b, L_a, s (3-vectors) and the residual sum of squares."""
+    x_b = t_b - t1
+    x_a = t_a - t2
+    normal = np.array([[len(x_b), 0.0, x_b.sum()],
+                       [0.0, len(x_a), x_a.sum()],
+                       [x_b.sum(), x_a.sum(), x_b @ x_b + x_a @ x_a + ridge]])
+    rhs = np.stack((a_b.sum(axis=0), a_a.sum(axis=0), x_b @ a_b + x_a @ a_a))
+    level_b, level_a, slope = np.linalg.solve(normal, rhs)
+    rss = float(((a_b - level_b - x_b[:, None] * slope) ** 2).sum()
+                + ((a_a - level_a - x_a[:, None] * slope) ** 2).sum())
+    return level_b, level_a, slope, rss
 
-    # Departure from a gravity vector moving linearly from `before` to `after` across
-    # the search range, as a centred moving average of half-width h.
-    k = np.arange(n, dtype=np.float64)
-    if search_end > search_begin:
-        u = np.clip((k - search_begin) / (search_end - search_begin), 0.0, 1.0)
+
+def line_fit(t, a, t1):
+    """The line model a = L + s·(t − t1) through all the given samples."""
+    x = t - t1
+    normal = np.array([[len(x), x.sum()], [x.sum(), x @ x]])
+    rhs = np.stack((a.sum(axis=0), x @ a))
+    if abs(np.linalg.det(normal)) < 1e-12:
+        level, slope = a.mean(axis=0), np.zeros(3)
     else:
-        u = (k >= search_end).astype(np.float64)
-    d = f - (before + u[:, None] * (after - before))
-    h = samples_for(SMOOTHING_S / 2.0, rate_hz)
+        level, slope = np.linalg.solve(normal, rhs)
+    rss = float(((a - level - x[:, None] * slope) ** 2).sum())
+    return level, slope, rss
+
+
+def fit_rest_levels(t_b, a_b, t_a, a_a, t1, t2):
+    """fitRestLevels: the line and the levels models weighed by ΔIC. Returns the level
+    before (at t1), the level after (at t2), the drift and the weight of the levels."""
+    if len(a_b) == 0 or len(a_a) == 0:
+        rest = a_b if len(a_b) else a_a
+        mean = rest.mean(axis=0) if len(rest) else np.array([0.0, 0.0, 1.0])
+        return mean, mean.copy(), np.zeros(3), 1.0
+    level_b, level_a, slope, rss_levels = level_fit(t_b, a_b, t_a, a_a, t1, t2,
+                                                    (LEVEL_NOISE_G / LEVEL_DRIFT_PRIOR_G_S) ** 2)
+    level, slope_line, rss_line = line_fit(np.concatenate((t_b, t_a)), np.concatenate((a_b, a_a)), t1)
+    n = 3.0 * (len(a_b) + len(a_a))
+    eps = 1e-12 * n
+    delta_ic = n * math.log((rss_line + eps) / (rss_levels + eps)) - 3.0 * 3.0
+    w = 1.0 / (1.0 + math.exp(min(700.0, -0.5 * delta_ic)))
+    before = w * level_b + (1.0 - w) * level
+    after = w * level_a + (1.0 - w) * (level + slope_line * (t2 - t1))
+    drift = w * slope + (1.0 - w) * slope_line
+    return before, after, drift, w
+
+
+def moving_norm(x, h):
+    """|centred moving average of half-width h| of the rows of x, truncated at the ends."""
+    n = len(x)
     c = np.zeros((n + 1, 3))
-    np.cumsum(d, axis=0, out=c[1:])
-    lo = np.maximum(np.arange(n) - h, 0)
-    hi = np.minimum(np.arange(n) + h + 1, n)
-    departure = np.linalg.norm((c[hi] - c[lo]) / (hi - lo)[:, None], axis=1)
-
-    values = np.concatenate((departure[use_before[0]:use_before[1]], departure[use_after[0]:use_after[1]]))
-    noise = float(np.partition(values, len(values) // 2)[len(values) // 2])   # nth_element's median
-    threshold = max(THRESHOLD_SIGMA * noise, MIN_THRESHOLD_G)
-
-    above = np.flatnonzero(departure[search_begin:search_end] > threshold)
-    if len(above) == 0:
-        return fallback
-    first = search_begin + int(above[0])
-    last = search_begin + int(above[-1])
-    low = EDGE_FRACTION * threshold
-    quiet_before = np.flatnonzero(departure[search_begin:first] <= low)
-    first = search_begin + int(quiet_before[-1]) + 1 if len(quiet_before) else search_begin
-    quiet_after = np.flatnonzero(departure[last + 1:search_end] <= low)
-    last = last + int(quiet_after[0]) if len(quiet_after) else max(last, search_end - 1)
-
-    pad = samples_for(PADDING_S, rate_hz)
-    t1 = first - min(first, pad)
-    t2 = min(n, last + 1 + pad)
-    return ((t1 - min(t1, rest_use), t1), (t1, t2), (t2, min(n, t2 + rest_use)), (last + 1, t2), True)
+    np.cumsum(x, axis=0, out=c[1:])
+    k = np.arange(n)
+    lo = np.maximum(k - h, 0)
+    hi = np.minimum(k + h + 1, n)
+    return np.linalg.norm((c[hi] - c[lo]) / (hi - lo)[:, None], axis=1)
 
 
-def index_of(*ranges):
-    return np.concatenate([np.arange(b, e) for b, e in ranges])
+def upper_median(values):
+    return float(np.partition(values, len(values) // 2)[len(values) // 2])
+
+
+def find_motion(f, tw, press, release, rate_hz, count_g, bw=None):
+    """refineMotionBounds on the low-passed window f (g): (motion, detected) as (begin,
+    end) index pairs, or None when no plausible motion is found."""
+    n = len(f)
+    min_rest = samples_for(MIN_REST_S, rate_hz)
+    rest_use = samples_for(REST_USE_S, rate_hz)
+    search_begin = max(press - samples_for(SEARCH_BEFORE_S, rate_hz), min_rest)
+    search_end = min(release + samples_for(SEARCH_AFTER_S, rate_hz), n - min_rest)
+    if VAR.get("noshrink"):
+        search_begin = max(press - samples_for(SEARCH_BEFORE_S, rate_hz), 0)
+        search_end = min(release + samples_for(SEARCH_AFTER_S, rate_hz), n)
+    if search_end <= search_begin:
+        return None
+    ref_before = (max(0, search_begin - rest_use), search_begin)
+    ref_after = (search_end, min(n, search_end + rest_use))
+    use_before = ref_before[1] - ref_before[0] >= min_rest + (1 if VAR.get("strict_rest") else 0)
+    use_after = ref_after[1] - ref_after[0] >= min_rest + (1 if VAR.get("strict_rest") else 0)
+    if not (use_before or use_after):
+        return None
+
+    # The still models: two levels with a shared drift, times from the window's start.
+    ts = tw - tw[0]
+    if VAR.get("ts_index"):
+        ts = np.arange(n) / rate_hz
+    fs = bw if VAR.get("still_raw") else f
+    if use_before and use_after:
+        t1, t2 = ts[ref_before[1] - 1], ts[ref_after[0]]
+        level_b, level_a, slope, _ = level_fit(ts[ref_before[0]:ref_before[1]], fs[ref_before[0]:ref_before[1]],
+                                               ts[ref_after[0]:ref_after[1]], fs[ref_after[0]:ref_after[1]],
+                                               t1, t2, (LEVEL_NOISE_G / STILL_DRIFT_PRIOR_G_S) ** 2 * (VAR.get("still_ridge_mult") or 0.25))
+        off_before = f - (level_b + (ts - t1)[:, None] * slope)
+        off_after = f - (level_a + (ts - t2)[:, None] * slope)
+    else:
+        rest = ref_before if use_before else ref_after
+        off_before = off_after = f - f[rest[0]:rest[1]].mean(axis=0)
+
+    floor = max(count_g * (VAR.get("floor_mult") or 1.0), MIN_FLOOR_G)
+    tries = ((samples_for(SMOOTHING_SHORT_S, rate_hz), floor),
+             (samples_for(SMOOTHING_LONG_S, rate_hz), LONG_FLOOR_FRACTION * floor))
+    for h, floor in tries:
+        d_b = moving_norm(off_before, h)
+        d_a = d_b if off_after is off_before else moving_norm(off_after, h)
+        quiet = []
+        if use_before:
+            quiet.append(d_b[ref_before[0]:ref_before[1]])
+        if use_after:
+            quiet.append(d_a[ref_after[0]:ref_after[1]])
+        threshold = max(THRESHOLD_SIGMA * (np.median(np.concatenate(quiet)) if VAR.get('median_mean') else upper_median(np.concatenate(quiet))), floor)
+        above_b = np.flatnonzero(d_b[search_begin:search_end] > threshold)
+        above_a = np.flatnonzero(d_a[search_begin:search_end] > threshold)
+        if len(above_b) == 0 or len(above_a) == 0:
+            continue
+        first = search_begin + int(above_b[0])
+        last = search_begin + int(above_a[-1])
+        if last < first:
+            continue
+        low = EDGE_FRACTION * threshold
+        still = np.flatnonzero(d_b[search_begin:first] <= low)
+        first = search_begin + int(still[-1]) + 1 if len(still) else search_begin
+        still = np.flatnonzero(d_a[last + 1:search_end] <= low)
+        last = last + int(still[0]) if len(still) else search_end - 1
+        if VAR.get("debug"):
+            print("try", h, floor, threshold, first, last, release - press)
+        if last - first + 1 - (1 if VAR.get("span_m1") else 0) < 0.5 * (release - press):
+            continue   # a glimpse of a faint stroke, not the stroke
+        pad = samples_for(PADDING_S, rate_hz)
+        return (max(0, first - pad), min(n, last + 1 + pad)), (first, last + 1)
+    return None
+
+
+VAR = {}
 
 
 def trapezoid(x, dt):
     """y_k = y_{k−1} + T/2·(x_k + x_{k−1}) from rest (x_{−1} = y_{−1} = 0)."""
+    if VAR.get("trap_zero"):
+        y = np.zeros_like(x)
+        np.cumsum(x[1:] + x[:-1], axis=0, out=y[1:])
+        y[1:] *= 0.5 * dt
+        return y
     return dt * np.cumsum(x, axis=0) - 0.5 * dt * x
 
 
 def rest_noise_axis(a):
+    """The RMS deviation per axis of the samples a about their mean (g)."""
     if len(a) < 2:
         return 0.0
     return math.sqrt(float(((a - a.mean(axis=0)) ** 2).sum()) / (3.0 * (len(a) - 1)))
@@ -256,12 +385,30 @@ def max_deviation(a):
     return float(np.linalg.norm(a - a.mean(axis=0), axis=1).max())
 
 
-def gravity_in_body(roll, pitch):
-    return np.array([-math.sin(pitch), math.sin(roll) * math.cos(pitch), math.cos(roll) * math.cos(pitch)])
+def tilt_of(gravity):
+    """Roll and pitch (seed eqs. 5.15–5.16) of still readings, one per row."""
+    return (np.arctan2(gravity[:, 1], gravity[:, 2]),
+            np.arctan2(-gravity[:, 0], np.hypot(gravity[:, 1], gravity[:, 2])))
 
 
-def estimate_stroke(index, t, body, taps, window, rate_hz, range_g):
-    start, press_abs, release_abs, end, end_of_data = window
+def navigate(f, gravity, dt, duration):
+    """removeRestLevels, integration and ZVC over the motion: a_n = g·C_b^n(φ, θ, 0)·(f − g(t))
+    (seed eq. 2.18 with yaw 0, the tilt that of g(t)), the eq. 3.19 constant taken out.
+    Returns the position (m) and the compensated acceleration (m/s²)."""
+    roll, pitch = tilt_of(gravity)
+    sr, cr, sp, cp = np.sin(roll), np.cos(roll), np.sin(pitch), np.cos(pitch)
+    x = f - gravity
+    nav = STANDARD_GRAVITY_MS2 * np.stack((cp * x[:, 0] + sr * sp * x[:, 1] + cr * sp * x[:, 2],
+                                           cr * x[:, 1] - sr * x[:, 2],
+                                           -sp * x[:, 0] + sr * cp * x[:, 1] + cr * cp * x[:, 2]), axis=1)
+    velocity = trapezoid(nav, dt)
+    nav -= (velocity[-1] - velocity[0]) / duration
+    velocity = trapezoid(nav, dt)
+    return trapezoid(velocity, dt), nav
+
+
+def estimate_stroke(index, t, body, taps, window, rate_hz, range_g, count_g):
+    start, press_abs, release_abs, end, end_of_data = trim_window(window, rate_hz)
     tw = t[start:end]
     bw = body[start:end]
     n = len(tw)
@@ -276,100 +423,116 @@ def estimate_stroke(index, t, body, taps, window, rate_hz, range_g):
         return result
     g = STANDARD_GRAVITY_MS2
     dt = 1.0 / rate_hz
+    min_rest = samples_for(MIN_REST_S, rate_hz)
+    rest_use = samples_for(REST_USE_S, rate_hz)
 
-    f = fir_zero_delay(bw, taps)
-    rest_before, motion, rest_after, still_tail, refined = refine_motion_bounds(f, press, release, rate_hz)
-    if not refined:
-        warnings.append("refinement-failed")
+    f = FILTERED[start:end] if VAR.get("whole_filter") else fir_zero_delay(bw, taps)
+    found = find_motion(f, tw, min(press, n), min(max(release, press), n), rate_hz, count_g, bw)
+    if found is None:
+        # The widened button window, kept MIN_REST_S inside the window's ends.
+        warnings += ["refinement-failed", "button-window"]
+        motion = (max(press - samples_for(WIDEN_BEFORE_S, rate_hz), min_rest),
+                  min(release + samples_for(WIDEN_AFTER_S, rate_hz), n - min_rest))
+        detected = motion
+    else:
+        motion, detected = found
     m = motion[1] - motion[0]
     if m < 2:
         warnings.append("short-rest-window")
         return result
+    rest_before = (max(0, motion[0] - rest_use), motion[0])
+    rest_after = (motion[1], min(n, motion[1] + rest_use))
 
-    # The gravity trend: a least-squares line through both rests (gravity_trend.cpp).
-    rest = index_of(rest_before, rest_after)
-    if len(rest):
-        t_ref = tw[rest].mean()
-        at_ref = f[rest].mean(axis=0)
-        dtr = tw[rest] - t_ref
-        stt = float(dtr @ dtr)
-        slope = dtr @ (f[rest] - at_ref) / stt if stt > 1e-6 else np.zeros(3)
+    # The rest levels, from the readings before the low-pass, and the turn between them.
+    t1, t2 = float(tw[motion[0]]), float(tw[motion[1] - 1])
+    src = f if VAR.get("lev_filtered") else bw
+    level_before, level_after, drift, _ = fit_rest_levels(
+        tw[rest_before[0]:rest_before[1]], src[rest_before[0]:rest_before[1]],
+        tw[rest_after[0]:rest_after[1]], src[rest_after[0]:rest_after[1]], t1, t2)
+    turn = level_after - level_before - drift * (t2 - t1)
+    tm = tw[motion[0]:motion[1]]
+    fm = f[motion[0]:motion[1]]
+    still = level_before + (tm - t1)[:, None] * drift
+    duration = (m - 1) * dt
+    if VAR.get("zvc_time"):
+        duration = t2 - t1
+
+    # turnShare: linear over the detected motion, blended with the first pass's progress.
+    t_first, t_last = float(tw[detected[0]]), float(tw[detected[1] - 1])
+    if t_last > t_first:
+        linear = np.clip((tm - t_first) / (t_last - t_first), 0.0, 1.0)
     else:
-        t_ref, at_ref, slope = 0.0, np.array([0.0, 0.0, 1.0]), np.zeros(3)
-    gravity = at_ref + (tw - t_ref)[:, None] * slope
-    roll = np.arctan2(gravity[:, 1], gravity[:, 2])
-    pitch = np.arctan2(-gravity[:, 0], np.hypot(gravity[:, 1], gravity[:, 2]))
-    # a_n = C_b^n(φ, θ, 0)·(f − g_trend), seed eq. 2.18 with yaw 0.
-    sr, cr, sp, cp = np.sin(roll), np.cos(roll), np.sin(pitch), np.cos(pitch)
-    x = f - gravity
-    nav = g * np.stack((cp * x[:, 0] + sr * sp * x[:, 1] + cr * sp * x[:, 2],
-                        cr * x[:, 1] - sr * x[:, 2],
-                        -sp * x[:, 0] + sr * cp * x[:, 1] + cr * cp * x[:, 2]), axis=1)
-    roll_start, pitch_start = float(roll[motion[0]]), float(pitch[motion[0]])
-    roll_end, pitch_end = float(roll[motion[1] - 1]), float(pitch[motion[1] - 1])
-    tilt_change = math.acos(min(1.0, max(-1.0, float(gravity_in_body(roll_start, pitch_start)
-                                                     @ gravity_in_body(roll_end, pitch_end)))))
+        linear = (tm >= t_first).astype(np.float64)
+    position, _ = navigate(fm, still + linear[:, None] * turn, dt, duration)
+    end_point = position[-1]
+    end_sq = float(end_point @ end_point)
+    if end_sq > 0.0:
+        progress = np.maximum.accumulate(np.clip(position @ end_point / end_sq, 0.0, 1.0))
+    else:
+        progress = linear
+    share = (1.0 - TURN_BLEND) * linear + TURN_BLEND * progress
+    if VAR.get("linear_only"):
+        share = linear
+    if VAR.get("progress_only"):
+        share = progress
+    gravity = still + share[:, None] * turn
+    position, compensated = navigate(fm, gravity, dt, duration)
 
-    # seed eq. 5.36: k_a·τ + b_a fitted to a_n over both rests, then eq. 3.19's constant.
-    compensated = nav[motion[0]:motion[1]].copy()
-    tau_motion = np.arange(m, dtype=np.float64) * dt
-    if len(rest) >= ZVC_MIN_REST_SAMPLES and rest_before[1] > rest_before[0] and rest_after[1] > rest_after[0]:
-        design = np.stack((np.ones(len(rest)), (rest - motion[0]) * dt), axis=1)
-        coeffs = np.linalg.solve(design.T @ design, design.T @ nav[rest])
-        compensated -= coeffs[0] + tau_motion[:, None] * coeffs[1]
-    velocity = trapezoid(compensated, dt)
-    compensated -= (velocity[-1] - velocity[0]) / ((m - 1) * dt)
-    velocity = trapezoid(compensated, dt)
-    position = trapezoid(velocity, dt)
+    roll, pitch = tilt_of(gravity[[0, -1]])
+    roll_start, pitch_start, roll_end, pitch_end = float(roll[0]), float(pitch[0]), float(roll[1]), float(pitch[1])
+    unit = gravity[[0, -1]] / np.linalg.norm(gravity[[0, -1]], axis=1)[:, None]
+    tilt_change = math.acos(min(1.0, max(-1.0, float(unit[0] @ unit[1]))))
 
     displacement = position[-1]
     distance_m = float(np.linalg.norm(displacement))
     path_length_m = float(np.linalg.norm(np.diff(position, axis=0), axis=1).sum())
     peak_accel = float(np.linalg.norm(compensated, axis=1).max())
-    start_s, end_s = float(tw[motion[0]]), float(tw[motion[1] - 1])
+    start_s, end_s = t1, t2
     button_start_s = float(tw[min(press, n - 1)])
     button_end_s = float(tw[min(max(release, 1), n) - 1])
 
-    # Warnings (stroke_estimator.cpp, same order).
+    # Warnings.
     size_before = rest_before[1] - rest_before[0]
-    size_after = max(0, rest_after[1] - rest_after[0])
-    min_rest = MIN_REST_S * rate_hz
-    if size_before < min_rest or size_after < min_rest:
+    size_after = rest_after[1] - rest_after[0]
+    if size_before < MIN_REST_S * rate_hz or size_after < MIN_REST_S * rate_hz:
         warnings.append("short-rest-window")
     if (max_deviation(f[rest_before[0]:rest_before[1]]) > MOVED_DURING_REST_G
             or max_deviation(f[rest_after[0]:rest_after[1]]) > MOVED_DURING_REST_G):
         warnings.append("moved-during-rest")
     if (np.abs(bw[motion[0]:motion[1]]) >= range_g - 1.0 / COUNTS_PER_G).any():
         warnings.append("saturation")
-    steps = np.diff(tw)
-    if (steps > 1.5 * dt).any():
+    if (np.diff(tw) > 1.5 * dt).any():
         warnings.append("dropped-samples")
     if math.degrees(tilt_change) > LARGE_TILT_CHANGE_DEG:
         warnings.append("large-tilt-change")
-    if end_of_data and size_after < min_rest:
+    if end_of_data and size_after < MIN_REST_S * rate_hz:
         warnings.append("truncated-by-end-of-data")
 
-    # Uncertainty (error_model.cpp, seed ch. 5).
-    motion_only_end = still_tail[0] if still_tail[1] > still_tail[0] else motion[1]
-    t_motion = max((motion_only_end - motion[0] - 1.0) / rate_hz, dt)
-    t_int = max((m - 1.0) / rate_hz, 0.0)
-    noise_axis = g * max(rest_noise_axis(bw[rest_before[0]:rest_before[1]]),
-                         rest_noise_axis(bw[rest_after[0]:rest_after[1]]))
+    # Uncertainty (estimateUncertainty, seed ch. 5), 1σ terms in cm.
+    sigma = g * max(rest_noise_axis(bw[rest_before[0]:rest_before[1]]),
+                    rest_noise_axis(bw[rest_after[0]:rest_after[1]]))
+    q = g * count_g
+    t_motion = max((detected[1] - 1 - motion[0]) * dt, dt)
+    noise_cm = 100.0 * sigma * math.sqrt(dt * duration ** 3 / 12.0)
+    up = (level_before + level_after) / np.linalg.norm(level_before + level_after)
+    turn_h = g * float(np.linalg.norm(turn - (turn @ up) * up))
+    tilt_cm = 100.0 * turn_h * duration ** 2 / 42.0 * max(TURN_BLEND, 1.0 - TURN_BLEND)
     rest_samples = min(size_before, size_after)
-    noise_cm = 100.0 * noise_axis * math.sqrt(dt * t_int ** 3 / 12.0)
-    tilt_cm = 100.0 * g * math.sin(0.25 * tilt_change) * t_int ** 2 / 8.0
-    rest_mean_sigma = noise_axis / math.sqrt(rest_samples / 2.0) if rest_samples > 0 else noise_axis
-    bias_cm = 100.0 * rest_mean_sigma * t_int ** 2 / 6.0
+    rest_mean_sigma = sigma / math.sqrt(rest_samples / 2.0) if rest_samples > 0 else sigma
+    bias_cm = 100.0 * rest_mean_sigma * duration ** 2 / 6.0
     ratio = SEGMENTATION_SIGMA_S / t_motion
     segmentation_cm = 100.0 * math.sqrt(2.0) * 15.0 * distance_m * ratio * ratio
-    resolution_ms2 = g / COUNTS_PER_G
     resolution_cm = 0.0
-    if peak_accel < VISIBLE_PEAK_COUNTS * resolution_ms2:
-        tt = max(t_motion, button_end_s - button_start_s)
-        resolution_cm = 100.0 * resolution_ms2 * tt * tt / (10.0 / math.sqrt(3.0))
+    if peak_accel < VISIBLE_PEAK_COUNTS * q:
+        longer = max(t_motion, button_end_s - button_start_s)
+        resolution_cm = 100.0 * q * longer * longer / 5.77
         warnings.append("below-resolution")
-    uncertainty_cm = math.sqrt(noise_cm ** 2 + tilt_cm ** 2 + bias_cm ** 2 + segmentation_cm ** 2
-                               + resolution_cm ** 2)
+    sigma_q2 = max(0.0, sigma * sigma - q * q / 12.0)
+    level_bias = q / (math.pi * math.sqrt(2.0)) * math.exp(-2.0 * math.pi ** 2 * sigma_q2 / (q * q))
+    quantisation_cm = 100.0 * math.sqrt(2.0) * level_bias * duration ** 2 / 12.0
+    terms = {"noise": noise_cm, "tilt": tilt_cm, "bias": bias_cm, "segmentation": segmentation_cm,
+             "resolution": resolution_cm, "quantisation": quantisation_cm}
+    uncertainty_cm = math.sqrt(sum(v * v for v in terms.values()))
 
     result.update({
         "start_s": start_s, "end_s": end_s, "duration_s": end_s - start_s,
@@ -379,16 +542,20 @@ def estimate_stroke(index, t, body, taps, window, rate_hz, range_g):
         "button_start_s": button_start_s, "button_end_s": button_end_s, "peak_accel_ms2": peak_accel,
         "roll_start_deg": math.degrees(roll_start), "pitch_start_deg": math.degrees(pitch_start),
         "roll_end_deg": math.degrees(roll_end), "pitch_end_deg": math.degrees(pitch_end),
+        "uncertainty_terms_cm": terms,
     })
     return result
 
 
 def process(session, calibration):
     t, raw, button, rate_hz, range_g = read_session(session)
-    body = calibrate(raw, calibration)
+    body, gains = calibrate(raw, calibration)
+    count_g = count_of(raw, gains)
     taps = fir_design(FIR_ORDER, FIR_CUTOFF_HZ, rate_hz)
+    global FILTERED
+    FILTERED = fir_zero_delay(body, taps)
     windows = stroke_windows(button, len(t), rate_hz)
-    strokes = [estimate_stroke(i, t, body, taps, w, rate_hz, range_g) for i, w in enumerate(windows)]
+    strokes = [estimate_stroke(i, t, body, taps, w, rate_hz, range_g, count_g) for i, w in enumerate(windows)]
     return rate_hz, strokes
 
 
