@@ -4,6 +4,7 @@
 #include "dsp/accuracy.h"
 #include "dsp/pipeline_settings.h"
 #include "dsp/simulator.h"
+#include "dsp/simulator_scenarios.h"
 #include "dsp/stroke_pipeline.h"
 
 #include <QTest>
@@ -141,6 +142,99 @@ private slots:
         QCOMPARE(matches.size(), std::size_t(20));
         for (const StrokeMatch& m : matches)
             QVERIFY2(m.errorCm < 0.6, qPrintable(QStringLiteral("stroke %1: %2 cm").arg(m.truthIndex).arg(m.estimatedCm)));
+    }
+
+    /// What one family gives on seeds bench_accuracy does not use: every session
+    /// calibrated from its own simulated recording, six-position and full in turn.
+    struct FamilyRun {
+        std::vector<StrokeMatch> improved;
+        std::vector<StrokeMatch> oneLine;   ///< the previous default's gravity line
+        std::vector<StrokeMatch> thesis;
+        std::size_t truth = 0;
+    };
+
+    static FamilyRun runFamily(const QString& family, std::uint64_t seedBase, int sessions, int strokes)
+    {
+        FamilyRun run;
+        PipelineSettings oneLine = presetSettings(Preset::Improved);
+        oneLine.gravity = GravityReference::ObservedTrend;
+        oneLine.zvc = ZvcMode::LinearDrift;
+        for (int i = 0; i < sessions; ++i) {
+            const std::uint64_t seed = seedBase + static_cast<std::uint64_t>(i);
+            const std::optional<SimulatorSettings> settings = scenarioSettings(family.toStdString(), seed, strokes);
+            if (!settings)
+                return run;
+            const SimulatedSession session =
+                simulateSession(*settings, i % 2 ? CalibrationModel::Full : CalibrationModel::SixPosition);
+            auto append = [&](std::vector<StrokeMatch>& to, const PipelineSettings& p) {
+                const std::vector<StrokeMatch> m = matchStrokes(session.truth, runPipeline(p, session.calibration, session.samples));
+                to.insert(to.end(), m.begin(), m.end());
+            };
+            append(run.improved, presetSettings(Preset::Improved));
+            append(run.oneLine, oneLine);
+            append(run.thesis, presetSettings(Preset::Thesis));
+            run.truth += session.truth.size();
+        }
+        return run;
+    }
+
+    void everyFamilyKeepsItsFigures_data()
+    {
+        // Limits: the figures bench_accuracy prints for each family (README), with a
+        // margin for other seeds. Strokes of at most 1 s.
+        QTest::addColumn<QString>("family");
+        QTest::addColumn<double>("maxRmsCm");
+        QTest::addColumn<double>("maxMedianCm");
+        QTest::addColumn<int>("maxOver1Cm");
+        QTest::addColumn<double>("oneLineOverImproved");   // the old gravity line's RMS is at least this × ours
+        QTest::newRow("seed") << QStringLiteral("seed") << 0.15 << 0.10 << 0 << 0.8;
+        QTest::newRow("thesis-hand") << QStringLiteral("thesis-hand") << 0.25 << 0.13 << 0 << 2.0;
+        QTest::newRow("drift") << QStringLiteral("drift") << 0.40 << 0.15 << 3 << 0.8;
+        QTest::newRow("turn-linear") << QStringLiteral("turn-linear") << 0.45 << 0.18 << 3 << 1.2;
+        QTest::newRow("turn-progress") << QStringLiteral("turn-progress") << 0.45 << 0.20 << 3 << 1.5;
+        QTest::newRow("drift-turn") << QStringLiteral("drift-turn") << 0.45 << 0.20 << 4 << 1.5;
+        QTest::newRow("tremor") << QStringLiteral("tremor") << 0.45 << 0.20 << 4 << 1.5;
+        QTest::newRow("sixteen-bit") << QStringLiteral("sixteen-bit") << 0.40 << 0.18 << 3 << 1.5;
+    }
+
+    void everyFamilyKeepsItsFigures()
+    {
+        QFETCH(QString, family);
+        QFETCH(double, maxRmsCm);
+        QFETCH(double, maxMedianCm);
+        QFETCH(int, maxOver1Cm);
+        QFETCH(double, oneLineOverImproved);
+        // Seeds far from bench_accuracy's (seed × 1000003 + 1000 × family + session).
+        const FamilyRun run = runFamily(family, 5000000ULL + 1000ULL * static_cast<std::uint64_t>(QTest::currentDataTag()[0]), 4, 25);
+        QVERIFY2(run.truth == 100, "unknown family");
+        QVERIFY(run.improved.size() >= 98);   // every stroke found once, but a rare faint one
+
+        const AccuracySummary fast = summarise(run.improved, run.truth, run.improved.size(), 1.0);
+        const AccuracySummary oneLine = summarise(run.oneLine, run.truth, run.oneLine.size(), 1.0);
+        const AccuracySummary thesis = summarise(run.thesis, run.truth, run.thesis.size(), 1.0);
+        qInfo("%s: improved RMS %.3f cm over %zu strokes <= 1 s, median %.3f, max %.3f, %zu over 1 cm, "
+              "within 1σ %.0f %%, 2σ %.0f %%; one gravity line RMS %.3f; thesis RMS %.3f",
+              qPrintable(family), fast.rmsErrorCm, fast.strokes, fast.medianErrorCm, fast.maxErrorCm, fast.over1Cm,
+              100.0 * fast.coveredBy1Sigma, 100.0 * fast.coveredByUncertainty, oneLine.rmsErrorCm, thesis.rmsErrorCm);
+        QVERIFY(fast.strokes >= 40);
+        QVERIFY2(fast.rmsErrorCm <= maxRmsCm, qPrintable(QString::number(fast.rmsErrorCm)));
+        QVERIFY2(fast.medianErrorCm <= maxMedianCm, qPrintable(QString::number(fast.medianErrorCm)));
+        QVERIFY2(fast.over1Cm <= static_cast<std::size_t>(maxOver1Cm), qPrintable(QString::number(fast.over1Cm)));
+        // The uncertainty is a standard uncertainty: about two thirds within 1σ, nearly
+        // all within 2σ.
+        QVERIFY2(fast.coveredBy1Sigma >= 0.55 && fast.coveredBy1Sigma <= 0.95,
+                 qPrintable(QString::number(fast.coveredBy1Sigma)));
+        QVERIFY2(fast.coveredByUncertainty >= 0.90, qPrintable(QString::number(fast.coveredByUncertainty)));
+        // Where the hand turns the pointer while moving, one line through both rests
+        // cannot follow it; the rest levels do.
+        QVERIFY2(oneLine.rmsErrorCm >= oneLineOverImproved * fast.rmsErrorCm, qPrintable(QString::number(oneLine.rmsErrorCm)));
+        QVERIFY(fast.rmsErrorCm <= 0.25 * thesis.rmsErrorCm);
+        // A stroke off by more than 1 cm says it may be: its 2σ reaches at least half the error.
+        for (const StrokeMatch& m : run.improved)
+            if (m.trueDurationS <= 1.0 && m.errorCm > 1.0)
+                QVERIFY2(2.0 * m.uncertaintyCm >= 0.5 * m.errorCm,
+                         qPrintable(QStringLiteral("stroke %1: error %2 cm, uncertainty %3 cm")
+                                        .arg(m.truthIndex).arg(m.errorCm).arg(m.uncertaintyCm)));
     }
 
     void provisionalEstimateFollowsTheStrokeInProgress()

@@ -6,6 +6,8 @@
 #   tests/bench/bench_speed.sh [--reps N] [--keep DIR]
 #
 # Environment: ACCELNAV_CLI (default: build/bench/app/accelnav-cli, built when missing),
+# ACCELNAV_CLI_BEFORE (optional: an earlier build, timed in the same alternating runs, so
+# a change's cost is a ratio measured under the same load),
 # PYTHON (default: the Debian /usr/bin/python3, which sees python3-numpy/python3-pandas).
 # Debian packages: .ci/install-deps --bench (python3-numpy python3-pandas time).
 #
@@ -80,11 +82,12 @@ fi
 
 # The timing harness: wall time with a monotonic clock and each child's own peak RSS
 # from wait4(), so one process's memory is never mixed with another's.
-BENCH_CLI="$cli" BENCH_PY="$python" BENCH_SCRIPT="$here/process_numpy.py" BENCH_WORK="$work" \
+BENCH_CLI="$cli" BENCH_CLI_BEFORE="${ACCELNAV_CLI_BEFORE:-}" BENCH_PY="$python" BENCH_SCRIPT="$here/process_numpy.py" BENCH_WORK="$work" \
 BENCH_REPS="$reps" BENCH_GNU_TIME="$gnu_time" "$python" - <<'EOF'
 import os, re, statistics, subprocess, sys, time
 
 cli, py, script, work = (os.environ[k] for k in ("BENCH_CLI", "BENCH_PY", "BENCH_SCRIPT", "BENCH_WORK"))
+cli_before = os.environ.get("BENCH_CLI_BEFORE", "")
 reps = int(os.environ["BENCH_REPS"])
 gnu_time = os.environ["BENCH_GNU_TIME"]
 
@@ -100,9 +103,9 @@ def run(argv):
         sys.exit(f"bench_speed: {' '.join(argv)} failed ({child.returncode}): {err}")
     return wall, usage.ru_maxrss, err, usage.ru_utime + usage.ru_stime
 
-def cli_argv(session):
+def cli_argv(session, binary=None):
     d = os.path.join(work, session)
-    return [cli, "process", f"{d}/session.csv", "--calibration", f"{d}/calibration.json", "--json",
+    return [binary or cli, "process", f"{d}/session.csv", "--calibration", f"{d}/calibration.json", "--json",
             "-o", f"{d}/cli.json"]
 
 def numpy_argv(session):
@@ -114,9 +117,11 @@ def samples(session):
     with open(os.path.join(work, session, "session.csv"), "rb") as f:
         return sum(1 for line in f if line[:1] not in (b"#", b"t"))
 
-cli_runs, numpy_runs, inproc = [], [], []
+cli_runs, numpy_runs, inproc, before_runs = [], [], [], []
 for _ in range(reps):   # alternating, so a change of load hits both
     cli_runs.append(run(cli_argv("hour1")))
+    if cli_before:
+        before_runs.append(run(cli_argv("hour1", cli_before)))
     numpy_runs.append(run(numpy_argv("hour1")))
     m = re.search(r"in ([0-9.]+) s \(after imports\)", numpy_runs[-1][2])
     inproc.append(float(m.group(1)) if m else float("nan"))
@@ -139,6 +144,10 @@ print(f"{reps} alternating runs on the one-hour session, 3 accelnav-cli runs and
 print()
 print(f"{'':38} {'best s':>8} {'median s':>9} {'peak RSS MiB':>13} {'median CPU s':>13}")
 print(f"{'accelnav-cli process, 1 h':38} {best(cli_runs):8.3f} {median(cli_runs):9.3f} {rss(cli_runs):13.1f} {cpu(cli_runs):13.3f}")
+if before_runs:
+    print(f"{'earlier accelnav-cli, 1 h':38} {best(before_runs):8.3f} {median(before_runs):9.3f} {rss(before_runs):13.1f} {cpu(before_runs):13.3f}")
+    print(f"{'this build / earlier, 1 h':38} {best(cli_runs) / best(before_runs):7.2f}x {median(cli_runs) / median(before_runs):8.2f}x "
+          f"{'':>13} {cpu(cli_runs) / cpu(before_runs):12.2f}x")
 print(f"{'process_numpy.py, 1 h (whole command)':38} {best(numpy_runs):8.3f} {median(numpy_runs):9.3f} {rss(numpy_runs):13.1f} {cpu(numpy_runs):13.3f}")
 print(f"{'process_numpy.py, 1 h (after imports)':38} {min(inproc):8.3f} {statistics.median(inproc):9.3f} {'':>13}")
 print(f"{'speed-up, whole command':38} {best(numpy_runs) / best(cli_runs):7.1f}x {median(numpy_runs) / median(cli_runs):8.1f}x "
