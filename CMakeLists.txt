@@ -19,7 +19,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(AccelnavWarnings)
 include(AccelnavSanitizers)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui SerialPort)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 if(ACCELNAV_BUILD_GUI)
     find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets PrintSupport LinguistTools)

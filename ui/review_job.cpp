@@ -38,21 +38,6 @@ QString ReviewChoice::label() const
     return parts.join(QStringLiteral(" · "));
 }
 
-dsp::PipelineSettings ReviewChoice::settingsFor(double sampleRateHz, double rangeG) const
-{
-    // Mirrors cli::pipelineSettingsFrom so the review and `accelnav-cli process` agree.
-    dsp::PipelineSettings s = dsp::presetSettings(preset, sampleRateHz);
-    if (integrator)
-        s.integrator = *integrator;
-    if (segmentation)
-        s.segmentation = *segmentation;
-    if (zvc)
-        s.zvc = *zvc;
-    if (rangeG > 0.0)
-        s.rangeG = rangeG;
-    return s;
-}
-
 std::optional<dsp::StrokeResult> ReviewRun::strokeWithTraces(const ReviewSession& session, std::size_t stroke) const
 {
     if (stroke >= strokes.size() || stroke >= spans.size() || !spans[stroke].valid)

@@ -6,6 +6,7 @@
 // 4.1–4.9) are recomputed on demand, so a long session keeps only its strokes' results.
 
 #include "dsp/calibration.h"
+#include "dsp/pipeline_choice.h"
 #include "dsp/pipeline_settings.h"
 #include "dsp/stroke_estimator.h"
 #include "io/file_error.h"
@@ -37,16 +38,9 @@ struct ReviewSession {
 };
 
 /// The pipeline choices of a run: a preset and what is changed from it (SPEC §7 options).
-struct ReviewChoice {
-    dsp::Preset preset = dsp::Preset::Improved;
-    std::optional<dsp::IntegratorKind> integrator;
-    std::optional<dsp::SegmentationMode> segmentation;
-    std::optional<dsp::ZvcMode> zvc;
-
+struct ReviewChoice : dsp::PipelineChoice {
     /// "improved", or "thesis · simpson38 · auto" when something was changed.
     [[nodiscard]] QString label() const;
-    /// The pipeline settings, as accelnav-cli builds them from the same options.
-    [[nodiscard]] dsp::PipelineSettings settingsFor(double sampleRateHz, double rangeG) const;
 };
 
 /// Where one stroke's window lies in the session, to recompute its traces.

@@ -7,4 +7,5 @@ target_sources(accelnav_core PRIVATE
     simulate_command.cpp
     calibrate_command.cpp
     live_command.cpp
+    report_command.cpp
 )

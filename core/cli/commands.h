@@ -13,5 +13,6 @@ namespace accelnav::cli {
 [[nodiscard]] int runCalibrate(const Options& options, std::ostream& out, std::ostream& err);
 [[nodiscard]] int runRecord(const Options& options, std::ostream& out, std::ostream& err);
 [[nodiscard]] int runLive(const Options& options, std::ostream& out, std::ostream& err);
+[[nodiscard]] int runReport(const Options& options, std::ostream& out, std::ostream& err);
 
 } // namespace accelnav::cli

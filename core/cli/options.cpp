@@ -1,5 +1,7 @@
 #include "cli/options.h"
 
+#include "dsp/pipeline_choice.h"
+
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -31,6 +33,13 @@ const std::map<std::string, std::string>& commandUsage()
         {"record",
          "accelnav-cli record --port DEV [--protocol zstar3|line] [--baud N] [--duration S] -o SESSION.csv\n"
          "    Records a serial pointer to a session file until the duration or Ctrl-C.\n"},
+        {"report",
+         "accelnav-cli report SESSION... [--calibration CAL.json] (--expected-length-cm L | --ground-truth DIR)\n"
+         "             [--match time|order] [--config SPEC]... [--jobs N] [-o report.pdf] [--csv DIR] [--json]\n"
+         "    The seed's chapter 4 experiment on recorded sessions (files or folders): every session\n"
+         "    through every configuration (--config improved, thesis, thesis,integrator=trapezoid, …;\n"
+         "    by default both presets and every integrator on the thesis preset), with the seed's\n"
+         "    Appendix A beside them. Exits 1 when a session was skipped.\n"},
         {"live",
          "accelnav-cli live (--port DEV | --replay FILE [--fast] | --simulate) [--protocol zstar3|line] [--baud N]\n"
          "             [--duration S] [--calibration CAL.json] [--preset improved|thesis]\n"
@@ -56,6 +65,16 @@ bool parseInteger(const std::string& text, Int& out)
     return ec == std::errc() && ptr == last;
 }
 
+/// What a report command line lacks, or empty when it is complete.
+std::string reportUsageProblem(const Options& o)
+{
+    if (o.inputs.empty())
+        return "report needs at least one session file or folder (try accelnav-cli report --help)";
+    if (o.expectedLengthCm.has_value() == !o.groundTruth.empty())
+        return "report needs one of --expected-length-cm L and --ground-truth DIR";
+    return {};
+}
+
 } // namespace
 
 std::string usageText(const std::string& topic)
@@ -66,7 +85,7 @@ std::string usageText(const std::string& topic)
     std::string text =
         "accelnav-cli: the accelnav estimator pipeline without the console\n\n"
         "usage:\n";
-    for (const char* name : {"process", "calibrate", "simulate", "record", "live"})
+    for (const char* name : {"process", "calibrate", "simulate", "record", "live", "report"})
         text += "  " + usage.at(name);
     text += "  accelnav-cli --help | --version\n\n"
             "Exit codes: 0 success, 1 processing failed (e.g. calibration refused),\n"
@@ -86,7 +105,7 @@ ParseResult parseArguments(const std::vector<std::string>& args)
     const std::string& first = args.front();
     static const std::map<std::string, Command> commands = {
         {"process", Command::Process}, {"calibrate", Command::Calibrate}, {"simulate", Command::Simulate},
-        {"record", Command::Record},   {"live", Command::Live},
+        {"record", Command::Record},   {"live", Command::Live},         {"report", Command::Report},
     };
     if (first == "--help" || first == "-h" || first == "help") {
         o.command = Command::Help;
@@ -168,7 +187,7 @@ ParseResult parseArguments(const std::vector<std::string>& args)
             return result;
         } else if (a == "-o" || a == "--output") {
             ok = value(o.output);
-        } else if (a == "--calibration" && (c == Command::Process || c == Command::Live)) {
+        } else if (a == "--calibration" && (c == Command::Process || c == Command::Live || c == Command::Report)) {
             ok = value(o.calibration);
         } else if (a == "--preset" && (c == Command::Process || c == Command::Live)) {
             ok = choice(o.preset, {"improved", "thesis"});
@@ -184,10 +203,31 @@ ParseResult parseArguments(const std::vector<std::string>& args)
             std::string v;
             ok = choice(v, {"none", "constant", "linear"});
             o.zvc = v;
-        } else if (a == "--json" && (c == Command::Process || c == Command::Calibrate)) {
+        } else if (a == "--json" && (c == Command::Process || c == Command::Calibrate || c == Command::Report)) {
             o.format = OutputFormat::Json;
         } else if (a == "--csv" && c == Command::Process) {
             o.format = OutputFormat::Csv;
+        } else if (a == "--csv" && c == Command::Report) {
+            ok = value(o.csvDirectory);
+        } else if (a == "--expected-length-cm" && c == Command::Report) {
+            double v = 0.0;
+            ok = number(v, 0.01, 100.0);
+            o.expectedLengthCm = v;
+        } else if (a == "--ground-truth" && c == Command::Report) {
+            ok = value(o.groundTruth);
+        } else if (a == "--match" && c == Command::Report) {
+            ok = choice(o.match, {"time", "order"});
+        } else if (a == "--config" && c == Command::Report) {
+            std::string spec;
+            std::string problem;
+            ok = value(spec);
+            if (ok && !dsp::parsePipelineChoice(spec, problem)) {
+                result.error = "option --config: " + problem;
+                return result;
+            }
+            o.configs.push_back(spec);
+        } else if (a == "--jobs" && c == Command::Report) {
+            ok = integer(o.jobs, 0, 1024);
         } else if (a == "--trajectory" && c == Command::Process) {
             o.trajectory = true;
         } else if (a == "--model" && c == Command::Calibrate) {
@@ -235,6 +275,13 @@ ParseResult parseArguments(const std::vector<std::string>& args)
             return result;
     }
 
+    if (o.command == Command::Report) {
+        o.inputs = std::move(positional);
+        result.error = reportUsageProblem(o);
+        if (result.error.empty())
+            result.options = o;
+        return result;
+    }
     const bool needsInput = o.command == Command::Process || o.command == Command::Calibrate;
     if (needsInput) {
         if (positional.size() != 1) {

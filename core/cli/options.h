@@ -9,7 +9,7 @@
 
 namespace accelnav::cli {
 
-enum class Command { Help, Version, Process, Calibrate, Simulate, Record, Live };
+enum class Command { Help, Version, Process, Calibrate, Simulate, Record, Live, Report };
 
 enum class OutputFormat { Text, Json, Csv };
 
@@ -46,6 +46,14 @@ struct Options {
     int baud = 0;                          ///< 0: the protocol's default
     double durationS = 0.0;                ///< 0: until interrupted
     bool realTime = true;                  ///< replay at recorded speed
+    // report (also input-free -o: the PDF; --calibration; --json)
+    std::vector<std::string> inputs;       ///< SESSION... files or folders
+    std::optional<double> expectedLengthCm;
+    std::string groundTruth;               ///< --ground-truth DIR
+    std::string match = "time";            ///< --match time|order (ground truth only)
+    std::vector<std::string> configs;      ///< --config SPEC, in the order given
+    int jobs = 0;                          ///< 0: one thread per core
+    std::string csvDirectory;              ///< --csv DIR
 };
 
 /// A parse either gives Options or a usage error to print (exit code 2).

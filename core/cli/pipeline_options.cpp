@@ -1,23 +1,27 @@
 #include "cli/pipeline_options.h"
 
+#include "dsp/pipeline_choice.h"
 #include "io/calibration_file.h"
 
 namespace accelnav::cli {
 
+dsp::PipelineChoice pipelineChoiceFrom(const Options& options)
+{
+    std::string spec = options.preset;
+    if (options.integrator)
+        spec += ",integrator=" + *options.integrator;
+    if (options.segmentation)
+        spec += ",segmentation=" + *options.segmentation;
+    if (options.zvc)
+        spec += ",zvc=" + *options.zvc;
+    std::string error;
+    // The parser admitted only valid names, so the spec always reads.
+    return dsp::parsePipelineChoice(spec, error).value_or(dsp::PipelineChoice{});
+}
+
 dsp::PipelineSettings pipelineSettingsFrom(const Options& options, double sampleRateHz, double rangeG)
 {
-    dsp::Preset preset = dsp::Preset::Improved;
-    (void)dsp::parsePreset(options.preset, preset);   // the parser admitted only valid names
-    dsp::PipelineSettings s = dsp::presetSettings(preset, sampleRateHz);
-    if (options.integrator)
-        (void)dsp::parseIntegratorKind(*options.integrator, s.integrator);
-    if (options.segmentation)
-        (void)dsp::parseSegmentationMode(*options.segmentation, s.segmentation);
-    if (options.zvc)
-        (void)dsp::parseZvcMode(*options.zvc, s.zvc);
-    if (rangeG > 0.0)
-        s.rangeG = rangeG;
-    return s;
+    return pipelineChoiceFrom(options).settingsFor(sampleRateHz, rangeG);
 }
 
 bool loadCalibration(const Options& options, dsp::Calibration& out, std::string& error)

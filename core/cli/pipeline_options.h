@@ -4,11 +4,15 @@
 
 #include "cli/options.h"
 #include "dsp/calibration.h"
+#include "dsp/pipeline_choice.h"
 #include "dsp/pipeline_settings.h"
 
 #include <string>
 
 namespace accelnav::cli {
+
+/// The --preset/--integrator/--segmentation/--zvc options as a pipeline choice.
+[[nodiscard]] dsp::PipelineChoice pipelineChoiceFrom(const Options& options);
 
 /// The preset with the --integrator/--segmentation/--zvc overrides applied.
 [[nodiscard]] dsp::PipelineSettings pipelineSettingsFrom(const Options& options, double sampleRateHz, double rangeG);

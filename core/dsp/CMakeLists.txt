@@ -12,6 +12,8 @@ add_library(accelnav_dsp STATIC
     error_model.cpp
     simulator.cpp
     pipeline_settings.cpp
+    pipeline_choice.cpp
+    statistics.cpp
     stroke_estimator.cpp
     stroke_pipeline.cpp
     accuracy.cpp

@@ -1,0 +1,69 @@
+#include "report/session_inputs.h"
+
+#include <QDir>
+#include <QDirIterator>
+#include <QFileInfo>
+#include <QStringList>
+
+#include <algorithm>
+#include <set>
+
+namespace accelnav::report {
+
+namespace {
+
+QStringList sessionsInFolder(const QString& folder)
+{
+    QStringList files;
+    QDirIterator it(folder, {QStringLiteral("*.csv")}, QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        const QString path = it.next();
+        if (!it.fileName().startsWith(QStringLiteral("calibration")))
+            files.append(path);
+    }
+    files.sort();
+    return files;
+}
+
+} // namespace
+
+SessionInputs expandSessionInputs(const std::vector<std::string>& inputs)
+{
+    SessionInputs out;
+    std::set<QString> seen;
+    auto add = [&](const QString& path) {
+        if (seen.insert(QFileInfo(path).absoluteFilePath()).second)
+            out.files.push_back(path.toStdString());
+    };
+    for (const std::string& input : inputs) {
+        const QString path = QString::fromStdString(input);
+        if (!QFileInfo(path).isDir()) {
+            // A missing or unreadable file is the session reader's to report, with its reason.
+            add(path);
+            continue;
+        }
+        const QStringList files = sessionsInFolder(path);
+        if (files.isEmpty())
+            out.skipped.push_back({input, input + ": no session files (*.csv) in the folder"});
+        for (const QString& file : files)
+            add(file);
+    }
+    return out;
+}
+
+std::vector<std::string> groundTruthCandidates(const std::string& session, const std::string& directory)
+{
+    const QFileInfo info(QString::fromStdString(session));
+    const QDir dir(QString::fromStdString(directory));
+    const QString stem = info.completeBaseName();
+    std::vector<std::string> candidates = {
+        dir.filePath(stem + QStringLiteral(".json")).toStdString(),
+        dir.filePath(stem + QStringLiteral("_ground_truth.json")).toStdString(),
+        dir.filePath(info.dir().dirName() + QStringLiteral("/ground_truth.json")).toStdString(),
+    };
+    if (QDir(dir.absolutePath()) == info.absoluteDir())
+        candidates.push_back(dir.filePath(QStringLiteral("ground_truth.json")).toStdString());
+    return candidates;
+}
+
+} // namespace accelnav::report
