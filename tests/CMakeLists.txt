@@ -27,6 +27,9 @@ accelnav_add_test(NAME tst_ground_truth_file SOURCES tst_ground_truth_file.cpp L
 accelnav_add_test(NAME tst_fuzz_regressions SOURCES tst_fuzz_regressions.cpp LIBS accelnav_fuzz_checks LABELS io)
 target_compile_definitions(tst_fuzz_regressions PRIVATE ACCELNAV_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 
+# --- the experiment report (its PDF needs QtGui's fonts, hence QTEST_MAIN and Qt6::Gui) ---
+accelnav_add_test(NAME tst_experiment_report SOURCES tst_experiment_report.cpp LIBS accelnav_core Qt6::Gui LABELS report)
+
 # --- calibration fitting ---
 accelnav_add_test(NAME tst_still_pose_detector SOURCES tst_still_pose_detector.cpp LIBS accelnav_dsp LABELS calibration)
 accelnav_add_test(NAME tst_calibration_fit SOURCES tst_calibration_fit.cpp LIBS accelnav_dsp LABELS calibration)

@@ -51,12 +51,15 @@ report::TruthSettings truthFrom(const Options& options)
 void printSummary(const report::ExperimentReport& r, std::ostream& out)
 {
     char line[320];
-    std::snprintf(line, sizeof line, "%-36s %6s %8s %8s %8s %8s %8s %9s %7s %7s %7s\n", "configuration", "n", "RMS cm",
+    // "≤1σ" takes 6 bytes for 3 columns, hence the wider fields in the heading.
+    std::snprintf(line, sizeof line, "%-36s %6s %8s %8s %8s %8s %8s %9s %7s %10s %10s\n", "configuration", "n", "RMS cm",
                   "mean cm", "median", "min cm", "max cm", "signed cm", "<1 cm", "≤1σ", "≤2σ");
     out << line;
     for (const report::ConfigurationReport& c : r.configurations) {
         const dsp::AccuracySummary& s = c.statistics;
-        auto share = [](bool known, double v) { return known ? std::to_string(static_cast<int>(std::lround(100.0 * v))) + "%" : std::string("-"); };
+        auto share = [](bool known, double v) {
+            return known ? std::to_string(std::lround(100.0 * v)) + "%" : std::string("-");
+        };
         std::snprintf(line, sizeof line, "%-36s %6zu %8.3f %8.3f %8.3f %8.3f %8.3f %9.3f %7s %7s %7s\n",
                       c.name.c_str(), s.strokes, s.rmsErrorCm, s.meanErrorCm, s.medianErrorCm, s.minErrorCm,
                       s.maxErrorCm, s.meanSignedErrorCm, share(true, s.shareUnder1Cm).c_str(),

@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QFontMetricsF>
 #include <QGuiApplication>
+#include <QImage>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
@@ -14,6 +15,7 @@
 #include <QPdfWriter>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -77,6 +79,22 @@ struct Axes {
     }
 };
 
+/// Length of the folder path (with its '/') that every session path starts with.
+std::size_t commonFolderLength(const std::vector<SessionSummary>& sessions)
+{
+    if (sessions.empty())
+        return 0;
+    std::string prefix = sessions.front().path;
+    for (const SessionSummary& s : sessions) {
+        std::size_t k = 0;
+        while (k < prefix.size() && k < s.path.size() && prefix[k] == s.path[k])
+            ++k;
+        prefix.resize(k);
+    }
+    const std::size_t slash = prefix.rfind('/');
+    return slash == std::string::npos ? 0 : slash + 1;
+}
+
 /// Lays out and paints the report's pages.
 class PdfReport {
 public:
@@ -88,6 +106,7 @@ public:
         for (const ConfigurationReport& c : report.configurations)
             if (!c.strokes.empty())
                 m_figured.push_back(&c);
+        m_commonPrefix = commonFolderLength(report.sessions);
     }
 
     [[nodiscard]] int comparisonPages() const { return pagesFor(m_report.configurations.size(), kComparisonRowsPerPage); }
@@ -100,29 +119,69 @@ public:
         return 1 + comparisonPages() + static_cast<int>(m_figured.size()) + appendixPages();
     }
 
+    /// Paints every page into the writer.
     bool paint(QPdfWriter& writer)
     {
         QPainter painter;
         if (!painter.begin(&writer))
             return false;
-        m_painter = &painter;
-        m_writer = &writer;
-        titlePage();
-        for (int p = 0; p < comparisonPages(); ++p)
-            comparisonPage(p * kComparisonRowsPerPage);
-        for (const ConfigurationReport* c : m_figured)
-            figurePage(*c);
-        for (int p = 0; p < appendixPages(); ++p)
-            appendixPage(bestConfiguration(), static_cast<std::size_t>(p) * kAppendixRowsPerPage);
+        begin(painter, QSizeF(writer.width(), writer.height()));
+        const std::vector<std::function<void()>> pages = pageList();
+        for (std::size_t k = 0; k < pages.size(); ++k) {
+            if (k > 0)
+                writer.newPage();
+            startPage(static_cast<int>(k) + 1);
+            pages[k]();
+        }
+        return painter.end();
+    }
+
+    /// Paints one page (0-based) into an image of the page's proportions.
+    bool paintPage(int page, QImage& image)
+    {
+        const std::vector<std::function<void()>> pages = pageList();
+        if (page < 0 || page >= static_cast<int>(pages.size()))
+            return false;
+        const QSizeF a4 = QPageSize(QPageSize::A4).size(QPageSize::Millimeter);
+        image = QImage(QSize(static_cast<int>(mm(a4.width())), static_cast<int>(mm(a4.height()))), QImage::Format_RGB32);
+        image.fill(Qt::white);
+        image.setDotsPerMeterX(static_cast<int>(kResolutionDpi / 0.0254));
+        image.setDotsPerMeterY(static_cast<int>(kResolutionDpi / 0.0254));
+        QPainter painter(&image);
+        painter.setRenderHint(QPainter::Antialiasing);
+        begin(painter, QSizeF(image.size()));
+        startPage(page + 1);
+        pages[static_cast<std::size_t>(page)]();
         return painter.end();
     }
 
 private:
     // --- pages ---
 
+    /// The pages in order, each a call that paints it.
+    [[nodiscard]] std::vector<std::function<void()>> pageList()
+    {
+        std::vector<std::function<void()>> pages;
+        pages.emplace_back([this] { titlePage(); });
+        for (int p = 0; p < comparisonPages(); ++p)
+            pages.emplace_back([this, p] { comparisonPage(static_cast<std::size_t>(p) * kComparisonRowsPerPage); });
+        for (const ConfigurationReport* c : m_figured)
+            pages.emplace_back([this, c] { figurePage(*c); });
+        for (int p = 0; p < appendixPages(); ++p)
+            pages.emplace_back([this, p] {
+                appendixPage(bestConfiguration(), static_cast<std::size_t>(p) * kAppendixRowsPerPage);
+            });
+        return pages;
+    }
+
+    void begin(QPainter& painter, const QSizeF& pageSize)
+    {
+        m_painter = &painter;
+        m_pageSize = pageSize;
+    }
+
     void titlePage()
     {
-        startPage();
         QRectF area = content();
         text(area, tr("accelnav experiment report"), 22, true);
         text(area, tr("Accuracy of the stroke length on recorded sessions, as the seed's chapter 4 reports it: "
@@ -146,7 +205,6 @@ private:
 
     void comparisonPage(std::size_t first)
     {
-        startPage();
         QRectF area = content();
         text(area, tr("Table 4.3 — distance error per configuration"), 15, true);
         text(area, tr("Errors in cm; shares of strokes in %. σ: the stated uncertainty of each stroke."), 9);
@@ -156,7 +214,7 @@ private:
         const std::size_t last = std::min(m_report.configurations.size(), first + kComparisonRowsPerPage);
         for (std::size_t k = first; k < last; ++k)
             rows.push_back(table43Row(m_report.configurations[k]));
-        table(area, table43Columns(), rows, 7.5);
+        table(area, table43Columns(), rows, 7);
 
         area.adjust(0, mm(5), 0, 0);
         text(area, tr("Table 4.2 — averages of the strokes"), 13, true);
@@ -165,14 +223,13 @@ private:
             rows.push_back(printedTable42Row());
         for (std::size_t k = first; k < last; ++k)
             rows.push_back(table42Row(m_report.configurations[k]));
-        table(area, table42Columns(), rows, 7.5);
+        table(area, table42Columns(), rows, 7);
         if (first == 0)
             notes(area);
     }
 
     void figurePage(const ConfigurationReport& c)
     {
-        startPage();
         QRectF area = content();
         text(area, tr("Figures 4.10 and 4.11 — %1").arg(QString::fromStdString(c.name)), 15, true);
         const dsp::AccuracySummary& s = c.statistics;
@@ -191,7 +248,6 @@ private:
 
     void appendixPage(const ConfigurationReport& c, std::size_t first)
     {
-        startPage();
         QRectF area = content();
         text(area, tr("Appendix A — the strokes of the best configuration, %1").arg(QString::fromStdString(c.name)),
              14, true);
@@ -201,7 +257,7 @@ private:
         std::vector<QStringList> rows;
         for (std::size_t k = first; k < last; ++k)
             rows.push_back(appendixRow(c.strokes[k], k));
-        table(area, appendixColumns(), rows, 7.5);
+        table(area, appendixColumns(), rows, 7);
     }
 
     // --- texts of the title page ---
@@ -222,7 +278,7 @@ private:
         t += QLatin1Char(' ') + truthText() + QLatin1Char('\n');
         const std::size_t shown = std::min<std::size_t>(m_report.sessions.size(), kTitlePageSessions);
         for (std::size_t k = 0; k < shown; ++k)
-            t += QStringLiteral("  • %1\n").arg(QString::fromStdString(m_report.sessions[k].path));
+            t += QStringLiteral("• %1\n").arg(QString::fromStdString(m_report.sessions[k].path));
         if (shown < m_report.sessions.size())
             t += tr("  … and %1 more").arg(m_report.sessions.size() - shown);
         return t.trimmed();
@@ -254,7 +310,7 @@ private:
     {
         QString t;
         for (const ConfigurationReport& c : m_report.configurations) {
-            QString line = QStringLiteral("  • ") + QString::fromStdString(c.name);
+            QString line = QStringLiteral("• ") + QString::fromStdString(c.name);
             if (c.isThesisAppendix())
                 line += QStringLiteral(" — ") + tr("the seed's own Appendix A (150 recorded strokes of 3 cm)");
             t += line + QLatin1Char('\n');
@@ -291,9 +347,9 @@ private:
 
     [[nodiscard]] static std::vector<Column> table43Columns()
     {
-        return {{tr("configuration"), 44, Qt::AlignLeft}, {tr("n"), 9},     {tr("RMS"), 11},   {tr("mean"), 11},
-                {tr("median"), 11}, {tr("std"), 10},      {tr("min"), 10},   {tr("max"), 11},   {tr("signed"), 12},
-                {tr("<0.5"), 10},   {tr("<1"), 10},       {tr("≤1σ"), 10},   {tr("≤2σ"), 10}};
+        return {{tr("configuration"), 52, Qt::AlignLeft}, {tr("n"), 9},     {tr("RMS"), 11},   {tr("mean"), 11},
+                {tr("median"), 12}, {tr("std"), 10},      {tr("min"), 11},   {tr("max"), 11},   {tr("signed"), 12},
+                {tr("<0.5"), 10},   {tr("<1"), 9},        {tr("≤1σ"), 10},   {tr("≤2σ"), 10}};
     }
 
     [[nodiscard]] QStringList table43Row(const ConfigurationReport& c) const
@@ -322,7 +378,7 @@ private:
 
     [[nodiscard]] static std::vector<Column> table42Columns()
     {
-        return {{tr("configuration"), 44, Qt::AlignLeft}, {tr("time (s)"), 24}, {tr("mean accel. (cm/s²)"), 34},
+        return {{tr("configuration"), 52, Qt::AlignLeft}, {tr("time (s)"), 24}, {tr("mean accel. (cm/s²)"), 34},
                 {tr("std accel. (cm/s²)"), 34}, {tr("distance (cm)"), 28}};
     }
 
@@ -342,14 +398,14 @@ private:
 
     [[nodiscard]] static std::vector<Column> appendixColumns()
     {
-        return {{tr("#"), 10},           {tr("session"), 46, Qt::AlignLeft}, {tr("stroke"), 12},
-                {tr("time (s)"), 16},    {tr("mean (cm/s²)"), 20},           {tr("std (cm/s²)"), 20},
-                {tr("distance (cm)"), 20}, {tr("error (cm)"), 18},           {tr("± (cm)"), 16}};
+        return {{tr("#"), 9},            {tr("session"), 42, Qt::AlignLeft}, {tr("stroke"), 11},
+                {tr("time (s)"), 15},    {tr("mean (cm/s²)"), 23},           {tr("std (cm/s²)"), 23},
+                {tr("distance (cm)"), 22}, {tr("error (cm)"), 19},           {tr("± (cm)"), 14}};
     }
 
     [[nodiscard]] QStringList appendixRow(const StrokeRow& r, std::size_t k) const
     {
-        return {QString::number(k + 1), QFileInfo(QString::fromStdString(r.session)).fileName(),
+        return {QString::number(k + 1), shortName(r.session),
                 QString::number(r.match.resultIndex), number(r.durationS, 3), number(r.accelMeanCmS2, 2),
                 number(r.accelStdCmS2, 2), number(r.match.estimatedCm, 3), number(r.match.errorCm, 3),
                 r.match.hasUncertainty ? number(r.match.uncertaintyCm, 3) : QStringLiteral("–")};
@@ -365,7 +421,9 @@ private:
         const double y1 = std::max(1.0, highest * 1.15);
         QRectF plotBox = box;
         caption(plotBox, tr("Figure 4.10 — histogram of the distance error (bins of %1 cm)").arg(number(kHistogramBinCm, 1)));
-        const Axes axes = drawAxes(plotBox, 0.0, x1, niceStep(x1, 10), 0.0, y1, std::max(1.0, std::round(niceStep(y1, 6))),
+        // Ticks on bin edges, so each bar reads as its range.
+        const double xStep = kHistogramBinCm * std::max(1.0, std::round(niceStep(x1, 10) / kHistogramBinCm));
+        const Axes axes = drawAxes(plotBox, 0.0, x1, xStep, 0.0, y1, std::max(1.0, std::round(niceStep(y1, 6))),
                                    tr("distance error (cm)"), tr("strokes"));
         QPainter& p = *m_painter;
         QFont small = font(7);
@@ -385,7 +443,8 @@ private:
         const std::size_t n = c.strokes.size();
         const double rms = c.statistics.rmsErrorCm;
         const double x1 = std::max(2.0, static_cast<double>(n));
-        const double y1 = std::max(0.1, std::max(c.statistics.maxErrorCm, rms) * 1.12);
+        // Headroom above the largest error keeps the legend off the data.
+        const double y1 = std::max(0.1, std::max(c.statistics.maxErrorCm, rms) * 1.3);
         QRectF plotBox = box;
         caption(plotBox, tr("Figure 4.11 — distance error of each stroke, with the RMS error"));
         const Axes axes = drawAxes(plotBox, 1.0, x1, std::max(1.0, std::round(niceStep(x1 - 1.0, 10))), 0.0, y1,
@@ -423,7 +482,7 @@ private:
     {
         QPainter& p = *m_painter;
         p.setFont(font(7.5));
-        const QFontMetricsF metrics(p.font(), m_writer);
+        const QFontMetricsF metrics(p.font(), m_painter->device());
         double width = 0.0;
         for (const LegendEntry& e : entries)
             width = std::max(width, metrics.horizontalAdvance(e.label));
@@ -496,18 +555,16 @@ private:
 
     // --- drawing primitives ---
 
-    void startPage()
+    /// The page's footer; the page itself is new (a fresh image or after newPage()).
+    void startPage(int number)
     {
-        if (m_page > 0)
-            m_writer->newPage();
-        ++m_page;
         QPainter& p = *m_painter;
         p.setPen(kInk);
         p.setFont(font(7.5));
         const QRectF page = pageRect();
         p.drawText(QRectF(page.left() + mm(kMarginMm), page.bottom() - mm(11), page.width() - mm(2 * kMarginMm), mm(5)),
                    Qt::AlignRight | Qt::AlignVCenter,
-                   tr("accelnav experiment report — page %1 of %2").arg(m_page).arg(pageCount()));
+                   tr("accelnav experiment report — page %1 of %2").arg(number).arg(pageCount()));
     }
 
     /// Draws wrapped text at the top of area and moves the area's top below it.
@@ -526,11 +583,11 @@ private:
         QPainter& p = *m_painter;
         const QFont plain = font(points);
         const QFont bold = font(points, true);
-        const double rowH = QFontMetricsF(plain, m_writer).height() * 1.45;
+        const double rowH = QFontMetricsF(plain, m_painter->device()).height() * 1.45;
         double y = area.top() + mm(1);
         auto drawRow = [&](const QStringList& cells, const QFont& f) {
             p.setFont(f);
-            const QFontMetricsF metrics(f, m_writer);
+            const QFontMetricsF metrics(f, m_painter->device());
             double x = area.left();
             for (std::size_t k = 0; k < columns.size() && k < static_cast<std::size_t>(cells.size()); ++k) {
                 const double w = mm(columns[k].widthMm);
@@ -581,10 +638,16 @@ private:
         return step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
     }
 
+    /// A session as the tables name it: its path below the folder all sessions share.
+    [[nodiscard]] QString shortName(const std::string& session) const
+    {
+        return QString::fromStdString(session.substr(std::min(m_commonPrefix, session.size())));
+    }
+
     [[nodiscard]] double mm(double v) const { return v * kResolutionDpi / 25.4; }
     [[nodiscard]] QRectF pageRect() const
     {
-        return QRectF(QPointF(0, 0), QSizeF(m_writer->width(), m_writer->height()));
+        return QRectF(QPointF(0, 0), m_pageSize);
     }
     [[nodiscard]] QRectF content() const
     {
@@ -600,8 +663,8 @@ private:
     int m_best;
     std::vector<const ConfigurationReport*> m_figured;
     QPainter* m_painter = nullptr;
-    QPdfWriter* m_writer = nullptr;
-    int m_page = 0;
+    QSizeF m_pageSize;
+    std::size_t m_commonPrefix = 0;
 };
 
 /// A QGuiApplication for the length of a call when the process has no application.
@@ -618,6 +681,12 @@ std::unique_ptr<QGuiApplication> guiForFonts()
 }
 
 } // namespace
+
+bool renderReportPage(const ExperimentReport& report, int page, QImage& image, const QLocale& locale)
+{
+    const std::unique_ptr<QGuiApplication> app = guiForFonts();
+    return PdfReport(report, locale).paintPage(page, image);
+}
 
 int reportPdfPageCount(const ExperimentReport& report)
 {

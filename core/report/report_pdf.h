@@ -11,6 +11,8 @@
 
 #include <QLocale>
 
+class QImage;
+
 #include <optional>
 #include <string>
 
@@ -20,6 +22,11 @@ namespace accelnav::report {
 /// at all, one is made for the call on the offscreen platform (accelnav-cli has none).
 [[nodiscard]] std::optional<io::FileError> writeReportPdf(const ExperimentReport& report, const std::string& path,
                                                           const QLocale& locale = QLocale::c());
+
+/// Paints one page (0-based) of the PDF into an image at the PDF's 300 dpi, for a preview
+/// or a test; false for a page the report does not have.
+[[nodiscard]] bool renderReportPage(const ExperimentReport& report, int page, QImage& image,
+                                    const QLocale& locale = QLocale::c());
 
 /// The pages writeReportPdf writes: title, comparison, one figure page per configuration
 /// with strokes, then the Appendix A table of the best configuration.
