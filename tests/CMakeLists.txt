@@ -63,6 +63,9 @@ accelnav_add_test(NAME tst_cli_live SOURCES tst_cli_live.cpp tsan_defaults.cpp
 accelnav_add_test(NAME tst_cli SOURCES tst_cli.cpp LIBS accelnav_core LABELS cli)
 target_compile_definitions(tst_cli PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
 add_dependencies(tst_cli accelnav-cli)
+accelnav_add_test(NAME tst_report_command SOURCES tst_report_command.cpp LIBS accelnav_core LABELS cli report)
+target_compile_definitions(tst_report_command PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
+add_dependencies(tst_report_command accelnav-cli)
 # Mutated sessions, calibrations and recordings through the real accelnav-cli; mutated serial streams through the decoders.
 accelnav_add_test(NAME tst_malformed_inputs SOURCES tst_malformed_inputs.cpp LIBS accelnav_core LABELS cli TIMEOUT 600)
 target_compile_definitions(tst_malformed_inputs PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
