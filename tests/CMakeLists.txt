@@ -88,6 +88,9 @@ if(ACCELNAV_BUILD_GUI)
         LIBS accelnav_ui accelnav_fake_zstar3_stick GUI LABELS ui TIMEOUT 120)
     accelnav_add_test(NAME tst_screenshots SOURCES tst_screenshots.cpp console_test_support.h
         LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
+    accelnav_add_test(NAME tst_experiment_report_window SOURCES tst_experiment_report_window.cpp console_test_support.h
+        LIBS accelnav_ui GUI LABELS ui report TIMEOUT 120)
+    target_compile_definitions(tst_experiment_report_window PRIVATE ACCELNAV_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
     accelnav_add_test(NAME tst_translations SOURCES tst_translations.cpp console_test_support.h
         LIBS accelnav_ui GUI LABELS ui)
     target_compile_definitions(tst_translations PRIVATE ACCELNAV_TS_FILE="${PROJECT_SOURCE_DIR}/resources/translations/accelnav_es.ts")

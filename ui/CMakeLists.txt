@@ -11,6 +11,7 @@ add_library(accelnav_ui STATIC
     calibration_status.cpp
     calibration_wizard.cpp
     controller_sample_feed.cpp
+    experiment_report_window.cpp
     live_plots.cpp
     main_window.cpp
     plot_refresher.cpp
@@ -38,7 +39,10 @@ target_precompile_headers(accelnav_ui PRIVATE <qcustomplot.h> <QtWidgets>)
 
 # Spanish translation: lupdate scans this target's sources; the .qm files are embedded
 # under :/i18n and picked by locale (translations.cpp).
+# The experiment report's PDF texts live in core/report and are scanned with these.
+get_target_property(accelnav_ui_sources accelnav_ui SOURCES)
 qt_add_translations(accelnav_ui
     TS_FILES ${ACCELNAV_TS_FILES}
+    SOURCES ${accelnav_ui_sources} ${ACCELNAV_REPORT_TRANSLATED_SOURCES}
     RESOURCE_PREFIX /i18n
     LUPDATE_OPTIONS -no-obsolete -locations none)

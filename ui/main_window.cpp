@@ -6,6 +6,7 @@
 #include "ui/app_icon.h"
 #include "ui/app_settings.h"
 #include "ui/calibration_wizard.h"
+#include "ui/experiment_report_window.h"
 #include "ui/controller_sample_feed.h"
 #include "ui/live_plots.h"
 #include "ui/plot_refresher.h"
@@ -35,6 +36,8 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
+
+#include <memory>
 
 namespace accelnav::ui {
 
@@ -205,6 +208,7 @@ void MainWindow::buildMenus()
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("&Replay a session…"), this, &MainWindow::chooseReplay);
     file->addAction(tr("Re&view a session…"), QKeySequence::Open, this, &MainWindow::chooseReview);
+    file->addAction(tr("New &experiment report…"), this, [this] { openExperimentReport(); });
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -600,6 +604,38 @@ SessionReviewWindow* MainWindow::openSessionReview(const QString& path)
     if (!path.isEmpty())
         m_review->openSession(path);
     return m_review;
+}
+
+ExperimentReportWindow* MainWindow::openExperimentReport()
+{
+    auto* window = new ExperimentReportWindow(m_settings, nullptr);
+    window->setAttribute(Qt::WA_DeleteOnClose);
+    window->setCalibration(m_calibration, m_calibrationPath);
+    connect(window, &ExperimentReportWindow::strokeOpened, this, &MainWindow::reviewReportStroke);
+    window->show();
+    return window;
+}
+
+SessionReviewWindow* MainWindow::reviewReportStroke(const QString& session, const dsp::PipelineChoice& choice,
+                                                    int strokeIndex)
+{
+    SessionReviewWindow* review = openSessionReview();
+    ReviewChoice reviewChoice;
+    static_cast<dsp::PipelineChoice&>(reviewChoice) = choice;
+    review->setChoice(reviewChoice);
+    // The review runs in the background, perhaps first on the session it had open; the
+    // stroke is selected once the run of this session with this choice is in.
+    auto connection = std::make_shared<QMetaObject::Connection>();
+    *connection = connect(review, &SessionReviewWindow::runFinished, review, [review, session, choice, strokeIndex, connection] {
+        const ReviewRun* run = review->currentRun();
+        if (!review->session() || review->session()->path != session || !run
+            || static_cast<const dsp::PipelineChoice&>(run->choice) != choice)
+            return;
+        disconnect(*connection);
+        review->selectStroke(strokeIndex);
+    });
+    review->openSession(session);
+    return review;
 }
 
 bool MainWindow::saveScreenshot(const QString& path)

@@ -7,6 +7,7 @@
 
 #include "acquisition/live_types.h"
 #include "dsp/calibration.h"
+#include "dsp/pipeline_choice.h"
 #include "ui/calibration_status.h"
 
 #include <QElapsedTimer>
@@ -29,6 +30,7 @@ namespace accelnav::ui {
 
 class AppSettings;
 class CalibrationWizard;
+class ExperimentReportWindow;
 class ControllerSampleFeed;
 class LivePlots;
 class PlotRefresher;
@@ -60,6 +62,10 @@ public:
     CalibrationWizard* openCalibrationWizard();
     /// Opens (or raises) the session review, optionally on a file.
     SessionReviewWindow* openSessionReview(const QString& path = {});
+    /// Opens a new experiment report window (File ▸ New experiment report…).
+    ExperimentReportWindow* openExperimentReport();
+    /// Opens a stroke of a report in the review, with the pipeline that measured it.
+    SessionReviewWindow* reviewReportStroke(const QString& session, const dsp::PipelineChoice& choice, int strokeIndex);
 
     /// Replots everything now and writes a PNG of the window.
     [[nodiscard]] bool saveScreenshot(const QString& path);
