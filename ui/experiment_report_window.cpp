@@ -439,13 +439,15 @@ void ExperimentReportWindow::pollProgress()
 void ExperimentReportWindow::runEnded()
 {
     m_poll->stop();
+    const bool cancelled = m_cancel->load() || m_pending->cancelled;
     if (m_progress) {
+        // Closing a progress dialog emits canceled(); the run is over, so nothing listens.
+        disconnect(m_progress, nullptr, this, nullptr);
         m_progress->close();
         m_progress->deleteLater();
     }
     m_thread->deleteLater();
     m_thread = nullptr;
-    const bool cancelled = m_cancel->load() || m_pending->cancelled;
     if (cancelled) {
         m_summary->setText(tr("The report was cancelled."));
         updateActions();
