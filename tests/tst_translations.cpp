@@ -35,12 +35,13 @@ private slots:
             xml.readNext();
             if (!xml.isStartElement())
                 continue;
-            // A context is the class tr() runs in: "accelnav::ui::MainWindow", or a
-            // Q_DECLARE_TR_FUNCTIONS name. Anything else is lupdate guessing wrong, and
+            // A context is the class tr() runs in: "accelnav::ui::MainWindow", the report's
+            // PDF texts ("accelnav::report::ReportPdf"), or a Q_DECLARE_TR_FUNCTIONS name. Anything else is lupdate guessing wrong, and
             // those texts would never be found at run time.
             if (xml.name() == QLatin1String("name")) {
                 const QString context = xml.readElementText();
-                if (!context.startsWith(QStringLiteral("accelnav::ui::")) && context != QLatin1String("StrokeWarnings"))
+                if (!context.startsWith(QStringLiteral("accelnav::ui::")) && !context.startsWith(QStringLiteral("accelnav::report::"))
+                    && context != QLatin1String("StrokeWarnings"))
                     strayContexts.append(context);
                 continue;
             }

@@ -529,6 +529,11 @@ void ExperimentReportWindow::fillHistogram(const report::ConfigurationReport& c)
     }
     bars->setData(keys, counts);
     m_histogram->xAxis->setRange(0.0, std::max(1.0, static_cast<double>(c.histogram.size()) * report::kHistogramBinCm));
+    // Ticks on the bin edges, so each bar reads as its range.
+    auto ticker = QSharedPointer<QCPAxisTickerFixed>::create();
+    ticker->setTickStep(report::kHistogramBinCm);
+    ticker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+    m_histogram->xAxis->setTicker(ticker);
     const double highest = counts.isEmpty() ? 1.0 : *std::max_element(counts.begin(), counts.end());
     m_histogram->yAxis->setRange(0.0, std::max(1.0, highest * 1.1));
     m_histogram->replot();

@@ -37,11 +37,6 @@ const QColor kBar(0x4c, 0x72, 0xb0);
 const QColor kLine(0x1f, 0x5f, 0xa8);
 const QColor kRms(0xc4, 0x3c, 0x2e);
 
-QString tr(const char* text)
-{
-    return QCoreApplication::translate("accelnav::report::ReportPdf", text);
-}
-
 int pagesFor(std::size_t rows, int perPage)
 {
     return std::max(1, static_cast<int>((rows + static_cast<std::size_t>(perPage) - 1) / static_cast<std::size_t>(perPage)));
@@ -97,6 +92,8 @@ std::size_t commonFolderLength(const std::vector<SessionSummary>& sessions)
 
 /// Lays out and paints the report's pages.
 class PdfReport {
+    Q_DECLARE_TR_FUNCTIONS(accelnav::report::PdfReport)
+
 public:
     PdfReport(const ExperimentReport& report, const QLocale& locale)
         : m_report(report)
@@ -704,7 +701,7 @@ std::optional<io::FileError> writeReportPdf(const ExperimentReport& report, cons
     writer.setResolution(kResolutionDpi);
     writer.setPageSize(QPageSize(QPageSize::A4));
     writer.setPageMargins(QMarginsF(0, 0, 0, 0));
-    writer.setTitle(QCoreApplication::translate("accelnav::report::ReportPdf", "accelnav experiment report"));
+    writer.setTitle(PdfReport::tr("accelnav experiment report"));
     writer.setCreator(QStringLiteral("accelnav"));
     PdfReport document(report, locale);
     if (!document.paint(writer))

@@ -53,10 +53,10 @@ bool parseRow(const QByteArray& line, StrokeRow& row, std::string& reason)
     return true;
 }
 
-QString tr(const char* text)
-{
-    return QCoreApplication::translate("accelnav::report::ThesisAppendix", text);
-}
+/// The context of the appendix's texts in the translations.
+struct ThesisAppendixTexts {
+    Q_DECLARE_TR_FUNCTIONS(accelnav::report::ThesisAppendix)
+};
 
 QString number(double value, int decimals)
 {
@@ -110,7 +110,7 @@ QString printedTableNote(const ConfigurationReport& appendix, const ThesisPrinte
     const auto above = std::count_if(appendix.strokes.begin(), appendix.strokes.end(),
                                      [&](const StrokeRow& r) { return r.match.errorCm > printed.maxCm; });
     const double printedUnder1 = 100.0 * (printed.underHalfCm + printed.halfToOneCm) / printed.strokes;
-    return tr("The seed's Table 4.3 as printed (RMS %1 cm, mean %2, max %3, min %4, %5 % under 1 cm) is not what "
+    return ThesisAppendixTexts::tr("The seed's Table 4.3 as printed (RMS %1 cm, mean %2, max %3, min %4, %5 % under 1 cm) is not what "
               "its own Appendix A gives: the %6 appendix rows give RMS %7 cm, mean %8, max %9, min %10 and %11 % "
               "under 1 cm. %12 appendix errors exceed the printed maximum, so the printed table was computed from "
               "another set of strokes than the appendix lists (the appendix also repeats some rows verbatim). "

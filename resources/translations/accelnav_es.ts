@@ -69,6 +69,270 @@
     </message>
 </context>
 <context>
+    <name>accelnav::report::PdfReport</name>
+    <message>
+        <source>accelnav experiment report</source>
+        <translation>informe de experimento de accelnav</translation>
+    </message>
+    <message>
+        <source>Accuracy of the stroke length on recorded sessions, as the seed's chapter 4 reports it: Appendix A, Tables 4.2–4.3, Figures 4.10–4.11</source>
+        <translation>Exactitud de la longitud de los trazos en sesiones grabadas, como la presenta el capítulo 4 de la tesis: Anexo A, tablas 4.2–4.3, figuras 4.10–4.11</translation>
+    </message>
+    <message>
+        <source>Made on %1</source>
+        <translation>Generado el %1</translation>
+    </message>
+    <message>
+        <source>Data set</source>
+        <translation>Datos</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Calibración</translation>
+    </message>
+    <message>
+        <source>Configurations</source>
+        <translation>Configuraciones</translation>
+    </message>
+    <message>
+        <source>Not in the statistics</source>
+        <translation>Fuera de la estadística</translation>
+    </message>
+    <message>
+        <source>Table 4.3 — distance error per configuration</source>
+        <translation>Tabla 4.3 — error de la distancia por configuración</translation>
+    </message>
+    <message>
+        <source>Errors in cm; shares of strokes in %. σ: the stated uncertainty of each stroke.</source>
+        <translation>Errores en cm; proporciones de trazos en %. σ: la incertidumbre declarada de cada trazo.</translation>
+    </message>
+    <message>
+        <source>Table 4.2 — averages of the strokes</source>
+        <translation>Tabla 4.2 — promedios de los trazos</translation>
+    </message>
+    <message>
+        <source>Figures 4.10 and 4.11 — %1</source>
+        <translation>Figuras 4.10 y 4.11 — %1</translation>
+    </message>
+    <message>
+        <source>%1 strokes; RMS error %2 cm, mean %3 cm, median %4 cm, max %5 cm; %6 % under 1 cm.</source>
+        <translation>%1 trazos; error RMS %2 cm, medio %3 cm, mediana %4 cm, máximo %5 cm; %6 % bajo 1 cm.</translation>
+    </message>
+    <message>
+        <source>Appendix A — the strokes of the best configuration, %1</source>
+        <translation>Anexo A — los trazos de la mejor configuración, %1</translation>
+    </message>
+    <message>
+        <source>Strokes %1–%2 of %3. Acceleration along the stroke, gravity removed, before ZVC.</source>
+        <translation>Trazos %1–%2 de %3. Aceleración a lo largo del trazo, sin gravedad, antes de la ZVC.</translation>
+    </message>
+    <message>
+        <source>%1 sessions read (%2 samples, %3 min of recording), %4 skipped.</source>
+        <translation>%1 sesiones leídas (%2 muestras, %3 min de grabación), %4 omitidas.</translation>
+    </message>
+    <message>
+        <source>  … and %1 more</source>
+        <translation>  … y %1 más</translation>
+    </message>
+    <message>
+        <source>Truth: every stroke is %1 cm long.</source>
+        <translation>Referencia: cada trazo mide %1 cm.</translation>
+    </message>
+    <message>
+        <source>Truth: a ground-truth file per session from %1, strokes matched by %2.</source>
+        <translation>Referencia: un archivo de referencia por sesión de %1, trazos emparejados por %2.</translation>
+    </message>
+    <message>
+        <source>order</source>
+        <translation>orden</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>tiempo</translation>
+    </message>
+    <message>
+        <source>None: the raw readings were taken as calibrated.</source>
+        <translation>Ninguna: las lecturas en bruto se tomaron como calibradas.</translation>
+    </message>
+    <message>
+        <source>%1
+Model %2, device %3, made %4, residual %5 mg.</source>
+        <translation>%1
+Modelo %2, dispositivo %3, creada %4, residuo %5 mg.</translation>
+    </message>
+    <message>
+        <source>not named</source>
+        <translation>sin nombre</translation>
+    </message>
+    <message>
+        <source>at an unknown time</source>
+        <translation>en fecha desconocida</translation>
+    </message>
+    <message>
+        <source>the seed's own Appendix A (150 recorded strokes of 3 cm)</source>
+        <translation>el propio Anexo A de la tesis (150 trazos grabados de 3 cm)</translation>
+    </message>
+    <message>
+        <source>Best (lowest RMS error): %1</source>
+        <translation>Mejor (menor error RMS): %1</translation>
+    </message>
+    <message>
+        <source>Skipped: %1</source>
+        <translation>Omitida: %1</translation>
+    </message>
+    <message>
+        <source>%1 strokes or sessions found no partner in the truth (listed in the JSON and CSV report).</source>
+        <translation>%1 trazos o sesiones sin pareja en la referencia (listados en el informe JSON y CSV).</translation>
+    </message>
+    <message>
+        <source>About the seed's rows</source>
+        <translation>Sobre las filas de la tesis</translation>
+    </message>
+    <message>
+        <source>thesis-appendix-a is computed here from the appendix's 150 rows; its errors are against the nominal 3 cm and it states no uncertainty.</source>
+        <translation>thesis-appendix-a se calcula aquí a partir de las 150 filas del anexo; sus errores son respecto a los 3 cm nominales y no declara incertidumbre.</translation>
+    </message>
+    <message>
+        <source>configuration</source>
+        <translation>configuración</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>RMS</source>
+        <translation>RMS</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>media</translation>
+    </message>
+    <message>
+        <source>median</source>
+        <translation>mediana</translation>
+    </message>
+    <message>
+        <source>std</source>
+        <translation>desv.</translation>
+    </message>
+    <message>
+        <source>min</source>
+        <translation>mín.</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation>máx.</translation>
+    </message>
+    <message>
+        <source>signed</source>
+        <translation>con signo</translation>
+    </message>
+    <message>
+        <source>&lt;0.5</source>
+        <translation>&lt;0,5</translation>
+    </message>
+    <message>
+        <source>&lt;1</source>
+        <translation>&lt;1</translation>
+    </message>
+    <message>
+        <source>≤1σ</source>
+        <translation>≤1σ</translation>
+    </message>
+    <message>
+        <source>≤2σ</source>
+        <translation>≤2σ</translation>
+    </message>
+    <message>
+        <source>thesis Table 4.3 (printed)</source>
+        <translation>tesis, tabla 4.3 (impresa)</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>tiempo (s)</translation>
+    </message>
+    <message>
+        <source>mean accel. (cm/s²)</source>
+        <translation>acel. media (cm/s²)</translation>
+    </message>
+    <message>
+        <source>std accel. (cm/s²)</source>
+        <translation>desv. acel. (cm/s²)</translation>
+    </message>
+    <message>
+        <source>distance (cm)</source>
+        <translation>distancia (cm)</translation>
+    </message>
+    <message>
+        <source>thesis Table 4.2 (printed)</source>
+        <translation>tesis, tabla 4.2 (impresa)</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>n.º</translation>
+    </message>
+    <message>
+        <source>session</source>
+        <translation>sesión</translation>
+    </message>
+    <message>
+        <source>stroke</source>
+        <translation>trazo</translation>
+    </message>
+    <message>
+        <source>mean (cm/s²)</source>
+        <translation>media (cm/s²)</translation>
+    </message>
+    <message>
+        <source>std (cm/s²)</source>
+        <translation>desv. (cm/s²)</translation>
+    </message>
+    <message>
+        <source>error (cm)</source>
+        <translation>error (cm)</translation>
+    </message>
+    <message>
+        <source>± (cm)</source>
+        <translation>± (cm)</translation>
+    </message>
+    <message>
+        <source>Figure 4.10 — histogram of the distance error (bins of %1 cm)</source>
+        <translation>Figura 4.10 — histograma del error de la distancia (clases de %1 cm)</translation>
+    </message>
+    <message>
+        <source>distance error (cm)</source>
+        <translation>error de la distancia (cm)</translation>
+    </message>
+    <message>
+        <source>strokes</source>
+        <translation>trazos</translation>
+    </message>
+    <message>
+        <source>Figure 4.11 — distance error of each stroke, with the RMS error</source>
+        <translation>Figura 4.11 — error de la distancia de cada trazo, con el error RMS</translation>
+    </message>
+    <message>
+        <source>error of the stroke</source>
+        <translation>error del trazo</translation>
+    </message>
+    <message>
+        <source>RMS error = %1 cm</source>
+        <translation>error RMS = %1 cm</translation>
+    </message>
+    <message>
+        <source>accelnav experiment report — page %1 of %2</source>
+        <translation>informe de experimento de accelnav — página %1 de %2</translation>
+    </message>
+</context>
+<context>
+    <name>accelnav::report::ThesisAppendix</name>
+    <message>
+        <source>The seed's Table 4.3 as printed (RMS %1 cm, mean %2, max %3, min %4, %5 % under 1 cm) is not what its own Appendix A gives: the %6 appendix rows give RMS %7 cm, mean %8, max %9, min %10 and %11 % under 1 cm. %12 appendix errors exceed the printed maximum, so the printed table was computed from another set of strokes than the appendix lists (the appendix also repeats some rows verbatim). Table 4.2's mean motion time, %13 s, agrees with the appendix's %14 s.</source>
+        <translation>La tabla 4.3 de la tesis tal como se imprimió (RMS %1 cm, media %2, máx. %3, mín. %4, %5 % bajo 1 cm) no es lo que da su propio Anexo A: las %6 filas del anexo dan RMS %7 cm, media %8, máx. %9, mín. %10 y %11 % bajo 1 cm. %12 errores del anexo superan el máximo impreso, así que la tabla impresa se calculó con otro conjunto de trazos que el que lista el anexo (el anexo además repite algunas filas tal cual). El tiempo medio de movimiento de la tabla 4.2, %13 s, coincide con el del anexo, %14 s.</translation>
+    </message>
+</context>
+<context>
     <name>accelnav::ui::CalibrationCheckPage</name>
     <message>
         <source>Check: |a| must read 1 g</source>
@@ -581,6 +845,321 @@ z %3 g
     </message>
 </context>
 <context>
+    <name>accelnav::ui::ExperimentReportWindow</name>
+    <message>
+        <source>Experiment report — accelnav</source>
+        <translation>Informe de experimento — accelnav</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Sessions&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Sesiones&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Add sessions…</source>
+        <translation>Añadir sesiones…</translation>
+    </message>
+    <message>
+        <source>Add folder…</source>
+        <translation>Añadir carpeta…</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Quitar</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Calibration&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Calibración&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>none (raw readings)</source>
+        <translation>ninguna (lecturas en bruto)</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Elegir…</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Truth&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Referencia&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Every stroke is</source>
+        <translation>Cada trazo mide</translation>
+    </message>
+    <message>
+        <source> cm</source>
+        <translation> cm</translation>
+    </message>
+    <message>
+        <source>Ground-truth folder</source>
+        <translation>Carpeta de referencia</translation>
+    </message>
+    <message>
+        <source>…</source>
+        <translation>…</translation>
+    </message>
+    <message>
+        <source>by time</source>
+        <translation>por tiempo</translation>
+    </message>
+    <message>
+        <source>by order</source>
+        <translation>por orden</translation>
+    </message>
+    <message>
+        <source>Match strokes</source>
+        <translation>Emparejar trazos</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Configurations&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Configuraciones&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>e.g. improved,segmentation=button</source>
+        <translation>p. ej. improved,segmentation=button</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Añadir</translation>
+    </message>
+    <message>
+        <source>Run the report</source>
+        <translation>Generar el informe</translation>
+    </message>
+    <message>
+        <source>Choose sessions, the truth and the configurations, then run the report.</source>
+        <translation>Elija las sesiones, la referencia y las configuraciones, y genere el informe.</translation>
+    </message>
+    <message>
+        <source>configuration</source>
+        <translation>configuración</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>RMS (cm)</source>
+        <translation>RMS (cm)</translation>
+    </message>
+    <message>
+        <source>mean (cm)</source>
+        <translation>media (cm)</translation>
+    </message>
+    <message>
+        <source>median (cm)</source>
+        <translation>mediana (cm)</translation>
+    </message>
+    <message>
+        <source>std (cm)</source>
+        <translation>desv. (cm)</translation>
+    </message>
+    <message>
+        <source>min (cm)</source>
+        <translation>mín. (cm)</translation>
+    </message>
+    <message>
+        <source>max (cm)</source>
+        <translation>máx. (cm)</translation>
+    </message>
+    <message>
+        <source>signed (cm)</source>
+        <translation>con signo (cm)</translation>
+    </message>
+    <message>
+        <source>&lt; 0.5 cm</source>
+        <translation>&lt; 0,5 cm</translation>
+    </message>
+    <message>
+        <source>&lt; 1 cm</source>
+        <translation>&lt; 1 cm</translation>
+    </message>
+    <message>
+        <source>≤ 1σ</source>
+        <translation>≤ 1σ</translation>
+    </message>
+    <message>
+        <source>≤ 2σ</source>
+        <translation>≤ 2σ</translation>
+    </message>
+    <message>
+        <source>mean distance (cm)</source>
+        <translation>distancia media (cm)</translation>
+    </message>
+    <message>
+        <source>Figure 4.10 — error histogram</source>
+        <translation>Figura 4.10 — histograma del error</translation>
+    </message>
+    <message>
+        <source>distance error (cm)</source>
+        <translation>error de la distancia (cm)</translation>
+    </message>
+    <message>
+        <source>strokes</source>
+        <translation>trazos</translation>
+    </message>
+    <message>
+        <source>Figure 4.11 — error per stroke (click a stroke to review it)</source>
+        <translation>Figura 4.11 — error por trazo (pulse un trazo para revisarlo)</translation>
+    </message>
+    <message>
+        <source>stroke</source>
+        <translation>trazo</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>n.º</translation>
+    </message>
+    <message>
+        <source>session</source>
+        <translation>sesión</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>tiempo (s)</translation>
+    </message>
+    <message>
+        <source>mean accel. (cm/s²)</source>
+        <translation>acel. media (cm/s²)</translation>
+    </message>
+    <message>
+        <source>std accel. (cm/s²)</source>
+        <translation>desv. acel. (cm/s²)</translation>
+    </message>
+    <message>
+        <source>distance (cm)</source>
+        <translation>distancia (cm)</translation>
+    </message>
+    <message>
+        <source>error (cm)</source>
+        <translation>error (cm)</translation>
+    </message>
+    <message>
+        <source>± (cm)</source>
+        <translation>± (cm)</translation>
+    </message>
+    <message>
+        <source>Double-click a stroke to open it in the session review.</source>
+        <translation>Haga doble clic en un trazo para abrirlo en la revisión de la sesión.</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Informe</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Generar</translation>
+    </message>
+    <message>
+        <source>Export PDF…</source>
+        <translation>Exportar PDF…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Exportar CSV…</translation>
+    </message>
+    <message>
+        <source>Export JSON…</source>
+        <translation>Exportar JSON…</translation>
+    </message>
+    <message>
+        <source>Not a configuration: %1</source>
+        <translation>No es una configuración: %1</translation>
+    </message>
+    <message>
+        <source>Sessions for the report</source>
+        <translation>Sesiones para el informe</translation>
+    </message>
+    <message>
+        <source>Sessions (*.csv);;All files (*)</source>
+        <translation>Sesiones (*.csv);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>A folder of sessions</source>
+        <translation>Una carpeta de sesiones</translation>
+    </message>
+    <message>
+        <source>Calibration for the report</source>
+        <translation>Calibración para el informe</translation>
+    </message>
+    <message>
+        <source>Calibrations (*.json);;All files (*)</source>
+        <translation>Calibraciones (*.json);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Calibration not loaded</source>
+        <translation>Calibración no cargada</translation>
+    </message>
+    <message>
+        <source>Folder of ground-truth files</source>
+        <translation>Carpeta de archivos de referencia</translation>
+    </message>
+    <message>
+        <source>Tick at least one configuration.</source>
+        <translation>Marque al menos una configuración.</translation>
+    </message>
+    <message>
+        <source>Processing the sessions…</source>
+        <translation>Procesando las sesiones…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Processing the sessions… %1 of %2</source>
+        <translation>Procesando las sesiones… %1 de %2</translation>
+    </message>
+    <message>
+        <source>The report was cancelled.</source>
+        <translation>Se canceló el informe.</translation>
+    </message>
+    <message>
+        <source>%1 sessions read, %2 skipped, %3 strokes or sessions without a partner in the truth.</source>
+        <translation>%1 sesiones leídas, %2 omitidas, %3 trazos o sesiones sin pareja en la referencia.</translation>
+    </message>
+    <message>
+        <source>Skipped: %1</source>
+        <translation>Omitida: %1</translation>
+    </message>
+    <message>
+        <source>the lowest RMS error</source>
+        <translation>el menor error RMS</translation>
+    </message>
+    <message>
+        <source>error of the stroke</source>
+        <translation>error del trazo</translation>
+    </message>
+    <message>
+        <source>RMS error = %1 cm</source>
+        <translation>error RMS = %1 cm</translation>
+    </message>
+    <message>
+        <source>Export the report as PDF</source>
+        <translation>Exportar el informe en PDF</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report not exported</source>
+        <translation>Informe no exportado</translation>
+    </message>
+    <message>
+        <source>Folder for the report's CSV tables</source>
+        <translation>Carpeta para las tablas CSV del informe</translation>
+    </message>
+    <message>
+        <source>Export the report as JSON</source>
+        <translation>Exportar el informe en JSON</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+</context>
+<context>
     <name>accelnav::ui::LivePlots</name>
     <message>
         <source>Acceleration</source>
@@ -904,6 +1483,10 @@ z %3 g
     <message>
         <source>Finished</source>
         <translation>Terminado</translation>
+    </message>
+    <message>
+        <source>New &amp;experiment report…</source>
+        <translation>Nuevo informe de &amp;experimento…</translation>
     </message>
 </context>
 <context>
