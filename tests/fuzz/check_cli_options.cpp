@@ -100,6 +100,15 @@ FuzzVerdict checkCliOptions(std::span<const std::uint8_t> input)
         if (o.source == cli::LiveSource::Port)
             verdict.expect(args.size() >= 3, "live --port accepted without a device");
         break;
+    case Command::Report:
+        verdict.expect(!o.inputs.empty(), "report accepted without a session");
+        verdict.expect(o.expectedLengthCm.has_value() != !o.groundTruth.empty(),
+                       "report accepted without exactly one kind of truth");
+        if (o.expectedLengthCm)
+            verdict.expect(within(*o.expectedLengthCm, 0.01, 100.0), "expected length out of range");
+        verdict.expect(o.jobs >= 0 && o.jobs <= 1024, "jobs out of range");
+        verdict.expect(o.match == "time" || o.match == "order", "match '" + o.match + "' accepted");
+        break;
     case Command::Help:
         verdict.expect(!cli::usageText(o.helpTopic).empty(), "an empty usage text");
         break;
