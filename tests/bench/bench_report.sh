@@ -26,7 +26,7 @@ while [ $# -gt 0 ]; do
 done
 work="${keep:-$(mktemp -d)}"
 [ -n "$keep" ] || trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/runs"
+mkdir -p "$work/runs" "$work/one" "$work/many"
 
 if [ ! -f "$work/runs/s$sessions/session.csv" ]; then
   for k in $(seq 1 "$sessions"); do
