@@ -7,6 +7,8 @@
 #include "ui/experiment_report_window.h"
 #include "ui/main_window.h"
 #include "ui/session_review.h"
+#include "ui/translations.h"
+#include "report/thesis_appendix.h"
 #include "console_test_support.h"
 
 #include <QDir>
@@ -188,6 +190,27 @@ private slots:
             for (int x = 0; x < image.width(); x += 3)
                 colours.insert(image.pixel(x, y));
         QVERIFY2(colours.size() > 60, qPrintable(QString::number(colours.size())));
+    }
+
+    void reportTextsFollowTheInterfaceLanguage()
+    {
+        // The PDF's texts live in core/report; the console's Spanish reaches them. Last,
+        // because a translator once installed stays for the other slots.
+        QCOMPARE(ui::installTranslations(*qApp, QStringLiteral("es")), QStringLiteral("es"));
+        QCOMPARE(QCoreApplication::translate("accelnav::report::PdfReport", "accelnav experiment report"),
+                 QStringLiteral("informe de experimento de accelnav"));
+        QVERIFY(report::printedTableNote(report::thesisAppendix()).startsWith(QStringLiteral("La tabla 4.3")));
+        ui::ExperimentReportWindow window(*m_settings);
+        QCOMPARE(window.windowTitle(), QStringLiteral("Informe de experimento — accelnav"));
+        // A Spanish PDF beside the screenshots, for people to look at.
+        prepare(window);
+        QSignalSpy ready(&window, &ui::ExperimentReportWindow::reportReady);
+        QVERIFY(window.start());
+        QVERIFY(ready.wait(60000));
+        QString error;
+        QVERIFY2(window.exportPdf(QDir(QStringLiteral(ACCELNAV_SCREENSHOT_DIR)).filePath(QStringLiteral("experiment_report_es.pdf")),
+                                  error),
+                 qPrintable(error));
     }
 };
 
