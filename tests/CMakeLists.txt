@@ -27,6 +27,9 @@ accelnav_add_test(NAME tst_ground_truth_file SOURCES tst_ground_truth_file.cpp L
 accelnav_add_test(NAME tst_fuzz_regressions SOURCES tst_fuzz_regressions.cpp LIBS accelnav_fuzz_checks LABELS io)
 target_compile_definitions(tst_fuzz_regressions PRIVATE ACCELNAV_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 
+# --- the experiment report (its PDF needs QtGui's fonts, hence QTEST_MAIN and Qt6::Gui) ---
+accelnav_add_test(NAME tst_experiment_report SOURCES tst_experiment_report.cpp LIBS accelnav_core Qt6::Gui LABELS report)
+
 # --- calibration fitting ---
 accelnav_add_test(NAME tst_still_pose_detector SOURCES tst_still_pose_detector.cpp LIBS accelnav_dsp LABELS calibration)
 accelnav_add_test(NAME tst_calibration_fit SOURCES tst_calibration_fit.cpp LIBS accelnav_dsp LABELS calibration)
@@ -60,6 +63,9 @@ accelnav_add_test(NAME tst_cli_live SOURCES tst_cli_live.cpp tsan_defaults.cpp
 accelnav_add_test(NAME tst_cli SOURCES tst_cli.cpp LIBS accelnav_core LABELS cli)
 target_compile_definitions(tst_cli PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
 add_dependencies(tst_cli accelnav-cli)
+accelnav_add_test(NAME tst_report_command SOURCES tst_report_command.cpp LIBS accelnav_core LABELS cli report)
+target_compile_definitions(tst_report_command PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
+add_dependencies(tst_report_command accelnav-cli)
 # Mutated sessions, calibrations and recordings through the real accelnav-cli; mutated serial streams through the decoders.
 accelnav_add_test(NAME tst_malformed_inputs SOURCES tst_malformed_inputs.cpp LIBS accelnav_core LABELS cli TIMEOUT 600)
 target_compile_definitions(tst_malformed_inputs PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
@@ -82,6 +88,9 @@ if(ACCELNAV_BUILD_GUI)
         LIBS accelnav_ui accelnav_fake_zstar3_stick GUI LABELS ui TIMEOUT 120)
     accelnav_add_test(NAME tst_screenshots SOURCES tst_screenshots.cpp console_test_support.h
         LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
+    accelnav_add_test(NAME tst_experiment_report_window SOURCES tst_experiment_report_window.cpp console_test_support.h
+        LIBS accelnav_ui GUI LABELS ui report TIMEOUT 120)
+    target_compile_definitions(tst_experiment_report_window PRIVATE ACCELNAV_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
     accelnav_add_test(NAME tst_translations SOURCES tst_translations.cpp console_test_support.h
         LIBS accelnav_ui GUI LABELS ui)
     target_compile_definitions(tst_translations PRIVATE ACCELNAV_TS_FILE="${PROJECT_SOURCE_DIR}/resources/translations/accelnav_es.ts")

@@ -215,15 +215,15 @@ private slots:
         qInfo("%s: improved RMS %.3f cm over %zu strokes <= 1 s, median %.3f, max %.3f, %zu over 1 cm, "
               "within 1σ %.0f %%, 2σ %.0f %%; one gravity line RMS %.3f; thesis RMS %.3f",
               qPrintable(family), fast.rmsErrorCm, fast.strokes, fast.medianErrorCm, fast.maxErrorCm, fast.over1Cm,
-              100.0 * fast.coveredBy1Sigma, 100.0 * fast.coveredByUncertainty, oneLine.rmsErrorCm, thesis.rmsErrorCm);
+              100.0 * fast.coveredAt1Sigma, 100.0 * fast.coveredByUncertainty, oneLine.rmsErrorCm, thesis.rmsErrorCm);
         QVERIFY(fast.strokes >= 40);
         QVERIFY2(fast.rmsErrorCm <= maxRmsCm, qPrintable(QString::number(fast.rmsErrorCm)));
         QVERIFY2(fast.medianErrorCm <= maxMedianCm, qPrintable(QString::number(fast.medianErrorCm)));
         QVERIFY2(fast.over1Cm <= static_cast<std::size_t>(maxOver1Cm), qPrintable(QString::number(fast.over1Cm)));
         // The uncertainty is a standard uncertainty: about two thirds within 1σ, nearly
         // all within 2σ.
-        QVERIFY2(fast.coveredBy1Sigma >= 0.55 && fast.coveredBy1Sigma <= 0.95,
-                 qPrintable(QString::number(fast.coveredBy1Sigma)));
+        QVERIFY2(fast.coveredAt1Sigma >= 0.55 && fast.coveredAt1Sigma <= 0.95,
+                 qPrintable(QString::number(fast.coveredAt1Sigma)));
         QVERIFY2(fast.coveredByUncertainty >= 0.90, qPrintable(QString::number(fast.coveredByUncertainty)));
         // Where the hand turns the pointer while moving, one line through both rests
         // cannot follow it; the rest levels do.

@@ -14,6 +14,8 @@ add_library(accelnav_dsp STATIC
     simulator.cpp
     simulator_scenarios.cpp
     pipeline_settings.cpp
+    pipeline_choice.cpp
+    statistics.cpp
     stroke_estimator.cpp
     stroke_pipeline.cpp
     accuracy.cpp

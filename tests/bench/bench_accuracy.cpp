@@ -131,7 +131,7 @@ void printRow(const std::string& name, const AccuracySummary& fast, const Accura
     char one[16] = "-";
     char two[16] = "-";
     if (hasUncertainty) {
-        std::snprintf(one, sizeof one, "%.0f%%", 100.0 * fast.coveredBy1Sigma);
+        std::snprintf(one, sizeof one, "%.0f%%", 100.0 * fast.coveredAt1Sigma);
         std::snprintf(two, sizeof two, "%.0f%%", 100.0 * fast.coveredByUncertainty);
     }
     std::printf("  %-31s %5zu %7.3f %7.3f %7.3f %5zu %6s %6s | %7.3f %5zu %8.3f\n", name.c_str(), fast.strokes,
@@ -146,7 +146,7 @@ void printMarkdown(const std::vector<std::string>& names, const std::vector<Pool
     auto row = [](const std::string& name, std::string_view models, const AccuracySummary& s) {
         std::printf("| %s | %.*s | %zu | %.3f | %.3f | %.3f | %zu | %.0f %% | %.0f %% |\n", name.c_str(),
                     static_cast<int>(models.size()), models.data(), s.strokes, s.rmsErrorCm, s.medianErrorCm,
-                    s.maxErrorCm, s.over1Cm, 100.0 * s.coveredBy1Sigma, 100.0 * s.coveredByUncertainty);
+                    s.maxErrorCm, s.over1Cm, 100.0 * s.coveredAt1Sigma, 100.0 * s.coveredByUncertainty);
     };
     for (std::size_t f = 0; f < names.size(); ++f) {
         std::string_view models;

@@ -146,7 +146,7 @@ int main(int argc, char** argv)
         }
         const dsp::AccuracySummary s = dsp::summarise(matches, truthCount, resultCount, maxDurationS);
         std::printf("  %-31s %5zu %7.3f %7.3f %7.3f %5zu %5.0f%% %5.0f%% %8.3f\n", v.name.c_str(), s.strokes,
-                    s.rmsErrorCm, s.medianErrorCm, s.maxErrorCm, s.over1Cm, 100.0 * s.coveredBy1Sigma,
+                    s.rmsErrorCm, s.medianErrorCm, s.maxErrorCm, s.over1Cm, 100.0 * s.coveredAt1Sigma,
                     100.0 * s.coveredByUncertainty, s.meanEstimatedCm);
         if (worst > 0 && v.name == "improved") {
             std::sort(details.begin(), details.end(), [](const auto& a, const auto& b) { return a.first > b.first; });

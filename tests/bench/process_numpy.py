@@ -238,13 +238,15 @@ def level_fit(t_b, a_b, t_a, a_a, t1, t2, ridge):
     level_b, level_a, slope = np.linalg.solve(normal, rhs)
     rss = float(((a_b - level_b - x_b[:, None] * slope) ** 2).sum()
                 + ((a_a - level_a - x_a[:, None] * slope) ** 2).sum())
+    if not VAR.get("rss_plain"):
+        rss += ridge * float(slope @ slope)
     return level_b, level_a, slope, rss
 
 
 def line_fit(t, a, t1):
     """The line model a = L + s·(t − t1) through all the given samples."""
     x = t - t1
-    normal = np.array([[len(x), x.sum()], [x.sum(), x @ x]])
+    normal = np.array([[len(x), x.sum()], [x.sum(), x @ x + (VAR.get("line_ridge") or 0.0)]])
     rhs = np.stack((a.sum(axis=0), x @ a))
     if abs(np.linalg.det(normal)) < 1e-12:
         level, slope = a.mean(axis=0), np.zeros(3)
@@ -268,6 +270,10 @@ def fit_rest_levels(t_b, a_b, t_a, a_a, t1, t2):
     eps = 1e-12 * n
     delta_ic = n * math.log((rss_line + eps) / (rss_levels + eps)) - 3.0 * 3.0
     w = 1.0 / (1.0 + math.exp(min(700.0, -0.5 * delta_ic)))
+    if "force_w" in VAR:
+        w = VAR["force_w"]
+    if VAR.get("debug_w"):
+        print("levels", n, rss_line, rss_levels, delta_ic, w)
     before = w * level_b + (1.0 - w) * level
     after = w * level_a + (1.0 - w) * (level + slope_line * (t2 - t1))
     drift = w * slope + (1.0 - w) * slope_line
@@ -280,8 +286,10 @@ def moving_norm(x, h):
     c = np.zeros((n + 1, 3))
     np.cumsum(x, axis=0, out=c[1:])
     k = np.arange(n)
+    if VAR.get("ma_h"):
+        h = int(h + VAR["ma_h"])
     lo = np.maximum(k - h, 0)
-    hi = np.minimum(k + h + 1, n)
+    hi = np.minimum(k + h + 1 - (1 if VAR.get("ma_asym") else 0), n)
     return np.linalg.norm((c[hi] - c[lo]) / (hi - lo)[:, None], axis=1)
 
 
@@ -297,11 +305,14 @@ def find_motion(f, tw, press, release, rate_hz, count_g, bw=None):
     rest_use = samples_for(REST_USE_S, rate_hz)
     search_begin = max(press - samples_for(SEARCH_BEFORE_S, rate_hz), min_rest)
     search_end = min(release + samples_for(SEARCH_AFTER_S, rate_hz), n - min_rest)
+    search_begin += int(VAR.get("sb_shift", 0)); search_end += int(VAR.get("se_shift", 0))
     if VAR.get("noshrink"):
         search_begin = max(press - samples_for(SEARCH_BEFORE_S, rate_hz), 0)
         search_end = min(release + samples_for(SEARCH_AFTER_S, rate_hz), n)
     if search_end <= search_begin:
         return None
+    if VAR.get("ref_use"):
+        rest_use = samples_for(VAR["ref_use"], rate_hz)
     ref_before = (max(0, search_begin - rest_use), search_begin)
     ref_after = (search_end, min(n, search_end + rest_use))
     use_before = ref_before[1] - ref_before[0] >= min_rest + (1 if VAR.get("strict_rest") else 0)
@@ -319,8 +330,20 @@ def find_motion(f, tw, press, release, rate_hz, count_g, bw=None):
         level_b, level_a, slope, _ = level_fit(ts[ref_before[0]:ref_before[1]], fs[ref_before[0]:ref_before[1]],
                                                ts[ref_after[0]:ref_after[1]], fs[ref_after[0]:ref_after[1]],
                                                t1, t2, (LEVEL_NOISE_G / STILL_DRIFT_PRIOR_G_S) ** 2 * (VAR.get("still_ridge_mult") or 0.25))
-        off_before = f - (level_b + (ts - t1)[:, None] * slope)
-        off_after = f - (level_a + (ts - t2)[:, None] * slope)
+        off_before = (bw if VAR.get("d_raw") else f) - (level_b + (ts - t1)[:, None] * slope)
+        off_after = (bw if VAR.get("d_raw") else f) - (level_a + (ts - t2)[:, None] * slope)
+        if VAR.get("sep"):
+            rr = (LEVEL_NOISE_G / STILL_DRIFT_PRIOR_G_S) ** 2 * (VAR.get("still_ridge_mult") or 0.25)
+            def one(r, tt):
+                x = ts[r[0]:r[1]] - tt; y = fs[r[0]:r[1]]
+                N = np.array([[len(x), x.sum()], [x.sum(), x @ x + rr]]); L, sl = np.linalg.solve(N, np.stack((y.sum(0), x @ y)))
+                return L, sl
+            Lb_, sb_ = one(ref_before, t1); La_, sa_ = one(ref_after, t2)
+            off_before = f - (Lb_ + (ts - t1)[:, None] * sb_)
+            off_after = f - (La_ + (ts - t2)[:, None] * sa_)
+        if VAR.get("nodrift"):
+            off_before = f - f[ref_before[0]:ref_before[1]].mean(0)
+            off_after = f - f[ref_after[0]:ref_after[1]].mean(0)
     else:
         rest = ref_before if use_before else ref_after
         off_before = off_after = f - f[rest[0]:rest[1]].mean(axis=0)
@@ -328,7 +351,7 @@ def find_motion(f, tw, press, release, rate_hz, count_g, bw=None):
     floor = max(count_g * (VAR.get("floor_mult") or 1.0), MIN_FLOOR_G)
     tries = ((samples_for(SMOOTHING_SHORT_S, rate_hz), floor),
              (samples_for(SMOOTHING_LONG_S, rate_hz), LONG_FLOOR_FRACTION * floor))
-    for h, floor in tries:
+    for h, floor in (tries[int(VAR["only_try"]) - 1:] if VAR.get("only_try") else tries):
         d_b = moving_norm(off_before, h)
         d_a = d_b if off_after is off_before else moving_norm(off_after, h)
         quiet = []
