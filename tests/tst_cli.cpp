@@ -44,6 +44,36 @@ private:
     }
 
 private slots:
+    void thesisPresetKeepsItsDistances_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("thesis-hand") << QStringLiteral("thesis-hand");
+        QTest::newRow("drift-turn") << QStringLiteral("drift-turn");
+    }
+
+    void thesisPresetKeepsItsDistances()
+    {
+        // The thesis preset is the seed's pipeline as printed: whatever the default
+        // becomes, it reads the distances it read before (recorded in the fixture).
+        QFETCH(QString, name);
+        const QString dir = QStringLiteral(ACCELNAV_TEST_FIXTURES "/thesis_preset/");
+        const Result r = run({QStringLiteral("process"), dir + name + QStringLiteral(".csv"), QStringLiteral("--calibration"),
+                              dir + name + QStringLiteral(".calibration.json"), QStringLiteral("--preset"),
+                              QStringLiteral("thesis"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        QFile expectedFile(dir + name + QStringLiteral(".thesis_distances.json"));
+        QVERIFY(expectedFile.open(QIODevice::ReadOnly));
+        const QJsonArray expected = QJsonDocument::fromJson(expectedFile.readAll()).object()[QStringLiteral("distance_cm")].toArray();
+        const QJsonArray strokes = QJsonDocument::fromJson(r.out).object()[QStringLiteral("strokes")].toArray();
+        QCOMPARE(strokes.size(), expected.size());
+        QVERIFY(!expected.isEmpty());
+        for (qsizetype i = 0; i < strokes.size(); ++i) {
+            const double now = strokes[i].toObject()[QStringLiteral("distance_cm")].toDouble();
+            QVERIFY2(std::abs(now - expected[i].toDouble()) <= 1e-3,
+                     qPrintable(QStringLiteral("stroke %1: %2 cm, recorded %3 cm").arg(i).arg(now).arg(expected[i].toDouble())));
+        }
+    }
+
     void helpAndVersionExitZero()
     {
         const Result help = run({QStringLiteral("--help")});
