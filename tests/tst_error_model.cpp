@@ -30,7 +30,8 @@ UncertaintyBreakdown run(const ErrorModelInputs& in, double& totalCm)
 double rss(const UncertaintyBreakdown& u)
 {
     return std::sqrt(u.noiseCm * u.noiseCm + u.tiltCm * u.tiltCm + u.biasCm * u.biasCm
-                     + u.segmentationCm * u.segmentationCm + u.resolutionCm * u.resolutionCm);
+                     + u.segmentationCm * u.segmentationCm + u.resolutionCm * u.resolutionCm
+                     + u.quantisationCm * u.quantisationCm);
 }
 
 } // namespace
@@ -50,6 +51,9 @@ private slots:
     void resolutionTermAppearsOnlyBelowTheVisibilityLimit_data();
     void resolutionTermAppearsOnlyBelowTheVisibilityLimit();
     void totalIsTheRootSumOfSquares();
+    void turnShapeDifferenceIsTheIntegralOfTheTwoPaths();
+    void turnPathTermIsTheRestOfTheShapeDifference();
+    void quantisationTermIsTheUnditheredLevelBias();
 };
 
 void TestErrorModel::zeroInputsGiveZero()
@@ -257,4 +261,60 @@ void TestErrorModel::totalIsTheRootSumOfSquares()
 }
 
 QTEST_APPLESS_MAIN(TestErrorModel)
+void TestErrorModel::turnShapeDifferenceIsTheIntegralOfTheTwoPaths()
+{
+    // ∫₀¹ (1 − τ)(s(τ) − τ) dτ for the minimum-jerk progress s, by the midpoint rule.
+    constexpr int kSteps = 200000;
+    double sum = 0.0;
+    for (int i = 0; i < kSteps; ++i) {
+        const double tau = (i + 0.5) / kSteps;
+        const double s = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
+        sum += (1.0 - tau) * (s - tau) / kSteps;
+    }
+    QVERIFY(std::abs(std::abs(sum) - accelnav::dsp::kTurnShapeDifference) < 1e-10);
+}
+
+void TestErrorModel::turnPathTermIsTheRestOfTheShapeDifference()
+{
+    ErrorModelInputs in;
+    in.motionDurationS = 0.6;
+    in.integrationDurationS = 0.6;
+    in.turnPath = true;
+    in.turnMs2 = 0.3;   // about 1.75° of turn
+    in.turnLinearWeight = 0.5;
+    double total = 0.0;
+    const double differenceCm = 100.0 * 0.3 * 0.36 / 42.0;
+    QVERIFY(std::abs(run(in, total).tiltCm - 0.5 * differenceCm) < 1e-12);
+    in.turnLinearWeight = 1.0;   // committed to one shape: the other may be the hand's
+    QVERIFY(std::abs(run(in, total).tiltCm - differenceCm) < 1e-12);
+    in.turnLinearWeight = 0.5;
+    in.buttonWindow = true;      // no motion found: the change may be anywhere in the window
+    in.levelChangeMs2 = 0.4;
+    QVERIFY(std::abs(run(in, total).tiltCm - 100.0 * 0.4 * 0.36 / 12.0) < 1e-12);
+}
+
+void TestErrorModel::quantisationTermIsTheUnditheredLevelBias()
+{
+    ErrorModelInputs in;
+    in.motionDurationS = 0.6;
+    in.integrationDurationS = 0.6;
+    in.resolutionMs2 = accelnav::dsp::kStandardGravityMs2 / 64.0;
+    const double q = in.resolutionMs2;
+    double total = 0.0;
+    // No noise at all: the first harmonic's RMS q/(π√2) per level, √2 of it between two.
+    in.noiseAxisMs2 = 0.0;
+    QVERIFY(std::abs(run(in, total).quantisationCm - 100.0 * q / std::numbers::pi * 0.36 / 12.0) < 1e-12);
+    // A reading that only flips between counts (σ² = q²/12) is still undithered.
+    in.noiseAxisMs2 = q / std::sqrt(12.0);
+    QVERIFY(std::abs(run(in, total).quantisationCm - 100.0 * q / std::numbers::pi * 0.36 / 12.0) < 1e-9);
+    // Noise of half a count before quantisation: exp(−2π²/4) of it.
+    in.noiseAxisMs2 = std::sqrt(0.25 * q * q + q * q / 12.0);
+    QVERIFY(std::abs(run(in, total).quantisationCm
+                     - 100.0 * q / std::numbers::pi * std::exp(-std::numbers::pi * std::numbers::pi / 2.0) * 0.36 / 12.0)
+            < 1e-9);
+    // A count of noise dithers the levels: nothing left.
+    in.noiseAxisMs2 = 1.5 * q;
+    QVERIFY(run(in, total).quantisationCm < 1e-6);
+}
+
 #include "tst_error_model.moc"

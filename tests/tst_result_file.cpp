@@ -55,6 +55,7 @@ StrokeResult handMadeStroke()
     stroke.uncertainty.biasCm = 0.033333;
     stroke.uncertainty.segmentationCm = 0.188888;
     stroke.uncertainty.resolutionCm = 0.0015625;
+    stroke.uncertainty.quantisationCm = 0.0444444;
     stroke.tiltStart.rollRad = 0.05;
     stroke.tiltStart.pitchRad = -0.0312;
     stroke.tiltEnd.rollRad = 0.0523;
@@ -133,12 +134,13 @@ void TestResultFile::strokeObjectHoldsEveryFieldWithItsValue()
     QVERIFY(printedAs(o.value("roll_end_deg"), 0.0523 * kDegPerRad, 4));
     QVERIFY(printedAs(o.value("pitch_end_deg"), -0.029 * kDegPerRad, 4));
     const QJsonObject terms = o.value("uncertainty_terms_cm").toObject();
-    QCOMPARE(terms.size(), 5);
+    QCOMPARE(terms.size(), 6);
     QVERIFY(printedAs(terms.value("noise"), 0.011111, 4));
     QVERIFY(printedAs(terms.value("tilt"), 0.122222, 4));
     QVERIFY(printedAs(terms.value("bias"), 0.033333, 4));
     QVERIFY(printedAs(terms.value("segmentation"), 0.188888, 4));
     QVERIFY(printedAs(terms.value("resolution"), 0.0015625, 4));
+    QVERIFY(printedAs(terms.value("quantisation"), 0.0444444, 4));
     QVERIFY(!o.contains("trajectory"));
     QCOMPARE(o.size(), 18);
 }
@@ -162,7 +164,7 @@ void TestResultFile::strokeObjectIsOneCompactLine()
                             "\"tilt_change_deg\":0.8,\"warnings\":[],\"button_start_s\":1.1,\"button_end_s\":1.7,"
                             "\"peak_accel_ms2\":0,\"roll_start_deg\":0,\"pitch_start_deg\":0,\"roll_end_deg\":0,"
                             "\"pitch_end_deg\":0,\"uncertainty_terms_cm\":{\"noise\":0,\"tilt\":0,\"bias\":0,"
-                            "\"segmentation\":0,\"resolution\":0}}"));
+                            "\"segmentation\":0,\"resolution\":0,\"quantisation\":0}}"));
     const std::string withTrajectory = accelnav::io::strokeToJson(handMadeStroke(), true);
     QVERIFY(withTrajectory.find('\n') == std::string::npos);
 }

@@ -458,12 +458,32 @@ void TestSegmentation::refineDefaultsStayOnTheMotionUnderNoise()
 void TestSegmentation::refineFallsBackToTheButtonOnAStillWindow()
 {
     const std::vector<Vec3> still(400, accelnav::test::bodyReadingG({0.01, 0.02}, Vec3::Zero()));
-    const MotionBounds b = accelnav::dsp::refineMotionBounds(still, 180, 250, kRateHz, RefineSettings{});
+    const RefineSettings settings;
+    const MotionBounds b = accelnav::dsp::refineMotionBounds(still, 180, 250, kRateHz, settings);
     QVERIFY(!b.refined);
     QCOMPARE(b.motion.begin, std::size_t{180});
     QCOMPARE(b.motion.end, std::size_t{250});
-    QCOMPARE(b.restBefore.begin, std::size_t{0});
-    QCOMPARE(b.restAfter.end, std::size_t{400});
+    // Rests as long as a refined stroke's next to it: restUseS each side.
+    const auto restUse = static_cast<std::size_t>(std::lround(settings.restUseS * kRateHz));
+    QCOMPARE(b.restBefore.begin, 180 - restUse);
+    QCOMPARE(b.restAfter.end, 250 + restUse);
+
+    // Widened by the operator's lead and lag, the linear share keeps to the button.
+    RefineSettings widened = settings;
+    widened.fallbackLeadS = 0.4;
+    widened.fallbackLagS = 0.2;
+    const MotionBounds w = accelnav::dsp::refineMotionBounds(still, 180, 250, kRateHz, widened);
+    QVERIFY(!w.refined);
+    QCOMPARE(w.motion.begin, std::size_t{180 - 48});
+    QCOMPARE(w.motion.end, std::size_t{250 + 24});
+    QCOMPARE(w.found.begin, std::size_t{180});
+    QCOMPARE(w.found.end, std::size_t{250});
+    QCOMPARE(w.restBefore.end, w.motion.begin);
+    QCOMPARE(w.restAfter.begin, w.motion.end);
+    // Near the window's edges 0.15 s of rest is kept.
+    const MotionBounds e = accelnav::dsp::refineMotionBounds(still, 30, 380, kRateHz, widened);
+    QCOMPARE(e.motion.begin, std::size_t{18});
+    QCOMPARE(e.motion.end, std::size_t{400 - 18});
 }
 
 void TestSegmentation::modeNamesRoundTrip()

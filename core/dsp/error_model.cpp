@@ -22,6 +22,10 @@ UncertaintyBreakdown estimateUncertainty(const ErrorModelInputs& in, double& tot
         // shape of the blend leaves the rest of the difference between the shapes.
         const double weight = std::clamp(in.turnLinearWeight, 0.0, 1.0);
         u.tiltCm = 100.0 * in.turnMs2 * tInt * tInt * kTurnShapeDifference * std::max(weight, 1.0 - weight);
+        // With no motion found, nothing says when in the window the reading changed: a
+        // change ramping anywhere in it leaves up to ΔL·T²/12 after ZVC.
+        if (in.buttonWindow)
+            u.tiltCm = std::max(u.tiltCm, 100.0 * in.levelChangeMs2 * tInt * tInt / 12.0);
     } else {
         // The linear tilt estimator (seed eqs. 5.32–5.33) may be off by about a quarter of
         // the tilt change mid-stroke; an error that steps there leaves E·T²/8 after ZVC.

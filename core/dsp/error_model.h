@@ -26,6 +26,7 @@ struct ErrorModelInputs {
     bool turnPath = false;              ///< the tilt term is the unknown path of the turn
     double turnMs2 = 0.0;               ///< horizontal change of gravity between the rests beyond the drift
     double turnLinearWeight = 0.5;      ///< the blend of the two path shapes the estimate took
+    double levelChangeMs2 = 0.0;        ///< horizontal change between the two rest levels, drift and turn
     bool buttonWindow = false;          ///< measured over the widened button window (no motion found)
 };
 

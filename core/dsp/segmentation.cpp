@@ -371,7 +371,8 @@ MotionBounds widenedButtonBounds(std::size_t windowSize, std::size_t pressIndex,
     const std::size_t t1 = std::min(press, std::max(begin, std::min(minRest, press)));
     const std::size_t t2 = std::max(release, std::min(end, n - std::min(minRest, n - release)));
     b.motion = {t1, t2};
-    b.found = b.motion;
+    // The button is still the best guess of when the hand moved (and turned).
+    b.found = {press, std::max(release, press + 1)};
     b.restBefore = {t1 - std::min(t1, restUse), t1};
     b.restAfter = {t2, std::min(n, t2 + restUse)};
     return b;
@@ -407,11 +408,8 @@ MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG, std::si
     std::vector<double> tS(n);
     for (std::size_t k = 0; k < n; ++k)
         tS[k] = static_cast<double>(k) / sampleRateHz;
-    // Each side's own level, with a drift kept small: a single line through both would
-    // carry a turn into the rests and make them look as if they moved.
-    RestLevelSettings sides;
-    sides.compareWithLine = false;
-    sides.driftPriorGPerS = settings.detectionDriftPriorGPerS;
+    // Each side's own level where the data ask for two (rest_levels.h): a single line
+    // through both would carry a turn into the rests and make them look as if they moved.
     const RestLevels still = fitRestLevels(tS, accelFilteredG, useBefore, useAfter, tS[searchBegin],
                                            tS[std::max(searchEnd, searchBegin + 1) - 1]);
     // A clear stroke is found on a short average; a slow, faint one only on a longer

@@ -118,7 +118,6 @@ struct RefineSettings {
     double minRestS = 0.15;           ///< shortest usable rest window
     double restUseS = 0.4;            ///< length of rest next to the motion used for gravity and tilt
     double minMotionG = 0.0;          ///< a floor of the threshold whatever the resolution: slower than this is not a hand's stroke
-    double detectionDriftPriorGPerS = 0.004;   ///< 1σ drift the rest models of the detection allow (about 0.25 °/s)
     double faintSmoothingS = 0.0;     ///< a second, longer average for a stroke not found on the first (0: none)
     double faintFloorShare = 0.5;     ///< its floor, as a share of minThresholdG
     double minButtonShare = 0.0;      ///< a motion found shorter than this share of the button window is doubtful

@@ -209,6 +209,7 @@ StrokeEstimator::GravityOutcome StrokeEstimator::removeRestLevelGravity(const Mo
     out.before = m_tilt[bounds.motion.begin];
     out.after = m_tilt[bounds.motion.end - 1];
     out.turnMs2 = s.gravityMs2 * horizontalPart(turn, levels.beforeG);
+    out.levelChangeMs2 = s.gravityMs2 * horizontalPart(levels.afterG - levels.beforeG, levels.beforeG);
     out.driftMs2PerS = s.gravityMs2 * horizontalPart(levels.driftGPerS, levels.beforeG);
     return out;
 }
@@ -297,6 +298,7 @@ void StrokeEstimator::addUncertainty(const StrokeWindow& window, const MotionBou
         em.turnPath = true;
         em.turnMs2 = gravity.turnMs2;
         em.turnLinearWeight = s.turnLinearWeight;
+        em.levelChangeMs2 = gravity.levelChangeMs2;
     }
     em.buttonWindow = std::find(r.warnings.begin(), r.warnings.end(), warning::kButtonWindow) != r.warnings.end();
     r.uncertainty = estimateUncertainty(em, r.uncertaintyCm);

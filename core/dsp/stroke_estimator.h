@@ -93,6 +93,7 @@ private:
         double residualMg = 0.0;      ///< nominal removal: |observed| − 1 g
         double turnMs2 = 0.0;         ///< rest levels: horizontal change beyond the drift
         double driftMs2PerS = 0.0;    ///< rest levels: horizontal drift rate
+        double levelChangeMs2 = 0.0;  ///< rest levels: horizontal change between the two levels, drift and turn
     };
 
     [[nodiscard]] StrokeWindow trimNeighbours(const StrokeWindow& window) const;

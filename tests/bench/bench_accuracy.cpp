@@ -5,6 +5,7 @@
 // have them. A benchmark that prints figures, not a timed test.
 //
 //   bench_accuracy [--sessions K] [--strokes M] [--seed S] [--family NAME] [--markdown]
+//                  [--worst N] [--first-seed F]
 //
 // --markdown prints the README's table (default preset, strokes of at most 1 s).
 
@@ -36,6 +37,7 @@ struct BenchOptions {
     std::string family;   ///< empty: all
     bool markdown = false;
     int worst = 0;        ///< print this many worst strokes of the default preset per family
+    std::uint64_t firstSeed = 0;   ///< non-zero: the sessions' seeds are firstSeed + i (as a test's)
 };
 
 BenchOptions parseOptions(int argc, char** argv)
@@ -51,6 +53,8 @@ BenchOptions parseOptions(int argc, char** argv)
             o.seed = std::strtoull(argv[++i], nullptr, 10);
         else if (!std::strcmp(argv[i], "--family") && hasValue)
             o.family = argv[++i];
+        else if (!std::strcmp(argv[i], "--first-seed") && hasValue)
+            o.firstSeed = std::strtoull(argv[++i], nullptr, 10);
         else if (!std::strcmp(argv[i], "--worst") && hasValue)
             o.worst = std::atoi(argv[++i]);
         else if (!std::strcmp(argv[i], "--markdown"))
@@ -193,7 +197,8 @@ int main(int argc, char** argv)
         std::vector<Detail> details;
         int refused = 0;
         for (int i = 0; i < options.sessions; ++i) {
-            const std::uint64_t seed = options.seed * 1000003ULL + 1000ULL * f + static_cast<std::uint64_t>(i);
+            const std::uint64_t seed = options.firstSeed > 0 ? options.firstSeed + static_cast<std::uint64_t>(i)
+                                                             : options.seed * 1000003ULL + 1000ULL * f + static_cast<std::uint64_t>(i);
             const SimulatorSettings settings = *scenarioSettings(scenario.name, seed, options.strokes);
             const CalibrationModel model = i % 2 == 0 ? CalibrationModel::SixPosition : CalibrationModel::Full;
             const SimulatedSession session = simulateSession(settings, model);

@@ -4,23 +4,35 @@
 The reference against which bench_speed.sh times `accelnav-cli process`, and an
 independent check of it: the same work, written from docs/pipeline.md the way a numpy
 user would write it. The whole session is read with pandas and calibrated with one
-matrix product (the full 3×3 model when the calibration has it); the button edges come
-from np.diff; the stroke windows are trimmed next to a neighbouring stroke; then each
-window is processed with whole-array operations:
+matrix product (the full 3×3 model when the calibration has it); one count of the
+sensor is learnt from the raw steps; the button edges come from np.diff; a window next
+to a neighbouring stroke is trimmed; then each window is processed with whole-array
+operations:
 
 - the 21-tap Hamming FIR (10 Hz) by np.convolve with the edge samples repeated;
 - the motion found near the button (refineMotionBounds): departures from the still
   models of the two reference rests, in two tries (a short and a long moving average),
   with the widened button window as the fallback;
 - the rest levels (fitRestLevels): a line through both rests against two levels with a
-  shared, ridge-damped drift, weighed by their information criteria;
+  shared, ridge-damped drift, weighed by ΔIC;
 - the turn between the levels spread over the stroke by the blend of a linear share
-  and the motion's own progress (turnShare), in two passes;
-- the reading minus the still reading rotated to the navigation frame
+  and the progress of a first pass (turnShare), in two passes;
+- the reading minus the still reading, rotated to the navigation frame
   (removeRestLevels), trapezoid integration by np.cumsum and the constant ZVC of seed
   eq. 3.19;
 - the error model of seed ch. 5 with the terms of the rest levels (noise, turn path,
   rest-level bias, segmentation, resolution, quantisation), and the warnings.
+
+Where docs/pipeline.md leaves a detail open or reads otherwise, this script does what
+accelnav-cli does (stroke by stroke within the CLI's 4 decimals): the still models of
+the reference rests are the full rest-level fit (line against levels, σ_s = 0.008 g/s),
+with times k/rate; the search range and the widened window never shrink into the
+button window; RSS_levels includes the ridge's penalty; one count is the coarsest axis's
+(smallest raw step × that axis's gain, over the axes that step); the integrators start
+from rest (x₋₁ = y₋₁ = 0) and the progress is that of the displacement since the first
+sample; T_m runs from the motion's first sample to the last one detected (the leading
+pad in, the trailing one out); |T_h| is the turn's part perpendicular to the level
+before; the resolution term divides by 10/√3.
 
     process_numpy.py SESSION.csv [--calibration CAL.json] [--json | --csv] [-o OUT]
                      [--timing]
@@ -63,7 +75,6 @@ EDGE_FRACTION = 0.9
 PADDING_S = 0.05
 WIDEN_BEFORE_S = 0.4
 WIDEN_AFTER_S = 0.2
-STILL_DRIFT_PRIOR_G_S = 0.004  # the still models of the reference rests
 LEVEL_NOISE_G = 0.006          # σ_n of the rest levels
 LEVEL_DRIFT_PRIOR_G_S = 0.008  # σ_s of the rest levels
 TURN_BLEND = 0.5
@@ -133,16 +144,16 @@ def calibrate(raw, path):
 
 
 def count_of(raw, gains):
-    """One count in g: the smallest step between consecutive raw readings on any axis,
-    through the calibration's gain (the largest axis gain: the coarsest calibrated
-    step); 1/64 g when the data show no step."""
+    """One count in g, learnt from the data: the smallest step between consecutive raw
+    readings of each axis through that axis's calibration gain, the coarsest of the axes
+    that step at all; 1/64 g when none does."""
     if len(raw) < 2:
         return DEFAULT_COUNT_G
     steps = np.abs(np.diff(raw, axis=0))
-    steps = steps[steps > 1e-12]
-    if len(steps) == 0:
-        return DEFAULT_COUNT_G
-    return float(steps.min()) * float(gains.max())
+    steps[steps <= 1e-12] = np.inf
+    per_axis = steps.min(axis=0) * gains
+    per_axis = per_axis[np.isfinite(per_axis)]
+    return float(per_axis.max()) if len(per_axis) else DEFAULT_COUNT_G
 
 
 def fir_design(order, cutoff_hz, rate_hz):
@@ -160,8 +171,8 @@ def fir_design(order, cutoff_hz, rate_hz):
 def fir_zero_delay(x, taps):
     """Delay-compensated output with the edge samples repeated (filterZeroDelay)."""
     half = len(taps) // 2
-    padded = np.pad(x, ((half, half), (0, 0)), mode="edge")
-    return np.stack([np.convolve(padded[:, i], taps, mode="valid") for i in range(3)], axis=1)
+    padded = np.concatenate((np.repeat(x[:1], half, axis=0), x, np.repeat(x[-1:], half, axis=0))).T
+    return np.stack([np.convolve(padded[i], taps, mode="valid") for i in range(3)], axis=1)
 
 
 def stroke_windows(button, n_total, rate_hz):
@@ -225,59 +236,49 @@ def trim_window(window, rate_hz):
     return start, press, release, end, end_of_data
 
 
-def level_fit(t_b, a_b, t_a, a_a, t1, t2, ridge):
-    """The levels model: a = L_b + s·(t − t1) on the rest before, L_a + s·(t − t2) on the
-    rest after, least squares over the three axes with `ridge` added to the s-s entry of
-    the normal equations. Returns L_b, L_a, s (3-vectors) and the residual sum of squares."""
-    x_b = t_b - t1
-    x_a = t_a - t2
-    normal = np.array([[len(x_b), 0.0, x_b.sum()],
-                       [0.0, len(x_a), x_a.sum()],
-                       [x_b.sum(), x_a.sum(), x_b @ x_b + x_a @ x_a + ridge]])
-    rhs = np.stack((a_b.sum(axis=0), a_a.sum(axis=0), x_b @ a_b + x_a @ a_a))
-    level_b, level_a, slope = np.linalg.solve(normal, rhs)
-    rss = float(((a_b - level_b - x_b[:, None] * slope) ** 2).sum()
-                + ((a_a - level_a - x_a[:, None] * slope) ** 2).sum())
-    if not VAR.get("rss_plain"):
-        rss += ridge * float(slope @ slope)
-    return level_b, level_a, slope, rss
-
-
-def line_fit(t, a, t1):
-    """The line model a = L + s·(t − t1) through all the given samples."""
-    x = t - t1
-    normal = np.array([[len(x), x.sum()], [x.sum(), x @ x + (VAR.get("line_ridge") or 0.0)]])
-    rhs = np.stack((a.sum(axis=0), x @ a))
-    if abs(np.linalg.det(normal)) < 1e-12:
-        level, slope = a.mean(axis=0), np.zeros(3)
-    else:
-        level, slope = np.linalg.solve(normal, rhs)
-    rss = float(((a - level - x[:, None] * slope) ** 2).sum())
-    return level, slope, rss
-
-
 def fit_rest_levels(t_b, a_b, t_a, a_a, t1, t2):
-    """fitRestLevels: the line and the levels models weighed by ΔIC. Returns the level
-    before (at t1), the level after (at t2), the drift and the weight of the levels."""
+    """fitRestLevels: least squares over the three axes at once of two models of the
+    still reading, weighed by ΔIC,
+      line:   a = L + s·(t − t1) through both rests,
+      levels: a = L_b + s·(t − t1) on the rest before, L_a + s·(t − t2) on the rest after,
+              with the ridge (σ_n/σ_s)² on the s-s entry of the normal equations (its
+              residual sum of squares counts that penalty, ridge·|s|², too).
+    Returns the level before (at t1), the level after (at t2) and the drift; with one
+    rest empty, the other's mean is both levels and the drift is zero. Both models are
+    solved in closed form about each rest's mean."""
     if len(a_b) == 0 or len(a_a) == 0:
         rest = a_b if len(a_b) else a_a
         mean = rest.mean(axis=0) if len(rest) else np.array([0.0, 0.0, 1.0])
-        return mean, mean.copy(), np.zeros(3), 1.0
-    level_b, level_a, slope, rss_levels = level_fit(t_b, a_b, t_a, a_a, t1, t2,
-                                                    (LEVEL_NOISE_G / LEVEL_DRIFT_PRIOR_G_S) ** 2)
-    level, slope_line, rss_line = line_fit(np.concatenate((t_b, t_a)), np.concatenate((a_b, a_a)), t1)
-    n = 3.0 * (len(a_b) + len(a_a))
+        return mean, mean.copy(), np.zeros(3)
+    ridge = (LEVEL_NOISE_G / LEVEL_DRIFT_PRIOR_G_S) ** 2
+    x_b, x_a = t_b - t1, t_a - t2
+    mx_b, mx_a = x_b.sum() / len(x_b), x_a.sum() / len(x_a)
+    ma_b, ma_a = a_b.sum(axis=0) / len(a_b), a_a.sum(axis=0) / len(a_a)
+    dx_b, dx_a = x_b - mx_b, x_a - mx_a
+    da_b, da_a = a_b - ma_b, a_a - ma_a
+    sxx = float(dx_b @ dx_b + dx_a @ dx_a)
+    sxy = dx_b @ da_b + dx_a @ da_a
+    slope = sxy / (sxx + ridge)
+    level_b, level_a = ma_b - slope * mx_b, ma_a - slope * mx_a
+    rss_levels = float(((da_b - dx_b[:, None] * slope) ** 2).sum() + ((da_a - dx_a[:, None] * slope) ** 2).sum()
+                       + ridge * (slope @ slope))
+    # The line: one level, with x measured from t1 on both rests.
+    x = np.concatenate((x_b, t_a - t1))
+    a = np.concatenate((a_b, a_a))
+    mx, ma = x.sum() / len(x), a.sum(axis=0) / len(a)
+    dx, da = x - mx, a - ma
+    lxx = float(dx @ dx)
+    slope_line = dx @ da / lxx if lxx > 1e-12 else np.zeros(3)
+    level = ma - slope_line * mx
+    rss_line = float(((da - dx[:, None] * slope_line) ** 2).sum())
+    n = 3.0 * len(a)
     eps = 1e-12 * n
     delta_ic = n * math.log((rss_line + eps) / (rss_levels + eps)) - 3.0 * 3.0
     w = 1.0 / (1.0 + math.exp(min(700.0, -0.5 * delta_ic)))
-    if "force_w" in VAR:
-        w = VAR["force_w"]
-    if VAR.get("debug_w"):
-        print("levels", n, rss_line, rss_levels, delta_ic, w)
     before = w * level_b + (1.0 - w) * level
     after = w * level_a + (1.0 - w) * (level + slope_line * (t2 - t1))
     drift = w * slope + (1.0 - w) * slope_line
-    return before, after, drift, w
+    return before, after, drift
 
 
 def moving_norm(x, h):
@@ -286,80 +287,54 @@ def moving_norm(x, h):
     c = np.zeros((n + 1, 3))
     np.cumsum(x, axis=0, out=c[1:])
     k = np.arange(n)
-    if VAR.get("ma_h"):
-        h = int(h + VAR["ma_h"])
     lo = np.maximum(k - h, 0)
-    hi = np.minimum(k + h + 1 - (1 if VAR.get("ma_asym") else 0), n)
-    return np.linalg.norm((c[hi] - c[lo]) / (hi - lo)[:, None], axis=1)
+    hi = np.minimum(k + h + 1, n)
+    mean = (c[hi] - c[lo]) / (hi - lo)[:, None]
+    return np.sqrt(np.einsum("ij,ij->i", mean, mean))
 
 
 def upper_median(values):
     return float(np.partition(values, len(values) // 2)[len(values) // 2])
 
 
-def find_motion(f, tw, press, release, rate_hz, count_g, bw=None):
+def find_motion(f, press, release, rate_hz, count_g):
     """refineMotionBounds on the low-passed window f (g): (motion, detected) as (begin,
-    end) index pairs, or None when no plausible motion is found."""
+    end) index pairs (the motion with its pad, the span detected), or None when no
+    plausible motion is found."""
     n = len(f)
     min_rest = samples_for(MIN_REST_S, rate_hz)
     rest_use = samples_for(REST_USE_S, rate_hz)
-    search_begin = max(press - samples_for(SEARCH_BEFORE_S, rate_hz), min_rest)
-    search_end = min(release + samples_for(SEARCH_AFTER_S, rate_hz), n - min_rest)
-    search_begin += int(VAR.get("sb_shift", 0)); search_end += int(VAR.get("se_shift", 0))
-    if VAR.get("noshrink"):
-        search_begin = max(press - samples_for(SEARCH_BEFORE_S, rate_hz), 0)
-        search_end = min(release + samples_for(SEARCH_AFTER_S, rate_hz), n)
+    # Shrunk to leave MIN_REST_S of window on each side, but never into the button window.
+    search_begin = max(press - samples_for(SEARCH_BEFORE_S, rate_hz), min(min_rest, press))
+    search_end = min(release + samples_for(SEARCH_AFTER_S, rate_hz), n - min(min_rest, n - release))
     if search_end <= search_begin:
         return None
-    if VAR.get("ref_use"):
-        rest_use = samples_for(VAR["ref_use"], rate_hz)
     ref_before = (max(0, search_begin - rest_use), search_begin)
     ref_after = (search_end, min(n, search_end + rest_use))
-    use_before = ref_before[1] - ref_before[0] >= min_rest + (1 if VAR.get("strict_rest") else 0)
-    use_after = ref_after[1] - ref_after[0] >= min_rest + (1 if VAR.get("strict_rest") else 0)
-    if not (use_before or use_after):
+    if ref_before[1] - ref_before[0] < min_rest:
+        ref_before = (search_begin, search_begin)   # too short to be used
+    if ref_after[1] - ref_after[0] < min_rest:
+        ref_after = (search_end, search_end)
+    if ref_before[0] == ref_before[1] and ref_after[0] == ref_after[1]:
         return None
 
-    # The still models: two levels with a shared drift, times from the window's start.
-    ts = tw - tw[0]
-    if VAR.get("ts_index"):
-        ts = np.arange(n) / rate_hz
-    fs = bw if VAR.get("still_raw") else f
-    if use_before and use_after:
-        t1, t2 = ts[ref_before[1] - 1], ts[ref_after[0]]
-        level_b, level_a, slope, _ = level_fit(ts[ref_before[0]:ref_before[1]], fs[ref_before[0]:ref_before[1]],
-                                               ts[ref_after[0]:ref_after[1]], fs[ref_after[0]:ref_after[1]],
-                                               t1, t2, (LEVEL_NOISE_G / STILL_DRIFT_PRIOR_G_S) ** 2 * (VAR.get("still_ridge_mult") or 0.25))
-        off_before = (bw if VAR.get("d_raw") else f) - (level_b + (ts - t1)[:, None] * slope)
-        off_after = (bw if VAR.get("d_raw") else f) - (level_a + (ts - t2)[:, None] * slope)
-        if VAR.get("sep"):
-            rr = (LEVEL_NOISE_G / STILL_DRIFT_PRIOR_G_S) ** 2 * (VAR.get("still_ridge_mult") or 0.25)
-            def one(r, tt):
-                x = ts[r[0]:r[1]] - tt; y = fs[r[0]:r[1]]
-                N = np.array([[len(x), x.sum()], [x.sum(), x @ x + rr]]); L, sl = np.linalg.solve(N, np.stack((y.sum(0), x @ y)))
-                return L, sl
-            Lb_, sb_ = one(ref_before, t1); La_, sa_ = one(ref_after, t2)
-            off_before = f - (Lb_ + (ts - t1)[:, None] * sb_)
-            off_after = f - (La_ + (ts - t2)[:, None] * sa_)
-        if VAR.get("nodrift"):
-            off_before = f - f[ref_before[0]:ref_before[1]].mean(0)
-            off_after = f - f[ref_after[0]:ref_after[1]].mean(0)
-    else:
-        rest = ref_before if use_before else ref_after
-        off_before = off_after = f - f[rest[0]:rest[1]].mean(axis=0)
+    # The still models: the rest levels of the two reference rests (fitRestLevels, with
+    # its comparison of the line and the levels), times k/rate from the window's start.
+    ts = np.arange(n, dtype=np.float64) / rate_hz
+    t1, t2 = ts[search_begin], ts[search_end - 1]
+    level_b, level_a, drift = fit_rest_levels(ts[ref_before[0]:ref_before[1]], f[ref_before[0]:ref_before[1]],
+                                              ts[ref_after[0]:ref_after[1]], f[ref_after[0]:ref_after[1]], t1, t2)
+    off_before = f - (level_b + (ts - t1)[:, None] * drift)
+    off_after = f - (level_a + (ts - t2)[:, None] * drift)
 
-    floor = max(count_g * (VAR.get("floor_mult") or 1.0), MIN_FLOOR_G)
+    floor = max(count_g, MIN_FLOOR_G)
     tries = ((samples_for(SMOOTHING_SHORT_S, rate_hz), floor),
              (samples_for(SMOOTHING_LONG_S, rate_hz), LONG_FLOOR_FRACTION * floor))
-    for h, floor in (tries[int(VAR["only_try"]) - 1:] if VAR.get("only_try") else tries):
+    for h, floor in tries:
         d_b = moving_norm(off_before, h)
-        d_a = d_b if off_after is off_before else moving_norm(off_after, h)
-        quiet = []
-        if use_before:
-            quiet.append(d_b[ref_before[0]:ref_before[1]])
-        if use_after:
-            quiet.append(d_a[ref_after[0]:ref_after[1]])
-        threshold = max(THRESHOLD_SIGMA * (np.median(np.concatenate(quiet)) if VAR.get('median_mean') else upper_median(np.concatenate(quiet))), floor)
+        d_a = moving_norm(off_after, h)
+        quiet = np.concatenate((d_b[ref_before[0]:ref_before[1]], d_a[ref_after[0]:ref_after[1]]))
+        threshold = max(THRESHOLD_SIGMA * upper_median(quiet), floor)
         above_b = np.flatnonzero(d_b[search_begin:search_end] > threshold)
         above_a = np.flatnonzero(d_a[search_begin:search_end] > threshold)
         if len(above_b) == 0 or len(above_a) == 0:
@@ -368,30 +343,21 @@ def find_motion(f, tw, press, release, rate_hz, count_g, bw=None):
         last = search_begin + int(above_a[-1])
         if last < first:
             continue
+        # Walk out while the departure stays above EDGE_FRACTION of the threshold.
         low = EDGE_FRACTION * threshold
         still = np.flatnonzero(d_b[search_begin:first] <= low)
         first = search_begin + int(still[-1]) + 1 if len(still) else search_begin
         still = np.flatnonzero(d_a[last + 1:search_end] <= low)
         last = last + int(still[0]) if len(still) else search_end - 1
-        if VAR.get("debug"):
-            print("try", h, floor, threshold, first, last, release - press)
-        if last - first + 1 - (1 if VAR.get("span_m1") else 0) < 0.5 * (release - press):
+        if last - first + 1 < 0.5 * (release - press):
             continue   # a glimpse of a faint stroke, not the stroke
         pad = samples_for(PADDING_S, rate_hz)
         return (max(0, first - pad), min(n, last + 1 + pad)), (first, last + 1)
     return None
 
 
-VAR = {}
-
-
 def trapezoid(x, dt):
     """y_k = y_{k−1} + T/2·(x_k + x_{k−1}) from rest (x_{−1} = y_{−1} = 0)."""
-    if VAR.get("trap_zero"):
-        y = np.zeros_like(x)
-        np.cumsum(x[1:] + x[:-1], axis=0, out=y[1:])
-        y[1:] *= 0.5 * dt
-        return y
     return dt * np.cumsum(x, axis=0) - 0.5 * dt * x
 
 
@@ -414,7 +380,7 @@ def tilt_of(gravity):
             np.arctan2(-gravity[:, 0], np.hypot(gravity[:, 1], gravity[:, 2])))
 
 
-def navigate(f, gravity, dt, duration):
+def navigate(f, gravity, dt):
     """removeRestLevels, integration and ZVC over the motion: a_n = g·C_b^n(φ, θ, 0)·(f − g(t))
     (seed eq. 2.18 with yaw 0, the tilt that of g(t)), the eq. 3.19 constant taken out.
     Returns the position (m) and the compensated acceleration (m/s²)."""
@@ -425,7 +391,7 @@ def navigate(f, gravity, dt, duration):
                                            cr * x[:, 1] - sr * x[:, 2],
                                            -sp * x[:, 0] + sr * cp * x[:, 1] + cr * cp * x[:, 2]), axis=1)
     velocity = trapezoid(nav, dt)
-    nav -= (velocity[-1] - velocity[0]) / duration
+    nav -= (velocity[-1] - velocity[0]) / ((len(nav) - 1) * dt)
     velocity = trapezoid(nav, dt)
     return trapezoid(velocity, dt), nav
 
@@ -449,13 +415,15 @@ def estimate_stroke(index, t, body, taps, window, rate_hz, range_g, count_g):
     min_rest = samples_for(MIN_REST_S, rate_hz)
     rest_use = samples_for(REST_USE_S, rate_hz)
 
-    f = FILTERED[start:end] if VAR.get("whole_filter") else fir_zero_delay(bw, taps)
-    found = find_motion(f, tw, min(press, n), min(max(release, press), n), rate_hz, count_g, bw)
+    f = fir_zero_delay(bw, taps)
+    found = find_motion(f, min(press, n), min(max(release, press), n), rate_hz, count_g)
     if found is None:
-        # The widened button window, kept MIN_REST_S inside the window's ends.
+        # The widened button window, kept MIN_REST_S inside the window's ends (but, as
+        # the search range, never inside the button window).
         warnings += ["refinement-failed", "button-window"]
-        motion = (max(press - samples_for(WIDEN_BEFORE_S, rate_hz), min_rest),
-                  min(release + samples_for(WIDEN_AFTER_S, rate_hz), n - min_rest))
+        press_c, release_c = min(press, n), min(max(release, press), n)
+        motion = (max(press_c - samples_for(WIDEN_BEFORE_S, rate_hz), min(min_rest, press_c)),
+                  min(release_c + samples_for(WIDEN_AFTER_S, rate_hz), n - min(min_rest, n - release_c)))
         detected = motion
     else:
         motion, detected = found
@@ -468,38 +436,31 @@ def estimate_stroke(index, t, body, taps, window, rate_hz, range_g, count_g):
 
     # The rest levels, from the readings before the low-pass, and the turn between them.
     t1, t2 = float(tw[motion[0]]), float(tw[motion[1] - 1])
-    src = f if VAR.get("lev_filtered") else bw
-    level_before, level_after, drift, _ = fit_rest_levels(
-        tw[rest_before[0]:rest_before[1]], src[rest_before[0]:rest_before[1]],
-        tw[rest_after[0]:rest_after[1]], src[rest_after[0]:rest_after[1]], t1, t2)
+    level_before, level_after, drift = fit_rest_levels(
+        tw[rest_before[0]:rest_before[1]], bw[rest_before[0]:rest_before[1]],
+        tw[rest_after[0]:rest_after[1]], bw[rest_after[0]:rest_after[1]], t1, t2)
     turn = level_after - level_before - drift * (t2 - t1)
     tm = tw[motion[0]:motion[1]]
     fm = f[motion[0]:motion[1]]
     still = level_before + (tm - t1)[:, None] * drift
-    duration = (m - 1) * dt
-    if VAR.get("zvc_time"):
-        duration = t2 - t1
 
-    # turnShare: linear over the detected motion, blended with the first pass's progress.
+    # turnShare: linear in time over the detected motion, blended with the progress of
+    # a first pass (its position projected on its end point, clamped, non-decreasing).
     t_first, t_last = float(tw[detected[0]]), float(tw[detected[1] - 1])
     if t_last > t_first:
         linear = np.clip((tm - t_first) / (t_last - t_first), 0.0, 1.0)
     else:
         linear = (tm >= t_first).astype(np.float64)
-    position, _ = navigate(fm, still + linear[:, None] * turn, dt, duration)
-    end_point = position[-1]
-    end_sq = float(end_point @ end_point)
+    position, _ = navigate(fm, still + linear[:, None] * turn, dt)
+    path = position - position[0]          # the displacement since the first sample
+    end_sq = float(path[-1] @ path[-1])
     if end_sq > 0.0:
-        progress = np.maximum.accumulate(np.clip(position @ end_point / end_sq, 0.0, 1.0))
+        progress = np.maximum.accumulate(np.clip(path @ path[-1] / end_sq, 0.0, 1.0))
     else:
         progress = linear
     share = (1.0 - TURN_BLEND) * linear + TURN_BLEND * progress
-    if VAR.get("linear_only"):
-        share = linear
-    if VAR.get("progress_only"):
-        share = progress
     gravity = still + share[:, None] * turn
-    position, compensated = navigate(fm, gravity, dt, duration)
+    position, compensated = navigate(fm, gravity, dt)
 
     roll, pitch = tilt_of(gravity[[0, -1]])
     roll_start, pitch_start, roll_end, pitch_end = float(roll[0]), float(pitch[0]), float(roll[1]), float(pitch[1])
@@ -510,7 +471,6 @@ def estimate_stroke(index, t, body, taps, window, rate_hz, range_g, count_g):
     distance_m = float(np.linalg.norm(displacement))
     path_length_m = float(np.linalg.norm(np.diff(position, axis=0), axis=1).sum())
     peak_accel = float(np.linalg.norm(compensated, axis=1).max())
-    start_s, end_s = t1, t2
     button_start_s = float(tw[min(press, n - 1)])
     button_end_s = float(tw[min(max(release, 1), n) - 1])
 
@@ -532,12 +492,13 @@ def estimate_stroke(index, t, body, taps, window, rate_hz, range_g, count_g):
         warnings.append("truncated-by-end-of-data")
 
     # Uncertainty (estimateUncertainty, seed ch. 5), 1σ terms in cm.
+    duration = (m - 1) * dt                                  # T, the integrated duration
+    t_motion = max((detected[1] - 1 - motion[0]) * dt, dt)   # T_m, padded start to last sample
     sigma = g * max(rest_noise_axis(bw[rest_before[0]:rest_before[1]]),
                     rest_noise_axis(bw[rest_after[0]:rest_after[1]]))
     q = g * count_g
-    t_motion = max((detected[1] - 1 - motion[0]) * dt, dt)
     noise_cm = 100.0 * sigma * math.sqrt(dt * duration ** 3 / 12.0)
-    up = (level_before + level_after) / np.linalg.norm(level_before + level_after)
+    up = level_before / np.linalg.norm(level_before)         # the vertical at the start
     turn_h = g * float(np.linalg.norm(turn - (turn @ up) * up))
     tilt_cm = 100.0 * turn_h * duration ** 2 / 42.0 * max(TURN_BLEND, 1.0 - TURN_BLEND)
     rest_samples = min(size_before, size_after)
@@ -548,7 +509,7 @@ def estimate_stroke(index, t, body, taps, window, rate_hz, range_g, count_g):
     resolution_cm = 0.0
     if peak_accel < VISIBLE_PEAK_COUNTS * q:
         longer = max(t_motion, button_end_s - button_start_s)
-        resolution_cm = 100.0 * q * longer * longer / 5.77
+        resolution_cm = 100.0 * q * longer * longer / (10.0 / math.sqrt(3.0))
         warnings.append("below-resolution")
     sigma_q2 = max(0.0, sigma * sigma - q * q / 12.0)
     level_bias = q / (math.pi * math.sqrt(2.0)) * math.exp(-2.0 * math.pi ** 2 * sigma_q2 / (q * q))
@@ -558,7 +519,7 @@ def estimate_stroke(index, t, body, taps, window, rate_hz, range_g, count_g):
     uncertainty_cm = math.sqrt(sum(v * v for v in terms.values()))
 
     result.update({
-        "start_s": start_s, "end_s": end_s, "duration_s": end_s - start_s,
+        "start_s": t1, "end_s": t2, "duration_s": t2 - t1,
         "distance_cm": distance_m * 100.0, "displacement_cm": (displacement * 100.0).tolist(),
         "path_length_cm": path_length_m * 100.0, "uncertainty_cm": uncertainty_cm,
         "tilt_change_deg": math.degrees(tilt_change),
@@ -575,8 +536,6 @@ def process(session, calibration):
     body, gains = calibrate(raw, calibration)
     count_g = count_of(raw, gains)
     taps = fir_design(FIR_ORDER, FIR_CUTOFF_HZ, rate_hz)
-    global FILTERED
-    FILTERED = fir_zero_delay(body, taps)
     windows = stroke_windows(button, len(t), rate_hz)
     strokes = [estimate_stroke(i, t, body, taps, w, rate_hz, range_g, count_g) for i, w in enumerate(windows)]
     return rate_hz, strokes
