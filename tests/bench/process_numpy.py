@@ -424,9 +424,12 @@ def estimate_stroke(index, t, body, taps, window, rate_hz, range_g, count_g):
         press_c, release_c = min(press, n), min(max(release, press), n)
         motion = (max(press_c - samples_for(WIDEN_BEFORE_S, rate_hz), min(min_rest, press_c)),
                   min(release_c + samples_for(WIDEN_AFTER_S, rate_hz), n - min(min_rest, n - release_c)))
-        detected = motion
+        # The turn's linear share keeps to the button, the best guess of when the hand moved.
+        detected = (press_c, max(release_c, press_c + 1))
+        motion_end = motion[1]
     else:
         motion, detected = found
+        motion_end = detected[1]
     m = motion[1] - motion[0]
     if m < 2:
         warnings.append("short-rest-window")
@@ -493,7 +496,7 @@ def estimate_stroke(index, t, body, taps, window, rate_hz, range_g, count_g):
 
     # Uncertainty (estimateUncertainty, seed ch. 5), 1σ terms in cm.
     duration = (m - 1) * dt                                  # T, the integrated duration
-    t_motion = max((detected[1] - 1 - motion[0]) * dt, dt)   # T_m, padded start to last sample
+    t_motion = max((motion_end - 1 - motion[0]) * dt, dt)    # T_m, padded start to last sample
     sigma = g * max(rest_noise_axis(bw[rest_before[0]:rest_before[1]]),
                     rest_noise_axis(bw[rest_after[0]:rest_after[1]]))
     q = g * count_g
@@ -501,6 +504,11 @@ def estimate_stroke(index, t, body, taps, window, rate_hz, range_g, count_g):
     up = level_before / np.linalg.norm(level_before)         # the vertical at the start
     turn_h = g * float(np.linalg.norm(turn - (turn @ up) * up))
     tilt_cm = 100.0 * turn_h * duration ** 2 / 42.0 * max(TURN_BLEND, 1.0 - TURN_BLEND)
+    if found is None:
+        # No motion found: the reading may have changed anywhere in the window.
+        change = level_after - level_before
+        change_h = g * float(np.linalg.norm(change - (change @ up) * up))
+        tilt_cm = max(tilt_cm, 100.0 * change_h * duration ** 2 / 12.0)
     rest_samples = min(size_before, size_after)
     rest_mean_sigma = sigma / math.sqrt(rest_samples / 2.0) if rest_samples > 0 else sigma
     bias_cm = 100.0 * rest_mean_sigma * duration ** 2 / 6.0
