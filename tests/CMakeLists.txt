@@ -13,6 +13,7 @@ accelnav_add_test(NAME tst_zvc SOURCES tst_zvc.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_error_model SOURCES tst_error_model.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_segmentation SOURCES tst_segmentation.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_stroke_estimator SOURCES tst_stroke_estimator.cpp LIBS accelnav_dsp LABELS dsp)
+accelnav_add_test(NAME tst_position_tracker SOURCES tst_position_tracker.cpp LIBS accelnav_dsp LABELS dsp)
 
 # --- simulator ---
 accelnav_add_test(NAME tst_simulator SOURCES tst_simulator.cpp LIBS accelnav_dsp LABELS dsp)

@@ -281,7 +281,10 @@ void PointerSimulator::planNextCycle()
     // The button must be released before the next motion can start.
     const double restAfterS = std::max({lagMaxS + 1.0 / s.sampleRateHz, s.restAfterS + s.restJitterS * restAfterJitter});
     const double lengthCm = std::max(0.0, s.lengthCm + s.lengthSdCm * lengthZ);
-    double directionDeg = s.directionDeg + s.directionSdDeg * directionZ;
+    const double baseDirectionDeg = s.directionCycleDeg.empty()
+        ? s.directionDeg
+        : s.directionCycleDeg[static_cast<std::size_t>(m_plannedStrokes) % s.directionCycleDeg.size()];
+    double directionDeg = baseDirectionDeg + s.directionSdDeg * directionZ;
     if (s.alternateDirection && m_plannedStrokes % 2 == 1)
         directionDeg += 180.0;
 
