@@ -19,8 +19,18 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(AccelnavWarnings)
 include(AccelnavSanitizers)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Network)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Debian's libopenigtlink-dev 1.11: its config file sets variables only (no imported target),
+# and its USE_FILE is left out on purpose, since it adds its compile flags to every target.
+find_package(OpenIGTLink REQUIRED NO_MODULE)   # no version file is installed: checked below
+if(OpenIGTLink_VERSION_MAJOR LESS 1 OR (OpenIGTLink_VERSION_MAJOR EQUAL 1 AND OpenIGTLink_VERSION_MINOR LESS 11))
+    message(FATAL_ERROR "OpenIGTLink 1.11 or newer is needed, found ${OpenIGTLink_VERSION_MAJOR}.${OpenIGTLink_VERSION_MINOR}")
+endif()
+find_library(ACCELNAV_OPENIGTLINK_LIBRARY NAMES OpenIGTLink HINTS ${OpenIGTLink_LIBRARY_DIRS} REQUIRED)
+add_library(accelnav_openigtlink INTERFACE)
+target_include_directories(accelnav_openigtlink SYSTEM INTERFACE ${OpenIGTLink_INCLUDE_DIRS})
+target_link_libraries(accelnav_openigtlink INTERFACE ${ACCELNAV_OPENIGTLINK_LIBRARY})
 if(ACCELNAV_BUILD_GUI)
     find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets PrintSupport LinguistTools)
     find_package(QCustomPlotQt6 REQUIRED)

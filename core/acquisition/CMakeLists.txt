@@ -23,4 +23,6 @@ target_sources(accelnav_core PRIVATE
     acquisition_worker.cpp
     acquisition_controller.h
     acquisition_controller.cpp
+    live_navigation.h
+    live_navigation.cpp
 )

@@ -159,4 +159,9 @@ void AcquisitionController::setPipelineSettings(const dsp::PipelineSettings& set
     post([settings](AcquisitionWorker& worker) { worker.setPipelineSettings(settings); });
 }
 
+void AcquisitionController::markReference(double tS)
+{
+    post([tS](AcquisitionWorker& worker) { worker.markReference(tS); });
+}
+
 } // namespace accelnav::acquisition

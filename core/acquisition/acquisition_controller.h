@@ -41,6 +41,8 @@ public slots:
     void stopRecording();
     void setCalibration(const accelnav::dsp::Calibration& calibration);
     void setPipelineSettings(const accelnav::dsp::PipelineSettings& settings);
+    /// Records "# reference: tS" in the session being recorded.
+    void markReference(double tS);
 
 signals:
     void blockReady(const accelnav::acquisition::LiveBlock& block);

@@ -184,6 +184,11 @@ void AcquisitionWorker::setPipelineSettings(const dsp::PipelineSettings& setting
         rebuildPipeline();
 }
 
+void AcquisitionWorker::markReference(double tS)
+{
+    m_recorder.markReference(tS);
+}
+
 void AcquisitionWorker::startRecording(const QString& path, bool recordRawBytes)
 {
     m_recordingRequested = true;
@@ -284,6 +289,16 @@ void AcquisitionWorker::emitStroke(dsp::StrokeResult result)
     }
 }
 
+void AcquisitionWorker::finishEndedStroke()
+{
+    // Only a released stroke: one still held may go on when data returns, as `process` on
+    // the recording would see it. The estimator warns when the rest received is short.
+    if (!m_pipeline || !m_pipeline->awaitingRestAfter())
+        return;
+    if (std::optional<dsp::StrokeResult> last = m_pipeline->finish())
+        emitStroke(std::move(*last));
+}
+
 void AcquisitionWorker::onRawBytes(const QByteArray& bytes)
 {
     m_recorder.writeRaw(bytes);
@@ -309,6 +324,8 @@ void AcquisitionWorker::onSourceState(LinkHealth::State state, const QString& me
     }
     if (state == LinkHealth::State::Connected)
         m_lastSampleNs = steadyNowNs();   // the watchdog counts from the connection
+    if (state == LinkHealth::State::Disconnected)
+        finishEndedStroke();
     m_health.state = state;
     refreshHealth(steadyNowNs());
     emit linkHealthChanged(m_health);
@@ -353,7 +370,9 @@ void AcquisitionWorker::emitBlock()
     refreshHealth(nowNs);
     m_block.health = m_health;
     m_block.inStroke = m_pipeline && m_pipeline->inStroke();
-    m_block.provisional = m_block.inStroke ? m_pipeline->provisional() : std::nullopt;
+    m_block.awaitingRestAfter = m_pipeline && m_pipeline->awaitingRestAfter();
+    m_block.provisional = m_block.inStroke || m_block.awaitingRestAfter ? m_pipeline->provisional() : std::nullopt;
+    m_block.newestCaptureNs = m_block.tS.empty() ? 0 : m_lastSampleNs;
     emit blockReady(m_block);
     m_block.tS.clear();
     m_block.rawG.clear();
@@ -376,6 +395,7 @@ void AcquisitionWorker::onTick()
         && m_health.state == LinkHealth::State::Connected && m_health.lastSampleAgeS > m_config.staleAfterS) {
         m_health.message = QStringLiteral("%1: no data for %2 s").arg(m_health.sourceName).arg(m_health.lastSampleAgeS, 0, 'f', 1);
         setState(LinkHealth::State::Stale);
+        finishEndedStroke();
     }
 
     if ((nowNs - m_lastBlockNs) / kNsPerMs >= m_settings.maxBlockIntervalMs)

@@ -67,6 +67,8 @@ public slots:
     void setCalibration(const accelnav::dsp::Calibration& calibration);
     /// Applies from the next sample (the rate follows the source); a stroke in progress is dropped.
     void setPipelineSettings(const accelnav::dsp::PipelineSettings& settings);
+    /// Records "# reference: tS" in the session being recorded (SPEC §4.9).
+    void markReference(double tS);
 
 signals:
     void blockReady(const accelnav::acquisition::LiveBlock& block);
@@ -89,6 +91,8 @@ private:
     void emitBlock();
     void scheduleBlock(std::int64_t nowNs);
     void emitStroke(dsp::StrokeResult result);
+    /// The data stopped (link lost, stale): a stroke already released is finished from the rest received.
+    void finishEndedStroke();
     void setState(LinkHealth::State state);
     void refreshHealth(std::int64_t nowNs);
     void emitRecorderStatus();

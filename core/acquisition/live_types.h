@@ -12,6 +12,7 @@
 #include <QMetaType>
 #include <QString>
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -72,7 +73,9 @@ struct LiveBlock {
     std::vector<bool> button;
     double filterDelayS = 0.0;          ///< group delay of filteredG and tilt behind tS
     bool inStroke = false;
-    std::optional<dsp::StrokeResult> provisional;   ///< the stroke in progress, estimated so far (trajectory included)
+    bool awaitingRestAfter = false;     ///< released, its result waits for the rest after it
+    std::optional<dsp::StrokeResult> provisional;   ///< the stroke in progress or awaiting its rest, estimated so far (trajectory included)
+    std::int64_t newestCaptureNs = 0;   ///< steady-clock capture time of the newest sample in tS (0: no samples)
     LinkHealth health;
 };
 

@@ -107,19 +107,30 @@ void SessionRecorder::drain()
     }
 }
 
-void SessionRecorder::markGap(double fromS, double toS)
+bool SessionRecorder::writeMarker(const std::function<std::optional<io::FileError>()>& write)
 {
     if (!isWriting() || !m_writer)
-        return;
+        return false;
     drain();
     if (m_writer->error())
-        return;
-    if (const std::optional<io::FileError> problem = m_writer->writeGap(fromS, toS)) {
+        return false;
+    if (const std::optional<io::FileError> problem = write()) {
         if (problem->kind != io::FileErrorKind::InvalidValue)
             failSession(*problem);
-        return;
+        return false;
     }
-    ++m_status.gapsMarked;
+    return true;
+}
+
+void SessionRecorder::markGap(double fromS, double toS)
+{
+    if (writeMarker([&] { return m_writer->writeGap(fromS, toS); }))
+        ++m_status.gapsMarked;
+}
+
+void SessionRecorder::markReference(double tS)
+{
+    static_cast<void>(writeMarker([&] { return m_writer->writeReference(tS); }));
 }
 
 void SessionRecorder::flush()

@@ -19,7 +19,9 @@
 #include <QByteArray>
 
 #include <deque>
+#include <functional>
 #include <memory>
+#include <optional>
 
 namespace accelnav::acquisition {
 
@@ -45,6 +47,8 @@ public:
     void writeRaw(const QByteArray& bytes);
     /// Marks samples lost between fromS and toS; everything held is written first.
     void markGap(double fromS, double toS);
+    /// Marks "# reference: tS" (the chained position's reference was set then); everything held is written first.
+    void markReference(double tS);
     /// Hands the written rows (and raw bytes) to the operating system.
     void flush();
     /// Writes what is held, flushes, fsyncs and closes.
@@ -59,6 +63,8 @@ public:
 
 private:
     void writeNow(const dsp::Sample& sample);
+    /// Writes what is held, then a marker line; true if the marker was written.
+    bool writeMarker(const std::function<std::optional<io::FileError>()>& write);
     void drain();
     void failSession(const io::FileError& error);
     void failRaw(const io::FileError& error);

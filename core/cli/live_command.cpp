@@ -4,9 +4,11 @@
 // to a pipe, the event loop reads it through a QSocketNotifier and asks the worker to stop.
 
 #include "acquisition/acquisition_controller.h"
+#include "acquisition/live_navigation.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/pipeline_options.h"
+#include "igtl/igtl_server.h"
 #include "io/json_fields.h"
 #include "io/result_file.h"
 #include "io/session_reader.h"
@@ -131,6 +133,7 @@ struct RunTotals {
     double lastSampleS = 0.0;
     quint64 samplesRecorded = 0;
     QString recorderError;
+    std::optional<igtl::IgtlServer::Diagnostics> igtl;
 };
 
 [[nodiscard]] std::string summaryJson(const RunTotals& totals, double wallS, Mode mode)
@@ -161,6 +164,14 @@ struct RunTotals {
     json.value(wallS, 3);
     json.key("stream_duration_s");
     json.value(totals.haveStreamTime ? totals.lastSampleS - totals.firstSampleS : 0.0, 6);
+    if (totals.igtl) {
+        json.key("igtl_clients");
+        json.value(static_cast<std::int64_t>(totals.igtl->clientsConnected));
+        json.key("igtl_transforms_sent");
+        json.value(static_cast<std::int64_t>(totals.igtl->transformsSent));
+        json.key("igtl_clients_dropped");
+        json.value(static_cast<std::int64_t>(totals.igtl->clientsDropped));
+    }
     json.endObject();
     return json.text();
 }
@@ -207,6 +218,28 @@ int runAcquisition(const Options& options, Mode mode, std::ostream& out, std::os
     QElapsedTimer wall;
     wall.start();
 
+    // SPEC §4.9: the chain starts at the first sample (--reference-at-start is the only reference
+    // a command line can set).
+    acquisition::LiveNavigation navigation;
+    std::optional<igtl::IgtlServer> server;
+    if (mode == Mode::Live && options.igtl) {
+        igtl::IgtlServer::Settings s;
+        s.address = QString::fromStdString(options.igtlAddress);
+        s.port = static_cast<quint16>(options.igtlPort);
+        s.rateHz = options.igtlRateHz;
+        server.emplace(s);
+        QObject::connect(&*server, &igtl::IgtlServer::logMessage, &loop,
+                         [&err](const QString& line) { err << "accelnav-cli: live: " << line.toStdString() << '\n'; });
+        if (!server->start()) {
+            err << "accelnav-cli: live: " << server->errorString().toStdString() << '\n';
+            return server->errorString().contains(QStringLiteral("not an IP address")) ? kExitUsage : kExitFailed;
+        }
+        QObject::connect(&navigation, &acquisition::LiveNavigation::poseChanged, &*server, &igtl::IgtlServer::setPose);
+        QObject::connect(&navigation, &acquisition::LiveNavigation::strokeChained, &*server,
+                         &igtl::IgtlServer::publishStroke);
+        server->setAcquiring(true);
+    }
+
     acquisition::AcquisitionController controller;
     auto requestStop = [&] {
         if (!stopRequested) {
@@ -218,11 +251,16 @@ int runAcquisition(const Options& options, Mode mode, std::ostream& out, std::os
     QObject::connect(&controller, &acquisition::AcquisitionController::strokeFinished, &loop,
                      [&](const dsp::StrokeResult& stroke) {
                          ++totals.strokes;
+                         navigation.addStroke(stroke);
+                     });
+    QObject::connect(&navigation, &acquisition::LiveNavigation::strokeChained, &loop,
+                     [&](const dsp::StrokeResult& stroke, const dsp::ChainedStroke& chained) {
                          if (mode == Mode::Live)
-                             out << io::strokeToJson(stroke) << '\n' << std::flush;
+                             out << io::strokeToJson(stroke, false, &chained) << '\n' << std::flush;
                      });
     QObject::connect(&controller, &acquisition::AcquisitionController::blockReady, &loop,
                      [&](const acquisition::LiveBlock& block) {
+                         navigation.addBlock(block);
                          if (block.tS.empty())
                              return;
                          if (!totals.haveStreamTime) {
@@ -287,6 +325,10 @@ int runAcquisition(const Options& options, Mode mode, std::ostream& out, std::os
         controller.startRecording(QString::fromStdString(options.output));
     controller.start(config);
     loop.exec();
+    if (server) {
+        server->setAcquiring(false);
+        totals.igtl = server->diagnostics();
+    }
 
     if (config.kind == SourceConfig::Kind::Serial && !totals.everConnected) {
         err << "accelnav-cli: " << name << ": could not connect to " << options.port << '\n';

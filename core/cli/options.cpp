@@ -16,9 +16,10 @@ const std::map<std::string, std::string>& commandUsage()
          "accelnav-cli process SESSION.csv [--calibration CAL.json] [--preset improved|thesis]\n"
          "             [--integrator running-sum|trapezoid|simpson13|simpson38|simpson13-printed|simpson38-printed]\n"
          "             [--segmentation button|refined|auto] [--zvc none|constant|linear]\n"
-         "             [--json | --csv] [--trajectory] [-o OUT]\n"
+         "             [--json | --csv] [--trajectory] [--reference-at-start] [-o OUT]\n"
          "    Estimates every stroke of a recorded session and prints its distance,\n"
-         "    displacement, path length, uncertainty, tilt change and warnings.\n"},
+         "    displacement, path length, uncertainty, tilt change and warnings; --json and --csv\n"
+         "    add the chained position from the session's '# reference:' lines (or its start).\n"},
         {"calibrate",
          "accelnav-cli calibrate CALIBRATION_SESSION.csv [--model six-position|full] [--gravity-g G]\n"
          "             [--json] -o CAL.json\n"
@@ -34,7 +35,10 @@ const std::map<std::string, std::string>& commandUsage()
         {"live",
          "accelnav-cli live (--port DEV | --replay FILE [--fast] | --simulate) [--protocol zstar3|line] [--baud N]\n"
          "             [--duration S] [--calibration CAL.json] [--preset improved|thesis]\n"
-         "    Runs the live pipeline and prints one JSON line per finished stroke, then a summary line.\n"},
+         "             [--reference-at-start] [--igtl [ADDR:]PORT] [--igtl-rate-hz HZ]\n"
+         "    Runs the live pipeline and prints one JSON line per finished stroke, then a summary line.\n"
+         "    --igtl serves the chained tip position over OpenIGTLink (127.0.0.1 unless ADDR is given;\n"
+         "    18944 is the usual port), TRANSFORM StylusTipToReference at HZ (30) and STRING StrokeResult.\n"},
     };
     return usage;
 }
@@ -54,6 +58,29 @@ bool parseInteger(const std::string& text, Int& out)
     const char* last = first + text.size();
     const auto [ptr, ec] = std::from_chars(first, last, out);
     return ec == std::errc() && ptr == last;
+}
+
+/// "[ADDR:]PORT" of --igtl: a port alone keeps the loopback address.
+bool parseEndpoint(const std::string& text, std::string& address, int& port, std::string& error)
+{
+    const std::size_t colon = text.rfind(':');
+    const std::string portText = colon == std::string::npos ? text : text.substr(colon + 1);
+    long long number = 0;
+    if (!parseInteger(portText, number) || number < 1 || number > 65535) {
+        error = "option --igtl: '" + text + "' is not [ADDR:]PORT with a port from 1 to 65535";
+        return false;
+    }
+    if (colon != std::string::npos) {
+        address = text.substr(0, colon);
+        if (address.size() > 2 && address.front() == '[' && address.back() == ']')
+            address = address.substr(1, address.size() - 2);   // [::1]:18944
+        if (address.empty()) {
+            error = "option --igtl: '" + text + "' has an empty address";
+            return false;
+        }
+    }
+    port = static_cast<int>(number);
+    return true;
 }
 
 } // namespace
@@ -225,6 +252,14 @@ ParseResult parseArguments(const std::vector<std::string>& args)
             ok = integer(o.baud, 300, 4000000);
         } else if (a == "--duration" && (c == Command::Record || c == Command::Live)) {
             ok = number(o.durationS, 0.0, 7.0 * 24 * 3600);
+        } else if (a == "--reference-at-start" && (c == Command::Process || c == Command::Live)) {
+            o.referenceAtStart = true;
+        } else if (a == "--igtl" && c == Command::Live) {
+            std::string text;
+            ok = value(text) && parseEndpoint(text, o.igtlAddress, o.igtlPort, result.error);
+            o.igtl = true;
+        } else if (a == "--igtl-rate-hz" && c == Command::Live) {
+            ok = number(o.igtlRateHz, 1.0, 1000.0);
         } else if (a.size() > 1 && a[0] == '-') {
             result.error = "unknown option '" + a + "' for " + first + " (try accelnav-cli " + first + " --help)";
             return result;

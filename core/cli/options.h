@@ -46,6 +46,13 @@ struct Options {
     int baud = 0;                          ///< 0: the protocol's default
     double durationS = 0.0;                ///< 0: until interrupted
     bool realTime = true;                  ///< replay at recorded speed
+    // chained position (process, live)
+    bool referenceAtStart = false;         ///< --reference-at-start: ignore the session's "# reference:" lines
+    // live: OpenIGTLink server
+    bool igtl = false;                     ///< --igtl given
+    std::string igtlAddress = "127.0.0.1"; ///< loopback unless an address is given
+    int igtlPort = 18944;
+    double igtlRateHz = 30.0;              ///< --igtl-rate-hz: TRANSFORM messages per second
 };
 
 /// A parse either gives Options or a usage error to print (exit code 2).

@@ -3,6 +3,7 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/pipeline_options.h"
+#include "dsp/position_tracker.h"
 #include "dsp/stroke_pipeline.h"
 #include "io/result_file.h"
 #include "io/session_reader.h"
@@ -97,11 +98,14 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
     resultOptions.sampleRateHz = settings.sampleRateHz;
     resultOptions.trajectory = options.trajectory;
     const io::ResultFormat format = options.format == OutputFormat::Csv ? io::ResultFormat::Csv : io::ResultFormat::Json;
+    // SPEC §4.9: the session's own "# reference:" lines, unless told to chain from the start.
+    const std::vector<dsp::ChainedStroke> chained =
+        dsp::chainStrokes(strokes, options.referenceAtStart ? std::vector<double>{} : reader.referenceTimesS());
     out.flush();
     io::ResultWriter writer(format, resultOptions);
     std::optional<io::FileError> failure = writer.open(options.output.empty() ? "-" : options.output);
     for (std::size_t i = 0; !failure && i < strokes.size(); ++i)
-        failure = writer.writeStroke(strokes[i]);
+        failure = writer.writeStroke(strokes[i], &chained[i]);
     if (!failure)
         failure = writer.finish(runWarnings);
     if (failure) {

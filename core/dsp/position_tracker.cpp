@@ -58,6 +58,23 @@ Vec3 PositionTracker::sigmaPerAxis(const Mat3& covarianceM2)
     return covarianceM2.diagonal().cwiseMax(0.0).cwiseSqrt();
 }
 
+std::vector<ChainedStroke> chainStrokes(const std::vector<StrokeResult>& strokes, std::vector<double> referenceTimesS)
+{
+    std::sort(referenceTimesS.begin(), referenceTimesS.end());
+    PositionTracker tracker;
+    std::vector<ChainedStroke> chained;
+    chained.reserve(strokes.size());
+    std::size_t next = 0;
+    for (const StrokeResult& stroke : strokes) {
+        // Live, a reference is taken before a stroke starting after it is even pressed; one
+        // taken during a stroke lands on either side of its result, and add() makes both the same.
+        while (next < referenceTimesS.size() && referenceTimesS[next] <= stroke.startS)
+            tracker.setReference(referenceTimesS[next++]);
+        chained.push_back(tracker.add(stroke));
+    }
+    return chained;
+}
+
 double PositionTracker::distanceSigma(const Chain& chain)
 {
     const double distanceM = chain.positionM.norm();

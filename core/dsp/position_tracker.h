@@ -19,6 +19,7 @@
 #include "dsp/types.h"
 
 #include <limits>
+#include <vector>
 
 namespace accelnav::dsp {
 
@@ -81,5 +82,11 @@ private:
     Chain m_ended;            ///< the chain the latest reference ended, for strokes reported late
     bool m_hasEnded = false;
 };
+
+/// A recorded session's strokes (in order) chained as the live console chained them: each
+/// reference time (any order) applies before the first stroke starting at or after it.
+/// With no references the chain starts before the first stroke.
+[[nodiscard]] std::vector<ChainedStroke> chainStrokes(const std::vector<StrokeResult>& strokes,
+                                                      std::vector<double> referenceTimesS);
 
 } // namespace accelnav::dsp

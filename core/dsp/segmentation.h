@@ -70,6 +70,8 @@ public:
 
     /// True while a stroke is in progress (button held, or motion in auto mode).
     [[nodiscard]] bool inStroke() const { return m_inStroke; }
+    /// True after a release while the rest after the stroke is still being collected.
+    [[nodiscard]] bool awaitingRestAfter() const { return m_waitingAfter; }
     /// The samples of the stroke in progress, for a provisional estimate.
     [[nodiscard]] StrokeWindow currentWindow() const;
 

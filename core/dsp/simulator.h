@@ -61,7 +61,7 @@ struct SimulatorSettings {
     double directionDeg = 90.0;           ///< in the horizontal plane, 90° = along y (seed §3.10)
     double directionSdDeg = 0.0;
     bool alternateDirection = false;      ///< every other stroke goes back (direction + 180°)
-    std::vector<double> directionCycleDeg; ///< when not empty, stroke k goes along entry k mod size instead of directionDeg
+    std::vector<double> directionCycleDeg{}; ///< when not empty, stroke k goes along entry k mod size instead of directionDeg
     double durationMeanS = 0.5735;        ///< seed Table 4.2
     double durationSdS = 0.12;
     double durationMinS = 0.25;

@@ -57,7 +57,7 @@ std::optional<StrokeResult> StrokePipeline::finish()
 
 std::optional<StrokeResult> StrokePipeline::provisional()
 {
-    if (!m_segmenter.inStroke())
+    if (!m_segmenter.inStroke() && !m_segmenter.awaitingRestAfter())
         return std::nullopt;
     return m_estimator.estimate(m_segmenter.currentWindow(), static_cast<int>(m_diagnostics.strokes));
 }

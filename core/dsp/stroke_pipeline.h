@@ -27,10 +27,12 @@ public:
     [[nodiscard]] std::optional<StrokeResult> push(const Sample& raw);
     /// End of data: the result of a stroke still open, if any.
     [[nodiscard]] std::optional<StrokeResult> finish();
-    /// A provisional estimate of the stroke in progress (for the live view), if any.
+    /// A provisional estimate of the stroke in progress or awaiting its rest (for the live view), if any.
     [[nodiscard]] std::optional<StrokeResult> provisional();
 
     [[nodiscard]] bool inStroke() const { return m_segmenter.inStroke(); }
+    /// A stroke has ended (button released) and waits for the rest after it.
+    [[nodiscard]] bool awaitingRestAfter() const { return m_segmenter.awaitingRestAfter(); }
     [[nodiscard]] const Sample& lastCalibrated() const { return m_last; }
     [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }
     [[nodiscard]] const PipelineSettings& settings() const { return m_estimator.settings(); }

@@ -42,9 +42,25 @@ constexpr double kCmPerM = 100.0;
          + ",\n  \"sample_rate_hz\": " + json::formatNumber(options.sampleRateHz, 6) + ",\n  \"strokes\": [";
 }
 
-[[nodiscard]] std::string documentEntry(const dsp::StrokeResult& stroke, bool first, bool trajectory)
+[[nodiscard]] std::string documentEntry(const dsp::StrokeResult& stroke, bool first, bool trajectory,
+                                        const dsp::ChainedStroke* chained = nullptr)
 {
-    return std::string(first ? "" : ",") + "\n    " + strokeToJson(stroke, trajectory);
+    return std::string(first ? "" : ",") + "\n    " + strokeToJson(stroke, trajectory, chained);
+}
+
+void writeChained(json::TextWriter& out, const dsp::ChainedStroke& chained)
+{
+    using namespace result_decimals;
+    out.key("stroke_number");
+    out.value(chained.number);
+    out.key("position_cm");
+    out.numbers(dsp::Vec3(chained.positionM * kCmPerM), kLengthCm);
+    out.key("position_uncertainty_cm");
+    out.numbers(dsp::Vec3(chained.positionSigmaM * kCmPerM), kLengthCm);
+    out.key("distance_from_reference_cm");
+    out.value(chained.distanceFromReferenceM * kCmPerM, kLengthCm);
+    out.key("distance_from_reference_uncertainty_cm");
+    out.value(chained.distanceSigmaM * kCmPerM, kLengthCm);
 }
 
 [[nodiscard]] std::string documentTail(int strokes, const std::vector<std::string>& warnings)
@@ -62,7 +78,7 @@ constexpr double kCmPerM = 100.0;
 
 } // namespace
 
-std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory)
+std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory, const dsp::ChainedStroke* chained)
 {
     using namespace result_decimals;
     json::TextWriter out(json::TextWriter::Layout::Compact);
@@ -118,6 +134,8 @@ std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory)
     out.key("resolution");
     out.value(stroke.uncertainty.resolutionCm, kLengthCm);
     out.endObject();
+    if (chained)
+        writeChained(out, *chained);
     if (trajectory) {
         const std::size_t count = std::min(stroke.trajectoryTS.size(), stroke.positionNavM.size());
         out.key("trajectory");
@@ -267,18 +285,18 @@ std::optional<FileError> ResultWriter::put(const std::string& text)
     return std::nullopt;
 }
 
-std::optional<FileError> ResultWriter::writeStroke(const dsp::StrokeResult& stroke)
+std::optional<FileError> ResultWriter::writeStroke(const dsp::StrokeResult& stroke, const dsp::ChainedStroke* chained)
 {
     std::optional<FileError> problem;
     switch (m_format) {
     case ResultFormat::Json:
-        problem = put(documentEntry(stroke, m_strokes == 0, m_options.trajectory));
+        problem = put(documentEntry(stroke, m_strokes == 0, m_options.trajectory, chained));
         break;
     case ResultFormat::Csv:
         problem = put(strokeToCsvRow(stroke));
         break;
     case ResultFormat::JsonLines:
-        problem = put(strokeToJson(stroke, m_options.trajectory) + "\n");
+        problem = put(strokeToJson(stroke, m_options.trajectory, chained) + "\n");
         if (!problem && std::fflush(m_file) != 0)
             problem = ioError("cannot write");
         break;

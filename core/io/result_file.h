@@ -5,6 +5,7 @@
 // Strokes are written as they come, so an eight-hour session never holds its strokes'
 // per-sample data.
 
+#include "dsp/position_tracker.h"
 #include "dsp/stroke_estimator.h"
 #include "io/file_error.h"
 
@@ -39,8 +40,11 @@ enum class ResultFormat {
     Csv,         ///< a header and one row per stroke
 };
 
-/// One stroke as a compact one-line JSON object (no newline).
-[[nodiscard]] std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory = false);
+/// One stroke as a compact one-line JSON object (no newline). With `chained`, the object also
+/// holds the chained position (SPEC §4.9): position_cm, position_uncertainty_cm (1σ per axis),
+/// distance_from_reference_cm and its 1σ, and the stroke's number since the reference.
+[[nodiscard]] std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory = false,
+                                       const dsp::ChainedStroke* chained = nullptr);
 /// The CSV header line, with its newline.
 [[nodiscard]] std::string resultCsvHeader();
 /// One CSV row with the header's scalar fields, with its newline.
@@ -61,7 +65,8 @@ public:
     /// Opens path for writing ("-" is standard output) and writes what precedes the strokes.
     [[nodiscard]] std::optional<FileError> open(const std::string& path);
     /// Appends one stroke; JSON lines are flushed at once so a live reader sees them.
-    [[nodiscard]] std::optional<FileError> writeStroke(const dsp::StrokeResult& stroke);
+    [[nodiscard]] std::optional<FileError> writeStroke(const dsp::StrokeResult& stroke,
+                                                       const dsp::ChainedStroke* chained = nullptr);
     /// Writes the run's warnings (JSON only), closes the document and the file.
     [[nodiscard]] std::optional<FileError> finish(const std::vector<std::string>& warnings = {});
 

@@ -20,6 +20,9 @@ inline constexpr std::string_view kSampleRateHz = "sample_rate_hz";
 inline constexpr std::string_view kDevice = "device";
 inline constexpr std::string_view kRangeG = "range_g";
 inline constexpr std::string_view kGap = "gap";   ///< "# gap: <from_s> <to_s>" after the header
+/// "# reference: <t_s>": the user set the chained position's reference at that stream time
+/// (SPEC §4.9); anywhere in the file, as often as it was set.
+inline constexpr std::string_view kReference = "reference";
 } // namespace session_key
 
 namespace session_column {

@@ -251,6 +251,7 @@ void SessionReader::resetState()
     m_sampleRateEstimated = false;
     m_error.reset();
     m_warnings.clear();
+    m_referenceTimesS.clear();
     m_diagnostics = Diagnostics{};
     m_inHeader = true;
 }
@@ -487,7 +488,20 @@ bool SessionReader::parseMetadataLine(std::string_view body)
             m_metadata.rangeG = number;
     } else if (key == session_key::kDevice) {
         m_metadata.device = std::string(value);
+    } else if (key == session_key::kReference) {
+        return noteReference(value);
     }
+    return true;
+}
+
+bool SessionReader::noteReference(std::string_view value)
+{
+    ++m_diagnostics.referenceMarkers;
+    double tS = 0.0;
+    if (parseNumber(value, tS) != NumberStatus::Ok)
+        return reportBadLine(FileErrorKind::BadMetadata,
+                             std::string(session_key::kReference) + " must be a time in seconds, found " + inQuotes(value));
+    m_referenceTimesS.push_back(tS);
     return true;
 }
 
@@ -640,12 +654,18 @@ bool SessionReader::readRow(dsp::Sample& out)
         if (text.empty())
             continue;
         if (text.front() == '#') {
-            // Comments after the header are allowed; a gap marker is one of them.
+            // Comments after the header are allowed; gap and reference markers are among them.
             ++m_diagnostics.commentLines;
             const std::string_view body = trim(text.substr(1));
             if (body.substr(0, session_key::kGap.size()) == session_key::kGap
                 && body.substr(session_key::kGap.size(), 1) == ":")
                 ++m_diagnostics.gapMarkers;
+            if (body.substr(0, session_key::kReference.size()) == session_key::kReference
+                && body.substr(session_key::kReference.size(), 1) == ":"
+                && !noteReference(trim(body.substr(session_key::kReference.size() + 1)))) {
+                m_dataEnded = true;
+                return false;
+            }
             continue;
         }
         switch (parseRow(line, out)) {
@@ -801,6 +821,7 @@ SessionData readSession(const std::string& path, const SessionReader::Settings& 
     data.hasButtonColumn = reader.hasButtonColumn();
     data.hasSensorColumn = reader.hasSensorColumn();
     data.warnings = reader.warnings();
+    data.referenceTimesS = reader.referenceTimesS();
     data.error = reader.error();
     return data;
 }

@@ -40,6 +40,7 @@ public:
         std::int64_t skippedLines = 0;    ///< bad rows skipped under BadLinePolicy::Skip
         std::int64_t commentLines = 0;    ///< '#' lines after the header
         std::int64_t gapMarkers = 0;      ///< "# gap:" comments among them
+        std::int64_t referenceMarkers = 0;///< "# reference:" lines, in the metadata or among the comments
         std::int64_t warnings = 0;        ///< all warnings, kept or not
     };
 
@@ -74,6 +75,8 @@ public:
     [[nodiscard]] const std::vector<std::string>& columns() const { return m_columnNames; }
     [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }
     [[nodiscard]] const std::string& fileName() const { return m_fileName; }
+    /// The "# reference: T" times read so far, in file order (complete once next() returned false).
+    [[nodiscard]] const std::vector<double>& referenceTimesS() const { return m_referenceTimesS; }
 
 private:
     enum class LineStatus { Line, End, Failed };
@@ -85,6 +88,8 @@ private:
     bool refill();
     bool readHeader();
     bool parseMetadataLine(std::string_view body);
+    /// Keeps the time of a "# reference:" line; false (an error) or a warning when it is not a number.
+    bool noteReference(std::string_view value);
     bool parseHeaderLine(std::string_view line);
     RowStatus parseRow(std::string_view line, dsp::Sample& out);
     bool readRow(dsp::Sample& out);
@@ -131,6 +136,7 @@ private:
 
     std::optional<FileError> m_error;
     std::vector<FileWarning> m_warnings;
+    std::vector<double> m_referenceTimesS;
     Diagnostics m_diagnostics;
 };
 
@@ -143,6 +149,7 @@ struct SessionData {
     bool hasSensorColumn = false;
     std::vector<dsp::Sample> samples;
     std::vector<FileWarning> warnings;
+    std::vector<double> referenceTimesS;   ///< "# reference: T" lines, in file order
     std::optional<FileError> error;   ///< set when the read stopped on a problem
 };
 

@@ -190,6 +190,15 @@ std::optional<FileError> SessionWriter::writeGap(double fromS, double toS)
                   + fixedText(toS, m_settings.timeDecimals) + "\n");
 }
 
+std::optional<FileError> SessionWriter::writeReference(double tS)
+{
+    if (std::optional<FileError> problem = notWritable())
+        return problem;
+    if (!std::isfinite(tS))
+        return makeFileError(FileErrorKind::InvalidValue, m_path, 0, "reference time must be finite");
+    return append("# " + std::string(session_key::kReference) + ": " + fixedText(tS, m_settings.timeDecimals) + "\n");
+}
+
 std::optional<FileError> SessionWriter::append(std::string_view text)
 {
     if (m_used + text.size() > m_buffer.size()) {

@@ -41,6 +41,8 @@ public:
     [[nodiscard]] std::optional<FileError> write(const dsp::Sample& sample);
     /// Appends "# gap: <from_s> <to_s>", a comment the reader skips, where samples were lost.
     [[nodiscard]] std::optional<FileError> writeGap(double fromS, double toS);
+    /// Appends "# reference: <t_s>": the chained position's reference was set at that time.
+    [[nodiscard]] std::optional<FileError> writeReference(double tS);
     /// Hands the buffered rows to the operating system.
     [[nodiscard]] std::optional<FileError> flush();
     /// flush() and fsync(): the rows so far survive a crash or a power cut.

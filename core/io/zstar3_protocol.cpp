@@ -361,6 +361,16 @@ Zstar3Session::Output Zstar3Session::receive(std::span<const char> bytes, std::i
                 ++m_diagnostics.handshakeBytesIgnored;
             break;
         case State::AwaitingBurstAck:
+            if (m_ackMaskBytesPending > 0 && c == '[' && m_settings.frameCountsAsBurstAck) {
+                // A stick that acknowledges with a bare 'x' (no mask, or a shorter one) is
+                // already streaming: taking the frame's '[' as a mask byte would cost the first
+                // frame at every connect. The price of the other reading, a mask byte that
+                // really is 0x5B, is one bad frame before the decoder resynchronises.
+                m_ackMaskBytesPending = 0;
+                m_state = State::Streaming;
+                out.toDecoder.append(bytes.data() + i, static_cast<qsizetype>(bytes.size() - i));
+                return out;
+            }
             if (m_ackMaskBytesPending > 0) {
                 const auto byte = static_cast<std::uint16_t>(static_cast<unsigned char>(c));
                 const bool highFirst = m_settings.maskByteOrder == zstar3::MaskByteOrder::HighByteFirst;

@@ -1,0 +1,53 @@
+#pragma once
+
+// OpenIGTLink messages as accelnav sends and reads them (SPEC §6): built with Debian's
+// libOpenIGTLink 1.11, which writes header version 1 (the 58-byte big-endian header with the
+// CRC-64 of the body) that 3D Slicer's OpenIGTLinkIF and PLUS read. Incoming headers are
+// parsed here by hand, whatever their version, because only the body size is needed to
+// skip a message, and the library refuses to unpack the version-2 headers Slicer sends.
+
+#include "dsp/types.h"
+
+#include <QByteArray>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace accelnav::igtl {
+
+inline constexpr int kDefaultPort = 18944;                       ///< the OpenIGTLink default
+inline constexpr const char* kTransformName = "StylusTipToReference";   ///< PLUS's name for a stylus tip
+inline constexpr const char* kStrokeResultName = "StrokeResult";
+inline constexpr const char* kStatusName = "accelnav";
+inline constexpr std::size_t kHeaderSize = 58;
+/// IANA MIBenum of UTF-8, the STRING message's encoding field.
+inline constexpr std::uint16_t kUtf8Encoding = 106;
+
+/// A message header as it arrived (any version).
+struct MessageHeader {
+    std::uint16_t version = 0;
+    std::string type;          ///< e.g. "TRANSFORM", "STATUS"
+    std::string deviceName;
+    std::uint64_t timestamp = 0;   ///< 32.32 fixed-point seconds since the epoch
+    std::uint64_t bodySize = 0;
+    std::uint64_t crc = 0;
+};
+
+/// Reads the 58 bytes at `bytes` (the caller guarantees them).
+[[nodiscard]] MessageHeader parseHeader(const char* bytes);
+
+/// Wall-clock nanoseconds since the epoch for a steady-clock time (the acquisition's clock).
+[[nodiscard]] std::int64_t wallNsFromSteadyNs(std::int64_t steadyNs);
+/// The header's 32.32 fixed-point time stamp as nanoseconds since the epoch.
+[[nodiscard]] std::int64_t timestampToWallNs(std::uint64_t timestamp);
+
+/// TRANSFORM: the 3×3 rotation (body to reference) and the translation in millimetres.
+[[nodiscard]] QByteArray transformMessage(const char* deviceName, const dsp::Mat3& rotation,
+                                          const dsp::Vec3& translationMm, std::int64_t wallNs);
+/// STRING in UTF-8.
+[[nodiscard]] QByteArray stringMessage(const char* deviceName, const std::string& utf8, std::int64_t wallNs);
+/// STATUS with code 1 (OK) and a status text.
+[[nodiscard]] QByteArray statusMessage(const char* deviceName, const std::string& statusText, std::int64_t wallNs);
+
+} // namespace accelnav::igtl
