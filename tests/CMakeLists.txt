@@ -57,6 +57,19 @@ accelnav_add_test(NAME tst_simulated_source SOURCES tst_simulated_source.cpp tsa
 accelnav_add_test(NAME tst_cli_live SOURCES tst_cli_live.cpp tsan_defaults.cpp
     LIBS accelnav_core accelnav_fake_zstar3_stick LABELS acquisition cli TIMEOUT 120)
 
+# --- OpenIGTLink server ---
+# Its clients unpack with libOpenIGTLink, an implementation independent of accelnav's.
+accelnav_add_test(NAME tst_igtl_server SOURCES tst_igtl_server.cpp igtl_test_client.h
+    LIBS accelnav_core accelnav_openigtlink LABELS igtl TIMEOUT 180)
+# Debian's own example client (openigtlink-examples), built as it ships, for the live tests.
+set(ACCELNAV_IGTL_RECEIVE_CLIENT_SOURCE /usr/share/doc/openigtlink-examples/examples/Receiver/ReceiveClient.cxx)
+if(NOT EXISTS ${ACCELNAV_IGTL_RECEIVE_CLIENT_SOURCE})
+    message(FATAL_ERROR "${ACCELNAV_IGTL_RECEIVE_CLIENT_SOURCE} is missing: install openigtlink-examples (.ci/install-deps)")
+endif()
+add_executable(igtl_receive_client ${ACCELNAV_IGTL_RECEIVE_CLIENT_SOURCE})
+target_compile_options(igtl_receive_client PRIVATE -w)   # the example's own code, not held to accelnav's warnings
+target_link_libraries(igtl_receive_client PRIVATE accelnav_openigtlink)
+
 # --- command line ---
 accelnav_add_test(NAME tst_cli SOURCES tst_cli.cpp LIBS accelnav_core LABELS cli)
 target_compile_definitions(tst_cli PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")

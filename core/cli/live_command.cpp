@@ -133,7 +133,7 @@ struct RunTotals {
     double lastSampleS = 0.0;
     quint64 samplesRecorded = 0;
     QString recorderError;
-    std::optional<igtl::IgtlServer::Diagnostics> igtl;
+    std::optional<openigtlink::IgtlServer::Diagnostics> igtl;
 };
 
 [[nodiscard]] std::string summaryJson(const RunTotals& totals, double wallS, Mode mode)
@@ -221,22 +221,22 @@ int runAcquisition(const Options& options, Mode mode, std::ostream& out, std::os
     // SPEC §4.9: the chain starts at the first sample (--reference-at-start is the only reference
     // a command line can set).
     acquisition::LiveNavigation navigation;
-    std::optional<igtl::IgtlServer> server;
+    std::optional<openigtlink::IgtlServer> server;
     if (mode == Mode::Live && options.igtl) {
-        igtl::IgtlServer::Settings s;
+        openigtlink::IgtlServer::Settings s;
         s.address = QString::fromStdString(options.igtlAddress);
         s.port = static_cast<quint16>(options.igtlPort);
         s.rateHz = options.igtlRateHz;
         server.emplace(s);
-        QObject::connect(&*server, &igtl::IgtlServer::logMessage, &loop,
+        QObject::connect(&*server, &openigtlink::IgtlServer::logMessage, &loop,
                          [&err](const QString& line) { err << "accelnav-cli: live: " << line.toStdString() << '\n'; });
         if (!server->start()) {
             err << "accelnav-cli: live: " << server->errorString().toStdString() << '\n';
             return server->errorString().contains(QStringLiteral("not an IP address")) ? kExitUsage : kExitFailed;
         }
-        QObject::connect(&navigation, &acquisition::LiveNavigation::poseChanged, &*server, &igtl::IgtlServer::setPose);
+        QObject::connect(&navigation, &acquisition::LiveNavigation::poseChanged, &*server, &openigtlink::IgtlServer::setPose);
         QObject::connect(&navigation, &acquisition::LiveNavigation::strokeChained, &*server,
-                         &igtl::IgtlServer::publishStroke);
+                         &openigtlink::IgtlServer::publishStroke);
         server->setAcquiring(true);
     }
 

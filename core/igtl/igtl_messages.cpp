@@ -9,7 +9,7 @@
 #include <chrono>
 #include <cstring>
 
-namespace accelnav::igtl {
+namespace accelnav::openigtlink {
 
 namespace {
 
@@ -115,4 +115,4 @@ QByteArray statusMessage(const char* deviceName, const std::string& statusText, 
     return packed(message.GetPointer());
 }
 
-} // namespace accelnav::igtl
+} // namespace accelnav::openigtlink

@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-namespace accelnav::igtl {
+namespace accelnav::openigtlink {
 
 inline constexpr int kDefaultPort = 18944;                       ///< the OpenIGTLink default
 inline constexpr const char* kTransformName = "StylusTipToReference";   ///< PLUS's name for a stylus tip
@@ -50,4 +50,4 @@ struct MessageHeader {
 /// STATUS with code 1 (OK) and a status text.
 [[nodiscard]] QByteArray statusMessage(const char* deviceName, const std::string& statusText, std::int64_t wallNs);
 
-} // namespace accelnav::igtl
+} // namespace accelnav::openigtlink

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <set>
 
-namespace accelnav::igtl {
+namespace accelnav::openigtlink {
 
 namespace {
 
@@ -63,6 +63,8 @@ IgtlServer::IgtlServer(const Settings& settings, QObject* parent)
 
 IgtlServer::~IgtlServer()
 {
+    // Whoever listened to the log may be gone already; a destructor reports nothing.
+    blockSignals(true);
     stop();
 }
 
@@ -305,4 +307,4 @@ void IgtlServer::answer(Client& client, const MessageHeader& header)
         sendTo(client, currentTransform());
 }
 
-} // namespace accelnav::igtl
+} // namespace accelnav::openigtlink

@@ -33,7 +33,7 @@ class QTcpServer;
 class QTcpSocket;
 class QTimer;
 
-namespace accelnav::igtl {
+namespace accelnav::openigtlink {
 
 /// Serves the live tip pose to OpenIGTLink clients.
 class IgtlServer final : public QObject {
@@ -113,4 +113,4 @@ private:
     Diagnostics m_diagnostics;
 };
 
-} // namespace accelnav::igtl
+} // namespace accelnav::openigtlink

@@ -1,6 +1,6 @@
 #include "igtl/transform_pacer.h"
 
-namespace accelnav::igtl {
+namespace accelnav::openigtlink {
 
 bool TransformPacer::poseUpdated()
 {
@@ -33,4 +33,4 @@ void TransformPacer::reset()
     m_pending = false;
 }
 
-} // namespace accelnav::igtl
+} // namespace accelnav::openigtlink

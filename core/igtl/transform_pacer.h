@@ -7,7 +7,7 @@
 // client sees the configured rate whether the data comes faster, slower or not at all. With
 // data at the rate (a 30 Hz ZSTAR3 frame stream at 30 Hz), every frame goes out when it arrives.
 
-namespace accelnav::igtl {
+namespace accelnav::openigtlink {
 
 /// The slot logic alone (no clock, no timer), so it can be tested step by step.
 class TransformPacer final {
@@ -26,4 +26,4 @@ private:
     bool m_pending = false;
 };
 
-} // namespace accelnav::igtl
+} // namespace accelnav::openigtlink
