@@ -360,7 +360,7 @@ void FakeZstar3Stick::handleCommandByte(char c)
         if (--m_maskBytesPending == 0) {
             const std::array<char, 3> ack = {io::zstar3::kReplyBurstOn, static_cast<char>(m_settings.boardMask >> 8),
                                              static_cast<char>(m_settings.boardMask & 0xFF)};
-            reply(std::string_view(ack.data(), ack.size()));
+            reply(std::string_view(ack.data(), m_settings.burstAckHasMask ? ack.size() : 1));
             m_bursting = true;
             ++m_burstStarts;
             if (!m_clockStarted) {

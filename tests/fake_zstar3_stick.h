@@ -40,6 +40,7 @@ public:
         std::uint32_t firstTicks = 0xFFF000;     ///< receive counter of the first frame (wraps after ~16 ms at 1×)
         double garbageFraction = 0.0;            ///< garbage bytes between frames, as a share of all bytes sent
         std::uint64_t garbageSeed = 7;
+        bool burstAckHasMask = true;             ///< false: 'X'+mask is answered with a bare 'x' (a stick that omits the mask)
     };
 
     /// One frame fully written to the pseudo-terminal.

@@ -111,6 +111,70 @@ private slots:
         QCOMPARE(fake.burstStops(), 1);
     }
 
+    void aStrokeReleasedJustBeforeTheDataStopsIsFinishedWithoutAStop_data()
+    {
+        QTest::addColumn<bool>("unplug");
+        QTest::addColumn<double>("restAfterS");
+        QTest::addColumn<bool>("shortRest");
+        // The stream ends 0.5 s after the last motion: the worker's 1 s window never fills.
+        QTest::newRow("stream stops (stale)") << false << 0.5 << false;
+        QTest::newRow("link drops") << true << 0.5 << false;
+        // 50 ms after the motion: too short to measure the tilt after, and said so.
+        QTest::newRow("stream stops, short rest") << false << 0.05 << true;
+    }
+
+    void aStrokeReleasedJustBeforeTheDataStopsIsFinishedWithoutAStop()
+    {
+        QFETCH(bool, unplug);
+        QFETCH(double, restAfterS);
+        QFETCH(bool, shortRest);
+        QTemporaryDir dir;
+        FakeZstar3Stick::Settings stick;
+        stick.simulator = testing::shortSimulation(2, 23);
+        stick.simulator.restAfterS = restAfterS;
+        stick.simulator.restJitterS = 0.0;
+        stick.simulator.lagMaxS = 0.02;           // the button is released within 20 ms of the motion's end
+        stick.simulator.releaseLagMeanS = 0.01;
+        stick.simulator.releaseLagSdS = 0.0;
+        stick.speedFactor = 4.0;
+        FakeZstar3Stick fake(testing::linkPathIn(dir, "zstar3"), stick);
+        QVERIFY(fake.plug());
+        const dsp::Calibration calibration = fake.device().trueCalibration();
+
+        AcquisitionController controller;
+        ControllerLog log;
+        log.attach(controller, this);
+        controller.setCalibration(calibration);
+        SourceConfig config = serialConfig(fake.linkPath());
+        if (unplug)
+            config.staleAfterS = 0.0;   // only the drop may finish it
+        controller.start(config);
+        QTRY_VERIFY_WITH_TIMEOUT(fake.streamEnded(), 20000);
+        const std::vector<dsp::Sample> sent = fake.sentSamples();
+        QTRY_COMPARE_WITH_TIMEOUT(log.lastBlockHealth.samples, quint64{sent.size()}, 10000);
+        if (unplug)
+            fake.unplug();
+
+        // No stop(): the last stroke comes because the data stopped.
+        QTRY_COMPARE_WITH_TIMEOUT(log.strokes.size(), std::size_t{2}, 10000);
+        QVERIFY(!log.stopped);
+        // What `process` on the recording would say: the same samples, finished at their end.
+        const std::vector<dsp::StrokeResult> direct =
+            testing::strokesOf(sent, dsp::presetSettings(dsp::Preset::Improved), calibration);
+        QCOMPARE(direct.size(), std::size_t{2});
+        for (std::size_t i = 0; i < direct.size(); ++i) {
+            QVERIFY2(std::abs(direct[i].distanceCm() - log.strokes[i].distanceCm()) < 1e-3,
+                     qPrintable(QStringLiteral("%1 vs %2").arg(direct[i].distanceCm()).arg(log.strokes[i].distanceCm())));
+            QCOMPARE(log.strokes[i].warnings, direct[i].warnings);
+        }
+        const std::vector<std::string>& warnings = log.strokes.back().warnings;
+        const bool truncated = std::find(warnings.begin(), warnings.end(), dsp::warning::kTruncated) != warnings.end();
+        QCOMPARE(truncated, shortRest);
+        controller.stop();
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 5000);
+        QCOMPARE(log.strokes.size(), std::size_t{2});   // and not again at the stop
+    }
+
     void blocksCarryEverySampleAndTheProvisionalStroke()
     {
         AcquisitionWorker::Settings settings;

@@ -174,6 +174,56 @@ private slots:
         QVERIFY(!log.raw.contains("xz") && !log.raw.startsWith('X'));
     }
 
+    void theFirstFrameAfterTheHandshakeIsKeptAtConnectAndReconnect_data()
+    {
+        QTest::addColumn<bool>("ackHasMask");
+        QTest::newRow("ack 'x' + mask") << true;
+        QTest::newRow("bare 'x' ack") << false;
+    }
+
+    void theFirstFrameAfterTheHandshakeIsKeptAtConnectAndReconnect()
+    {
+        QFETCH(bool, ackHasMask);
+        QTemporaryDir dir;
+        FakeZstar3Stick::Settings stick;
+        stick.simulator = testing::shortSimulation(0);
+        stick.speedFactor = 4.0;
+        stick.burstAckHasMask = ackHasMask;
+        FakeZstar3Stick fake(testing::linkPathIn(dir, "zstar3"), stick);
+        QVERIFY(fake.plug());
+
+        SerialSource source(zstar3Settings(fake.linkPath()));
+        SourceLog log;
+        log.attach(source);
+        // Connect, then stop (burst off: everything sent is read): not one frame missing.
+        source.start();
+        QTRY_VERIFY_WITH_TIMEOUT(log.samples.size() >= 40, 10000);
+        source.stop();
+        QCOMPARE(log.samples.size(), fake.sentSampleCount());
+        QCOMPARE(source.counters().badFrames, quint64{0});
+
+        // Connect again, as the console's Connect does, then lose the link and get it back.
+        const std::size_t firstRun = log.samples.size();
+        source.start();
+        QTRY_VERIFY_WITH_TIMEOUT(log.samples.size() >= firstRun + 40, 10000);
+        fake.unplug();
+        QTRY_VERIFY_WITH_TIMEOUT(log.last() == LinkHealth::State::Disconnected, 5000);
+        const std::size_t decodedBefore = log.samples.size();
+        // Frames still in the pseudo-terminal when it closed are lost with it; from the replug on
+        // (no burst before the handshake) every frame must arrive.
+        QVERIFY(fake.plug());
+        const std::size_t sentAtReplug = fake.sentSampleCount();
+        QTRY_VERIFY_WITH_TIMEOUT(log.count(LinkHealth::State::Connected) == 3, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(log.samples.size() >= decodedBefore + 40, 10000);
+        source.stop();
+
+        QCOMPARE(log.samples.size() - decodedBefore, fake.sentSampleCount() - sentAtReplug);
+        const std::vector<dsp::Sample> sent = fake.sentSamples();
+        QCOMPARE(log.samples[decodedBefore].accelG, sent[sentAtReplug].accelG);
+        QCOMPARE(source.counters().badFrames, quint64{0});
+        QCOMPARE(source.counters().reconnects, 1);
+    }
+
     void unplugReportsDisconnectedAndReplugResumesOnTheSameLink()
     {
         QTemporaryDir dir;
