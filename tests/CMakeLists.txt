@@ -54,8 +54,8 @@ accelnav_add_test(NAME tst_file_replay_source SOURCES tst_file_replay_source.cpp
     LIBS accelnav_core LABELS acquisition TIMEOUT 120)
 accelnav_add_test(NAME tst_simulated_source SOURCES tst_simulated_source.cpp tsan_defaults.cpp
     LIBS accelnav_core LABELS acquisition TIMEOUT 120)
-accelnav_add_test(NAME tst_cli_live SOURCES tst_cli_live.cpp tsan_defaults.cpp
-    LIBS accelnav_core accelnav_fake_zstar3_stick LABELS acquisition cli TIMEOUT 120)
+accelnav_add_test(NAME tst_cli_live SOURCES tst_cli_live.cpp tsan_defaults.cpp igtl_test_client.h
+    LIBS accelnav_core accelnav_fake_zstar3_stick accelnav_openigtlink LABELS acquisition cli igtl TIMEOUT 180)
 
 # --- OpenIGTLink server ---
 # Its clients unpack with libOpenIGTLink, an implementation independent of accelnav's.
@@ -69,6 +69,8 @@ endif()
 add_executable(igtl_receive_client ${ACCELNAV_IGTL_RECEIVE_CLIENT_SOURCE})
 target_compile_options(igtl_receive_client PRIVATE -w)   # the example's own code, not held to accelnav's warnings
 target_link_libraries(igtl_receive_client PRIVATE accelnav_openigtlink)
+target_compile_definitions(tst_cli_live PRIVATE ACCELNAV_IGTL_RECEIVE_CLIENT="$<TARGET_FILE:igtl_receive_client>")
+add_dependencies(tst_cli_live igtl_receive_client)
 
 # --- command line ---
 accelnav_add_test(NAME tst_cli SOURCES tst_cli.cpp LIBS accelnav_core LABELS cli)

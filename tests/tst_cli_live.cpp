@@ -5,12 +5,16 @@
 #include "cli/cli.h"
 #include "dsp/simulator.h"
 #include "fake_zstar3_stick.h"
+#include "igtl_test_client.h"
 #include "io/calibration_file.h"
 #include "io/result_file.h"
 #include "io/session_reader.h"
 #include "io/session_writer.h"
 
 #include <QFile>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTcpServer>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -78,6 +82,38 @@ void writeSimulation(const QTemporaryDir& dir, int strokes, std::string& session
     return QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("strokes")).toArray();
 }
 
+/// A loopback port nothing listens on right now.
+[[nodiscard]] quint16 freePort()
+{
+    QTcpServer probe;
+    if (!probe.listen(QHostAddress::LocalHost, 0))
+        return 0;
+    return probe.serverPort();
+}
+
+/// The translations (mm) of the matrices Debian's ReceiveClient printed with igtl::PrintMatrix.
+[[nodiscard]] std::vector<dsp::Vec3> printedTranslations(const QByteArray& stdoutText)
+{
+    std::vector<dsp::Vec3> out;
+    const QList<QByteArray> lines = stdoutText.split('\n');
+    for (qsizetype i = 0; i + 5 < lines.size(); ++i) {
+        if (!lines[i].startsWith("=====") || !lines[i + 5].startsWith("====="))
+            continue;
+        dsp::Vec3 t;
+        bool ok = true;
+        for (int r = 0; r < 3 && ok; ++r) {
+            const QList<QByteArray> cells = lines[i + 1 + r].split(',');
+            ok = cells.size() == 4;
+            if (ok)
+                t[r] = cells[3].trimmed().toDouble(&ok);
+        }
+        if (ok)
+            out.push_back(t);
+        i += 5;
+    }
+    return out;
+}
+
 } // namespace
 
 class TestCliLive final : public QObject {
@@ -110,6 +146,111 @@ private slots:
         const double streamS = summary.value(QStringLiteral("stream_duration_s")).toDouble();
         const std::vector<dsp::Sample> samples = io::readSession(session).samples;
         QVERIFY(std::abs(streamS - (samples.back().tS - samples.front().tS)) < 1e-6);
+    }
+
+    void liveIgtlServesTheChainedPositionsOfProcessToIndependentClients()
+    {
+        QTemporaryDir dir;
+        std::string session;
+        std::string calibration;
+        writeSimulation(dir, 3, session, calibration);
+        const QJsonArray processed = processedStrokes(session, calibration);
+        QCOMPARE(processed.size(), 3);
+        const quint16 port = freePort();
+        QVERIFY(port != 0);
+
+        // Three clients: one that talks like 3D Slicer (a v2 STATUS and an unknown request first,
+        // unpacking with libOpenIGTLink), and two of Debian's ReceiveClient, one killed mid-stream.
+        testing::IgtlTestClient slicer;
+        connect(&slicer.socket(), &QTcpSocket::connected, this, [&slicer] {
+            slicer.send(testing::slicerLikeV2Status()
+                        + testing::rawIgtlMessage(1, "PLUS_REQUEST", "Plus", QByteArray(300, '[')));
+        });
+        QProcess keeper;
+        QProcess victim;
+        const QStringList where = {QStringLiteral("127.0.0.1"), QString::number(port)};
+        QTimer::singleShot(500, this, [&] {
+            slicer.connectTo(port);
+            keeper.start(QStringLiteral(ACCELNAV_IGTL_RECEIVE_CLIENT), where);
+            victim.start(QStringLiteral(ACCELNAV_IGTL_RECEIVE_CLIENT), where);
+        });
+        std::int64_t killedAtNs = 0;
+        QTimer::singleShot(3000, this, [&] {
+            ::kill(static_cast<pid_t>(victim.processId()), SIGKILL);
+            killedAtNs = testing::steadyNowNsForTests();
+        });
+        const CliRun run = runCli({"live", "--replay", session, "--calibration", calibration, "--igtl",
+                                   std::to_string(port)});
+        QVERIFY2(run.exitCode == 0, run.err.c_str());
+        QVERIFY(keeper.waitForFinished(10000) || (keeper.kill(), keeper.waitForFinished(5000)));
+        victim.waitForFinished(5000);
+        QVERIFY(killedAtNs > 0);
+
+        // The acquisition did not notice: every stroke, as `process` has it, chained position included.
+        const QList<QByteArray> lines = run.lines();
+        QCOMPARE(lines.size(), 4);
+        for (int i = 0; i < 3; ++i)
+            QCOMPARE(QJsonDocument::fromJson(lines[i]).object(), processed[i].toObject());
+        const QJsonObject summary = run.summary();
+        QCOMPARE(summary.value(QStringLiteral("igtl_clients")).toInt(), 3);
+        QCOMPARE(summary.value(QStringLiteral("igtl_clients_dropped")).toInt(), 0);
+        QVERIFY2(run.err.find("listening on 127.0.0.1:" + std::to_string(port) + " (this machine only)") != std::string::npos,
+                 run.err.c_str());
+        QVERIFY(run.err.find("sent STATUS (header version 2") != std::string::npos);
+        QVERIFY(run.err.find("sent PLUS_REQUEST") != std::string::npos);
+
+        // The Slicer-like client: CRCs check, one StrokeResult per stroke equal to process's object,
+        // and just before each, the compensated end: position_cm × 10 within 0.01 mm.
+        // (What the server sent last may still be on its way into this process.)
+        QTRY_COMPARE_WITH_TIMEOUT(slicer.strings.size(), std::size_t{3}, 10000);
+        QCOMPARE(slicer.crcFailures, std::size_t{0});
+        QVERIFY(slicer.statuses.size() >= 1);
+        for (std::size_t i = 0; i < 3; ++i) {
+            const QJsonObject expected = processed[static_cast<qsizetype>(i)].toObject();
+            const QJsonObject got = QJsonDocument::fromJson(QByteArray::fromStdString(slicer.strings[i].text)).object();
+            QCOMPARE(got, expected);
+            const auto end = std::find_if(slicer.transforms.begin(), slicer.transforms.end(), [&](const auto& t) {
+                return t.messageIndex + 1 == slicer.strings[i].messageIndex;
+            });
+            QVERIFY(end != slicer.transforms.end());
+            QCOMPARE(end->deviceName, std::string("StylusTipToReference"));
+            const QJsonArray positionCm = expected.value(QStringLiteral("position_cm")).toArray();
+            for (int axis = 0; axis < 3; ++axis) {
+                const double errorMm = std::abs(static_cast<double>(end->matrix[axis][3]) - positionCm[axis].toDouble() * 10.0);
+                QVERIFY2(errorMm <= 0.01, qPrintable(QStringLiteral("stroke %1 axis %2: %3 mm").arg(i).arg(axis).arg(errorMm)));
+            }
+        }
+        // At the configured rate (30 Hz) over the run, a few stroke-end extras aside.
+        const double spanS = static_cast<double>(slicer.transforms.back().receivedSteadyNs - slicer.transforms.front().receivedSteadyNs) * 1e-9;
+        const double rateHz = static_cast<double>(slicer.transforms.size() - 1) / spanS;
+        qInfo("StylusTipToReference: %zu transforms in %.2f s, %.1f Hz", slicer.transforms.size(), spanS, rateHz);
+        QVERIFY2(rateHz > 24.0 && rateHz < 33.0, qPrintable(QString::number(rateHz)));
+        // It kept receiving after the other client was killed.
+        QVERIFY(slicer.transforms.back().receivedSteadyNs > killedAtNs + 2'000'000'000LL);
+
+        // Debian's ReceiveClient: every TRANSFORM it received passed its CRC check (it prints the
+        // matrix only then), and it saw each stroke's end position and StrokeResult.
+        const QByteArray keeperOut = keeper.readAllStandardOutput();
+        const QByteArray keeperErr = keeper.readAllStandardError();
+        const std::vector<dsp::Vec3> printed = printedTranslations(keeperOut);
+        const qsizetype received = keeperErr.count("Receiving TRANSFORM data type.");
+        QVERIFY2(received > 100, qPrintable(QString::number(received)));
+        QCOMPARE(static_cast<qsizetype>(printed.size()), received);
+        QList<QByteArray> stringLines;
+        for (const QByteArray& line : keeperErr.split('\n'))
+            if (line.contains("String: {"))
+                stringLines.append(line);
+        QCOMPARE(stringLines.size(), 3);
+        for (int i = 0; i < 3; ++i) {
+            const QByteArray json = stringLines[i].mid(stringLines[i].indexOf('{'));
+            const QJsonObject o = QJsonDocument::fromJson(json).object();
+            QCOMPARE(o.value(QStringLiteral("distance_cm")).toDouble(), processed[i].toObject().value(QStringLiteral("distance_cm")).toDouble());
+            const QJsonArray positionCm = o.value(QStringLiteral("position_cm")).toArray();
+            const dsp::Vec3 expectedMm(positionCm[0].toDouble() * 10.0, positionCm[1].toDouble() * 10.0, positionCm[2].toDouble() * 10.0);
+            // PrintMatrix shows 6 significant digits: well within 0.01 mm for these.
+            const bool seen = std::any_of(printed.begin(), printed.end(), [&](const dsp::Vec3& t) { return (t - expectedMm).cwiseAbs().maxCoeff() <= 0.01; });
+            QVERIFY2(seen, qPrintable(QStringLiteral("stroke %1 end not among the printed transforms").arg(i)));
+        }
     }
 
     void livePortReportsTheDistancesOfProcessOnTheRecordedFile()

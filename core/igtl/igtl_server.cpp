@@ -106,7 +106,9 @@ void IgtlServer::stop()
     for (const std::unique_ptr<Client>& client : m_clients) {
         client->closed = true;
         disconnect(client->socket, nullptr, this, nullptr);
-        client->socket->abort();
+        // A last stroke's STRING may still be queued: hand it over, then close in order.
+        client->socket->flush();
+        client->socket->disconnectFromHost();
         client->socket->deleteLater();
     }
     m_clients.clear();
