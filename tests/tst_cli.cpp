@@ -76,6 +76,14 @@ private slots:
                                     << QStringLiteral("'many' is not a whole number");
         QTest::newRow("two live sources") << QStringList{QStringLiteral("live"), QStringLiteral("--simulate"), QStringLiteral("--replay"), QStringLiteral("a.csv")}
                                           << QStringLiteral("only one of");
+        QTest::newRow("igtl port out of range") << QStringList{QStringLiteral("live"), QStringLiteral("--simulate"), QStringLiteral("--igtl"), QStringLiteral("99999")}
+                                                << QStringLiteral("option --igtl: '99999' is not [ADDR:]PORT with a port from 1 to 65535");
+        QTest::newRow("igtl empty address") << QStringList{QStringLiteral("live"), QStringLiteral("--simulate"), QStringLiteral("--igtl"), QStringLiteral(":18944")}
+                                            << QStringLiteral("has an empty address");
+        QTest::newRow("igtl address not an IP") << QStringList{QStringLiteral("live"), QStringLiteral("--simulate"), QStringLiteral("--igtl"), QStringLiteral("nowhere:18944")}
+                                                << QStringLiteral("cannot listen on nowhere:18944: 'nowhere' is not an IP address");
+        QTest::newRow("igtl is for live") << QStringList{QStringLiteral("process"), QStringLiteral("a.csv"), QStringLiteral("--igtl"), QStringLiteral("18944")}
+                                          << QStringLiteral("unknown option '--igtl'");
     }
 
     void badUsageExitsTwo()
@@ -120,6 +128,85 @@ private slots:
             QVERIFY(s.value(QStringLiteral("uncertainty_cm")).toDouble() > 0.0);
         }
         QVERIFY(std::sqrt(sum2 / static_cast<double>(strokes.size())) < 0.25);
+    }
+
+    void processChainsStrokesFromTheSessionsReferences()
+    {
+        // The demo session with a "# reference:" line between its second and third strokes.
+        const QStringList calibration = {QStringLiteral("--calibration"), data("demo/calibration.json"), QStringLiteral("--json")};
+        const Result plain = run(QStringList{QStringLiteral("process"), data("demo/session.csv")} + calibration);
+        QCOMPARE(plain.exitCode, 0);
+        const QJsonArray before = QJsonDocument::fromJson(plain.out).object().value(QStringLiteral("strokes")).toArray();
+        QVERIFY(before.size() >= 4);
+        const double referenceS = (before[1].toObject().value(QStringLiteral("end_s")).toDouble()
+                                   + before[2].toObject().value(QStringLiteral("start_s")).toDouble()) / 2.0;
+        QFile source(data("demo/session.csv"));
+        QVERIFY(source.open(QIODevice::ReadOnly));
+        QByteArray withReference;
+        bool inserted = false;
+        for (const QByteArray& line : source.readAll().split('\n')) {
+            bool isNumber = false;
+            const double tS = line.split(',').front().toDouble(&isNumber);
+            if (!inserted && isNumber && tS >= referenceS) {
+                withReference += "# reference: " + QByteArray::number(referenceS, 'f', 6) + "\n";
+                inserted = true;
+            }
+            if (!line.isEmpty())
+                withReference += line + "\n";
+        }
+        QVERIFY(inserted);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("referenced.csv"));
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(withReference);
+        out.close();
+
+        auto positionOf = [](const QJsonObject& stroke, int axis) {
+            return stroke.value(QStringLiteral("position_cm")).toArray()[axis].toDouble();
+        };
+        auto displacementOf = [](const QJsonObject& stroke, int axis) {
+            return stroke.value(QStringLiteral("displacement_cm")).toArray()[axis].toDouble();
+        };
+        const Result chained = run(QStringList{QStringLiteral("process"), path} + calibration);
+        QCOMPARE(chained.exitCode, 0);
+        const QJsonArray strokes = QJsonDocument::fromJson(chained.out).object().value(QStringLiteral("strokes")).toArray();
+        QCOMPARE(strokes.size(), before.size());
+        // From the start up to the reference, then again from the reference (the strokes' own
+        // displacements summed; each printed to 1e-4 cm).
+        for (int axis = 0; axis < 3; ++axis) {
+            double sum = 0.0;
+            for (qsizetype i = 0; i < strokes.size(); ++i) {
+                const QJsonObject s = strokes[i].toObject();
+                if (i == 2)
+                    sum = 0.0;
+                sum += displacementOf(s, axis);
+                QVERIFY2(std::abs(positionOf(s, axis) - sum) < 1e-4 * static_cast<double>(i + 2),
+                         qPrintable(QStringLiteral("stroke %1 axis %2").arg(i).arg(axis)));
+            }
+        }
+        QCOMPARE(strokes[2].toObject().value(QStringLiteral("stroke_number")).toInt(), 1);
+        QCOMPARE(strokes[3].toObject().value(QStringLiteral("stroke_number")).toInt(), 2);
+        // The uncertainty grows in quadrature from the reference: stroke 3's is that of strokes 2 and 3.
+        const double u2 = strokes[2].toObject().value(QStringLiteral("uncertainty_cm")).toDouble();
+        const double u3 = strokes[3].toObject().value(QStringLiteral("uncertainty_cm")).toDouble();
+        const double sigma3 = strokes[3].toObject().value(QStringLiteral("position_uncertainty_cm")).toArray()[0].toDouble();
+        QVERIFY2(std::abs(sigma3 - std::hypot(u2, u3)) < 2e-4, qPrintable(QString::number(sigma3)));
+
+        // --reference-at-start ignores the line: the same as the session without it.
+        const Result fromStart = run(QStringList{QStringLiteral("process"), path, QStringLiteral("--reference-at-start")} + calibration);
+        QCOMPARE(fromStart.exitCode, 0);
+        QCOMPARE(QJsonDocument::fromJson(fromStart.out).object().value(QStringLiteral("strokes")).toArray(), before);
+
+        // A reference that is not a time is bad input, named by file and line.
+        QFile bad(path);
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write(QByteArray(withReference).replace("# reference: " + QByteArray::number(referenceS, 'f', 6), "# reference: later"));
+        bad.close();
+        const Result refused = run({QStringLiteral("process"), path});
+        QCOMPARE(refused.exitCode, 2);
+        QVERIFY2(QRegularExpression(QStringLiteral("referenced\\.csv:\\d+: reference must be a time in seconds, found 'later'"))
+                     .match(QString::fromUtf8(refused.err)).hasMatch(), refused.err.constData());
     }
 
     void csvAndTrajectoryOutputs()

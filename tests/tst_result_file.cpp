@@ -85,6 +85,7 @@ class TestResultFile final : public QObject {
 private slots:
     void strokeObjectHoldsEveryFieldWithItsValue();
     void strokeObjectIsOneCompactLine();
+    void chainedPositionIsAddedOnlyWhenGiven();
     void trajectoryIsWrittenOnlyWhenAsked();
     void documentHasTheSpecEnvelope();
     void nonFiniteNumbersBecomeNullInJsonAndNanInCsv();
@@ -165,6 +166,33 @@ void TestResultFile::strokeObjectIsOneCompactLine()
                             "\"segmentation\":0,\"resolution\":0}}"));
     const std::string withTrajectory = accelnav::io::strokeToJson(handMadeStroke(), true);
     QVERIFY(withTrajectory.find('\n') == std::string::npos);
+}
+
+void TestResultFile::chainedPositionIsAddedOnlyWhenGiven()
+{
+    const StrokeResult stroke = handMadeStroke();
+    accelnav::dsp::ChainedStroke chained;
+    chained.number = 3;
+    chained.positionM = accelnav::dsp::Vec3(0.0123456, -0.05, 0.001);
+    chained.positionSigmaM = accelnav::dsp::Vec3(0.002, 0.002, 0.002);
+    chained.distanceFromReferenceM = chained.positionM.norm();
+    chained.distanceSigmaM = 0.002;
+    const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(accelnav::io::strokeToJson(stroke, false, &chained))).object();
+    QCOMPARE(o.value("stroke_number").toInt(), 3);
+    const QJsonArray position = o.value("position_cm").toArray();
+    QCOMPARE(position.size(), 3);
+    QVERIFY(printedAs(position[0], 1.23456, 4));
+    QVERIFY(printedAs(position[1], -5.0, 4));
+    QVERIFY(printedAs(position[2], 0.1, 4));
+    const QJsonArray sigma = o.value("position_uncertainty_cm").toArray();
+    QCOMPARE(sigma.size(), 3);
+    QVERIFY(printedAs(sigma[1], 0.2, 4));
+    QVERIFY(printedAs(o.value("distance_from_reference_cm"), chained.distanceFromReferenceM * 100.0, 4));
+    QVERIFY(printedAs(o.value("distance_from_reference_uncertainty_cm"), 0.2, 4));
+    // Without it, the object is the one it always was.
+    const QJsonObject plain = QJsonDocument::fromJson(QByteArray::fromStdString(accelnav::io::strokeToJson(stroke))).object();
+    QVERIFY(!plain.contains("position_cm"));
+    QCOMPARE(o.size(), plain.size() + 5);
 }
 
 void TestResultFile::trajectoryIsWrittenOnlyWhenAsked()

@@ -103,6 +103,8 @@ private slots:
     void acceptsCrlfAndByteOrderMark();
     void acceptsAnyColumnOrderAndIgnoresExtraColumns();
     void skipsCommentsBlankLinesAndGapMarkersAfterTheHeader();
+    void referenceLinesAreReadInTheMetadataAndAmongTheRows();
+    void aReferenceThatIsNotATimeIsRefusedWithItsLine();
     void reportsEachBadFileWithFileLineAndReason_data();
     void reportsEachBadFileWithFileLineAndReason();
     void skipPolicyCountsBadLinesAsWarnings();
@@ -204,6 +206,38 @@ void TestSessionReader::skipsCommentsBlankLinesAndGapMarkersAfterTheHeader()
     QCOMPARE(outcome.samples[1].tS, 0.016667);
     QCOMPARE(reader.diagnostics().commentLines, std::int64_t{2});
     QCOMPARE(reader.diagnostics().gapMarkers, std::int64_t{1});
+}
+
+void TestSessionReader::referenceLinesAreReadInTheMetadataAndAmongTheRows()
+{
+    const std::string bytes = "# accelnav-session: 1\n# sample_rate_hz: 120\n# reference: 0.25\nt_s,ax_g,ay_g,az_g,button\n"
+                              "0.0,0,0,1,0\n# reference: 1.5\n0.5,0,0,1,0\n#reference:2.125\n1.0,0,0,1,0\n";
+    SessionReader reader;
+    const ReadOutcome outcome = readBytes(reader, bytes, "refs.csv");
+    QVERIFY(!outcome.error);
+    QCOMPARE(outcome.samples.size(), std::size_t{3});
+    QCOMPARE(reader.referenceTimesS(), (std::vector<double>{0.25, 1.5, 2.125}));
+    QCOMPARE(reader.diagnostics().referenceMarkers, std::int64_t{3});
+    QCOMPARE(reader.diagnostics().gapMarkers, std::int64_t{0});
+}
+
+void TestSessionReader::aReferenceThatIsNotATimeIsRefusedWithItsLine()
+{
+    const std::string bytes = "# accelnav-session: 1\n# sample_rate_hz: 120\nt_s,ax_g,ay_g,az_g\n0.0,0,0,1\n# reference: soon\n0.5,0,0,1\n";
+    SessionReader reader;
+    const ReadOutcome outcome = readBytes(reader, bytes, "refs.csv");
+    QVERIFY(outcome.error);
+    QCOMPARE(text(outcome.error->toString()), QStringLiteral("refs.csv:5: reference must be a time in seconds, found 'soon'"));
+    QCOMPARE(outcome.samples.size(), std::size_t{1});
+
+    SessionReader::Settings skip;
+    skip.badLines = accelnav::io::BadLinePolicy::Skip;
+    SessionReader lenient(skip);
+    const ReadOutcome skipped = readBytes(lenient, bytes, "refs.csv");
+    QVERIFY(!skipped.error);
+    QCOMPARE(skipped.samples.size(), std::size_t{2});
+    QVERIFY(lenient.referenceTimesS().empty());
+    QCOMPARE(skipped.warnings.size(), std::size_t{1});
 }
 
 void TestSessionReader::reportsEachBadFileWithFileLineAndReason_data()

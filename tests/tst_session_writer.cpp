@@ -75,6 +75,7 @@ private slots:
     void roundTripIsExactToThePrintedPrecision();
     void valuesOnTheSixDecimalGridComeBackBitExact();
     void gapMarkerIsACommentTheReaderSkips();
+    void referenceMarkerIsReadBackAsAReferenceTime();
     void refusesSamplesTheReaderWouldRefuseAndStaysUsable();
     void refusesMetadataThatWouldBreakTheHeader();
     void diskFullIsReportedNotThrown();
@@ -216,6 +217,25 @@ void TestSessionWriter::gapMarkerIsACommentTheReaderSkips()
     QVERIFY(!reader.error());
     QCOMPARE(count, 2);
     QCOMPARE(reader.diagnostics().gapMarkers, std::int64_t{1});
+}
+
+void TestSessionWriter::referenceMarkerIsReadBackAsAReferenceTime()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/reference.csv").toStdString();
+    SessionWriter writer;
+    QVERIFY(!writer.open(path, specMetadata()));
+    QVERIFY(!writer.write(makeSample(1.0, 0.0, 0.0, 1.0, false)));
+    QVERIFY(!writer.writeReference(1.0416667));
+    QVERIFY(writer.writeReference(std::nan("")).has_value());   // refused, the file stays usable
+    QVERIFY(!writer.write(makeSample(1.5, 0.0, 0.0, 1.0, false)));
+    QVERIFY(!writer.close());
+    QVERIFY(fileText(path).find("\n# reference: 1.041667\n") != std::string::npos);
+
+    const accelnav::io::SessionData data = accelnav::io::readSession(path);
+    QVERIFY(!data.error);
+    QCOMPARE(data.samples.size(), std::size_t{2});
+    QCOMPARE(data.referenceTimesS, std::vector<double>{1.041667});
 }
 
 void TestSessionWriter::refusesSamplesTheReaderWouldRefuseAndStaysUsable()
