@@ -10,10 +10,12 @@ add_library(accelnav_ui STATIC
     calibration_result_page.cpp
     calibration_status.cpp
     calibration_wizard.cpp
+    chained_path_view.cpp
     controller_sample_feed.cpp
     live_plots.cpp
     main_window.cpp
     plot_refresher.cpp
+    igtl_settings_dialog.cpp
     plot_style.cpp
     pose_capture.cpp
     pose_picture.cpp

@@ -193,4 +193,46 @@ void AppSettings::setWindowState(const QString& window, const QByteArray& state)
     m_settings.setValue(window + QStringLiteral("/state"), state);
 }
 
+bool AppSettings::igtlEnabled() const
+{
+    return m_settings.value(QStringLiteral("igtl/enabled"), false).toBool();
+}
+
+void AppSettings::setIgtlEnabled(bool enabled)
+{
+    m_settings.setValue(QStringLiteral("igtl/enabled"), enabled);
+}
+
+QString AppSettings::igtlAddress() const
+{
+    const QString address = m_settings.value(QStringLiteral("igtl/address")).toString().trimmed();
+    return address.isEmpty() ? QStringLiteral("127.0.0.1") : address;
+}
+
+void AppSettings::setIgtlAddress(const QString& address)
+{
+    m_settings.setValue(QStringLiteral("igtl/address"), address.trimmed());
+}
+
+int AppSettings::igtlPort() const
+{
+    const int port = m_settings.value(QStringLiteral("igtl/port"), 18944).toInt();
+    return port >= 1 && port <= 65535 ? port : 18944;
+}
+
+void AppSettings::setIgtlPort(int port)
+{
+    m_settings.setValue(QStringLiteral("igtl/port"), port);
+}
+
+double AppSettings::igtlRateHz() const
+{
+    return std::clamp(m_settings.value(QStringLiteral("igtl/rate_hz"), 30.0).toDouble(), 1.0, 1000.0);
+}
+
+void AppSettings::setIgtlRateHz(double rateHz)
+{
+    m_settings.setValue(QStringLiteral("igtl/rate_hz"), rateHz);
+}
+
 } // namespace accelnav::ui

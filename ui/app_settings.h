@@ -57,6 +57,16 @@ public:
     [[nodiscard]] double wizardHoldS() const;
     void setWizardHoldS(double holdS);
 
+    /// The console's OpenIGTLink server: on or off, where it listens, TRANSFORMs per second.
+    [[nodiscard]] bool igtlEnabled() const;
+    void setIgtlEnabled(bool enabled);
+    [[nodiscard]] QString igtlAddress() const;   ///< 127.0.0.1 unless set
+    void setIgtlAddress(const QString& address);
+    [[nodiscard]] int igtlPort() const;          ///< 18944 unless set
+    void setIgtlPort(int port);
+    [[nodiscard]] double igtlRateHz() const;     ///< 30 unless set
+    void setIgtlRateHz(double rateHz);
+
     [[nodiscard]] QByteArray windowGeometry(const QString& window) const;
     void setWindowGeometry(const QString& window, const QByteArray& geometry);
     [[nodiscard]] QByteArray windowState(const QString& window) const;

@@ -1,12 +1,16 @@
 #include "ui/main_window.h"
 
 #include "acquisition/acquisition_controller.h"
+#include "acquisition/live_navigation.h"
+#include "igtl/igtl_server.h"
 #include "io/calibration_file.h"
 #include "io/session_reader.h"
 #include "ui/app_icon.h"
 #include "ui/app_settings.h"
 #include "ui/calibration_wizard.h"
+#include "ui/chained_path_view.h"
 #include "ui/controller_sample_feed.h"
+#include "ui/igtl_settings_dialog.h"
 #include "ui/live_plots.h"
 #include "ui/plot_refresher.h"
 #include "ui/session_review.h"
@@ -31,6 +35,7 @@
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTableView>
 #include <QTimer>
 #include <QToolBar>
@@ -138,7 +143,15 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     rightLayout->setContentsMargins(0, 0, 0, 0);
     rightLayout->setSpacing(4);
     rightLayout->addWidget(m_readout, 0);
-    rightLayout->addWidget(m_trajectory, 1);
+    // The last stroke alone, or every stroke since the reference end to end.
+    m_navigation = new acquisition::LiveNavigation(this);
+    m_chain = new ChainedPathView(m_refresher, this);
+    m_chain->setObjectName(QStringLiteral("chainedPathView"));
+    m_views = new QTabWidget(this);
+    m_views->setObjectName(QStringLiteral("trajectoryTabs"));
+    m_views->addTab(m_trajectory, tr("Stroke"));
+    m_views->addTab(m_chain, tr("Path since reference"));
+    rightLayout->addWidget(m_views, 1);
     m_readout->setMinimumHeight(130);
     auto* centre = new QSplitter(Qt::Horizontal, this);
     centre->addWidget(left);
@@ -166,6 +179,23 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     connect(m_controller, &acquisition::AcquisitionController::recorderStatusChanged, this,
             &MainWindow::takeRecorderStatus);
     connect(m_controller, &acquisition::AcquisitionController::stopped, this, &MainWindow::sourceStopped);
+    connect(m_controller, &acquisition::AcquisitionController::blockReady, m_navigation,
+            &acquisition::LiveNavigation::addBlock);
+    connect(m_controller, &acquisition::AcquisitionController::strokeFinished, m_navigation,
+            &acquisition::LiveNavigation::addStroke);
+    connect(m_navigation, &acquisition::LiveNavigation::strokeChained, m_chain,
+            [this](const dsp::StrokeResult&, const dsp::ChainedStroke& chained) { m_chain->addStroke(chained); });
+    connect(m_navigation, &acquisition::LiveNavigation::poseChanged, this, [this](const acquisition::TipPose& pose) {
+        m_chain->showTip(pose);
+        m_tipLabel->setText(tr("tip %1 ± %2 cm from the reference")
+                                .arg(QLocale().toString((pose.provisional ? pose.positionM.norm() : pose.distanceFromReferenceM) * 100.0, 'f', 2),
+                                     QLocale().toString(pose.distanceSigmaM * 100.0, 'f', 2)));
+    });
+    connect(m_navigation, &acquisition::LiveNavigation::referenceSet, this, [this](double tS) {
+        m_chain->clear();
+        m_controller->markReference(tS);
+        statusBar()->showMessage(tr("Reference set at %1 s: the tip is the origin").arg(QLocale().toString(tS, 'f', 2)), 5000);
+    });
     connect(m_strokes, &QAbstractItemModel::rowsInserted, m_table, [this] { m_table->scrollToBottom(); });
     connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &MainWindow::showSelectedStroke);
     connect(m_watchdog, &QTimer::timeout, this, &MainWindow::checkStale);
@@ -182,6 +212,7 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     }
     m_sourcePanel->setConfig(m_settings.sourceConfig());
     m_recordLabel->setText(tr("not recording"));
+    applyIgtlSettings();
 
     resize(1360, 860);
     const QByteArray geometry = m_settings.windowGeometry(QStringLiteral("main"));
@@ -217,6 +248,10 @@ void MainWindow::buildMenus()
     });
     m_connectAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
     acquisition->addAction(m_recordAction);
+    QAction* reference = acquisition->addAction(tr("Set &reference"), this, &MainWindow::setReference);
+    reference->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    reference->setObjectName(QStringLiteral("setReferenceAction"));
+    reference->setToolTip(tr("The tip, held still, becomes the origin of the chained position"));
     acquisition->addAction(tr("Recording &folder…"), this, &MainWindow::chooseRecordDirectory);
     acquisition->addAction(tr("Refresh serial &ports"), m_sourcePanel, &SourcePanel::refreshPorts);
 
@@ -262,6 +297,7 @@ void MainWindow::buildMenus()
         presetGroup->addAction(a);
         connect(a, &QAction::triggered, this, [this, p] { setLivePreset(p); });
     }
+    settings->addAction(tr("&OpenIGTLink…"), this, &MainWindow::chooseIgtlSettings);
     QMenu* language = settings->addMenu(tr("&Language"));
     auto* languageGroup = new QActionGroup(this);
     const std::array<std::pair<QString, QString>, 3> languages{
@@ -290,6 +326,12 @@ void MainWindow::buildStatusBar()
     statusBar()->addWidget(m_linkState);
     statusBar()->addWidget(m_linkStats, 1);
     statusBar()->addWidget(m_stale);
+    m_tipLabel = new QLabel(this);
+    m_tipLabel->setObjectName(QStringLiteral("tipLabel"));
+    m_igtlLabel = new QLabel(this);
+    m_igtlLabel->setObjectName(QStringLiteral("igtlStatus"));
+    statusBar()->addPermanentWidget(m_tipLabel);
+    statusBar()->addPermanentWidget(m_igtlLabel);
     statusBar()->addPermanentWidget(m_presetLabel);
     m_presetLabel->setText(tr("preset: %1").arg(QString::fromLatin1(dsp::toString(m_settings.livePreset()))));
 }
@@ -348,6 +390,11 @@ void MainWindow::connectSource(const SourceConfig& config)
     m_trajectory->clear();
     m_readout->clear();
     m_provisionalShown = false;
+    // A new acquisition chains from its own start until a reference is set.
+    m_navigation->reset();
+    m_chain->clear();
+    if (m_igtl)
+        m_igtl->setAcquiring(true);
     m_controller->setCalibration(m_calibration);
     m_controller->setPipelineSettings(livePipelineSettings());
     m_controller->start(config);
@@ -378,7 +425,79 @@ void MainWindow::sourceStopped()
     m_connectAction->setText(tr("&Connect"));
     if (m_health.state != LinkHealth::State::Finished)
         m_health.state = LinkHealth::State::Stopped;
+    if (m_igtl)
+        m_igtl->setAcquiring(false);
     showHealth();
+}
+
+void MainWindow::setReference()
+{
+    m_navigation->setReferenceNow();
+}
+
+bool MainWindow::applyIgtlSettings()
+{
+    delete m_igtl;
+    m_igtl = nullptr;
+    if (!m_settings.igtlEnabled()) {
+        m_igtlLabel->setText(tr("OpenIGTLink off"));
+        return true;
+    }
+    openigtlink::IgtlServer::Settings s;
+    s.address = m_settings.igtlAddress();
+    s.port = static_cast<quint16>(m_settings.igtlPort());
+    s.rateHz = m_settings.igtlRateHz();
+    m_igtl = new openigtlink::IgtlServer(s, this);
+    connect(m_igtl, &openigtlink::IgtlServer::logMessage, this, [this](const QString& line) {
+        qInfo("%s", qPrintable(line));
+        statusBar()->showMessage(line, 5000);
+    });
+    if (!m_igtl->start()) {
+        const QString reason = m_igtl->errorString();
+        delete m_igtl;
+        m_igtl = nullptr;
+        m_igtlLabel->setText(tr("OpenIGTLink: not serving"));
+        m_igtlLabel->setToolTip(reason);
+        statusBar()->showMessage(reason, 10000);
+        return false;
+    }
+    connect(m_igtl, &openigtlink::IgtlServer::clientCountChanged, this, &MainWindow::showIgtlClients);
+    connect(m_navigation, &acquisition::LiveNavigation::poseChanged, m_igtl, &openigtlink::IgtlServer::setPose);
+    connect(m_navigation, &acquisition::LiveNavigation::strokeChained, m_igtl, &openigtlink::IgtlServer::publishStroke);
+    m_igtl->setAcquiring(m_connected);
+    m_igtlLabel->setToolTip(tr("StylusTipToReference (TRANSFORM, mm) at %1 Hz and StrokeResult (STRING)")
+                                .arg(QLocale().toString(s.rateHz, 'f', 0)));
+    showIgtlClients(0);
+    return true;
+}
+
+void MainWindow::showIgtlClients(int clients)
+{
+    if (m_igtl)
+        m_igtlLabel->setText(tr("OpenIGTLink %1 · %n client(s)", nullptr, clients).arg(m_igtl->endpoint()));
+}
+
+QString MainWindow::igtlStatusText() const
+{
+    return m_igtlLabel->text();
+}
+
+void MainWindow::chooseIgtlSettings()
+{
+    IgtlSettingsDialog::Values values;
+    values.enabled = m_settings.igtlEnabled();
+    values.address = m_settings.igtlAddress();
+    values.port = m_settings.igtlPort();
+    values.rateHz = m_settings.igtlRateHz();
+    IgtlSettingsDialog dialog(values, this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    const IgtlSettingsDialog::Values chosen = dialog.values();
+    m_settings.setIgtlEnabled(chosen.enabled);
+    m_settings.setIgtlAddress(chosen.address);
+    m_settings.setIgtlPort(chosen.port);
+    m_settings.setIgtlRateHz(chosen.rateHz);
+    applyIgtlSettings();
 }
 
 void MainWindow::takeBlock(const acquisition::LiveBlock& block)

@@ -18,17 +18,23 @@
 
 class QAction;
 class QLabel;
+class QTabWidget;
 class QTableView;
 class QTimer;
 
 namespace accelnav::acquisition {
 class AcquisitionController;
+class LiveNavigation;
+}
+namespace accelnav::openigtlink {
+class IgtlServer;
 }
 
 namespace accelnav::ui {
 
 class AppSettings;
 class CalibrationWizard;
+class ChainedPathView;
 class ControllerSampleFeed;
 class LivePlots;
 class PlotRefresher;
@@ -79,12 +85,23 @@ public:
     [[nodiscard]] QString recordingText() const;
     /// Strokes finished since the window opened (the table may hold fewer).
     [[nodiscard]] int strokesFinished() const { return m_strokesFinished; }
+    /// The chained position since the reference (SPEC §4.9) and its view.
+    [[nodiscard]] acquisition::LiveNavigation* navigation() const { return m_navigation; }
+    [[nodiscard]] ChainedPathView* chainedPathView() const { return m_chain; }
+    /// The OpenIGTLink server while Settings ▸ OpenIGTLink has it on, else nullptr.
+    [[nodiscard]] openigtlink::IgtlServer* igtlServer() const { return m_igtl; }
+    /// The status bar's OpenIGTLink part ("OpenIGTLink 127.0.0.1:18944 · 1 client").
+    [[nodiscard]] QString igtlStatusText() const;
+    /// (Re)starts or stops the OpenIGTLink server from the settings; false with the reason shown.
+    bool applyIgtlSettings();
 
 public slots:
     void takeBlock(const accelnav::acquisition::LiveBlock& block);
     void takeStroke(const accelnav::dsp::StrokeResult& stroke);
     void takeHealth(const accelnav::acquisition::LinkHealth& health);
     void takeRecorderStatus(const accelnav::acquisition::RecorderStatus& status);
+    /// The tip, at rest now, becomes the chained position's origin (recorded as "# reference:").
+    void setReference();
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -104,6 +121,8 @@ private:
     void checkStale();
     void showSelectedStroke();
     void showHealth();
+    void chooseIgtlSettings();
+    void showIgtlClients(int clients);
     /// The link state as the status bar names it.
     [[nodiscard]] static QString stateText(acquisition::LinkHealth::State state);
     [[nodiscard]] ConnectedDevice deviceFor(const acquisition::SourceConfig& config) const;
@@ -127,6 +146,12 @@ private:
     QLabel* m_linkStats;
     QLabel* m_stale;
     QLabel* m_presetLabel;
+    acquisition::LiveNavigation* m_navigation = nullptr;
+    ChainedPathView* m_chain = nullptr;
+    QTabWidget* m_views = nullptr;
+    QLabel* m_tipLabel = nullptr;
+    QLabel* m_igtlLabel = nullptr;
+    openigtlink::IgtlServer* m_igtl = nullptr;
     QTimer* m_watchdog;
     QElapsedTimer m_sinceHealth;
     QElapsedTimer m_sinceHealthShown;

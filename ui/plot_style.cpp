@@ -113,4 +113,42 @@ void fitValueAxis(QCustomPlot& plot, double minSpan)
     plot.yAxis->setRange(centre - span / 2.0, centre + span / 2.0);
 }
 
+void setupCentimetreGrid(QCustomPlot& plot)
+{
+    for (QCPAxis* axis : {plot.xAxis, plot.yAxis}) {
+        QSharedPointer<QCPAxisTickerFixed> ticker(new QCPAxisTickerFixed);
+        ticker->setTickStep(1.0);
+        ticker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+        axis->setTicker(ticker);
+        axis->grid()->setSubGridVisible(true);
+        axis->grid()->setZeroLinePen(QPen(QColor(0, 0, 0, 90), 0));
+    }
+}
+
+QSize fitEqualScales(QCustomPlot& plot, const QRectF& boundsCm, double minSpanCm)
+{
+    // The axis rect's size comes from the previous layout (corrected through needsRefit).
+    QSize rect = plot.axisRect()->rect().size();
+    if (rect.width() < 20 || rect.height() < 20)
+        rect = QSize(std::max(20, plot.width() - 70), std::max(20, plot.height() - 80));
+    const double margin = 1.25;
+    double spanX = std::max(boundsCm.width() * margin, minSpanCm);
+    double spanY = std::max(boundsCm.height() * margin, minSpanCm);
+    const double aspect = static_cast<double>(rect.height()) / rect.width();
+    if (spanY / spanX < aspect)
+        spanY = spanX * aspect;
+    else
+        spanX = spanY / aspect;
+    const QPointF centre = boundsCm.center();
+    plot.xAxis->setRange(centre.x() - spanX / 2.0, centre.x() + spanX / 2.0);
+    plot.yAxis->setRange(centre.y() - spanY / 2.0, centre.y() + spanY / 2.0);
+    return rect;
+}
+
+bool needsRefit(const QCustomPlot& plot, const QSize& fittedRect)
+{
+    const QSize now = plot.axisRect()->rect().size();
+    return std::abs(now.width() - fittedRect.width()) > 1 || std::abs(now.height() - fittedRect.height()) > 1;
+}
+
 } // namespace accelnav::ui

@@ -4,6 +4,8 @@
 // so that x, y and z mean the same colour in every panel and figure.
 
 #include <QColor>
+#include <QRectF>
+#include <QSize>
 #include <QString>
 
 class QCustomPlot;
@@ -33,5 +35,14 @@ QCPGraph* addComponentGraph(QCustomPlot& plot, const QColor& colour, const QStri
 /// Fits the value axis to the graphs' visible data (within the key range) with a margin,
 /// never narrower than minSpan, so a still signal does not fill the plot with noise.
 void fitValueAxis(QCustomPlot& plot, double minSpan);
+
+/// Both axes on a centimetre grid with sub-grid and a visible zero line (plan views).
+void setupCentimetreGrid(QCustomPlot& plot);
+/// Equal cm per pixel on both axes around boundsCm (with a margin, never narrower than
+/// minSpanCm), so a circle is round and a diagonal is 45°. Returns the axis-rect size it
+/// fitted for; the layout may change it, see needsRefit.
+QSize fitEqualScales(QCustomPlot& plot, const QRectF& boundsCm, double minSpanCm);
+/// True when the axis rect is no longer the size the ranges were fitted for.
+[[nodiscard]] bool needsRefit(const QCustomPlot& plot, const QSize& fittedRect);
 
 } // namespace accelnav::ui

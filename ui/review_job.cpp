@@ -172,6 +172,8 @@ ReviewRun runPipeline(const ReviewSession& session, const ReviewChoice& choice, 
     if (auto r = pipeline.finish())
         keep(std::move(*r), true);
 
+    run.chained = dsp::chainStrokes(run.strokes, session.referenceTimesS);
+
     // The run's warnings, worded as accelnav-cli words them.
     if (calibration.model == dsp::CalibrationModel::Identity)
         run.warnings.emplace_back("no calibration given: raw readings are taken as calibrated");
@@ -288,6 +290,7 @@ void ReviewJob::start(std::shared_ptr<Shared> shared)
                 loaded->sampleRateHz = reader.sampleRateHz();
                 loaded->sampleRateEstimated = reader.sampleRateEstimated();
                 loaded->warnings = reader.warnings();
+                loaded->referenceTimesS = reader.referenceTimesS();
                 loaded->warningCount = reader.diagnostics().warnings;
                 if (!(loaded->sampleRateHz > 0.0)) {
                     shared->error = shared->path + QStringLiteral(": no sample rate in the file and too few samples to estimate it");

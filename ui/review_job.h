@@ -7,6 +7,7 @@
 
 #include "dsp/calibration.h"
 #include "dsp/pipeline_settings.h"
+#include "dsp/position_tracker.h"
 #include "dsp/stroke_estimator.h"
 #include "io/file_error.h"
 #include "io/session_format.h"
@@ -34,6 +35,7 @@ struct ReviewSession {
     std::vector<dsp::Sample> samples;      ///< raw readings
     std::vector<io::FileWarning> warnings;
     std::int64_t warningCount = 0;         ///< all warnings, kept or not
+    std::vector<double> referenceTimesS;   ///< its "# reference:" lines (SPEC §4.9), replayed by every run
 };
 
 /// The pipeline choices of a run: a preset and what is changed from it (SPEC §7 options).
@@ -66,6 +68,7 @@ struct ReviewRun {
     dsp::Calibration calibration;          ///< as given; the pipeline may reduce it (thesis)
     std::vector<dsp::StrokeResult> strokes;   ///< without traces, trajectories kept
     std::vector<StrokeSpan> spans;            ///< per stroke
+    std::vector<dsp::ChainedStroke> chained;  ///< per stroke: placed from the session's references, as live
     std::vector<std::string> warnings;        ///< of the run, as accelnav-cli reports them
     double elapsedS = 0.0;
 

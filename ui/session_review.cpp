@@ -372,6 +372,13 @@ void SessionReviewWindow::refreshSummary()
     if (m_run)
         html += tr("<br><b>%1</b>: %n stroke(s), mean distance %2 cm", nullptr, static_cast<int>(m_run->strokes.size()))
                     .arg(m_run->choice.label(), locale.toString(meanOf(*m_run), 'f', 2));
+    if (m_run && !m_run->chained.empty()) {
+        const dsp::ChainedStroke& last = m_run->chained.back();
+        html += tr("<br>Tip after the last stroke: %1 ± %2 cm from the reference (%n reference(s) in the file)", nullptr,
+                   static_cast<int>(m_session->referenceTimesS.size()))
+                    .arg(locale.toString(last.distanceFromReferenceM * 100.0, 'f', 2),
+                         locale.toString(last.distanceSigmaM * 100.0, 'f', 2));
+    }
     if (m_previous)
         html += tr("<br>previous, <b>%1</b>: %n stroke(s), mean distance %2 cm", nullptr,
                    static_cast<int>(m_previous->strokes.size()))
@@ -394,7 +401,7 @@ bool SessionReviewWindow::exportResults(const QString& path, QString& error) con
         io::ResultOptions options;
         options.preset = dsp::toString(m_run->choice.preset);
         options.sampleRateHz = m_run->settings.sampleRateHz;
-        text = io::resultToJson(m_run->strokes, options, m_run->warnings);
+        text = io::resultToJson(m_run->strokes, options, m_run->warnings, &m_run->chained);
     }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size())

@@ -50,14 +50,7 @@ TrajectoryView::TrajectoryView(PlotRefresher* refresher, QWidget* parent)
     setupPlot(*m_plot, tr("Trajectory (Pnx against Pny)"));
     m_plot->xAxis->setLabel(tr("Pnx (cm)"));
     m_plot->yAxis->setLabel(tr("Pny (cm)"));
-    for (QCPAxis* axis : {m_plot->xAxis, m_plot->yAxis}) {
-        QSharedPointer<QCPAxisTickerFixed> ticker(new QCPAxisTickerFixed);
-        ticker->setTickStep(1.0);   // a centimetre grid
-        ticker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
-        axis->setTicker(ticker);
-        axis->grid()->setSubGridVisible(true);
-        axis->grid()->setZeroLinePen(QPen(QColor(0, 0, 0, 90), 0));
-    }
+    setupCentimetreGrid(*m_plot);
     placeLegendBelow(*m_plot, 3);
 
     m_provisionalPath = makeCurve(m_plot, QPen(QColor(0xff, 0x7f, 0x0e), 2.0, Qt::DashLine), tr("provisional"));
@@ -237,30 +230,13 @@ void TrajectoryView::updateBounds()
 
 void TrajectoryView::fitEqualScales()
 {
-    // Equal cm per pixel on both axes, so a circle is round and a diagonal is 45°.
-    // The axis rect's size comes from the previous layout (corrected in checkLayout).
-    QSize rect = m_plot->axisRect()->rect().size();
-    if (rect.width() < 20 || rect.height() < 20)
-        rect = QSize(std::max(20, m_plot->width() - 70), std::max(20, m_plot->height() - 80));
-    m_fittedRect = rect;
-    const double margin = 1.25;
-    double spanX = std::max(m_boundsCm.width() * margin, kMinSpanCm);
-    double spanY = std::max(m_boundsCm.height() * margin, kMinSpanCm);
-    const double aspect = static_cast<double>(rect.height()) / rect.width();
-    if (spanY / spanX < aspect)
-        spanY = spanX * aspect;
-    else
-        spanX = spanY / aspect;
-    const QPointF centre = m_boundsCm.center();
-    m_plot->xAxis->setRange(centre.x() - spanX / 2.0, centre.x() + spanX / 2.0);
-    m_plot->yAxis->setRange(centre.y() - spanY / 2.0, centre.y() + spanY / 2.0);
+    m_fittedRect = ui::fitEqualScales(*m_plot, m_boundsCm, kMinSpanCm);
 }
 
 void TrajectoryView::checkLayout()
 {
     // Tick labels or a resize changed the axis rect since the ranges were set: go again.
-    const QSize now = m_plot->axisRect()->rect().size();
-    if (std::abs(now.width() - m_fittedRect.width()) > 1 || std::abs(now.height() - m_fittedRect.height()) > 1)
+    if (needsRefit(*m_plot, m_fittedRect))
         m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 

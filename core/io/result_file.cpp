@@ -213,11 +213,12 @@ std::string strokeToCsvRow(const dsp::StrokeResult& stroke)
 }
 
 std::string resultToJson(const std::vector<dsp::StrokeResult>& strokes, const ResultOptions& options,
-                         const std::vector<std::string>& warnings)
+                         const std::vector<std::string>& warnings, const std::vector<dsp::ChainedStroke>* chained)
 {
     std::string text = documentHead(options);
     for (std::size_t i = 0; i < strokes.size(); ++i)
-        text += documentEntry(strokes[i], i == 0, options.trajectory);
+        text += documentEntry(strokes[i], i == 0, options.trajectory,
+                              chained && i < chained->size() ? &(*chained)[i] : nullptr);
     text += documentTail(static_cast<int>(strokes.size()), warnings);
     return text;
 }

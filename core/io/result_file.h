@@ -50,8 +50,10 @@ enum class ResultFormat {
 /// One CSV row with the header's scalar fields, with its newline.
 [[nodiscard]] std::string strokeToCsvRow(const dsp::StrokeResult& stroke);
 /// The whole result document for strokes already in memory.
+/// With `chained` (one per stroke), each stroke object holds its chained position.
 [[nodiscard]] std::string resultToJson(const std::vector<dsp::StrokeResult>& strokes, const ResultOptions& options,
-                                       const std::vector<std::string>& warnings = {});
+                                       const std::vector<std::string>& warnings = {},
+                                       const std::vector<dsp::ChainedStroke>* chained = nullptr);
 
 /// Writes a result to a file or to standard output stroke by stroke; finish() closes it.
 class ResultWriter final {
