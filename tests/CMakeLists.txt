@@ -94,8 +94,8 @@ if(ACCELNAV_BUILD_GUI)
         LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
     target_compile_definitions(tst_session_review PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
     add_dependencies(tst_session_review accelnav-cli)
-    accelnav_add_test(NAME tst_main_window SOURCES tst_main_window.cpp console_test_support.h
-        LIBS accelnav_ui accelnav_fake_zstar3_stick GUI LABELS ui TIMEOUT 120)
+    accelnav_add_test(NAME tst_main_window SOURCES tst_main_window.cpp console_test_support.h igtl_test_client.h
+        LIBS accelnav_ui accelnav_fake_zstar3_stick accelnav_openigtlink GUI LABELS ui TIMEOUT 180)
     accelnav_add_test(NAME tst_screenshots SOURCES tst_screenshots.cpp console_test_support.h
         LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
     accelnav_add_test(NAME tst_translations SOURCES tst_translations.cpp console_test_support.h

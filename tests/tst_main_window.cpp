@@ -5,6 +5,10 @@
 // source and calibration are remembered.
 
 #include "acquisition/acquisition_controller.h"
+#include "acquisition/live_navigation.h"
+#include "dsp/position_tracker.h"
+#include "igtl/igtl_server.h"
+#include "ui/chained_path_view.h"
 #include "dsp/stroke_pipeline.h"
 #include "io/calibration_file.h"
 #include "io/session_reader.h"
@@ -19,12 +23,14 @@
 #include "ui/trajectory_view.h"
 #include "console_test_support.h"
 #include "fake_zstar3_stick.h"
+#include "igtl_test_client.h"
 
 #include <QAction>
 #include <QDir>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QStandardPaths>
+#include <QTcpServer>
 #include <QTest>
 
 #include <cmath>
@@ -263,6 +269,104 @@ private slots:
         QCOMPARE(session.sampleRateHz, 120.0);
         QVERIFY(QString::fromStdString(session.metadata.device).startsWith(QStringLiteral("accelnav simulated pointer")));
         window.disconnectSource();
+    }
+
+    void aReferenceIsRecordedChainedDrawnAndServedOverOpenIgtlink()
+    {
+        QTemporaryDir dir;
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        settings.setRecordDirectory(dir.path());
+        quint16 port = 0;
+        {
+            QTcpServer probe;
+            QVERIFY(probe.listen(QHostAddress::LocalHost, 0));
+            port = probe.serverPort();
+        }
+        settings.setIgtlEnabled(true);
+        settings.setIgtlPort(port);
+        MainWindow window(settings);
+        QString error;
+        QVERIFY2(window.loadCalibration(kDemoCalibration, error), qPrintable(error));
+        window.show();
+        QVERIFY(window.igtlServer() != nullptr);
+        const QString endpoint = QStringLiteral("127.0.0.1:%1").arg(port);
+        QVERIFY2(window.igtlStatusText().contains(endpoint + QStringLiteral(" · clients: 0")), qPrintable(window.igtlStatusText()));
+        testing::IgtlTestClient client;
+        client.connectTo(port);
+        QVERIFY(client.waitConnected());
+        QTRY_VERIFY_WITH_TIMEOUT(window.igtlStatusText().contains(QStringLiteral("clients: 1")), 10000);
+
+        // The demo session replayed fast and recorded; the reference is set once five strokes are in.
+        window.findChild<QAction*>(QStringLiteral("recordAction"))->setChecked(true);
+        double referenceS = -1.0;
+        connect(window.navigation(), &acquisition::LiveNavigation::strokeChained, this, [&] {
+            if (referenceS < 0.0 && window.strokesFinished() == 5) {
+                window.findChild<QAction*>(QStringLiteral("setReferenceAction"))->trigger();
+                referenceS = window.navigation()->tracker().referenceS();
+            }
+        });
+        SourceConfig replay;
+        replay.kind = SourceConfig::Kind::Replay;
+        replay.replayPath = kDemoSession;
+        replay.replayRealTime = false;
+        window.connectSource(replay);
+        QTRY_COMPARE_WITH_TIMEOUT(window.strokesFinished(), 20, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(!window.isConnected(), 10000);
+        QVERIFY(referenceS > 0.0);
+
+        // The file says where the reference was, and replaying it gives the console's chain.
+        const QStringList files = QDir(dir.path()).entryList({QStringLiteral("accelnav-*.csv")});
+        QCOMPARE(files.size(), 1);
+        QTRY_VERIFY_WITH_TIMEOUT(window.recordingText().startsWith(QStringLiteral("saved")), 5000);
+        const io::SessionData recorded = io::readSession(QDir(dir.path()).filePath(files.front()).toStdString());
+        QVERIFY(!recorded.error);
+        QCOMPARE(recorded.referenceTimesS.size(), std::size_t{1});
+        QVERIFY(std::abs(recorded.referenceTimesS.front() - referenceS) <= 1e-6);
+        dsp::Calibration calibration;
+        QVERIFY(!io::readCalibration(kDemoCalibration.toStdString(), calibration));
+        dsp::StrokePipeline pipeline(dsp::presetSettings(dsp::Preset::Improved, recorded.sampleRateHz), calibration);
+        std::vector<dsp::StrokeResult> strokes;
+        for (const dsp::Sample& s : recorded.samples)
+            if (auto r = pipeline.push(s))
+                strokes.push_back(*r);
+        if (auto r = pipeline.finish())
+            strokes.push_back(*r);
+        QCOMPARE(strokes.size(), std::size_t{20});
+        const std::vector<dsp::ChainedStroke> replayed = dsp::chainStrokes(strokes, recorded.referenceTimesS);
+        const dsp::PositionTracker& live = window.navigation()->tracker();
+        QVERIFY2((replayed.back().positionM - live.positionM()).norm() < 1e-6,
+                 qPrintable(QStringLiteral("%1 vs %2 cm").arg(replayed.back().positionM.norm() * 100).arg(live.positionM().norm() * 100)));
+        const int since = live.strokesSinceReference();
+        QCOMPARE(replayed.back().number, since);
+        const auto after = std::count_if(strokes.begin(), strokes.end(), [&](const dsp::StrokeResult& r) { return r.startS >= referenceS; });
+        QCOMPARE(since, static_cast<int>(after));
+        // Set after the fifth stroke's result; a fast replay may have run a few strokes further.
+        QVERIFY2(since >= 5 && since <= 15, qPrintable(QString::number(since)));
+
+        // The view: the strokes since the reference, numbered 1…n, and the tip's readout.
+        ui::ChainedPathView* view = window.chainedPathView();
+        QCOMPARE(view->strokeCount(), since);
+        QStringList numbers;
+        for (int i = 1; i <= since; ++i)
+            numbers << QString::number(i);
+        QCOMPARE(view->numberLabels(), numbers);
+        QVERIFY((dsp::Vec3(view->tipCm().x(), view->tipCm().y(), 0.0) - 100.0 * dsp::Vec3(live.positionM().x(), live.positionM().y(), 0.0)).norm() < 1e-9);
+        QVERIFY(std::abs(view->tipRadiusCm() - live.distanceSigmaM() * 100.0) < 1e-9);
+        QVERIFY2(view->readoutText().contains(QLocale().toString(live.distanceFromReferenceM() * 100.0, 'f', 2)),
+                 qPrintable(view->readoutText()));
+
+        // The OpenIGTLink client got every stroke, the last end at the console's tip (mm).
+        QTRY_COMPARE_WITH_TIMEOUT(client.strings.size(), std::size_t{20}, 10000);
+        QCOMPARE(client.crcFailures, std::size_t{0});
+        const auto end = std::find_if(client.transforms.begin(), client.transforms.end(), [&](const auto& t) {
+            return t.messageIndex + 1 == client.strings.back().messageIndex;
+        });
+        QVERIFY(end != client.transforms.end());
+        for (int axis = 0; axis < 3; ++axis)
+            QVERIFY(std::abs(static_cast<double>(end->matrix[axis][3]) - live.positionM()[axis] * 1000.0) < 0.01);
+        client.abort();
+        QTRY_VERIFY_WITH_TIMEOUT(window.igtlStatusText().contains(QStringLiteral("clients: 0")), 10000);
     }
 
     void sourceAndSettingsAreRemembered()

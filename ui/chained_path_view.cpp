@@ -74,7 +74,7 @@ QString ChainedPathView::tipText(const acquisition::TipPose& pose)
     auto cm = [&locale](double m) { return locale.toString(m * kMToCm, 'f', 2); };
     QString text = tr("Tip x %1  y %2  z %3 cm · %4 ± %5 cm from the reference")
                        .arg(cm(pose.positionM.x()), cm(pose.positionM.y()), cm(pose.positionM.z()),
-                            cm(pose.provisional ? pose.positionM.norm() : pose.distanceFromReferenceM), cm(pose.distanceSigmaM));
+                            cm(pose.distanceFromReferenceM), cm(pose.distanceSigmaM));
     if (pose.provisional)
         text += tr(" (stroke in progress)");
     return text;

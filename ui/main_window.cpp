@@ -188,7 +188,7 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     connect(m_navigation, &acquisition::LiveNavigation::poseChanged, this, [this](const acquisition::TipPose& pose) {
         m_chain->showTip(pose);
         m_tipLabel->setText(tr("tip %1 ± %2 cm from the reference")
-                                .arg(QLocale().toString((pose.provisional ? pose.positionM.norm() : pose.distanceFromReferenceM) * 100.0, 'f', 2),
+                                .arg(QLocale().toString(pose.distanceFromReferenceM * 100.0, 'f', 2),
                                      QLocale().toString(pose.distanceSigmaM * 100.0, 'f', 2)));
     });
     connect(m_navigation, &acquisition::LiveNavigation::referenceSet, this, [this](double tS) {
@@ -474,7 +474,7 @@ bool MainWindow::applyIgtlSettings()
 void MainWindow::showIgtlClients(int clients)
 {
     if (m_igtl)
-        m_igtlLabel->setText(tr("OpenIGTLink %1 · %n client(s)", nullptr, clients).arg(m_igtl->endpoint()));
+        m_igtlLabel->setText(tr("OpenIGTLink %1 · clients: %2").arg(m_igtl->endpoint()).arg(clients));
 }
 
 QString MainWindow::igtlStatusText() const

@@ -90,7 +90,7 @@ public:
     [[nodiscard]] ChainedPathView* chainedPathView() const { return m_chain; }
     /// The OpenIGTLink server while Settings ▸ OpenIGTLink has it on, else nullptr.
     [[nodiscard]] openigtlink::IgtlServer* igtlServer() const { return m_igtl; }
-    /// The status bar's OpenIGTLink part ("OpenIGTLink 127.0.0.1:18944 · 1 client").
+    /// The status bar's OpenIGTLink part ("OpenIGTLink 127.0.0.1:18944 · clients: 1").
     [[nodiscard]] QString igtlStatusText() const;
     /// (Re)starts or stops the OpenIGTLink server from the settings; false with the reason shown.
     bool applyIgtlSettings();

@@ -1,5 +1,7 @@
 #include "acquisition/live_navigation.h"
 
+#include <algorithm>
+
 namespace accelnav::acquisition {
 
 LiveNavigation::LiveNavigation(QObject* parent)
@@ -25,8 +27,10 @@ void LiveNavigation::addBlock(const LiveBlock& block)
     m_hasSamples = true;
     m_pose.captureNs = block.newestCaptureNs;
     m_pose.streamTimeS = block.tS.back();
+    m_pose.distanceFromReferenceM = m_tracker.distanceFromReferenceM();
     if (block.provisional) {
         m_pose.positionM = m_tracker.provisionalPositionM(*block.provisional);
+        m_pose.distanceFromReferenceM = m_pose.positionM.norm();
         m_pose.tilt = block.provisional->tiltStart;
         m_pose.provisional = true;
     } else {
@@ -40,6 +44,8 @@ void LiveNavigation::addBlock(const LiveBlock& block)
 
 void LiveNavigation::addStroke(const dsp::StrokeResult& stroke)
 {
+    // A result proves the data reached its end, even before the block that carried it.
+    m_latestS = std::max(m_latestS, stroke.endS);
     const dsp::ChainedStroke chained = m_tracker.add(stroke);
     refreshChainedPart();
     m_pose.tilt = stroke.tiltEnd;
