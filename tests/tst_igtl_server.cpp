@@ -120,24 +120,67 @@ class TestIgtlServer final : public QObject {
     Q_OBJECT
 
 private slots:
-    void pacerSendsOneMessagePerSlot()
+    void pacerSendsDataAsItComesButNeverFasterThanTheRate()
     {
-        openigtlink::TransformPacer pacer;
-        // Data slower than the rate: each update goes out at once, empty slots repeat the pose.
-        QVERIFY(pacer.poseUpdated());
-        QVERIFY(!pacer.slotEnded());     // the slot had its message
-        QVERIFY(pacer.slotEnded());      // an empty slot: the latest pose again
-        QVERIFY(pacer.poseUpdated());    // the repeat belonged to the slot before: this one is free
-        // Data faster than the rate: the second update in a slot waits for the boundary.
-        QVERIFY(!pacer.poseUpdated());
-        QVERIFY(!pacer.poseUpdated());
-        QVERIFY(pacer.slotEnded());      // the waiting pose opens the new slot…
-        QVERIFY(!pacer.poseUpdated());   // …which is then used
-        QVERIFY(pacer.slotEnded());
-        // A stroke's end goes out of band and takes the slot.
-        pacer.sentOutOfBand();
-        QVERIFY(!pacer.poseUpdated());
-        QVERIFY(pacer.slotEnded());
+        constexpr std::int64_t kMs = 1'000'000;
+        openigtlink::TransformPacer pacer(40.0);   // 25 ms per message
+        QCOMPARE(pacer.periodNs(), 25 * kMs);
+        pacer.reset(0);
+        // Data at the rate, with jitter: every update goes out when it comes.
+        for (std::int64_t t : {0LL, 24LL, 51LL, 74LL, 100LL, 124LL, 150LL})
+            QVERIFY2(pacer.poseUpdated(t * kMs), qPrintable(QString::number(t)));
+        // Data far faster: the credit (two messages) runs out, then one per period.
+        int sent = 0;
+        for (std::int64_t t = 151; t < 400; ++t) {
+            if (pacer.poseUpdated(t * kMs))
+                ++sent;
+            if (t * kMs >= pacer.nextWakeNs() && pacer.wake(t * kMs))
+                ++sent;
+        }
+        // 249 ms at 40 Hz: about 10, plus what was left of the credit.
+        QVERIFY2(sent >= 9 && sent <= 12, qPrintable(QString::number(sent)));
+        // A waiting pose is due when a whole message of credit is back, not later.
+        openigtlink::TransformPacer burst(40.0);
+        burst.reset(0);
+        QVERIFY(burst.poseUpdated(0));
+        QVERIFY(burst.poseUpdated(1 * kMs));
+        QVERIFY(!burst.poseUpdated(2 * kMs));   // credit 0.08 of a message
+        // 0.92 of a period at 1.05 times the rate: 21.8 ms later.
+        const std::int64_t due = burst.nextWakeNs();
+        QVERIFY2(due > 23 * kMs && due <= 24 * kMs, qPrintable(QString::number(due)));
+        QVERIFY(!burst.wake(due - kMs));
+        QVERIFY(burst.wake(due));
+        // Data stops: after a period and a quarter the latest pose is repeated, then once a period.
+        openigtlink::TransformPacer quiet(40.0);
+        quiet.reset(0);
+        QVERIFY(quiet.poseUpdated(0));
+        QCOMPARE(quiet.nextWakeNs(), 31'250'000LL);
+        QVERIFY(!quiet.wake(31 * kMs));
+        QVERIFY(quiet.wake(31'250'000LL));
+        QCOMPARE(quiet.nextWakeNs(), 56'250'000LL);
+        QVERIFY(quiet.wake(56'250'000LL));
+        // A frame a little late is not a stall: data at the rate with ±3 ms of jitter never triggers a repeat.
+        openigtlink::TransformPacer steady(40.0);
+        steady.reset(0);
+        int repeats = 0;
+        for (std::int64_t k = 0; k < 200; ++k) {
+            const std::int64_t frameNs = k * 25 * kMs + (k % 2 == 0 ? 3 : -3) * kMs + 5 * kMs;
+            while (steady.nextWakeNs() <= frameNs)
+                repeats += steady.wake(steady.nextWakeNs()) ? 1 : 0;
+            QVERIFY2(steady.poseUpdated(frameNs), qPrintable(QString::number(k)));
+        }
+        QCOMPARE(repeats, 0);
+        // A stroke's end goes out of band: extra, it supersedes a waiting pose and takes no
+        // credit, so frames at the rate after it still go out as they come.
+        openigtlink::TransformPacer ends(40.0);
+        ends.reset(0);
+        QVERIFY(ends.poseUpdated(0));
+        QVERIFY(ends.poseUpdated(1 * kMs));
+        QVERIFY(!ends.poseUpdated(2 * kMs));
+        ends.sentOutOfBand(3 * kMs);
+        QVERIFY(ends.nextWakeNs() >= 28 * kMs);   // nothing waits any more
+        for (std::int64_t k = 1; k <= 20; ++k)
+            QVERIFY2(ends.poseUpdated((3 + 25 * k) * kMs), qPrintable(QString::number(k)));
     }
 
     void clientGetsStatusThenTransformsWithThePoseInMillimetres()

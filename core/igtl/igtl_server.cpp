@@ -17,6 +17,12 @@ namespace accelnav::openigtlink {
 
 namespace {
 
+[[nodiscard]] std::int64_t steadyNowNs()
+{
+    using namespace std::chrono;
+    return duration_cast<nanoseconds>(steady_clock::now().time_since_epoch()).count();
+}
+
 [[nodiscard]] std::int64_t wallNowNs()
 {
     using namespace std::chrono;
@@ -49,16 +55,17 @@ struct IgtlServer::Client {
 IgtlServer::IgtlServer(const Settings& settings, QObject* parent)
     : QObject(parent)
     , m_settings(settings)
+    , m_pacer(std::clamp(settings.rateHz, 1.0, 1000.0))
 {
     m_settings.rateHz = std::clamp(m_settings.rateHz, 1.0, 1000.0);
     m_settings.maxQueuedBytes = std::max<qint64>(4096, m_settings.maxQueuedBytes);
     m_settings.maxClients = std::max(1, m_settings.maxClients);
     m_server = new QTcpServer(this);
     connect(m_server, &QTcpServer::newConnection, this, &IgtlServer::onNewConnection);
-    m_slotTimer = new QTimer(this);
-    m_slotTimer->setTimerType(Qt::PreciseTimer);
-    m_slotTimer->setInterval(std::max(1, static_cast<int>(std::lround(1000.0 / m_settings.rateHz))));
-    connect(m_slotTimer, &QTimer::timeout, this, &IgtlServer::onSlotEnded);
+    m_wakeTimer = new QTimer(this);
+    m_wakeTimer->setTimerType(Qt::PreciseTimer);
+    m_wakeTimer->setSingleShot(true);
+    connect(m_wakeTimer, &QTimer::timeout, this, &IgtlServer::onWake);
 }
 
 IgtlServer::~IgtlServer()
@@ -88,20 +95,20 @@ bool IgtlServer::start()
         return false;
     }
     m_diagnostics = {};
-    m_pacer.reset();
+    m_pacer.reset(steadyNowNs());
     if (isLoopback(address))
         emit logMessage(QStringLiteral("OpenIGTLink: listening on %1 (this machine only)").arg(endpoint()));
     else
         emit logMessage(QStringLiteral("OpenIGTLink: listening on %1, reachable from other machines as asked")
                             .arg(endpoint()));
     if (m_acquiring)
-        m_slotTimer->start();
+        armWake();
     return true;
 }
 
 void IgtlServer::stop()
 {
-    m_slotTimer->stop();
+    m_wakeTimer->stop();
     const bool hadClients = !m_clients.empty();
     for (const std::unique_ptr<Client>& client : m_clients) {
         client->closed = true;
@@ -139,18 +146,37 @@ QString IgtlServer::endpoint() const
 void IgtlServer::setAcquiring(bool acquiring)
 {
     m_acquiring = acquiring;
-    m_pacer.reset();
+    m_pacer.reset(steadyNowNs());
     if (acquiring && m_server->isListening())
-        m_slotTimer->start();
+        armWake();
     else
-        m_slotTimer->stop();
+        m_wakeTimer->stop();
 }
 
 void IgtlServer::setPose(const acquisition::TipPose& pose)
 {
     m_pose = pose;
-    if (m_acquiring && m_pacer.poseUpdated())
+    if (!m_acquiring)
+        return;
+    if (m_pacer.poseUpdated(steadyNowNs()))
         sendTransform();
+    armWake();
+}
+
+void IgtlServer::armWake()
+{
+    const std::int64_t waitNs = std::max<std::int64_t>(0, m_pacer.nextWakeNs() - steadyNowNs());
+    // Rounded up to whole milliseconds (the timer's unit): early would find no credit yet.
+    m_wakeTimer->start(static_cast<int>(std::min<std::int64_t>((waitNs + 999'999) / 1'000'000, 60'000)));
+}
+
+void IgtlServer::onWake()
+{
+    if (!m_acquiring)
+        return;
+    if (m_pacer.wake(steadyNowNs()))
+        sendTransform();
+    armWake();
 }
 
 void IgtlServer::publishStroke(const dsp::StrokeResult& stroke, const dsp::ChainedStroke& chained,
@@ -158,16 +184,12 @@ void IgtlServer::publishStroke(const dsp::StrokeResult& stroke, const dsp::Chain
 {
     m_pose = pose;
     // The compensated end replaces the provisional one at once, whatever the schedule.
-    m_pacer.sentOutOfBand();
+    m_pacer.sentOutOfBand(steadyNowNs());
     sendTransform();
+    if (m_acquiring)
+        armWake();
     broadcast(stringMessage(kStrokeResultName, io::strokeToJson(stroke, false, &chained), wallNowNs()));
     ++m_diagnostics.stringsSent;
-}
-
-void IgtlServer::onSlotEnded()
-{
-    if (m_pacer.slotEnded())
-        sendTransform();
 }
 
 QByteArray IgtlServer::currentTransform() const

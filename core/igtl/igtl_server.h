@@ -76,7 +76,7 @@ public:
 public slots:
     /// TRANSFORMs flow at the rate only while acquiring.
     void setAcquiring(bool acquiring);
-    /// The tip moved (or its tilt changed): sent now or at the next slot.
+    /// The tip moved (or its tilt changed): sent now, or as soon as the rate allows.
     void setPose(const accelnav::acquisition::TipPose& pose);
     /// A stroke ended: its compensated end pose at once, then its STRING.
     void publishStroke(const accelnav::dsp::StrokeResult& stroke, const accelnav::dsp::ChainedStroke& chained,
@@ -92,7 +92,8 @@ private:
 
     void onNewConnection();
     void onReadyRead(Client* client);
-    void onSlotEnded();
+    void onWake();
+    void armWake();
     void answer(Client& client, const MessageHeader& header);
     void sendTransform();
     void broadcast(const QByteArray& message);
@@ -104,7 +105,7 @@ private:
 
     Settings m_settings;
     QTcpServer* m_server = nullptr;
-    QTimer* m_slotTimer = nullptr;
+    QTimer* m_wakeTimer = nullptr;
     std::vector<std::unique_ptr<Client>> m_clients;
     TransformPacer m_pacer;
     acquisition::TipPose m_pose;

@@ -4,4 +4,5 @@ target_link_libraries(bench_accuracy PRIVATE accelnav_dsp accelnav_warnings)
 target_compile_definitions(bench_accuracy PRIVATE ACCELNAV_DATA_DIR="${ACCELNAV_DATA_DIR}")
 # Live acquisition latency and CPU on the pseudo-terminal ZSTAR3 stand-in of the tests.
 add_executable(bench_latency bench_latency.cpp)
-target_link_libraries(bench_latency PRIVATE accelnav_core accelnav_fake_zstar3_stick accelnav_warnings)
+target_link_libraries(bench_latency PRIVATE accelnav_core accelnav_fake_zstar3_stick accelnav_openigtlink accelnav_warnings)
+target_include_directories(bench_latency PRIVATE ${PROJECT_SOURCE_DIR}/tests)   # the OpenIGTLink test client

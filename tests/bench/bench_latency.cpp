@@ -7,12 +7,20 @@
 //     Target (issue 4): p99 ≤ 10 ms.
 //  2. CPU at 120 Hz × 16 boards with the session recorded: the worker thread's CPU time over
 //     wall time, and the whole process's (the stand-in stick's thread included).
+//  3. OpenIGTLink latency at 120 Hz, one board and 16 boards: from a board-0 frame fully
+//     written on the pseudo-terminal to the first TRANSFORM StylusTipToReference holding it
+//     received by a libOpenIGTLink client on loopback (30 Hz server). A frame's samples span
+//     the frame period (33.3 ms) before it is written; this counts what comes after, and
+//     prints the issue's target (p99 ≤ 5 ms beyond the frame period) both ways it can be read.
 //
 // Usage: bench_latency [seconds per part, default 10]
 
 #include "acquisition/acquisition_controller.h"
 #include "acquisition/acquisition_worker.h"
+#include "acquisition/live_navigation.h"
 #include "fake_zstar3_stick.h"
+#include "igtl/igtl_server.h"
+#include "igtl_test_client.h"
 
 #include <QCoreApplication>
 #include <QTemporaryDir>
@@ -23,11 +31,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
+#include <set>
 #include <unordered_map>
 #include <vector>
 
@@ -77,11 +87,11 @@ void runLatency(QCoreApplication& app, const QTemporaryDir& dir, double seconds)
     FakeZstar3Stick::Settings stick;
     stick.simulator.strokes = 0;
     stick.speedFactor = 1.0;
-    FakeZstar3Stick fake(dir.filePath(QStringLiteral("latency")).toStdString(), stick);
-
     // Frame k's last sample is sample 4k+3; its write time is what the latency counts from.
+    // Declared before the stick, whose thread calls the hook until the stick is destroyed.
     std::mutex mutex;
     std::unordered_map<long long, std::int64_t> writtenNs;
+    FakeZstar3Stick fake(dir.filePath(QStringLiteral("latency")).toStdString(), stick);
     fake.setFrameWrittenHook([&](const FakeZstar3Stick::SentFrame& frame) {
         const std::lock_guard lock(mutex);
         writtenNs[std::llround(frame.lastSampleS * kRateHz)] = frame.writtenNs;
@@ -127,6 +137,91 @@ void runLatency(QCoreApplication& app, const QTemporaryDir& dir, double seconds)
     std::printf("  max               %.3f ms\n", latencyMs.empty() ? 0.0 : latencyMs.back());
 }
 
+void runIgtlLatency(QCoreApplication& app, const QTemporaryDir& dir, double seconds, quint16 boardMask)
+{
+    FakeZstar3Stick::Settings stick;
+    stick.simulator.strokes = 0;
+    stick.speedFactor = 1.0;
+    stick.boardMask = boardMask;
+    // Board 0's frames by write time: a TRANSFORM stamped with a capture time holds every frame
+    // written before it. Declared before the stick, whose thread calls the hook until it is destroyed.
+    std::mutex mutex;
+    std::set<std::int64_t> board0WrittenNs;   // write times of frames not yet seen by the client
+    FakeZstar3Stick fake(dir.filePath(QStringLiteral("igtl-%1").arg(boardMask)).toStdString(), stick);
+    fake.setFrameWrittenHook([&](const FakeZstar3Stick::SentFrame& frame) {
+        if (frame.board != 0)
+            return;
+        const std::lock_guard lock(mutex);
+        board0WrittenNs.insert(frame.writtenNs);
+    });
+    if (!fake.plug()) {
+        std::fprintf(stderr, "bench_latency: %s\n", fake.error().c_str());
+        std::exit(1);
+    }
+
+    AcquisitionController controller;
+    acquisition::LiveNavigation navigation;
+    openigtlink::IgtlServer::Settings serverSettings;
+    serverSettings.port = 0;
+    openigtlink::IgtlServer server(serverSettings);
+    if (!server.start()) {
+        std::fprintf(stderr, "bench_latency: %s\n", qPrintable(server.errorString()));
+        std::exit(1);
+    }
+    QObject::connect(&controller, &AcquisitionController::blockReady, &navigation, &acquisition::LiveNavigation::addBlock);
+    QObject::connect(&controller, &AcquisitionController::strokeFinished, &navigation, &acquisition::LiveNavigation::addStroke);
+    QObject::connect(&navigation, &acquisition::LiveNavigation::poseChanged, &server, &openigtlink::IgtlServer::setPose);
+    QObject::connect(&navigation, &acquisition::LiveNavigation::strokeChained, &server, &openigtlink::IgtlServer::publishStroke);
+    server.setAcquiring(true);
+    testing::IgtlTestClient client;
+    client.connectTo(server.serverPort());
+
+    std::vector<double> latencyMs;
+    std::size_t seen = 0;
+    bool measuring = false;   // the first second connects and settles; the stop is not measured either
+    // Steady minus wall: the server stamps wall time; this process's clocks agree to microseconds.
+    const std::int64_t steadyMinusWallNs = steadyNs() - openigtlink::wallNsFromSteadyNs(steadyNs());
+    QTimer drain;
+    QObject::connect(&drain, &QTimer::timeout, &app, [&] {
+        const std::lock_guard lock(mutex);
+        for (; seen < client.transforms.size(); ++seen) {
+            const testing::ReceivedTransform& t = client.transforms[seen];
+            const std::int64_t captureSteadyNs = t.timestampNs + steadyMinusWallNs;
+            // Every board-0 frame written before the capture and not yet counted reached the client now.
+            for (auto it = board0WrittenNs.begin(); it != board0WrittenNs.end() && *it <= captureSteadyNs;) {
+                if (measuring)
+                    latencyMs.push_back(static_cast<double>(t.receivedSteadyNs - *it) * 1e-6);
+                it = board0WrittenNs.erase(it);
+            }
+        }
+    });
+    drain.start(5);
+    QObject::connect(&controller, &AcquisitionController::stopped, &app, &QCoreApplication::quit);
+    const SourceConfig config = serialConfig(fake.linkPath(), boardMask);
+    controller.start(config);
+    QTimer::singleShot(1000, &app, [&] { measuring = true; });
+    QTimer::singleShot(1000 + static_cast<int>(seconds * 1000.0), &app, [&] {
+        measuring = false;
+        controller.stop();
+    });
+    app.exec();
+    drain.stop();
+
+    std::sort(latencyMs.begin(), latencyMs.end());
+    const double framePeriodMs = 4.0 / kRateHz * 1e3;
+    const int boards = std::popcount(static_cast<unsigned>(boardMask));
+    std::printf("OpenIGTLink latency, 120 Hz, %d board%s (board-0 frame written on the pty -> TRANSFORM at a loopback client)\n",
+                boards, boards == 1 ? "" : "s");
+    std::printf("  frames measured   %zu; %llu TRANSFORMs sent in all, %zu received, %zu CRC failures\n",
+                latencyMs.size(), static_cast<unsigned long long>(server.diagnostics().transformsSent),
+                client.transforms.size(), client.crcFailures);
+    std::printf("  p50               %.3f ms\n", percentile(latencyMs, 50.0));
+    const double p99 = percentile(latencyMs, 99.0);
+    std::printf("  p99               %.3f ms   (issue 10: <= frame period %.1f ms + 5 ms: %s; <= 5 ms after the write: %s)\n",
+                p99, framePeriodMs, p99 <= framePeriodMs + 5.0 ? "met" : "NOT met", p99 <= 5.0 ? "met" : "NOT met");
+    std::printf("  max               %.3f ms\n", latencyMs.empty() ? 0.0 : latencyMs.back());
+}
+
 void runCpu(QCoreApplication& app, const QTemporaryDir& dir, double seconds)
 {
     FakeZstar3Stick::Settings stick;
@@ -146,7 +241,9 @@ void runCpu(QCoreApplication& app, const QTemporaryDir& dir, double seconds)
     QObject::connect(&thread, &QThread::finished, worker, &QObject::deleteLater);
     std::size_t blocks = 0;
     acquisition::LinkHealth health;
-    QObject::connect(worker, &AcquisitionWorker::blockReady, &app, [&](const LiveBlock& block) {
+    // Blocks still queued when this returns die with the receiver, not in a later run's stack.
+    QObject receiver;
+    QObject::connect(worker, &AcquisitionWorker::blockReady, &receiver, [&](const LiveBlock& block) {
         ++blocks;
         health = block.health;
     });
@@ -211,5 +308,7 @@ int main(int argc, char** argv)
     }
     runLatency(app, dir, seconds);
     runCpu(app, dir, seconds);
+    runIgtlLatency(app, dir, seconds, 0x0001);
+    runIgtlLatency(app, dir, seconds, 0xFFFF);
     return 0;
 }
