@@ -46,6 +46,29 @@ namespace {
 const QString kDemoSession = QStringLiteral(ACCELNAV_DATA_DIR "/demo/session.csv");
 const QString kDemoCalibration = QStringLiteral(ACCELNAV_DATA_DIR "/demo/calibration.json");
 
+/// The demo session replayed as fast as it can be.
+[[nodiscard]] SourceConfig fastDemoReplay()
+{
+    SourceConfig replay;
+    replay.kind = SourceConfig::Kind::Replay;
+    replay.replayPath = kDemoSession;
+    replay.replayRealTime = false;
+    return replay;
+}
+
+/// Every stroke of a session through the improved pipeline, as accelnav-cli process runs it.
+[[nodiscard]] std::vector<dsp::StrokeResult> pipelineStrokes(const io::SessionData& session, const dsp::Calibration& calibration)
+{
+    dsp::StrokePipeline pipeline(dsp::presetSettings(dsp::Preset::Improved, session.sampleRateHz), calibration);
+    std::vector<dsp::StrokeResult> strokes;
+    for (const dsp::Sample& s : session.samples)
+        if (auto r = pipeline.push(s))
+            strokes.push_back(std::move(*r));
+    if (auto r = pipeline.finish())
+        strokes.push_back(std::move(*r));
+    return strokes;
+}
+
 } // namespace
 
 class TestMainWindow final : public QObject {
@@ -101,24 +124,16 @@ private slots:
         QString error;
         QVERIFY2(window.loadCalibration(kDemoCalibration, error), qPrintable(error));
         window.show();
-        SourceConfig replay;
-        replay.kind = SourceConfig::Kind::Replay;
-        replay.replayPath = kDemoSession;
-        replay.replayRealTime = false;
-        window.connectSource(replay);
+        window.connectSource(fastDemoReplay());
         QTRY_COMPARE_WITH_TIMEOUT(window.strokesFinished(), 20, 20000);
 
         // The same strokes as the pipeline on the file (what accelnav-cli process runs).
         const io::SessionData session = io::readSession(kDemoSession.toStdString());
         dsp::Calibration calibration;
         QVERIFY(!io::readCalibration(kDemoCalibration.toStdString(), calibration));
-        dsp::StrokePipeline pipeline(dsp::presetSettings(dsp::Preset::Improved, session.sampleRateHz), calibration);
         std::vector<double> expected;
-        for (const dsp::Sample& s : session.samples)
-            if (auto r = pipeline.push(s))
-                expected.push_back(r->distanceCm());
-        if (auto r = pipeline.finish())
-            expected.push_back(r->distanceCm());
+        for (const dsp::StrokeResult& r : pipelineStrokes(session, calibration))
+            expected.push_back(r.distanceCm());
         QCOMPARE(expected.size(), std::size_t(20));
         const StrokeTableModel& model = *window.strokeModel();
         QCOMPARE(model.rowCount(), 20);
@@ -306,11 +321,7 @@ private slots:
                 referenceS = window.navigation()->tracker().referenceS();
             }
         });
-        SourceConfig replay;
-        replay.kind = SourceConfig::Kind::Replay;
-        replay.replayPath = kDemoSession;
-        replay.replayRealTime = false;
-        window.connectSource(replay);
+        window.connectSource(fastDemoReplay());
         QTRY_COMPARE_WITH_TIMEOUT(window.strokesFinished(), 20, 20000);
         QTRY_VERIFY_WITH_TIMEOUT(!window.isConnected(), 10000);
         QVERIFY(referenceS > 0.0);
@@ -325,13 +336,7 @@ private slots:
         QVERIFY(std::abs(recorded.referenceTimesS.front() - referenceS) <= 1e-6);
         dsp::Calibration calibration;
         QVERIFY(!io::readCalibration(kDemoCalibration.toStdString(), calibration));
-        dsp::StrokePipeline pipeline(dsp::presetSettings(dsp::Preset::Improved, recorded.sampleRateHz), calibration);
-        std::vector<dsp::StrokeResult> strokes;
-        for (const dsp::Sample& s : recorded.samples)
-            if (auto r = pipeline.push(s))
-                strokes.push_back(*r);
-        if (auto r = pipeline.finish())
-            strokes.push_back(*r);
+        const std::vector<dsp::StrokeResult> strokes = pipelineStrokes(recorded, calibration);
         QCOMPARE(strokes.size(), std::size_t{20});
         const std::vector<dsp::ChainedStroke> replayed = dsp::chainStrokes(strokes, recorded.referenceTimesS);
         const dsp::PositionTracker& live = window.navigation()->tracker();

@@ -401,3 +401,43 @@ T['accelnav::ui::TrajectoryView'] = {
 'Stroke %1: %2 ± %3 cm': 'Trazo %1: %2 ± %3 cm',
 '%1: %2 cm': '%1: %2 cm',
 }
+T['accelnav::ui::ChainedPathView'] = {
+'Path since the reference (Pnx against Pny)': 'Recorrido desde la referencia (Pnx frente a Pny)',
+'Pnx (cm)': 'Pnx (cm)',
+'Pny (cm)': 'Pny (cm)',
+'strokes': 'trazos',
+'reference': 'referencia',
+'tip ± 1σ': 'punta ± 1σ',
+'Tip x %1  y %2  z %3 cm · %4 ± %5 cm from the reference': 'Punta x %1  y %2  z %3 cm · %4 ± %5 cm de la referencia',
+' (stroke in progress)': ' (trazo en curso)',
+}
+T['accelnav::ui::IgtlSettingsDialog'] = {
+'Serve the tip pose over OpenIGTLink': 'Servir la pose de la punta por OpenIGTLink',
+'OpenIGTLink': 'OpenIGTLink',
+' Hz': ' Hz',
+'Address': 'Dirección',
+'Port': 'Puerto',
+'TRANSFORM rate': 'Frecuencia de TRANSFORM',
+'3D Slicer: OpenIGTLinkIF, a client connector to this address and port; the transform is StylusTipToReference (mm), each stroke\'s result the text StrokeResult.':
+  '3D Slicer: OpenIGTLinkIF, un conector cliente a esta dirección y puerto; la transformación es StylusTipToReference (mm) y el resultado de cada trazo, el texto StrokeResult.',
+'Not an IP address: the server will not start.': 'No es una dirección IP: el servidor no arrancará.',
+'Only programs on this computer can connect.': 'Solo pueden conectarse programas de este ordenador.',
+'⚠ Other computers on the network can connect and read the pointer\'s position.': '⚠ Otros ordenadores de la red pueden conectarse y leer la posición del apuntador.',
+}
+T['accelnav::ui::MainWindow'].update({
+'Stroke': 'Trazo',
+'Path since reference': 'Recorrido desde la referencia',
+'tip %1 ± %2 cm from the reference': 'punta a %1 ± %2 cm de la referencia',
+'Reference set at %1 s: the tip is the origin': 'Referencia fijada en %1 s: la punta es el origen',
+'Set &reference': 'Fijar &referencia',
+'The tip, held still, becomes the origin of the chained position': 'La punta, quieta, pasa a ser el origen de la posición encadenada',
+'&OpenIGTLink…': '&OpenIGTLink…',
+'OpenIGTLink off': 'OpenIGTLink apagado',
+'OpenIGTLink: not serving': 'OpenIGTLink: sin servir',
+'StylusTipToReference (TRANSFORM, mm) at %1 Hz and StrokeResult (STRING)': 'StylusTipToReference (TRANSFORM, mm) a %1 Hz y StrokeResult (STRING)',
+'OpenIGTLink %1 · clients: %2': 'OpenIGTLink %1 · clientes: %2',
+})
+NUMERUS[('accelnav::ui::ChainedPathView', '%n stroke(s) since the reference')] = ['%n trazo desde la referencia', '%n trazos desde la referencia']
+NUMERUS[('accelnav::ui::SessionReviewWindow', '<br>Tip after the last stroke: %1 ± %2 cm from the reference (%n reference(s) in the file)')] = [
+  '<br>Punta tras el último trazo: %1 ± %2 cm de la referencia (%n referencia en el archivo)',
+  '<br>Punta tras el último trazo: %1 ± %2 cm de la referencia (%n referencias en el archivo)']
