@@ -51,6 +51,7 @@ private slots:
     void unansweredModeIsRetriedThenFails();
     void framesLeftFromAnEarlierBurstAreNotDecoded();
     void firstFrameCountsAsBurstAck();
+    void aBareBurstAckDoesNotSwallowTheFirstFrame();
     void connectedMaskIsReadInTheConfiguredByteOrder_data();
     void connectedMaskIsReadInTheConfiguredByteOrder();
     void stopForwardsFramesUntilTheReply();
@@ -264,6 +265,24 @@ void TestZstar3Protocol::firstFrameCountsAsBurstAck()
     (void)needsAck.receive(bytesOf("Xz"), 1);
     QVERIFY(needsAck.receive(bytesOf(kManualFrame), 2).toDecoder.isEmpty());
     QCOMPARE(needsAck.state(), State::AwaitingBurstAck);
+}
+
+void TestZstar3Protocol::aBareBurstAckDoesNotSwallowTheFirstFrame()
+{
+    // A stick that answers 'X'+mask with 'x' alone and streams at once, in one read and split.
+    for (const qsizetype split : {qsizetype(0), qsizetype(1), qsizetype(2)}) {
+        Zstar3Session session;
+        (void)session.start(0);
+        (void)session.receive(bytesOf("Xz"), 1);
+        QCOMPARE(session.state(), State::AwaitingBurstAck);
+        const QByteArray stream = "x" + kManualFrame + kManualFrame;
+        Zstar3Session::Output out = session.receive(bytesOf(stream.left(split == 0 ? stream.size() : split)), 2);
+        if (split > 0)
+            out.toDecoder += session.receive(bytesOf(stream.mid(split)), 3).toDecoder;
+        QCOMPARE(session.state(), State::Streaming);
+        QCOMPARE(out.toDecoder, kManualFrame + kManualFrame);
+        QVERIFY(!session.diagnostics().connectedMask.has_value());
+    }
 }
 
 void TestZstar3Protocol::connectedMaskIsReadInTheConfiguredByteOrder_data()
