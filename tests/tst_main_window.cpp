@@ -288,6 +288,7 @@ private slots:
 
     void aReferenceIsRecordedChainedDrawnAndServedOverOpenIgtlink()
     {
+        constexpr int kStrokes = 4;
         QTemporaryDir dir;
         test::TestSettings store;
         ui::AppSettings settings(*store.store);
@@ -301,8 +302,6 @@ private slots:
         settings.setIgtlEnabled(true);
         settings.setIgtlPort(port);
         MainWindow window(settings);
-        QString error;
-        QVERIFY2(window.loadCalibration(kDemoCalibration, error), qPrintable(error));
         window.show();
         QVERIFY(window.igtlServer() != nullptr);
         const QString endpoint = QStringLiteral("127.0.0.1:%1").arg(port);
@@ -312,17 +311,20 @@ private slots:
         QVERIFY(client.waitConnected());
         QTRY_VERIFY_WITH_TIMEOUT(window.igtlStatusText().contains(QStringLiteral("clients: 1")), 10000);
 
-        // The demo session replayed fast and recorded; the reference is set once five strokes are in.
+        // Four strokes of the simulated pointer in real time, recorded (as a surgeon would: the
+        // recording is open when the reference is set); the reference once two strokes are in.
         window.findChild<QAction*>(QStringLiteral("recordAction"))->setChecked(true);
         double referenceS = -1.0;
         connect(window.navigation(), &acquisition::LiveNavigation::strokeChained, this, [&] {
-            if (referenceS < 0.0 && window.strokesFinished() == 5) {
+            if (referenceS < 0.0 && window.strokesFinished() == 2) {
                 window.findChild<QAction*>(QStringLiteral("setReferenceAction"))->trigger();
                 referenceS = window.navigation()->tracker().referenceS();
             }
         });
-        window.connectSource(fastDemoReplay());
-        QTRY_COMPARE_WITH_TIMEOUT(window.strokesFinished(), 20, 20000);
+        SourceConfig simulated;
+        simulated.simulatorStrokes = kStrokes;
+        window.connectSource(simulated);
+        QTRY_COMPARE_WITH_TIMEOUT(window.strokesFinished(), kStrokes, 40000);
         QTRY_VERIFY_WITH_TIMEOUT(!window.isConnected(), 10000);
         QVERIFY(referenceS > 0.0);
 
@@ -334,10 +336,9 @@ private slots:
         QVERIFY(!recorded.error);
         QCOMPARE(recorded.referenceTimesS.size(), std::size_t{1});
         QVERIFY(std::abs(recorded.referenceTimesS.front() - referenceS) <= 1e-6);
-        dsp::Calibration calibration;
-        QVERIFY(!io::readCalibration(kDemoCalibration.toStdString(), calibration));
-        const std::vector<dsp::StrokeResult> strokes = pipelineStrokes(recorded, calibration);
-        QCOMPARE(strokes.size(), std::size_t{20});
+        // No calibration is active: the raw readings, as the console used them.
+        const std::vector<dsp::StrokeResult> strokes = pipelineStrokes(recorded, dsp::Calibration{});
+        QCOMPARE(strokes.size(), std::size_t{kStrokes});
         const std::vector<dsp::ChainedStroke> replayed = dsp::chainStrokes(strokes, recorded.referenceTimesS);
         const dsp::PositionTracker& live = window.navigation()->tracker();
         QVERIFY2((replayed.back().positionM - live.positionM()).norm() < 1e-6,
@@ -346,8 +347,8 @@ private slots:
         QCOMPARE(replayed.back().number, since);
         const auto after = std::count_if(strokes.begin(), strokes.end(), [&](const dsp::StrokeResult& r) { return r.startS >= referenceS; });
         QCOMPARE(since, static_cast<int>(after));
-        // Set after the fifth stroke's result; a fast replay may have run a few strokes further.
-        QVERIFY2(since >= 5 && since <= 15, qPrintable(QString::number(since)));
+        // Set when the second stroke's result came: the third and fourth are chained from it.
+        QCOMPARE(since, kStrokes - 2);
 
         // The view: the strokes since the reference, numbered 1…n, and the tip's readout.
         ui::ChainedPathView* view = window.chainedPathView();
@@ -362,7 +363,7 @@ private slots:
                  qPrintable(view->readoutText()));
 
         // The OpenIGTLink client got every stroke, the last end at the console's tip (mm).
-        QTRY_COMPARE_WITH_TIMEOUT(client.strings.size(), std::size_t{20}, 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(client.strings.size(), std::size_t{kStrokes}, 10000);
         QCOMPARE(client.crcFailures, std::size_t{0});
         const auto end = std::find_if(client.transforms.begin(), client.transforms.end(), [&](const auto& t) {
             return t.messageIndex + 1 == client.strings.back().messageIndex;
