@@ -13,6 +13,7 @@ accelnav_add_test(NAME tst_zvc SOURCES tst_zvc.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_error_model SOURCES tst_error_model.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_segmentation SOURCES tst_segmentation.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_stroke_estimator SOURCES tst_stroke_estimator.cpp LIBS accelnav_dsp LABELS dsp)
+accelnav_add_test(NAME tst_position_tracker SOURCES tst_position_tracker.cpp LIBS accelnav_dsp LABELS dsp)
 
 # --- simulator ---
 accelnav_add_test(NAME tst_simulator SOURCES tst_simulator.cpp LIBS accelnav_dsp LABELS dsp)
@@ -56,8 +57,23 @@ accelnav_add_test(NAME tst_file_replay_source SOURCES tst_file_replay_source.cpp
     LIBS accelnav_core LABELS acquisition TIMEOUT 120)
 accelnav_add_test(NAME tst_simulated_source SOURCES tst_simulated_source.cpp tsan_defaults.cpp
     LIBS accelnav_core LABELS acquisition TIMEOUT 120)
-accelnav_add_test(NAME tst_cli_live SOURCES tst_cli_live.cpp tsan_defaults.cpp
-    LIBS accelnav_core accelnav_fake_zstar3_stick LABELS acquisition cli TIMEOUT 120)
+accelnav_add_test(NAME tst_cli_live SOURCES tst_cli_live.cpp tsan_defaults.cpp igtl_test_client.h
+    LIBS accelnav_core accelnav_fake_zstar3_stick accelnav_openigtlink LABELS acquisition cli igtl TIMEOUT 180)
+
+# --- OpenIGTLink server ---
+# Its clients unpack with libOpenIGTLink, an implementation independent of accelnav's.
+accelnav_add_test(NAME tst_igtl_server SOURCES tst_igtl_server.cpp igtl_test_client.h
+    LIBS accelnav_core accelnav_openigtlink LABELS igtl TIMEOUT 180)
+# Debian's own example client (openigtlink-examples), built as it ships, for the live tests.
+set(ACCELNAV_IGTL_RECEIVE_CLIENT_SOURCE /usr/share/doc/openigtlink-examples/examples/Receiver/ReceiveClient.cxx)
+if(NOT EXISTS ${ACCELNAV_IGTL_RECEIVE_CLIENT_SOURCE})
+    message(FATAL_ERROR "${ACCELNAV_IGTL_RECEIVE_CLIENT_SOURCE} is missing: install openigtlink-examples (.ci/install-deps)")
+endif()
+add_executable(igtl_receive_client ${ACCELNAV_IGTL_RECEIVE_CLIENT_SOURCE})
+target_compile_options(igtl_receive_client PRIVATE -w)   # the example's own code, not held to accelnav's warnings
+target_link_libraries(igtl_receive_client PRIVATE accelnav_openigtlink)
+target_compile_definitions(tst_cli_live PRIVATE ACCELNAV_IGTL_RECEIVE_CLIENT="$<TARGET_FILE:igtl_receive_client>")
+add_dependencies(tst_cli_live igtl_receive_client)
 
 # --- command line ---
 accelnav_add_test(NAME tst_cli SOURCES tst_cli.cpp LIBS accelnav_core LABELS cli)
@@ -84,8 +100,8 @@ if(ACCELNAV_BUILD_GUI)
         LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
     target_compile_definitions(tst_session_review PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
     add_dependencies(tst_session_review accelnav-cli)
-    accelnav_add_test(NAME tst_main_window SOURCES tst_main_window.cpp console_test_support.h
-        LIBS accelnav_ui accelnav_fake_zstar3_stick GUI LABELS ui TIMEOUT 120)
+    accelnav_add_test(NAME tst_main_window SOURCES tst_main_window.cpp console_test_support.h igtl_test_client.h
+        LIBS accelnav_ui accelnav_fake_zstar3_stick accelnav_openigtlink GUI LABELS ui TIMEOUT 180)
     accelnav_add_test(NAME tst_screenshots SOURCES tst_screenshots.cpp console_test_support.h
         LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
     accelnav_add_test(NAME tst_experiment_report_window SOURCES tst_experiment_report_window.cpp console_test_support.h

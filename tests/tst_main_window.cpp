@@ -5,6 +5,10 @@
 // source and calibration are remembered.
 
 #include "acquisition/acquisition_controller.h"
+#include "acquisition/live_navigation.h"
+#include "dsp/position_tracker.h"
+#include "igtl/igtl_server.h"
+#include "ui/chained_path_view.h"
 #include "dsp/stroke_pipeline.h"
 #include "io/calibration_file.h"
 #include "io/session_reader.h"
@@ -19,12 +23,14 @@
 #include "ui/trajectory_view.h"
 #include "console_test_support.h"
 #include "fake_zstar3_stick.h"
+#include "igtl_test_client.h"
 
 #include <QAction>
 #include <QDir>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QStandardPaths>
+#include <QTcpServer>
 #include <QTest>
 
 #include <cmath>
@@ -39,6 +45,29 @@ namespace {
 
 const QString kDemoSession = QStringLiteral(ACCELNAV_DATA_DIR "/demo/session.csv");
 const QString kDemoCalibration = QStringLiteral(ACCELNAV_DATA_DIR "/demo/calibration.json");
+
+/// The demo session replayed as fast as it can be.
+[[nodiscard]] SourceConfig fastDemoReplay()
+{
+    SourceConfig replay;
+    replay.kind = SourceConfig::Kind::Replay;
+    replay.replayPath = kDemoSession;
+    replay.replayRealTime = false;
+    return replay;
+}
+
+/// Every stroke of a session through the improved pipeline, as accelnav-cli process runs it.
+[[nodiscard]] std::vector<dsp::StrokeResult> pipelineStrokes(const io::SessionData& session, const dsp::Calibration& calibration)
+{
+    dsp::StrokePipeline pipeline(dsp::presetSettings(dsp::Preset::Improved, session.sampleRateHz), calibration);
+    std::vector<dsp::StrokeResult> strokes;
+    for (const dsp::Sample& s : session.samples)
+        if (auto r = pipeline.push(s))
+            strokes.push_back(std::move(*r));
+    if (auto r = pipeline.finish())
+        strokes.push_back(std::move(*r));
+    return strokes;
+}
 
 } // namespace
 
@@ -95,24 +124,16 @@ private slots:
         QString error;
         QVERIFY2(window.loadCalibration(kDemoCalibration, error), qPrintable(error));
         window.show();
-        SourceConfig replay;
-        replay.kind = SourceConfig::Kind::Replay;
-        replay.replayPath = kDemoSession;
-        replay.replayRealTime = false;
-        window.connectSource(replay);
+        window.connectSource(fastDemoReplay());
         QTRY_COMPARE_WITH_TIMEOUT(window.strokesFinished(), 20, 20000);
 
         // The same strokes as the pipeline on the file (what accelnav-cli process runs).
         const io::SessionData session = io::readSession(kDemoSession.toStdString());
         dsp::Calibration calibration;
         QVERIFY(!io::readCalibration(kDemoCalibration.toStdString(), calibration));
-        dsp::StrokePipeline pipeline(dsp::presetSettings(dsp::Preset::Improved, session.sampleRateHz), calibration);
         std::vector<double> expected;
-        for (const dsp::Sample& s : session.samples)
-            if (auto r = pipeline.push(s))
-                expected.push_back(r->distanceCm());
-        if (auto r = pipeline.finish())
-            expected.push_back(r->distanceCm());
+        for (const dsp::StrokeResult& r : pipelineStrokes(session, calibration))
+            expected.push_back(r.distanceCm());
         QCOMPARE(expected.size(), std::size_t(20));
         const StrokeTableModel& model = *window.strokeModel();
         QCOMPARE(model.rowCount(), 20);
@@ -263,6 +284,95 @@ private slots:
         QCOMPARE(session.sampleRateHz, 120.0);
         QVERIFY(QString::fromStdString(session.metadata.device).startsWith(QStringLiteral("accelnav simulated pointer")));
         window.disconnectSource();
+    }
+
+    void aReferenceIsRecordedChainedDrawnAndServedOverOpenIgtlink()
+    {
+        constexpr int kStrokes = 4;
+        QTemporaryDir dir;
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        settings.setRecordDirectory(dir.path());
+        quint16 port = 0;
+        {
+            QTcpServer probe;
+            QVERIFY(probe.listen(QHostAddress::LocalHost, 0));
+            port = probe.serverPort();
+        }
+        settings.setIgtlEnabled(true);
+        settings.setIgtlPort(port);
+        MainWindow window(settings);
+        window.show();
+        QVERIFY(window.igtlServer() != nullptr);
+        const QString endpoint = QStringLiteral("127.0.0.1:%1").arg(port);
+        QVERIFY2(window.igtlStatusText().contains(endpoint + QStringLiteral(" · clients: 0")), qPrintable(window.igtlStatusText()));
+        testing::IgtlTestClient client;
+        client.connectTo(port);
+        QVERIFY(client.waitConnected());
+        QTRY_VERIFY_WITH_TIMEOUT(window.igtlStatusText().contains(QStringLiteral("clients: 1")), 10000);
+
+        // Four strokes of the simulated pointer in real time, recorded (as a surgeon would: the
+        // recording is open when the reference is set); the reference once two strokes are in.
+        window.findChild<QAction*>(QStringLiteral("recordAction"))->setChecked(true);
+        double referenceS = -1.0;
+        connect(window.navigation(), &acquisition::LiveNavigation::strokeChained, this, [&] {
+            if (referenceS < 0.0 && window.strokesFinished() == 2) {
+                window.findChild<QAction*>(QStringLiteral("setReferenceAction"))->trigger();
+                referenceS = window.navigation()->tracker().referenceS();
+            }
+        });
+        SourceConfig simulated;
+        simulated.simulatorStrokes = kStrokes;
+        window.connectSource(simulated);
+        QTRY_COMPARE_WITH_TIMEOUT(window.strokesFinished(), kStrokes, 40000);
+        QTRY_VERIFY_WITH_TIMEOUT(!window.isConnected(), 10000);
+        QVERIFY(referenceS > 0.0);
+
+        // The file says where the reference was, and replaying it gives the console's chain.
+        const QStringList files = QDir(dir.path()).entryList({QStringLiteral("accelnav-*.csv")});
+        QCOMPARE(files.size(), 1);
+        QTRY_VERIFY_WITH_TIMEOUT(window.recordingText().startsWith(QStringLiteral("saved")), 5000);
+        const io::SessionData recorded = io::readSession(QDir(dir.path()).filePath(files.front()).toStdString());
+        QVERIFY(!recorded.error);
+        QCOMPARE(recorded.referenceTimesS.size(), std::size_t{1});
+        QVERIFY(std::abs(recorded.referenceTimesS.front() - referenceS) <= 1e-6);
+        // No calibration is active: the raw readings, as the console used them.
+        const std::vector<dsp::StrokeResult> strokes = pipelineStrokes(recorded, dsp::Calibration{});
+        QCOMPARE(strokes.size(), std::size_t{kStrokes});
+        const std::vector<dsp::ChainedStroke> replayed = dsp::chainStrokes(strokes, recorded.referenceTimesS);
+        const dsp::PositionTracker& live = window.navigation()->tracker();
+        QVERIFY2((replayed.back().positionM - live.positionM()).norm() < 1e-6,
+                 qPrintable(QStringLiteral("%1 vs %2 cm").arg(replayed.back().positionM.norm() * 100).arg(live.positionM().norm() * 100)));
+        const int since = live.strokesSinceReference();
+        QCOMPARE(replayed.back().number, since);
+        const auto after = std::count_if(strokes.begin(), strokes.end(), [&](const dsp::StrokeResult& r) { return r.startS >= referenceS; });
+        QCOMPARE(since, static_cast<int>(after));
+        // Set when the second stroke's result came: the third and fourth are chained from it.
+        QCOMPARE(since, kStrokes - 2);
+
+        // The view: the strokes since the reference, numbered 1…n, and the tip's readout.
+        ui::ChainedPathView* view = window.chainedPathView();
+        QCOMPARE(view->strokeCount(), since);
+        QStringList numbers;
+        for (int i = 1; i <= since; ++i)
+            numbers << QString::number(i);
+        QCOMPARE(view->numberLabels(), numbers);
+        QVERIFY((dsp::Vec3(view->tipCm().x(), view->tipCm().y(), 0.0) - 100.0 * dsp::Vec3(live.positionM().x(), live.positionM().y(), 0.0)).norm() < 1e-9);
+        QVERIFY(std::abs(view->tipRadiusCm() - live.distanceSigmaM() * 100.0) < 1e-9);
+        QVERIFY2(view->readoutText().contains(QLocale().toString(live.distanceFromReferenceM() * 100.0, 'f', 2)),
+                 qPrintable(view->readoutText()));
+
+        // The OpenIGTLink client got every stroke, the last end at the console's tip (mm).
+        QTRY_COMPARE_WITH_TIMEOUT(client.strings.size(), std::size_t{kStrokes}, 10000);
+        QCOMPARE(client.crcFailures, std::size_t{0});
+        const auto end = std::find_if(client.transforms.begin(), client.transforms.end(), [&](const auto& t) {
+            return t.messageIndex + 1 == client.strings.back().messageIndex;
+        });
+        QVERIFY(end != client.transforms.end());
+        for (int axis = 0; axis < 3; ++axis)
+            QVERIFY(std::abs(static_cast<double>(end->matrix[axis][3]) - live.positionM()[axis] * 1000.0) < 0.01);
+        client.abort();
+        QTRY_VERIFY_WITH_TIMEOUT(window.igtlStatusText().contains(QStringLiteral("clients: 0")), 10000);
     }
 
     void sourceAndSettingsAreRemembered()

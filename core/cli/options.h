@@ -55,6 +55,13 @@ struct Options {
     std::vector<std::string> configs;      ///< --config SPEC, in the order given
     int jobs = 0;                          ///< 0: one thread per core
     std::string csvDirectory;              ///< --csv DIR
+    // chained position (process, live)
+    bool referenceAtStart = false;         ///< --reference-at-start: ignore the session's "# reference:" lines
+    // live: OpenIGTLink server
+    bool igtl = false;                     ///< --igtl given
+    std::string igtlAddress = "127.0.0.1"; ///< loopback unless an address is given
+    int igtlPort = 18944;
+    double igtlRateHz = 30.0;              ///< --igtl-rate-hz: TRANSFORM messages per second
 };
 
 /// A parse either gives Options or a usage error to print (exit code 2).

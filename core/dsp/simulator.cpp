@@ -340,7 +340,10 @@ void PointerSimulator::planNextCycle()
     double durationS = std::clamp(s.durationMeanS + s.durationSdS * durationZ, minDurationS,
                                   std::max(minDurationS, s.durationMaxS));
     double lengthCm = std::max(0.0, s.lengthCm + s.lengthSdCm * lengthZ);
-    double directionDeg = s.directionDeg + s.directionSdDeg * directionZ;
+    const double baseDirectionDeg = s.directionCycleDeg.empty()
+        ? s.directionDeg
+        : s.directionCycleDeg[static_cast<std::size_t>(m_plannedStrokes) % s.directionCycleDeg.size()];
+    double directionDeg = baseDirectionDeg + s.directionSdDeg * directionZ;
     const double lagMaxS = std::max(0.0, s.lagMaxS);
     // The press cannot come after the motion has ended.
     double pressLagS = std::clamp(s.pressLagMeanS + s.pressLagSdS * pressZ, 0.0, std::min(lagMaxS, durationS));

@@ -59,7 +59,7 @@ std::optional<StrokeResult> StrokePipeline::finish()
 
 std::optional<StrokeResult> StrokePipeline::provisional()
 {
-    if (!m_segmenter.inStroke())
+    if (!m_segmenter.inStroke() && !m_segmenter.awaitingRestAfter())
         return std::nullopt;
     StrokeWindow window = m_segmenter.currentWindow();
     window.resolutionG = resolutionG();
