@@ -845,6 +845,45 @@ z %3 g
     </message>
 </context>
 <context>
+    <name>accelnav::ui::ChainedPathView</name>
+    <message>
+        <source>Path since the reference (Pnx against Pny)</source>
+        <translation>Recorrido desde la referencia (Pnx frente a Pny)</translation>
+    </message>
+    <message>
+        <source>Pnx (cm)</source>
+        <translation>Pnx (cm)</translation>
+    </message>
+    <message>
+        <source>Pny (cm)</source>
+        <translation>Pny (cm)</translation>
+    </message>
+    <message>
+        <source>strokes</source>
+        <translation>trazos</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>referencia</translation>
+    </message>
+    <message>
+        <source>tip ± 1σ</source>
+        <translation>punta ± 1σ</translation>
+    </message>
+    <message>
+        <source>Tip x %1  y %2  z %3 cm · %4 ± %5 cm from the reference</source>
+        <translation>Punta x %1  y %2  z %3 cm · %4 ± %5 cm de la referencia</translation>
+    </message>
+    <message>
+        <source> (stroke in progress)</source>
+        <translation> (trazo en curso)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n stroke(s) since the reference</source>
+        <translation><numerusform>%n trazo desde la referencia</numerusform><numerusform>%n trazos desde la referencia</numerusform></translation>
+    </message>
+</context>
+<context>
     <name>accelnav::ui::ExperimentReportWindow</name>
     <message>
         <source>Experiment report — accelnav</source>
@@ -1157,6 +1196,49 @@ z %3 g
     <message>
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
+    </message>
+</context>
+<context>
+    <name>accelnav::ui::IgtlSettingsDialog</name>
+    <message>
+        <source>Serve the tip pose over OpenIGTLink</source>
+        <translation>Servir la pose de la punta por OpenIGTLink</translation>
+    </message>
+    <message>
+        <source>OpenIGTLink</source>
+        <translation>OpenIGTLink</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source>Address</source>
+        <translation>Dirección</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Puerto</translation>
+    </message>
+    <message>
+        <source>TRANSFORM rate</source>
+        <translation>Frecuencia de TRANSFORM</translation>
+    </message>
+    <message>
+        <source>3D Slicer: OpenIGTLinkIF, a client connector to this address and port; the transform is StylusTipToReference (mm), each stroke's result the text StrokeResult.</source>
+        <translation>3D Slicer: OpenIGTLinkIF, un conector cliente a esta dirección y puerto; la transformación es StylusTipToReference (mm) y el resultado de cada trazo, el texto StrokeResult.</translation>
+    </message>
+    <message>
+        <source>Not an IP address: the server will not start.</source>
+        <translation>No es una dirección IP: el servidor no arrancará.</translation>
+    </message>
+    <message>
+        <source>Only programs on this computer can connect.</source>
+        <translation>Solo pueden conectarse programas de este ordenador.</translation>
+    </message>
+    <message>
+        <source>⚠ Other computers on the network can connect and read the pointer's position.</source>
+        <translation>⚠ Otros ordenadores de la red pueden conectarse y leer la posición del apuntador.</translation>
     </message>
 </context>
 <context>
@@ -1488,6 +1570,50 @@ z %3 g
         <source>New &amp;experiment report…</source>
         <translation>Nuevo informe de &amp;experimento…</translation>
     </message>
+    <message>
+        <source>Stroke</source>
+        <translation>Trazo</translation>
+    </message>
+    <message>
+        <source>Path since reference</source>
+        <translation>Recorrido desde la referencia</translation>
+    </message>
+    <message>
+        <source>tip %1 ± %2 cm from the reference</source>
+        <translation>punta a %1 ± %2 cm de la referencia</translation>
+    </message>
+    <message>
+        <source>Reference set at %1 s: the tip is the origin</source>
+        <translation>Referencia fijada en %1 s: la punta es el origen</translation>
+    </message>
+    <message>
+        <source>Set &amp;reference</source>
+        <translation>Fijar &amp;referencia</translation>
+    </message>
+    <message>
+        <source>The tip, held still, becomes the origin of the chained position</source>
+        <translation>La punta, quieta, pasa a ser el origen de la posición encadenada</translation>
+    </message>
+    <message>
+        <source>&amp;OpenIGTLink…</source>
+        <translation>&amp;OpenIGTLink…</translation>
+    </message>
+    <message>
+        <source>OpenIGTLink off</source>
+        <translation>OpenIGTLink apagado</translation>
+    </message>
+    <message>
+        <source>OpenIGTLink: not serving</source>
+        <translation>OpenIGTLink: sin servir</translation>
+    </message>
+    <message>
+        <source>StylusTipToReference (TRANSFORM, mm) at %1 Hz and StrokeResult (STRING)</source>
+        <translation>StylusTipToReference (TRANSFORM, mm) a %1 Hz y StrokeResult (STRING)</translation>
+    </message>
+    <message>
+        <source>OpenIGTLink %1 · clients: %2</source>
+        <translation>OpenIGTLink %1 · clientes: %2</translation>
+    </message>
 </context>
 <context>
     <name>accelnav::ui::PosePicture</name>
@@ -1783,6 +1909,10 @@ z %3 g
     <message>
         <source>Open a session file with “Open session…”.</source>
         <translation>Abra un archivo de sesión con «Abrir sesión…».</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;br&gt;Tip after the last stroke: %1 ± %2 cm from the reference (%n reference(s) in the file)</source>
+        <translation><numerusform>&lt;br&gt;Punta tras el último trazo: %1 ± %2 cm de la referencia (%n referencia en el archivo)</numerusform><numerusform>&lt;br&gt;Punta tras el último trazo: %1 ± %2 cm de la referencia (%n referencias en el archivo)</numerusform></translation>
     </message>
 </context>
 <context>
