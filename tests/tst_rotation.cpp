@@ -2,6 +2,7 @@
 // (seed eqs. 2.18/3.3; SPEC §3).
 
 #include "dsp/rotation.h"
+#include "dsp/tilt.h"
 
 #include "dsp_test_signals.h"
 
@@ -9,6 +10,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 using accelnav::dsp::Mat3;
 using accelnav::dsp::Tilt;
@@ -32,6 +34,7 @@ private slots:
     void stillTiltedSensorReadsGravityAlongNavZ();
     void elementaryAxesGoWhereTheConventionSays();
     void rotateBodyToNavAppliesTheMatrixWithZeroYaw();
+    void rotationFromGravityEqualsTheRotationOfItsTilt();
 };
 
 namespace {
@@ -136,4 +139,18 @@ void TestRotation::rotateBodyToNavAppliesTheMatrixWithZeroYaw()
 }
 
 QTEST_APPLESS_MAIN(TestRotation)
+void TestRotation::rotationFromGravityEqualsTheRotationOfItsTilt()
+{
+    // Any reading, scaled or not, even straight down or along x (roll undefined: 0).
+    const std::vector<Vec3> readings = {Vec3(0.0, 0.0, 1.0),        Vec3(0.03, -0.05, 0.998),  Vec3(-0.5, 0.4, 0.77),
+                                        Vec3(0.2, 0.9, -0.3),       Vec3(0.0, 0.0, -1.0),      Vec3(1.0, 0.0, 0.0),
+                                        Vec3(-0.01, 0.02, 2.5),     Vec3(0.7, -0.7, 0.1)};
+    for (const Vec3& g : readings) {
+        const Mat3 expected = accelnav::dsp::bodyToNav(accelnav::dsp::tiltFromGravity(g));
+        const Mat3 actual = accelnav::dsp::bodyToNavFromGravity(g);
+        QVERIFY2((expected - actual).cwiseAbs().maxCoeff() < 1e-14,
+                 qPrintable(QStringLiteral("%1 %2 %3").arg(g.x()).arg(g.y()).arg(g.z())));
+    }
+}
+
 #include "tst_rotation.moc"

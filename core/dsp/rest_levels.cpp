@@ -146,18 +146,19 @@ void progressAlong(const std::vector<Vec3>& positionM, std::vector<double>& prog
 }
 
 void removeRestLevels(const std::vector<double>& tS, const std::vector<Vec3>& accelBodyG, const RestLevels& levels,
-                      const std::vector<double>& share, double gravityMs2, std::vector<Tilt>& tilt,
-                      std::vector<Vec3>& accelNavMs2)
+                      const std::vector<double>& share, double gravityMs2, std::vector<Vec3>& accelNavMs2,
+                      std::vector<Tilt>* tilt)
 {
     const std::size_t n = accelBodyG.size();
-    tilt.resize(n);
     accelNavMs2.resize(n);
-    const Vec3 turn = levels.turnG();
+    if (tilt)
+        tilt->resize(n);
     for (std::size_t k = 0; k < n; ++k) {
         // before the stroke share = 0 (the level before), after it 1 (the level after).
-        const Vec3 gravityG = levels.beforeAt(tS[k]) + share[k] * turn;
-        tilt[k] = tiltFromGravity(gravityG);
-        accelNavMs2[k] = gravityMs2 * (bodyToNav(tilt[k]) * (accelBodyG[k] - gravityG));
+        const Vec3 gravityG = stillReadingG(levels, tS[k], share[k]);
+        accelNavMs2[k] = gravityMs2 * (bodyToNavFromGravity(gravityG) * (accelBodyG[k] - gravityG));
+        if (tilt)
+            (*tilt)[k] = tiltFromGravity(gravityG);
     }
 }
 

@@ -65,12 +65,19 @@ void turnShare(const std::vector<double>& tS, IndexRange motion, IndexRange foun
 /// point, clamped to [0, 1] and made non-decreasing (noise cannot undo progress).
 void progressAlong(const std::vector<Vec3>& positionM, std::vector<double>& progress);
 
+/// The still reading at the sample at tS with `share` of the turn done.
+[[nodiscard]] inline Vec3 stillReadingG(const RestLevels& levels, double tS, double share)
+{
+    return levels.beforeAt(tS) + share * levels.turnG();
+}
+
 /// Navigation-frame motion acceleration with the rest levels as gravity: the still
 /// reading at each sample is the level of its side plus its share of the turn; the
 /// tilt of each sample is that reading's (yaw 0) and the reading is subtracted before
-/// rotating, so residual bias and scale error cancel with it (seed §5.3).
+/// rotating, so residual bias and scale error cancel with it (seed §5.3). The per-sample
+/// tilt is written only when `tilt` is given (the review's traces).
 void removeRestLevels(const std::vector<double>& tS, const std::vector<Vec3>& accelBodyG, const RestLevels& levels,
-                      const std::vector<double>& share, double gravityMs2, std::vector<Tilt>& tilt,
-                      std::vector<Vec3>& accelNavMs2);
+                      const std::vector<double>& share, double gravityMs2, std::vector<Vec3>& accelNavMs2,
+                      std::vector<Tilt>* tilt = nullptr);
 
 } // namespace accelnav::dsp

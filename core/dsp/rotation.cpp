@@ -20,6 +20,24 @@ Mat3 bodyToNav(const Tilt& tilt, double yawRad)
     return c;
 }
 
+Mat3 bodyToNavFromGravity(const Vec3& gravityBody)
+{
+    // φ = atan2(f_y, f_z), θ = atan2(−f_x, √(f_y² + f_z²)) (seed eqs. 5.15–5.16), so
+    // sin φ = f_y/h, cos φ = f_z/h, sin θ = −f_x/|f|, cos θ = h/|f| with h = √(f_y² + f_z²).
+    const double h = std::hypot(gravityBody.y(), gravityBody.z());
+    const double norm = std::hypot(gravityBody.x(), h);
+    const double sr = h > 0.0 ? gravityBody.y() / h : 0.0;
+    const double cr = h > 0.0 ? gravityBody.z() / h : 1.0;
+    const double sp = norm > 0.0 ? -gravityBody.x() / norm : 0.0;
+    const double cp = norm > 0.0 ? h / norm : 1.0;
+    Mat3 c;
+    // bodyToNav with ψ = 0.
+    c << cp, sr * sp, cr * sp,
+         0.0, cr, -sr,
+         -sp, sr * cp, cr * cp;
+    return c;
+}
+
 Vec3 rotateBodyToNav(const Tilt& tilt, const Vec3& vBody)
 {
     return bodyToNav(tilt) * vBody;

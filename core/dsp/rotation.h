@@ -12,6 +12,9 @@ namespace accelnav::dsp {
 
 /// C_b^n = Rz(ψ)·Ry(θ)·Rx(φ) (seed eq. 2.18; eq. 2.17's product order is a misprint).
 [[nodiscard]] Mat3 bodyToNav(const Tilt& tilt, double yawRad = 0.0);
+/// bodyToNav(tiltFromGravity(gravityBody)), yaw 0, from the gravity reading alone: the
+/// sines and cosines of roll and pitch are ratios of its components, so no angle is taken.
+[[nodiscard]] Mat3 bodyToNavFromGravity(const Vec3& gravityBody);
 
 /// C_b^n · v
 [[nodiscard]] Vec3 rotateBodyToNav(const Tilt& tilt, const Vec3& vBody);

@@ -197,14 +197,19 @@ StrokeEstimator::GravityOutcome StrokeEstimator::removeRestLevelGravity(const Mo
     // A first pass spreads the turn linearly in time; its trajectory gives the motion's
     // progress, and the second pass spreads the turn over the blend of both shapes.
     turnShare(m_tS, bounds.motion, bounds.found, {}, 1.0, m_turnShare);
-    removeRestLevels(m_tS, m_filteredG, levels, m_turnShare, s.gravityMs2, m_tilt, m_navMs2);
+    removeRestLevels(m_tS, m_filteredG, levels, m_turnShare, s.gravityMs2, m_navMs2);
     const Vec3 turn = levels.turnG();
     if (s.turnLinearWeight < 1.0 && turn.squaredNorm() > 0.0) {
         compensateAndIntegrate(bounds, sampleRateHz);
         progressAlong(m_positionM, m_progress);
         turnShare(m_tS, bounds.motion, bounds.found, m_progress, s.turnLinearWeight, m_turnShare);
-        removeRestLevels(m_tS, m_filteredG, levels, m_turnShare, s.gravityMs2, m_tilt, m_navMs2);
+        removeRestLevels(m_tS, m_filteredG, levels, m_turnShare, s.gravityMs2, m_navMs2);
     }
+    // The per-sample tilt only for the review's traces; the description needs its ends.
+    m_tilt.resize(m_tS.size());
+    for (std::size_t k = 0; k < m_tS.size(); ++k)
+        if (s.keepTraces || k == bounds.motion.begin || k == bounds.motion.end - 1)
+            m_tilt[k] = tiltFromGravity(stillReadingG(levels, m_tS[k], m_turnShare[k]));
     GravityOutcome out;
     out.before = m_tilt[bounds.motion.begin];
     out.after = m_tilt[bounds.motion.end - 1];
