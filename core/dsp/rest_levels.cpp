@@ -147,13 +147,13 @@ void progressAlong(const std::vector<Vec3>& positionM, std::vector<double>& prog
 
 void removeRestLevels(const std::vector<double>& tS, const std::vector<Vec3>& accelBodyG, const RestLevels& levels,
                       const std::vector<double>& share, double gravityMs2, std::vector<Vec3>& accelNavMs2,
-                      std::vector<Tilt>* tilt)
+                      std::vector<Tilt>* tilt, IndexRange range)
 {
     const std::size_t n = accelBodyG.size();
-    accelNavMs2.resize(n);
+    accelNavMs2.assign(n, Vec3::Zero());
     if (tilt)
         tilt->resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = range.begin; k < std::min(n, range.end); ++k) {
         // before the stroke share = 0 (the level before), after it 1 (the level after).
         const Vec3 gravityG = stillReadingG(levels, tS[k], share[k]);
         accelNavMs2[k] = gravityMs2 * (bodyToNavFromGravity(gravityG) * (accelBodyG[k] - gravityG));

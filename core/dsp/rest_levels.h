@@ -76,8 +76,10 @@ void progressAlong(const std::vector<Vec3>& positionM, std::vector<double>& prog
 /// tilt of each sample is that reading's (yaw 0) and the reading is subtracted before
 /// rotating, so residual bias and scale error cancel with it (seed §5.3). The per-sample
 /// tilt is written only when `tilt` is given (the review's traces).
+/// Only the samples of `range` are computed (the others are left zero) when the caller
+/// needs no more than the motion.
 void removeRestLevels(const std::vector<double>& tS, const std::vector<Vec3>& accelBodyG, const RestLevels& levels,
                       const std::vector<double>& share, double gravityMs2, std::vector<Vec3>& accelNavMs2,
-                      std::vector<Tilt>* tilt = nullptr);
+                      std::vector<Tilt>* tilt = nullptr, IndexRange range = {0, static_cast<std::size_t>(-1)});
 
 } // namespace accelnav::dsp

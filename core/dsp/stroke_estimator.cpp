@@ -18,6 +18,7 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kMovedDuringRestG = 0.03;   ///< about two counts of a 64 counts/g sensor
 constexpr double kLargeTiltChangeDeg = 5.0;
+constexpr double kNegligiblePathEffectM = 1e-7;   ///< 0.1 µm: below the result's 0.1 µm (1e-5 cm) rounding
 
 double restNoiseAxisG(const std::vector<Vec3>& a, IndexRange r)
 {
@@ -196,14 +197,23 @@ StrokeEstimator::GravityOutcome StrokeEstimator::removeRestLevelGravity(const Mo
                                             m_tS[bounds.motion.end - 1], s.restLevels);
     // A first pass spreads the turn linearly in time; its trajectory gives the motion's
     // progress, and the second pass spreads the turn over the blend of both shapes.
+    // The constant ZVC and the integration read the motion alone; the rests are needed
+    // only for eq. 5.36's fit and the review's traces.
+    const IndexRange needed = s.zvc == ZvcMode::LinearDrift || s.keepTraces
+        ? IndexRange{0, m_tS.size()} : bounds.motion;
     turnShare(m_tS, bounds.motion, bounds.found, {}, 1.0, m_turnShare);
-    removeRestLevels(m_tS, m_filteredG, levels, m_turnShare, s.gravityMs2, m_navMs2);
+    removeRestLevels(m_tS, m_filteredG, levels, m_turnShare, s.gravityMs2, m_navMs2, nullptr, needed);
     const Vec3 turn = levels.turnG();
-    if (s.turnLinearWeight < 1.0 && turn.squaredNorm() > 0.0) {
+    // A second pass only where the turn's path can matter: whatever the path, a turn
+    // moves the end of the stroke by less than |turn|·T²/8, here far below a micrometre
+    // when the rests agree with one line.
+    const double spanS = m_tS[bounds.motion.end - 1] - m_tS[bounds.motion.begin];
+    const double largestPathEffectM = s.gravityMs2 * turn.norm() * spanS * spanS / 8.0;
+    if (s.turnLinearWeight < 1.0 && largestPathEffectM > kNegligiblePathEffectM) {
         compensateAndIntegrate(bounds, sampleRateHz);
         progressAlong(m_positionM, m_progress);
         turnShare(m_tS, bounds.motion, bounds.found, m_progress, s.turnLinearWeight, m_turnShare);
-        removeRestLevels(m_tS, m_filteredG, levels, m_turnShare, s.gravityMs2, m_navMs2);
+        removeRestLevels(m_tS, m_filteredG, levels, m_turnShare, s.gravityMs2, m_navMs2, nullptr, needed);
     }
     // The per-sample tilt only for the review's traces; the description needs its ends.
     m_tilt.resize(m_tS.size());
