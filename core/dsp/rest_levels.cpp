@@ -112,7 +112,10 @@ void turnShare(const std::vector<double>& tS, IndexRange motion, IndexRange foun
     share.assign(n, 0.0);
     if (motion.empty())
         return;
-    const IndexRange ramp = found.empty() ? motion : found;
+    IndexRange ramp = found.empty() ? motion : found;
+    ramp.end = std::min(ramp.end, n);
+    if (ramp.empty())
+        ramp = motion;
     const double t1 = tS[ramp.begin];
     const double t2 = tS[ramp.end - 1];
     const double spanS = t2 - t1;
