@@ -87,6 +87,10 @@ accelnav_add_test(NAME tst_malformed_inputs SOURCES tst_malformed_inputs.cpp LIB
 target_compile_definitions(tst_malformed_inputs PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
 add_dependencies(tst_malformed_inputs accelnav-cli)
 
+# --- documentation: every citation of docs/ resolves (the checker first finds planted mistakes) ---
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME check_doc_references COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_references.py ${PROJECT_SOURCE_DIR})
+
 # --- ui ---
 if(ACCELNAV_BUILD_GUI)
     accelnav_add_test(NAME tst_pose_capture SOURCES tst_pose_capture.cpp console_test_support.h LIBS accelnav_ui LABELS ui)
