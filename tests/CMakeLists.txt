@@ -5,6 +5,7 @@
 accelnav_add_test(NAME tst_stroke_pipeline SOURCES tst_stroke_pipeline.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_integrator SOURCES tst_integrator.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_fir_filter SOURCES tst_fir_filter.cpp LIBS accelnav_dsp LABELS dsp)
+accelnav_add_test(NAME tst_finding SOURCES tst_finding.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_tilt SOURCES tst_tilt.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_rotation SOURCES tst_rotation.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_gravity_removal SOURCES tst_gravity_removal.cpp LIBS accelnav_dsp LABELS dsp)

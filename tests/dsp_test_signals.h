@@ -28,7 +28,7 @@ struct MinimumJerkStroke {
         return lengthM * s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
     }
 
-    [[nodiscard]] double velocityMs(double tS) const
+    [[nodiscard]] double velocityMps(double tS) const
     {
         const double s = clampedPhase(tS);
         return lengthM / durationS * s * s * (30.0 - 60.0 * s + 30.0 * s * s);

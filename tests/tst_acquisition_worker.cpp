@@ -165,10 +165,9 @@ private slots:
         for (std::size_t i = 0; i < direct.size(); ++i) {
             QVERIFY2(std::abs(direct[i].distanceCm() - log.strokes[i].distanceCm()) < 1e-3,
                      qPrintable(QStringLiteral("%1 vs %2").arg(direct[i].distanceCm()).arg(log.strokes[i].distanceCm())));
-            QCOMPARE(log.strokes[i].warnings, direct[i].warnings);
+            QCOMPARE(dsp::joinedCodes(log.strokes[i].warnings, ","), dsp::joinedCodes(direct[i].warnings, ","));
         }
-        const std::vector<std::string>& warnings = log.strokes.back().warnings;
-        const bool truncated = std::find(warnings.begin(), warnings.end(), dsp::warning::kTruncated) != warnings.end();
+        const bool truncated = dsp::hasFinding(log.strokes.back().warnings, dsp::FindingCode::Truncated);
         QCOMPARE(truncated, shortRest);
         controller.stop();
         QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 5000);
@@ -200,6 +199,54 @@ private slots:
         QVERIFY(log.blocksWithTrajectory > 0);
         ACCELNAV_COMPARE_STATE(log.state(), LinkHealth::State::Finished);
         QVERIFY(!log.health.back().sourceFailed);
+    }
+
+    void pipelineSettingsWithoutAFilterDesignAreRefusedAndReported_data()
+    {
+        QTest::addColumn<int>("order");
+        QTest::addColumn<double>("cutoffHz");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("odd order") << 21 << 10.0 << QStringLiteral("FIR order must be even");
+        QTest::newRow("negative cut-off") << 20 << -1.0 << QStringLiteral("FIR cut-off must lie between 0");
+    }
+
+    void pipelineSettingsWithoutAFilterDesignAreRefusedAndReported()
+    {
+        // Before the start and while running: said through the link health, never thrown out
+        // of the worker's slot, and the strokes go on with the settings in use.
+        QFETCH(int, order);
+        QFETCH(double, cutoffHz);
+        QFETCH(QString, reason);
+        dsp::PipelineSettings refused = dsp::presetSettings(dsp::Preset::Improved);
+        refused.lowPass.order = order;
+        refused.lowPass.cutoffHz = cutoffHz;
+        AcquisitionController controller;
+        ControllerLog log;
+        log.attach(controller, this);
+        const SourceConfig config = simulatedConfig(2, false);
+        controller.setCalibration(simulatorFor(config).device().trueCalibration());
+        controller.setPipelineSettings(refused);
+        controller.start(config);
+        controller.setPipelineSettings(refused);
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 20000);
+
+        std::size_t reports = 0;
+        for (const LinkHealth& h : log.health)
+            reports += h.message.startsWith(QStringLiteral("pipeline settings refused")) && h.message.contains(reason);
+        QCOMPARE(reports, std::size_t{2});
+        dsp::PointerSimulator run = simulatorFor(config);
+        dsp::Sample sample;
+        while (run.next(sample)) {
+        }
+        const std::vector<dsp::GroundTruthStroke>& truth = run.strokes();
+        QCOMPARE(log.strokes.size(), std::size_t{2});
+        QCOMPARE(truth.size(), log.strokes.size());
+        for (std::size_t i = 0; i < truth.size(); ++i) {
+            // As strokesFromTheStick…: the improved preset, within 0.5 cm of the simulated length.
+            const double errorCm = log.strokes[i].distanceCm() - truth[i].lengthCm;
+            QVERIFY2(std::abs(errorCm) < 0.5, qPrintable(QStringLiteral("stroke %1: %2 cm").arg(i).arg(errorCm)));
+        }
+        ACCELNAV_COMPARE_STATE(log.state(), LinkHealth::State::Finished);
     }
 
     void blocksNeverComeFasterThanFiftyHertz()
@@ -369,8 +416,7 @@ private slots:
 
         // The stroke in progress is closed as a truncated stroke, as `process` would at the end of the file.
         QCOMPARE(log.strokes.size(), std::size_t{1});
-        const std::vector<std::string>& warnings = log.strokes.front().warnings;
-        QVERIFY(std::find(warnings.begin(), warnings.end(), std::string(dsp::warning::kTruncated)) != warnings.end());
+        QVERIFY(dsp::hasFinding(log.strokes.front().warnings, dsp::FindingCode::Truncated));
         QVERIFY(!log.recorder.back().recording);
         const io::SessionData data = io::readSession(session.toStdString());
         QVERIFY(!data.error);

@@ -355,7 +355,7 @@ void TestCalibrationFit::projectSimulatorRecordingsMeetTheTargets()
         QVERIFY(std::abs(sixResult.calibration.biasG[axis] - (means[0] + means[1]) / 2.0) < 1e-3);
         QVERIFY(std::abs(sixResult.calibration.scale[axis] / ((means[0] - means[1]) / 2.0) - 1.0) < 2e-3);
     }
-    QVERIFY(fitCalibrationFromRecording(six.samples, full).verdict.refusedFor(CalibrationIssue::TooFewPoses));
+    QVERIFY(fitCalibrationFromRecording(six.samples, full).verdict.refusedFor(FindingCode::TooFewPoses));
 }
 
 void TestCalibrationFit::fullNeedsNoAxisPoses_data()
@@ -394,7 +394,7 @@ void TestCalibrationFit::fullNeedsNoAxisPoses()
     const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples, settings);
     QVERIFY2(result.verdict.accepted, result.verdict.reasons.empty() ? "" : result.verdict.reasons[0].message.c_str());
     // No six-position solution to start from.
-    QVERIFY(fitCalibration(result.calibration.poses).verdict.refusedFor(CalibrationIssue::MissingPose));
+    QVERIFY(fitCalibration(result.calibration.poses).verdict.refusedFor(FindingCode::MissingPose));
     QVERIFY2(result.fit.iterations <= 6, std::to_string(result.fit.iterations).c_str());
     QVERIFY((result.calibration.biasG - device.biasG).cwiseAbs().maxCoeff() < 2e-3);
     QVERIFY(worstMagnitudeError(result.calibration, device) < 7.5e-3);
@@ -459,7 +459,7 @@ void TestCalibrationFit::fullRefusesSixPosesForNineParameters()
     settings.model = CalibrationModel::Full;
     const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples, settings);
     QVERIFY(!result.verdict.accepted);
-    QVERIFY(result.verdict.refusedFor(CalibrationIssue::TooFewPoses));
+    QVERIFY(result.verdict.refusedFor(FindingCode::TooFewPoses));
 
     // Nine poses (six axes and three diagonals) determine it, with a warning that
     // nothing is left over to judge the fit by.
@@ -468,7 +468,7 @@ void TestCalibrationFit::fullRefusesSixPosesForNineParameters()
     const SyntheticRecording rec9 = synthesiseRecording(device, nine, s);
     const CalibrationFitResult result9 = fitCalibrationFromRecording(rec9.samples, settings);
     QVERIFY2(result9.verdict.accepted, result9.verdict.reasons.empty() ? "" : result9.verdict.reasons[0].message.c_str());
-    QVERIFY(result9.verdict.warned(CalibrationIssue::LowRedundancy));
+    QVERIFY(result9.verdict.warned(FindingCode::LowRedundancy));
     QVERIFY(result9.calibration.residualMg < 0.01);   // nine equations, nine unknowns
 }
 
@@ -630,11 +630,11 @@ void TestCalibrationFit::missingPoseIsRefused()
     const SyntheticRecording rec = synthesiseRecording(device, poses, s);
     const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples);
     QVERIFY(!result.verdict.accepted);
-    QVERIFY(result.verdict.refusedFor(CalibrationIssue::MissingPose));
+    QVERIFY(result.verdict.refusedFor(FindingCode::MissingPose));
     QCOMPARE(result.verdict.reasons.size(), std::size_t(1));
-    QCOMPARE(result.verdict.reasons.front().poseLabel, std::string("y-"));
+    QCOMPARE(result.verdict.reasons.front().subject, std::string("y-"));
     QVERIFY(result.verdict.reasons.front().message.find("y-") != std::string::npos);
-    QVERIFY(fitCalibration({}).verdict.refusedFor(CalibrationIssue::NoPoses));
+    QVERIFY(fitCalibration({}).verdict.refusedFor(FindingCode::NoPoses));
     // A pose whose mean is not a number is refused, not fitted into a NaN calibration.
     std::vector<CalibrationPose> captured =
         fitCalibrationFromRecording(synthesiseRecording(device, sixAxisPoses(), s).samples).calibration.poses;
@@ -642,7 +642,7 @@ void TestCalibrationFit::missingPoseIsRefused()
     captured[2].meanRawG.x() = std::numeric_limits<double>::quiet_NaN();
     const CalibrationFitResult invalid = fitCalibration(captured);
     QVERIFY(!invalid.verdict.accepted);
-    QVERIFY(invalid.verdict.refusedFor(CalibrationIssue::InvalidPose));
+    QVERIFY(invalid.verdict.refusedFor(FindingCode::InvalidPose));
 }
 
 void TestCalibrationFit::poseTakenWhileMovingIsRefused()
@@ -656,8 +656,8 @@ void TestCalibrationFit::poseTakenWhileMovingIsRefused()
     const SyntheticRecording rec = synthesiseRecording(device, poses, s);
     const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples);
     QVERIFY(!result.verdict.accepted);
-    QVERIFY(result.verdict.refusedFor(CalibrationIssue::MissingPose));
-    QCOMPARE(result.verdict.reasons.front().poseLabel, std::string("x-"));
+    QVERIFY(result.verdict.refusedFor(FindingCode::MissingPose));
+    QCOMPARE(result.verdict.reasons.front().subject, std::string("x-"));
     // The reason says it was held, but not still for long enough.
     QVERIFY2(result.verdict.reasons.front().message.find("lasted") != std::string::npos,
              result.verdict.reasons.front().message.c_str());
@@ -677,10 +677,10 @@ void TestCalibrationFit::noisyPoseIsRefusedAsNotStill()
     QVERIFY(poses[4].stdMg > 35.0);
     const CalibrationFitResult result = fitCalibration(poses);
     QVERIFY(!result.verdict.accepted);
-    QVERIFY(result.verdict.refusedFor(CalibrationIssue::PoseNotStill));
-    QCOMPARE(result.verdict.reasons.front().poseLabel, std::string("z+"));
+    QVERIFY(result.verdict.refusedFor(FindingCode::PoseNotStill));
+    QCOMPARE(result.verdict.reasons.front().subject, std::string("z+"));
     // The recording itself: the shaken stretch is not detected as still at all.
-    QVERIFY(fitCalibrationFromRecording(rec.samples).verdict.refusedFor(CalibrationIssue::MissingPose));
+    QVERIFY(fitCalibrationFromRecording(rec.samples).verdict.refusedFor(FindingCode::MissingPose));
 }
 
 void TestCalibrationFit::invertedAxisIsRefused_data()
@@ -713,13 +713,13 @@ void TestCalibrationFit::invertedAxisIsRefused()
     settings.model = static_cast<CalibrationModel>(model);
     const CalibrationFitResult result = fitCalibration(posesLabelledByIntent(rec, held), settings);
     QVERIFY(!result.verdict.accepted);
-    QVERIFY(result.verdict.refusedFor(CalibrationIssue::AxisInverted));
+    QVERIFY(result.verdict.refusedFor(FindingCode::AxisInverted));
     const auto reason = std::find_if(result.verdict.reasons.begin(), result.verdict.reasons.end(),
-                                     [](const CalibrationFinding& f) { return f.issue == CalibrationIssue::AxisInverted; });
-    QCOMPARE(reason->poseLabel, std::string("y+"));
+                                     [](const Finding& f) { return f.code == FindingCode::AxisInverted; });
+    QCOMPARE(reason->subject, std::string("y+"));
     QVERIFY2(reason->message.find(evidence.toStdString()) != std::string::npos, reason->message.c_str());
     QCOMPARE(std::count_if(result.verdict.reasons.begin(), result.verdict.reasons.end(),
-                           [](const CalibrationFinding& f) { return f.issue == CalibrationIssue::AxisInverted; }),
+                           [](const Finding& f) { return f.code == FindingCode::AxisInverted; }),
              std::ptrdiff_t(1));
 
     // The same device wired correctly is accepted.
@@ -752,7 +752,7 @@ void TestCalibrationFit::implausibleScaleIsRefused()
         settings.model = model;
         const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples, settings);
         QCOMPARE(result.verdict.accepted, accepted);
-        QCOMPARE(result.verdict.refusedFor(CalibrationIssue::ImplausibleScale), !accepted);
+        QCOMPARE(result.verdict.refusedFor(FindingCode::ImplausibleScale), !accepted);
         QVERIFY(std::abs(result.calibration.scale.y() - scaleY) < 3e-3);
     }
 }
@@ -766,7 +766,7 @@ void TestCalibrationFit::largeResidualIsRefused()
     const SyntheticRecording rec = synthesiseRecording(device, twelvePoses(), s);
     const CalibrationFitResult six = fitCalibrationFromRecording(rec.samples);
     QVERIFY(!six.verdict.accepted);
-    QVERIFY(six.verdict.refusedFor(CalibrationIssue::ResidualTooLarge));
+    QVERIFY(six.verdict.refusedFor(FindingCode::ResidualTooLarge));
     QVERIFY(six.calibration.residualMg > 10.0);
     // The pose (1, 1, 0)/√2 reads |S f| = √(1.08²) ≈ 1.08 g: +80 mg, the worst.
     const auto diagonal = std::find_if(six.calibration.poses.begin(), six.calibration.poses.end(),
@@ -779,7 +779,7 @@ void TestCalibrationFit::largeResidualIsRefused()
     QVERIFY(fitCalibrationFromRecording(rec.samples, settings).verdict.accepted);
     // A stricter threshold refuses even a good full fit.
     settings.maxResidualRmsMg = 0.01;
-    QVERIFY(fitCalibrationFromRecording(rec.samples, settings).verdict.refusedFor(CalibrationIssue::ResidualTooLarge));
+    QVERIFY(fitCalibrationFromRecording(rec.samples, settings).verdict.refusedFor(FindingCode::ResidualTooLarge));
 }
 
 void TestCalibrationFit::posesCrowdedInOneDirectionAreRefused_data()
@@ -814,10 +814,10 @@ void TestCalibrationFit::posesCrowdedInOneDirectionAreRefused()
     const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples, settings);
     QCOMPARE(result.calibration.poses.size(), std::size_t(12));
     QVERIFY(!result.verdict.accepted);
-    QVERIFY(result.verdict.refusedFor(CalibrationIssue::PoorlyConditioned));
+    QVERIFY(result.verdict.refusedFor(FindingCode::PoorlyConditioned));
     QCOMPARE(result.fit.reciprocalCondition < settings.minReciprocalCondition, singular);
     QCOMPARE(std::any_of(result.verdict.reasons.begin(), result.verdict.reasons.end(),
-                         [](const CalibrationFinding& f) { return f.message.find("reciprocal condition") != std::string::npos; }),
+                         [](const Finding& f) { return f.message.find("reciprocal condition") != std::string::npos; }),
              singular);
     QVERIFY(result.fit.predictedMagnitudeErrorMg > settings.maxPredictedErrorMg);
     // Rightly: the refused fit is off by more than the 0.75 % target somewhere.
@@ -836,8 +836,8 @@ void TestCalibrationFit::poseFarFromItsAxisIsWarned()
     s.tremorDeg = 0.0;
     const SyntheticRecording rec = synthesiseRecording(device, poses, s);
     const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples);
-    QVERIFY(result.verdict.warned(CalibrationIssue::PoseFarFromAxis));
-    QCOMPARE(result.verdict.warnings.front().poseLabel, std::string("x+"));
+    QVERIFY(result.verdict.warned(FindingCode::PoseFarFromAxis));
+    QCOMPARE(result.verdict.warnings.front().subject, std::string("x+"));
     // The x scale comes out (cos 12° + 1)/2 of the device's, as eq. 2.6 says.
     QVERIFY(std::abs(result.calibration.scale.x() / device.sensor(0, 0) - (std::cos(12.0 / kRadToDeg) + 1.0) / 2.0)
             < 2e-3);
@@ -920,7 +920,7 @@ void TestCalibrationFit::imucalRecordingGivesThePublishedCalibration()
     // The full model has 9 parameters: six poses cannot determine it.
     CalibrationFitSettings full = imucalSettings();
     full.model = CalibrationModel::Full;
-    QVERIFY(fitCalibrationFromRecording(session.samples, full).verdict.refusedFor(CalibrationIssue::TooFewPoses));
+    QVERIFY(fitCalibrationFromRecording(session.samples, full).verdict.refusedFor(FindingCode::TooFewPoses));
 }
 
 void TestCalibrationFit::imucalWithALargeOffsetIsAccepted()
@@ -948,8 +948,8 @@ void TestCalibrationFit::imucalWithAPoseRemovedIsRefused()
     }
     const CalibrationFitResult result = fitCalibrationFromRecording(withoutZDown, imucalSettings());
     QVERIFY(!result.verdict.accepted);
-    QVERIFY(result.verdict.refusedFor(CalibrationIssue::MissingPose));
-    QCOMPARE(result.verdict.reasons.front().poseLabel, std::string("z-"));
+    QVERIFY(result.verdict.refusedFor(FindingCode::MissingPose));
+    QCOMPARE(result.verdict.reasons.front().subject, std::string("z-"));
 }
 
 void TestCalibrationFit::imucalWithAPoseTakenWhileMovingIsRefused()
@@ -972,8 +972,8 @@ void TestCalibrationFit::imucalWithAPoseTakenWhileMovingIsRefused()
     }
     const CalibrationFitResult result = fitCalibrationFromRecording(session.samples, imucalSettings());
     QVERIFY(!result.verdict.accepted);
-    QVERIFY(result.verdict.refusedFor(CalibrationIssue::MissingPose));
-    QCOMPARE(result.verdict.reasons.front().poseLabel, std::string("y+"));
+    QVERIFY(result.verdict.refusedFor(FindingCode::MissingPose));
+    QCOMPARE(result.verdict.reasons.front().subject, std::string("y+"));
 }
 
 QTEST_APPLESS_MAIN(TestCalibrationFit)

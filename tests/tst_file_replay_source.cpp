@@ -95,7 +95,7 @@ private slots:
             QCOMPARE(log.strokes[i].endS, direct[i].endS);
             QCOMPARE(log.strokes[i].displacementM, direct[i].displacementM);
             QCOMPARE(log.strokes[i].uncertaintyCm, direct[i].uncertaintyCm);
-            QCOMPARE(log.strokes[i].warnings, direct[i].warnings);
+            QCOMPARE(dsp::joinedCodes(log.strokes[i].warnings, ","), dsp::joinedCodes(direct[i].warnings, ","));
         }
         ACCELNAV_COMPARE_STATE(log.state(), LinkHealth::State::Finished);
         QVERIFY(!log.health.back().sourceFailed);
@@ -128,7 +128,7 @@ private slots:
         std::vector<std::pair<double, qint64>> arrivals;
         bool finished = false;
         connect(&source, &acquisition::SampleSource::samplesCaptured, this,
-                [&](const std::vector<dsp::Sample>& samples, qint64) {
+                [&](const std::vector<dsp::Sample>& samples, acquisition::SteadyTime) {
                     for (const dsp::Sample& s : samples)
                         arrivals.emplace_back(s.tS, clock.elapsedNs());
                 });

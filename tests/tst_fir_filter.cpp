@@ -8,7 +8,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
-#include <stdexcept>
+#include <optional>
 #include <vector>
 
 using accelnav::dsp::FirFilter;
@@ -52,8 +52,8 @@ private slots:
     void streamingDelaysAStepByTheGroupDelay();
     void constantInputPassesUnchanged();
     void resetPrimesTheHistoryAgain();
-    void badDesignsAreRejected_data();
-    void badDesignsAreRejected();
+    void badDesignsAreRefusedWithoutThrowing_data();
+    void badDesignsAreRefusedWithoutThrowing();
 };
 
 void TestFirFilter::stopBandIsBelowMinus45DbFrom20HzToNyquist()
@@ -240,26 +240,45 @@ void TestFirFilter::resetPrimesTheHistoryAgain()
     QVERIFY((filter.update(still) - still).cwiseAbs().maxCoeff() < 1e-15);
 }
 
-void TestFirFilter::badDesignsAreRejected_data()
+void TestFirFilter::badDesignsAreRefusedWithoutThrowing_data()
 {
     QTest::addColumn<int>("order");
     QTest::addColumn<double>("cutoffHz");
-    QTest::newRow("odd order") << 21 << 10.0;
-    QTest::newRow("order 0") << 0 << 10.0;
-    QTest::newRow("negative order") << -4 << 10.0;
-    QTest::newRow("cut-off 0") << 20 << 0.0;
-    QTest::newRow("cut-off at Nyquist") << 20 << 60.0;
-    QTest::newRow("cut-off NaN") << 20 << std::nan("");
+    QTest::addColumn<bool>("fitToRateRescues");   // the constructor lowers the cut-off below Nyquist
+    QTest::newRow("odd order") << 21 << 10.0 << false;
+    QTest::newRow("order 0") << 0 << 10.0 << false;
+    QTest::newRow("negative order") << -4 << 10.0 << false;
+    QTest::newRow("cut-off 0") << 20 << 0.0 << false;
+    QTest::newRow("cut-off at Nyquist") << 20 << 60.0 << true;
+    QTest::newRow("cut-off NaN") << 20 << std::nan("") << true;
 }
 
-void TestFirFilter::badDesignsAreRejected()
+void TestFirFilter::badDesignsAreRefusedWithoutThrowing()
 {
     QFETCH(int, order);
     QFETCH(double, cutoffHz);
     FirFilter::Settings s;
     s.order = order;
     s.cutoffHz = cutoffHz;
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, (void)FirFilter::design(s));
+    const std::optional<accelnav::dsp::Finding> refusal = FirFilter::check(s);
+    QVERIFY(refusal);
+    QVERIFY(refusal->code == accelnav::dsp::FindingCode::FirDesignRefused);
+    QVERIFY2(refusal->message.rfind("FIR ", 0) == 0, refusal->message.c_str());
+    // Nothing throws: the refused design passes its input unchanged, without delay; a filter
+    // whose cut-off fitToRate brings below Nyquist is the order-20 design.
+    QFETCH(bool, fitToRateRescues);
+    QCOMPARE(FirFilter::design(s), std::vector<double>{1.0});
+    QCOMPARE(!FirFilter::check(FirFilter::fitToRate(s)), fitToRateRescues);
+    FirFilter filter(s);
+    QCOMPARE(filter.diagnostics().groupDelaySamples, fitToRateRescues ? 10 : 0);
+    if (!fitToRateRescues) {
+        const Vec3 x(0.25, -0.5, 1.0);
+        QCOMPARE(filter.update(x), x);
+        QCOMPARE(filter.update(Vec3(1.0, 2.0, 3.0)), Vec3(1.0, 2.0, 3.0));
+    }
+    s.order = 20;
+    s.cutoffHz = 10.0;
+    QVERIFY(!FirFilter::check(s));
 }
 
 QTEST_APPLESS_MAIN(TestFirFilter)

@@ -35,7 +35,7 @@ namespace {
     acquisition::TipPose pose;
     pose.positionM = positionM;
     pose.tilt = dsp::Tilt{rollRad, pitchRad};
-    pose.captureNs = testing::steadyNowNsForTests();
+    pose.capturedAt = acquisition::SteadyClock::now();
     return pose;
 }
 
@@ -72,8 +72,9 @@ namespace {
     stroke.endS = 1.6;
     stroke.displacementM = dsp::Vec3(0.0, distanceCm / 100.0, 0.0);
     stroke.uncertaintyCm = 0.2;
-    if (warningBytes > 0)
-        stroke.warnings.push_back(std::string(warningBytes, 'w'));
+    // Each "moved-during-rest", entry of the JSON's warnings is 20 bytes.
+    for (std::size_t bytes = 0; bytes < warningBytes; bytes += 20)
+        stroke.warnings.push_back({dsp::FindingCode::MovedDuringRest, {}, {}});
     return stroke;
 }
 
@@ -122,65 +123,69 @@ class TestIgtlServer final : public QObject {
 private slots:
     void pacerSendsDataAsItComesButNeverFasterThanTheRate()
     {
-        constexpr std::int64_t kMs = 1'000'000;
+        using std::chrono::milliseconds;
+        using std::chrono::nanoseconds;
+        // Times on the pacer's clock, counted from its epoch.
+        const auto ms = [](std::int64_t count) { return openigtlink::TransformPacer::Time{} + milliseconds(count); };
+        const auto ns = [](std::int64_t count) { return openigtlink::TransformPacer::Time{} + nanoseconds(count); };
         openigtlink::TransformPacer pacer(40.0);   // 25 ms per message
-        QCOMPARE(pacer.periodNs(), 25 * kMs);
-        pacer.reset(0);
+        QCOMPARE(pacer.period(), nanoseconds(milliseconds(25)));
+        pacer.reset(ms(0));
         // Data at the rate, with jitter: every update goes out when it comes.
         for (std::int64_t t : {0LL, 24LL, 51LL, 74LL, 100LL, 124LL, 150LL})
-            QVERIFY2(pacer.poseUpdated(t * kMs), qPrintable(QString::number(t)));
+            QVERIFY2(pacer.poseUpdated(ms(t)), qPrintable(QString::number(t)));
         // Data far faster: the credit (two messages) runs out, then one per period.
         int sent = 0;
         for (std::int64_t t = 151; t < 400; ++t) {
-            if (pacer.poseUpdated(t * kMs))
+            if (pacer.poseUpdated(ms(t)))
                 ++sent;
-            if (t * kMs >= pacer.nextWakeNs() && pacer.wake(t * kMs))
+            if (ms(t) >= pacer.nextWake() && pacer.wake(ms(t)))
                 ++sent;
         }
         // 249 ms at 40 Hz: about 10, plus what was left of the credit.
         QVERIFY2(sent >= 9 && sent <= 12, qPrintable(QString::number(sent)));
         // A waiting pose is due when a whole message of credit is back, not later.
         openigtlink::TransformPacer burst(40.0);
-        burst.reset(0);
-        QVERIFY(burst.poseUpdated(0));
-        QVERIFY(burst.poseUpdated(1 * kMs));
-        QVERIFY(!burst.poseUpdated(2 * kMs));   // credit 0.08 of a message
+        burst.reset(ms(0));
+        QVERIFY(burst.poseUpdated(ms(0)));
+        QVERIFY(burst.poseUpdated(ms(1)));
+        QVERIFY(!burst.poseUpdated(ms(2)));   // credit 0.08 of a message
         // 0.92 of a period at 1.05 times the rate: 21.8 ms later.
-        const std::int64_t due = burst.nextWakeNs();
-        QVERIFY2(due > 23 * kMs && due <= 24 * kMs, qPrintable(QString::number(due)));
-        QVERIFY(!burst.wake(due - kMs));
+        const openigtlink::TransformPacer::Time due = burst.nextWake();
+        QVERIFY2(due > ms(23) && due <= ms(24), qPrintable(QString::number(due.time_since_epoch().count())));
+        QVERIFY(!burst.wake(due - milliseconds(1)));
         QVERIFY(burst.wake(due));
         // Data stops: after a period and a quarter the latest pose is repeated, then once a period.
         openigtlink::TransformPacer quiet(40.0);
-        quiet.reset(0);
-        QVERIFY(quiet.poseUpdated(0));
-        QCOMPARE(quiet.nextWakeNs(), 31'250'000LL);
-        QVERIFY(!quiet.wake(31 * kMs));
-        QVERIFY(quiet.wake(31'250'000LL));
-        QCOMPARE(quiet.nextWakeNs(), 56'250'000LL);
-        QVERIFY(quiet.wake(56'250'000LL));
+        quiet.reset(ms(0));
+        QVERIFY(quiet.poseUpdated(ms(0)));
+        QVERIFY(quiet.nextWake() == ns(31'250'000));
+        QVERIFY(!quiet.wake(ms(31)));
+        QVERIFY(quiet.wake(ns(31'250'000)));
+        QVERIFY(quiet.nextWake() == ns(56'250'000));
+        QVERIFY(quiet.wake(ns(56'250'000)));
         // A frame a little late is not a stall: data at the rate with ±3 ms of jitter never triggers a repeat.
         openigtlink::TransformPacer steady(40.0);
-        steady.reset(0);
+        steady.reset(ms(0));
         int repeats = 0;
         for (std::int64_t k = 0; k < 200; ++k) {
-            const std::int64_t frameNs = k * 25 * kMs + (k % 2 == 0 ? 3 : -3) * kMs + 5 * kMs;
-            while (steady.nextWakeNs() <= frameNs)
-                repeats += steady.wake(steady.nextWakeNs()) ? 1 : 0;
-            QVERIFY2(steady.poseUpdated(frameNs), qPrintable(QString::number(k)));
+            const openigtlink::TransformPacer::Time frame = ms(k * 25 + (k % 2 == 0 ? 3 : -3) + 5);
+            while (steady.nextWake() <= frame)
+                repeats += steady.wake(steady.nextWake()) ? 1 : 0;
+            QVERIFY2(steady.poseUpdated(frame), qPrintable(QString::number(k)));
         }
         QCOMPARE(repeats, 0);
         // A stroke's end goes out of band: extra, it supersedes a waiting pose and takes no
         // credit, so frames at the rate after it still go out as they come.
         openigtlink::TransformPacer ends(40.0);
-        ends.reset(0);
-        QVERIFY(ends.poseUpdated(0));
-        QVERIFY(ends.poseUpdated(1 * kMs));
-        QVERIFY(!ends.poseUpdated(2 * kMs));
-        ends.sentOutOfBand(3 * kMs);
-        QVERIFY(ends.nextWakeNs() >= 28 * kMs);   // nothing waits any more
+        ends.reset(ms(0));
+        QVERIFY(ends.poseUpdated(ms(0)));
+        QVERIFY(ends.poseUpdated(ms(1)));
+        QVERIFY(!ends.poseUpdated(ms(2)));
+        ends.sentOutOfBand(ms(3));
+        QVERIFY(ends.nextWake() >= ms(28));   // nothing waits any more
         for (std::int64_t k = 1; k <= 20; ++k)
-            QVERIFY2(ends.poseUpdated((3 + 25 * k) * kMs), qPrintable(QString::number(k)));
+            QVERIFY2(ends.poseUpdated(ms(3 + 25 * k)), qPrintable(QString::number(k)));
     }
 
     void clientGetsStatusThenTransformsWithThePoseInMillimetres()
@@ -213,8 +218,10 @@ private slots:
         QCOMPARE(t.matrix[3][3], 1.0F);
         QCOMPARE(client.crcFailures, std::size_t{0});
         // The time stamp is the wall time of the pose's sample, within the time this took.
-        const std::int64_t nowWall = openigtlink::wallNsFromSteadyNs(testing::steadyNowNsForTests());
-        QVERIFY(std::abs(static_cast<double>(nowWall - t.timestampNs)) < 10e9);
+        const openigtlink::WallTime stamped{std::chrono::duration_cast<std::chrono::system_clock::duration>(
+            std::chrono::nanoseconds(t.timestampNs))};
+        const openigtlink::WallTime nowWall = openigtlink::wallTimeOf(acquisition::SteadyClock::now());
+        QVERIFY(std::chrono::abs(nowWall - stamped) < std::chrono::seconds(10));
     }
 
     void transformsFlowAtTheConfiguredRateWhileAcquiring()

@@ -17,6 +17,7 @@
 #include <numbers>
 #include <string>
 
+using accelnav::dsp::FindingCode;
 using accelnav::dsp::StrokeResult;
 using accelnav::dsp::Vec3;
 using accelnav::io::FileErrorKind;
@@ -62,7 +63,7 @@ StrokeResult handMadeStroke()
     stroke.tiltEnd.pitchRad = -0.029;
     stroke.tiltChangeDeg = 0.1567891;
     stroke.peakAccelMs2 = 0.987654321;
-    stroke.warnings = {"moved-during-rest", "saturation"};
+    stroke.warnings = {{FindingCode::MovedDuringRest, "moved 40 mg", {}}, {FindingCode::Saturated, "at 2 g", {}}};
     for (int i = 0; i <= 4; ++i) {
         stroke.trajectoryTS.push_back(stroke.startS + i * 0.125);
         stroke.positionNavM.push_back(stroke.displacementM * (i / 4.0));
@@ -91,7 +92,6 @@ private slots:
     void documentHasTheSpecEnvelope();
     void nonFiniteNumbersBecomeNullInJsonAndNanInCsv();
     void csvHasAHeaderAndOneRowPerStroke();
-    void csvQuotesAWarningThatHoldsAComma();
     void writerStreamsTheSameDocumentIncrementally_data();
     void writerStreamsTheSameDocumentIncrementally();
     void writerReportsAFullDisk();
@@ -294,14 +294,6 @@ void TestResultFile::csvHasAHeaderAndOneRowPerStroke()
         QCOMPARE(row.at(column).toDouble(), expected.toDouble());
     }
     QCOMPARE(row.last(), QStringLiteral("moved-during-rest;saturation"));
-}
-
-void TestResultFile::csvQuotesAWarningThatHoldsAComma()
-{
-    StrokeResult stroke = handMadeStroke();
-    stroke.warnings = {"odd, \"quoted\" warning"};
-    const QString row = QString::fromStdString(accelnav::io::strokeToCsvRow(stroke));
-    QVERIFY2(row.endsWith(QStringLiteral(",\"odd, \"\"quoted\"\" warning\"\n")), qPrintable(row));
 }
 
 void TestResultFile::writerStreamsTheSameDocumentIncrementally_data()

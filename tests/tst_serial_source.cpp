@@ -33,7 +33,7 @@ struct SourceLog {
     void attach(acquisition::SampleSource& source)
     {
         QObject::connect(&source, &acquisition::SampleSource::samplesCaptured, &source,
-                         [this](const std::vector<dsp::Sample>& s, qint64) { samples.insert(samples.end(), s.begin(), s.end()); });
+                         [this](const std::vector<dsp::Sample>& s, acquisition::SteadyTime) { samples.insert(samples.end(), s.begin(), s.end()); });
         QObject::connect(&source, &acquisition::SampleSource::stateChanged, &source,
                          [this](LinkHealth::State state, const QString& message) { states.emplace_back(state, message); });
         QObject::connect(&source, &acquisition::SampleSource::gapDetected, &source,

@@ -21,6 +21,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QStandardPaths>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -229,6 +230,34 @@ private slots:
         const QString message = failed.at(0).at(0).toString();
         QVERIFY2(message.contains(QStringLiteral("bad.csv:5")), qPrintable(message));
         QCOMPARE(review.strokeModel()->rowCount(), 0);
+    }
+
+    void unreadableCalibrationBesideTheSessionIsNamed()
+    {
+        // The session is run without it, and the summary and the status line say which file and why.
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("session.csv"));
+        QVERIFY(QFile::copy(kDemoSession, session));
+        QFile calibration(dir.filePath(QStringLiteral("calibration.json")));
+        QVERIFY(calibration.open(QIODevice::WriteOnly));
+        calibration.write("{\"format\": \"accelnav-calibration\",\n");
+        calibration.close();
+        SessionReviewWindow review(*m_settings);
+        QSignalSpy finished(&review, &SessionReviewWindow::runFinished);
+        review.openSession(session);
+        QVERIFY(finished.wait(20000));
+        QCOMPARE(review.strokeModel()->rowCount(), 20);
+        const QString summary = review.summaryText();
+        QVERIFY2(summary.contains(QStringLiteral("not used")) && summary.contains(calibration.fileName().toHtmlEscaped()),
+                 qPrintable(summary));
+        const QString status = review.statusBar()->currentMessage();
+        QVERIFY2(status.startsWith(QStringLiteral("Calibration: not used")) && status.contains(calibration.fileName()),
+                 qPrintable(status));
+        // The reader's own words: the file, and why.
+        dsp::Calibration unused;
+        const auto failure = io::readCalibration(calibration.fileName().toStdString(), unused);
+        QVERIFY(failure);
+        QVERIFY2(status.contains(QString::fromStdString(failure->toString())), qPrintable(status));
     }
 
     void longSessionCanBeCancelled()

@@ -47,7 +47,7 @@ private slots:
         std::vector<dsp::Sample> got;
         bool finished = false;
         connect(&source, &acquisition::SampleSource::samplesCaptured, this,
-                [&](const std::vector<dsp::Sample>& s, qint64) { got.insert(got.end(), s.begin(), s.end()); });
+                [&](const std::vector<dsp::Sample>& s, acquisition::SteadyTime) { got.insert(got.end(), s.begin(), s.end()); });
         connect(&source, &acquisition::SampleSource::stateChanged, this,
                 [&](LinkHealth::State state, const QString&) { finished = finished || state == LinkHealth::State::Finished; });
         source.start();
@@ -78,7 +78,7 @@ private slots:
         std::size_t count = 0;
         double lastS = 0.0;
         QElapsedTimer clock;
-        connect(&source, &acquisition::SampleSource::samplesCaptured, this, [&](const std::vector<dsp::Sample>& s, qint64) {
+        connect(&source, &acquisition::SampleSource::samplesCaptured, this, [&](const std::vector<dsp::Sample>& s, acquisition::SteadyTime) {
             count += s.size();
             lastS = s.back().tS;
             // Sample k is out no earlier than k/120 s after the start.

@@ -316,14 +316,14 @@ void TestSimulator::doubleIntegralOfRecoveredMotionIsTheGroundTruthDisplacement(
         // a_n = g·(C_b^n f_b − [0, 0, g_local]) from the raw samples and the known tilt;
         // Δp = ∫∫a = ∫ (t_b − t)·a(t) dt (Cauchy's repeated integral), by Simpson.
         Vec3 displacementM = Vec3::Zero();
-        Vec3 velocityMs = Vec3::Zero();
+        Vec3 velocityMps = Vec3::Zero();
         for (std::size_t j = 0; j < cycle.size(); ++j) {
             const std::size_t k = cycle[j];
             const Vec3 accelNavMs2 = kStandardGravityMs2
                 * Vec3(bodyToNavReference(run.truths[k].tilt) * run.samples[k].accelG - Vec3(0.0, 0.0, settings.gravityG));
             worstVerticalMs2 = std::max(worstVerticalMs2, std::abs(accelNavMs2.z()));
             const double w = (j == 0 || j + 1 == cycle.size()) ? 1.0 : (j % 2 == 1 ? 4.0 : 2.0);
-            velocityMs += (w * h / 3.0) * accelNavMs2;
+            velocityMps += (w * h / 3.0) * accelNavMs2;
             displacementM += (w * h / 3.0 * (tB - run.samples[k].tS)) * accelNavMs2;
         }
         const double errorCm = (100.0 * displacementM - g.displacementCm).norm();
@@ -341,7 +341,7 @@ void TestSimulator::doubleIntegralOfRecoveredMotionIsTheGroundTruthDisplacement(
             qWarning("stroke %d: error %.3e cm, allowed %.3e cm", g.index, errorCm, allowedCm);
         QVERIFY(errorCm <= allowedCm);
         QVERIFY(boundCm <= allowedCm || toleranceCm > 0.0);
-        QVERIFY(velocityMs.norm() < 100.0 * jerkJump * h * h);
+        QVERIFY(velocityMps.norm() < 100.0 * jerkJump * h * h);
     }
     qInfo("%.0f Hz: worst |Δp − truth| %.3e cm over 6 strokes (kink bound up to %.3e cm); worst vertical a_n %.2e m/s²",
           sampleRateHz, worstErrorCm, worstBoundCm, worstVerticalMs2);

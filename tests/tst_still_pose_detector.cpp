@@ -476,12 +476,14 @@ void TestStillPoseDetector::degenerateInputGivesNoPoseAndAWarning()
 {
     StillPoseDetector detector;
     QVERIFY(detector.process(std::vector<Sample>{}).empty());
-    QVERIFY(!detector.diagnostics().warnings.empty());
+    QCOMPARE(detector.diagnostics().warnings.size(), std::size_t(1));
+    QVERIFY(detector.diagnostics().warnings.front().code == FindingCode::TooFewSamples);
     std::vector<Sample> frozenClock(200);
     for (Sample& s : frozenClock)
         s.accelG = Vec3(0, 0, 1);
     QVERIFY(detector.process(frozenClock).empty());
-    QVERIFY(!detector.diagnostics().warnings.empty());
+    QCOMPARE(detector.diagnostics().warnings.size(), std::size_t(1));
+    QVERIFY(detector.diagnostics().warnings.front().code == FindingCode::UnknownSampleRate);
     // A noise-free constant recording is one still pose (the noise floor keeps thresholds positive).
     for (std::size_t i = 0; i < frozenClock.size(); ++i)
         frozenClock[i].tS = static_cast<double>(i) / 100.0;
@@ -493,7 +495,8 @@ void TestStillPoseDetector::degenerateInputGivesNoPoseAndAWarning()
     frozenClock[57].accelG.y() = std::numeric_limits<double>::quiet_NaN();
     QVERIFY(detector.process(frozenClock).empty());
     QCOMPARE(detector.diagnostics().warnings.size(), std::size_t(1));
-    QVERIFY(detector.diagnostics().warnings.front().find("57") != std::string::npos);
+    QVERIFY(detector.diagnostics().warnings.front().code == FindingCode::NonFiniteSample);
+    QVERIFY(detector.diagnostics().warnings.front().message.find("57") != std::string::npos);
 }
 
 QTEST_APPLESS_MAIN(TestStillPoseDetector)

@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+using accelnav::dsp::Finding;
+using accelnav::dsp::FindingCode;
 using accelnav::dsp::PipelineSettings;
 using accelnav::dsp::Preset;
 using accelnav::dsp::Sample;
@@ -83,16 +85,16 @@ StrokeWindow strokeWindow(const StrokeSpec& spec)
     return w;
 }
 
-bool hasWarning(const StrokeResult& r, const char* code)
+bool hasWarning(const StrokeResult& r, FindingCode code)
 {
-    return std::find(r.warnings.begin(), r.warnings.end(), std::string(code)) != r.warnings.end();
+    return hasFinding(r.warnings, code);
 }
 
 QString warningList(const StrokeResult& r)
 {
     QStringList list;
-    for (const std::string& w : r.warnings)
-        list << QString::fromStdString(w);
+    for (const Finding& w : r.warnings)
+        list << QString::fromLatin1(toString(w.code)) + QStringLiteral(" (") + QString::fromStdString(w.message) + u')';
     return list.join(QLatin1Char(','));
 }
 
@@ -274,13 +276,13 @@ void TestStrokeEstimator::saturationIsFlagged()
     spec.durationSamples = 24;
     spec.clipG = 2.0;
     const StrokeResult r = StrokeEstimator(accelnav::dsp::presetSettings(Preset::Improved)).estimate(strokeWindow(spec), 0);
-    QVERIFY2(hasWarning(r, accelnav::dsp::warning::kSaturated), qPrintable(warningList(r)));
+    QVERIFY2(hasWarning(r, FindingCode::Saturated), qPrintable(warningList(r)));
     // The same stroke unclipped (a ±8 g range) is not flagged.
     spec.clipG = 8.0;
     PipelineSettings wide = accelnav::dsp::presetSettings(Preset::Improved);
     wide.rangeG = 8.0;
     const StrokeResult unclipped = StrokeEstimator(wide).estimate(strokeWindow(spec), 0);
-    QVERIFY2(!hasWarning(unclipped, accelnav::dsp::warning::kSaturated), qPrintable(warningList(unclipped)));
+    QVERIFY2(!hasWarning(unclipped, FindingCode::Saturated), qPrintable(warningList(unclipped)));
 }
 
 // Samples lost on the link show as a time gap; the segmenter counts them into the window
@@ -302,10 +304,10 @@ void TestStrokeEstimator::droppedSamplesAreFlagged()
         const StrokeWindow w = segmenter.takeWindow();
         QCOMPARE(w.droppedSamples, std::size_t{3});
         const StrokeResult r = StrokeEstimator(accelnav::dsp::presetSettings(Preset::Improved)).estimate(w, 0);
-        QVERIFY2(hasWarning(r, accelnav::dsp::warning::kDroppedSamples), qPrintable(warningList(r)));
+        QVERIFY2(hasWarning(r, FindingCode::DroppedSamples), qPrintable(warningList(r)));
     }
     const StrokeResult clean = StrokeEstimator(accelnav::dsp::presetSettings(Preset::Improved)).estimate(strokeWindow(StrokeSpec{}), 0);
-    QVERIFY(!hasWarning(clean, accelnav::dsp::warning::kDroppedSamples));
+    QVERIFY(!hasWarning(clean, FindingCode::DroppedSamples));
 }
 
 // A knock of 0.1 g along x for 0.1 s, 0.9 s before the stroke, inside the rest before.
@@ -330,16 +332,16 @@ void TestStrokeEstimator::movementDuringARestIsFlagged()
     onTime.pressLagSamples = 0;
     onTime.releaseLagSamples = 0;
     const StrokeResult still = StrokeEstimator(settings).estimate(strokeWindow(onTime), 0);
-    QVERIFY2(!hasWarning(still, accelnav::dsp::warning::kMovedDuringRest), qPrintable(warningList(still)));
+    QVERIFY2(!hasWarning(still, FindingCode::MovedDuringRest), qPrintable(warningList(still)));
 
     StrokeWindow knocked = strokeWindow(onTime);
     for (std::size_t k = 60; k < 72; ++k)
         knocked.samples[k].accelG += Vec3(0.1, 0.0, 0.0);
     const StrokeResult r = StrokeEstimator(settings).estimate(knocked, 0);
-    QVERIFY2(hasWarning(r, accelnav::dsp::warning::kMovedDuringRest), qPrintable(warningList(r)));
+    QVERIFY2(hasWarning(r, FindingCode::MovedDuringRest), qPrintable(warningList(r)));
 
     const StrokeResult late = StrokeEstimator(settings).estimate(strokeWindow(StrokeSpec{}), 0);
-    QVERIFY2(hasWarning(late, accelnav::dsp::warning::kMovedDuringRest), qPrintable(warningList(late)));
+    QVERIFY2(hasWarning(late, FindingCode::MovedDuringRest), qPrintable(warningList(late)));
 }
 
 void TestStrokeEstimator::stillWindowFailsRefinement()
@@ -347,7 +349,7 @@ void TestStrokeEstimator::stillWindowFailsRefinement()
     StrokeSpec spec;
     spec.lengthM = 0.0;
     const StrokeResult r = StrokeEstimator(accelnav::dsp::presetSettings(Preset::Improved)).estimate(strokeWindow(spec), 0);
-    QVERIFY2(hasWarning(r, accelnav::dsp::warning::kNotRefined), qPrintable(warningList(r)));
+    QVERIFY2(hasWarning(r, FindingCode::NotRefined), qPrintable(warningList(r)));
     QVERIFY(r.distanceCm() < 1e-6);
 }
 
@@ -366,9 +368,9 @@ void TestStrokeEstimator::keepTracesFillsConsistentTraces()
     QCOMPARE(tr.tiltSample.size(), n);
     QCOMPARE(tr.tiltEstimate.size(), n);
     QCOMPARE(tr.accelNavMs2.size(), n);
-    QCOMPARE(tr.velocityRawMs.size(), m);
+    QCOMPARE(tr.velocityRawMps.size(), m);
     QCOMPARE(tr.accelCompensatedMs2.size(), m);
-    QCOMPARE(tr.velocityMs.size(), m);
+    QCOMPARE(tr.velocityMps.size(), m);
     QCOMPARE(r.trajectoryTS.size(), m);
 
     std::vector<Vec3> body(n);
@@ -388,10 +390,10 @@ void TestStrokeEstimator::keepTracesFillsConsistentTraces()
     // and that velocity ends where it started (ZVC).
     std::vector<Vec3> position;
     accelnav::dsp::Integrator integrator({settings.integrator, kRateHz});
-    integrator.integrate(tr.velocityMs, position);
+    integrator.integrate(tr.velocityMps, position);
     for (std::size_t k = 0; k < m; ++k)
         QVERIFY((position[k] - r.positionNavM[k]).cwiseAbs().maxCoeff() < 1e-15);
-    QVERIFY((tr.velocityMs.back() - tr.velocityMs.front()).norm() < 1e-12);
+    QVERIFY((tr.velocityMps.back() - tr.velocityMps.front()).norm() < 1e-12);
     // The traces' time base lines up with the trajectory's.
     const auto offset = static_cast<std::size_t>(std::lround((r.startS - tr.tS.front()) / kT));
     QCOMPARE(tr.tS[offset], r.trajectoryTS.front());
@@ -400,7 +402,7 @@ void TestStrokeEstimator::keepTracesFillsConsistentTraces()
 void TestStrokeEstimator::tracesStayEmptyByDefault()
 {
     const StrokeResult r = StrokeEstimator(accelnav::dsp::presetSettings(Preset::Improved)).estimate(strokeWindow(StrokeSpec{}), 0);
-    QVERIFY(r.traces.tS.empty() && r.traces.accelBodyG.empty() && r.traces.accelNavMs2.empty() && r.traces.velocityMs.empty());
+    QVERIFY(r.traces.tS.empty() && r.traces.accelBodyG.empty() && r.traces.accelNavMs2.empty() && r.traces.velocityMps.empty());
     QVERIFY(!r.positionNavM.empty());
 }
 

@@ -134,9 +134,9 @@ void TestZvc::stillRecordingStaysAtRest()
     QVERIFY2(largest(run.position) < 1e-9, qPrintable(QString::number(largest(run.position))));
     QVERIFY(largest(run.compensated) < 1e-12);
     QVERIFY((run.diagnostics.constantTermMs2 - biasMs2).cwiseAbs().maxCoeff() < 1e-12);
-    QVERIFY(run.diagnostics.endVelocityAfterMs.cwiseAbs().maxCoeff() < 1e-12);
+    QVERIFY(run.diagnostics.endVelocityAfterMps.cwiseAbs().maxCoeff() < 1e-12);
     // Before compensation the bias had built up b·(t2 − t1) of velocity.
-    QVERIFY((run.diagnostics.endVelocityBeforeMs - biasMs2 * 120.0 * kT).cwiseAbs().maxCoeff() < 1e-12);
+    QVERIFY((run.diagnostics.endVelocityBeforeMps - biasMs2 * 120.0 * kT).cwiseAbs().maxCoeff() < 1e-12);
 }
 
 // The thesis preset's pairing: eq. 3.19 with the printed Simpson 1/3 (DC gain 0.95)
@@ -150,7 +150,7 @@ void TestZvc::printedSimpsonLeavesFivePercentOfABias()
     const double spanS = 120.0 * kT;
     QVERIFY((run.diagnostics.constantTermMs2 - 0.95 * c).cwiseAbs().maxCoeff() < 1e-12);
     QVERIFY((run.compensated.front() - 0.05 * c).cwiseAbs().maxCoeff() < 1e-12);
-    QVERIFY((run.diagnostics.endVelocityAfterMs - 0.95 * 0.05 * spanS * c).cwiseAbs().maxCoeff() < 1e-12);
+    QVERIFY((run.diagnostics.endVelocityAfterMps - 0.95 * 0.05 * spanS * c).cwiseAbs().maxCoeff() < 1e-12);
 }
 
 // seed eq. 3.19 is linear in the input: a constant c added to any motion raises the
@@ -179,19 +179,19 @@ void TestZvc::constantBiasOnAKnownMotionIsRemovedExactly()
     const ZvcRun run = runZvc(mode, IntegratorKind::Trapezoid, biased, w.restBefore, w.motion, w.restAfter);
     QCOMPARE(run.compensated.size(), w.motion.size());
 
-    const double runningErrorMs = kT * kT / 12.0 * 90.0 * w.stroke.lengthM / std::pow(w.stroke.durationS, 3.0);
+    const double runningErrorMps = kT * kT / 12.0 * 90.0 * w.stroke.lengthM / std::pow(w.stroke.durationS, 3.0);
     double worstVelocityError = 0.0;
     for (std::size_t i = 0; i < w.motion.size(); ++i) {
         const std::size_t k = w.motion.begin + i;
         QVERIFY((run.compensated[i] - clean.compensated[i]).cwiseAbs().maxCoeff() < 1e-12);
         QVERIFY2((run.compensated[i] - w.accelMs2[k]).cwiseAbs().maxCoeff() < 1e-12, qPrintable(QString::number(i)));
-        const Vec3 trueVelocity(0.0, w.stroke.velocityMs(w.tS[k]), 0.0);
+        const Vec3 trueVelocity(0.0, w.stroke.velocityMps(w.tS[k]), 0.0);
         worstVelocityError = std::max(worstVelocityError, (run.velocity[i] - trueVelocity).norm());
     }
-    QVERIFY2(worstVelocityError <= runningErrorMs + 1e-12,
-             qPrintable(QStringLiteral("%1 > %2 m/s").arg(worstVelocityError).arg(runningErrorMs)));
+    QVERIFY2(worstVelocityError <= runningErrorMps + 1e-12,
+             qPrintable(QStringLiteral("%1 > %2 m/s").arg(worstVelocityError).arg(runningErrorMps)));
     QVERIFY((run.diagnostics.constantTermMs2 - c).cwiseAbs().maxCoeff() < 1e-12);
-    QVERIFY(run.diagnostics.endVelocityAfterMs.norm() < 1e-12);
+    QVERIFY(run.diagnostics.endVelocityAfterMps.norm() < 1e-12);
     // The stroke's length comes back within 0.1 mm (the second trapezoid's error).
     QVERIFY2(std::abs(run.position.back().y() - 0.03) < 1e-4, qPrintable(QString::number(run.position.back().y())));
     QVERIFY(std::abs(run.position.back().x()) < 1e-12 && std::abs(run.position.back().z()) < 1e-12);
@@ -225,7 +225,7 @@ void TestZvc::linearDriftIsRemovedByTheLinearModelOnly()
     const ZvcRun constant = runZvc(ZvcMode::Constant, IntegratorKind::Trapezoid, drifting, w.restBefore, w.motion, w.restAfter);
     const double spanS = static_cast<double>(w.motion.size() - 1) * kT;
     QVERIFY((constant.diagnostics.constantTermMs2 - (b + k * spanS / 2.0)).cwiseAbs().maxCoeff() < 1e-12);
-    QVERIFY(constant.diagnostics.endVelocityAfterMs.norm() < 1e-12);
+    QVERIFY(constant.diagnostics.endVelocityAfterMps.norm() < 1e-12);
     const Vec3 clean = linear.position.back();
     const Vec3 error = constant.position.back() - clean;
     const Vec3 continuous = -k * std::pow(spanS, 3.0) / 12.0;

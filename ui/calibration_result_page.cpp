@@ -127,12 +127,12 @@ void CalibrationResultPage::initializePage()
     }
 
     QString findings;
-    for (const dsp::CalibrationFinding& f : fit.verdict.reasons)
+    for (const dsp::Finding& f : fit.verdict.reasons)
         findings += QStringLiteral("<p style='color:#b01e1e'>✗ <b>%1</b>: %2</p>")
-                        .arg(CalibrationWizard::issueTitle(f.issue), QString::fromStdString(f.message).toHtmlEscaped());
-    for (const dsp::CalibrationFinding& f : fit.verdict.warnings)
+                        .arg(CalibrationWizard::issueTitle(f.code), QString::fromStdString(f.message).toHtmlEscaped());
+    for (const dsp::Finding& f : fit.verdict.warnings)
         findings += QStringLiteral("<p style='color:#8a5a00'>⚠ <b>%1</b>: %2</p>")
-                        .arg(CalibrationWizard::issueTitle(f.issue), QString::fromStdString(f.message).toHtmlEscaped());
+                        .arg(CalibrationWizard::issueTitle(f.code), QString::fromStdString(f.message).toHtmlEscaped());
     m_findings->setText(findings);
     m_findings->setVisible(!findings.isEmpty());
     emit completeChanged();

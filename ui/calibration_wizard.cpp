@@ -198,9 +198,9 @@ QString CalibrationWizard::describe(const PoseEvent& event, const PoseCaptureSet
     return {};
 }
 
-QString CalibrationWizard::issueTitle(dsp::CalibrationIssue issue)
+QString CalibrationWizard::issueTitle(dsp::FindingCode issue)
 {
-    using I = dsp::CalibrationIssue;
+    using I = dsp::FindingCode;
     switch (issue) {
     case I::NoPoses: return tr("No poses");
     case I::UnsupportedModel: return tr("Unsupported model");

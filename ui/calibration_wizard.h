@@ -77,7 +77,7 @@ public:
     [[nodiscard]] static QString describe(const PoseEvent& event, const PoseCaptureSettings& settings,
                                           const dsp::CalibrationPose* pose = nullptr);
     /// A calibration issue's name as the user reads it.
-    [[nodiscard]] static QString issueTitle(dsp::CalibrationIssue issue);
+    [[nodiscard]] static QString issueTitle(dsp::FindingCode issue);
 
 signals:
     /// Raw samples arrived (after the capture saw them); the pages redraw from here.

@@ -152,9 +152,9 @@ void ReviewFigures::showStroke(const dsp::StrokeResult& stroke, const dsp::Strok
                                             traces.accelNavMs2.begin() + static_cast<std::ptrdiff_t>(std::min(motionBegin + stroke.trajectoryTS.size(), traces.accelNavMs2.size())));
         plotVectors(*m_plots[4], stroke.trajectoryTS, motion, 1.0, QStringLiteral("An"));
     }
-    plotVectors(*m_plots[5], stroke.trajectoryTS, traces.velocityRawMs, 100.0, QStringLiteral("Vn"));
+    plotVectors(*m_plots[5], stroke.trajectoryTS, traces.velocityRawMps, 100.0, QStringLiteral("Vn"));
     plotVectors(*m_plots[6], stroke.trajectoryTS, traces.accelCompensatedMs2, 1.0, QStringLiteral("A′n"));
-    plotVectors(*m_plots[7], stroke.trajectoryTS, traces.velocityMs, 100.0, QStringLiteral("Vn"));
+    plotVectors(*m_plots[7], stroke.trajectoryTS, traces.velocityMps, 100.0, QStringLiteral("Vn"));
 
     for (std::size_t k = 0; k < m_plots.size(); ++k) {
         QCustomPlot& plot = *m_plots[k];

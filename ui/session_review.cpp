@@ -197,17 +197,8 @@ void SessionReviewWindow::openSession(const QString& path)
 {
     // A calibration.json beside the session is the one it was recorded with, unless one
     // was chosen: the demo data and accelnav-cli simulate write them that way.
-    if (!m_calibrationChosen) {
-        const QString beside = QFileInfo(path).dir().filePath(QStringLiteral("calibration.json"));
-        dsp::Calibration found;
-        if (QFileInfo::exists(beside) && !io::readCalibration(beside.toStdString(), found)) {
-            m_calibration = found;
-            m_calibrationPath = beside;
-        } else {
-            m_calibration = {};
-            m_calibrationPath.clear();
-        }
-    }
+    if (!m_calibrationChosen)
+        takeCalibrationBeside(path);
     m_session.reset();
     m_run.reset();
     m_previous.reset();
@@ -231,11 +222,30 @@ void SessionReviewWindow::openSession(const QString& path)
     connect(m_progress, &QProgressDialog::canceled, m_job, &ReviewJob::cancel);
 }
 
+void SessionReviewWindow::takeCalibrationBeside(const QString& sessionPath)
+{
+    const QString beside = QFileInfo(sessionPath).dir().filePath(QStringLiteral("calibration.json"));
+    m_calibration = {};
+    m_calibrationPath.clear();
+    m_calibrationProblem.clear();
+    if (!QFileInfo::exists(beside))
+        return;
+    dsp::Calibration found;
+    if (const auto failure = io::readCalibration(beside.toStdString(), found)) {
+        // Said in the summary and the status line: strokes without it read raw lengths.
+        m_calibrationProblem = tr("not used (raw readings taken as calibrated): %1").arg(QString::fromStdString(failure->toString()));
+        return;
+    }
+    m_calibration = found;
+    m_calibrationPath = beside;
+}
+
 void SessionReviewWindow::setCalibration(const dsp::Calibration& calibration, const QString& path)
 {
     m_calibration = calibration;
     m_calibrationPath = path;
     m_calibrationChosen = true;
+    m_calibrationProblem.clear();
     refreshSummary();
     if (m_session)
         choiceChanged();
@@ -284,6 +294,8 @@ void SessionReviewWindow::takeRun(std::shared_ptr<const ReviewRun> run)
     if (m_previous)
         m_model->setComparison(m_previous->strokes, m_previous->choice.label());
     QStringList warnings;
+    if (!m_calibrationProblem.isEmpty())
+        warnings.append(tr("Calibration: %1").arg(m_calibrationProblem));
     for (const std::string& w : m_run->warnings)
         warnings.append(QString::fromStdString(w));
     statusBar()->showMessage(warnings.isEmpty()
@@ -345,7 +357,8 @@ QString SessionReviewWindow::summaryText() const
 void SessionReviewWindow::refreshSummary()
 {
     const QLocale locale;
-    const QString calibration = m_calibration.model == dsp::CalibrationModel::Identity
+    const QString calibration = !m_calibrationProblem.isEmpty() ? m_calibrationProblem
+        : m_calibration.model == dsp::CalibrationModel::Identity
         ? tr("none (raw readings taken as calibrated)")
         : tr("%1 (%2)").arg(QFileInfo(m_calibrationPath).fileName(),
                             m_calibration.model == dsp::CalibrationModel::Full ? tr("full") : tr("six-position"));

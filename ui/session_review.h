@@ -79,6 +79,8 @@ private:
     void takeRun(std::shared_ptr<const ReviewRun> run);
     void jobEnded();
     void refreshSummary();
+    /// Takes the calibration.json beside a session, or says why it could not be read.
+    void takeCalibrationBeside(const QString& sessionPath);
 
     AppSettings& m_settings;
     ReviewJob* m_job;
@@ -98,6 +100,7 @@ private:
     dsp::Calibration m_calibration;
     QString m_calibrationPath;
     bool m_calibrationChosen = false;   ///< the user (or the console) set it; no guessing from the folder
+    QString m_calibrationProblem;       ///< why the calibration.json beside the session was not used ("file:line: reason")
     bool m_rerunPending = false;
     bool m_settingChoice = false;
     int m_selected = -1;

@@ -26,7 +26,7 @@ struct StrokeRow {
     double distanceCm = 0.0;
     double uncertaintyCm = 0.0;
     double tiltChangeDeg = 0.0;
-    std::vector<std::string> warnings;
+    std::vector<dsp::Finding> warnings;
 
     [[nodiscard]] static StrokeRow from(const dsp::StrokeResult& stroke);
 };

@@ -1,67 +1,62 @@
 #include "ui/stroke_warnings.h"
 
-#include "dsp/stroke_estimator.h"
-
 namespace accelnav::ui {
 
-namespace w = dsp::warning;
+using C = dsp::FindingCode;
 
-QString StrokeWarnings::shortText(const std::string& code)
+QString StrokeWarnings::shortText(dsp::FindingCode code)
 {
-    if (code == w::kMovedDuringRest)
-        return tr("moved during rest");
-    if (code == w::kSaturated)
-        return tr("saturated");
-    if (code == w::kShortRest)
-        return tr("short rest");
-    if (code == w::kDroppedSamples)
-        return tr("dropped samples");
-    if (code == w::kBelowResolution)
-        return tr("near resolution");
-    if (code == w::kNotRefined)
-        return tr("not refined");
-    if (code == w::kLargeTiltChange)
-        return tr("large tilt change");
-    if (code == w::kTruncated)
-        return tr("truncated");
-    return QString::fromStdString(code);
+    switch (code) {
+    case C::MovedDuringRest: return tr("moved during rest");
+    case C::Saturated: return tr("saturated");
+    case C::ShortRest: return tr("short rest");
+    case C::DroppedSamples: return tr("dropped samples");
+    case C::BelowResolution: return tr("near resolution");
+    case C::NotRefined: return tr("not refined");
+    case C::LargeTiltChange: return tr("large tilt change");
+    case C::Truncated: return tr("truncated");
+    default: break;   // a code without a text of its own (button-window, …): the stable code
+    }
+    return QString::fromLatin1(dsp::toString(code));
 }
 
-QString StrokeWarnings::explanation(const std::string& code)
+QString StrokeWarnings::explanation(dsp::FindingCode code)
 {
-    if (code == w::kMovedDuringRest)
+    switch (code) {
+    case C::MovedDuringRest:
         return tr("The pointer moved while it should have been still before or after the stroke; tilt and "
                   "gravity are less certain.");
-    if (code == w::kSaturated)
+    case C::Saturated:
         return tr("The acceleration reached the end of the sensor's range during the stroke.");
-    if (code == w::kShortRest)
+    case C::ShortRest:
         return tr("The still time before or after the stroke was too short to measure the tilt well.");
-    if (code == w::kDroppedSamples)
+    case C::DroppedSamples:
         return tr("Samples were lost during the stroke; the distance may be wrong.");
-    if (code == w::kBelowResolution)
+    case C::BelowResolution:
         return tr("Part of the motion may be below what the sensor can resolve.");
-    if (code == w::kNotRefined)
+    case C::NotRefined:
         return tr("The start and end of the motion could not be found in the data; the button times were used.");
-    if (code == w::kLargeTiltChange)
+    case C::LargeTiltChange:
         return tr("The pointer tilted by more than 5° during the stroke; gravity leaks into the distance.");
-    if (code == w::kTruncated)
-        return tr("The data ended before the rest after the stroke was complete.");
-    return QString::fromStdString(code);
+    case C::Truncated: return tr("The data ended before the rest after the stroke was complete.");
+    default: break;   // a code without a text of its own (button-window, …): the stable code
+    }
+    return QString::fromLatin1(dsp::toString(code));
 }
 
-QString StrokeWarnings::joined(const std::vector<std::string>& codes)
+QString StrokeWarnings::joined(const std::vector<dsp::Finding>& warnings)
 {
     QStringList texts;
-    for (const std::string& code : codes)
-        texts.append(shortText(code));
+    for (const dsp::Finding& w : warnings)
+        texts.append(shortText(w.code));
     return texts.join(QStringLiteral(", "));
 }
 
-QString StrokeWarnings::explained(const std::vector<std::string>& codes)
+QString StrokeWarnings::explained(const std::vector<dsp::Finding>& warnings)
 {
     QStringList texts;
-    for (const std::string& code : codes)
-        texts.append(explanation(code));
+    for (const dsp::Finding& w : warnings)
+        texts.append(explanation(w.code));
     return texts.join(QLatin1Char('\n'));
 }
 

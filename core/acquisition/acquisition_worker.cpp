@@ -15,17 +15,6 @@
 
 namespace accelnav::acquisition {
 
-namespace {
-
-constexpr std::int64_t kNsPerMs = 1'000'000;
-
-[[nodiscard]] double secondsBetween(std::int64_t fromNs, std::int64_t toNs)
-{
-    return static_cast<double>(toNs - fromNs) * 1e-9;
-}
-
-} // namespace
-
 AcquisitionWorker::AcquisitionWorker()
     : AcquisitionWorker(Settings{})
 {
@@ -36,10 +25,11 @@ AcquisitionWorker::AcquisitionWorker(const Settings& settings)
     , m_settings(settings)
     , m_pipelineSettings(dsp::presetSettings(dsp::Preset::Improved))
 {
-    m_settings.minBlockIntervalMs = std::max(1, m_settings.minBlockIntervalMs);
-    m_settings.maxBlockIntervalMs = std::max(m_settings.minBlockIntervalMs, m_settings.maxBlockIntervalMs);
-    m_settings.flushIntervalMs = std::max(1, m_settings.flushIntervalMs);
-    m_settings.healthIntervalMs = std::max(1, m_settings.healthIntervalMs);
+    using std::chrono::milliseconds;
+    m_settings.minBlockInterval = std::max(milliseconds{1}, m_settings.minBlockInterval);
+    m_settings.maxBlockInterval = std::max(m_settings.minBlockInterval, m_settings.maxBlockInterval);
+    m_settings.flushInterval = std::max(milliseconds{1}, m_settings.flushInterval);
+    m_settings.healthInterval = std::max(milliseconds{1}, m_settings.healthInterval);
     m_settings.maxBlockSamples = std::max<std::size_t>(16, m_settings.maxBlockSamples);
     // Children move with the worker to its thread; they are only started there.
     m_tickTimer = new QTimer(this);
@@ -91,19 +81,19 @@ void AcquisitionWorker::start(const SourceConfig& config)
     connect(m_source, &SampleSource::gapDetected, this, &AcquisitionWorker::onGap);
     connect(m_source, &SampleSource::stateChanged, this, &AcquisitionWorker::onSourceState);
 
-    const std::int64_t nowNs = steadyNowNs();
+    const SteadyTime now = SteadyClock::now();
     m_health = LinkHealth{};
     m_health.sourceName = m_source->name();
     m_health.state = LinkHealth::State::Connecting;
     m_sourceState = LinkHealth::State::Connecting;
     m_block = LiveBlock{};
-    m_lastSampleNs = nowNs;
-    m_lastBlockNs = nowNs;
-    m_lastFlushNs = nowNs;
-    m_rateWindowStartNs = nowNs;
+    m_lastSample = now;
+    m_lastBlock = now;
+    m_lastFlush = now;
+    m_rateWindowStart = now;
     m_rateWindowSamples = 0;
     m_finishing = false;
-    m_tickTimer->start(std::max(1, m_settings.maxBlockIntervalMs / 2));
+    m_tickTimer->start(std::max(std::chrono::milliseconds{1}, m_settings.maxBlockInterval / 2));
     emit linkHealthChanged(m_health);
 
     // The source opens its device or file here; nothing arrives before the event loop runs
@@ -129,8 +119,7 @@ void AcquisitionWorker::stopSource(LinkHealth::State finalState, bool emitStoppe
     }
     SampleSource* source = m_source;
     source->stop();   // a ZSTAR3 burst-off may still deliver frames to onSamples
-    const std::int64_t nowNs = steadyNowNs();
-    refreshHealth(nowNs);
+    refreshHealth(SteadyClock::now());
     m_health.sourceFailed = source->failed();
     disconnect(source, nullptr, this, nullptr);
     m_source = nullptr;
@@ -179,6 +168,15 @@ void AcquisitionWorker::setCalibration(const dsp::Calibration& calibration)
 
 void AcquisitionWorker::setPipelineSettings(const dsp::PipelineSettings& settings)
 {
+    // A slot must not throw, and a pipeline whose filter cannot be built must not run:
+    // refused settings are said through the link health and the previous ones stay.
+    if (const std::optional<dsp::Finding> refusal = dsp::FirFilter::check(dsp::FirFilter::fitToRate(settings.lowPass))) {
+        m_health.message = QStringLiteral("pipeline settings refused, the previous ones stay: %1")
+                               .arg(QString::fromStdString(refusal->message));
+        refreshHealth(SteadyClock::now());
+        emit linkHealthChanged(m_health);
+        return;
+    }
     m_pipelineSettings = settings;
     if (m_source)
         rebuildPipeline();
@@ -219,7 +217,7 @@ void AcquisitionWorker::openRecording()
     io::SessionMetadata metadata = m_source->sessionMetadata();
     metadata.set("recorded_utc", QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString());
     static_cast<void>(m_recorder.open(m_recordingPath, metadata, s));
-    m_lastFlushNs = steadyNowNs();
+    m_lastFlush = SteadyClock::now();
     emitRecorderStatus();
 }
 
@@ -236,7 +234,7 @@ void AcquisitionWorker::emitRecorderStatus()
     emit recorderStatusChanged(m_recorder.status());
 }
 
-void AcquisitionWorker::onSamples(const std::vector<dsp::Sample>& samples, qint64 captureNs)
+void AcquisitionWorker::onSamples(const std::vector<dsp::Sample>& samples, SteadyTime capturedAt)
 {
     if (!m_pipeline || samples.empty())
         return;
@@ -267,14 +265,14 @@ void AcquisitionWorker::onSamples(const std::vector<dsp::Sample>& samples, qint6
         m_block.tilt.erase(m_block.tilt.begin(), m_block.tilt.begin() + excess);
         m_block.button.erase(m_block.button.begin(), m_block.button.begin() + excess);
     }
-    m_lastSampleNs = captureNs;
+    m_lastSample = capturedAt;
     if (m_health.state == LinkHealth::State::Stale && m_sourceState == LinkHealth::State::Connected) {
         m_health.message = QStringLiteral("%1: data again").arg(m_health.sourceName);
         setState(LinkHealth::State::Connected);
     }
     if (recording && !m_recorder.isWriting())
         emitRecorderStatus();   // the write failed: say so at once
-    scheduleBlock(steadyNowNs());
+    scheduleBlock(SteadyClock::now());
 }
 
 void AcquisitionWorker::emitStroke(dsp::StrokeResult result)
@@ -283,7 +281,7 @@ void AcquisitionWorker::emitStroke(dsp::StrokeResult result)
     // A finished stroke is the moment a user would least like to lose.
     if (m_recorder.isWriting()) {
         m_recorder.flush();
-        m_lastFlushNs = steadyNowNs();
+        m_lastFlush = SteadyClock::now();
         if (!m_recorder.isWriting())
             emitRecorderStatus();
     }
@@ -323,11 +321,11 @@ void AcquisitionWorker::onSourceState(LinkHealth::State state, const QString& me
         return;
     }
     if (state == LinkHealth::State::Connected)
-        m_lastSampleNs = steadyNowNs();   // the watchdog counts from the connection
+        m_lastSample = SteadyClock::now();   // the watchdog counts from the connection
     if (state == LinkHealth::State::Disconnected)
         finishEndedStroke();
     m_health.state = state;
-    refreshHealth(steadyNowNs());
+    refreshHealth(SteadyClock::now());
     emit linkHealthChanged(m_health);
 }
 
@@ -336,11 +334,11 @@ void AcquisitionWorker::setState(LinkHealth::State state)
     if (m_health.state == state)
         return;
     m_health.state = state;
-    refreshHealth(steadyNowNs());
+    refreshHealth(SteadyClock::now());
     emit linkHealthChanged(m_health);
 }
 
-void AcquisitionWorker::refreshHealth(std::int64_t nowNs)
+void AcquisitionWorker::refreshHealth(SteadyTime now)
 {
     if (m_source) {
         const SampleSource::Counters& c = m_source->counters();
@@ -349,30 +347,30 @@ void AcquisitionWorker::refreshHealth(std::int64_t nowNs)
         m_health.droppedSamples = c.droppedSamples;
         m_health.reconnects = c.reconnects;
     }
-    m_health.lastSampleAgeS = std::max(0.0, secondsBetween(m_lastSampleNs, nowNs));
+    m_health.lastSampleAgeS = std::max(0.0, secondsOf(now - m_lastSample));
 }
 
-void AcquisitionWorker::scheduleBlock(std::int64_t nowNs)
+void AcquisitionWorker::scheduleBlock(SteadyTime now)
 {
-    const std::int64_t sinceMs = (nowNs - m_lastBlockNs) / kNsPerMs;
-    if (sinceMs >= m_settings.minBlockIntervalMs) {
+    const auto since = std::chrono::duration_cast<std::chrono::milliseconds>(now - m_lastBlock);
+    if (since >= m_settings.minBlockInterval) {
         emitBlock();
         return;
     }
     if (!m_blockTimer->isActive())
-        m_blockTimer->start(static_cast<int>(m_settings.minBlockIntervalMs - sinceMs));
+        m_blockTimer->start(m_settings.minBlockInterval - since);
 }
 
 void AcquisitionWorker::emitBlock()
 {
-    const std::int64_t nowNs = steadyNowNs();
+    const SteadyTime now = SteadyClock::now();
     m_blockTimer->stop();
-    refreshHealth(nowNs);
+    refreshHealth(now);
     m_block.health = m_health;
     m_block.inStroke = m_pipeline && m_pipeline->inStroke();
     m_block.awaitingRestAfter = m_pipeline && m_pipeline->awaitingRestAfter();
     m_block.provisional = m_block.inStroke || m_block.awaitingRestAfter ? m_pipeline->provisional() : std::nullopt;
-    m_block.newestCaptureNs = m_block.tS.empty() ? 0 : m_lastSampleNs;
+    m_block.newestCapture = m_block.tS.empty() ? std::nullopt : std::optional<SteadyTime>(m_lastSample);
     emit blockReady(m_block);
     m_block.tS.clear();
     m_block.rawG.clear();
@@ -380,15 +378,15 @@ void AcquisitionWorker::emitBlock()
     m_block.tilt.clear();
     m_block.button.clear();
     m_block.provisional.reset();
-    m_lastBlockNs = nowNs;
+    m_lastBlock = now;
 }
 
 void AcquisitionWorker::onTick()
 {
     if (!m_source)
         return;
-    const std::int64_t nowNs = steadyNowNs();
-    refreshHealth(nowNs);
+    const SteadyTime now = SteadyClock::now();
+    refreshHealth(now);
 
     // The stale-data watchdog: connected, but nothing for staleAfterS.
     if (m_config.staleAfterS > 0.0 && m_sourceState == LinkHealth::State::Connected
@@ -398,21 +396,21 @@ void AcquisitionWorker::onTick()
         finishEndedStroke();
     }
 
-    if ((nowNs - m_lastBlockNs) / kNsPerMs >= m_settings.maxBlockIntervalMs)
+    if (now - m_lastBlock >= m_settings.maxBlockInterval)
         emitBlock();
 
-    if (m_recorder.isWriting() && (nowNs - m_lastFlushNs) / kNsPerMs >= m_settings.flushIntervalMs) {
+    if (m_recorder.isWriting() && now - m_lastFlush >= m_settings.flushInterval) {
         m_recorder.flush();
-        m_lastFlushNs = nowNs;
+        m_lastFlush = now;
         if (!m_recorder.isWriting())
             emitRecorderStatus();
     }
 
-    const std::int64_t windowNs = nowNs - m_rateWindowStartNs;
-    if (windowNs / kNsPerMs >= m_settings.healthIntervalMs) {
-        m_health.measuredRateHz = static_cast<double>(m_rateWindowSamples) / (static_cast<double>(windowNs) * 1e-9);
+    const SteadyClock::duration window = now - m_rateWindowStart;
+    if (window >= m_settings.healthInterval) {
+        m_health.measuredRateHz = static_cast<double>(m_rateWindowSamples) / secondsOf(window);
         m_rateWindowSamples = 0;
-        m_rateWindowStartNs = nowNs;
+        m_rateWindowStart = now;
         emit linkHealthChanged(m_health);
         if (m_recorder.isOpen())
             emitRecorderStatus();

@@ -4,7 +4,7 @@
 // the source there, and runs every sample through the recorder, a display filter and the
 // streaming stroke pipeline. The GUI side gets blocks at 20–50 Hz, never a signal per sample:
 // a block goes out as soon as samples arrive unless one went out less than
-// minBlockIntervalMs ago, and an empty one at least every maxBlockIntervalMs to carry the
+// minBlockInterval ago, and an empty one at least every maxBlockInterval to carry the
 // link health. A finished stroke goes out at once, and the recording is flushed with it.
 //
 // Link health: the source reports Connecting/Connected/Disconnected/Finished; the worker adds
@@ -13,6 +13,7 @@
 
 #include "acquisition/live_types.h"
 #include "acquisition/session_recorder.h"
+#include "acquisition/steady_time.h"
 #include "dsp/calibration.h"
 #include "dsp/fir_filter.h"
 #include "dsp/pipeline_settings.h"
@@ -21,6 +22,7 @@
 #include <QObject>
 #include <QString>
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -36,10 +38,10 @@ class AcquisitionWorker final : public QObject {
     Q_OBJECT
 public:
     struct Settings {
-        int minBlockIntervalMs = 20;    ///< blocks at most 50 Hz
-        int maxBlockIntervalMs = 50;    ///< and at least 20 Hz while running (empty ones carry the health)
-        int flushIntervalMs = 200;      ///< the recording reaches the OS at least this often (SPEC: 250 ms)
-        int healthIntervalMs = 1000;    ///< measured-rate window and linkHealthChanged/recorderStatusChanged period
+        std::chrono::milliseconds minBlockInterval{20};    ///< blocks at most 50 Hz
+        std::chrono::milliseconds maxBlockInterval{50};    ///< and at least 20 Hz while running (empty ones carry the health)
+        std::chrono::milliseconds flushInterval{200};      ///< the recording reaches the OS at least this often (SPEC: 250 ms)
+        std::chrono::milliseconds healthInterval{1000};    ///< measured-rate window and linkHealthChanged/recorderStatusChanged period
         std::size_t maxBlockSamples = 8192;  ///< a block keeps at most the newest this many samples (fast replay)
     };
 
@@ -66,6 +68,7 @@ public slots:
     /// Applies from the next sample; a stroke in progress is dropped.
     void setCalibration(const accelnav::dsp::Calibration& calibration);
     /// Applies from the next sample (the rate follows the source); a stroke in progress is dropped.
+    /// Settings whose low-pass cannot be designed are refused: linkHealthChanged says why.
     void setPipelineSettings(const accelnav::dsp::PipelineSettings& settings);
     /// Records "# reference: tS" in the session being recorded (SPEC §4.9).
     void markReference(double tS);
@@ -79,7 +82,7 @@ signals:
     void stopped();
 
 private:
-    void onSamples(const std::vector<dsp::Sample>& samples, qint64 captureNs);
+    void onSamples(const std::vector<dsp::Sample>& samples, SteadyTime capturedAt);
     void onRawBytes(const QByteArray& bytes);
     void onGap(double fromS, double toS);
     void onSourceState(LinkHealth::State state, const QString& message);
@@ -89,12 +92,12 @@ private:
     void openRecording();
     void closeRecording();
     void emitBlock();
-    void scheduleBlock(std::int64_t nowNs);
+    void scheduleBlock(SteadyTime now);
     void emitStroke(dsp::StrokeResult result);
     /// The data stopped (link lost, stale): a stroke already released is finished from the rest received.
     void finishEndedStroke();
     void setState(LinkHealth::State state);
-    void refreshHealth(std::int64_t nowNs);
+    void refreshHealth(SteadyTime now);
     void emitRecorderStatus();
 
     Settings m_settings;
@@ -111,10 +114,10 @@ private:
     LiveBlock m_block;
     LinkHealth m_health;
     LinkHealth::State m_sourceState = LinkHealth::State::Stopped;
-    std::int64_t m_lastBlockNs = 0;
-    std::int64_t m_lastSampleNs = 0;   ///< capture time of the newest sample, or of the connection before any
-    std::int64_t m_lastFlushNs = 0;
-    std::int64_t m_rateWindowStartNs = 0;
+    SteadyTime m_lastBlock;
+    SteadyTime m_lastSample;   ///< capture time of the newest sample, or of the connection before any
+    SteadyTime m_lastFlush;
+    SteadyTime m_rateWindowStart;
     quint64 m_rateWindowSamples = 0;
     bool m_finishing = false;
 

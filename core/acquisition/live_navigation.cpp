@@ -25,7 +25,7 @@ void LiveNavigation::addBlock(const LiveBlock& block)
         return;
     m_latestS = block.tS.back();
     m_hasSamples = true;
-    m_pose.captureNs = block.newestCaptureNs;
+    m_pose.capturedAt = block.newestCapture;
     m_pose.streamTimeS = block.tS.back();
     m_pose.distanceFromReferenceM = m_tracker.distanceFromReferenceM();
     if (block.provisional) {

@@ -19,6 +19,7 @@
 #include <QObject>
 
 #include <cstdint>
+#include <optional>
 
 namespace accelnav::acquisition {
 
@@ -29,7 +30,7 @@ struct TipPose {
     double distanceFromReferenceM = 0.0;
     double distanceSigmaM = 0.0;
     dsp::Tilt tilt;                                ///< roll/pitch of the pointer, yaw 0
-    std::int64_t captureNs = 0;                    ///< steady-clock capture time of the newest sample it uses (0: none)
+    std::optional<SteadyTime> capturedAt;          ///< capture time of the newest sample it uses (none before any)
     double streamTimeS = 0.0;                      ///< stream time of that sample
     bool provisional = false;                      ///< includes a stroke not yet compensated
     int strokesSinceReference = 0;

@@ -3,6 +3,7 @@
 // What the acquisition worker hands to the GUI side: blocks of recent samples at
 // 20–50 Hz, link health, and finished strokes. Plain values, copied across threads.
 
+#include "acquisition/steady_time.h"
 #include "dsp/calibration.h"
 #include "dsp/pipeline_settings.h"
 #include "dsp/stroke_estimator.h"
@@ -75,7 +76,7 @@ struct LiveBlock {
     bool inStroke = false;
     bool awaitingRestAfter = false;     ///< released, its result waits for the rest after it
     std::optional<dsp::StrokeResult> provisional;   ///< the stroke in progress or awaiting its rest, estimated so far (trajectory included)
-    std::int64_t newestCaptureNs = 0;   ///< steady-clock capture time of the newest sample in tS (0: no samples)
+    std::optional<SteadyTime> newestCapture;   ///< capture time of the newest sample in tS (none: no samples)
     LinkHealth health;
 };
 

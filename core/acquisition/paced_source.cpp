@@ -26,7 +26,7 @@ void PacedSource::startPacing()
     m_batch.reserve(m_pacing.chunkSamples);
     m_havePending = false;
     m_originSet = false;
-    m_startNs = steadyNowNs();
+    m_start = SteadyClock::now();
     m_active = true;
     m_timer->start(m_pacing.realTime ? m_pacing.tickMs : 0);
 }
@@ -42,8 +42,8 @@ void PacedSource::onTick()
 {
     if (!m_active)
         return;
-    const std::int64_t nowNs = steadyNowNs();
-    const double elapsedS = static_cast<double>(nowNs - m_startNs) * 1e-9;
+    const SteadyTime now = SteadyClock::now();
+    const double elapsedS = secondsOf(now - m_start);
     m_batch.clear();
     bool ended = false;
     // Bounded per turn in both modes: a real-time source that fell behind catches up over
@@ -67,7 +67,7 @@ void PacedSource::onTick()
     }
     if (!m_batch.empty()) {
         m_counters.samples += m_batch.size();
-        emit samplesCaptured(m_batch, nowNs);
+        emit samplesCaptured(m_batch, now);
     }
     if (ended && m_active) {
         stopPacing();

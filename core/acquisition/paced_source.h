@@ -49,7 +49,7 @@ private:
     bool m_havePending = false;
     bool m_originSet = false;
     double m_originS = 0.0;
-    std::int64_t m_startNs = 0;
+    SteadyTime m_start;
     bool m_active = false;
 };
 

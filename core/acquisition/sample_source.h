@@ -6,6 +6,7 @@
 // connected to a source directly (same thread), so a batch costs no copy and no queue.
 
 #include "acquisition/live_types.h"
+#include "acquisition/steady_time.h"
 #include "dsp/types.h"
 #include "io/session_format.h"
 
@@ -17,9 +18,6 @@
 #include <vector>
 
 namespace accelnav::acquisition {
-
-/// Steady-clock time in nanoseconds (the capture stamp of every batch).
-[[nodiscard]] std::int64_t steadyNowNs();
 
 /// A place samples come from; created, started and stopped on the worker thread.
 class SampleSource : public QObject {
@@ -58,8 +56,8 @@ public:
     [[nodiscard]] bool failed() const { return m_failed; }
 
 signals:
-    /// Samples captured at steady time `captureNs` (steadyNowNs), in stream order.
-    void samplesCaptured(const std::vector<accelnav::dsp::Sample>& samples, qint64 captureNs);
+    /// Samples captured at steady time `capturedAt`, in stream order.
+    void samplesCaptured(const std::vector<accelnav::dsp::Sample>& samples, accelnav::acquisition::SteadyTime capturedAt);
     /// The bytes handed to the decoder, exactly as read (handshake replies excluded).
     void rawBytesReceived(const QByteArray& bytes);
     /// Samples were lost between fromS and toS (a reconnect); emitted before the samples at toS.

@@ -11,9 +11,10 @@ namespace accelnav::acquisition {
 
 namespace {
 
-[[nodiscard]] std::int64_t steadyNowMs()
+/// Zstar3Session's clock: whole milliseconds of the steady clock.
+[[nodiscard]] std::int64_t sessionNowMs()
 {
-    return steadyNowNs() / 1'000'000;
+    return std::chrono::duration_cast<std::chrono::milliseconds>(SteadyClock::now().time_since_epoch()).count();
 }
 
 [[nodiscard]] std::span<const char> bytesOf(const QByteArray& bytes)
@@ -157,7 +158,7 @@ void SerialSource::tryOpen()
     emit stateChanged(LinkHealth::State::Connecting,
                       QStringLiteral("%1: open at %2 baud, starting the ZSTAR3 session").arg(m_settings.portPath).arg(baud()));
     m_session = io::Zstar3Session(m_settings.session);
-    handleSessionOutput(m_session.start(steadyNowMs()), steadyNowNs());
+    handleSessionOutput(m_session.start(sessionNowMs()), SteadyClock::now());
 }
 
 void SerialSource::beginStreaming()
@@ -168,7 +169,7 @@ void SerialSource::beginStreaming()
         // the session file's time keeps growing and the gap marker says what is missing.
         double originS = 0.0;
         if (m_haveLastSample) {
-            const double missedS = static_cast<double>(steadyNowNs() - m_lastCaptureNs) * 1e-9;
+            const double missedS = secondsOf(SteadyClock::now() - m_lastCapture);
             originS = m_lastSampleS + std::max(missedS, 1.0 / nominalRateHz());
             m_gapPending = true;
         }
@@ -192,13 +193,13 @@ void SerialSource::writeToDevice(const QByteArray& bytes)
     m_port->write(bytes);
 }
 
-void SerialSource::handleSessionOutput(const io::Zstar3Session::Output& out, std::int64_t captureNs)
+void SerialSource::handleSessionOutput(const io::Zstar3Session::Output& out, SteadyTime capturedAt)
 {
     writeToDevice(out.toDevice);
     if (m_running && !m_streaming && m_session.state() == io::Zstar3Session::State::Streaming)
         beginStreaming();
     if (!out.toDecoder.isEmpty())
-        decode(out.toDecoder, captureNs);
+        decode(out.toDecoder, capturedAt);
     if (m_running && m_session.state() == io::Zstar3Session::State::Failed) {
         disconnectPort(m_session.failureReason());
         return;
@@ -213,7 +214,7 @@ void SerialSource::armSessionTimer()
         m_sessionTimer->stop();
         return;
     }
-    const std::int64_t waitMs = std::max<std::int64_t>(0, *deadline - steadyNowMs());
+    const std::int64_t waitMs = std::max<std::int64_t>(0, *deadline - sessionNowMs());
     m_sessionTimer->start(static_cast<int>(std::min<std::int64_t>(waitMs, 60'000)));
 }
 
@@ -221,7 +222,7 @@ void SerialSource::onSessionDeadline()
 {
     if (!m_running || !m_port->isOpen())
         return;
-    handleSessionOutput(m_session.poll(steadyNowMs()), steadyNowNs());
+    handleSessionOutput(m_session.poll(sessionNowMs()), SteadyClock::now());
 }
 
 void SerialSource::onReadyRead()
@@ -230,18 +231,18 @@ void SerialSource::onReadyRead()
     if (!m_running || !m_port->isOpen())
         return;
     const QByteArray bytes = m_port->readAll();
-    const std::int64_t captureNs = steadyNowNs();
+    const SteadyTime capturedAt = SteadyClock::now();
     if (bytes.isEmpty())
         return;
     m_counters.bytesReceived += static_cast<quint64>(bytes.size());
     if (!isZstar3() || m_session.state() == io::Zstar3Session::State::Streaming) {
-        decode(bytes, captureNs);
+        decode(bytes, capturedAt);
         return;
     }
-    handleSessionOutput(m_session.receive(bytesOf(bytes), steadyNowMs()), captureNs);
+    handleSessionOutput(m_session.receive(bytesOf(bytes), sessionNowMs()), capturedAt);
 }
 
-void SerialSource::decode(const QByteArray& bytes, std::int64_t captureNs)
+void SerialSource::decode(const QByteArray& bytes, SteadyTime capturedAt)
 {
     emit rawBytesReceived(bytes);
     m_batch.clear();
@@ -265,8 +266,8 @@ void SerialSource::decode(const QByteArray& bytes, std::int64_t captureNs)
     for (const dsp::Sample& s : m_batch.samples)
         m_lastSampleS = std::max(m_lastSampleS, s.tS);
     m_haveLastSample = true;
-    m_lastCaptureNs = captureNs;
-    emit samplesCaptured(m_batch.samples, captureNs);
+    m_lastCapture = capturedAt;
+    emit samplesCaptured(m_batch.samples, capturedAt);
 }
 
 void SerialSource::onError(QSerialPort::SerialPortError error)
@@ -322,7 +323,7 @@ void SerialSource::stop()
         // Burst off ('x', answered by 'X'); frames still arriving go to the decoder.
         QElapsedTimer clock;
         clock.start();
-        writeToDevice(m_session.stop(steadyNowMs()).toDevice);
+        writeToDevice(m_session.stop(sessionNowMs()).toDevice);
         m_port->waitForBytesWritten(m_settings.stopTimeoutMs);
         while (m_port->isOpen() && m_session.state() == io::Zstar3Session::State::Stopping
                && clock.elapsed() < m_settings.stopTimeoutMs) {
@@ -330,11 +331,11 @@ void SerialSource::stop()
                 && !m_port->waitForReadyRead(static_cast<int>(m_settings.stopTimeoutMs - clock.elapsed())))
                 break;
             const QByteArray bytes = m_port->readAll();
-            const std::int64_t captureNs = steadyNowNs();
+            const SteadyTime capturedAt = SteadyClock::now();
             m_counters.bytesReceived += static_cast<quint64>(bytes.size());
-            const io::Zstar3Session::Output out = m_session.receive(bytesOf(bytes), steadyNowMs());
+            const io::Zstar3Session::Output out = m_session.receive(bytesOf(bytes), sessionNowMs());
             if (!out.toDecoder.isEmpty())
-                decode(out.toDecoder, captureNs);
+                decode(out.toDecoder, capturedAt);
         }
     }
     if (m_port->isOpen())

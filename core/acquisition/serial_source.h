@@ -72,9 +72,9 @@ private:
     void onReadyRead();
     void onError(QSerialPort::SerialPortError error);
     void onSessionDeadline();
-    void handleSessionOutput(const io::Zstar3Session::Output& out, std::int64_t captureNs);
+    void handleSessionOutput(const io::Zstar3Session::Output& out, SteadyTime capturedAt);
     void beginStreaming();
-    void decode(const QByteArray& bytes, std::int64_t captureNs);
+    void decode(const QByteArray& bytes, SteadyTime capturedAt);
     void disconnectPort(const QString& reason);
     void armSessionTimer();
     void writeToDevice(const QByteArray& bytes);
@@ -95,7 +95,7 @@ private:
     bool m_haveLastSample = false;
     bool m_gapPending = false;
     double m_lastSampleS = 0.0;
-    std::int64_t m_lastCaptureNs = 0;
+    SteadyTime m_lastCapture;
     QString m_lastOpenError;
 };
 

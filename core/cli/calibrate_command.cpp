@@ -20,15 +20,15 @@ namespace accelnav::cli {
 
 namespace {
 
-QJsonArray findingsToJson(const std::vector<dsp::CalibrationFinding>& findings)
+QJsonArray findingsToJson(const std::vector<dsp::Finding>& findings)
 {
     QJsonArray a;
-    for (const dsp::CalibrationFinding& f : findings) {
+    for (const dsp::Finding& f : findings) {
         QJsonObject o;
-        o[QStringLiteral("issue")] = QString::fromLatin1(dsp::toString(f.issue));
+        o[QStringLiteral("issue")] = QString::fromLatin1(dsp::toString(f.code));
         o[QStringLiteral("message")] = QString::fromStdString(f.message);
-        if (!f.poseLabel.empty())
-            o[QStringLiteral("pose")] = QString::fromStdString(f.poseLabel);
+        if (!f.subject.empty())
+            o[QStringLiteral("pose")] = QString::fromStdString(f.subject);
         a.append(o);
     }
     return a;
@@ -73,13 +73,13 @@ void printSummary(const dsp::CalibrationFitResult& fit, const std::string& input
     }
     std::snprintf(line, sizeof line, "  RMS residual %.2f mg\n", c.residualMg);
     out << line;
-    for (const dsp::CalibrationFinding& f : fit.verdict.warnings)
+    for (const dsp::Finding& f : fit.verdict.warnings)
         out << "  warning: " << f.message << '\n';
     if (fit.verdict.accepted) {
         out << "verdict: accepted\n";
     } else {
         out << "verdict: refused\n";
-        for (const dsp::CalibrationFinding& f : fit.verdict.reasons)
+        for (const dsp::Finding& f : fit.verdict.reasons)
             out << "  reason: " << f.message << '\n';
     }
 }
@@ -152,7 +152,7 @@ int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
 
     if (!fit.verdict.accepted) {
         err << "accelnav-cli: " << options.input << ": calibration refused";
-        for (const dsp::CalibrationFinding& f : fit.verdict.reasons)
+        for (const dsp::Finding& f : fit.verdict.reasons)
             err << "; " << f.message;
         err << '\n';
         return kExitFailed;

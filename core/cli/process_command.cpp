@@ -25,9 +25,7 @@ void printTable(const std::vector<dsp::StrokeResult>& strokes, const std::string
                   "± cm", "tilt deg", "warnings");
     out << line;
     for (const dsp::StrokeResult& r : strokes) {
-        std::string warnings;
-        for (const std::string& w : r.warnings)
-            warnings += (warnings.empty() ? "" : ",") + w;
+        const std::string warnings = dsp::joinedCodes(r.warnings, ",");
         std::snprintf(line, sizeof line, "%5d %10.3f %8.3f %12.3f %10.3f %10.2f  %s\n", r.index, r.startS,
                       r.durationS(), r.distanceCm(), r.uncertaintyCm, r.tiltChangeDeg, warnings.c_str());
         out << line;

@@ -106,7 +106,7 @@ int runSimulate(const Options& options, std::ostream& out, std::ostream& err)
     calibration.calibration.resolutionMode = settings.countsPerG > 64.0 ? "16-bit" : "8-bit";
     if (!calibration.verdict.accepted) {
         err << "accelnav-cli: the simulated calibration recording was refused:";
-        for (const dsp::CalibrationFinding& f : calibration.verdict.reasons)
+        for (const dsp::Finding& f : calibration.verdict.reasons)
             err << ' ' << f.message << ';';
         err << '\n';
         return kExitFailed;

@@ -1,4 +1,5 @@
 add_library(accelnav_dsp STATIC
+    finding.cpp
     calibration.cpp
     still_pose_detector.cpp
     calibration_fit.cpp

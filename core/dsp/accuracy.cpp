@@ -20,7 +20,7 @@ StrokeMatch makeMatch(int truthIndex, double trueLengthCm, double trueDurationS,
     m.signedErrorCm = m.estimatedCm - trueLengthCm;
     m.errorCm = std::abs(m.signedErrorCm);
     m.uncertaintyCm = r.uncertaintyCm;
-    m.belowResolution = std::find(r.warnings.begin(), r.warnings.end(), warning::kBelowResolution) != r.warnings.end();
+    m.belowResolution = hasFinding(r.warnings, FindingCode::BelowResolution);
     return m;
 }
 

@@ -8,9 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <iomanip>
 #include <numbers>
-#include <sstream>
 
 namespace accelnav::dsp {
 
@@ -24,19 +22,12 @@ constexpr std::array<const char*, 3> kAxisNames = {"x", "y", "z"};
 using FullParameters = Eigen::Matrix<double, 9, 1>;
 using FullJacobian = Eigen::Matrix<double, Eigen::Dynamic, 9>;
 
-std::string number(double value, int decimals)
-{
-    std::ostringstream out;
-    out << std::fixed << std::setprecision(decimals) << value;
-    return out.str();
-}
-
-void refuse(CalibrationFitResult& result, CalibrationIssue issue, std::string message, std::string label = {})
+void refuse(CalibrationFitResult& result, FindingCode issue, std::string message, std::string label = {})
 {
     result.verdict.reasons.push_back({issue, std::move(message), std::move(label)});
 }
 
-void warn(CalibrationFitResult& result, CalibrationIssue issue, std::string message, std::string label = {})
+void warn(CalibrationFitResult& result, FindingCode issue, std::string message, std::string label = {})
 {
     result.verdict.warnings.push_back({issue, std::move(message), std::move(label)});
 }
@@ -72,7 +63,7 @@ std::array<const CalibrationPose*, 6> axisPoses(const std::vector<CalibrationPos
                 chosen[k] = &pose;
         }
         if (count > 1) {
-            warn(result, CalibrationIssue::DuplicatePose,
+            warn(result, FindingCode::DuplicatePose,
                  std::to_string(count) + " poses are labelled " + kAxisLabels[k] + "; the one closest to the axis was used",
                  kAxisLabels[k]);
         }
@@ -89,7 +80,7 @@ bool sixPositionModel(const std::vector<CalibrationPose>& poses, double gravityG
     bool complete = true;
     for (std::size_t k = 0; k < chosen.size(); ++k) {
         if (chosen[k] == nullptr) {
-            refuse(result, CalibrationIssue::MissingPose,
+            refuse(result, FindingCode::MissingPose,
                    std::string("no pose with ") + kAxisLabels[k] + " up: the six-position model needs all six directions",
                    kAxisLabels[k]);
             complete = false;
@@ -134,8 +125,8 @@ void warnFarFromAxis(const std::vector<CalibrationPose>& poses, const Calibratio
         axisVector.cwiseAbs().maxCoeff(&axis);
         const double angleDeg = angleToAxisLineDeg(calibration.apply(pose.meanRawG), static_cast<int>(axis));
         if (angleDeg > warnDeg) {
-            warn(result, CalibrationIssue::PoseFarFromAxis,
-                 "pose " + pose.label + " is " + number(angleDeg, 1) + "° from its axis (limit " + number(warnDeg, 1) + "°)",
+            warn(result, FindingCode::PoseFarFromAxis,
+                 "pose " + pose.label + " is " + fixedText(angleDeg, 1) + "° from its axis (limit " + fixedText(warnDeg, 1) + "°)",
                  pose.label);
         }
     }
@@ -338,7 +329,7 @@ bool fullModel(const std::vector<CalibrationPose>& poses, const CalibrationFitSe
     out.model = CalibrationModel::Full;
     const std::size_t n = poses.size();
     if (n < static_cast<std::size_t>(settings.minFullPoses)) {
-        refuse(result, CalibrationIssue::TooFewPoses,
+        refuse(result, FindingCode::TooFewPoses,
                "the full model has 9 parameters (3 bias, 6 of a triangular matrix) and each pose gives one constraint: "
                    + std::to_string(settings.minFullPoses) + " poses needed, " + std::to_string(n) + " given");
         return false;
@@ -350,7 +341,7 @@ bool fullModel(const std::vector<CalibrationPose>& poses, const CalibrationFitSe
         meanNorm += pose.meanRawG.norm();
     meanNorm /= static_cast<double>(n);
     if (!(meanNorm > 0.0)) {
-        refuse(result, CalibrationIssue::PoorlyConditioned, "all pose readings are zero");
+        refuse(result, FindingCode::PoorlyConditioned, "all pose readings are zero");
         return false;
     }
     const double unit = meanNorm / settings.gravityG;
@@ -404,21 +395,21 @@ bool fullModel(const std::vector<CalibrationPose>& poses, const CalibrationFitSe
 
     bool determined = true;
     if (result.fit.reciprocalCondition < settings.minReciprocalCondition) {
-        refuse(result, CalibrationIssue::PoorlyConditioned,
+        refuse(result, FindingCode::PoorlyConditioned,
                "the poses' orientations cannot determine the full model (reciprocal condition "
-                   + number(result.fit.reciprocalCondition, 6) + " < " + number(settings.minReciprocalCondition, 6)
+                   + fixedText(result.fit.reciprocalCondition, 6) + " < " + fixedText(settings.minReciprocalCondition, 6)
                    + "): spread the poses over all directions");
         determined = false;
     }
     if (determined && result.fit.predictedMagnitudeErrorMg > settings.maxPredictedErrorMg) {
-        refuse(result, CalibrationIssue::PoorlyConditioned,
+        refuse(result, FindingCode::PoorlyConditioned,
                "the poses leave some directions undetermined: |corrected| there is only known to ±"
-                   + number(result.fit.predictedMagnitudeErrorMg, 2) + " mg (1σ, limit "
-                   + number(settings.maxPredictedErrorMg, 2) + " mg); add poses in the directions not yet held");
+                   + fixedText(result.fit.predictedMagnitudeErrorMg, 2) + " mg (1σ, limit "
+                   + fixedText(settings.maxPredictedErrorMg, 2) + " mg); add poses in the directions not yet held");
         determined = false;
     }
     if (!outcome.converged || !out.matrix.allFinite() || !out.biasG.allFinite()) {
-        refuse(result, CalibrationIssue::DidNotConverge,
+        refuse(result, FindingCode::DidNotConverge,
                "the full-model fit did not converge in " + std::to_string(outcome.iterations) + " iterations");
         determined = false;
     }
@@ -435,7 +426,7 @@ bool fullModel(const std::vector<CalibrationPose>& poses, const CalibrationFitSe
     out.misalignmentDeg = Vec3(safeAsinDeg(directions(0, 2)), safeAsinDeg(directions(1, 2)), safeAsinDeg(directions(2, 0)));
 
     if (n < static_cast<std::size_t>(settings.minFullPoses + settings.redundantPosesWanted)) {
-        warn(result, CalibrationIssue::LowRedundancy,
+        warn(result, FindingCode::LowRedundancy,
              std::to_string(n) + " poses for 9 parameters: the residual says little about the fit; "
                  + std::to_string(settings.minFullPoses + settings.redundantPosesWanted) + " or more poses are better");
     }
@@ -456,7 +447,7 @@ void checkInversion(const std::vector<CalibrationPose>& poses, const Calibration
             inverted[axis] = true;
             const std::string name = kAxisNames[axis];
             evidence[axis] = "the " + name + "+ pose reads below the " + name + "- pose (six-position scale "
-                + number(scale, 4) + ")";
+                + fixedText(scale, 4) + ")";
         }
     }
     for (const CalibrationPose& pose : poses) {
@@ -469,7 +460,7 @@ void checkInversion(const std::vector<CalibrationPose>& poses, const Calibration
         const auto index = static_cast<std::size_t>(axis);
         if (corrected[axis] * axisVector[axis] < 0.0 && !inverted[index]) {
             inverted[index] = true;
-            evidence[index] = "the pose labelled " + pose.label + " reads " + number(corrected[axis], 3) + " g on "
+            evidence[index] = "the pose labelled " + pose.label + " reads " + fixedText(corrected[axis], 3) + " g on "
                 + kAxisNames[index] + " after calibration";
         }
     }
@@ -477,7 +468,7 @@ void checkInversion(const std::vector<CalibrationPose>& poses, const Calibration
         if (!inverted[axis])
             continue;
         const std::string name = kAxisNames[axis];
-        refuse(result, CalibrationIssue::AxisInverted,
+        refuse(result, FindingCode::AxisInverted,
                name + " axis is inverted: " + evidence[axis] + "; check the axis wiring or the pose labels", name + "+");
     }
 }
@@ -489,10 +480,10 @@ void checkScales(const Calibration& calibration, const CalibrationFitSettings& s
         if (gPerG < 0.0)
             continue;  // reported as inverted
         if (gPerG < settings.minScale || gPerG > settings.maxScale) {
-            refuse(result, CalibrationIssue::ImplausibleScale,
-                   std::string(kAxisNames[static_cast<std::size_t>(axis)]) + " scale " + number(gPerG, 4)
-                       + " g/g is outside the plausible " + number(settings.minScale, 2) + "–"
-                       + number(settings.maxScale, 2) + " g/g (nominal " + number(settings.rawPerG, 4) + " raw/g)");
+            refuse(result, FindingCode::ImplausibleScale,
+                   std::string(kAxisNames[static_cast<std::size_t>(axis)]) + " scale " + fixedText(gPerG, 4)
+                       + " g/g is outside the plausible " + fixedText(settings.minScale, 2) + "–"
+                       + fixedText(settings.maxScale, 2) + " g/g (nominal " + fixedText(settings.rawPerG, 4) + " raw/g)");
         }
     }
 }
@@ -501,9 +492,9 @@ void checkStillness(const std::vector<CalibrationPose>& poses, double maxStdMg, 
 {
     for (const CalibrationPose& pose : poses) {
         if (pose.stdMg > maxStdMg) {
-            refuse(result, CalibrationIssue::PoseNotStill,
-                   "pose " + pose.label + " was not still: standard deviation " + number(pose.stdMg, 1) + " mg > "
-                       + number(maxStdMg, 1) + " mg",
+            refuse(result, FindingCode::PoseNotStill,
+                   "pose " + pose.label + " was not still: standard deviation " + fixedText(pose.stdMg, 1) + " mg > "
+                       + fixedText(maxStdMg, 1) + " mg",
                    pose.label);
         }
     }
@@ -528,29 +519,19 @@ void fillResiduals(const CalibrationFitSettings& settings, CalibrationFitResult&
         : std::sqrt(sumSquares / static_cast<double>(calibration.poses.size()));
     result.fit.maxAbsResidualMg = worst;
     if (calibration.residualMg > settings.maxResidualRmsMg) {
-        refuse(result, CalibrationIssue::ResidualTooLarge,
-               "RMS residual " + number(calibration.residualMg, 2) + " mg exceeds " + number(settings.maxResidualRmsMg, 2)
+        refuse(result, FindingCode::ResidualTooLarge,
+               "RMS residual " + fixedText(calibration.residualMg, 2) + " mg exceeds " + fixedText(settings.maxResidualRmsMg, 2)
                    + " mg: |corrected| is not 1 g in every pose");
     }
     if (worstPose != nullptr && worst > settings.maxPoseResidualMg) {
-        refuse(result, CalibrationIssue::ResidualTooLarge,
-               "pose " + worstPose->label + " residual " + number(worstPose->residualMg, 2) + " mg exceeds "
-                   + number(settings.maxPoseResidualMg, 2) + " mg",
+        refuse(result, FindingCode::ResidualTooLarge,
+               "pose " + worstPose->label + " residual " + fixedText(worstPose->residualMg, 2) + " mg exceeds "
+                   + fixedText(settings.maxPoseResidualMg, 2) + " mg",
                worstPose->label);
     }
 }
 
 } // namespace
-
-bool CalibrationVerdict::refusedFor(CalibrationIssue issue) const
-{
-    return std::any_of(reasons.begin(), reasons.end(), [&](const CalibrationFinding& f) { return f.issue == issue; });
-}
-
-bool CalibrationVerdict::warned(CalibrationIssue issue) const
-{
-    return std::any_of(warnings.begin(), warnings.end(), [&](const CalibrationFinding& f) { return f.issue == issue; });
-}
 
 double poseResidualMg(const Calibration& calibration, const Vec3& rawReading, double gravityG)
 {
@@ -611,16 +592,16 @@ CalibrationFitResult fitCalibration(const std::vector<CalibrationPose>& poses, c
     result.fit.posesUsed = poses.size();
 
     if (poses.empty()) {
-        refuse(result, CalibrationIssue::NoPoses, "no still pose to calibrate from");
+        refuse(result, FindingCode::NoPoses, "no still pose to calibrate from");
         return result;
     }
     if (!(settings.gravityG > 0.0) || !(settings.rawPerG > 0.0)) {
-        refuse(result, CalibrationIssue::ImplausibleScale, "gravity and nominal raw units per g must be positive");
+        refuse(result, FindingCode::ImplausibleScale, "gravity and nominal raw units per g must be positive");
         return result;
     }
     for (const CalibrationPose& pose : poses) {
         if (!pose.meanRawG.allFinite() || !std::isfinite(pose.stdMg)) {
-            refuse(result, CalibrationIssue::InvalidPose, "pose " + pose.label + " has a reading that is not a number",
+            refuse(result, FindingCode::InvalidPose, "pose " + pose.label + " has a reading that is not a number",
                    pose.label);
             return result;
         }
@@ -644,7 +625,7 @@ CalibrationFitResult fitCalibration(const std::vector<CalibrationPose>& poses, c
     } else if (settings.model == CalibrationModel::Full) {
         fitted = fullModel(poses, settings, haveSix ? &sixPosition : nullptr, result, calibration);
     } else {
-        refuse(result, CalibrationIssue::UnsupportedModel, "only the six-position and full models are fitted");
+        refuse(result, FindingCode::UnsupportedModel, "only the six-position and full models are fitted");
     }
 
     if (fitted) {
@@ -656,7 +637,7 @@ CalibrationFitResult fitCalibration(const std::vector<CalibrationPose>& poses, c
         checkInversion(poses, sixPosition, &sixPosition, result);
     }
     if (fitted && !(calibration.biasG.allFinite() && calibration.scale.allFinite() && calibration.matrix.allFinite())) {
-        refuse(result, CalibrationIssue::ImplausibleScale, "the fitted model is not finite (a scale of zero?)");
+        refuse(result, FindingCode::ImplausibleScale, "the fitted model is not finite (a scale of zero?)");
     }
     result.verdict.accepted = fitted && result.verdict.reasons.empty();
     return result;
@@ -703,46 +684,24 @@ CalibrationFitResult fitCalibrationFromRecording(std::span<const Sample> samples
     CalibrationFitResult result = fitCalibration(poses, fitSettings);
     result.detectedPoses = std::move(detected);
     result.detection = detector.diagnostics();
-    for (const std::string& message : result.detection.warnings)
-        warn(result, CalibrationIssue::DetectionWarning, message);
+    for (const Finding& detection : result.detection.warnings)
+        warn(result, FindingCode::DetectionWarning, detection.message);
 
     // Say why a direction is missing when it was held, but not long enough.
-    for (CalibrationFinding& finding : result.verdict.reasons) {
-        if (finding.issue != CalibrationIssue::MissingPose)
+    for (Finding& finding : result.verdict.reasons) {
+        if (finding.code != FindingCode::MissingPose)
             continue;
         double longestS = 0.0;
         for (const StillPoseDetector::ShortWindow& w : result.detection.shortWindows) {
-            if (w.nearestAxis == finding.poseLabel)
+            if (w.nearestAxis == finding.subject)
                 longestS = std::max(longestS, w.durationS);
         }
         finding.message += longestS > 0.0
-            ? "; the longest still stretch with " + finding.poseLabel + " up lasted " + number(longestS, 2)
-                + " s, the hold time is " + number(settings.detector.holdS, 2) + " s (moved while held?)"
-            : "; no still stretch with " + finding.poseLabel + " up was found";
+            ? "; the longest still stretch with " + finding.subject + " up lasted " + fixedText(longestS, 2)
+                + " s, the hold time is " + fixedText(settings.detector.holdS, 2) + " s (moved while held?)"
+            : "; no still stretch with " + finding.subject + " up was found";
     }
     return result;
-}
-
-const char* toString(CalibrationIssue issue)
-{
-    switch (issue) {
-    case CalibrationIssue::NoPoses: return "no-poses";
-    case CalibrationIssue::UnsupportedModel: return "unsupported-model";
-    case CalibrationIssue::InvalidPose: return "invalid-pose";
-    case CalibrationIssue::MissingPose: return "missing-pose";
-    case CalibrationIssue::TooFewPoses: return "too-few-poses";
-    case CalibrationIssue::PoorlyConditioned: return "poorly-conditioned";
-    case CalibrationIssue::DidNotConverge: return "did-not-converge";
-    case CalibrationIssue::PoseNotStill: return "pose-not-still";
-    case CalibrationIssue::AxisInverted: return "axis-inverted";
-    case CalibrationIssue::ImplausibleScale: return "implausible-scale";
-    case CalibrationIssue::ResidualTooLarge: return "residual-too-large";
-    case CalibrationIssue::PoseFarFromAxis: return "pose-far-from-axis";
-    case CalibrationIssue::LowRedundancy: return "low-redundancy";
-    case CalibrationIssue::DuplicatePose: return "duplicate-pose";
-    case CalibrationIssue::DetectionWarning: return "detection-warning";
-    }
-    return "unknown";
 }
 
 } // namespace accelnav::dsp

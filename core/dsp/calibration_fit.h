@@ -27,6 +27,7 @@
 // Residual of a pose: 1000 · (|corrected| − gravityG) / gravityG, mg.
 
 #include "dsp/calibration.h"
+#include "dsp/finding.h"
 #include "dsp/still_pose_detector.h"
 #include "dsp/types.h"
 
@@ -36,42 +37,16 @@
 
 namespace accelnav::dsp {
 
-/// What can make a calibration untrustworthy (refusals) or worth a second look (warnings).
-enum class CalibrationIssue {
-    NoPoses,            ///< no still pose at all
-    UnsupportedModel,   ///< the identity model was asked for: nothing to fit
-    InvalidPose,        ///< a pose's mean or spread is not a finite number
-    MissingPose,        ///< six-position: an axis direction has no pose
-    TooFewPoses,        ///< full: fewer poses than the 9 parameters
-    PoorlyConditioned,  ///< full: the poses' orientations cannot separate the parameters
-    DidNotConverge,     ///< full: the least-squares iteration did not settle
-    PoseNotStill,       ///< a pose's standard deviation exceeds the limit
-    AxisInverted,       ///< a scale is negative: the axis reads −g where +g was expected
-    ImplausibleScale,   ///< a scale outside the plausible band
-    ResidualTooLarge,   ///< |corrected| differs from gravity by more than the limit
-    PoseFarFromAxis,    ///< warning: an axis pose is far from its ideal orientation
-    LowRedundancy,      ///< warning: barely more poses than parameters, the residual says little
-    DuplicatePose,      ///< warning: several poses carry the same label, the one closest to its axis was used
-    DetectionWarning,   ///< warning passed on from the still-pose detector
-};
-
-/// One reason or warning with the pose it concerns, if any.
-struct CalibrationFinding {
-    CalibrationIssue issue = CalibrationIssue::NoPoses;
-    std::string message;
-    std::string poseLabel;
-};
-
 /// Whether a fitted calibration may be used, and why not.
 struct CalibrationVerdict {
     bool accepted = false;
-    std::vector<CalibrationFinding> reasons;    ///< why it was refused (empty when accepted)
-    std::vector<CalibrationFinding> warnings;   ///< accepted or not, things worth knowing
+    std::vector<Finding> reasons;    ///< why it was refused (empty when accepted); subject: the pose
+    std::vector<Finding> warnings;   ///< accepted or not, things worth knowing
 
-    /// True when one of the refusal reasons is this issue.
-    [[nodiscard]] bool refusedFor(CalibrationIssue issue) const;
-    /// True when one of the warnings is this issue.
-    [[nodiscard]] bool warned(CalibrationIssue issue) const;
+    /// True when one of the refusal reasons has this code.
+    [[nodiscard]] bool refusedFor(FindingCode code) const { return hasFinding(reasons, code); }
+    /// True when one of the warnings has this code.
+    [[nodiscard]] bool warned(FindingCode code) const { return hasFinding(warnings, code); }
 };
 
 /// Settings of the fit and of its verdict.
@@ -144,7 +119,5 @@ struct CalibrationFitResult {
 
 /// Per-pose residual, mg of gravity: 1000 · (|corrected| − g) / g.
 [[nodiscard]] double poseResidualMg(const Calibration& calibration, const Vec3& rawReading, double gravityG);
-
-[[nodiscard]] const char* toString(CalibrationIssue issue);
 
 } // namespace accelnav::dsp

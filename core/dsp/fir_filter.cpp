@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 namespace accelnav::dsp {
 
@@ -41,12 +40,23 @@ FirFilter::Settings FirFilter::fitToRate(Settings settings)
     return settings;
 }
 
-std::vector<double> FirFilter::design(const Settings& settings)
+std::optional<Finding> FirFilter::check(const Settings& settings)
 {
     if (settings.order < 2 || settings.order % 2 != 0)
-        throw std::invalid_argument("FIR order must be even and at least 2");
+        return Finding{FindingCode::FirDesignRefused,
+                       "FIR order must be even and at least 2 (" + std::to_string(settings.order) + " given)", {}};
     if (!(settings.cutoffHz > 0.0) || !(settings.cutoffHz < settings.sampleRateHz / 2.0))
-        throw std::invalid_argument("FIR cut-off must lie between 0 and the Nyquist frequency");
+        return Finding{FindingCode::FirDesignRefused,
+                       "FIR cut-off must lie between 0 and the Nyquist frequency (" + fixedText(settings.cutoffHz, 2)
+                           + " Hz at " + fixedText(settings.sampleRateHz, 2) + " Hz given)",
+                       {}};
+    return std::nullopt;
+}
+
+std::vector<double> FirFilter::design(const Settings& settings)
+{
+    if (check(settings))
+        return {1.0};
 
     const int order = settings.order;
     const double fc = settings.cutoffHz / settings.sampleRateHz;  // cycles per sample
@@ -122,7 +132,7 @@ void FirFilter::filterZeroDelay(const std::vector<Vec3>& in, std::vector<Vec3>& 
 FirFilter::Diagnostics FirFilter::diagnostics() const
 {
     Diagnostics d;
-    d.groupDelaySamples = m_settings.order / 2;
+    d.groupDelaySamples = static_cast<int>(m_taps.size() / 2);   // 0 for the pass-through of a refused design
     d.groupDelayS = d.groupDelaySamples / m_settings.sampleRateHz;
     d.cutoffHz = m_settings.cutoffHz;
     return d;

@@ -2,8 +2,10 @@
 
 // Windowed-sinc FIR low-pass (seed §3.3.2; SPEC §4.2): order 20, 10 Hz at 120 Hz.
 
+#include "dsp/finding.h"
 #include "dsp/types.h"
 
+#include <optional>
 #include <vector>
 
 namespace accelnav::dsp {
@@ -35,7 +37,12 @@ public:
     /// a session's rate comes from its file. The constructor applies it.
     [[nodiscard]] static Settings fitToRate(Settings settings);
 
-    /// Taps of the design, normalised to unit DC gain.
+    /// Why a design cannot be built (FirDesignRefused), nothing when it can. Callers that
+    /// take settings from outside check them first: nothing here throws.
+    [[nodiscard]] static std::optional<Finding> check(const Settings& settings);
+
+    /// Taps of the design, normalised to unit DC gain; the single tap 1 (the input passes
+    /// unchanged) for a design check() refuses, so an unchecked filter still runs.
     [[nodiscard]] static std::vector<double> design(const Settings& settings);
 
     /// Magnitude response at a frequency, linear.

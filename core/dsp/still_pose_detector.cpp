@@ -364,13 +364,14 @@ std::vector<StillPose> StillPoseDetector::process(std::span<const Sample> sample
     std::vector<StillPose> poses;
     const std::size_t n = samples.size();
     if (n < 3) {
-        m_diagnostics.warnings.push_back("recording has fewer than 3 samples");
+        m_diagnostics.warnings.push_back({FindingCode::TooFewSamples, "recording has fewer than 3 samples", {}});
         return poses;
     }
 
     for (std::size_t i = 0; i < n; ++i) {
         if (!samples[i].accelG.allFinite() || !std::isfinite(samples[i].tS)) {
-            m_diagnostics.warnings.push_back("sample " + std::to_string(i) + " is not a finite number");
+            m_diagnostics.warnings.push_back(
+                {FindingCode::NonFiniteSample, "sample " + std::to_string(i) + " is not a finite number", {}});
             return poses;
         }
     }
@@ -379,7 +380,8 @@ std::vector<StillPose> StillPoseDetector::process(std::span<const Sample> sample
     if (rateHz <= 0.0) {
         const double periodS = medianPeriodS(samples);
         if (periodS <= 0.0) {
-            m_diagnostics.warnings.push_back("timestamps never increase: the sample rate is unknown");
+            m_diagnostics.warnings.push_back(
+                {FindingCode::UnknownSampleRate, "timestamps never increase: the sample rate is unknown", {}});
             return poses;
         }
         rateHz = 1.0 / periodS;
@@ -429,8 +431,10 @@ std::vector<StillPose> StillPoseDetector::process(std::span<const Sample> sample
     m_diagnostics.bandWidthRaw = std::max(m_settings.bandFactor * restNoise,
                                           2.0 * std::sin(m_settings.swayDeg / kRadToDeg) * gravityRaw);
     if (restNoise > kHighNoiseOfGravity * gravityRaw) {
-        m_diagnostics.warnings.push_back("rest noise is " + std::to_string(100.0 * restNoise / gravityRaw)
-                                         + " % of gravity: the recording may hold few still stretches");
+        m_diagnostics.warnings.push_back({FindingCode::NoisyRest,
+                                          "rest noise is " + std::to_string(100.0 * restNoise / gravityRaw)
+                                              + " % of gravity: the recording may hold few still stretches",
+                                          {}});
     }
 
     // Hysteresis on the local std finds the quiet stretches; a slow turn keeps the local

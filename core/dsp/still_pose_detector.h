@@ -6,6 +6,7 @@
 // sessions, counts for foreign IMUs): every threshold is a multiple of the recording's
 // own rest noise or of its own gravity magnitude, so nothing here assumes a unit.
 
+#include "dsp/finding.h"
 #include "dsp/types.h"
 
 #include <span>
@@ -76,7 +77,7 @@ public:
         std::size_t stillWindows = 0;     ///< windows at least holdS long, before grouping
         std::size_t repeatsDiscarded = 0; ///< windows dropped or merged because their orientation repeats
         std::vector<ShortWindow> shortWindows;  ///< still stretches of 0.25 s .. holdS
-        std::vector<std::string> warnings;
+        std::vector<Finding> warnings;    ///< why the recording gave few or no poses
     };
 
     StillPoseDetector();

@@ -42,12 +42,6 @@ double maxDeviationG(const std::vector<Vec3>& a, IndexRange r)
     return worst;
 }
 
-void addWarning(std::vector<std::string>& warnings, const char* code)
-{
-    if (std::find(warnings.begin(), warnings.end(), code) == warnings.end())
-        warnings.emplace_back(code);
-}
-
 /// The part of v at right angles to the direction of gravity g: what tilts the
 /// navigation frame's horizontal plane.
 double horizontalPart(const Vec3& v, const Vec3& gravityG)
@@ -72,15 +66,15 @@ StrokeResult StrokeEstimator::estimate(const StrokeWindow& fullWindow, int index
     const StrokeWindow window = trimNeighbours(fullWindow);
     loadWindow(window);
     if (m_tS.size() < 2) {
-        addWarning(r.warnings, warning::kShortRest);
+        addFindingOnce(r.warnings, FindingCode::ShortRest, "the stroke's window holds fewer than 2 samples");
         return r;
     }
-    lowPass(window.sampleRateHz);
+    lowPass(window.sampleRateHz, r.warnings);
     const double resolutionG = window.resolutionG > 0.0 ? window.resolutionG
         : (m_settings.countsPerG > 0.0 ? 1.0 / m_settings.countsPerG : 0.0);
     const MotionBounds bounds = findMotion(window, resolutionG, r.warnings);
     if (bounds.motion.size() < 2) {
-        addWarning(r.warnings, warning::kShortRest);
+        addFindingOnce(r.warnings, FindingCode::ShortRest, "the motion between the rests is shorter than 2 samples");
         return r;
     }
     const GravityOutcome gravity = removeGravity(bounds, window.sampleRateHz);
@@ -127,20 +121,24 @@ void StrokeEstimator::loadWindow(const StrokeWindow& window)
     }
 }
 
-void StrokeEstimator::lowPass(double sampleRateHz)
+void StrokeEstimator::lowPass(double sampleRateHz, std::vector<Finding>& warnings)
 {
     // seed §3.3.2: low-pass, offline without the group delay.
-    if (!m_settings.lowPassEnabled) {
+    FirFilter::Settings fir = m_settings.lowPass;
+    fir.sampleRateHz = sampleRateHz;
+    fir = FirFilter::fitToRate(fir);
+    std::optional<Finding> refused = m_settings.lowPassEnabled ? FirFilter::check(fir) : std::nullopt;
+    if (refused)
+        addFindingOnce(warnings, FindingCode::LowPassSkipped, refused->message);
+    if (!m_settings.lowPassEnabled || refused) {
         m_filteredG = m_bodyG;
         return;
     }
-    FirFilter::Settings fir = m_settings.lowPass;
-    fir.sampleRateHz = sampleRateHz;
     FirFilter(fir).filterZeroDelay(m_bodyG, m_filteredG);
 }
 
 MotionBounds StrokeEstimator::findMotion(const StrokeWindow& window, double resolutionG,
-                                         std::vector<std::string>& warnings) const
+                                         std::vector<Finding>& warnings) const
 {
     // seed §3.5 / docs/pipeline.md: where the motion is.
     const std::size_t n = m_tS.size();
@@ -152,9 +150,14 @@ MotionBounds StrokeEstimator::findMotion(const StrokeWindow& window, double reso
     const MotionBounds bounds = refineMotionBounds(m_filteredG, window.pressIndex, window.releaseIndex,
                                                    window.sampleRateHz, refine);
     if (!bounds.refined) {
-        addWarning(warnings, warning::kNotRefined);
-        if (refine.fallbackLeadS > 0.0 || refine.fallbackLagS > 0.0)
-            addWarning(warnings, warning::kButtonWindow);
+        addFindingOnce(warnings, FindingCode::NotRefined,
+                       "no motion above " + fixedText(1000.0 * refine.minThresholdG, 1)
+                           + " mg between the rests: the button times were used");
+        if (refine.fallbackLeadS > 0.0 || refine.fallbackLagS > 0.0) {
+            addFindingOnce(warnings, FindingCode::ButtonWindow,
+                           "measured over the button window widened by " + fixedText(refine.fallbackLeadS, 2)
+                               + " s before and " + fixedText(refine.fallbackLagS, 2) + " s after");
+        }
     }
     return bounds;
 }
@@ -233,10 +236,10 @@ void StrokeEstimator::compensateAndIntegrate(const MotionBounds& bounds, double 
 {
     // seed §3.7–3.8: ZVC and double integration over the motion.
     ZeroVelocityCompensator zvc({m_settings.zvc, m_settings.integrator, sampleRateHz});
-    zvc.process(m_navMs2, bounds.restBefore, bounds.motion, bounds.restAfter, m_compensatedMs2, m_velocityRawMs,
-                m_velocityMs);
+    zvc.process(m_navMs2, bounds.restBefore, bounds.motion, bounds.restAfter, m_compensatedMs2, m_velocityRawMps,
+                m_velocityMps);
     Integrator positionIntegrator({m_settings.integrator, sampleRateHz});
-    positionIntegrator.integrate(m_velocityMs, m_positionM);
+    positionIntegrator.integrate(m_velocityMps, m_positionM);
 }
 
 void StrokeEstimator::describe(const StrokeWindow& window, const MotionBounds& bounds, const GravityOutcome& gravity,
@@ -267,24 +270,43 @@ void StrokeEstimator::addWarnings(const StrokeWindow& window, const MotionBounds
     // SPEC §4.8 / docs/pipeline.md.
     const PipelineSettings& s = m_settings;
     const double minRest = s.refine.minRestS * window.sampleRateHz;
-    if (static_cast<double>(bounds.restBefore.size()) < minRest || static_cast<double>(bounds.restAfter.size()) < minRest)
-        addWarning(r.warnings, warning::kShortRest);
-    if (maxDeviationG(m_filteredG, bounds.restBefore) > kMovedDuringRestG
-        || maxDeviationG(m_filteredG, bounds.restAfter) > kMovedDuringRestG)
-        addWarning(r.warnings, warning::kMovedDuringRest);
+    const auto before = static_cast<double>(bounds.restBefore.size());
+    const auto after = static_cast<double>(bounds.restAfter.size());
+    if (before < minRest || after < minRest) {
+        addFindingOnce(r.warnings, FindingCode::ShortRest,
+                       "rests of " + fixedText(before / window.sampleRateHz, 2) + " s before and "
+                           + fixedText(after / window.sampleRateHz, 2) + " s after, " + fixedText(s.refine.minRestS, 2)
+                           + " s wanted");
+    }
+    const double restMovedG
+        = std::max(maxDeviationG(m_filteredG, bounds.restBefore), maxDeviationG(m_filteredG, bounds.restAfter));
+    if (restMovedG > kMovedDuringRestG) {
+        addFindingOnce(r.warnings, FindingCode::MovedDuringRest,
+                       "a rest strayed " + fixedText(1000.0 * restMovedG, 0) + " mg from its mean (at most "
+                           + fixedText(1000.0 * kMovedDuringRestG, 0) + " mg)");
+    }
     const double clipG = s.rangeG - 1.0 / std::max(s.countsPerG, 1.0);
     for (std::size_t k = bounds.motion.begin; k < bounds.motion.end; ++k) {
         if (m_bodyG[k].cwiseAbs().maxCoeff() >= clipG) {
-            addWarning(r.warnings, warning::kSaturated);
+            addFindingOnce(r.warnings, FindingCode::Saturated,
+                           "a reading reached the ±" + fixedText(s.rangeG, 1) + " g range at " + fixedText(m_tS[k], 3)
+                               + " s");
             break;
         }
     }
-    if (window.droppedSamples > 0)
-        addWarning(r.warnings, warning::kDroppedSamples);
-    if (r.tiltChangeDeg > kLargeTiltChangeDeg)
-        addWarning(r.warnings, warning::kLargeTiltChange);
-    if (window.endOfData && static_cast<double>(bounds.restAfter.size()) < minRest)
-        addWarning(r.warnings, warning::kTruncated);
+    if (window.droppedSamples > 0) {
+        addFindingOnce(r.warnings, FindingCode::DroppedSamples,
+                       std::to_string(window.droppedSamples) + " samples missing in the window");
+    }
+    if (r.tiltChangeDeg > kLargeTiltChangeDeg) {
+        addFindingOnce(r.warnings, FindingCode::LargeTiltChange,
+                       "the tilt changed by " + fixedText(r.tiltChangeDeg, 1) + "° (at most "
+                           + fixedText(kLargeTiltChangeDeg, 0) + "°)");
+    }
+    if (window.endOfData && after < minRest) {
+        addFindingOnce(r.warnings, FindingCode::Truncated,
+                       "the data ended after a rest of " + fixedText(after / window.sampleRateHz, 2) + " s");
+    }
 }
 
 void StrokeEstimator::addUncertainty(const StrokeWindow& window, const MotionBounds& bounds,
@@ -315,10 +337,12 @@ void StrokeEstimator::addUncertainty(const StrokeWindow& window, const MotionBou
         em.turnLinearWeight = s.turnLinearWeight;
         em.levelChangeMs2 = gravity.levelChangeMs2;
     }
-    em.buttonWindow = std::find(r.warnings.begin(), r.warnings.end(), warning::kButtonWindow) != r.warnings.end();
+    em.buttonWindow = hasFinding(r.warnings, FindingCode::ButtonWindow);
     r.uncertainty = estimateUncertainty(em, r.uncertaintyCm);
-    if (r.uncertainty.resolutionCm > 0.0)
-        addWarning(r.warnings, warning::kBelowResolution);
+    if (r.uncertainty.resolutionCm > 0.0) {
+        addFindingOnce(r.warnings, FindingCode::BelowResolution,
+                       fixedText(r.uncertainty.resolutionCm, 3) + " cm of the motion may be below the sensor's resolution");
+    }
 }
 
 void StrokeEstimator::keepTraces(StrokeResult& r) const
@@ -332,9 +356,9 @@ void StrokeEstimator::keepTraces(StrokeResult& r) const
         tr.tiltSample[k] = tiltFromGravity(m_filteredG[k]);
     tr.tiltEstimate = m_tilt;
     tr.accelNavMs2 = m_navMs2;
-    tr.velocityRawMs = m_velocityRawMs;
+    tr.velocityRawMps = m_velocityRawMps;
     tr.accelCompensatedMs2 = m_compensatedMs2;
-    tr.velocityMs = m_velocityMs;
+    tr.velocityMps = m_velocityMps;
 }
 
 } // namespace accelnav::dsp

@@ -2,12 +2,12 @@
 
 // The stroke estimator: one StrokeWindow in, every output of SPEC §4.8 out.
 
+#include "dsp/finding.h"
 #include "dsp/pipeline_settings.h"
 #include "dsp/segmentation.h"
 #include "dsp/tilt.h"
 #include "dsp/types.h"
 
-#include <string>
 #include <vector>
 
 namespace accelnav::dsp {
@@ -31,9 +31,9 @@ struct StrokeTraces {
     std::vector<Tilt> tiltEstimate;     ///< the estimator's interpolated tilt
     std::vector<Vec3> accelNavMs2;      ///< transformed, gravity removed
     // Over the motion range only:
-    std::vector<Vec3> velocityRawMs;      ///< before ZVC
+    std::vector<Vec3> velocityRawMps;     ///< before ZVC
     std::vector<Vec3> accelCompensatedMs2;
-    std::vector<Vec3> velocityMs;         ///< after ZVC
+    std::vector<Vec3> velocityMps;        ///< after ZVC
 };
 
 /// Everything the pipeline says of one stroke.
@@ -51,7 +51,7 @@ struct StrokeResult {
     Tilt tiltEnd;
     double tiltChangeDeg = 0.0;
     double peakAccelMs2 = 0.0;           ///< largest |a_n| during the motion
-    std::vector<std::string> warnings;   ///< stable codes, see stroke_estimator.cpp
+    std::vector<Finding> warnings;       ///< each code at most once (FindingCode, "a stroke")
     std::vector<double> trajectoryTS;    ///< times of the positions below
     std::vector<Vec3> positionNavM;      ///< P_n(t) from t1 to t2
     StrokeTraces traces;                 ///< filled when PipelineSettings::keepTraces
@@ -60,19 +60,6 @@ struct StrokeResult {
     [[nodiscard]] double distanceCm() const { return displacementM.norm() * 100.0; }
     [[nodiscard]] double pathLengthCm() const { return pathLengthM * 100.0; }
 };
-
-/// Warning codes a stroke may carry.
-namespace warning {
-inline constexpr const char* kMovedDuringRest = "moved-during-rest";
-inline constexpr const char* kSaturated = "saturation";
-inline constexpr const char* kShortRest = "short-rest-window";
-inline constexpr const char* kDroppedSamples = "dropped-samples";
-inline constexpr const char* kBelowResolution = "below-resolution";
-inline constexpr const char* kNotRefined = "refinement-failed";
-inline constexpr const char* kLargeTiltChange = "large-tilt-change";
-inline constexpr const char* kTruncated = "truncated-by-end-of-data";
-inline constexpr const char* kButtonWindow = "button-window";   ///< refinement doubtful: measured over the widened button window
-} // namespace warning
 
 /// Runs calibration-corrected windows through filter, tilt, rotation, gravity
 /// removal, integration and ZVC. Reuses its buffers, so after the first strokes it
@@ -98,9 +85,9 @@ private:
 
     [[nodiscard]] StrokeWindow trimNeighbours(const StrokeWindow& window) const;
     void loadWindow(const StrokeWindow& window);
-    void lowPass(double sampleRateHz);
+    void lowPass(double sampleRateHz, std::vector<Finding>& warnings);
     [[nodiscard]] MotionBounds findMotion(const StrokeWindow& window, double resolutionG,
-                                          std::vector<std::string>& warnings) const;
+                                          std::vector<Finding>& warnings) const;
     [[nodiscard]] GravityOutcome removeGravity(const MotionBounds& bounds, double sampleRateHz);
     [[nodiscard]] GravityOutcome removeRestLevelGravity(const MotionBounds& bounds, double sampleRateHz);
     void compensateAndIntegrate(const MotionBounds& bounds, double sampleRateHz);
@@ -117,9 +104,9 @@ private:
     std::vector<Vec3> m_filteredG;
     std::vector<Tilt> m_tilt;
     std::vector<Vec3> m_navMs2;
-    std::vector<Vec3> m_velocityRawMs;
+    std::vector<Vec3> m_velocityRawMps;
     std::vector<Vec3> m_compensatedMs2;
-    std::vector<Vec3> m_velocityMs;
+    std::vector<Vec3> m_velocityMps;
     std::vector<Vec3> m_positionM;
     std::vector<double> m_turnShare;
     std::vector<double> m_progress;

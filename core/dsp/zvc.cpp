@@ -19,18 +19,18 @@ ZeroVelocityCompensator::ZeroVelocityCompensator(const Settings& settings)
 
 void ZeroVelocityCompensator::process(const std::vector<Vec3>& accelNavMs2, IndexRange restBefore,
                                       IndexRange motion, IndexRange restAfter, std::vector<Vec3>& compensatedMs2,
-                                      std::vector<Vec3>& velocityRawMs, std::vector<Vec3>& velocityMs)
+                                      std::vector<Vec3>& velocityRawMps, std::vector<Vec3>& velocityMps)
 {
     m_diagnostics = {};
     const std::size_t n = motion.size();
     compensatedMs2.assign(accelNavMs2.begin() + static_cast<std::ptrdiff_t>(motion.begin),
                           accelNavMs2.begin() + static_cast<std::ptrdiff_t>(motion.end));
-    m_integrator.integrate(compensatedMs2, velocityRawMs);
+    m_integrator.integrate(compensatedMs2, velocityRawMps);
     if (n < 2 || m_settings.mode == ZvcMode::None) {
-        velocityMs = velocityRawMs;
+        velocityMps = velocityRawMps;
         return;
     }
-    m_diagnostics.endVelocityBeforeMs = velocityRawMs.back() - velocityRawMs.front();
+    m_diagnostics.endVelocityBeforeMps = velocityRawMps.back() - velocityRawMps.front();
     const double dtS = 1.0 / m_settings.sampleRateHz;
     auto tau = [&](std::size_t k) {   // time since t1, for indices on either side of it
         return (static_cast<double>(k) - static_cast<double>(motion.begin)) * dtS;
@@ -59,19 +59,19 @@ void ZeroVelocityCompensator::process(const std::vector<Vec3>& accelNavMs2, Inde
         }
         for (std::size_t i = 0; i < n; ++i)
             compensatedMs2[i] -= offset + slope * tau(motion.begin + i);
-        m_integrator.integrate(compensatedMs2, velocityMs);
+        m_integrator.integrate(compensatedMs2, velocityMps);
     } else {
-        velocityMs = velocityRawMs;
+        velocityMps = velocityRawMps;
     }
     // seed eq. 3.19 / 5.37: what velocity is left at t2 comes from a constant error.
     const double spanS = static_cast<double>(n - 1) * dtS;
-    const Vec3 constant = (velocityMs.back() - velocityMs.front()) / spanS;
+    const Vec3 constant = (velocityMps.back() - velocityMps.front()) / spanS;
     for (Vec3& a : compensatedMs2)
         a -= constant;
     m_diagnostics.constantTermMs2 = offset + constant;
     m_diagnostics.slopeTermMs3 = slope;
-    m_integrator.integrate(compensatedMs2, velocityMs);
-    m_diagnostics.endVelocityAfterMs = velocityMs.back() - velocityMs.front();
+    m_integrator.integrate(compensatedMs2, velocityMps);
+    m_diagnostics.endVelocityAfterMps = velocityMps.back() - velocityMps.front();
 }
 
 const char* toString(ZvcMode mode)

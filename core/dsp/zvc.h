@@ -30,8 +30,8 @@ public:
     };
 
     struct Diagnostics {
-        Vec3 endVelocityBeforeMs = Vec3::Zero();  ///< v(t2) − v(t1) before compensation
-        Vec3 endVelocityAfterMs = Vec3::Zero();   ///< the same after compensation
+        Vec3 endVelocityBeforeMps = Vec3::Zero(); ///< v(t2) − v(t1) before compensation
+        Vec3 endVelocityAfterMps = Vec3::Zero();  ///< the same after compensation
         Vec3 constantTermMs2 = Vec3::Zero();      ///< b_a at t1, the rest fit and eq. 3.19's constant together
         Vec3 slopeTermMs3 = Vec3::Zero();         ///< k_a (0 for the constant model)
         bool fellBackToConstant = false;
@@ -43,8 +43,8 @@ public:
     /// Writes, over `motion` (motion.size() values each), the compensated acceleration
     /// and the velocity before and after compensation.
     void process(const std::vector<Vec3>& accelNavMs2, IndexRange restBefore, IndexRange motion,
-                 IndexRange restAfter, std::vector<Vec3>& compensatedMs2, std::vector<Vec3>& velocityRawMs,
-                 std::vector<Vec3>& velocityMs);
+                 IndexRange restAfter, std::vector<Vec3>& compensatedMs2, std::vector<Vec3>& velocityRawMps,
+                 std::vector<Vec3>& velocityMps);
 
     [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }
 

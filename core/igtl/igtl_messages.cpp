@@ -6,6 +6,7 @@
 #include <igtlTransformMessage.h>
 #include <igtl_header.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -31,11 +32,13 @@ namespace {
     return std::string(bytes, length);
 }
 
-void stamp(::igtl::MessageBase* message, std::int64_t wallNs)
+void stamp(::igtl::MessageBase* message, WallTime wall)
 {
+    using namespace std::chrono;
     ::igtl::TimeStamp::Pointer ts = ::igtl::TimeStamp::New();
-    const auto ns = static_cast<std::uint64_t>(wallNs > 0 ? wallNs : 0);
-    ts->SetTime(static_cast<igtlUint32>(ns / 1'000'000'000ULL), static_cast<igtlUint32>(ns % 1'000'000'000ULL));
+    const nanoseconds sinceEpoch = std::max(nanoseconds{0}, duration_cast<nanoseconds>(wall.time_since_epoch()));
+    const seconds whole = floor<seconds>(sinceEpoch);
+    ts->SetTime(static_cast<igtlUint32>(whole.count()), static_cast<igtlUint32>((sinceEpoch - whole).count()));
     message->SetTimeStamp(ts);
 }
 
@@ -60,23 +63,25 @@ MessageHeader parseHeader(const char* bytes)
     return h;
 }
 
-std::int64_t wallNsFromSteadyNs(std::int64_t steadyNs)
+WallTime wallTimeOf(acquisition::SteadyTime steady)
 {
     using namespace std::chrono;
-    const auto steadyNow = duration_cast<nanoseconds>(steady_clock::now().time_since_epoch()).count();
-    const auto wallNow = duration_cast<nanoseconds>(system_clock::now().time_since_epoch()).count();
-    return wallNow - (steadyNow - steadyNs);
+    const acquisition::SteadyTime steadyNow = steady_clock::now();
+    const WallTime wallNow = system_clock::now();
+    return wallNow - duration_cast<system_clock::duration>(steadyNow - steady);
 }
 
-std::int64_t timestampToWallNs(std::uint64_t timestamp)
+WallTime timestampToWallTime(std::uint64_t timestamp)
 {
-    const std::uint64_t seconds = timestamp >> 32;
-    const std::uint64_t fraction = timestamp & 0xFFFFFFFFULL;
-    return static_cast<std::int64_t>(seconds * 1'000'000'000ULL + ((fraction * 1'000'000'000ULL) >> 32));
+    using namespace std::chrono;
+    // 32.32 fixed point: whole seconds above, 2^-32 s below.
+    const seconds whole(static_cast<seconds::rep>(timestamp >> 32));
+    const nanoseconds fraction(static_cast<nanoseconds::rep>(((timestamp & 0xFFFFFFFFULL) * 1'000'000'000ULL) >> 32));
+    return WallTime(duration_cast<system_clock::duration>(whole + fraction));
 }
 
 QByteArray transformMessage(const char* deviceName, const dsp::Mat3& rotation, const dsp::Vec3& translationMm,
-                            std::int64_t wallNs)
+                            WallTime wall)
 {
     ::igtl::TransformMessage::Pointer message = ::igtl::TransformMessage::New();
     message->SetDeviceName(deviceName);
@@ -89,21 +94,21 @@ QByteArray transformMessage(const char* deviceName, const dsp::Mat3& rotation, c
     matrix[3][0] = matrix[3][1] = matrix[3][2] = 0.0F;
     matrix[3][3] = 1.0F;
     message->SetMatrix(matrix);
-    stamp(message.GetPointer(), wallNs);
+    stamp(message.GetPointer(), wall);
     return packed(message.GetPointer());
 }
 
-QByteArray stringMessage(const char* deviceName, const std::string& utf8, std::int64_t wallNs)
+QByteArray stringMessage(const char* deviceName, const std::string& utf8, WallTime wall)
 {
     ::igtl::StringMessage::Pointer message = ::igtl::StringMessage::New();
     message->SetDeviceName(deviceName);
     message->SetEncoding(kUtf8Encoding);
     message->SetString(utf8.c_str());
-    stamp(message.GetPointer(), wallNs);
+    stamp(message.GetPointer(), wall);
     return packed(message.GetPointer());
 }
 
-QByteArray statusMessage(const char* deviceName, const std::string& statusText, std::int64_t wallNs)
+QByteArray statusMessage(const char* deviceName, const std::string& statusText, WallTime wall)
 {
     ::igtl::StatusMessage::Pointer message = ::igtl::StatusMessage::New();
     message->SetDeviceName(deviceName);
@@ -111,7 +116,7 @@ QByteArray statusMessage(const char* deviceName, const std::string& statusText, 
     message->SetSubCode(0);
     message->SetErrorName("");
     message->SetStatusString(statusText.c_str());
-    stamp(message.GetPointer(), wallNs);
+    stamp(message.GetPointer(), wall);
     return packed(message.GetPointer());
 }
 

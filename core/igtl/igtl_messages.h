@@ -6,10 +6,12 @@
 // parsed here by hand, whatever their version, because only the body size is needed to
 // skip a message, and the library refuses to unpack the version-2 headers Slicer sends.
 
+#include "acquisition/steady_time.h"
 #include "dsp/types.h"
 
 #include <QByteArray>
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -24,6 +26,9 @@ inline constexpr std::size_t kHeaderSize = 58;
 /// IANA MIBenum of UTF-8, the STRING message's encoding field.
 inline constexpr std::uint16_t kUtf8Encoding = 106;
 
+/// A time on the wall clock: what a message header's time stamp carries.
+using WallTime = std::chrono::system_clock::time_point;
+
 /// A message header as it arrived (any version).
 struct MessageHeader {
     std::uint16_t version = 0;
@@ -37,17 +42,17 @@ struct MessageHeader {
 /// Reads the 58 bytes at `bytes` (the caller guarantees them).
 [[nodiscard]] MessageHeader parseHeader(const char* bytes);
 
-/// Wall-clock nanoseconds since the epoch for a steady-clock time (the acquisition's clock).
-[[nodiscard]] std::int64_t wallNsFromSteadyNs(std::int64_t steadyNs);
-/// The header's 32.32 fixed-point time stamp as nanoseconds since the epoch.
-[[nodiscard]] std::int64_t timestampToWallNs(std::uint64_t timestamp);
+/// The wall-clock time of a steady-clock time (the acquisition's clock), as of now.
+[[nodiscard]] WallTime wallTimeOf(acquisition::SteadyTime steady);
+/// The header's 32.32 fixed-point time stamp as a wall-clock time.
+[[nodiscard]] WallTime timestampToWallTime(std::uint64_t timestamp);
 
 /// TRANSFORM: the 3×3 rotation (body to reference) and the translation in millimetres.
 [[nodiscard]] QByteArray transformMessage(const char* deviceName, const dsp::Mat3& rotation,
-                                          const dsp::Vec3& translationMm, std::int64_t wallNs);
+                                          const dsp::Vec3& translationMm, WallTime wall);
 /// STRING in UTF-8.
-[[nodiscard]] QByteArray stringMessage(const char* deviceName, const std::string& utf8, std::int64_t wallNs);
+[[nodiscard]] QByteArray stringMessage(const char* deviceName, const std::string& utf8, WallTime wall);
 /// STATUS with code 1 (OK) and a status text.
-[[nodiscard]] QByteArray statusMessage(const char* deviceName, const std::string& statusText, std::int64_t wallNs);
+[[nodiscard]] QByteArray statusMessage(const char* deviceName, const std::string& statusText, WallTime wall);
 
 } // namespace accelnav::openigtlink

@@ -17,21 +17,16 @@ namespace accelnav::openigtlink {
 
 namespace {
 
-[[nodiscard]] std::int64_t steadyNowNs()
+using acquisition::SteadyClock;
+
+[[nodiscard]] WallTime wallNow()
 {
-    using namespace std::chrono;
-    return duration_cast<nanoseconds>(steady_clock::now().time_since_epoch()).count();
+    return std::chrono::system_clock::now();
 }
 
-[[nodiscard]] std::int64_t wallNowNs()
+[[nodiscard]] WallTime poseWallTime(const acquisition::TipPose& pose)
 {
-    using namespace std::chrono;
-    return duration_cast<nanoseconds>(system_clock::now().time_since_epoch()).count();
-}
-
-[[nodiscard]] std::int64_t poseWallNs(const acquisition::TipPose& pose)
-{
-    return pose.captureNs > 0 ? wallNsFromSteadyNs(pose.captureNs) : wallNowNs();
+    return pose.capturedAt ? wallTimeOf(*pose.capturedAt) : wallNow();
 }
 
 [[nodiscard]] bool isLoopback(const QHostAddress& address)
@@ -95,7 +90,7 @@ bool IgtlServer::start()
         return false;
     }
     m_diagnostics = {};
-    m_pacer.reset(steadyNowNs());
+    m_pacer.reset(SteadyClock::now());
     if (isLoopback(address))
         emit logMessage(QStringLiteral("OpenIGTLink: listening on %1 (this machine only)").arg(endpoint()));
     else
@@ -146,7 +141,7 @@ QString IgtlServer::endpoint() const
 void IgtlServer::setAcquiring(bool acquiring)
 {
     m_acquiring = acquiring;
-    m_pacer.reset(steadyNowNs());
+    m_pacer.reset(SteadyClock::now());
     if (acquiring && m_server->isListening())
         armWake();
     else
@@ -158,23 +153,24 @@ void IgtlServer::setPose(const acquisition::TipPose& pose)
     m_pose = pose;
     if (!m_acquiring)
         return;
-    if (m_pacer.poseUpdated(steadyNowNs()))
+    if (m_pacer.poseUpdated(SteadyClock::now()))
         sendTransform();
     armWake();
 }
 
 void IgtlServer::armWake()
 {
-    const std::int64_t waitNs = std::max<std::int64_t>(0, m_pacer.nextWakeNs() - steadyNowNs());
+    using std::chrono::milliseconds;
     // Rounded up to whole milliseconds (the timer's unit): early would find no credit yet.
-    m_wakeTimer->start(static_cast<int>(std::min<std::int64_t>((waitNs + 999'999) / 1'000'000, 60'000)));
+    const milliseconds wait = std::chrono::ceil<milliseconds>(m_pacer.nextWake() - SteadyClock::now());
+    m_wakeTimer->start(std::clamp(wait, milliseconds{0}, milliseconds{60'000}));
 }
 
 void IgtlServer::onWake()
 {
     if (!m_acquiring)
         return;
-    if (m_pacer.wake(steadyNowNs()))
+    if (m_pacer.wake(SteadyClock::now()))
         sendTransform();
     armWake();
 }
@@ -184,18 +180,18 @@ void IgtlServer::publishStroke(const dsp::StrokeResult& stroke, const dsp::Chain
 {
     m_pose = pose;
     // The compensated end replaces the provisional one at once, whatever the schedule.
-    m_pacer.sentOutOfBand(steadyNowNs());
+    m_pacer.sentOutOfBand(SteadyClock::now());
     sendTransform();
     if (m_acquiring)
         armWake();
-    broadcast(stringMessage(kStrokeResultName, io::strokeToJson(stroke, false, &chained), wallNowNs()));
+    broadcast(stringMessage(kStrokeResultName, io::strokeToJson(stroke, false, &chained), wallNow()));
     ++m_diagnostics.stringsSent;
 }
 
 QByteArray IgtlServer::currentTransform() const
 {
     return transformMessage(kTransformName, dsp::bodyToNav(m_pose.tilt), dsp::Vec3(m_pose.positionM * 1000.0),
-                            poseWallNs(m_pose));
+                            poseWallTime(m_pose));
 }
 
 void IgtlServer::sendTransform()
@@ -280,7 +276,7 @@ void IgtlServer::onNewConnection()
         emit logMessage(QStringLiteral("OpenIGTLink: client %1 connected (%2 now)").arg(name).arg(clientCount()));
         emit clientCountChanged(clientCount());
         sendTo(*raw, statusMessage(kStatusName, "accelnav ready: TRANSFORM StylusTipToReference, STRING StrokeResult",
-                                   wallNowNs()));
+                                   wallNow()));
         if (m_acquiring)
             sendTo(*raw, currentTransform());
     }
@@ -326,7 +322,7 @@ void IgtlServer::onReadyRead(Client* client)
 void IgtlServer::answer(Client& client, const MessageHeader& header)
 {
     if (header.type == "GET_STATUS")
-        sendTo(client, statusMessage(kStatusName, m_acquiring ? "acquiring" : "idle", wallNowNs()));
+        sendTo(client, statusMessage(kStatusName, m_acquiring ? "acquiring" : "idle", wallNow()));
     else if (header.type == "GET_TRANSFORM" || header.type == "GET_TRANS")
         sendTo(client, currentTransform());
 }

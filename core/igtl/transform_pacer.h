@@ -10,29 +10,32 @@
 // second for a 30 Hz server) goes out frame by frame as it arrives, jitter and all, instead of
 // waiting for a fixed tick whose phase drifts against the frames.
 
-#include <cstdint>
-#include <optional>
+#include "acquisition/steady_time.h"
+
+#include <chrono>
 
 namespace accelnav::openigtlink {
 
-/// The scheduling alone, on a clock the caller gives (ns), so it can be tested step by step.
+/// The scheduling alone, on times the caller gives, so it can be tested step by step.
 class TransformPacer final {
 public:
+    using Time = acquisition::SteadyTime;
+
     explicit TransformPacer(double rateHz = 30.0);
 
-    /// A new pose is ready at nowNs; true: send it now.
-    [[nodiscard]] bool poseUpdated(std::int64_t nowNs);
+    /// A new pose is ready at `now`; true: send it now.
+    [[nodiscard]] bool poseUpdated(Time now);
     /// A message went out outside the schedule (a stroke's end): extra, it takes no credit, and a
     /// waiting pose is superseded by it.
-    void sentOutOfBand(std::int64_t nowNs);
+    void sentOutOfBand(Time now);
     /// When wake() has something to do: a waiting pose's credit, or the repeat of a quiet period.
-    [[nodiscard]] std::int64_t nextWakeNs() const;
-    /// Time has come (at or after nextWakeNs()); true: send the latest pose now.
-    [[nodiscard]] bool wake(std::int64_t nowNs);
-    /// Forgets everything: full credit, nothing waiting, the quiet period counts from nowNs.
-    void reset(std::int64_t nowNs);
+    [[nodiscard]] Time nextWake() const;
+    /// Time has come (at or after nextWake()); true: send the latest pose now.
+    [[nodiscard]] bool wake(Time now);
+    /// Forgets everything: full credit, nothing waiting, the quiet period counts from `now`.
+    void reset(Time now);
 
-    [[nodiscard]] std::int64_t periodNs() const { return m_periodNs; }
+    [[nodiscard]] std::chrono::nanoseconds period() const { return m_period; }
 
 private:
     static constexpr double kCapacity = 2.0;   ///< messages of credit at most
@@ -41,15 +44,15 @@ private:
     /// otherwise never pay back a late frame's repeat, and each would wait for credit for good.
     static constexpr double kRefillMargin = 1.05;
 
-    void refill(std::int64_t nowNs);
-    [[nodiscard]] std::int64_t stallAtNs() const;
-    void spend(std::int64_t nowNs);
+    void refill(Time now);
+    [[nodiscard]] Time stallAt() const;
+    void spend(Time now);
 
-    std::int64_t m_periodNs;
+    std::chrono::nanoseconds m_period;
     double m_credit = kCapacity;
-    std::int64_t m_creditAtNs = 0;
-    std::int64_t m_lastSendNs = 0;
-    std::int64_t m_lastUpdateNs = 0;
+    Time m_creditAt;
+    Time m_lastSend;
+    Time m_lastUpdate;
     bool m_pending = false;
 };
 

@@ -104,8 +104,8 @@ std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory, const
     out.value(stroke.tiltChangeDeg, kAngleDeg);
     out.key("warnings");
     out.beginArray();
-    for (const std::string& warning : stroke.warnings)
-        out.value(warning);
+    for (const dsp::Finding& warning : stroke.warnings)
+        out.value(dsp::toString(warning.code));
     out.endArray();
     out.key("button_start_s");
     out.value(stroke.buttonStartS, kTimeS);
@@ -173,12 +173,7 @@ std::string strokeToCsvRow(const dsp::StrokeResult& stroke)
 {
     using namespace result_decimals;
     const dsp::Vec3 displacementCm = stroke.displacementM * kCmPerM;
-    std::string warnings;
-    for (std::size_t i = 0; i < stroke.warnings.size(); ++i) {
-        if (i > 0)
-            warnings += ';';
-        warnings += stroke.warnings[i];
-    }
+    const std::string warnings = dsp::joinedCodes(stroke.warnings, ";");
     const std::array<std::pair<double, int>, 22> numbers = {{
         {stroke.startS, kTimeS},
         {stroke.endS, kTimeS},

@@ -1807,6 +1807,10 @@ z %3 g
         <translation>ninguna (lecturas en bruto tomadas como calibradas)</translation>
     </message>
     <message>
+        <source>not used (raw readings taken as calibrated): %1</source>
+        <translation>no usada (lecturas en bruto tomadas como calibradas): %1</translation>
+    </message>
+    <message>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>

@@ -303,6 +303,7 @@ T['accelnav::ui::SessionReviewWindow'] = {
 'Running %1…': 'Procesando %1…',
 'The traces of this stroke could not be recomputed': 'No se pudieron recalcular las señales de este trazo',
 'none (raw readings taken as calibrated)': 'ninguna (lecturas en bruto tomadas como calibradas)',
+'not used (raw readings taken as calibrated): %1': 'no usada (lecturas en bruto tomadas como calibradas): %1',
 '%1 (%2)': '%1 (%2)',
 'full': 'completo',
 'six-position': 'seis posiciones',

@@ -217,9 +217,7 @@ int main(int argc, char** argv)
                         const GroundTruthStroke& t = session.truth[static_cast<std::size_t>(m.truthIndex)];
                         const StrokeResult& r = results[static_cast<std::size_t>(m.resultIndex)];
                         char line[512];
-                        std::string warnings;
-                        for (const std::string& w : r.warnings)
-                            warnings += w + " ";
+                        const std::string warnings = accelnav::dsp::joinedCodes(r.warnings, " ");
                         std::snprintf(line, sizeof line,
                                       "seed %llu stroke %d: true %.2f cm in %.2f s (motion %.3f-%.3f, button %.3f-%.3f), "
                                       "est %.2f ± %.2f cm, window %.3f-%.3f, tilt change %.2f deg, noise %.1f mg %s",

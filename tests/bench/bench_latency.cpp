@@ -180,7 +180,10 @@ void runIgtlLatency(QCoreApplication& app, const QTemporaryDir& dir, double seco
     std::size_t seen = 0;
     bool measuring = false;   // the first second connects and settles; the stop is not measured either
     // Steady minus wall: the server stamps wall time; this process's clocks agree to microseconds.
-    const std::int64_t steadyMinusWallNs = steadyNs() - openigtlink::wallNsFromSteadyNs(steadyNs());
+    const std::int64_t steadyMinusWallNs = steadyNs()
+        - std::chrono::duration_cast<std::chrono::nanoseconds>(
+              openigtlink::wallTimeOf(acquisition::SteadyClock::now()).time_since_epoch())
+              .count();
     QTimer drain;
     QObject::connect(&drain, &QTimer::timeout, &app, [&] {
         const std::lock_guard lock(mutex);

@@ -126,9 +126,7 @@ int main(int argc, char** argv)
                 const dsp::GroundTruthStroke& t = session.truth[static_cast<std::size_t>(match.truthIndex)];
                 const dsp::StrokeResult& r = results[static_cast<std::size_t>(match.resultIndex)];
                 char line[600];
-                std::string warnings;
-                for (const std::string& w : r.warnings)
-                    warnings += w + " ";
+                const std::string warnings = accelnav::dsp::joinedCodes(r.warnings, " ");
                 const dsp::UncertaintyBreakdown& u = r.uncertainty;
                 std::snprintf(line, sizeof line,
                               "%.2f cm in %.3f s (motion %.3f-%.3f, button %.3f-%.3f): est %.3f ± %.3f "
