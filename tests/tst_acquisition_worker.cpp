@@ -261,7 +261,7 @@ private slots:
         QTest::qWait(300);
         controller.stop();
         QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 5000);
-        // Blocks are at least minBlockIntervalMs (20 ms) apart by construction, at 120 Hz
+        // Blocks are at least minBlockInterval (20 ms) apart by construction, at 120 Hz
         // samples arriving every 10 ms tick: never a signal per sample.
         const auto bound = static_cast<std::size_t>(clock.elapsed() / 20 + 2);
         QVERIFY2(log.blocks <= bound, qPrintable(QStringLiteral("%1 blocks in %2 ms").arg(log.blocks).arg(clock.elapsed())));

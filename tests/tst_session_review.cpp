@@ -15,6 +15,7 @@
 #include "console_test_support.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -55,6 +56,13 @@ QJsonArray cliStrokes(const QStringList& extra)
 double column(const StrokeTableModel& model, int row, int col)
 {
     return model.data(model.index(row, col), StrokeTableModel::kValueRole).toDouble();
+}
+
+/// Writes a small file whole; false when it could not.
+[[nodiscard]] bool writeFile(const QString& path, const QByteArray& bytes)
+{
+    QFile file(path);
+    return file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size();
 }
 
 } // namespace
@@ -219,10 +227,7 @@ private slots:
     {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("bad.csv"));
-        QFile f(path);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("# accelnav-session: 1\n# sample_rate_hz: 120\nt_s,ax_g,ay_g,az_g\n0.0,0,0,1\n0.0083,zero,0,1\n");
-        f.close();
+        QVERIFY(writeFile(path, "# accelnav-session: 1\n# sample_rate_hz: 120\nt_s,ax_g,ay_g,az_g\n0.0,0,0,1\n0.0083,zero,0,1\n"));
         SessionReviewWindow review(*m_settings);
         QSignalSpy failed(&review, &SessionReviewWindow::loadFailed);
         review.openSession(path);
@@ -238,24 +243,22 @@ private slots:
         QTemporaryDir dir;
         const QString session = dir.filePath(QStringLiteral("session.csv"));
         QVERIFY(QFile::copy(kDemoSession, session));
-        QFile calibration(dir.filePath(QStringLiteral("calibration.json")));
-        QVERIFY(calibration.open(QIODevice::WriteOnly));
-        calibration.write("{\"format\": \"accelnav-calibration\",\n");
-        calibration.close();
+        const QFileInfo calibration(dir.filePath(QStringLiteral("calibration.json")));
+        QVERIFY(writeFile(calibration.filePath(), "{\"format\": \"accelnav-calibration\",\n"));
         SessionReviewWindow review(*m_settings);
         QSignalSpy finished(&review, &SessionReviewWindow::runFinished);
         review.openSession(session);
         QVERIFY(finished.wait(20000));
         QCOMPARE(review.strokeModel()->rowCount(), 20);
         const QString summary = review.summaryText();
-        QVERIFY2(summary.contains(QStringLiteral("not used")) && summary.contains(calibration.fileName().toHtmlEscaped()),
+        QVERIFY2(summary.contains(QStringLiteral("not used")) && summary.contains(calibration.filePath().toHtmlEscaped()),
                  qPrintable(summary));
         const QString status = review.statusBar()->currentMessage();
-        QVERIFY2(status.startsWith(QStringLiteral("Calibration: not used")) && status.contains(calibration.fileName()),
+        QVERIFY2(status.startsWith(QStringLiteral("Calibration: not used")) && status.contains(calibration.filePath()),
                  qPrintable(status));
         // The reader's own words: the file, and why.
         dsp::Calibration unused;
-        const auto failure = io::readCalibration(calibration.fileName().toStdString(), unused);
+        const auto failure = io::readCalibration(calibration.filePath().toStdString(), unused);
         QVERIFY(failure);
         QVERIFY2(status.contains(QString::fromStdString(failure->toString())), qPrintable(status));
     }
