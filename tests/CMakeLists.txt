@@ -104,6 +104,8 @@ if(ACCELNAV_BUILD_GUI)
         LIBS accelnav_ui accelnav_fake_zstar3_stick accelnav_openigtlink GUI LABELS ui TIMEOUT 180)
     accelnav_add_test(NAME tst_screenshots SOURCES tst_screenshots.cpp console_test_support.h
         LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
+    accelnav_add_test(NAME tst_first_run SOURCES tst_first_run.cpp console_test_support.h
+        LIBS accelnav_ui GUI LABELS ui TIMEOUT 180)
     accelnav_add_test(NAME tst_experiment_report_window SOURCES tst_experiment_report_window.cpp console_test_support.h
         LIBS accelnav_ui GUI LABELS ui report TIMEOUT 120)
     target_compile_definitions(tst_experiment_report_window PRIVATE ACCELNAV_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")

@@ -2,19 +2,93 @@
 // complete (no unfinished message in the .ts), and it reaches the windows, with Spanish
 // number formatting.
 
+#include "acquisition/live_types.h"
 #include "ui/app_settings.h"
 #include "ui/main_window.h"
 #include "ui/stroke_table_model.h"
 #include "ui/translations.h"
 #include "console_test_support.h"
 
+#include <QAbstractButton>
+#include <QAction>
 #include <QFile>
+#include <QLabel>
+#include <QTabWidget>
+#include <QTranslator>
 #include <QLocale>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTest>
 #include <QXmlStreamReader>
 
 using namespace accelnav;
+
+namespace {
+
+/// The placeholders of a text, sorted, each once with its count of uses ignored
+/// ("%1 … %2 … %1" → {%1, %2}); plural forms (numerusform) are joined, so %n counts too.
+QStringList placeholders(const QString& text)
+{
+    static const QRegularExpression placeholder(QStringLiteral("%(?:\\d+|n|L\\d+)"));
+    QStringList found;
+    for (auto it = placeholder.globalMatch(text); it.hasNext();)
+        found.append(it.next().captured(0));
+    found.removeDuplicates();
+    found.sort();
+    return found;
+}
+
+/// Every text a user can read in a window, in the order the widgets were made: labels,
+/// buttons, tabs, menu and toolbar actions, tooltips.
+QStringList visibleTexts(const QWidget& window)
+{
+    QStringList texts;
+    const auto add = [&texts](const QString& text) {
+        QString plain = text;
+        plain.remove(QRegularExpression(QStringLiteral("<[^>]*>")));   // rich-text tags
+        plain.remove(QLatin1Char('&'));                                  // mnemonics
+        texts.append(plain.trimmed());
+    };
+    for (const QWidget* w : window.findChildren<QWidget*>()) {
+        if (const auto* label = qobject_cast<const QLabel*>(w))
+            add(label->text());
+        if (const auto* button = qobject_cast<const QAbstractButton*>(w))
+            add(button->text());
+        if (const auto* tabs = qobject_cast<const QTabWidget*>(w))
+            for (int i = 0; i < tabs->count(); ++i)
+                add(tabs->tabText(i));
+        add(w->toolTip());
+        add(w->windowTitle());
+    }
+    for (const QAction* a : window.findChildren<QAction*>()) {
+        add(a->text());
+        add(a->toolTip());
+    }
+    return texts;
+}
+
+/// The main window on the simulated pointer, once the status bar shows the source.
+QStringList mainWindowTexts(ui::AppSettings& settings)
+{
+    ui::MainWindow window(settings);
+    window.show();
+    acquisition::SourceConfig simulated;
+    simulated.simulatorRealTime = false;
+    window.connectSource(simulated);
+    if (!QTest::qWaitFor([&] { return window.linkHealth().message.contains(QLatin1String("seed")) && window.strokesFinished() >= 1; },
+                         20000))
+        return {};   // the caller's comparison of the two windows fails
+    window.disconnectSource();
+    if (!QTest::qWaitFor([&] { return !window.isConnected(); }, 5000))
+        return {};
+    // The numbers in the status bar differ between two runs; the words must not.
+    QStringList texts = visibleTexts(window);
+    for (QString& t : texts)
+        t.replace(QRegularExpression(QStringLiteral("[-+]?\\d+([.,]\\d+)?")), QStringLiteral("#"));
+    return texts;
+}
+
+} // namespace
 
 class TestTranslations final : public QObject {
     Q_OBJECT
@@ -30,7 +104,10 @@ private slots:
         int messages = 0;
         int unfinished = 0;
         int empty = 0;
+        int located = 0;
         QStringList strayContexts;
+        QStringList placeholderMismatches;
+        QString source;
         while (!xml.atEnd()) {
             xml.readNext();
             if (!xml.isStartElement())
@@ -47,12 +124,19 @@ private slots:
             }
             if (xml.name() == QLatin1String("message"))
                 ++messages;
+            // lupdate keeps where each message is used, so a translator sees it in context.
+            if (xml.name() == QLatin1String("location"))
+                ++located;
+            if (xml.name() == QLatin1String("source"))
+                source = xml.readElementText();
             if (xml.name() == QLatin1String("translation")) {
                 if (xml.attributes().value(QStringLiteral("type")) == QLatin1String("unfinished"))
                     ++unfinished;
                 const QString text = xml.readElementText(QXmlStreamReader::IncludeChildElements);
                 if (text.trimmed().isEmpty())
                     ++empty;
+                if (placeholders(text) != placeholders(source))
+                    placeholderMismatches.append(source);
             }
         }
         QVERIFY(!xml.hasError());
@@ -60,6 +144,16 @@ private slots:
         QVERIFY2(messages > 300, qPrintable(QString::number(messages)));
         QCOMPARE(unfinished, 0);
         QCOMPARE(empty, 0);
+        QVERIFY2(located >= messages, qPrintable(QStringLiteral("%1 locations for %2 messages").arg(located).arg(messages)));
+        QVERIFY2(placeholderMismatches.isEmpty(), qPrintable(placeholderMismatches.join(QStringLiteral("\n"))));
+    }
+
+    void placeholdersAreCompared()
+    {
+        // The check above must see a dropped or renumbered placeholder.
+        QCOMPARE(placeholders(QStringLiteral("%1 of %2 poses")), placeholders(QStringLiteral("%2 de %1 posiciones")));
+        QVERIFY(placeholders(QStringLiteral("%1 of %2 poses")) != placeholders(QStringLiteral("%1 posiciones")));
+        QVERIFY(placeholders(QStringLiteral("%n strokes")) != placeholders(QStringLiteral("trazos")));
     }
 
     void englishNeedsNoTranslation()
@@ -78,6 +172,34 @@ private slots:
                  QStringLiteral("Distancia (cm)"));
         // Numbers as a Spanish reader writes them.
         QCOMPARE(QLocale().toString(2.98, 'f', 2), QStringLiteral("2,98"));
+    }
+
+    void spanishMainWindowShowsNoEnglish()
+    {
+        // The same window in English and in Spanish; widget by widget, no text may stay
+        // English, except words that are the same in both languages.
+        const QStringList same{QStringLiteral("OpenIGTLink"), QStringLiteral("English"), QStringLiteral("Español"),
+                               QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z"), QStringLiteral("g")};
+        for (QTranslator* t : qApp->findChildren<QTranslator*>())
+            QCoreApplication::removeTranslator(t);
+        QLocale::setDefault(QLocale(QLocale::English));
+        test::TestSettings englishStore;
+        ui::AppSettings englishSettings(*englishStore.store);
+        const QStringList english = mainWindowTexts(englishSettings);
+        QCOMPARE(ui::installTranslations(*qApp, QStringLiteral("es")), QStringLiteral("es"));
+        test::TestSettings spanishStore;
+        ui::AppSettings spanishSettings(*spanishStore.store);
+        const QStringList spanish = mainWindowTexts(spanishSettings);
+        QCOMPARE(spanish.size(), english.size());
+        QStringList untranslated;
+        static const QRegularExpression word(QStringLiteral("[A-Za-z]{2,}"));
+        for (qsizetype i = 0; i < english.size(); ++i) {
+            const QString& text = english[i];
+            if (text == spanish[i] && text.contains(word) && !same.contains(text))
+                untranslated.append(text);
+        }
+        QVERIFY2(untranslated.isEmpty(), qPrintable(untranslated.join(QStringLiteral(" | "))));
+        QVERIFY(english.size() > 50);
     }
 };
 

@@ -13,6 +13,7 @@ add_library(accelnav_ui STATIC
     chained_path_view.cpp
     controller_sample_feed.cpp
     experiment_report_window.cpp
+    file_choosers.cpp
     live_plots.cpp
     main_window.cpp
     plot_refresher.cpp
@@ -27,6 +28,7 @@ add_library(accelnav_ui STATIC
     source_panel.cpp
     stroke_readout.cpp
     stroke_table_model.cpp
+    source_messages.cpp
     stroke_warnings.cpp
     trajectory_view.cpp
     translations.cpp
@@ -47,4 +49,4 @@ qt_add_translations(accelnav_ui
     TS_FILES ${ACCELNAV_TS_FILES}
     SOURCES ${accelnav_ui_sources} ${ACCELNAV_REPORT_TRANSLATED_SOURCES}
     RESOURCE_PREFIX /i18n
-    LUPDATE_OPTIONS -no-obsolete -locations none)
+    LUPDATE_OPTIONS -no-obsolete -locations relative)

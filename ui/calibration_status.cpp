@@ -56,10 +56,11 @@ CalibrationStatus::CalibrationStatus(QWidget* parent)
     refresh();
 }
 
-void CalibrationStatus::setCalibration(const dsp::Calibration& calibration, const QString& path)
+void CalibrationStatus::setCalibration(const dsp::Calibration& calibration, const QString& path, CalibrationOrigin origin)
 {
     m_calibration = calibration;
     m_path = path;
+    m_origin = origin;
     refresh();
 }
 
@@ -89,6 +90,10 @@ void CalibrationStatus::refresh()
         m_warning->setVisible(true);
         return;
     }
+    if (m_origin == CalibrationOrigin::SimulatedFactory) {
+        showFactoryCalibration();
+        return;
+    }
     const QString model = m_calibration.model == dsp::CalibrationModel::Full ? tr("full model") : tr("six-position");
     QString date = QString::fromStdString(m_calibration.created);
     const QDateTime created = QDateTime::fromString(date, Qt::ISODate);
@@ -105,6 +110,19 @@ void CalibrationStatus::refresh()
     const QString mismatch = calibrationMismatch(m_calibration, m_device);
     m_warning->setText(mismatch.isEmpty() ? QString() : tr("⚠ Calibration %1").arg(mismatch));
     m_warning->setVisible(!mismatch.isEmpty());
+}
+
+void CalibrationStatus::showFactoryCalibration()
+{
+    // Said plainly: these numbers are the simulator's own, not a measurement; a real
+    // pointer never gets them.
+    m_summary->setText(tr("factory calibration of the simulated pointer (full model, ±%1 g)")
+                           .arg(QLocale().toString(m_calibration.rangeG)));
+    m_summary->setToolTip(tr("The simulated pointer comes with the calibration of its own simulated device, as a "
+                             "factory calibration would. A real pointer needs a calibration of its own: load one "
+                             "or run the wizard (Calibrate…)."));
+    m_warning->clear();
+    m_warning->setVisible(false);
 }
 
 } // namespace accelnav::ui

@@ -24,6 +24,12 @@ struct ConnectedDevice {
 /// else the translated reason.
 [[nodiscard]] QString calibrationMismatch(const dsp::Calibration& calibration, const ConnectedDevice& device);
 
+/// Where the active calibration comes from.
+enum class CalibrationOrigin {
+    File,               ///< loaded or made by the wizard (Identity: none)
+    SimulatedFactory,   ///< the simulated pointer's own device, as a factory calibration
+};
+
 /// The calibration bar of the main window.
 class CalibrationStatus final : public QWidget {
     Q_OBJECT
@@ -31,7 +37,9 @@ public:
     explicit CalibrationStatus(QWidget* parent = nullptr);
 
     /// The active calibration and the file it came from (Identity: none active).
-    void setCalibration(const dsp::Calibration& calibration, const QString& path);
+    void setCalibration(const dsp::Calibration& calibration, const QString& path,
+                        CalibrationOrigin origin = CalibrationOrigin::File);
+    [[nodiscard]] CalibrationOrigin origin() const { return m_origin; }
     void setConnectedDevice(const ConnectedDevice& device);
 
     [[nodiscard]] QString summaryText() const;
@@ -44,9 +52,11 @@ signals:
 
 private:
     void refresh();
+    void showFactoryCalibration();
 
     dsp::Calibration m_calibration;
     QString m_path;
+    CalibrationOrigin m_origin = CalibrationOrigin::File;
     ConnectedDevice m_device;
     QLabel* m_summary;
     QLabel* m_warning;

@@ -82,6 +82,7 @@ void CalibrationWizard::configure(dsp::CalibrationModel model, double holdS)
     m_capture.reset();
     refit();
     emit posesChanged();
+    emit captureConfigured(holdS);
 }
 
 bool CalibrationWizard::posesComplete() const

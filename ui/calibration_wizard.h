@@ -89,6 +89,8 @@ signals:
     void calibrationSaved(const accelnav::dsp::Calibration& calibration, const QString& path, bool activate);
     /// The user asked to replay a calibration recording as the source.
     void replayRequested(const QString& path);
+    /// The model or the hold time changed (the capture starts afresh with this hold time).
+    void captureConfigured(double holdS);
 
 private:
     void takeSamples(const std::vector<dsp::Sample>& samples);

@@ -39,11 +39,7 @@ ChainedPathView::ChainedPathView(PlotRefresher* refresher, QWidget* parent)
     m_readout->setFont(big);
     setMinimumSize(240, 240);
 
-    setupPlot(*m_plot, tr("Path since the reference (Pnx against Pny)"));
-    m_plot->xAxis->setLabel(tr("Pnx (cm)"));
-    m_plot->yAxis->setLabel(tr("Pny (cm)"));
-    setupCentimetreGrid(*m_plot);
-    placeLegendBelow(*m_plot, 3);
+    setupPlanView(*m_plot, tr("Path since the reference (Pnx against Pny)"));
 
     m_path = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
     m_path->setPen(QPen(QColor(0x1f, 0x77, 0xb4), 2.5));
@@ -170,10 +166,7 @@ void ChainedPathView::checkLayout()
 
 void ChainedPathView::changed()
 {
-    if (m_refresher)
-        m_refresher->markDirty(m_plot);
-    else
-        m_plot->replot(QCustomPlot::rpQueuedReplot);
+    PlotRefresher::requestReplot(m_refresher, m_plot);
 }
 
 } // namespace accelnav::ui

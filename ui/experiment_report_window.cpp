@@ -4,6 +4,7 @@
 #include "report/report_files.h"
 #include "report/report_pdf.h"
 #include "ui/app_settings.h"
+#include "ui/file_choosers.h"
 #include "ui/plot_style.h"
 
 #include <QButtonGroup>
@@ -102,7 +103,18 @@ QWidget* ExperimentReportWindow::buildSetupPanel()
 {
     auto* panel = new QWidget(this);
     auto* layout = new QVBoxLayout(panel);
+    addSessionsSection(panel, layout);
+    addCalibrationSection(panel, layout);
+    addTruthSection(panel, layout);
+    addConfigurationsSection(panel, layout);
+    auto* run = new QPushButton(tr("Run the report"), panel);
+    connect(run, &QPushButton::clicked, this, [this] { start(); });
+    layout->addWidget(run);
+    return panel;
+}
 
+void ExperimentReportWindow::addSessionsSection(QWidget* panel, QVBoxLayout* layout)
+{
     layout->addWidget(new QLabel(tr("<b>Sessions</b>"), panel));
     m_sessionList = new QListWidget(panel);
     m_sessionList->setSelectionMode(QAbstractItemView::ExtendedSelection);
@@ -122,6 +134,10 @@ QWidget* ExperimentReportWindow::buildSetupPanel()
     sessionButtons->addWidget(remove);
     layout->addLayout(sessionButtons);
 
+}
+
+void ExperimentReportWindow::addCalibrationSection(QWidget* panel, QVBoxLayout* layout)
+{
     layout->addWidget(new QLabel(tr("<b>Calibration</b>"), panel));
     auto* calibrationRow = new QHBoxLayout;
     m_calibrationLabel = new QLabel(tr("none (raw readings)"), panel);
@@ -132,6 +148,10 @@ QWidget* ExperimentReportWindow::buildSetupPanel()
     calibrationRow->addWidget(chooseCal);
     layout->addLayout(calibrationRow);
 
+}
+
+void ExperimentReportWindow::addTruthSection(QWidget* panel, QVBoxLayout* layout)
+{
     layout->addWidget(new QLabel(tr("<b>Truth</b>"), panel));
     auto* truth = new QFormLayout;
     m_lengthTruth = new QRadioButton(tr("Every stroke is"), panel);
@@ -159,6 +179,10 @@ QWidget* ExperimentReportWindow::buildSetupPanel()
     m_lengthTruth->setChecked(true);
     layout->addLayout(truth);
 
+}
+
+void ExperimentReportWindow::addConfigurationsSection(QWidget* panel, QVBoxLayout* layout)
+{
     layout->addWidget(new QLabel(tr("<b>Configurations</b>"), panel));
     m_configurationList = new QListWidget(panel);
     layout->addWidget(m_configurationList, 2);
@@ -179,10 +203,6 @@ QWidget* ExperimentReportWindow::buildSetupPanel()
     m_configurationError->setWordWrap(true);
     layout->addWidget(m_configurationError);
 
-    auto* run = new QPushButton(tr("Run the report"), panel);
-    connect(run, &QPushButton::clicked, this, [this] { start(); });
-    layout->addWidget(run);
-    return panel;
 }
 
 QWidget* ExperimentReportWindow::buildResultsPanel()
@@ -353,16 +373,8 @@ void ExperimentReportWindow::chooseFolder()
 
 void ExperimentReportWindow::chooseCalibration()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Calibration for the report"), m_settings.sessionDirectory(),
-                                                      tr("Calibrations (*.json);;All files (*)"));
-    if (path.isEmpty())
-        return;
-    dsp::Calibration calibration;
-    if (const auto error = io::readCalibration(path.toStdString(), calibration)) {
-        QMessageBox::warning(this, tr("Calibration not loaded"), QString::fromStdString(error->toString()));
-        return;
-    }
-    setCalibration(calibration, path);
+    if (const auto chosen = FileChoosers::calibrationToRead(this, tr("Calibration for the report"), m_settings.sessionDirectory()))
+        setCalibration(chosen->calibration, chosen->path);
 }
 
 void ExperimentReportWindow::chooseGroundTruth()

@@ -27,6 +27,7 @@ class QRadioButton;
 class QTableWidget;
 class QThread;
 class QTimer;
+class QVBoxLayout;
 
 namespace accelnav::ui {
 
@@ -85,6 +86,10 @@ protected:
 
 private:
     QWidget* buildSetupPanel();
+    void addSessionsSection(QWidget* panel, QVBoxLayout* layout);
+    void addCalibrationSection(QWidget* panel, QVBoxLayout* layout);
+    void addTruthSection(QWidget* panel, QVBoxLayout* layout);
+    void addConfigurationsSection(QWidget* panel, QVBoxLayout* layout);
     QWidget* buildResultsPanel();
     void buildToolBar();
     void chooseSessions();

@@ -2,6 +2,7 @@
 
 #include "acquisition/acquisition_controller.h"
 #include "acquisition/live_navigation.h"
+#include "acquisition/simulated_source.h"
 #include "igtl/igtl_server.h"
 #include "io/calibration_file.h"
 #include "io/session_reader.h"
@@ -10,11 +11,13 @@
 #include "ui/calibration_wizard.h"
 #include "ui/chained_path_view.h"
 #include "ui/experiment_report_window.h"
+#include "ui/file_choosers.h"
 #include "ui/controller_sample_feed.h"
 #include "ui/igtl_settings_dialog.h"
 #include "ui/live_plots.h"
 #include "ui/plot_refresher.h"
 #include "ui/session_review.h"
+#include "ui/source_messages.h"
 #include "ui/source_panel.h"
 #include "ui/stroke_readout.h"
 #include "ui/stroke_table_model.h"
@@ -54,6 +57,7 @@ using acquisition::SourceConfig;
 constexpr int kMaxTableRows = 10000;
 constexpr std::size_t kRecentStrokes = 500;   ///< strokes whose path can be shown again from the table
 constexpr double kGuiStaleS = 2.0;   ///< no health from the worker this long: the console says so itself
+constexpr double kSimulatedPoseMarginS = 2.5;   ///< the simulated pointer holds a pose this much past the wizard's hold time
 
 QString stateStyle(LinkHealth::State state)
 {
@@ -108,8 +112,18 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     setWindowTitle(tr("accelnav — navigation console"));
     setWindowIcon(appIcon());
     setObjectName(QStringLiteral("accelnavMainWindow"));
+    buildToolBars();
+    buildCentre();
+    buildMenus();
+    buildStatusBar();
+    connectAcquisition();
+    connectViews();
+    restoreLastSession();
+}
 
-    // Top: the source, connect and record; then the calibration bar.
+void MainWindow::buildToolBars()
+{
+    // The source, connect and record; then the calibration bar.
     QToolBar* sourceBar = addToolBar(tr("Source"));
     sourceBar->setObjectName(QStringLiteral("sourceToolBar"));
     sourceBar->setMovable(false);
@@ -127,8 +141,11 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     calibrationBar->setObjectName(QStringLiteral("calibrationToolBar"));
     calibrationBar->setMovable(false);
     calibrationBar->addWidget(m_calibrationStatus);
+}
 
-    // Centre: plots and table on the left, the readout and the trajectory on the right.
+void MainWindow::buildCentre()
+{
+    // Plots and table on the left, the readout and the trajectory on the right.
     m_table->setModel(m_strokes);
     configureStrokeView(*m_table);
     m_table->setColumnHidden(StrokeTableModel::Previous, true);
@@ -164,28 +181,31 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     centre->setSizes({760, 520});
     left->setSizes({520, 200});
     setCentralWidget(centre);
-
-    buildMenus();
-    buildStatusBar();
-
     m_plots->setShowFiltered(m_settings.showFilteredAcceleration());
     m_plots->setHistoryS(m_settings.plotHistoryS());
+}
 
+void MainWindow::connectAcquisition()
+{
+    using Controller = acquisition::AcquisitionController;
     connect(m_sourcePanel, &SourcePanel::connectRequested, this, &MainWindow::connectSource);
     connect(m_sourcePanel, &SourcePanel::disconnectRequested, this, &MainWindow::disconnectSource);
     connect(m_recordAction, &QAction::toggled, this, &MainWindow::toggleRecording);
     connect(m_calibrationStatus, &CalibrationStatus::loadRequested, this, &MainWindow::chooseCalibrationFile);
     connect(m_calibrationStatus, &CalibrationStatus::wizardRequested, this, [this] { openCalibrationWizard(); });
-    connect(m_controller, &acquisition::AcquisitionController::blockReady, this, &MainWindow::takeBlock);
-    connect(m_controller, &acquisition::AcquisitionController::strokeFinished, this, &MainWindow::takeStroke);
-    connect(m_controller, &acquisition::AcquisitionController::linkHealthChanged, this, &MainWindow::takeHealth);
-    connect(m_controller, &acquisition::AcquisitionController::recorderStatusChanged, this,
-            &MainWindow::takeRecorderStatus);
-    connect(m_controller, &acquisition::AcquisitionController::stopped, this, &MainWindow::sourceStopped);
-    connect(m_controller, &acquisition::AcquisitionController::blockReady, m_navigation,
-            &acquisition::LiveNavigation::addBlock);
-    connect(m_controller, &acquisition::AcquisitionController::strokeFinished, m_navigation,
-            &acquisition::LiveNavigation::addStroke);
+    connect(m_controller, &Controller::blockReady, this, &MainWindow::takeBlock);
+    connect(m_controller, &Controller::strokeFinished, this, &MainWindow::takeStroke);
+    connect(m_controller, &Controller::linkHealthChanged, this, &MainWindow::takeHealth);
+    connect(m_controller, &Controller::recorderStatusChanged, this, &MainWindow::takeRecorderStatus);
+    connect(m_controller, &Controller::stopped, this, &MainWindow::sourceStopped);
+    connect(m_controller, &Controller::blockReady, m_navigation, &acquisition::LiveNavigation::addBlock);
+    connect(m_controller, &Controller::strokeFinished, m_navigation, &acquisition::LiveNavigation::addStroke);
+    connect(m_watchdog, &QTimer::timeout, this, &MainWindow::checkStale);
+    m_watchdog->start(250);
+}
+
+void MainWindow::connectViews()
+{
     connect(m_navigation, &acquisition::LiveNavigation::strokeChained, m_chain,
             [this](const dsp::StrokeResult&, const dsp::ChainedStroke& chained) { m_chain->addStroke(chained); });
     connect(m_navigation, &acquisition::LiveNavigation::poseChanged, this, [this](const acquisition::TipPose& pose) {
@@ -201,9 +221,10 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     });
     connect(m_strokes, &QAbstractItemModel::rowsInserted, m_table, [this] { m_table->scrollToBottom(); });
     connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this, &MainWindow::showSelectedStroke);
-    connect(m_watchdog, &QTimer::timeout, this, &MainWindow::checkStale);
-    m_watchdog->start(250);
+}
 
+void MainWindow::restoreLastSession()
+{
     // The active calibration of the last session.
     const QString calibrationPath = m_settings.calibrationPath();
     if (!calibrationPath.isEmpty()) {
@@ -236,13 +257,30 @@ MainWindow::~MainWindow()
 
 void MainWindow::buildMenus()
 {
+    buildFileMenu();
+    buildAcquisitionMenu();
+    QMenu* calibration = menuBar()->addMenu(tr("&Calibration"));
+    calibration->addAction(tr("Calibration &wizard…"), this, [this] { openCalibrationWizard(); });
+    calibration->addAction(tr("&Load calibration…"), this, &MainWindow::chooseCalibrationFile);
+    calibration->addAction(tr("&Clear calibration"), this, [this] { setActiveCalibration({}, {}); });
+    buildViewMenu();
+    buildSettingsMenu();
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About accelnav"), this, &MainWindow::showAbout);
+}
+
+void MainWindow::buildFileMenu()
+{
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("&Replay a session…"), this, &MainWindow::chooseReplay);
     file->addAction(tr("Re&view a session…"), QKeySequence::Open, this, &MainWindow::chooseReview);
     file->addAction(tr("New &experiment report…"), this, [this] { openExperimentReport(); });
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+}
 
+void MainWindow::buildAcquisitionMenu()
+{
     QMenu* acquisition = menuBar()->addMenu(tr("&Acquisition"));
     m_connectAction = acquisition->addAction(tr("&Connect"), this, [this] {
         if (m_connected)
@@ -258,12 +296,10 @@ void MainWindow::buildMenus()
     reference->setToolTip(tr("The tip, held still, becomes the origin of the chained position"));
     acquisition->addAction(tr("Recording &folder…"), this, &MainWindow::chooseRecordDirectory);
     acquisition->addAction(tr("Refresh serial &ports"), m_sourcePanel, &SourcePanel::refreshPorts);
+}
 
-    QMenu* calibration = menuBar()->addMenu(tr("&Calibration"));
-    calibration->addAction(tr("Calibration &wizard…"), this, [this] { openCalibrationWizard(); });
-    calibration->addAction(tr("&Load calibration…"), this, &MainWindow::chooseCalibrationFile);
-    calibration->addAction(tr("&Clear calibration"), this, [this] { setActiveCalibration({}, {}); });
-
+void MainWindow::buildViewMenu()
+{
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* filtered = view->addAction(tr("&Filtered acceleration"));
     filtered->setCheckable(true);
@@ -290,7 +326,10 @@ void MainWindow::buildMenus()
         m_trajectory->clear();
         m_readout->clear();
     });
+}
 
+void MainWindow::buildSettingsMenu()
+{
     QMenu* settings = menuBar()->addMenu(tr("&Settings"));
     QMenu* preset = settings->addMenu(tr("Live &preset"));
     auto* presetGroup = new QActionGroup(this);
@@ -304,6 +343,7 @@ void MainWindow::buildMenus()
     settings->addAction(tr("&OpenIGTLink…"), this, &MainWindow::chooseIgtlSettings);
     QMenu* language = settings->addMenu(tr("&Language"));
     auto* languageGroup = new QActionGroup(this);
+    // Each language is named in its own tongue, so these two are not translated.
     const std::array<std::pair<QString, QString>, 3> languages{
         {{QString(), tr("System")}, {QStringLiteral("en"), QStringLiteral("English")}, {QStringLiteral("es"), QStringLiteral("Español")}}};
     for (const auto& [code, name] : languages) {
@@ -314,9 +354,6 @@ void MainWindow::buildMenus()
         const QString chosen = code;
         connect(a, &QAction::triggered, this, [this, chosen] { setLanguage(chosen); });
     }
-
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About accelnav"), this, &MainWindow::showAbout);
 }
 
 void MainWindow::buildStatusBar()
@@ -355,7 +392,7 @@ ConnectedDevice MainWindow::deviceFor(const SourceConfig& config) const
     ConnectedDevice d;
     switch (config.kind) {
     case SourceConfig::Kind::Simulated:
-        d.name = QStringLiteral("accelnav simulated pointer");
+        d.name = QString::fromLatin1(acquisition::SimulatedSource::deviceName());
         d.rangeG = 2.0;
         break;
     case SourceConfig::Kind::Replay: {
@@ -386,6 +423,7 @@ void MainWindow::connectSource(const SourceConfig& config)
         return;
     }
     m_source = config;
+    m_sourceStarted = true;
     m_device = deviceFor(config);
     m_calibrationStatus->setConnectedDevice(m_device);
     m_settings.setSourceConfig(config);
@@ -399,7 +437,7 @@ void MainWindow::connectSource(const SourceConfig& config)
     m_chain->clear();
     if (m_igtl)
         m_igtl->setAcquiring(true);
-    m_controller->setCalibration(m_calibration);
+    applyLiveCalibration();
     m_controller->setPipelineSettings(livePipelineSettings());
     m_controller->start(config);
     if (m_recordAction->isChecked())
@@ -562,7 +600,7 @@ void MainWindow::takeHealth(const LinkHealth& health)
 void MainWindow::takeRecorderStatus(const acquisition::RecorderStatus& status)
 {
     if (!status.error.isEmpty()) {
-        m_recordLabel->setText(tr("⚠ %1").arg(status.error));
+        m_recordLabel->setText(tr("⚠ %1").arg(SourceMessages::translate(status.error)));
         m_recordLabel->setStyleSheet(QStringLiteral("color: #b01e1e;"));
         return;
     }
@@ -605,7 +643,7 @@ void MainWindow::showHealth()
     QStringList parts;
     // The source's note often names the source already ("simulated pointer (seed 1)").
     if (!m_health.sourceName.isEmpty() && !m_health.message.startsWith(m_health.sourceName))
-        parts.append(m_health.sourceName);
+        parts.append(SourceMessages::translate(m_health.sourceName));
     parts.append(tr("%1 Hz").arg(locale.toString(m_health.measuredRateHz, 'f', 1)));
     parts.append(tr("%1 samples").arg(m_health.samples));
     parts.append(tr("%1 bad frames").arg(m_health.badFrames));
@@ -613,7 +651,7 @@ void MainWindow::showHealth()
     if (m_health.reconnects > 0)
         parts.append(tr("%1 reconnects").arg(m_health.reconnects));
     if (!m_health.message.isEmpty())
-        parts.append(m_health.message);
+        parts.append(SourceMessages::translate(m_health.message));
     m_linkStats->setText(parts.join(QStringLiteral(" · ")));
     checkStale();
 }
@@ -663,10 +701,40 @@ void MainWindow::setActiveCalibration(const dsp::Calibration& calibration, const
     m_calibration = calibration;
     m_calibrationPath = calibration.model == dsp::CalibrationModel::Identity ? QString() : path;
     m_settings.setCalibrationPath(m_calibrationPath);
-    m_calibrationStatus->setCalibration(m_calibration, m_calibrationPath);
-    m_controller->setCalibration(m_calibration);
+    applyLiveCalibration();
     if (m_review)
         m_review->setCalibration(m_calibration, m_calibrationPath);
+}
+
+void MainWindow::applyLiveCalibration()
+{
+    // The simulated pointer comes with its own device's calibration, as a factory would
+    // give it; a calibration the user chose always wins, and a real pointer never gets it.
+    const bool factory = m_calibration.model == dsp::CalibrationModel::Identity && m_sourceStarted
+        && m_source.kind == SourceConfig::Kind::Simulated;
+    if (factory) {
+        m_liveCalibration = acquisition::SimulatedSource::factoryCalibration(acquisition::SimulatedSource::settingsFrom(m_source));
+        m_calibrationStatus->setCalibration(m_liveCalibration, {}, CalibrationOrigin::SimulatedFactory);
+    } else {
+        m_liveCalibration = m_calibration;
+        m_calibrationStatus->setCalibration(m_liveCalibration, m_calibrationPath, CalibrationOrigin::File);
+    }
+    m_controller->setCalibration(m_liveCalibration);
+}
+
+void MainWindow::holdSimulatedPoses(double wizardHoldS)
+{
+    // While the wizard is open the simulated pointer holds the calibration poses, each a
+    // little longer than the wizard's hold time so that it is captured and refined; it
+    // makes strokes again once the wizard closes (wizardHoldS 0).
+    if (!m_connected || m_source.kind != SourceConfig::Kind::Simulated)
+        return;
+    const double poseHoldS = wizardHoldS > 0.0 ? wizardHoldS + kSimulatedPoseMarginS : 0.0;
+    if (std::abs(poseHoldS - m_source.simulatorPoseHoldS) < 1e-9)
+        return;
+    SourceConfig c = m_source;
+    c.simulatorPoseHoldS = poseHoldS;
+    connectSource(c);
 }
 
 CalibrationWizard* MainWindow::openCalibrationWizard()
@@ -704,8 +772,11 @@ CalibrationWizard* MainWindow::openCalibrationWizard()
     connect(wizard, &QWizard::finished, this, [this, wizard] {
         m_settings.setWizardModel(wizard->model());
         m_settings.setWizardHoldS(wizard->capture().settings().holdS);
+        holdSimulatedPoses(0.0);
     });
+    connect(wizard, &CalibrationWizard::captureConfigured, this, &MainWindow::holdSimulatedPoses);
     m_wizard = wizard;
+    holdSimulatedPoses(wizard->capture().settings().holdS);
     wizard->show();
     return wizard;
 }
@@ -768,19 +839,13 @@ bool MainWindow::saveScreenshot(const QString& path)
 void MainWindow::chooseCalibrationFile()
 {
     const QString start = m_calibrationPath.isEmpty() ? m_settings.sessionDirectory() : m_calibrationPath;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load a calibration"), start,
-                                                      tr("Calibrations (*.json);;All files (*)"));
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (!loadCalibration(path, error))
-        QMessageBox::warning(this, tr("Calibration not loaded"), error);
+    if (const auto chosen = FileChoosers::calibrationToRead(this, tr("Load a calibration"), start))
+        setActiveCalibration(chosen->calibration, chosen->path);
 }
 
 void MainWindow::chooseReplay()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Replay a session"), m_settings.sessionDirectory(),
-                                                      tr("Sessions (*.csv);;All files (*)"));
+    const QString path = FileChoosers::sessionToOpen(this, tr("Replay a session"), m_settings.sessionDirectory());
     if (path.isEmpty())
         return;
     m_settings.setSessionDirectory(QFileInfo(path).absolutePath());
@@ -794,8 +859,7 @@ void MainWindow::chooseReplay()
 
 void MainWindow::chooseReview()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Review a session"), m_settings.sessionDirectory(),
-                                                      tr("Sessions (*.csv);;All files (*)"));
+    const QString path = FileChoosers::sessionToOpen(this, tr("Review a session"), m_settings.sessionDirectory());
     if (!path.isEmpty())
         openSessionReview(path);
 }

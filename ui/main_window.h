@@ -62,7 +62,9 @@ public:
     [[nodiscard]] bool loadCalibration(const QString& path, QString& error);
     /// Makes a calibration active (Identity: none) for the live pipeline and the review.
     void setActiveCalibration(const dsp::Calibration& calibration, const QString& path);
-    [[nodiscard]] const dsp::Calibration& activeCalibration() const { return m_calibration; }
+    /// The calibration the live pipeline applies: the active one, or with none on the
+    /// simulated pointer, its factory calibration.
+    [[nodiscard]] const dsp::Calibration& activeCalibration() const { return m_liveCalibration; }
 
     /// Opens the calibration wizard on the live samples (modeless).
     CalibrationWizard* openCalibrationWizard();
@@ -113,8 +115,22 @@ protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    void buildToolBars();
+    void buildCentre();
     void buildMenus();
+    void buildFileMenu();
+    void buildAcquisitionMenu();
+    void buildViewMenu();
+    void buildSettingsMenu();
     void buildStatusBar();
+    void connectAcquisition();
+    void connectViews();
+    /// The calibration, source and window geometry of the last session.
+    void restoreLastSession();
+    /// Gives the live pipeline and the calibration bar the calibration that applies now.
+    void applyLiveCalibration();
+    /// Restarts the simulated pointer holding calibration poses (wizardHoldS > 0) or making strokes.
+    void holdSimulatedPoses(double wizardHoldS);
     void sourceStopped();
     void toggleRecording(bool on);
     void chooseCalibrationFile();
@@ -164,8 +180,10 @@ private:
     QPointer<SessionReviewWindow> m_review;
     QPointer<CalibrationWizard> m_wizard;
 
-    dsp::Calibration m_calibration;
+    dsp::Calibration m_calibration;       ///< the one the user chose (Identity: none)
     QString m_calibrationPath;
+    dsp::Calibration m_liveCalibration;   ///< the one the live pipeline applies
+    bool m_sourceStarted = false;
     acquisition::LinkHealth m_health;
     acquisition::SourceConfig m_source;
     ConnectedDevice m_device;

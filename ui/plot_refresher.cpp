@@ -14,6 +14,14 @@ PlotRefresher::PlotRefresher(int intervalMs, QObject* parent)
     connect(&m_timer, &QTimer::timeout, this, &PlotRefresher::flush);
 }
 
+void PlotRefresher::requestReplot(PlotRefresher* refresher, QCustomPlot* plot)
+{
+    if (refresher != nullptr)
+        refresher->markDirty(plot);
+    else
+        plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
 void PlotRefresher::markDirty(QCustomPlot* plot)
 {
     if (plot == nullptr)

@@ -25,6 +25,9 @@ public:
     void flush();
     /// Replots everything marked at once (before a screenshot or an export).
     void flushNow();
+    /// The plot's data changed: marked on the refresher when there is one, else replotted
+    /// at the next event-loop turn.
+    static void requestReplot(PlotRefresher* refresher, QCustomPlot* plot);
 
     [[nodiscard]] int intervalMs() const { return m_timer.interval(); }
     /// Replots issued so far, for tests and the latency benchmark.

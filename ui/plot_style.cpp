@@ -1,5 +1,7 @@
 #include "ui/plot_style.h"
 
+#include <QCoreApplication>
+
 #include <qcustomplot.h>
 
 #include <algorithm>
@@ -111,6 +113,15 @@ void fitValueAxis(QCustomPlot& plot, double minSpan)
     const double centre = total.center();
     span *= 1.15;
     plot.yAxis->setRange(centre - span / 2.0, centre + span / 2.0);
+}
+
+void setupPlanView(QCustomPlot& plot, const QString& title)
+{
+    setupPlot(plot, title);
+    plot.xAxis->setLabel(QCoreApplication::translate("accelnav::ui::TrajectoryView", "Pnx (cm)"));
+    plot.yAxis->setLabel(QCoreApplication::translate("accelnav::ui::TrajectoryView", "Pny (cm)"));
+    setupCentimetreGrid(plot);
+    placeLegendBelow(plot, 3);
 }
 
 void setupCentimetreGrid(QCustomPlot& plot)

@@ -38,6 +38,9 @@ void fitValueAxis(QCustomPlot& plot, double minSpan);
 
 /// Both axes on a centimetre grid with sub-grid and a visible zero line (plan views).
 void setupCentimetreGrid(QCustomPlot& plot);
+/// A plan view of the navigation frame: setupPlot with the title, Pnx across and Pny
+/// up on a centimetre grid, the legend in rows of three below.
+void setupPlanView(QCustomPlot& plot, const QString& title);
 /// Equal cm per pixel on both axes around boundsCm (with a margin, never narrower than
 /// minSpanCm), so a circle is round and a diagonal is 45°. Returns the axis-rect size it
 /// fitted for; the layout may change it, see needsRefit.

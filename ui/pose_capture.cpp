@@ -51,8 +51,16 @@ void PoseCapture::reset()
 
 void PoseCapture::push(std::span<const dsp::Sample> samples)
 {
-    for (const dsp::Sample& s : samples)
+    for (const dsp::Sample& s : samples) {
+        // Time running backwards is a new source (the simulated pointer restarted, a
+        // replay began): the hold in progress ends there, the poses taken stay.
+        if (!m_window.empty() && s.tS < m_window.back().tS) {
+            m_window.clear();
+            m_run = {};
+            m_episode = {};
+        }
         update(s);
+    }
 }
 
 void PoseCapture::finish()

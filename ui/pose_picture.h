@@ -9,6 +9,9 @@
 #include <QString>
 #include <QWidget>
 
+class QPainter;
+class QRectF;
+
 namespace accelnav::ui {
 
 /// One pose tile of the calibration wizard.
@@ -35,6 +38,8 @@ protected:
     void paintEvent(QPaintEvent* event) override;
 
 private:
+    void drawCaption(QPainter& p, const QRectF& caption) const;
+
     QString m_label;
     dsp::Mat3 m_bodyToWorld;   ///< turns the pose's axis to world up
     State m_state = State::Waiting;

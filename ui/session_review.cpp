@@ -4,6 +4,7 @@
 #include "io/result_file.h"
 #include "ui/app_icon.h"
 #include "ui/app_settings.h"
+#include "ui/file_choosers.h"
 #include "ui/review_figures.h"
 #include "ui/stroke_table_model.h"
 
@@ -425,8 +426,7 @@ bool SessionReviewWindow::exportFigures(const QString& path, QString& error)
 
 void SessionReviewWindow::chooseSession()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a session"), m_settings.sessionDirectory(),
-                                                      tr("Sessions (*.csv);;All files (*)"));
+    const QString path = FileChoosers::sessionToOpen(this, tr("Open a session"), m_settings.sessionDirectory());
     if (!path.isEmpty())
         openSession(path);
 }
@@ -434,16 +434,8 @@ void SessionReviewWindow::chooseSession()
 void SessionReviewWindow::chooseCalibration()
 {
     const QString start = m_calibrationPath.isEmpty() ? m_settings.sessionDirectory() : m_calibrationPath;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Calibration for the review"), start,
-                                                      tr("Calibrations (*.json);;All files (*)"));
-    if (path.isEmpty())
-        return;
-    dsp::Calibration c;
-    if (const auto failure = io::readCalibration(path.toStdString(), c)) {
-        QMessageBox::warning(this, tr("Calibration not read"), QString::fromStdString(failure->toString()));
-        return;
-    }
-    setCalibration(c, path);
+    if (const auto chosen = FileChoosers::calibrationToRead(this, tr("Calibration for the review"), start))
+        setCalibration(chosen->calibration, chosen->path);
 }
 
 void SessionReviewWindow::chooseExportResults()
@@ -454,10 +446,7 @@ void SessionReviewWindow::chooseExportResults()
     if (path.isEmpty())
         return;
     QString error;
-    if (!exportResults(path, error))
-        QMessageBox::warning(this, tr("Export failed"), error);
-    else
-        statusBar()->showMessage(tr("Results written to %1").arg(path), 5000);
+    sayExported(exportResults(path, error), error, tr("Results written to %1").arg(path));
 }
 
 void SessionReviewWindow::chooseExportFigures()
@@ -467,10 +456,15 @@ void SessionReviewWindow::chooseExportFigures()
     if (path.isEmpty())
         return;
     QString error;
-    if (!exportFigures(path, error))
-        QMessageBox::warning(this, tr("Export failed"), error);
+    sayExported(exportFigures(path, error), error, tr("Figures written to %1").arg(path));
+}
+
+void SessionReviewWindow::sayExported(bool written, const QString& error, const QString& done)
+{
+    if (written)
+        statusBar()->showMessage(done, 5000);
     else
-        statusBar()->showMessage(tr("Figures written to %1").arg(path), 5000);
+        QMessageBox::warning(this, tr("Export failed"), error);
 }
 
 void SessionReviewWindow::closeEvent(QCloseEvent* event)

@@ -72,6 +72,8 @@ private:
     void chooseCalibration();
     void chooseExportResults();
     void chooseExportFigures();
+    /// Tells the user how an export went: `done` in the status bar, or the error.
+    void sayExported(bool written, const QString& error, const QString& done);
     void choiceChanged();
     void startRun();
     void showProgress(double fraction, const QString& stage);

@@ -47,11 +47,7 @@ TrajectoryView::TrajectoryView(PlotRefresher* refresher, QWidget* parent)
     layout->addWidget(m_plot);
     setMinimumSize(240, 240);
 
-    setupPlot(*m_plot, tr("Trajectory (Pnx against Pny)"));
-    m_plot->xAxis->setLabel(tr("Pnx (cm)"));
-    m_plot->yAxis->setLabel(tr("Pny (cm)"));
-    setupCentimetreGrid(*m_plot);
-    placeLegendBelow(*m_plot, 3);
+    setupPlanView(*m_plot, tr("Trajectory (Pnx against Pny)"));
 
     m_provisionalPath = makeCurve(m_plot, QPen(QColor(0xff, 0x7f, 0x0e), 2.0, Qt::DashLine), tr("provisional"));
     m_path = makeCurve(m_plot, QPen(QColor(0x1f, 0x77, 0xb4), 3.0), tr("compensated path"));
@@ -253,10 +249,7 @@ void TrajectoryView::changed()
             p->removeFromLegend();
     }
     updateBounds();
-    if (m_refresher != nullptr)
-        m_refresher->markDirty(m_plot);
-    else
-        m_plot->replot(QCustomPlot::rpQueuedReplot);
+    PlotRefresher::requestReplot(m_refresher, m_plot);
 }
 
 } // namespace accelnav::ui

@@ -42,6 +42,7 @@ struct SourceConfig {
     quint64 simulatorSeed = 1;
     int simulatorStrokes = 0;      ///< 0: strokes forever; N: the source finishes after N strokes
     bool simulatorRealTime = true; ///< false: as fast as possible (tests, demos)
+    double simulatorPoseHoldS = 0.0; ///< > 0: holds calibration poses this long each instead of making strokes, s
 
     // Worker
     int pipelineSensor = 0;        ///< board whose samples run through the stroke pipeline and the plots (0–15)

@@ -1,0 +1,174 @@
+// The console as a new user first meets it: no settings, no calibration, the simulated
+// pointer. Its strokes read their simulated length (the pointer comes with its device's
+// factory calibration, and says so), with no calibration warning; a real port gets no
+// such calibration; and the calibration wizard completes on the simulated pointer, which
+// holds the poses for it, with a result that is accepted and matches the device.
+
+#include "acquisition/simulated_source.h"
+#include "dsp/simulator.h"
+#include "ui/app_settings.h"
+#include "ui/calibration_result_page.h"
+#include "ui/calibration_status.h"
+#include "ui/calibration_wizard.h"
+#include "ui/main_window.h"
+#include "ui/stroke_table_model.h"
+#include "console_test_support.h"
+
+#include <QStandardPaths>
+#include <QTest>
+
+#include <cmath>
+
+using namespace accelnav;
+using accelnav::acquisition::SimulatedSource;
+using accelnav::acquisition::SourceConfig;
+using accelnav::ui::CalibrationWizard;
+using accelnav::ui::MainWindow;
+using accelnav::ui::StrokeTableModel;
+
+namespace {
+
+constexpr double kStrokeToleranceCm = 0.15;   // the acceptance bound of a first run
+
+/// The strokes the simulated pointer of `config` draws, up to stroke `lastIndex`.
+std::vector<dsp::GroundTruthStroke> simulatedTruth(const SourceConfig& config, int lastIndex)
+{
+    dsp::PointerSimulator simulator(SimulatedSource::settingsFrom(config).simulator);
+    dsp::Sample s;
+    while (static_cast<int>(simulator.strokes().size()) <= lastIndex + 1 && simulator.next(s)) {
+    }
+    return simulator.strokes();
+}
+
+/// The first start: the source the settings give, as fast as it can run (the same
+/// samples as in real time, sooner).
+SourceConfig firstStartSource(const ui::AppSettings& settings)
+{
+    SourceConfig config = settings.sourceConfig();
+    config.simulatorRealTime = false;
+    return config;
+}
+
+} // namespace
+
+class TestFirstRun final : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void firstStartReadsTrueLengthsWithoutACalibrationWarning()
+    {
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        QVERIFY(settings.calibrationPath().isEmpty());
+        MainWindow window(settings);
+        window.show();
+        const SourceConfig config = firstStartSource(settings);
+        QCOMPARE(int(config.kind), int(SourceConfig::Kind::Simulated));
+        window.connectSource(config);
+
+        // The calibration bar says where the calibration comes from, and warns of nothing.
+        const ui::CalibrationStatus& status = *window.calibrationStatus();
+        QCOMPARE(int(status.origin()), int(ui::CalibrationOrigin::SimulatedFactory));
+        QVERIFY2(status.warningText().isEmpty(), qPrintable(status.warningText()));
+        QVERIFY2(status.summaryText().contains(QStringLiteral("factory calibration of the simulated pointer")),
+                 qPrintable(status.summaryText()));
+        QCOMPARE(int(window.activeCalibration().model), int(dsp::CalibrationModel::Full));
+        QVERIFY(settings.calibrationPath().isEmpty());   // nothing the user chose is remembered
+
+        QTRY_VERIFY_WITH_TIMEOUT(window.strokesFinished() >= 5, 30000);
+        window.disconnectSource();
+        const StrokeTableModel& model = *window.strokeModel();
+        QVERIFY(model.rowCount() >= 5);
+        const std::vector<dsp::GroundTruthStroke> truth = simulatedTruth(config, model.row(model.rowCount() - 1).index);
+        for (int r = 0; r < model.rowCount(); ++r) {
+            const int index = model.row(r).index;
+            QVERIFY(index >= 0 && index < static_cast<int>(truth.size()));
+            const double distanceCm = model.data(model.index(r, StrokeTableModel::Distance), StrokeTableModel::kValueRole).toDouble();
+            const double trueCm = truth[static_cast<std::size_t>(index)].lengthCm;
+            QVERIFY2(std::abs(distanceCm - trueCm) <= kStrokeToleranceCm,
+                     qPrintable(QStringLiteral("stroke %1: %2 cm, simulated %3 cm").arg(index).arg(distanceCm).arg(trueCm)));
+        }
+        QVERIFY2(status.warningText().isEmpty(), qPrintable(status.warningText()));
+    }
+
+    void aRealPortStillNeedsARealCalibration()
+    {
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        MainWindow window(settings);
+        window.connectSource(firstStartSource(settings));
+        QCOMPARE(int(window.calibrationStatus()->origin()), int(ui::CalibrationOrigin::SimulatedFactory));
+        SourceConfig serial;
+        serial.kind = SourceConfig::Kind::Serial;
+        serial.portName = QStringLiteral("/dev/accelnav-no-such-port");
+        window.connectSource(serial);
+        QCOMPARE(int(window.activeCalibration().model), int(dsp::CalibrationModel::Identity));
+        QVERIFY2(window.calibrationStatus()->warningText().contains(QStringLiteral("No calibration")),
+                 qPrintable(window.calibrationStatus()->warningText()));
+        window.disconnectSource();
+    }
+
+    void wizardCompletesOnTheSimulatedPointer_data()
+    {
+        QTest::addColumn<int>("model");
+        QTest::addColumn<double>("biasToleranceG");
+        QTest::addColumn<double>("gainTolerance");
+        // Six-position: the cross-axis coupling (≤ 0.03) is not in the model, so the bias
+        // and scale are the device's within a few mg (seed eq. 2.5, as tst_calibration_wizard).
+        QTest::newRow("six-position") << int(dsp::CalibrationModel::SixPosition) << 2e-3 << 2e-3;
+        // Full: the whole sensor matrix, from 14 poses with 1° of tremor and 64 counts/g.
+        QTest::newRow("full") << int(dsp::CalibrationModel::Full) << 2e-3 << 3e-3;
+    }
+
+    void wizardCompletesOnTheSimulatedPointer()
+    {
+        QFETCH(int, model);
+        QFETCH(double, biasToleranceG);
+        QFETCH(double, gainTolerance);
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        settings.setWizardModel(static_cast<dsp::CalibrationModel>(model));
+        MainWindow window(settings);
+        window.show();
+        const SourceConfig config = firstStartSource(settings);
+        window.connectSource(config);
+        CalibrationWizard* wizard = window.openCalibrationWizard();
+        QVERIFY(wizard != nullptr);
+        QTRY_VERIFY_WITH_TIMEOUT(window.linkHealth().message.contains(QStringLiteral("holding calibration poses")), 5000);
+        wizard->next();
+        QCOMPARE(wizard->currentId(), int(CalibrationWizard::PosesPageId));
+        QTRY_VERIFY_WITH_TIMEOUT(wizard->posesComplete(), 60000);
+        wizard->next();
+        QCOMPARE(wizard->currentId(), int(CalibrationWizard::ResultPageId));
+        QVERIFY2(wizard->fit().verdict.accepted, qPrintable(wizard->resultPage()->verdictText()));
+
+        // The fit is the simulated device's own calibration, within the model's reach.
+        const dsp::DeviceErrors device = dsp::PointerSimulator(SimulatedSource::settingsFrom(config).simulator).device();
+        const dsp::Calibration& fitted = wizard->fit().calibration;
+        const double biasError = (fitted.biasG - device.biasG).cwiseAbs().maxCoeff();
+        QVERIFY2(biasError < biasToleranceG, qPrintable(QStringLiteral("bias off by %1 g").arg(biasError)));
+        if (model == int(dsp::CalibrationModel::SixPosition)) {
+            for (int a = 0; a < 3; ++a)
+                QVERIFY2(std::abs(fitted.scale[a] - device.sensorMatrix(a, a)) < gainTolerance,
+                         qPrintable(QStringLiteral("axis %1: scale %2, device %3").arg(a).arg(fitted.scale[a]).arg(device.sensorMatrix(a, a))));
+        } else {
+            const double matrixError = (fitted.matrix - device.sensorMatrix.inverse()).cwiseAbs().maxCoeff();
+            QVERIFY2(matrixError < gainTolerance, qPrintable(QStringLiteral("matrix off by %1").arg(matrixError)));
+        }
+
+        // Saved and made active: the user's calibration replaces the factory one.
+        wizard->next();
+        QCOMPARE(wizard->currentId(), int(CalibrationWizard::CheckPageId));
+        QCOMPARE(int(window.calibrationStatus()->origin()), int(ui::CalibrationOrigin::File));
+        QVERIFY(!settings.calibrationPath().isEmpty());
+        wizard->accept();
+        // With the wizard closed the simulated pointer makes strokes again.
+        QTRY_VERIFY_WITH_TIMEOUT(window.linkHealth().message == QStringLiteral("simulated pointer (seed 1)"), 5000);
+        window.disconnectSource();
+    }
+};
+
+QTEST_MAIN(TestFirstRun)
+#include "tst_first_run.moc"
