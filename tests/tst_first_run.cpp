@@ -17,6 +17,9 @@
 #include <QStandardPaths>
 #include <QTest>
 
+#include <Eigen/LU>
+
+#include <algorithm>
 #include <cmath>
 
 using namespace accelnav;
@@ -29,6 +32,7 @@ using accelnav::ui::StrokeTableModel;
 namespace {
 
 constexpr double kStrokeToleranceCm = 0.15;   // the acceptance bound of a first run
+constexpr int kStrokes = 5;
 
 /// The strokes the simulated pointer of `config` draws, up to stroke `lastIndex`.
 std::vector<dsp::GroundTruthStroke> simulatedTruth(const SourceConfig& config, int lastIndex)
@@ -77,12 +81,13 @@ private slots:
         QCOMPARE(int(window.activeCalibration().model), int(dsp::CalibrationModel::Full));
         QVERIFY(settings.calibrationPath().isEmpty());   // nothing the user chose is remembered
 
-        QTRY_VERIFY_WITH_TIMEOUT(window.strokesFinished() >= 5, 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(window.strokesFinished() >= kStrokes, 30000);
         window.disconnectSource();
+        // The first strokes, each measured whole (stopping ends the stroke in progress early).
         const StrokeTableModel& model = *window.strokeModel();
-        QVERIFY(model.rowCount() >= 5);
-        const std::vector<dsp::GroundTruthStroke> truth = simulatedTruth(config, model.row(model.rowCount() - 1).index);
-        for (int r = 0; r < model.rowCount(); ++r) {
+        QVERIFY(model.rowCount() >= kStrokes);
+        const std::vector<dsp::GroundTruthStroke> truth = simulatedTruth(config, model.row(kStrokes - 1).index);
+        for (int r = 0; r < kStrokes; ++r) {
             const int index = model.row(r).index;
             QVERIFY(index >= 0 && index < static_cast<int>(truth.size()));
             const double distanceCm = model.data(model.index(r, StrokeTableModel::Distance), StrokeTableModel::kValueRole).toDouble();
@@ -118,7 +123,8 @@ private slots:
         // Six-position: the cross-axis coupling (≤ 0.03) is not in the model, so the bias
         // and scale are the device's within a few mg (seed eq. 2.5, as tst_calibration_wizard).
         QTest::newRow("six-position") << int(dsp::CalibrationModel::SixPosition) << 2e-3 << 2e-3;
-        // Full: the whole sensor matrix, from 14 poses with 1° of tremor and 64 counts/g.
+        // Full: the whole sensor matrix, from 14 poses with 1° of tremor and 64 counts/g;
+        // |a| within 3 mg of 1 g in any orientation.
         QTest::newRow("full") << int(dsp::CalibrationModel::Full) << 2e-3 << 3e-3;
     }
 
@@ -154,8 +160,13 @@ private slots:
                 QVERIFY2(std::abs(fitted.scale[a] - device.sensorMatrix(a, a)) < gainTolerance,
                          qPrintable(QStringLiteral("axis %1: scale %2, device %3").arg(a).arg(fitted.scale[a]).arg(device.sensorMatrix(a, a))));
         } else {
-            const double matrixError = (fitted.matrix - device.sensorMatrix.inverse()).cwiseAbs().maxCoeff();
-            QVERIFY2(matrixError < gainTolerance, qPrintable(QStringLiteral("matrix off by %1").arg(matrixError)));
+            // Gravity fixes the matrix only up to a rotation, so the check is what it
+            // promises: any orientation of the device reads 1 g.
+            double worstG = 0.0;
+            for (const dsp::Vec3& f : {dsp::Vec3(1, 0, 0), dsp::Vec3(0, -1, 0), dsp::Vec3(0, 0, 1), dsp::Vec3(1, 1, 1).normalized(),
+                                       dsp::Vec3(-1, 2, 0.5).normalized(), dsp::Vec3(0.3, -0.2, -1).normalized()})
+                worstG = std::max(worstG, std::abs(fitted.apply(device.sensorMatrix * f + device.biasG).norm() - 1.0));
+            QVERIFY2(worstG < gainTolerance, qPrintable(QStringLiteral("|a| off 1 g by %1 g").arg(worstG)));
         }
 
         // Saved and made active: the user's calibration replaces the factory one.
