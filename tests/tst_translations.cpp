@@ -21,6 +21,8 @@
 #include <QTest>
 #include <QXmlStreamReader>
 
+#include <algorithm>
+
 using namespace accelnav;
 
 namespace {
@@ -47,7 +49,9 @@ QStringList visibleTexts(const QWidget& window)
         QString plain = text;
         plain.remove(QRegularExpression(QStringLiteral("<[^>]*>")));   // rich-text tags
         plain.remove(QLatin1Char('&'));                                  // mnemonics
-        texts.append(plain.trimmed());
+        // The status bar joins its parts with " · ": each part is a text of its own.
+        for (const QString& part : plain.split(QStringLiteral(" · ")))
+            texts.append(part.trimmed());
     };
     for (const QWidget* w : window.findChildren<QWidget*>()) {
         if (const auto* label = qobject_cast<const QLabel*>(w))
@@ -178,8 +182,9 @@ private slots:
     {
         // The same window in English and in Spanish; widget by widget, no text may stay
         // English, except words that are the same in both languages.
-        const QStringList same{QStringLiteral("OpenIGTLink"), QStringLiteral("English"), QStringLiteral("Español"),
-                               QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z"), QStringLiteral("g")};
+        // (Numbers are masked as "#": "# ± # cm" and "# Hz" read the same in both.)
+        const QStringList same{QStringLiteral("OpenIGTLink"), QStringLiteral("OpenIGTLink…"), QStringLiteral("English"),
+                               QStringLiteral("Español"), QStringLiteral("# ± # cm"), QStringLiteral("# Hz")};
         for (QTranslator* t : qApp->findChildren<QTranslator*>())
             QCoreApplication::removeTranslator(t);
         QLocale::setDefault(QLocale(QLocale::English));
@@ -199,6 +204,10 @@ private slots:
                 untranslated.append(text);
         }
         QVERIFY2(untranslated.isEmpty(), qPrintable(untranslated.join(QStringLiteral(" | "))));
+        // The status bar's note from core/acquisition is among the texts compared.
+        QVERIFY2(std::any_of(spanish.begin(), spanish.end(),
+                             [](const QString& t) { return t == QStringLiteral("apuntador simulado (semilla #)"); }),
+                 qPrintable(spanish.join(QStringLiteral(" | "))));
         QVERIFY(english.size() > 50);
     }
 };

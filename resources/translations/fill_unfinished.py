@@ -52,7 +52,7 @@ def fill(ts_text, texts, numerus):
                 unfinished.append((name, source))
                 return message
             used.add((name, source))
-            return UNFINISHED.sub(lambda _: filled(message, translation), message, count=1)
+            return UNFINISHED.sub(lambda _: filled(translation), message, count=1)
 
         return MESSAGE.sub(fill_message, block)
 
