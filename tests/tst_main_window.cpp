@@ -336,8 +336,9 @@ private slots:
         QVERIFY(!recorded.error);
         QCOMPARE(recorded.referenceTimesS.size(), std::size_t{1});
         QVERIFY(std::abs(recorded.referenceTimesS.front() - referenceS) <= 1e-6);
-        // No calibration is active: the raw readings, as the console used them.
-        const std::vector<dsp::StrokeResult> strokes = pipelineStrokes(recorded, dsp::Calibration{});
+        // No calibration was chosen: the simulated pointer's factory calibration, as the console used it.
+        QCOMPARE(int(window.calibrationStatus()->origin()), int(ui::CalibrationOrigin::SimulatedFactory));
+        const std::vector<dsp::StrokeResult> strokes = pipelineStrokes(recorded, window.activeCalibration());
         QCOMPARE(strokes.size(), std::size_t{kStrokes});
         const std::vector<dsp::ChainedStroke> replayed = dsp::chainStrokes(strokes, recorded.referenceTimesS);
         const dsp::PositionTracker& live = window.navigation()->tracker();
