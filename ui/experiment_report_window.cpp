@@ -133,7 +133,6 @@ void ExperimentReportWindow::addSessionsSection(QWidget* panel, QVBoxLayout* lay
     sessionButtons->addWidget(addFolder);
     sessionButtons->addWidget(remove);
     layout->addLayout(sessionButtons);
-
 }
 
 void ExperimentReportWindow::addCalibrationSection(QWidget* panel, QVBoxLayout* layout)
@@ -147,7 +146,6 @@ void ExperimentReportWindow::addCalibrationSection(QWidget* panel, QVBoxLayout* 
     calibrationRow->addWidget(m_calibrationLabel, 1);
     calibrationRow->addWidget(chooseCal);
     layout->addLayout(calibrationRow);
-
 }
 
 void ExperimentReportWindow::addTruthSection(QWidget* panel, QVBoxLayout* layout)
@@ -178,7 +176,6 @@ void ExperimentReportWindow::addTruthSection(QWidget* panel, QVBoxLayout* layout
     group->addButton(m_fileTruth);
     m_lengthTruth->setChecked(true);
     layout->addLayout(truth);
-
 }
 
 void ExperimentReportWindow::addConfigurationsSection(QWidget* panel, QVBoxLayout* layout)

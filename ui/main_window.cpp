@@ -891,7 +891,9 @@ void MainWindow::showAbout()
         this, tr("About accelnav"),
         tr("<h3>accelnav %1</h3><p>Navigation console for a hand-held surgical pointer with a 3-axis MEMS "
            "accelerometer: calibration, live strokes with their length and uncertainty, and offline review.</p>"
-           "<p>After the thesis “Localizador espacial para cirugía basado en acelerometría MEMS”.</p>")
+           "<p>After the thesis “Localizador espacial para cirugía basado en acelerometría MEMS”.</p>"
+           "<p>How a stroke is measured, with the thesis's equations: docs/pipeline.md; the session and "
+           "calibration files: docs/formats.md.</p>")
             .arg(QStringLiteral(ACCELNAV_VERSION)));
 }
 

@@ -4,12 +4,12 @@
 <context>
     <name>StrokeWarnings</name>
     <message>
-        <location filename="../../ui/stroke_warnings.cpp" line="+12"/>
+        <location filename="../../ui/stroke_warnings.cpp" line="+21"/>
         <source>moved during rest</source>
         <translation>movido en reposo</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>saturated</source>
         <translation>saturado</translation>
     </message>
@@ -19,7 +19,7 @@
         <translation>reposo corto</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>dropped samples</source>
         <translation>muestras perdidas</translation>
     </message>
@@ -34,17 +34,17 @@
         <translation>sin refinar</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>large tilt change</source>
         <translation>gran cambio de inclinación</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>truncated</source>
         <translation>truncado</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-17"/>
         <source>The pointer moved while it should have been still before or after the stroke; tilt and gravity are less certain.</source>
         <translation>El apuntador se movió cuando debía estar quieto antes o después del trazo; la inclinación y la gravedad son menos seguras.</translation>
     </message>
@@ -59,7 +59,7 @@
         <translation>El tiempo quieto antes o después del trazo fue demasiado corto para medir bien la inclinación.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Samples were lost during the stroke; the distance may be wrong.</source>
         <translation>Se perdieron muestras durante el trazo; la distancia puede ser errónea.</translation>
     </message>
@@ -74,12 +74,12 @@
         <translation>No se encontraron en los datos el inicio y el final del movimiento; se usaron los tiempos del botón.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>The pointer tilted by more than 5° during the stroke; gravity leaks into the distance.</source>
         <translation>El apuntador se inclinó más de 5° durante el trazo; la gravedad se filtra en la distancia.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>The data ended before the rest after the stroke was complete.</source>
         <translation>Los datos terminaron antes de completarse el reposo posterior al trazo.</translation>
     </message>
@@ -1131,23 +1131,23 @@ z %3 g
         <translation>Quitar</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+15"/>
         <source>&lt;b&gt;Calibration&lt;/b&gt;</source>
         <translation>&lt;b&gt;Calibración&lt;/b&gt;</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+148"/>
+        <location line="+146"/>
         <source>none (raw readings)</source>
         <translation>ninguna (lecturas en bruto)</translation>
     </message>
     <message>
-        <location line="-146"/>
+        <location line="-144"/>
         <source>Choose…</source>
         <translation>Elegir…</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>&lt;b&gt;Truth&lt;/b&gt;</source>
         <translation>&lt;b&gt;Referencia&lt;/b&gt;</translation>
     </message>
@@ -1187,7 +1187,7 @@ z %3 g
         <translation>Emparejar trazos</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>&lt;b&gt;Configurations&lt;/b&gt;</source>
         <translation>&lt;b&gt;Configuraciones&lt;/b&gt;</translation>
     </message>
@@ -1202,12 +1202,12 @@ z %3 g
         <translation>Añadir</translation>
     </message>
     <message>
-        <location line="-82"/>
+        <location line="-79"/>
         <source>Run the report</source>
         <translation>Generar el informe</translation>
     </message>
     <message>
-        <location line="+102"/>
+        <location line="+99"/>
         <source>Choose sessions, the truth and the configurations, then run the report.</source>
         <translation>Elija las sesiones, la referencia y las configuraciones, y genere el informe.</translation>
     </message>
@@ -1924,8 +1924,8 @@ z %3 g
     </message>
     <message>
         <location line="+1"/>
-        <source>&lt;h3&gt;accelnav %1&lt;/h3&gt;&lt;p&gt;Navigation console for a hand-held surgical pointer with a 3-axis MEMS accelerometer: calibration, live strokes with their length and uncertainty, and offline review.&lt;/p&gt;&lt;p&gt;After the thesis “Localizador espacial para cirugía basado en acelerometría MEMS”.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;accelnav %1&lt;/h3&gt;&lt;p&gt;Consola de navegación para un apuntador quirúrgico de mano con un acelerómetro MEMS de 3 ejes: calibración, trazos en vivo con su longitud e incertidumbre, y revisión posterior.&lt;/p&gt;&lt;p&gt;Basada en la tesis «Localizador espacial para cirugía basado en acelerometría MEMS».&lt;/p&gt;</translation>
+        <source>&lt;h3&gt;accelnav %1&lt;/h3&gt;&lt;p&gt;Navigation console for a hand-held surgical pointer with a 3-axis MEMS accelerometer: calibration, live strokes with their length and uncertainty, and offline review.&lt;/p&gt;&lt;p&gt;After the thesis “Localizador espacial para cirugía basado en acelerometría MEMS”.&lt;/p&gt;&lt;p&gt;How a stroke is measured, with the thesis&apos;s equations: docs/pipeline.md; the session and calibration files: docs/formats.md.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;accelnav %1&lt;/h3&gt;&lt;p&gt;Consola de navegación para un apuntador quirúrgico de mano con un acelerómetro MEMS de 3 ejes: calibración, trazos en vivo con su longitud e incertidumbre, y revisión posterior.&lt;/p&gt;&lt;p&gt;Basada en la tesis «Localizador espacial para cirugía basado en acelerometría MEMS».&lt;/p&gt;&lt;p&gt;Cómo se mide un trazo, con las ecuaciones de la tesis: docs/pipeline.md; los archivos de sesión y de calibración: docs/formats.md.&lt;/p&gt;</translation>
     </message>
     <message>
         <location line="-810"/>
