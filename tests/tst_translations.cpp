@@ -5,6 +5,7 @@
 #include "acquisition/live_types.h"
 #include "ui/app_settings.h"
 #include "ui/main_window.h"
+#include "ui/source_messages.h"
 #include "ui/stroke_table_model.h"
 #include "ui/translations.h"
 #include "console_test_support.h"
@@ -209,6 +210,29 @@ private slots:
                              [](const QString& t) { return t == QStringLiteral("apuntador simulado (semilla #)"); }),
                  qPrintable(spanish.join(QStringLiteral(" | "))));
         QVERIFY(english.size() > 50);
+    }
+
+    void sourceNotesAreTranslatedAtTheBoundary_data()
+    {
+        QTest::addColumn<QString>("note");
+        QTest::addColumn<QString>("spanish");
+        QTest::newRow("seed") << QStringLiteral("simulated pointer (seed 7)") << QStringLiteral("apuntador simulado (semilla 7)");
+        // A value that is itself a note is translated too; numbers in the Spanish way.
+        QTest::newRow("stale") << QStringLiteral("simulated pointer: no data for 1.5 s")
+                               << QStringLiteral("apuntador simulado: sin datos durante 1,5 s");
+        QTest::newRow("link lost") << QStringLiteral("/dev/ttyACM0: link lost (Resource busy); retrying every 1 s")
+                                   << QStringLiteral("/dev/ttyACM0: enlace perdido (Resource busy); se reintenta cada 1 s");
+        QTest::newRow("baud, no group separator") << QStringLiteral("/dev/ttyUSB0: line protocol at 115200 baud")
+                                                   << QStringLiteral("/dev/ttyUSB0: protocolo de líneas a 115200 baudios");
+        QTest::newRow("unknown shape") << QStringLiteral("something else") << QStringLiteral("something else");
+    }
+
+    void sourceNotesAreTranslatedAtTheBoundary()
+    {
+        QFETCH(QString, note);
+        QFETCH(QString, spanish);
+        QCOMPARE(ui::installTranslations(*qApp, QStringLiteral("es")), QStringLiteral("es"));
+        QCOMPARE(ui::SourceMessages::translate(note), spanish);
     }
 };
 
