@@ -21,6 +21,7 @@ include(AccelnavSanitizers)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui SerialPort Network)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 2.1 REQUIRED CONFIG)        # libcli11-dev: accelnav-cli's argument parser (header-only)
 # Debian's libopenigtlink-dev 1.11: its config file sets variables only (no imported target),
 # and its USE_FILE is left out on purpose, since it adds its compile flags to every target.
 find_package(OpenIGTLink REQUIRED NO_MODULE)   # no version file is installed: checked below

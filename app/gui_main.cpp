@@ -41,11 +41,7 @@ bool sourceFromOptions(const QCommandLineParser& parser, SourceConfig& config, Q
     }
     if (parser.isSet(QStringLiteral("protocol"))) {
         const QString protocol = parser.value(QStringLiteral("protocol"));
-        if (protocol == QLatin1String("zstar3"))
-            config.protocol = SourceConfig::Protocol::Zstar3;
-        else if (protocol == QLatin1String("line"))
-            config.protocol = SourceConfig::Protocol::Line;
-        else {
+        if (!dsp::parseEnum(protocol.toStdString(), config.protocol)) {
             error = QStringLiteral("--protocol: zstar3 or line, not ") + protocol;
             return false;
         }

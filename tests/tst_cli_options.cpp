@@ -132,15 +132,18 @@ std::string listText(const std::vector<std::string>& values)
 
 /// Each --config as the report names it (the spec written back), so that two ways of
 /// writing one configuration compare equal, as they do in the report.
-std::string configsText(const std::vector<std::string>& specs)
+std::string configsText(const std::vector<accelnav::dsp::PipelineChoice>& choices)
 {
     std::vector<std::string> names;
-    for (const std::string& spec : specs) {
-        std::string error;
-        const auto choice = accelnav::dsp::parsePipelineChoice(spec, error);
-        names.push_back(choice ? choice->spec() : "unreadable " + spec);
-    }
+    for (const accelnav::dsp::PipelineChoice& choice : choices)
+        names.push_back(choice.spec());
     return listText(names);
+}
+
+template <typename Enum>
+std::string nameText(Enum value)
+{
+    return accelnav::dsp::enumName(value);
 }
 
 /// Every field of Options as name=value, in declaration order.
@@ -153,13 +156,13 @@ std::vector<std::pair<std::string, std::string>> fields(const Options& o)
         {"input", text(o.input)},
         {"output", text(o.output)},
         {"calibration", text(o.calibration)},
-        {"preset", o.preset},
-        {"integrator", optionalText(o.integrator, text)},
-        {"segmentation", optionalText(o.segmentation, text)},
-        {"zvc", optionalText(o.zvc, text)},
+        {"preset", nameText(o.pipeline.preset)},
+        {"integrator", optionalText(o.pipeline.integrator, nameText<accelnav::dsp::IntegratorKind>)},
+        {"segmentation", optionalText(o.pipeline.segmentation, nameText<accelnav::dsp::SegmentationMode>)},
+        {"zvc", optionalText(o.pipeline.zvc, nameText<accelnav::dsp::ZvcMode>)},
         {"format", formatName(o.format)},
         {"trajectory", o.trajectory ? "true" : "false"},
-        {"model", o.model},
+        {"model", nameText(o.model)},
         {"gravityG", number(o.gravityG)},
         {"strokes", std::to_string(o.strokes)},
         {"lengthCm", number(o.lengthCm)},
@@ -170,14 +173,14 @@ std::vector<std::pair<std::string, std::string>> fields(const Options& o)
         {"source", sourceName(o.source)},
         {"port", text(o.port)},
         {"replay", text(o.replay)},
-        {"protocol", o.protocol},
+        {"protocol", nameText(o.protocol)},
         {"baud", std::to_string(o.baud)},
         {"durationS", number(o.durationS)},
         {"realTime", o.realTime ? "true" : "false"},
         {"inputs", listText(o.inputs)},
         {"expectedLengthCm", optionalText(o.expectedLengthCm, number)},
         {"groundTruth", text(o.groundTruth)},
-        {"match", o.match},
+        {"match", nameText(o.match)},
         {"configs", configsText(o.configs)},
         {"jobs", std::to_string(o.jobs)},
         {"csvDirectory", text(o.csvDirectory)},

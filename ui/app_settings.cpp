@@ -43,9 +43,7 @@ SourceConfig AppSettings::sourceConfig() const
     SourceConfig c;
     c.kind = kindFromKey(m_settings.value(QStringLiteral("source/kind")).toString());
     c.portName = m_settings.value(QStringLiteral("source/port")).toString();
-    c.protocol = m_settings.value(QStringLiteral("source/protocol")).toString() == QLatin1String("line")
-        ? SourceConfig::Protocol::Line
-        : SourceConfig::Protocol::Zstar3;
+    (void)dsp::parseEnum(m_settings.value(QStringLiteral("source/protocol")).toString().toStdString(), c.protocol);
     c.baud = std::max(0, m_settings.value(QStringLiteral("source/baud"), 0).toInt());
     c.replayPath = m_settings.value(QStringLiteral("source/replay_path")).toString();
     c.replayRealTime = m_settings.value(QStringLiteral("source/replay_real_time"), true).toBool();
@@ -61,9 +59,7 @@ void AppSettings::setSourceConfig(const SourceConfig& config)
 {
     m_settings.setValue(QStringLiteral("source/kind"), kindKey(config.kind));
     m_settings.setValue(QStringLiteral("source/port"), config.portName);
-    m_settings.setValue(QStringLiteral("source/protocol"),
-                        config.protocol == SourceConfig::Protocol::Line ? QStringLiteral("line")
-                                                                         : QStringLiteral("zstar3"));
+    m_settings.setValue(QStringLiteral("source/protocol"), QString::fromLatin1(dsp::enumName(config.protocol)));
     m_settings.setValue(QStringLiteral("source/baud"), config.baud);
     m_settings.setValue(QStringLiteral("source/replay_path"), config.replayPath);
     m_settings.setValue(QStringLiteral("source/replay_real_time"), config.replayRealTime);

@@ -4,6 +4,7 @@
 #include "report/report_files.h"
 #include "report/report_pdf.h"
 #include "ui/app_settings.h"
+#include "ui/enum_combo.h"
 #include "ui/plot_style.h"
 
 #include <QButtonGroup>
@@ -150,8 +151,8 @@ QWidget* ExperimentReportWindow::buildSetupPanel()
     folderRow->addWidget(chooseTruth);
     truth->addRow(m_fileTruth, folderRow);
     m_match = new QComboBox(panel);
-    m_match->addItem(tr("by time"), static_cast<int>(report::MatchMode::ByTime));
-    m_match->addItem(tr("by order"), static_cast<int>(report::MatchMode::ByOrder));
+    addEnumItems<report::MatchMode>(
+        *m_match, [](report::MatchMode m) { return m == report::MatchMode::ByOrder ? tr("by order") : tr("by time"); });
     truth->addRow(tr("Match strokes"), m_match);
     auto* group = new QButtonGroup(panel);
     group->addButton(m_lengthTruth);

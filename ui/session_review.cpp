@@ -4,6 +4,7 @@
 #include "io/result_file.h"
 #include "ui/app_icon.h"
 #include "ui/app_settings.h"
+#include "ui/enum_combo.h"
 #include "ui/review_figures.h"
 #include "ui/stroke_table_model.h"
 
@@ -138,27 +139,21 @@ void SessionReviewWindow::buildToolBar()
     bar->addAction(tr("Calibration…"), this, &SessionReviewWindow::chooseCalibration);
     bar->addSeparator();
     bar->addWidget(new QLabel(tr(" Preset "), bar));
-    m_preset->addItem(tr("improved"), static_cast<int>(dsp::Preset::Improved));
-    m_preset->addItem(tr("thesis"), static_cast<int>(dsp::Preset::Thesis));
+    addEnumItems<dsp::Preset>(*m_preset, [](dsp::Preset p) { return p == dsp::Preset::Thesis ? tr("thesis") : tr("improved"); });
     m_preset->setObjectName(QStringLiteral("reviewPreset"));
     m_preset->setToolTip(tr("thesis: the seed's pipeline as printed; improved: what the benchmark shows is better"));
     bar->addWidget(m_preset);
     bar->addWidget(new QLabel(tr(" Integrator "), bar));
     m_integrator->addItem(tr("preset's"), kPresetDefault);
-    for (dsp::IntegratorKind k : {dsp::IntegratorKind::RunningSum, dsp::IntegratorKind::Trapezoid, dsp::IntegratorKind::Simpson13,
-                                  dsp::IntegratorKind::Simpson38, dsp::IntegratorKind::Simpson13Printed,
-                                  dsp::IntegratorKind::Simpson38Printed})
-        m_integrator->addItem(QString::fromLatin1(dsp::toString(k)), static_cast<int>(k));
+    addEnumItems<dsp::IntegratorKind>(*m_integrator);
     bar->addWidget(m_integrator);
     bar->addWidget(new QLabel(tr(" Segmentation "), bar));
     m_segmentation->addItem(tr("preset's"), kPresetDefault);
-    for (dsp::SegmentationMode m : {dsp::SegmentationMode::Button, dsp::SegmentationMode::Refined, dsp::SegmentationMode::Auto})
-        m_segmentation->addItem(QString::fromLatin1(dsp::toString(m)), static_cast<int>(m));
+    addEnumItems<dsp::SegmentationMode>(*m_segmentation);
     bar->addWidget(m_segmentation);
     bar->addWidget(new QLabel(tr(" ZVC "), bar));
     m_zvc->addItem(tr("preset's"), kPresetDefault);
-    for (dsp::ZvcMode m : {dsp::ZvcMode::None, dsp::ZvcMode::Constant, dsp::ZvcMode::LinearDrift})
-        m_zvc->addItem(QString::fromLatin1(dsp::toString(m)), static_cast<int>(m));
+    addEnumItems<dsp::ZvcMode>(*m_zvc);
     bar->addWidget(m_zvc);
     bar->addSeparator();
     bar->addAction(tr("Export results…"), this, &SessionReviewWindow::chooseExportResults);

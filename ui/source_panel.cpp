@@ -1,5 +1,7 @@
 #include "ui/source_panel.h"
 
+#include "ui/enum_combo.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFileDialog>
@@ -63,8 +65,9 @@ SourcePanel::SourcePanel(QWidget* parent)
     m_refresh->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
     m_refresh->setToolTip(tr("Refresh the list of serial ports"));
     serialLayout->addWidget(m_refresh);
-    m_protocol->addItem(tr("ZSTAR3 burst"), static_cast<int>(SourceConfig::Protocol::Zstar3));
-    m_protocol->addItem(tr("Line protocol"), static_cast<int>(SourceConfig::Protocol::Line));
+    addEnumItems<SourceConfig::Protocol>(*m_protocol, [](SourceConfig::Protocol p) {
+        return p == SourceConfig::Protocol::Line ? tr("Line protocol") : tr("ZSTAR3 burst");
+    });
     serialLayout->addWidget(m_protocol);
     m_baud->setEditable(true);
     m_baud->addItem(tr("default baud"), 0);

@@ -4,6 +4,7 @@
 // 20–50 Hz, link health, and finished strokes. Plain values, copied across threads.
 
 #include "dsp/calibration.h"
+#include "dsp/enum_names.h"
 #include "dsp/pipeline_settings.h"
 #include "dsp/stroke_estimator.h"
 #include "dsp/tilt.h"
@@ -47,6 +48,13 @@ struct SourceConfig {
     int pipelineSensor = 0;        ///< board whose samples run through the stroke pipeline and the plots (0–15)
     double staleAfterS = 1.0;      ///< watchdog: this long without a sample while connected → Stale, s (≤ 0: off)
 };
+
+/// The protocols' names (`accelnav-cli --protocol`, the console's settings).
+inline constexpr dsp::EnumNames<SourceConfig::Protocol, 2> kProtocolNames = {{
+    {SourceConfig::Protocol::Zstar3, "zstar3"},
+    {SourceConfig::Protocol::Line, "line"},
+}};
+constexpr const auto& enumNames(SourceConfig::Protocol) { return kProtocolNames; }
 
 /// State of the link to the pointer, as the status bar shows it.
 struct LinkHealth {

@@ -112,7 +112,7 @@ int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
         err << "accelnav-cli: warning: " << w.toString() << '\n';
 
     dsp::CalibrationFitSettings settings;
-    (void)dsp::parseCalibrationModel(options.model, settings.model);
+    settings.model = options.model;
     settings.gravityG = options.gravityG;
     settings.detector.sampleRateHz = session.sampleRateHz;
     // A recording exported in raw counts (a foreign IMU, a logger that skipped the

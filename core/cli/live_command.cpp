@@ -107,7 +107,7 @@ constexpr int kConnectTimeoutMs = 5000;
 [[nodiscard]] SourceConfig sourceConfigFrom(const Options& options)
 {
     SourceConfig config;
-    config.protocol = options.protocol == "line" ? SourceConfig::Protocol::Line : SourceConfig::Protocol::Zstar3;
+    config.protocol = options.protocol;
     config.baud = options.baud;
     if (options.command == Command::Record || options.source == LiveSource::Port) {
         config.kind = SourceConfig::Kind::Serial;
@@ -176,11 +176,14 @@ struct RunTotals {
     return json.text();
 }
 
-int runAcquisition(const Options& options, Mode mode, std::ostream& out, std::ostream& err)
-{
-    const char* const name = mode == Mode::Record ? "record" : "live";
-    const SourceConfig config = sourceConfigFrom(options);
+/// What a run needs before anything starts; none after printing why the input is unusable.
+struct RunInputs {
+    dsp::Calibration calibration;
+    dsp::PipelineSettings settings;
+};
 
+[[nodiscard]] std::optional<RunInputs> readRunInputs(const Options& options, const SourceConfig& config, std::ostream& err)
+{
     double sampleRateHz = config.sampleRateHz;
     double rangeG = 0.0;
     if (config.kind == SourceConfig::Kind::Replay) {
@@ -189,157 +192,243 @@ int runAcquisition(const Options& options, Mode mode, std::ostream& out, std::os
         if (!probe.open(options.replay)) {
             err << "accelnav-cli: " << (probe.error() ? probe.error()->toString() : options.replay + ": cannot open")
                 << '\n';
-            return kExitUsage;
+            return std::nullopt;
         }
         sampleRateHz = probe.sampleRateHz();
         rangeG = probe.metadata().rangeG.value_or(0.0);
     }
-    dsp::Calibration calibration;
+    RunInputs inputs;
     std::string error;
-    if (!loadCalibration(options, calibration, error)) {
+    if (!loadCalibration(options, inputs.calibration, error)) {
         err << "accelnav-cli: " << error << '\n';
-        return kExitUsage;
+        return std::nullopt;
     }
-    const dsp::PipelineSettings settings = pipelineSettingsFrom(options, sampleRateHz, rangeG);
+    inputs.settings = options.pipeline.settingsFor(sampleRateHz, rangeG);
+    return inputs;
+}
 
-    // accelnav-cli's main() has no application object; tests running commands in-process do.
+/// accelnav-cli's main() has no application object; tests running commands in-process do.
+[[nodiscard]] std::unique_ptr<QCoreApplication> applicationIfNone()
+{
     static int argc = 1;
     static char programName[] = "accelnav-cli";
     static char* argv[] = {programName, nullptr};
-    std::unique_ptr<QCoreApplication> application;
-    if (!QCoreApplication::instance())
-        application = std::make_unique<QCoreApplication>(argc, argv);
+    if (QCoreApplication::instance())
+        return nullptr;
+    return std::make_unique<QCoreApplication>(argc, argv);
+}
 
-    StopSignals stopSignals;
-    QEventLoop loop;
-    RunTotals totals;
-    int exitCode = kExitOk;
-    bool stopRequested = false;
-    QElapsedTimer wall;
-    wall.start();
-
-    // SPEC §4.9: the chain starts at the first sample (--reference-at-start is the only reference
-    // a command line can set).
-    acquisition::LiveNavigation navigation;
-    std::optional<openigtlink::IgtlServer> server;
-    if (mode == Mode::Live && options.igtl) {
-        openigtlink::IgtlServer::Settings s;
-        s.address = QString::fromStdString(options.igtlAddress);
-        s.port = static_cast<quint16>(options.igtlPort);
-        s.rateHz = options.igtlRateHz;
-        server.emplace(s);
-        QObject::connect(&*server, &openigtlink::IgtlServer::logMessage, &loop,
-                         [&err](const QString& line) { err << "accelnav-cli: live: " << line.toStdString() << '\n'; });
-        if (!server->start()) {
-            err << "accelnav-cli: live: " << server->errorString().toStdString() << '\n';
-            return server->errorString().contains(QStringLiteral("not an IP address")) ? kExitUsage : kExitFailed;
-        }
-        QObject::connect(&navigation, &acquisition::LiveNavigation::poseChanged, &*server, &openigtlink::IgtlServer::setPose);
-        QObject::connect(&navigation, &acquisition::LiveNavigation::strokeChained, &*server,
-                         &openigtlink::IgtlServer::publishStroke);
-        server->setAcquiring(true);
+/// One record or live run: the controller, the chained navigation and the OpenIGTLink
+/// server wired to an event loop that ends when the controller has stopped.
+class AcquisitionRun final {
+public:
+    AcquisitionRun(const Options& options, Mode mode, std::ostream& out, std::ostream& err)
+        : m_options(options)
+        , m_mode(mode)
+        , m_name(mode == Mode::Record ? "record" : "live")
+        , m_out(out)
+        , m_err(err)
+    {
+        m_wall.start();
     }
 
-    acquisition::AcquisitionController controller;
-    auto requestStop = [&] {
-        if (!stopRequested) {
-            stopRequested = true;
-            controller.stop();
-        }
-    };
+    /// Serves the chained pose when --igtl asks for it; the exit code when it cannot listen.
+    [[nodiscard]] std::optional<int> startIgtlServer();
+    void connectController();
+    /// Ctrl-C, --duration and the connect timeout of a serial port each end the run.
+    void connectStopTriggers(const SourceConfig& config);
+    /// Runs until the controller stops; the exit code.
+    [[nodiscard]] int exec(const SourceConfig& config, const RunInputs& inputs);
 
-    QObject::connect(&controller, &acquisition::AcquisitionController::strokeFinished, &loop,
-                     [&](const dsp::StrokeResult& stroke) {
-                         ++totals.strokes;
-                         navigation.addStroke(stroke);
-                     });
-    QObject::connect(&navigation, &acquisition::LiveNavigation::strokeChained, &loop,
-                     [&](const dsp::StrokeResult& stroke, const dsp::ChainedStroke& chained) {
-                         if (mode == Mode::Live)
-                             out << io::strokeToJson(stroke, false, &chained) << '\n' << std::flush;
-                     });
-    QObject::connect(&controller, &acquisition::AcquisitionController::blockReady, &loop,
-                     [&](const acquisition::LiveBlock& block) {
-                         navigation.addBlock(block);
-                         if (block.tS.empty())
-                             return;
-                         if (!totals.haveStreamTime) {
-                             totals.haveStreamTime = true;
-                             totals.firstSampleS = block.tS.front();
-                         }
-                         totals.lastSampleS = block.tS.back();
-                     });
-    QObject::connect(&controller, &acquisition::AcquisitionController::linkHealthChanged, &loop,
-                     [&](const LinkHealth& health) {
-                         const bool changed = health.state != totals.health.state || health.message != totals.health.message;
-                         totals.health = health;
-                         if (changed && health.state != LinkHealth::State::Stopped && !health.message.isEmpty())
-                             err << "accelnav-cli: " << name << ": " << acquisition::toString(health.state).toStdString()
-                                 << ": " << health.message.toStdString() << '\n';
-                         if (health.state == LinkHealth::State::Connected)
-                             totals.everConnected = true;
-                         if (health.state == LinkHealth::State::Finished && health.sourceFailed)
-                             exitCode = kExitUsage;
-                     });
-    QObject::connect(&controller, &acquisition::AcquisitionController::recorderStatusChanged, &loop,
-                     [&](const acquisition::RecorderStatus& status) {
-                         totals.samplesRecorded = status.samplesWritten;
-                         if (!status.error.isEmpty() && totals.recorderError.isEmpty()) {
-                             totals.recorderError = status.error;
-                             err << "accelnav-cli: " << name << ": " << status.error.toStdString() << '\n';
-                             // Recording is the whole point of record; live goes on without it.
-                             if (mode == Mode::Record) {
-                                 exitCode = kExitFailed;
-                                 requestStop();
-                             }
-                         }
-                     });
-    QObject::connect(&controller, &acquisition::AcquisitionController::stopped, &loop, &QEventLoop::quit);
+private:
+    void requestStop();
+    void countBlock(const acquisition::LiveBlock& block);
+    void reportLinkHealth(const LinkHealth& health);
+    void reportRecorderStatus(const acquisition::RecorderStatus& status);
+    void stopOnSignal();
+    [[nodiscard]] int finish(const SourceConfig& config);
 
-    std::optional<QSocketNotifier> signalNotifier;
-    if (stopSignals.readFd() >= 0) {
-        signalNotifier.emplace(stopSignals.readFd(), QSocketNotifier::Read);
-        QObject::connect(&*signalNotifier, &QSocketNotifier::activated, &loop, [&] {
-            static_cast<void>(stopSignals.drain());
-            if (stopRequested) {
-                loop.quit();   // a second Ctrl-C: leave now; the controller still closes the file
-                return;
-            }
-            err << "accelnav-cli: " << name << ": interrupted, stopping\n";
-            requestStop();
-        });
+    const Options& m_options;
+    const Mode m_mode;
+    const char* const m_name;
+    std::ostream& m_out;
+    std::ostream& m_err;
+    StopSignals m_stopSignals;
+    QEventLoop m_loop;
+    RunTotals m_totals;
+    int m_exitCode = kExitOk;
+    bool m_stopRequested = false;
+    QElapsedTimer m_wall;
+    // SPEC §4.9: the chain starts at the first sample (--reference-at-start is the only
+    // reference a command line can set).
+    acquisition::LiveNavigation m_navigation;
+    std::optional<openigtlink::IgtlServer> m_server;
+    acquisition::AcquisitionController m_controller;
+    std::optional<QSocketNotifier> m_signalNotifier;
+};
+
+std::optional<int> AcquisitionRun::startIgtlServer()
+{
+    if (m_mode != Mode::Live || !m_options.igtl)
+        return std::nullopt;
+    openigtlink::IgtlServer::Settings s;
+    s.address = QString::fromStdString(m_options.igtlAddress);
+    s.port = static_cast<quint16>(m_options.igtlPort);
+    s.rateHz = m_options.igtlRateHz;
+    m_server.emplace(s);
+    QObject::connect(&*m_server, &openigtlink::IgtlServer::logMessage, &m_loop,
+                     [this](const QString& line) { m_err << "accelnav-cli: live: " << line.toStdString() << '\n'; });
+    if (!m_server->start()) {
+        m_err << "accelnav-cli: live: " << m_server->errorString().toStdString() << '\n';
+        return m_server->errorString().contains(QStringLiteral("not an IP address")) ? kExitUsage : kExitFailed;
     }
-    if (options.durationS > 0.0)
-        QTimer::singleShot(static_cast<int>(options.durationS * 1000.0 + 0.5), &loop, requestStop);
+    QObject::connect(&m_navigation, &acquisition::LiveNavigation::poseChanged, &*m_server,
+                     &openigtlink::IgtlServer::setPose);
+    QObject::connect(&m_navigation, &acquisition::LiveNavigation::strokeChained, &*m_server,
+                     &openigtlink::IgtlServer::publishStroke);
+    m_server->setAcquiring(true);
+    return std::nullopt;
+}
+
+void AcquisitionRun::connectController()
+{
+    using acquisition::AcquisitionController;
+    QObject::connect(&m_controller, &AcquisitionController::strokeFinished, &m_loop, [this](const dsp::StrokeResult& stroke) {
+        ++m_totals.strokes;
+        m_navigation.addStroke(stroke);
+    });
+    QObject::connect(&m_navigation, &acquisition::LiveNavigation::strokeChained, &m_loop,
+                     [this](const dsp::StrokeResult& stroke, const dsp::ChainedStroke& chained) {
+                         if (m_mode == Mode::Live)
+                             m_out << io::strokeToJson(stroke, false, &chained) << '\n' << std::flush;
+                     });
+    QObject::connect(&m_controller, &AcquisitionController::blockReady, &m_loop,
+                     [this](const acquisition::LiveBlock& block) { countBlock(block); });
+    QObject::connect(&m_controller, &AcquisitionController::linkHealthChanged, &m_loop,
+                     [this](const LinkHealth& health) { reportLinkHealth(health); });
+    QObject::connect(&m_controller, &AcquisitionController::recorderStatusChanged, &m_loop,
+                     [this](const acquisition::RecorderStatus& status) { reportRecorderStatus(status); });
+    QObject::connect(&m_controller, &AcquisitionController::stopped, &m_loop, &QEventLoop::quit);
+}
+
+void AcquisitionRun::countBlock(const acquisition::LiveBlock& block)
+{
+    m_navigation.addBlock(block);
+    if (block.tS.empty())
+        return;
+    if (!m_totals.haveStreamTime) {
+        m_totals.haveStreamTime = true;
+        m_totals.firstSampleS = block.tS.front();
+    }
+    m_totals.lastSampleS = block.tS.back();
+}
+
+void AcquisitionRun::reportLinkHealth(const LinkHealth& health)
+{
+    const bool changed = health.state != m_totals.health.state || health.message != m_totals.health.message;
+    m_totals.health = health;
+    if (changed && health.state != LinkHealth::State::Stopped && !health.message.isEmpty())
+        m_err << "accelnav-cli: " << m_name << ": " << acquisition::toString(health.state).toStdString() << ": "
+              << health.message.toStdString() << '\n';
+    if (health.state == LinkHealth::State::Connected)
+        m_totals.everConnected = true;
+    if (health.state == LinkHealth::State::Finished && health.sourceFailed)
+        m_exitCode = kExitUsage;
+}
+
+void AcquisitionRun::reportRecorderStatus(const acquisition::RecorderStatus& status)
+{
+    m_totals.samplesRecorded = status.samplesWritten;
+    if (status.error.isEmpty() || !m_totals.recorderError.isEmpty())
+        return;
+    m_totals.recorderError = status.error;
+    m_err << "accelnav-cli: " << m_name << ": " << status.error.toStdString() << '\n';
+    // Recording is the whole point of record; live goes on without it.
+    if (m_mode == Mode::Record) {
+        m_exitCode = kExitFailed;
+        requestStop();
+    }
+}
+
+void AcquisitionRun::requestStop()
+{
+    if (!m_stopRequested) {
+        m_stopRequested = true;
+        m_controller.stop();
+    }
+}
+
+void AcquisitionRun::stopOnSignal()
+{
+    static_cast<void>(m_stopSignals.drain());
+    if (m_stopRequested) {
+        m_loop.quit();   // a second Ctrl-C: leave now; the controller still closes the file
+        return;
+    }
+    m_err << "accelnav-cli: " << m_name << ": interrupted, stopping\n";
+    requestStop();
+}
+
+void AcquisitionRun::connectStopTriggers(const SourceConfig& config)
+{
+    if (m_stopSignals.readFd() >= 0) {
+        m_signalNotifier.emplace(m_stopSignals.readFd(), QSocketNotifier::Read);
+        QObject::connect(&*m_signalNotifier, &QSocketNotifier::activated, &m_loop, [this] { stopOnSignal(); });
+    }
+    if (m_options.durationS > 0.0)
+        QTimer::singleShot(static_cast<int>(m_options.durationS * 1000.0 + 0.5), &m_loop, [this] { requestStop(); });
     // A stick plugged in a moment after the command started is found by the retries; one
     // that is not there within kConnectTimeoutMs ends the run.
     if (config.kind == SourceConfig::Kind::Serial)
-        QTimer::singleShot(kConnectTimeoutMs, &loop, [&] {
-            if (!totals.everConnected && !stopRequested)
+        QTimer::singleShot(kConnectTimeoutMs, &m_loop, [this] {
+            if (!m_totals.everConnected && !m_stopRequested)
                 requestStop();
         });
+}
 
-    controller.setCalibration(calibration);
-    controller.setPipelineSettings(settings);
-    if (!options.output.empty())
-        controller.startRecording(QString::fromStdString(options.output));
-    controller.start(config);
-    loop.exec();
-    if (server) {
-        server->setAcquiring(false);
-        totals.igtl = server->diagnostics();
+int AcquisitionRun::exec(const SourceConfig& config, const RunInputs& inputs)
+{
+    m_controller.setCalibration(inputs.calibration);
+    m_controller.setPipelineSettings(inputs.settings);
+    if (!m_options.output.empty())
+        m_controller.startRecording(QString::fromStdString(m_options.output));
+    m_controller.start(config);
+    m_loop.exec();
+    if (m_server) {
+        m_server->setAcquiring(false);
+        m_totals.igtl = m_server->diagnostics();
     }
+    return finish(config);
+}
 
-    if (config.kind == SourceConfig::Kind::Serial && !totals.everConnected) {
-        err << "accelnav-cli: " << name << ": could not connect to " << options.port << '\n';
-        exitCode = kExitFailed;
+/// The summary line and the verdicts that need the whole run.
+int AcquisitionRun::finish(const SourceConfig& config)
+{
+    if (config.kind == SourceConfig::Kind::Serial && !m_totals.everConnected) {
+        m_err << "accelnav-cli: " << m_name << ": could not connect to " << m_options.port << '\n';
+        m_exitCode = kExitFailed;
     }
-    const double wallS = static_cast<double>(wall.nsecsElapsed()) * 1e-9;
-    out << summaryJson(totals, wallS, mode) << '\n' << std::flush;
-    if (!options.output.empty() && totals.recorderError.isEmpty() && exitCode == kExitOk && totals.samplesRecorded == 0
-        && mode == Mode::Record)
-        err << "accelnav-cli: record: no samples were recorded to " << options.output << '\n';
-    return exitCode;
+    const double wallS = static_cast<double>(m_wall.nsecsElapsed()) * 1e-9;
+    m_out << summaryJson(m_totals, wallS, m_mode) << '\n' << std::flush;
+    if (!m_options.output.empty() && m_totals.recorderError.isEmpty() && m_exitCode == kExitOk
+        && m_totals.samplesRecorded == 0 && m_mode == Mode::Record)
+        m_err << "accelnav-cli: record: no samples were recorded to " << m_options.output << '\n';
+    return m_exitCode;
+}
+
+int runAcquisition(const Options& options, Mode mode, std::ostream& out, std::ostream& err)
+{
+    const SourceConfig config = sourceConfigFrom(options);
+    const std::optional<RunInputs> inputs = readRunInputs(options, config, err);
+    if (!inputs)
+        return kExitUsage;
+    const std::unique_ptr<QCoreApplication> application = applicationIfNone();
+    AcquisitionRun run(options, mode, out, err);
+    if (const std::optional<int> failure = run.startIgtlServer())
+        return *failure;
+    run.connectController();
+    run.connectStopTriggers(config);
+    return run.exec(config, *inputs);
 }
 
 } // namespace

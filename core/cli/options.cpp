@@ -1,10 +1,14 @@
 #include "cli/options.h"
 
-#include "dsp/pipeline_choice.h"
+#include "cli/cli.h"
 #include "dsp/simulator_scenarios.h"
 
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <type_traits>
 
@@ -12,19 +16,26 @@ namespace accelnav::cli {
 
 namespace {
 
+using dsp::enumChoices;
+using Protocol = acquisition::SourceConfig::Protocol;
+
+/// The models a calibration can be fitted with (identity is no fit).
+const std::vector<dsp::CalibrationModel> kFittedModels = {dsp::CalibrationModel::SixPosition, dsp::CalibrationModel::Full};
+
 const std::map<std::string, std::string>& commandUsage()
 {
     static const std::map<std::string, std::string> usage = {
         {"process",
-         "accelnav-cli process SESSION.csv [--calibration CAL.json] [--preset improved|thesis]\n"
-         "             [--integrator running-sum|trapezoid|simpson13|simpson38|simpson13-printed|simpson38-printed]\n"
-         "             [--segmentation button|refined|auto] [--zvc none|constant|linear]\n"
+         "accelnav-cli process SESSION.csv [--calibration CAL.json] [--preset " + enumChoices<dsp::Preset>() + "]\n"
+         "             [--integrator " + enumChoices<dsp::IntegratorKind>() + "]\n"
+         "             [--segmentation " + enumChoices<dsp::SegmentationMode>() + "] [--zvc " + enumChoices<dsp::ZvcMode>() + "]\n"
          "             [--json | --csv] [--trajectory] [--reference-at-start] [-o OUT]\n"
          "    Estimates every stroke of a recorded session and prints its distance,\n"
          "    displacement, path length, uncertainty, tilt change and warnings; --json and --csv\n"
          "    add the chained position from the session's '# reference:' lines (or its start).\n"},
         {"calibrate",
-         "accelnav-cli calibrate CALIBRATION_SESSION.csv [--model six-position|full] [--gravity-g G]\n"
+         "accelnav-cli calibrate CALIBRATION_SESSION.csv [--model "
+             + enumChoices(kFittedModels) + "] [--gravity-g G]\n"
          "             [--json] -o CAL.json\n"
          "    Finds the still poses of a raw recording, fits the model and judges it;\n"
          "    exits 1 when the calibration is refused.\n"},
@@ -36,18 +47,18 @@ const std::map<std::string, std::string>& commandUsage()
          "    of pointer behaviour (docs/simulator.md): seed, drift, turn-linear, turn-progress,\n"
          "    drift-turn, tremor, sixteen-bit, thesis-hand.\n"},
         {"record",
-         "accelnav-cli record --port DEV [--protocol zstar3|line] [--baud N] [--duration S] -o SESSION.csv\n"
+         "accelnav-cli record --port DEV [--protocol " + enumChoices<Protocol>() + "] [--baud N] [--duration S] -o SESSION.csv\n"
          "    Records a serial pointer to a session file until the duration or Ctrl-C.\n"},
         {"report",
          "accelnav-cli report SESSION... [--calibration CAL.json] (--expected-length-cm L | --ground-truth DIR)\n"
-         "             [--match time|order] [--config SPEC]... [--jobs N] [-o report.pdf] [--csv DIR] [--json]\n"
+         "             [--match " + enumChoices<report::MatchMode>() + "] [--config SPEC]... [--jobs N] [-o report.pdf] [--csv DIR] [--json]\n"
          "    The seed's chapter 4 experiment on recorded sessions (files or folders): every session\n"
          "    through every configuration (--config improved, thesis, thesis,integrator=trapezoid, …;\n"
          "    by default both presets and every integrator on the thesis preset), with the seed's\n"
          "    Appendix A beside them. Exits 1 when a session was skipped.\n"},
         {"live",
-         "accelnav-cli live (--port DEV | --replay FILE [--fast] | --simulate) [--protocol zstar3|line] [--baud N]\n"
-         "             [--duration S] [--calibration CAL.json] [--preset improved|thesis]\n"
+         "accelnav-cli live (--port DEV | --replay FILE [--fast] | --simulate) [--protocol " + enumChoices<Protocol>() + "] [--baud N]\n"
+         "             [--duration S] [--calibration CAL.json] [--preset " + enumChoices<dsp::Preset>() + "]\n"
          "             [--reference-at-start] [--igtl [ADDR:]PORT] [--igtl-rate-hz HZ]\n"
          "    Runs the live pipeline and prints one JSON line per finished stroke, then a summary line.\n"
          "    --igtl serves the chained tip position over OpenIGTLink (127.0.0.1 unless ADDR is given;\n"
@@ -56,21 +67,44 @@ const std::map<std::string, std::string>& commandUsage()
     return usage;
 }
 
-bool parseDouble(const std::string& text, double& out)
+/// The whole text as a number (finite, for a double); from_chars takes no sign '+' and no spaces.
+template <typename Number>
+bool parseNumber(const std::string& text, Number& out)
 {
-    const char* first = text.data();
-    const char* last = first + text.size();
-    const auto [ptr, ec] = std::from_chars(first, last, out);
-    return ec == std::errc() && ptr == last && std::isfinite(out);
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    const bool finite = std::is_integral_v<Number> || std::isfinite(static_cast<double>(out));
+    return ec == std::errc() && ptr == text.data() + text.size() && finite;
 }
 
-template <typename Int>
-bool parseInteger(const std::string& text, Int& out)
+/// A usage error with the message accelnav-cli prints, raised from inside CLI11's parse.
+[[noreturn]] void refuse(const std::string& message)
 {
-    const char* first = text.data();
-    const char* last = first + text.size();
-    const auto [ptr, ec] = std::from_chars(first, last, out);
-    return ec == std::errc() && ptr == last;
+    throw CLI::ParseError(message, kExitUsage);
+}
+
+/// A setter for an option's value: out = value, converted to out's type.
+template <typename T>
+auto into(T& out)
+{
+    return [&out](const auto& value) { out = static_cast<T>(value); };
+}
+
+/// "[ADDR:]PORT" of --igtl: a port alone keeps the loopback address.
+void parseEndpoint(const std::string& text, std::string& address, int& port)
+{
+    const std::size_t colon = text.rfind(':');
+    const std::string portText = colon == std::string::npos ? text : text.substr(colon + 1);
+    long long number = 0;
+    if (!parseNumber(portText, number) || number < 1 || number > 65535)
+        refuse("option --igtl: '" + text + "' is not [ADDR:]PORT with a port from 1 to 65535");
+    if (colon != std::string::npos) {
+        address = text.substr(0, colon);
+        if (address.size() > 2 && address.front() == '[' && address.back() == ']')
+            address = address.substr(1, address.size() - 2);   // [::1]:18944
+        if (address.empty())
+            refuse("option --igtl: '" + text + "' has an empty address");
+    }
+    port = static_cast<int>(number);
 }
 
 /// What a report command line lacks, or empty when it is complete.
@@ -83,27 +117,277 @@ std::string reportUsageProblem(const Options& o)
     return {};
 }
 
-/// "[ADDR:]PORT" of --igtl: a port alone keeps the loopback address.
-bool parseEndpoint(const std::string& text, std::string& address, int& port, std::string& error)
+/// CLI11 reads more than accelnav-cli's grammar: "--name=value", "-oFILE", "--" and
+/// "[a,b]" lists. Every argument that is not exactly an option name is therefore handed
+/// over behind this mark, which CLI11 takes for a plain word, and unmarked when read.
+constexpr char kPlainMark = '\x1e';
+
+std::string unmarked(const std::string& text)
 {
-    const std::size_t colon = text.rfind(':');
-    const std::string portText = colon == std::string::npos ? text : text.substr(colon + 1);
-    long long number = 0;
-    if (!parseInteger(portText, number) || number < 1 || number > 65535) {
-        error = "option --igtl: '" + text + "' is not [ADDR:]PORT with a port from 1 to 65535";
-        return false;
+    return !text.empty() && text.front() == kPlainMark ? text.substr(1) : text;
+}
+
+/// One subcommand's grammar on CLI11: the options it owns, each checked as it is read so
+/// that the first problem in the command line is the one reported and the last of a
+/// repeated option the one kept; then what the words left over must be.
+class CommandParser final {
+public:
+    CommandParser(Command command, std::string name)
+        : m_name(std::move(name))
+    {
+        m_options.command = command;
+        m_app.set_help_flag();   // --help is accelnav-cli's own: it ends the parse where it stands
+        m_app.allow_extras();    // unknown options and positionals are judged in finish()
+        addOptions(command);
     }
-    if (colon != std::string::npos) {
-        address = text.substr(0, colon);
-        if (address.size() > 2 && address.front() == '[' && address.back() == ']')
-            address = address.substr(1, address.size() - 2);   // [::1]:18944
-        if (address.empty()) {
-            error = "option --igtl: '" + text + "' has an empty address";
-            return false;
-        }
+
+    [[nodiscard]] ParseResult parse(const std::vector<std::string>& args);
+
+private:
+    void addValue(const std::string& names, std::function<void(const std::string&)> apply)
+    {
+        m_app.add_option_function<std::string>(names, [apply](const std::string& v) { apply(unmarked(v)); })
+            ->trigger_on_parse();
     }
-    port = static_cast<int>(number);
-    return true;
+    void addFlag(const std::string& names, std::function<void()> apply)
+    {
+        m_app.add_flag_callback(names, std::move(apply))->trigger_on_parse();
+    }
+    /// A number from min to max: double, or long long for a whole number.
+    template <typename Number>
+    void addRange(const std::string& name, Number min, Number max, std::type_identity_t<std::function<void(Number)>> apply);
+    template <typename Enum>
+    void addChoice(const std::string& name, std::function<void(Enum)> apply,
+                   std::vector<Enum> allowed = dsp::enumValues<Enum>());
+
+    void addOptions(Command c);
+    void addPipelineOptions();
+    void addSourceOptions(Command c);
+    void addSimulateOptions();
+    void addReportOptions();
+
+    [[nodiscard]] std::vector<std::string> cli11Arguments(const std::vector<std::string>& args) const;
+    [[nodiscard]] std::optional<std::string> unknownOptionSoFar() const;
+    [[nodiscard]] ParseResult refused(const std::string& raised) const
+    {
+        return {std::nullopt, unknownOptionSoFar().value_or(raised)};
+    }
+    [[nodiscard]] ParseResult finish();
+    [[nodiscard]] std::string missingPart() const;
+
+    std::string m_name;
+    CLI::App m_app;
+    Options m_options;
+    int m_sources = 0;   ///< --port, --replay and --simulate given, repeats counted
+};
+
+template <typename Number>
+void CommandParser::addRange(const std::string& name, Number min, Number max,
+                             std::type_identity_t<std::function<void(Number)>> apply)
+{
+    addValue(name, [name, min, max, apply](const std::string& text) {
+        Number v{};
+        if (!parseNumber(text, v) || v < min || v > max)
+            refuse("option " + name + ": '" + text + "' is not a " + (std::is_integral_v<Number> ? "whole " : "")
+                   + "number from " + std::to_string(min) + " to " + std::to_string(max));
+        apply(v);
+    });
+}
+
+template <typename Enum>
+void CommandParser::addChoice(const std::string& name, std::function<void(Enum)> apply, std::vector<Enum> allowed)
+{
+    addValue(name, [name, apply, allowed](const std::string& text) {
+        const std::optional<Enum> value = dsp::enumFromName<Enum>(text);
+        if (!value || std::find(allowed.begin(), allowed.end(), *value) == allowed.end())
+            refuse("option " + name + ": '" + text + "' is not one of " + enumChoices(allowed));
+        apply(*value);
+    });
+}
+
+void CommandParser::addOptions(Command c)
+{
+    Options& o = m_options;
+    addFlag("-h,--help", [] { throw CLI::CallForHelp(); });
+    addValue("-o,--output", into(o.output));
+    if (c == Command::Process || c == Command::Live || c == Command::Report)
+        addValue("--calibration", into(o.calibration));
+    if (c == Command::Process || c == Command::Live)
+        addPipelineOptions();
+    if (c == Command::Process || c == Command::Calibrate || c == Command::Report)
+        addFlag("--json", [&o] { o.format = OutputFormat::Json; });
+    if (c == Command::Process) {
+        addFlag("--csv", [&o] { o.format = OutputFormat::Csv; });
+        addFlag("--trajectory", [&o] { o.trajectory = true; });
+    }
+    if (c == Command::Calibrate) {
+        addChoice<dsp::CalibrationModel>("--model", into(o.model), kFittedModels);
+        addRange("--gravity-g", 0.5, 1.5, into(o.gravityG));
+    }
+    if (c == Command::Simulate)
+        addSimulateOptions();
+    if (c == Command::Record || c == Command::Live)
+        addSourceOptions(c);
+    if (c == Command::Report)
+        addReportOptions();
+}
+
+void CommandParser::addPipelineOptions()
+{
+    dsp::PipelineChoice& p = m_options.pipeline;
+    addChoice<dsp::Preset>("--preset", into(p.preset));
+    addChoice<dsp::IntegratorKind>("--integrator", into(p.integrator));
+    addChoice<dsp::SegmentationMode>("--segmentation", into(p.segmentation));
+    addChoice<dsp::ZvcMode>("--zvc", into(p.zvc));
+    addFlag("--reference-at-start", [this] { m_options.referenceAtStart = true; });
+}
+
+void CommandParser::addSourceOptions(Command c)
+{
+    Options& o = m_options;
+    auto choose = [this](LiveSource s) {
+        m_options.source = s;
+        ++m_sources;
+    };
+    addValue("--port", [&o, choose](const std::string& v) {
+        o.port = v;
+        choose(LiveSource::Port);
+    });
+    addChoice<Protocol>("--protocol", into(o.protocol));
+    addRange<long long>("--baud", 300, 4000000, into(o.baud));
+    addRange("--duration", 0.0, 7.0 * 24 * 3600, into(o.durationS));
+    if (c != Command::Live)
+        return;
+    addValue("--replay", [&o, choose](const std::string& v) {
+        o.replay = v;
+        choose(LiveSource::Replay);
+    });
+    addFlag("--simulate", [choose] { choose(LiveSource::Simulate); });
+    addFlag("--fast", [&o] { o.realTime = false; });
+    addValue("--igtl", [&o](const std::string& v) {
+        parseEndpoint(v, o.igtlAddress, o.igtlPort);
+        o.igtl = true;
+    });
+    addRange("--igtl-rate-hz", 1.0, 1000.0, into(o.igtlRateHz));
+}
+
+void CommandParser::addSimulateOptions()
+{
+    Options& o = m_options;
+    addRange<long long>("--strokes", 1, 100000, into(o.strokes));
+    addRange("--length-cm", 0.01, 100.0, into(o.lengthCm));
+    addRange<long long>("--seed", 0, 1LL << 62, into(o.seed));
+    addRange("--rate-hz", 10.0, 2000.0, into(o.rateHz));
+    addRange("--noise-mg", 0.0, 500.0, into(o.noiseMg));
+    addValue("--scenario", [&o](const std::string& v) {
+        o.scenario = v;
+        std::string names;
+        for (const dsp::SimulatorScenario& sc : dsp::simulatorScenarios())
+            names += (names.empty() ? "" : "|") + std::string(sc.name);
+        if (!dsp::scenarioSettings(v, 1, 1))
+            refuse("option --scenario: '" + v + "' is not one of " + names);
+    });
+}
+
+void CommandParser::addReportOptions()
+{
+    Options& o = m_options;
+    addValue("--csv", into(o.csvDirectory));
+    addRange("--expected-length-cm", 0.01, 100.0, into(o.expectedLengthCm));
+    addValue("--ground-truth", into(o.groundTruth));
+    addChoice<report::MatchMode>("--match", into(o.match));
+    addValue("--config", [&o](const std::string& spec) {
+        std::string problem;
+        const std::optional<dsp::PipelineChoice> choice = dsp::parsePipelineChoice(spec, problem);
+        if (!choice)
+            refuse("option --config: " + problem);
+        o.configs.push_back(*choice);
+    });
+    addRange<long long>("--jobs", 0, 1024, into(o.jobs));
+}
+
+std::vector<std::string> CommandParser::cli11Arguments(const std::vector<std::string>& args) const
+{
+    std::vector<std::string> reversed;   // CLI11 takes its arguments last first
+    for (auto it = args.rbegin(); it + 1 != args.rend(); ++it) {
+        const bool optionName = it->size() > 1 && it->front() == '-' && m_app.get_option_no_throw(*it) != nullptr;
+        reversed.push_back(optionName ? *it : kPlainMark + *it);
+    }
+    return reversed;
+}
+
+/// The first word read so far that looks like an option but is none of this command's:
+/// it came before whatever CLI11 stopped at, so it is the problem to report.
+std::optional<std::string> CommandParser::unknownOptionSoFar() const
+{
+    for (const std::string& word : m_app.remaining()) {
+        const std::string a = unmarked(word);
+        if (a.size() > 1 && a[0] == '-')
+            return "unknown option '" + a + "' for " + m_name + " (try accelnav-cli " + m_name + " --help)";
+    }
+    return std::nullopt;
+}
+
+ParseResult CommandParser::parse(const std::vector<std::string>& args)
+{
+    std::vector<std::string> words = cli11Arguments(args);
+    try {
+        m_app.parse(words);
+    } catch (const CLI::CallForHelp&) {
+        if (const std::optional<std::string> unknown = unknownOptionSoFar())
+            return {std::nullopt, *unknown};
+        m_options.helpTopic = m_name;
+        m_options.command = Command::Help;
+        return {m_options, {}};
+    } catch (const CLI::ArgumentMismatch&) {
+        // An option's value is taken whatever it looks like, so only the last word can lack one.
+        return refused("option " + args.back() + " needs a value");
+    } catch (const CLI::ParseError& e) {
+        return refused(e.what());
+    }
+    return finish();
+}
+
+/// What the command still lacks once every option is read, or empty.
+std::string CommandParser::missingPart() const
+{
+    const Command c = m_options.command;
+    if ((c == Command::Calibrate || c == Command::Simulate || c == Command::Record) && m_options.output.empty())
+        return m_name + " needs -o " + (c == Command::Simulate ? "DIR" : "FILE");
+    if (c == Command::Record && m_options.port.empty())
+        return "record needs --port DEV";
+    if (c == Command::Live && m_sources > 1)
+        return "live takes only one of --port, --replay and --simulate";
+    if (c == Command::Live && m_options.source == LiveSource::None)
+        return "live needs one of --port DEV, --replay FILE or --simulate";
+    return {};
+}
+
+ParseResult CommandParser::finish()
+{
+    if (const std::optional<std::string> unknown = unknownOptionSoFar())
+        return {std::nullopt, *unknown};
+    std::vector<std::string> positional;
+    for (const std::string& word : m_app.remaining())
+        positional.push_back(unmarked(word));
+    const Command c = m_options.command;
+    std::string problem;
+    if (c == Command::Report) {
+        m_options.inputs = std::move(positional);
+        problem = reportUsageProblem(m_options);
+    } else if (c == Command::Process || c == Command::Calibrate) {
+        if (positional.size() == 1)
+            m_options.input = positional.front();
+        else
+            problem = m_name + " needs exactly one session file (try accelnav-cli " + m_name + " --help)";
+    } else if (!positional.empty()) {
+        problem = "unexpected argument '" + positional.front() + "' for " + m_name;
+    }
+    if (problem.empty() && c != Command::Report)
+        problem = missingPart();
+    if (!problem.empty())
+        return {std::nullopt, problem};
+    return {m_options, {}};
 }
 
 } // namespace
@@ -116,8 +400,8 @@ std::string usageText(const std::string& topic)
     std::string text =
         "accelnav-cli: the accelnav estimator pipeline without the console\n\n"
         "usage:\n";
-    for (const char* name : {"process", "calibrate", "simulate", "record", "live", "report"})
-        text += "  " + usage.at(name);
+    for (const dsp::EnumName<Command>& command : kCommandNames)
+        text += "  " + usage.at(command.name);
     text += "  accelnav-cli --help | --version\n\n"
             "Exit codes: 0 success, 1 processing failed (e.g. calibration refused),\n"
             "2 bad usage or unreadable input (the message names the file and line).\n";
@@ -126,240 +410,23 @@ std::string usageText(const std::string& topic)
 
 ParseResult parseArguments(const std::vector<std::string>& args)
 {
-    ParseResult result;
-    Options o;
-    if (args.empty()) {
-        result.error = "no command given (try --help)";
-        return result;
-    }
-
+    if (args.empty())
+        return {std::nullopt, "no command given (try --help)"};
     const std::string& first = args.front();
-    static const std::map<std::string, Command> commands = {
-        {"process", Command::Process}, {"calibrate", Command::Calibrate}, {"simulate", Command::Simulate},
-        {"record", Command::Record},   {"live", Command::Live},         {"report", Command::Report},
-    };
+    Options o;
     if (first == "--help" || first == "-h" || first == "help") {
         o.command = Command::Help;
-        if (args.size() > 1)
-            o.helpTopic = args[1];
-        result.options = o;
-        return result;
+        o.helpTopic = args.size() > 1 ? args[1] : std::string{};
+        return {o, {}};
     }
     if (first == "--version") {
         o.command = Command::Version;
-        result.options = o;
-        return result;
+        return {o, {}};
     }
-    const auto cmd = commands.find(first);
-    if (cmd == commands.end()) {
-        result.error = "unknown command '" + first + "' (try --help)";
-        return result;
-    }
-    o.command = cmd->second;
-
-    std::vector<std::string> positional;
-    int sources = 0;
-    for (std::size_t i = 1; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&](std::string& out) {
-            if (i + 1 >= args.size()) {
-                result.error = "option " + a + " needs a value";
-                return false;
-            }
-            out = args[++i];
-            return true;
-        };
-        auto number = [&](double& out, double min, double max) {
-            std::string text;
-            if (!value(text))
-                return false;
-            if (!parseDouble(text, out) || out < min || out > max) {
-                result.error = "option " + a + ": '" + text + "' is not a number from " + std::to_string(min)
-                    + " to " + std::to_string(max);
-                return false;
-            }
-            return true;
-        };
-        auto integer = [&](auto& out, long long min, long long max) {
-            std::string text;
-            if (!value(text))
-                return false;
-            long long v = 0;
-            if (!parseInteger(text, v) || v < min || v > max) {
-                result.error = "option " + a + ": '" + text + "' is not a whole number from " + std::to_string(min)
-                    + " to " + std::to_string(max);
-                return false;
-            }
-            out = static_cast<std::remove_reference_t<decltype(out)>>(v);
-            return true;
-        };
-        auto choice = [&](std::string& out, std::initializer_list<const char*> allowed) {
-            if (!value(out))
-                return false;
-            for (const char* c : allowed)
-                if (out == c)
-                    return true;
-            std::string list;
-            for (const char* c : allowed) {
-                if (!list.empty())
-                    list += '|';
-                list += c;
-            }
-            result.error = "option " + a + ": '" + out + "' is not one of " + list;
-            return false;
-        };
-
-        bool ok = true;
-        const Command c = o.command;
-        if (a == "--help" || a == "-h") {
-            o.helpTopic = first;
-            o.command = Command::Help;
-            result.options = o;
-            return result;
-        } else if (a == "-o" || a == "--output") {
-            ok = value(o.output);
-        } else if (a == "--calibration" && (c == Command::Process || c == Command::Live || c == Command::Report)) {
-            ok = value(o.calibration);
-        } else if (a == "--preset" && (c == Command::Process || c == Command::Live)) {
-            ok = choice(o.preset, {"improved", "thesis"});
-        } else if (a == "--integrator" && (c == Command::Process || c == Command::Live)) {
-            std::string v;
-            ok = choice(v, {"running-sum", "trapezoid", "simpson13", "simpson38", "simpson13-printed", "simpson38-printed"});
-            o.integrator = v;
-        } else if (a == "--segmentation" && (c == Command::Process || c == Command::Live)) {
-            std::string v;
-            ok = choice(v, {"button", "refined", "auto"});
-            o.segmentation = v;
-        } else if (a == "--zvc" && (c == Command::Process || c == Command::Live)) {
-            std::string v;
-            ok = choice(v, {"none", "constant", "linear"});
-            o.zvc = v;
-        } else if (a == "--json" && (c == Command::Process || c == Command::Calibrate || c == Command::Report)) {
-            o.format = OutputFormat::Json;
-        } else if (a == "--csv" && c == Command::Process) {
-            o.format = OutputFormat::Csv;
-        } else if (a == "--csv" && c == Command::Report) {
-            ok = value(o.csvDirectory);
-        } else if (a == "--expected-length-cm" && c == Command::Report) {
-            double v = 0.0;
-            ok = number(v, 0.01, 100.0);
-            o.expectedLengthCm = v;
-        } else if (a == "--ground-truth" && c == Command::Report) {
-            ok = value(o.groundTruth);
-        } else if (a == "--match" && c == Command::Report) {
-            ok = choice(o.match, {"time", "order"});
-        } else if (a == "--config" && c == Command::Report) {
-            std::string spec;
-            std::string problem;
-            ok = value(spec);
-            if (ok && !dsp::parsePipelineChoice(spec, problem)) {
-                result.error = "option --config: " + problem;
-                return result;
-            }
-            o.configs.push_back(spec);
-        } else if (a == "--jobs" && c == Command::Report) {
-            ok = integer(o.jobs, 0, 1024);
-        } else if (a == "--trajectory" && c == Command::Process) {
-            o.trajectory = true;
-        } else if (a == "--model" && c == Command::Calibrate) {
-            ok = choice(o.model, {"six-position", "full"});
-        } else if (a == "--gravity-g" && c == Command::Calibrate) {
-            ok = number(o.gravityG, 0.5, 1.5);
-        } else if (a == "--strokes" && c == Command::Simulate) {
-            ok = integer(o.strokes, 1, 100000);
-        } else if (a == "--length-cm" && c == Command::Simulate) {
-            ok = number(o.lengthCm, 0.01, 100.0);
-        } else if (a == "--seed" && c == Command::Simulate) {
-            ok = integer(o.seed, 0, 1LL << 62);
-        } else if (a == "--rate-hz" && c == Command::Simulate) {
-            ok = number(o.rateHz, 10.0, 2000.0);
-        } else if (a == "--scenario" && c == Command::Simulate) {
-            ok = value(o.scenario);
-            if (ok && !dsp::scenarioSettings(o.scenario, 1, 1)) {
-                std::string names;
-                for (const dsp::SimulatorScenario& sc : dsp::simulatorScenarios())
-                    names += (names.empty() ? "" : "|") + std::string(sc.name);
-                result.error = "option --scenario: '" + o.scenario + "' is not one of " + names;
-                ok = false;
-            }
-        } else if (a == "--noise-mg" && c == Command::Simulate) {
-            double v = 0.0;
-            ok = number(v, 0.0, 500.0);
-            o.noiseMg = v;
-        } else if (a == "--port" && (c == Command::Record || c == Command::Live)) {
-            ok = value(o.port);
-            o.source = LiveSource::Port;
-            ++sources;
-        } else if (a == "--replay" && c == Command::Live) {
-            ok = value(o.replay);
-            o.source = LiveSource::Replay;
-            ++sources;
-        } else if (a == "--fast" && c == Command::Live) {
-            o.realTime = false;
-        } else if (a == "--simulate" && c == Command::Live) {
-            o.source = LiveSource::Simulate;
-            ++sources;
-        } else if (a == "--protocol" && (c == Command::Record || c == Command::Live)) {
-            ok = choice(o.protocol, {"zstar3", "line"});
-        } else if (a == "--baud" && (c == Command::Record || c == Command::Live)) {
-            ok = integer(o.baud, 300, 4000000);
-        } else if (a == "--duration" && (c == Command::Record || c == Command::Live)) {
-            ok = number(o.durationS, 0.0, 7.0 * 24 * 3600);
-        } else if (a == "--reference-at-start" && (c == Command::Process || c == Command::Live)) {
-            o.referenceAtStart = true;
-        } else if (a == "--igtl" && c == Command::Live) {
-            std::string text;
-            ok = value(text) && parseEndpoint(text, o.igtlAddress, o.igtlPort, result.error);
-            o.igtl = true;
-        } else if (a == "--igtl-rate-hz" && c == Command::Live) {
-            ok = number(o.igtlRateHz, 1.0, 1000.0);
-        } else if (a.size() > 1 && a[0] == '-') {
-            result.error = "unknown option '" + a + "' for " + first + " (try accelnav-cli " + first + " --help)";
-            return result;
-        } else {
-            positional.push_back(a);
-        }
-        if (!ok)
-            return result;
-    }
-
-    if (o.command == Command::Report) {
-        o.inputs = std::move(positional);
-        result.error = reportUsageProblem(o);
-        if (result.error.empty())
-            result.options = o;
-        return result;
-    }
-    const bool needsInput = o.command == Command::Process || o.command == Command::Calibrate;
-    if (needsInput) {
-        if (positional.size() != 1) {
-            result.error = first + " needs exactly one session file (try accelnav-cli " + first + " --help)";
-            return result;
-        }
-        o.input = positional.front();
-    } else if (!positional.empty()) {
-        result.error = "unexpected argument '" + positional.front() + "' for " + first;
-        return result;
-    }
-    if ((o.command == Command::Calibrate || o.command == Command::Simulate || o.command == Command::Record)
-        && o.output.empty()) {
-        result.error = first + " needs -o " + (o.command == Command::Simulate ? "DIR" : "FILE");
-        return result;
-    }
-    if (o.command == Command::Record && o.port.empty()) {
-        result.error = "record needs --port DEV";
-        return result;
-    }
-    if (o.command == Command::Live && sources > 1) {
-        result.error = "live takes only one of --port, --replay and --simulate";
-        return result;
-    }
-    if (o.command == Command::Live && o.source == LiveSource::None) {
-        result.error = "live needs one of --port DEV, --replay FILE or --simulate";
-        return result;
-    }
-    result.options = o;
-    return result;
+    const std::optional<Command> command = dsp::enumFromName<Command>(first);
+    if (!command)
+        return {std::nullopt, "unknown command '" + first + "' (try --help)"};
+    return CommandParser(*command, first).parse(args);
 }
 
 } // namespace accelnav::cli

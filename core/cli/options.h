@@ -3,6 +3,12 @@
 // Command-line grammar of accelnav-cli (SPEC §7), parsed into plain values with no
 // side effects, so it can be tested and fuzzed on its own.
 
+#include "acquisition/live_types.h"
+#include "dsp/calibration.h"
+#include "dsp/enum_names.h"
+#include "dsp/pipeline_choice.h"
+#include "report/experiment_report.h"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +16,17 @@
 namespace accelnav::cli {
 
 enum class Command { Help, Version, Process, Calibrate, Simulate, Record, Live, Report };
+
+/// The subcommands by the name they are typed with (Help and Version are options, not names).
+inline constexpr dsp::EnumNames<Command, 6> kCommandNames = {{
+    {Command::Process, "process"},
+    {Command::Calibrate, "calibrate"},
+    {Command::Simulate, "simulate"},
+    {Command::Record, "record"},
+    {Command::Live, "live"},
+    {Command::Report, "report"},
+}};
+constexpr const auto& enumNames(Command) { return kCommandNames; }
 
 enum class OutputFormat { Text, Json, Csv };
 
@@ -23,14 +40,11 @@ struct Options {
     std::string input;                     ///< SESSION.csv
     std::string output;                    ///< -o: file or directory; empty = stdout
     std::string calibration;               ///< --calibration CAL.json
-    std::string preset = "improved";
-    std::optional<std::string> integrator;
-    std::optional<std::string> segmentation;
-    std::optional<std::string> zvc;
+    dsp::PipelineChoice pipeline;          ///< --preset and the --integrator/--segmentation/--zvc overrides
     OutputFormat format = OutputFormat::Text;
     bool trajectory = false;
     // calibrate
-    std::string model = "six-position";
+    dsp::CalibrationModel model = dsp::CalibrationModel::SixPosition;
     double gravityG = 1.0;
     // simulate
     int strokes = 150;
@@ -43,7 +57,7 @@ struct Options {
     LiveSource source = LiveSource::None;
     std::string port;
     std::string replay;
-    std::string protocol = "zstar3";
+    acquisition::SourceConfig::Protocol protocol = acquisition::SourceConfig::Protocol::Zstar3;
     int baud = 0;                          ///< 0: the protocol's default
     double durationS = 0.0;                ///< 0: until interrupted
     bool realTime = true;                  ///< replay at recorded speed
@@ -51,8 +65,8 @@ struct Options {
     std::vector<std::string> inputs;       ///< SESSION... files or folders
     std::optional<double> expectedLengthCm;
     std::string groundTruth;               ///< --ground-truth DIR
-    std::string match = "time";            ///< --match time|order (ground truth only)
-    std::vector<std::string> configs;      ///< --config SPEC, in the order given
+    report::MatchMode match = report::MatchMode::ByTime;   ///< --match (ground truth only)
+    std::vector<dsp::PipelineChoice> configs;              ///< --config SPEC, in the order given
     int jobs = 0;                          ///< 0: one thread per core
     std::string csvDirectory;              ///< --csv DIR
     // chained position (process, live)

@@ -55,7 +55,7 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
         runWarnings.emplace_back("no calibration given: raw readings are taken as calibrated");
 
     const double rangeG = reader.metadata().rangeG.value_or(0.0);
-    const dsp::PipelineSettings settings = pipelineSettingsFrom(options, reader.sampleRateHz(), rangeG);
+    const dsp::PipelineSettings settings = options.pipeline.settingsFor(reader.sampleRateHz(), rangeG);
     dsp::StrokePipeline pipeline(settings, calibration);
 
     // Only the per-stroke results are kept, so memory follows the number of strokes,
@@ -88,13 +88,13 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
         runWarnings.push_back(std::to_string(pipeline.diagnostics().timeGaps) + " gaps in the time stamps");
 
     if (options.format == OutputFormat::Text && options.output.empty()) {
-        printTable(strokes, options.preset, out);
+        printTable(strokes, dsp::toString(options.pipeline.preset), out);
         for (const std::string& w : runWarnings)
             out << "warning: " << w << '\n';
         return kExitOk;
     }
     io::ResultOptions resultOptions;
-    resultOptions.preset = options.preset;
+    resultOptions.preset = dsp::toString(options.pipeline.preset);
     resultOptions.sampleRateHz = settings.sampleRateHz;
     resultOptions.trajectory = options.trajectory;
     const io::ResultFormat format = options.format == OutputFormat::Csv ? io::ResultFormat::Csv : io::ResultFormat::Json;

@@ -42,7 +42,7 @@ report::TruthSettings truthFrom(const Options& options)
     } else {
         truth.kind = report::TruthKind::GroundTruthFiles;
         truth.groundTruthDirectory = options.groundTruth;
-        (void)report::parseMatchMode(options.match, truth.match);   // the parser admitted only valid names
+        truth.match = options.match;
     }
     return truth;
 }
@@ -105,12 +105,7 @@ int runReport(const Options& options, std::ostream& out, std::ostream& err)
         err << "accelnav-cli: " << error << '\n';
         return kExitUsage;
     }
-    const std::optional<std::vector<report::Configuration>> configurations = report::parseConfigurations(options.configs, error);
-    if (!configurations) {
-        err << "accelnav-cli: " << error << '\n';
-        return kExitUsage;
-    }
-    settings.configurations = configurations->empty() ? report::defaultConfigurations() : *configurations;
+    settings.configurations = options.configs.empty() ? report::defaultConfigurations() : report::configurationsOf(options.configs);
     settings.sessions = options.inputs;
     settings.calibrationPath = options.calibration;
     settings.truth = truthFrom(options);

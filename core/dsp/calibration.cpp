@@ -34,25 +34,4 @@ Calibration Calibration::fromSeedTable41()
     return c;
 }
 
-const char* toString(CalibrationModel model)
-{
-    switch (model) {
-    case CalibrationModel::Identity: return "identity";
-    case CalibrationModel::SixPosition: return "six-position";
-    case CalibrationModel::Full: return "full";
-    }
-    return "identity";
-}
-
-bool parseCalibrationModel(const std::string& text, CalibrationModel& out)
-{
-    for (CalibrationModel m : {CalibrationModel::Identity, CalibrationModel::SixPosition, CalibrationModel::Full}) {
-        if (text == toString(m)) {
-            out = m;
-            return true;
-        }
-    }
-    return false;
-}
-
 } // namespace accelnav::dsp

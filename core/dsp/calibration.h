@@ -3,6 +3,7 @@
 // Applying a sensor calibration (seed §2.2.3, §3.3.1; SPEC §4.1). The fitting of a
 // calibration from still poses lives in calibration_fit.h.
 
+#include "dsp/enum_names.h"
 #include "dsp/types.h"
 
 #include <string>
@@ -53,7 +54,18 @@ struct Calibration {
     [[nodiscard]] static Calibration fromAxisExtremes(const Vec3& plusG, const Vec3& minusG);
 };
 
-[[nodiscard]] const char* toString(CalibrationModel model);
-[[nodiscard]] bool parseCalibrationModel(const std::string& text, CalibrationModel& out);
+/// The models' names as calibration files and `accelnav-cli calibrate --model` spell them.
+inline constexpr EnumNames<CalibrationModel, 3> kCalibrationModelNames = {{
+    {CalibrationModel::Identity, "identity"},
+    {CalibrationModel::SixPosition, "six-position"},
+    {CalibrationModel::Full, "full"},
+}};
+constexpr const auto& enumNames(CalibrationModel) { return kCalibrationModelNames; }
+
+[[nodiscard]] inline const char* toString(CalibrationModel model) { return enumName(model); }
+[[nodiscard]] inline bool parseCalibrationModel(const std::string& text, CalibrationModel& out)
+{
+    return parseEnum(text, out);
+}
 
 } // namespace accelnav::dsp

@@ -128,15 +128,4 @@ FirFilter::Diagnostics FirFilter::diagnostics() const
     return d;
 }
 
-const char* toString(FirWindow window)
-{
-    switch (window) {
-    case FirWindow::Hamming: return "hamming";
-    case FirWindow::Hann: return "hann";
-    case FirWindow::Blackman: return "blackman";
-    case FirWindow::Rectangular: return "rectangular";
-    }
-    return "hamming";
-}
-
 } // namespace accelnav::dsp

@@ -2,6 +2,7 @@
 
 // Windowed-sinc FIR low-pass (seed §3.3.2; SPEC §4.2): order 20, 10 Hz at 120 Hz.
 
+#include "dsp/enum_names.h"
 #include "dsp/types.h"
 
 #include <vector>
@@ -61,6 +62,15 @@ private:
     bool m_primed = false;
 };
 
-[[nodiscard]] const char* toString(FirWindow window);
+/// The windows' names, as settings and diagnostics spell them.
+inline constexpr EnumNames<FirWindow, 4> kFirWindowNames = {{
+    {FirWindow::Hamming, "hamming"},
+    {FirWindow::Hann, "hann"},
+    {FirWindow::Blackman, "blackman"},
+    {FirWindow::Rectangular, "rectangular"},
+}};
+constexpr const auto& enumNames(FirWindow) { return kFirWindowNames; }
+
+[[nodiscard]] inline const char* toString(FirWindow window) { return enumName(window); }
 
 } // namespace accelnav::dsp

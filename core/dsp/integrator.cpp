@@ -75,30 +75,4 @@ double Integrator::dcGain(IntegratorKind kind)
     }
 }
 
-const char* toString(IntegratorKind kind)
-{
-    switch (kind) {
-    case IntegratorKind::RunningSum: return "running-sum";
-    case IntegratorKind::Trapezoid: return "trapezoid";
-    case IntegratorKind::Simpson13: return "simpson13";
-    case IntegratorKind::Simpson38: return "simpson38";
-    case IntegratorKind::Simpson13Printed: return "simpson13-printed";
-    case IntegratorKind::Simpson38Printed: return "simpson38-printed";
-    }
-    return "trapezoid";
-}
-
-bool parseIntegratorKind(const std::string& text, IntegratorKind& out)
-{
-    for (IntegratorKind k : {IntegratorKind::RunningSum, IntegratorKind::Trapezoid, IntegratorKind::Simpson13,
-                             IntegratorKind::Simpson38, IntegratorKind::Simpson13Printed,
-                             IntegratorKind::Simpson38Printed}) {
-        if (text == toString(k)) {
-            out = k;
-            return true;
-        }
-    }
-    return false;
-}
-
 } // namespace accelnav::dsp

@@ -2,6 +2,7 @@
 
 // The digital integrators of seed §2.2.5 and §3.8 (SPEC §4.6).
 
+#include "dsp/enum_names.h"
 #include "dsp/types.h"
 
 #include <array>
@@ -47,7 +48,18 @@ private:
     std::array<Vec3, 3> m_y;   ///< y_{k−1}, y_{k−2}, y_{k−3}
 };
 
-[[nodiscard]] const char* toString(IntegratorKind kind);
-[[nodiscard]] bool parseIntegratorKind(const std::string& text, IntegratorKind& out);
+/// The integrators' names (SPEC §7's --integrator), in the order they are offered.
+inline constexpr EnumNames<IntegratorKind, 6> kIntegratorNames = {{
+    {IntegratorKind::RunningSum, "running-sum"},
+    {IntegratorKind::Trapezoid, "trapezoid"},
+    {IntegratorKind::Simpson13, "simpson13"},
+    {IntegratorKind::Simpson38, "simpson38"},
+    {IntegratorKind::Simpson13Printed, "simpson13-printed"},
+    {IntegratorKind::Simpson38Printed, "simpson38-printed"},
+}};
+constexpr const auto& enumNames(IntegratorKind) { return kIntegratorNames; }
+
+[[nodiscard]] inline const char* toString(IntegratorKind kind) { return enumName(kind); }
+[[nodiscard]] inline bool parseIntegratorKind(const std::string& text, IntegratorKind& out) { return parseEnum(text, out); }
 
 } // namespace accelnav::dsp

@@ -1,38 +1,19 @@
 #include "dsp/pipeline_choice.h"
 
-#include <array>
 #include <string_view>
 
 namespace accelnav::dsp {
 
 namespace {
 
-constexpr std::array kIntegrators = {IntegratorKind::RunningSum, IntegratorKind::Trapezoid,
-                                     IntegratorKind::Simpson13,  IntegratorKind::Simpson38,
-                                     IntegratorKind::Simpson13Printed, IntegratorKind::Simpson38Printed};
-constexpr std::array kSegmentations = {SegmentationMode::Button, SegmentationMode::Refined, SegmentationMode::Auto};
-constexpr std::array kZvcModes = {ZvcMode::None, ZvcMode::Constant, ZvcMode::LinearDrift};
-
-template <typename Values>
-std::string namesOf(const Values& values)
+/// Reads one value of an enum by its name into out; false if it names none.
+template <typename Enum>
+bool parseOverride(std::string_view text, std::optional<Enum>& out)
 {
-    std::string names;
-    for (const auto v : values)
-        names += (names.empty() ? "" : "|") + std::string(toString(v));
-    return names;
-}
-
-/// Reads one value of an enum by its toString name into out; false if it names none.
-template <typename Enum, std::size_t N>
-bool parseName(std::string_view text, const std::array<Enum, N>& values, std::optional<Enum>& out)
-{
-    for (const Enum v : values) {
-        if (text == toString(v)) {
-            out = v;
-            return true;
-        }
-    }
-    return false;
+    const std::optional<Enum> value = enumFromName<Enum>(text);
+    if (value)
+        out = value;
+    return value.has_value();
 }
 
 bool applyOverride(std::string_view part, PipelineChoice& choice, std::string& error)
@@ -45,11 +26,11 @@ bool applyOverride(std::string_view part, PipelineChoice& choice, std::string& e
         return false;
     };
     if (key == "integrator")
-        return parseName(value, kIntegrators, choice.integrator) || refuse(namesOf(kIntegrators));
+        return parseOverride(value, choice.integrator) || refuse(enumChoices<IntegratorKind>());
     if (key == "segmentation")
-        return parseName(value, kSegmentations, choice.segmentation) || refuse(namesOf(kSegmentations));
+        return parseOverride(value, choice.segmentation) || refuse(enumChoices<SegmentationMode>());
     if (key == "zvc")
-        return parseName(value, kZvcModes, choice.zvc) || refuse(namesOf(kZvcModes));
+        return parseOverride(value, choice.zvc) || refuse(enumChoices<ZvcMode>());
     error = "'" + std::string(part) + "' is not integrator=, segmentation= or zvc=";
     return false;
 }
@@ -89,7 +70,7 @@ std::optional<PipelineChoice> parsePipelineChoice(const std::string& spec, std::
     const std::size_t comma = text.find(',');
     const std::string preset(text.substr(0, comma));
     if (!parsePreset(preset, choice.preset)) {
-        error = "'" + preset + "' is not a preset (improved|thesis)";
+        error = "'" + preset + "' is not a preset (" + enumChoices<Preset>() + ")";
         return std::nullopt;
     }
     for (std::size_t from = comma; from != std::string_view::npos;) {

@@ -46,43 +46,4 @@ PipelineSettings presetSettings(Preset preset, double sampleRateHz)
     return s;
 }
 
-const char* toString(Preset preset)
-{
-    return preset == Preset::Thesis ? "thesis" : "improved";
-}
-
-const char* toString(GravityReference gravity)
-{
-    switch (gravity) {
-    case GravityReference::Nominal: return "nominal";
-    case GravityReference::ObservedMeans: return "observed-means";
-    case GravityReference::ObservedTrend: return "observed-trend";
-    case GravityReference::RestLevels: return "rest-levels";
-    }
-    return "observed-trend";
-}
-
-bool parseGravityReference(const std::string& text, GravityReference& out)
-{
-    for (GravityReference g : {GravityReference::Nominal, GravityReference::ObservedMeans, GravityReference::ObservedTrend,
-                               GravityReference::RestLevels}) {
-        if (text == toString(g)) {
-            out = g;
-            return true;
-        }
-    }
-    return false;
-}
-
-bool parsePreset(const std::string& text, Preset& out)
-{
-    if (text == "thesis")
-        out = Preset::Thesis;
-    else if (text == "improved")
-        out = Preset::Improved;
-    else
-        return false;
-    return true;
-}
-
 } // namespace accelnav::dsp

@@ -2,6 +2,7 @@
 
 // The settings of the whole estimator pipeline and its two named presets (SPEC §4).
 
+#include "dsp/enum_names.h"
 #include "dsp/fir_filter.h"
 #include "dsp/integrator.h"
 #include "dsp/rest_levels.h"
@@ -53,9 +54,28 @@ struct PipelineSettings {
 
 [[nodiscard]] PipelineSettings presetSettings(Preset preset, double sampleRateHz = 120.0);
 
-[[nodiscard]] const char* toString(Preset preset);
-[[nodiscard]] const char* toString(GravityReference gravity);
-[[nodiscard]] bool parseGravityReference(const std::string& text, GravityReference& out);
-[[nodiscard]] bool parsePreset(const std::string& text, Preset& out);
+/// The presets' names (SPEC §7's --preset), the default first as choices list them.
+inline constexpr EnumNames<Preset, 2> kPresetNames = {{
+    {Preset::Improved, "improved"},
+    {Preset::Thesis, "thesis"},
+}};
+constexpr const auto& enumNames(Preset) { return kPresetNames; }
+
+/// The gravity references' names, as result files and settings spell them.
+inline constexpr EnumNames<GravityReference, 4> kGravityReferenceNames = {{
+    {GravityReference::Nominal, "nominal"},
+    {GravityReference::ObservedMeans, "observed-means"},
+    {GravityReference::ObservedTrend, "observed-trend"},
+    {GravityReference::RestLevels, "rest-levels"},
+}};
+constexpr const auto& enumNames(GravityReference) { return kGravityReferenceNames; }
+
+[[nodiscard]] inline const char* toString(Preset preset) { return enumName(preset); }
+[[nodiscard]] inline const char* toString(GravityReference gravity) { return enumName(gravity); }
+[[nodiscard]] inline bool parseGravityReference(const std::string& text, GravityReference& out)
+{
+    return parseEnum(text, out);
+}
+[[nodiscard]] inline bool parsePreset(const std::string& text, Preset& out) { return parseEnum(text, out); }
 
 } // namespace accelnav::dsp

@@ -7,27 +7,6 @@
 
 namespace accelnav::dsp {
 
-const char* toString(SegmentationMode mode)
-{
-    switch (mode) {
-    case SegmentationMode::Button: return "button";
-    case SegmentationMode::Refined: return "refined";
-    case SegmentationMode::Auto: return "auto";
-    }
-    return "refined";
-}
-
-bool parseSegmentationMode(const std::string& text, SegmentationMode& out)
-{
-    for (SegmentationMode m : {SegmentationMode::Button, SegmentationMode::Refined, SegmentationMode::Auto}) {
-        if (text == toString(m)) {
-            out = m;
-            return true;
-        }
-    }
-    return false;
-}
-
 namespace {
 
 std::size_t samplesFor(double seconds, double rateHz)

@@ -5,6 +5,7 @@
 // bounded however long a session is; `refineMotionBounds` then finds the motion
 // inside a window from the data.
 
+#include "dsp/enum_names.h"
 #include "dsp/types.h"
 
 #include <deque>
@@ -20,8 +21,19 @@ enum class SegmentationMode {
     Auto,     ///< no button: motion found from the data alone
 };
 
-[[nodiscard]] const char* toString(SegmentationMode mode);
-[[nodiscard]] bool parseSegmentationMode(const std::string& text, SegmentationMode& out);
+/// The segmentations' names (SPEC §7's --segmentation), in the order they are offered.
+inline constexpr EnumNames<SegmentationMode, 3> kSegmentationNames = {{
+    {SegmentationMode::Button, "button"},
+    {SegmentationMode::Refined, "refined"},
+    {SegmentationMode::Auto, "auto"},
+}};
+constexpr const auto& enumNames(SegmentationMode) { return kSegmentationNames; }
+
+[[nodiscard]] inline const char* toString(SegmentationMode mode) { return enumName(mode); }
+[[nodiscard]] inline bool parseSegmentationMode(const std::string& text, SegmentationMode& out)
+{
+    return parseEnum(text, out);
+}
 
 /// One stroke and the rest around it, in calibrated g.
 struct StrokeWindow {

@@ -74,25 +74,4 @@ void ZeroVelocityCompensator::process(const std::vector<Vec3>& accelNavMs2, Inde
     m_diagnostics.endVelocityAfterMs = velocityMs.back() - velocityMs.front();
 }
 
-const char* toString(ZvcMode mode)
-{
-    switch (mode) {
-    case ZvcMode::None: return "none";
-    case ZvcMode::Constant: return "constant";
-    case ZvcMode::LinearDrift: return "linear";
-    }
-    return "constant";
-}
-
-bool parseZvcMode(const std::string& text, ZvcMode& out)
-{
-    for (ZvcMode m : {ZvcMode::None, ZvcMode::Constant, ZvcMode::LinearDrift}) {
-        if (text == toString(m)) {
-            out = m;
-            return true;
-        }
-    }
-    return false;
-}
-
 } // namespace accelnav::dsp

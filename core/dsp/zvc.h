@@ -2,6 +2,7 @@
 
 // Zero-velocity compensation (seed §3.7 eq. 3.19, §5.4.2 eqs. 5.35–5.37; SPEC §4.7).
 
+#include "dsp/enum_names.h"
 #include "dsp/integrator.h"
 #include "dsp/types.h"
 
@@ -54,7 +55,15 @@ private:
     Integrator m_integrator;
 };
 
-[[nodiscard]] const char* toString(ZvcMode mode);
-[[nodiscard]] bool parseZvcMode(const std::string& text, ZvcMode& out);
+/// The compensations' names (SPEC §7's --zvc), in the order they are offered.
+inline constexpr EnumNames<ZvcMode, 3> kZvcModeNames = {{
+    {ZvcMode::None, "none"},
+    {ZvcMode::Constant, "constant"},
+    {ZvcMode::LinearDrift, "linear"},
+}};
+constexpr const auto& enumNames(ZvcMode) { return kZvcModeNames; }
+
+[[nodiscard]] inline const char* toString(ZvcMode mode) { return enumName(mode); }
+[[nodiscard]] inline bool parseZvcMode(const std::string& text, ZvcMode& out) { return parseEnum(text, out); }
 
 } // namespace accelnav::dsp

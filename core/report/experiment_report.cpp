@@ -7,22 +7,6 @@
 
 namespace accelnav::report {
 
-const char* toString(MatchMode mode)
-{
-    return mode == MatchMode::ByOrder ? "order" : "time";
-}
-
-bool parseMatchMode(const std::string& text, MatchMode& out)
-{
-    if (text == "time")
-        out = MatchMode::ByTime;
-    else if (text == "order")
-        out = MatchMode::ByOrder;
-    else
-        return false;
-    return true;
-}
-
 const char* toString(Unmatched::Kind kind)
 {
     switch (kind) {
@@ -96,9 +80,24 @@ std::vector<Configuration> defaultConfigurations()
     return configurations;
 }
 
-std::optional<std::vector<Configuration>> parseConfigurations(const std::vector<std::string>& specs, std::string& error)
+std::vector<Configuration> configurationsOf(const std::vector<dsp::PipelineChoice>& choices)
 {
     std::vector<Configuration> configurations;
+    for (const dsp::PipelineChoice& choice : choices) {
+        // Named as written back, so "thesis,zvc=linear,integrator=trapezoid" and its
+        // reordering are one configuration.
+        Configuration c{choice.spec(), choice};
+        const bool known = std::any_of(configurations.begin(), configurations.end(),
+                                       [&](const Configuration& other) { return other.name == c.name; });
+        if (!known)
+            configurations.push_back(c);
+    }
+    return configurations;
+}
+
+std::optional<std::vector<Configuration>> parseConfigurations(const std::vector<std::string>& specs, std::string& error)
+{
+    std::vector<dsp::PipelineChoice> choices;
     for (const std::string& spec : specs) {
         std::string problem;
         const std::optional<dsp::PipelineChoice> choice = dsp::parsePipelineChoice(spec, problem);
@@ -106,15 +105,9 @@ std::optional<std::vector<Configuration>> parseConfigurations(const std::vector<
             error = "--config '" + spec + "': " + problem;
             return std::nullopt;
         }
-        // Named as written back, so "thesis,zvc=linear,integrator=trapezoid" and its
-        // reordering are one configuration.
-        Configuration c{choice->spec(), *choice};
-        const bool known = std::any_of(configurations.begin(), configurations.end(),
-                                       [&](const Configuration& other) { return other.name == c.name; });
-        if (!known)
-            configurations.push_back(c);
+        choices.push_back(*choice);
     }
-    return configurations;
+    return configurationsOf(choices);
 }
 
 } // namespace accelnav::report

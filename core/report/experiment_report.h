@@ -32,8 +32,14 @@ enum class MatchMode {
     ByOrder,   ///< the k-th estimate is the k-th true stroke
 };
 
-[[nodiscard]] const char* toString(MatchMode mode);
-[[nodiscard]] bool parseMatchMode(const std::string& text, MatchMode& out);
+/// The matchings' names (`accelnav-cli report --match`).
+inline constexpr dsp::EnumNames<MatchMode, 2> kMatchModeNames = {{
+    {MatchMode::ByTime, "time"},
+    {MatchMode::ByOrder, "order"},
+}};
+constexpr const auto& enumNames(MatchMode) { return kMatchModeNames; }
+
+[[nodiscard]] inline const char* toString(MatchMode mode) { return dsp::enumName(mode); }
 
 struct TruthSettings {
     TruthKind kind = TruthKind::ExpectedLength;
@@ -134,6 +140,9 @@ void computeStatistics(ConfigurationReport& configuration, std::size_t truthCoun
 /// The thesis's comparison when the user names none: both presets, then every integrator
 /// on the thesis preset (seed §2.2.5; Simpson 1/3 as printed is the thesis preset itself).
 [[nodiscard]] std::vector<Configuration> defaultConfigurations();
+
+/// The configurations of the given choices, each named by its spec; duplicates are kept once.
+[[nodiscard]] std::vector<Configuration> configurationsOf(const std::vector<dsp::PipelineChoice>& choices);
 
 /// Reads --config specs; duplicates are kept once. Empty with error set on a bad spec.
 [[nodiscard]] std::optional<std::vector<Configuration>> parseConfigurations(const std::vector<std::string>& specs,

@@ -42,6 +42,16 @@ using cli::Command;
     return std::isfinite(value) && value >= low && value <= high;
 }
 
+/// Whether a value is one its name table lists (not some other number cast to the enum).
+template <typename Enum>
+[[nodiscard]] bool named(Enum value)
+{
+    for (const dsp::EnumName<Enum>& entry : enumNames(value))
+        if (entry.value == value)
+            return true;
+    return false;
+}
+
 } // namespace
 
 FuzzVerdict checkCliOptions(std::span<const std::uint8_t> input)
@@ -58,9 +68,10 @@ FuzzVerdict checkCliOptions(std::span<const std::uint8_t> input)
     verdict.expect(parsed.error.empty(), "options and an error at once");
     const cli::Options& o = *parsed.options;
 
-    verdict.expect(o.preset == "improved" || o.preset == "thesis", "preset '" + o.preset + "' accepted");
-    verdict.expect(o.model == "six-position" || o.model == "full", "model '" + o.model + "' accepted");
-    verdict.expect(o.protocol == "zstar3" || o.protocol == "line", "protocol '" + o.protocol + "' accepted");
+    verdict.expect(named(o.pipeline.preset), "a preset outside its table");
+    verdict.expect(o.model == dsp::CalibrationModel::SixPosition || o.model == dsp::CalibrationModel::Full,
+                   std::string("model '") + dsp::toString(o.model) + "' accepted");
+    verdict.expect(named(o.protocol), "a protocol outside its table");
     verdict.expect(o.strokes >= 1 && o.strokes <= 100000, "strokes out of range");
     verdict.expect(within(o.lengthCm, 0.01, 100.0), "length out of range");
     verdict.expect(within(o.rateHz, 10.0, 2000.0), "rate out of range");
@@ -70,17 +81,9 @@ FuzzVerdict checkCliOptions(std::span<const std::uint8_t> input)
     verdict.expect(o.seed <= (1ULL << 62), "seed out of range");
     if (o.noiseMg)
         verdict.expect(within(*o.noiseMg, 0.0, 500.0), "noise out of range");
-    if (o.integrator) {
-        const std::string& i = *o.integrator;
-        verdict.expect(i == "running-sum" || i == "trapezoid" || i == "simpson13" || i == "simpson38"
-                           || i == "simpson13-printed" || i == "simpson38-printed",
-                       "integrator '" + i + "' accepted");
-    }
-    if (o.segmentation)
-        verdict.expect(*o.segmentation == "button" || *o.segmentation == "refined" || *o.segmentation == "auto",
-                       "segmentation '" + *o.segmentation + "' accepted");
-    if (o.zvc)
-        verdict.expect(*o.zvc == "none" || *o.zvc == "constant" || *o.zvc == "linear", "zvc '" + *o.zvc + "' accepted");
+    verdict.expect(!o.pipeline.integrator || named(*o.pipeline.integrator), "an integrator outside its table");
+    verdict.expect(!o.pipeline.segmentation || named(*o.pipeline.segmentation), "a segmentation outside its table");
+    verdict.expect(!o.pipeline.zvc || named(*o.pipeline.zvc), "a ZVC mode outside its table");
 
     switch (o.command) {
     case Command::Process:
@@ -107,7 +110,7 @@ FuzzVerdict checkCliOptions(std::span<const std::uint8_t> input)
         if (o.expectedLengthCm)
             verdict.expect(within(*o.expectedLengthCm, 0.01, 100.0), "expected length out of range");
         verdict.expect(o.jobs >= 0 && o.jobs <= 1024, "jobs out of range");
-        verdict.expect(o.match == "time" || o.match == "order", "match '" + o.match + "' accepted");
+        verdict.expect(named(o.match), "a match mode outside its table");
         break;
     case Command::Help:
         verdict.expect(!cli::usageText(o.helpTopic).empty(), "an empty usage text");
