@@ -107,16 +107,6 @@ void parseEndpoint(const std::string& text, std::string& address, int& port)
     port = static_cast<int>(number);
 }
 
-/// What a report command line lacks, or empty when it is complete.
-std::string reportUsageProblem(const Options& o)
-{
-    if (o.inputs.empty())
-        return "report needs at least one session file or folder (try accelnav-cli report --help)";
-    if (o.expectedLengthCm.has_value() == !o.groundTruth.empty())
-        return "report needs one of --expected-length-cm L and --ground-truth DIR";
-    return {};
-}
-
 /// CLI11 reads more than accelnav-cli's grammar: "--name=value", "-oFILE", "--" and
 /// "[a,b]" lists. Every argument that is not exactly an option name is therefore handed
 /// over behind this mark, which CLI11 takes for a plain word, and unmarked when read.
@@ -352,6 +342,10 @@ ParseResult CommandParser::parse(const std::vector<std::string>& args)
 std::string CommandParser::missingPart() const
 {
     const Command c = m_options.command;
+    if (c == Command::Report && m_options.inputs.empty())
+        return "report needs at least one session file or folder (try accelnav-cli report --help)";
+    if (c == Command::Report && m_options.expectedLengthCm.has_value() == !m_options.groundTruth.empty())
+        return "report needs one of --expected-length-cm L and --ground-truth DIR";
     if ((c == Command::Calibrate || c == Command::Simulate || c == Command::Record) && m_options.output.empty())
         return m_name + " needs -o " + (c == Command::Simulate ? "DIR" : "FILE");
     if (c == Command::Record && m_options.port.empty())
@@ -374,7 +368,6 @@ ParseResult CommandParser::finish()
     std::string problem;
     if (c == Command::Report) {
         m_options.inputs = std::move(positional);
-        problem = reportUsageProblem(m_options);
     } else if (c == Command::Process || c == Command::Calibrate) {
         if (positional.size() == 1)
             m_options.input = positional.front();
@@ -383,7 +376,7 @@ ParseResult CommandParser::finish()
     } else if (!positional.empty()) {
         problem = "unexpected argument '" + positional.front() + "' for " + m_name;
     }
-    if (problem.empty() && c != Command::Report)
+    if (problem.empty())
         problem = missingPart();
     if (!problem.empty())
         return {std::nullopt, problem};
