@@ -41,7 +41,7 @@ bool sourceFromOptions(const QCommandLineParser& parser, SourceConfig& config, Q
     }
     if (parser.isSet(QStringLiteral("protocol"))) {
         const QString protocol = parser.value(QStringLiteral("protocol"));
-        if (!dsp::parseEnum(protocol.toStdString(), config.protocol)) {
+        if (!accelnav::dsp::parseEnum(protocol.toStdString(), config.protocol)) {
             error = QStringLiteral("--protocol: zstar3 or line, not ") + protocol;
             return false;
         }
