@@ -18,6 +18,7 @@ option(ACCELNAV_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(AccelnavWarnings)
 include(AccelnavSanitizers)
+include(AccelnavInstallDirs)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui SerialPort Network)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -61,3 +62,7 @@ endif()
 if(ACCELNAV_BUILD_TESTS OR ACCELNAV_BUILD_FUZZERS)
     add_subdirectory(tests/fuzz)
 endif()
+
+# `cpack -G DEB` in a build directory makes accelnav_<version>_amd64.deb of what the
+# install rules above put in place.
+include(AccelnavPackage)

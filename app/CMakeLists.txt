@@ -7,3 +7,16 @@ if(ACCELNAV_BUILD_GUI)
     add_executable(accelnav gui_main.cpp)
     target_link_libraries(accelnav PRIVATE accelnav_ui accelnav_warnings)
 endif()
+
+# Installed (cmake/AccelnavInstallDirs.cmake has the layout): the programs, their manual
+# pages made from their --help, and the demo session the manual's examples process.
+include(AccelnavManPage)
+install(TARGETS accelnav-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+accelnav_add_man_page(accelnav-cli INCLUDE ${PROJECT_SOURCE_DIR}/resources/man/accelnav-cli.h2m)
+if(ACCELNAV_BUILD_GUI)
+    install(TARGETS accelnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    # The console needs a platform to print its --help: offscreen needs no display.
+    accelnav_add_man_page(accelnav INCLUDE ${PROJECT_SOURCE_DIR}/resources/man/accelnav.h2m
+        ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+endif()
+install(DIRECTORY ${ACCELNAV_DATA_DIR}/demo/ DESTINATION ${ACCELNAV_INSTALL_DEMODIR})

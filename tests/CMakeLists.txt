@@ -123,3 +123,4 @@ if(ACCELNAV_BUILD_BENCHMARKS)
     add_subdirectory(bench)
 endif()
 # tests/fuzz (the fuzz checks and the libFuzzer targets) is entered from the top level.
+add_subdirectory(install)   # `cmake --install` of this build into a temporary prefix

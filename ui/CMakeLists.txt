@@ -36,6 +36,9 @@ target_link_libraries(accelnav_ui
     PUBLIC accelnav_core Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
     PRIVATE accelnav_warnings)
 target_compile_definitions(accelnav_ui PRIVATE QT_NO_CAST_FROM_ASCII)
+# Where the installed .qm files are, seen from the binary (cmake/AccelnavInstallDirs.cmake).
+set_source_files_properties(translations.cpp PROPERTIES
+    COMPILE_DEFINITIONS ACCELNAV_TRANSLATIONS_FROM_BINDIR="${ACCELNAV_TRANSLATIONS_FROM_BINDIR}")
 # QCustomPlot's header and QtWidgets dominate the compile time of every file here.
 target_precompile_headers(accelnav_ui PRIVATE <qcustomplot.h> <QtWidgets>)
 

@@ -7,6 +7,24 @@
 
 namespace accelnav::ui {
 
+namespace {
+
+/// Loads the accelnav translation for `locale`: the installed .qm beside the binary
+/// (share/accelnav/translations, so an updated file wins without a rebuild), else the
+/// copy embedded under :/i18n (the build tree, the tests).
+bool loadOwnTranslation(QTranslator& translator, const QLocale& locale)
+{
+    const QString installed =
+        QCoreApplication::applicationDirPath() + QStringLiteral("/" ACCELNAV_TRANSLATIONS_FROM_BINDIR);
+    for (const QString& dir : {installed, QStringLiteral(":/i18n")}) {
+        if (translator.load(locale, QStringLiteral("accelnav"), QStringLiteral("_"), dir))
+            return true;
+    }
+    return false;
+}
+
+} // namespace
+
 QString installTranslations(QCoreApplication& app, const QString& languageOverride)
 {
     const QLocale locale = languageOverride.isEmpty() ? QLocale::system() : QLocale(languageOverride);
@@ -16,7 +34,7 @@ QString installTranslations(QCoreApplication& app, const QString& languageOverri
         return QStringLiteral("en");
 
     auto* own = new QTranslator(&app);
-    if (!own->load(locale, QStringLiteral("accelnav"), QStringLiteral("_"), QStringLiteral(":/i18n"))) {
+    if (!loadOwnTranslation(*own, locale)) {
         delete own;
         return QStringLiteral("en");
     }
