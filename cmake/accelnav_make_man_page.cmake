@@ -22,6 +22,9 @@ endif()
 # brackets) is joined back to the usage it continues.
 file(READ "${OUTPUT}" page)
 string(REGEX REPLACE "\n\\.IP\n(\\[\\\\-)" "\n\\1" page "${page}")
+# A list of choices (running-sum|trapezoid|…) may be wider than the terminal: troff may
+# break it after each '|' (\: is a break point that prints nothing).
+string(REPLACE "|" "|\\:" page "${page}")
 file(WRITE "${OUTPUT}" "${page}")
 
 execute_process(COMMAND "${GZIP}" -9 -n -k -f "${OUTPUT}" RESULT_VARIABLE status)
