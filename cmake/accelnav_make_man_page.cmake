@@ -8,6 +8,9 @@ cmake_minimum_required(VERSION 3.25)
 get_filename_component(program_dir "${PROGRAM}" DIRECTORY)
 get_filename_component(program_name "${PROGRAM}" NAME)
 set(ENV{PATH} "${program_dir}:$ENV{PATH}")
+# In the sanitizer presets, --help may leave Qt's objects behind when it exits, which is
+# no fault of the page; LeakSanitizer would fail help2man for it.
+set(ENV{ASAN_OPTIONS} "detect_leaks=0")
 
 # C.UTF-8 keeps the help's § and … (help2man's default C locale turns them into '?').
 execute_process(
