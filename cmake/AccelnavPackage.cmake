@@ -7,7 +7,7 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "the accelnav developers")
 set(CPACK_PACKAGE_CONTACT "the accelnav developers <maintainers@users.noreply.accelnav.example>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
-set(CPACK_PACKAGE_DESCRIPTION
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
     "accelnav turns the accelerations of a hand-held pointer with a 3-axis MEMS\n"
     "accelerometer into the trajectory and length of each stroke, with its\n"
     "uncertainty. The package holds the Qt console (accelnav: live plots, the\n"
@@ -24,5 +24,8 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Not linked, so shlibdeps cannot see them: Qt's own Spanish strings (dialog buttons, the
 # wizard's Back/Next) and the font of the experiment report's PDF.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n, fonts-dejavu-core")
+
+# The licence where Debian keeps each package's (share/doc/<package>/copyright).
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright)
 
 include(CPack)
