@@ -1,7 +1,10 @@
 add_library(accelnav_dsp STATIC
     calibration.cpp
     still_pose_detector.cpp
+    quantised_mean.cpp
     calibration_fit.cpp
+    calibration_solver.cpp
+    calibration_verdict.cpp
     fir_filter.cpp
     integrator.cpp
     tilt.cpp

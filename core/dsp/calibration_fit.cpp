@@ -1,60 +1,18 @@
 #include "dsp/calibration_fit.h"
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
-#include <Eigen/QR>
-#include <Eigen/SVD>
+#include "dsp/calibration_solver.h"
+#include "dsp/calibration_verdict.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <iomanip>
 #include <numbers>
-#include <sstream>
 
 namespace accelnav::dsp {
 
+using namespace detail;
+
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-constexpr std::array<const char*, 6> kAxisLabels = {"x+", "x-", "y+", "y-", "z+", "z-"};
-constexpr std::array<const char*, 3> kAxisNames = {"x", "y", "z"};
-
-/// Parameters of the full model: bias (3) and the upper triangle of M (6).
-using FullParameters = Eigen::Matrix<double, 9, 1>;
-using FullJacobian = Eigen::Matrix<double, Eigen::Dynamic, 9>;
-
-std::string number(double value, int decimals)
-{
-    std::ostringstream out;
-    out << std::fixed << std::setprecision(decimals) << value;
-    return out.str();
-}
-
-void refuse(CalibrationFitResult& result, CalibrationIssue issue, std::string message, std::string label = {})
-{
-    result.verdict.reasons.push_back({issue, std::move(message), std::move(label)});
-}
-
-void warn(CalibrationFitResult& result, CalibrationIssue issue, std::string message, std::string label = {})
-{
-    result.verdict.warnings.push_back({issue, std::move(message), std::move(label)});
-}
-
-/// Angle between a reading and the line of an axis (sign ignored, so an inverted axis
-/// is reported as inverted rather than as far from its orientation), deg.
-double angleToAxisLineDeg(const Vec3& reading, int axis)
-{
-    const double norm = reading.norm();
-    if (norm <= 0.0)
-        return 90.0;
-    return std::acos(std::clamp(std::abs(reading[axis]) / norm, 0.0, 1.0)) * kRadToDeg;
-}
-
-double safeAsinDeg(double x)
-{
-    return std::asin(std::clamp(x, -1.0, 1.0)) * kRadToDeg;
-}
 
 /// For each of x+ x- y+ y- z+ z-, the pose carrying that label closest to its axis.
 std::array<const CalibrationPose*, 6> axisPoses(const std::vector<CalibrationPose>& poses, CalibrationFitResult& result)
@@ -121,216 +79,6 @@ bool sixPositionModel(const std::vector<CalibrationPose>& poses, double gravityG
     return true;
 }
 
-/// Axis poses far from their axis: the six-position model takes their readings as ±g.
-/// The angle is that of the calibrated reading, so a bias does not pass for a tilt.
-void warnFarFromAxis(const std::vector<CalibrationPose>& poses, const Calibration& calibration, double warnDeg,
-                     CalibrationFitResult& result)
-{
-    for (const CalibrationPose& pose : poses) {
-        Vec3 axisVector;
-        if (!axisFromLabel(pose.label, axisVector))
-            continue;
-        Eigen::Index axis = 0;
-        axisVector.cwiseAbs().maxCoeff(&axis);
-        const double angleDeg = angleToAxisLineDeg(calibration.apply(pose.meanRawG), static_cast<int>(axis));
-        if (angleDeg > warnDeg) {
-            warn(result, CalibrationIssue::PoseFarFromAxis,
-                 "pose " + pose.label + " is " + number(angleDeg, 1) + "° from its axis (limit " + number(warnDeg, 1) + "°)",
-                 pose.label);
-        }
-    }
-}
-
-// --- full model: corrected = M·(raw − b), M upper triangular --------------------------
-//
-// A correction matrix is defined only up to a rotation of the corrected frame (|Q·M·v|
-// = |M·v| for any rotation Q), and any M = Q·U with U upper triangular (QR). So the fit
-// has 9 parameters: 3 bias and the 6 of an upper-triangular M. That choice keeps the
-// sensor's z axis — the pointer's shaft (seed §2.2.4) — as the corrected z axis, with the
-// sensor's y axis in the corrected y–z plane. The sign of each row of M is equally free
-// (a reflection), and is fixed by a positive diagonal.
-
-constexpr std::array<std::array<int, 2>, 6> kUpperEntries = {{{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}}};
-
-Mat3 matrixOf(const FullParameters& p)
-{
-    Mat3 m = Mat3::Zero();
-    for (std::size_t k = 0; k < kUpperEntries.size(); ++k)
-        m(kUpperEntries[k][0], kUpperEntries[k][1]) = p[static_cast<Eigen::Index>(3 + k)];
-    return m;
-}
-
-FullParameters parametersOf(const Vec3& bias, const Mat3& m)
-{
-    FullParameters p;
-    p.head<3>() = bias;
-    for (std::size_t k = 0; k < kUpperEntries.size(); ++k)
-        p[static_cast<Eigen::Index>(3 + k)] = m(kUpperEntries[k][0], kUpperEntries[k][1]);
-    return p;
-}
-
-/// Residuals |M(u − b)| − g and their Jacobian over the parameters.
-void fullResiduals(const std::vector<Vec3>& readings, const FullParameters& p, double gravity, Eigen::VectorXd& r,
-                   FullJacobian& jacobian)
-{
-    const Vec3 bias = p.head<3>();
-    const Mat3 m = matrixOf(p);
-    const auto n = static_cast<Eigen::Index>(readings.size());
-    r.resize(n);
-    jacobian.resize(n, 9);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        const Vec3 v = readings[static_cast<std::size_t>(i)] - bias;
-        const Vec3 c = m * v;
-        const double norm = c.norm();
-        r[i] = norm - gravity;
-        const Vec3 e = norm > 0.0 ? Vec3(c / norm) : Vec3(Vec3::Zero());
-        const Eigen::RowVector3d dBias = -(e.transpose() * m);
-        jacobian.block<1, 3>(i, 0) = dBias;
-        for (std::size_t k = 0; k < kUpperEntries.size(); ++k)
-            jacobian(i, static_cast<Eigen::Index>(3 + k)) = e[kUpperEntries[k][0]] * v[kUpperEntries[k][1]];
-    }
-}
-
-/// Algebraic ellipsoid fit, a starting point when the six axis poses are not there:
-/// uᵀAu + 2lᵀu = 1 is linear in A and l; then (u − b)ᵀ Q (u − b) = 1 with b = −A⁻¹l.
-bool ellipsoidStart(const std::vector<Vec3>& readings, double gravity, Vec3& bias, Mat3& m)
-{
-    const auto n = static_cast<Eigen::Index>(readings.size());
-    Eigen::MatrixXd design(n, 9);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        const Vec3& u = readings[static_cast<std::size_t>(i)];
-        design.row(i) << u.x() * u.x(), u.y() * u.y(), u.z() * u.z(), 2.0 * u.x() * u.y(), 2.0 * u.x() * u.z(),
-            2.0 * u.y() * u.z(), 2.0 * u.x(), 2.0 * u.y(), 2.0 * u.z();
-    }
-    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
-    const Eigen::VectorXd q = design.colPivHouseholderQr().solve(ones);
-    Mat3 a;
-    a << q[0], q[3], q[4], q[3], q[1], q[5], q[4], q[5], q[2];
-    const Vec3 linear(q[6], q[7], q[8]);
-    const Eigen::FullPivLU<Mat3> lu(a);
-    if (!lu.isInvertible())
-        return false;
-    bias = -lu.solve(linear);
-    const double level = 1.0 + bias.dot(a * bias);
-    if (!(level > 0.0))
-        return false;
-    const Mat3 shape = a / level;
-    const Eigen::LLT<Mat3> llt(shape);
-    if (llt.info() != Eigen::Success)
-        return false;
-    m = gravity * Mat3(llt.matrixU());
-    return m.allFinite() && bias.allFinite();
-}
-
-struct LevenbergMarquardtOutcome {
-    FullParameters parameters;
-    int iterations = 0;
-    bool converged = false;
-};
-
-LevenbergMarquardtOutcome levenbergMarquardt(const std::vector<Vec3>& readings, FullParameters p, double gravity,
-                                             int maxIterations)
-{
-    Eigen::VectorXd r;
-    FullJacobian jacobian;
-    fullResiduals(readings, p, gravity, r, jacobian);
-    double cost = r.squaredNorm();
-    double lambda = 1e-3;
-    LevenbergMarquardtOutcome outcome;
-    const double tinyCost = 1e-24 * gravity * gravity * static_cast<double>(readings.size());
-    for (int iteration = 0; iteration < maxIterations; ++iteration) {
-        outcome.iterations = iteration + 1;
-        if (cost <= tinyCost) {
-            outcome.converged = true;
-            break;
-        }
-        const Eigen::Matrix<double, 9, 9> normal = jacobian.transpose() * jacobian;
-        const FullParameters gradient = jacobian.transpose() * r;
-        bool stepped = false;
-        bool smallStep = false;
-        while (lambda < 1e16) {
-            Eigen::Matrix<double, 9, 9> damped = normal;
-            damped.diagonal() += lambda * normal.diagonal().cwiseMax(1e-12);
-            const FullParameters step = damped.ldlt().solve(-gradient);
-            const FullParameters trial = p + step;
-            Eigen::VectorXd trialResiduals;
-            FullJacobian trialJacobian;
-            fullResiduals(readings, trial, gravity, trialResiduals, trialJacobian);
-            const double trialCost = trialResiduals.squaredNorm();
-            if (std::isfinite(trialCost) && trialCost < cost) {
-                smallStep = step.norm() <= 1e-12 * (p.norm() + 1e-12) || cost - trialCost <= 1e-15 * cost;
-                p = trial;
-                r = trialResiduals;
-                jacobian = trialJacobian;
-                cost = trialCost;
-                lambda = std::max(lambda / 3.0, 1e-12);
-                stepped = true;
-                break;
-            }
-            lambda *= 4.0;
-        }
-        if (!stepped || smallStep) {
-            // No step lowers the cost any more: a minimum, as long as the gradient vanishes.
-            outcome.converged = gradient.norm() <= 1e-8 * (jacobian.norm() * (r.norm() + gravity)) || smallStep;
-            break;
-        }
-    }
-    outcome.parameters = p;
-    return outcome;
-}
-
-/// σmin/σmax of the Jacobian with unit-norm columns: near 0 when the poses cannot
-/// separate some combination of the parameters (e.g. all poses near one orientation).
-double reciprocalCondition(const FullJacobian& jacobian)
-{
-    FullJacobian scaled = jacobian;
-    for (Eigen::Index k = 0; k < scaled.cols(); ++k) {
-        const double norm = scaled.col(k).norm();
-        if (norm > 0.0)
-            scaled.col(k) /= norm;
-    }
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled);
-    const Eigen::VectorXd& sigma = svd.singularValues();
-    if (sigma.size() < 9 || sigma[0] <= 0.0)
-        return 0.0;
-    return sigma[sigma.size() - 1] / sigma[0];
-}
-
-/// Predicted 1σ error of |corrected| over all directions of gravity, relative to g, and
-/// of the bias, from the fit's covariance σ²(JᵀJ)⁻¹: what the poses' orientations let the
-/// model know, where the residual only says how well it fits the poses themselves.
-struct FullUncertainty {
-    double worstMagnitude = 0.0;   ///< relative to g
-    Vec3 bias = Vec3::Zero();      ///< normalised units (≈ g)
-};
-
-FullUncertainty fullUncertainty(const FullJacobian& jacobian, const FullParameters& p, double sigma, double gravity)
-{
-    FullUncertainty out;
-    const Eigen::Matrix<double, 9, 9> normal = jacobian.transpose() * jacobian;
-    const Eigen::Matrix<double, 9, 9> covariance =
-        sigma * sigma * Eigen::Matrix<double, 9, 9>(normal.completeOrthogonalDecomposition().pseudoInverse());
-    out.bias = covariance.diagonal().head<3>().cwiseMax(0.0).cwiseSqrt();
-    const Mat3 m = matrixOf(p);
-    const Mat3 inverse = m.inverse();
-    // Directions spread evenly over the sphere (a Fibonacci lattice).
-    constexpr int kDirections = 400;
-    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
-    for (int k = 0; k < kDirections; ++k) {
-        const double z = 1.0 - 2.0 * (static_cast<double>(k) + 0.5) / kDirections;
-        const double radius = std::sqrt(1.0 - z * z);
-        const Vec3 d(radius * std::cos(golden * k), radius * std::sin(golden * k), z);
-        const Vec3 v = inverse * (gravity * d);
-        FullParameters gradient;
-        gradient.head<3>() = -(d.transpose() * m).transpose();
-        for (std::size_t e = 0; e < kUpperEntries.size(); ++e)
-            gradient[static_cast<Eigen::Index>(3 + e)] = d[kUpperEntries[e][0]] * v[kUpperEntries[e][1]];
-        const double variance = gradient.dot(covariance * gradient);
-        out.worstMagnitude = std::max(out.worstMagnitude, std::sqrt(std::max(variance, 0.0)) / gravity);
-    }
-    return out;
-}
-
 /// The full model. Returns false when it cannot be determined (reasons recorded).
 bool fullModel(const std::vector<CalibrationPose>& poses, const CalibrationFitSettings& settings,
                const Calibration* sixPosition, CalibrationFitResult& result, Calibration& out)
@@ -343,7 +91,6 @@ bool fullModel(const std::vector<CalibrationPose>& poses, const CalibrationFitSe
                    + std::to_string(settings.minFullPoses) + " poses needed, " + std::to_string(n) + " given");
         return false;
     }
-
     // Work in units where |reading| ≈ g so bias and matrix entries are of like size.
     double meanNorm = 0.0;
     for (const CalibrationPose& pose : poses)
@@ -353,204 +100,24 @@ bool fullModel(const std::vector<CalibrationPose>& poses, const CalibrationFitSe
         refuse(result, CalibrationIssue::PoorlyConditioned, "all pose readings are zero");
         return false;
     }
-    const double unit = meanNorm / settings.gravityG;
-    std::vector<Vec3> readings;
-    readings.reserve(n);
-    for (const CalibrationPose& pose : poses)
-        readings.push_back(pose.meanRawG / unit);
-
-    Vec3 bias = Vec3::Zero();
-    Mat3 m = Mat3::Identity();
-    if (sixPosition != nullptr && sixPosition->scale.minCoeff() > 0.0) {
-        bias = sixPosition->biasG / unit;
-        m = Mat3(sixPosition->scale.cwiseInverse().asDiagonal()) * unit;
-    } else if (!ellipsoidStart(readings, settings.gravityG, bias, m)) {
-        bias = Vec3::Zero();
-        m = Mat3::Identity();
-    }
-    const LevenbergMarquardtOutcome outcome =
-        levenbergMarquardt(readings, parametersOf(bias, m), settings.gravityG, settings.maxIterations);
-    result.fit.iterations = outcome.iterations;
-    result.fit.converged = outcome.converged;
-
-    Eigen::VectorXd r;
-    FullJacobian jacobian;
-    fullResiduals(readings, outcome.parameters, settings.gravityG, r, jacobian);
-    result.fit.reciprocalCondition = reciprocalCondition(jacobian);
-
-    // Noise of one residual: what is left over the redundant poses, and never less than
-    // the poses' own standard errors or the accuracy a pose mean can have.
-    double poseErrorSquares = 0.0;
-    for (const CalibrationPose& pose : poses) {
-        const double se = pose.sampleCount > 0 ? pose.stdMg / std::sqrt(static_cast<double>(pose.sampleCount)) : 0.0;
-        poseErrorSquares += se * se;
-    }
-    double sigmaMg = std::max(settings.poseMeanAccuracyMg, std::sqrt(poseErrorSquares / static_cast<double>(n)));
-    if (n > 9)
-        sigmaMg = std::max(sigmaMg, 1000.0 * r.norm() / std::sqrt(static_cast<double>(n - 9)) / settings.gravityG);
-    const FullUncertainty uncertainty =
-        fullUncertainty(jacobian, outcome.parameters, sigmaMg / 1000.0 * settings.gravityG, settings.gravityG);
-    result.fit.predictedMagnitudeErrorMg = 1000.0 * uncertainty.worstMagnitude;
-    result.fit.predictedBiasErrorMg = 1000.0 * uncertainty.bias / settings.gravityG;
-
-    bias = outcome.parameters.head<3>();
-    m = matrixOf(outcome.parameters);
-    for (int row = 0; row < 3; ++row) {
-        if (m(row, row) < 0.0)
-            m.row(row) *= -1.0;
-    }
-    out.biasG = bias * unit;
-    out.matrix = m / unit;
-
-    bool determined = true;
-    if (result.fit.reciprocalCondition < settings.minReciprocalCondition) {
-        refuse(result, CalibrationIssue::PoorlyConditioned,
-               "the poses' orientations cannot determine the full model (reciprocal condition "
-                   + number(result.fit.reciprocalCondition, 6) + " < " + number(settings.minReciprocalCondition, 6)
-                   + "): spread the poses over all directions");
-        determined = false;
-    }
-    if (determined && result.fit.predictedMagnitudeErrorMg > settings.maxPredictedErrorMg) {
-        refuse(result, CalibrationIssue::PoorlyConditioned,
-               "the poses leave some directions undetermined: |corrected| there is only known to ±"
-                   + number(result.fit.predictedMagnitudeErrorMg, 2) + " mg (1σ, limit "
-                   + number(settings.maxPredictedErrorMg, 2) + " mg); add poses in the directions not yet held");
-        determined = false;
-    }
-    if (!outcome.converged || !out.matrix.allFinite() || !out.biasG.allFinite()) {
-        refuse(result, CalibrationIssue::DidNotConverge,
-               "the full-model fit did not converge in " + std::to_string(outcome.iterations) + " iterations");
-        determined = false;
-    }
-    if (!determined)
+    const FullModelSolution solution = solveFullModel(
+        poses, meanNorm / settings.gravityG, sixPosition,
+        {settings.gravityG, settings.poseMeanAccuracyMg, settings.maxIterations});
+    result.fit.iterations = solution.iterations;
+    result.fit.converged = solution.converged;
+    result.fit.reciprocalCondition = solution.reciprocalCondition;
+    result.fit.predictedMagnitudeErrorMg = solution.predictedMagnitudeErrorMg;
+    result.fit.predictedBiasErrorMg = solution.predictedBiasErrorMg;
+    out.biasG = solution.biasRaw;
+    out.matrix = solution.matrix;
+    if (!fullModelDetermined(out, settings, result))
         return false;
-
-    // Per-axis sensitivity in raw units per g: the norm of row i of M⁻¹ (raw − b = M⁻¹·f),
-    // the sensor axis's response to a unit of gravity from any direction.
-    const Mat3 sensor = out.matrix.inverse();
-    out.scale = sensor.rowwise().norm();
-    // Same angles as the six-position model (eqs. 2.7–2.8), in the fitted frame whose z
-    // is the sensor's z axis: θz is therefore 0 by construction.
-    const Mat3 directions = out.scale.cwiseInverse().asDiagonal() * sensor;
-    out.misalignmentDeg = Vec3(safeAsinDeg(directions(0, 2)), safeAsinDeg(directions(1, 2)), safeAsinDeg(directions(2, 0)));
-
-    if (n < static_cast<std::size_t>(settings.minFullPoses + settings.redundantPosesWanted)) {
-        warn(result, CalibrationIssue::LowRedundancy,
-             std::to_string(n) + " poses for 9 parameters: the residual says little about the fit; "
-                 + std::to_string(settings.minFullPoses + settings.redundantPosesWanted) + " or more poses are better");
-    }
+    setSensitivityAndMisalignment(out);
+    warnLowRedundancy(n, settings, result);
     return true;
 }
 
-/// Inverted axes: a negative six-position scale, or an axis pose whose corrected reading
-/// points away from its labelled axis (the full model fixes its row signs by a positive
-/// diagonal, so only the labels can tell).
-void checkInversion(const std::vector<CalibrationPose>& poses, const Calibration& calibration,
-                    const Calibration* sixPosition, CalibrationFitResult& result)
-{
-    std::array<bool, 3> inverted{};
-    std::array<std::string, 3> evidence;
-    for (std::size_t axis = 0; axis < 3; ++axis) {
-        const double scale = sixPosition != nullptr ? sixPosition->scale[static_cast<Eigen::Index>(axis)] : 0.0;
-        if (scale < 0.0) {
-            inverted[axis] = true;
-            const std::string name = kAxisNames[axis];
-            evidence[axis] = "the " + name + "+ pose reads below the " + name + "- pose (six-position scale "
-                + number(scale, 4) + ")";
-        }
-    }
-    for (const CalibrationPose& pose : poses) {
-        Vec3 axisVector;
-        if (!axisFromLabel(pose.label, axisVector))
-            continue;
-        const Vec3 corrected = calibration.apply(pose.meanRawG);
-        Eigen::Index axis = 0;
-        axisVector.cwiseAbs().maxCoeff(&axis);
-        const auto index = static_cast<std::size_t>(axis);
-        if (corrected[axis] * axisVector[axis] < 0.0 && !inverted[index]) {
-            inverted[index] = true;
-            evidence[index] = "the pose labelled " + pose.label + " reads " + number(corrected[axis], 3) + " g on "
-                + kAxisNames[index] + " after calibration";
-        }
-    }
-    for (std::size_t axis = 0; axis < 3; ++axis) {
-        if (!inverted[axis])
-            continue;
-        const std::string name = kAxisNames[axis];
-        refuse(result, CalibrationIssue::AxisInverted,
-               name + " axis is inverted: " + evidence[axis] + "; check the axis wiring or the pose labels", name + "+");
-    }
-}
-
-void checkScales(const Calibration& calibration, const CalibrationFitSettings& settings, CalibrationFitResult& result)
-{
-    for (int axis = 0; axis < 3; ++axis) {
-        const double gPerG = calibration.scale[axis] / settings.rawPerG;
-        if (gPerG < 0.0)
-            continue;  // reported as inverted
-        if (gPerG < settings.minScale || gPerG > settings.maxScale) {
-            refuse(result, CalibrationIssue::ImplausibleScale,
-                   std::string(kAxisNames[static_cast<std::size_t>(axis)]) + " scale " + number(gPerG, 4)
-                       + " g/g is outside the plausible " + number(settings.minScale, 2) + "–"
-                       + number(settings.maxScale, 2) + " g/g (nominal " + number(settings.rawPerG, 4) + " raw/g)");
-        }
-    }
-}
-
-void checkStillness(const std::vector<CalibrationPose>& poses, double maxStdMg, CalibrationFitResult& result)
-{
-    for (const CalibrationPose& pose : poses) {
-        if (pose.stdMg > maxStdMg) {
-            refuse(result, CalibrationIssue::PoseNotStill,
-                   "pose " + pose.label + " was not still: standard deviation " + number(pose.stdMg, 1) + " mg > "
-                       + number(maxStdMg, 1) + " mg",
-                   pose.label);
-        }
-    }
-}
-
-void fillResiduals(const CalibrationFitSettings& settings, CalibrationFitResult& result)
-{
-    Calibration& calibration = result.calibration;
-    double sumSquares = 0.0;
-    double worst = 0.0;
-    const CalibrationPose* worstPose = nullptr;
-    for (CalibrationPose& pose : calibration.poses) {
-        pose.residualMg = poseResidualMg(calibration, pose.meanRawG, settings.gravityG);
-        sumSquares += pose.residualMg * pose.residualMg;
-        if (std::abs(pose.residualMg) >= worst) {
-            worst = std::abs(pose.residualMg);
-            worstPose = &pose;
-        }
-    }
-    calibration.residualMg = calibration.poses.empty()
-        ? 0.0
-        : std::sqrt(sumSquares / static_cast<double>(calibration.poses.size()));
-    result.fit.maxAbsResidualMg = worst;
-    if (calibration.residualMg > settings.maxResidualRmsMg) {
-        refuse(result, CalibrationIssue::ResidualTooLarge,
-               "RMS residual " + number(calibration.residualMg, 2) + " mg exceeds " + number(settings.maxResidualRmsMg, 2)
-                   + " mg: |corrected| is not 1 g in every pose");
-    }
-    if (worstPose != nullptr && worst > settings.maxPoseResidualMg) {
-        refuse(result, CalibrationIssue::ResidualTooLarge,
-               "pose " + worstPose->label + " residual " + number(worstPose->residualMg, 2) + " mg exceeds "
-                   + number(settings.maxPoseResidualMg, 2) + " mg",
-               worstPose->label);
-    }
-}
-
 } // namespace
-
-bool CalibrationVerdict::refusedFor(CalibrationIssue issue) const
-{
-    return std::any_of(reasons.begin(), reasons.end(), [&](const CalibrationFinding& f) { return f.issue == issue; });
-}
-
-bool CalibrationVerdict::warned(CalibrationIssue issue) const
-{
-    return std::any_of(warnings.begin(), warnings.end(), [&](const CalibrationFinding& f) { return f.issue == issue; });
-}
 
 double poseResidualMg(const Calibration& calibration, const Vec3& rawReading, double gravityG)
 {
@@ -610,21 +177,8 @@ CalibrationFitResult fitCalibration(const std::vector<CalibrationPose>& poses, c
     calibration.poses = poses;
     result.fit.posesUsed = poses.size();
 
-    if (poses.empty()) {
-        refuse(result, CalibrationIssue::NoPoses, "no still pose to calibrate from");
+    if (!inputAccepted(poses, settings, result))
         return result;
-    }
-    if (!(settings.gravityG > 0.0) || !(settings.rawPerG > 0.0)) {
-        refuse(result, CalibrationIssue::ImplausibleScale, "gravity and nominal raw units per g must be positive");
-        return result;
-    }
-    for (const CalibrationPose& pose : poses) {
-        if (!pose.meanRawG.allFinite() || !std::isfinite(pose.stdMg)) {
-            refuse(result, CalibrationIssue::InvalidPose, "pose " + pose.label + " has a reading that is not a number",
-                   pose.label);
-            return result;
-        }
-    }
     checkStillness(poses, settings.maxPoseStdMg, result);
 
     // The six-position solution: the model itself, or the full model's starting point.
@@ -706,43 +260,8 @@ CalibrationFitResult fitCalibrationFromRecording(std::span<const Sample> samples
     for (const std::string& message : result.detection.warnings)
         warn(result, CalibrationIssue::DetectionWarning, message);
 
-    // Say why a direction is missing when it was held, but not long enough.
-    for (CalibrationFinding& finding : result.verdict.reasons) {
-        if (finding.issue != CalibrationIssue::MissingPose)
-            continue;
-        double longestS = 0.0;
-        for (const StillPoseDetector::ShortWindow& w : result.detection.shortWindows) {
-            if (w.nearestAxis == finding.poseLabel)
-                longestS = std::max(longestS, w.durationS);
-        }
-        finding.message += longestS > 0.0
-            ? "; the longest still stretch with " + finding.poseLabel + " up lasted " + number(longestS, 2)
-                + " s, the hold time is " + number(settings.detector.holdS, 2) + " s (moved while held?)"
-            : "; no still stretch with " + finding.poseLabel + " up was found";
-    }
+    explainMissingPoses(result, settings.detector.holdS);
     return result;
-}
-
-const char* toString(CalibrationIssue issue)
-{
-    switch (issue) {
-    case CalibrationIssue::NoPoses: return "no-poses";
-    case CalibrationIssue::UnsupportedModel: return "unsupported-model";
-    case CalibrationIssue::InvalidPose: return "invalid-pose";
-    case CalibrationIssue::MissingPose: return "missing-pose";
-    case CalibrationIssue::TooFewPoses: return "too-few-poses";
-    case CalibrationIssue::PoorlyConditioned: return "poorly-conditioned";
-    case CalibrationIssue::DidNotConverge: return "did-not-converge";
-    case CalibrationIssue::PoseNotStill: return "pose-not-still";
-    case CalibrationIssue::AxisInverted: return "axis-inverted";
-    case CalibrationIssue::ImplausibleScale: return "implausible-scale";
-    case CalibrationIssue::ResidualTooLarge: return "residual-too-large";
-    case CalibrationIssue::PoseFarFromAxis: return "pose-far-from-axis";
-    case CalibrationIssue::LowRedundancy: return "low-redundancy";
-    case CalibrationIssue::DuplicatePose: return "duplicate-pose";
-    case CalibrationIssue::DetectionWarning: return "detection-warning";
-    }
-    return "unknown";
 }
 
 } // namespace accelnav::dsp

@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <deque>
-#include <map>
 #include <numbers>
 
 namespace accelnav::dsp {
@@ -152,89 +151,6 @@ IndexRange trimMotionAtEdges(const std::vector<double>& magnitudes, IndexRange w
     return out;
 }
 
-/// Golden-section minimum of a unimodal function on [lo, hi].
-template <typename F>
-double goldenMinimum(F f, double lo, double hi, int iterations)
-{
-    const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
-    double a = lo;
-    double b = hi;
-    double c = b - ratio * (b - a);
-    double d = a + ratio * (b - a);
-    double fc = f(c);
-    double fd = f(d);
-    for (int i = 0; i < iterations; ++i) {
-        if (fc < fd) {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - ratio * (b - a);
-            fc = f(c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + ratio * (b - a);
-            fd = f(d);
-        }
-    }
-    return (a + b) / 2.0;
-}
-
-/// Readings of one window on the grid of a quantiser, as counts per level (in steps).
-struct QuantisedWindow {
-    std::map<long long, double> counts;
-    double meanSteps = 0.0;
-    double stdSteps = 0.0;
-    bool underDithered = false;   ///< on the grid, at least two levels and noise below a step
-
-    QuantisedWindow(const std::vector<double>& values, double step)
-    {
-        if (values.size() < 2 || !(step > 0.0))
-            return;
-        double sum = 0.0;
-        for (double v : values) {
-            const double level = v / step;
-            if (std::abs(level - std::round(level)) > 1e-6)
-                return;   // not on the grid: not quantised with this step
-            counts[std::llround(level)] += 1.0;
-            sum += level;
-        }
-        const double n = static_cast<double>(values.size());
-        meanSteps = sum / n;
-        double sumSquares = 0.0;
-        for (const auto& [level, count] : counts)
-            sumSquares += count * (static_cast<double>(level) - meanSteps) * (static_cast<double>(level) - meanSteps);
-        stdSteps = std::sqrt(sumSquares / (n - 1.0));
-        // With noise of a step or more the plain mean's bias is below 3e-9 steps.
-        underDithered = counts.size() >= 2 && stdSteps < 1.0;
-    }
-
-    /// −log likelihood of level k for x = μ + N(0, σ²) read as the level whose cell
-    /// [k − ½, k + ½) holds x (steps).
-    [[nodiscard]] double negativeLogLikelihood(double mu, double sigma) const
-    {
-        double total = 0.0;
-        for (const auto& [level, count] : counts) {
-            const double k = static_cast<double>(level);
-            const double upper = 0.5 * std::erfc(-(k + 0.5 - mu) / (sigma * std::numbers::sqrt2));
-            const double lower = 0.5 * std::erfc(-(k - 0.5 - mu) / (sigma * std::numbers::sqrt2));
-            total -= count * std::log(std::max(upper - lower, 1e-300));
-        }
-        return total;
-    }
-
-    /// The likelihood is concave in μ for a fixed σ (the normal law is log-concave).
-    [[nodiscard]] double bestMean(double sigma) const
-    {
-        return goldenMinimum([&](double m) { return negativeLogLikelihood(m, sigma); }, meanSteps - 1.0, meanSteps + 1.0,
-                             48);
-    }
-};
-
-constexpr double kMinSigmaSteps = 0.05;
-constexpr double kMaxSigmaSteps = 1.5;
-
 StillPose pooled(const std::vector<StillPose>& windows)
 {
     StillPose out = windows.front();
@@ -274,49 +190,287 @@ StillPose pooled(const std::vector<StillPose>& windows)
     return out;
 }
 
-} // namespace
 
-double quantisedNoiseSigma(const std::vector<std::vector<double>>& windows, double step)
+// --- the steps of StillPoseDetector::process ------------------------------------------
+
+using Diagnostics = StillPoseDetector::Diagnostics;
+using Settings = StillPoseDetector::Settings;
+
+/// False (with a warning) when the recording is too short or holds a non-finite number.
+bool usableRecording(std::span<const Sample> samples, Diagnostics& diagnostics)
 {
-    std::vector<QuantisedWindow> usable;
-    for (const std::vector<double>& values : windows) {
-        QuantisedWindow w(values, step);
-        if (w.underDithered)
-            usable.push_back(std::move(w));
+    if (samples.size() < 3) {
+        diagnostics.warnings.push_back("recording has fewer than 3 samples");
+        return false;
     }
-    if (usable.empty())
-        return 0.0;
-    // One σ for all windows (the sensor's noise), each window its own μ: a window seen on
-    // two levels only cannot tell μ from σ by itself. A hand's sway adds a little to some
-    // windows' spread and not to others'; one σ is the compromise that keeps μ determined.
-    const double logSigma = goldenMinimum(
-        [&](double ls) {
-            const double sigma = std::exp(ls);
-            double total = 0.0;
-            for (const QuantisedWindow& w : usable)
-                total += w.negativeLogLikelihood(w.bestMean(sigma), sigma);
-            return total;
-        },
-        std::log(kMinSigmaSteps), std::log(kMaxSigmaSteps), 40);
-    return std::exp(logSigma) * step;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        if (!samples[i].accelG.allFinite() || !std::isfinite(samples[i].tS)) {
+            diagnostics.warnings.push_back("sample " + std::to_string(i) + " is not a finite number");
+            return false;
+        }
+    }
+    return true;
 }
 
-double unquantisedMean(const std::vector<double>& values, double step, double noiseSigma)
+/// The configured rate, or the one of the median sample period; 0 (with a warning) when
+/// the timestamps never increase.
+double sampleRateOf(std::span<const Sample> samples, const Settings& settings, Diagnostics& diagnostics)
 {
-    if (values.empty())
-        return 0.0;
-    double sum = 0.0;
-    for (double v : values)
-        sum += v;
-    const double mean = sum / static_cast<double>(values.size());
-    const QuantisedWindow w(values, step);
-    if (!w.underDithered)
-        return mean;
-    double sigmaSteps = noiseSigma / step;
-    if (!(noiseSigma > 0.0))
-        sigmaSteps = quantisedNoiseSigma({values}, step) / step;
-    return w.bestMean(std::clamp(sigmaSteps, kMinSigmaSteps, kMaxSigmaSteps)) * step;
+    double rateHz = settings.sampleRateHz;
+    if (rateHz <= 0.0) {
+        const double periodS = medianPeriodS(samples);
+        if (periodS <= 0.0) {
+            diagnostics.warnings.push_back("timestamps never increase: the sample rate is unknown");
+            return 0.0;
+        }
+        rateHz = 1.0 / periodS;
+    }
+    diagnostics.sampleRateHz = rateHz;
+    return rateHz;
 }
+
+/// Local mean and standard deviation of every sample over a centred window, and |f|.
+struct LocalActivity {
+    std::size_t half = 0;           ///< half the window, samples
+    std::vector<double> localStd;   ///< largest per-axis standard deviation over the window
+    std::vector<Vec3> localMean;
+    std::vector<double> magnitudes;
+};
+
+/// From prefix sums taken relative to the first reading so large raw counts do not cancel.
+LocalActivity localActivity(std::span<const Sample> samples, std::size_t half)
+{
+    const std::size_t n = samples.size();
+    LocalActivity out;
+    out.half = half;
+    const Vec3 origin = samples.front().accelG;
+    std::vector<Vec3> prefix(n + 1, Vec3::Zero());
+    std::vector<Vec3> prefixSquares(n + 1, Vec3::Zero());
+    out.magnitudes.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 d = samples[i].accelG - origin;
+        prefix[i + 1] = prefix[i] + d;
+        prefixSquares[i + 1] = prefixSquares[i] + d.cwiseProduct(d);
+        out.magnitudes[i] = samples[i].accelG.norm();
+    }
+    out.localStd.resize(n);
+    out.localMean.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t begin = i > half ? i - half : 0;
+        const std::size_t end = std::min(n, i + half + 1);
+        const double count = static_cast<double>(end - begin);
+        const Vec3 mean = (prefix[end] - prefix[begin]) / count;
+        const Vec3 meanSquare = (prefixSquares[end] - prefixSquares[begin]) / count;
+        const Vec3 variance = (meanSquare - mean.cwiseProduct(mean)).cwiseMax(0.0) * (count / std::max(count - 1.0, 1.0));
+        out.localStd[i] = std::sqrt(variance.maxCoeff());
+        out.localMean[i] = mean + origin;
+    }
+    return out;
+}
+
+/// Rest noise and the thresholds and band derived from it, into the diagnostics; returns
+/// the rest noise. Most of a calibration recording is still, so a low percentile of the
+/// local std is the sensor's noise at rest. Floors: half a quantisation step (a quantised
+/// quiet sensor may read exactly constant) and a tiny fraction of |g|.
+double measureRestNoise(std::span<const Sample> samples, const LocalActivity& activity, const Settings& settings,
+                        Diagnostics& diagnostics)
+{
+    const double gravityRaw = percentile(activity.magnitudes, 50.0);
+    const double quantisationStep = smallestStep(samples);
+    const double restNoise = std::max({percentile(activity.localStd, settings.restNoisePercentile),
+                                       quantisationStep / 2.0, kNoiseFloorOfGravity * gravityRaw});
+    diagnostics.quantisationStepRaw = quantisationStep;
+    diagnostics.gravityRaw = gravityRaw;
+    diagnostics.restNoiseRaw = restNoise;
+    diagnostics.enterThresholdRaw = settings.enterFactor * restNoise;
+    diagnostics.exitThresholdRaw = settings.exitFactor * restNoise;
+    // A hand sways a degree or two while holding a pose; that keeps |f| = g, so it is no
+    // reason to split the pose, and a quiet sensor must not make the band narrower.
+    diagnostics.bandWidthRaw = std::max(settings.bandFactor * restNoise,
+                                        2.0 * std::sin(settings.swayDeg / kRadToDeg) * gravityRaw);
+    if (restNoise > kHighNoiseOfGravity * gravityRaw) {
+        diagnostics.warnings.push_back("rest noise is " + std::to_string(100.0 * restNoise / gravityRaw)
+                                       + " % of gravity: the recording may hold few still stretches");
+    }
+    return restNoise;
+}
+
+/// Quiet stretches by hysteresis on the local std.
+std::vector<IndexRange> quietRuns(const std::vector<double>& localStd, const Diagnostics& diagnostics)
+{
+    std::vector<IndexRange> runs;
+    bool inRun = false;
+    std::size_t runStart = 0;
+    for (std::size_t i = 0; i < localStd.size(); ++i) {
+        if (inRun && localStd[i] > diagnostics.exitThresholdRaw) {
+            runs.push_back({runStart, i});
+            inRun = false;
+        }
+        if (!inRun && localStd[i] < diagnostics.enterThresholdRaw) {
+            inRun = true;
+            runStart = i;
+        }
+    }
+    if (inRun)
+        runs.push_back({runStart, localStd.size()});
+    return runs;
+}
+
+/// Mean, spread, nearest axis and times of the samples of one window.
+StillPose describeWindow(std::span<const Sample> samples, IndexRange range, double rateHz)
+{
+    StillPose pose;
+    windowStatistics(samples, range.begin, range.end, pose.meanRaw, pose.stdRaw);
+    pose.meanRawUnquantised = pose.meanRaw;
+    pose.nearestAxis = nearestAxisLabel(pose.meanRaw);
+    pose.axisAngleDeg = angleToNearestAxisDeg(pose.meanRaw);
+    pose.startS = samples[range.begin].tS;
+    pose.durationS = static_cast<double>(range.size()) / rateHz;
+    pose.sampleCount = range.size();
+    pose.range = range;
+    return pose;
+}
+
+/// A stretch of a quiet run; at the run's own ends the activity window and the guard
+/// have already kept `margin` samples of stillness out, which count towards the hold.
+struct Stretch {
+    IndexRange range;
+    bool runBegin = false;
+    bool runEnd = false;
+};
+
+/// Cuts the quiet runs into pose windows. A slow turn keeps the local std low too, so
+/// inside each run the pose windows are the longest pieces over which the local mean
+/// stays within the band; what is left on either side is searched again.
+class WindowSearch {
+public:
+    WindowSearch(std::span<const Sample> samples, const LocalActivity& activity, double rateHz, double restNoise,
+                 const Settings& settings, Diagnostics& diagnostics)
+        : m_samples(samples), m_activity(activity), m_rateHz(rateHz), m_restNoise(restNoise),
+          m_diagnostics(diagnostics),
+          m_guard(static_cast<std::size_t>(std::round(settings.guardS * rateHz))),
+          m_holdSamples(static_cast<std::size_t>(std::ceil(settings.holdS * rateHz - 1e-9))),
+          m_shortSamples(static_cast<std::size_t>(std::ceil(kShortWindowMinS * rateHz))),
+          m_margin(m_guard + activity.half)
+    {
+    }
+
+    /// Still windows at least the hold long, in no particular order; the shorter ones go
+    /// to the diagnostics' short windows, in time order.
+    std::vector<StillPose> run(const std::vector<IndexRange>& runs)
+    {
+        for (const IndexRange& run : runs) {
+            if (run.size() > 2 * m_guard)
+                m_pending.push_back({{run.begin + m_guard, run.end - m_guard}, true, true});
+        }
+        while (!m_pending.empty()) {
+            const Stretch stretch = m_pending.back();
+            m_pending.pop_back();
+            if (stretch.range.size() >= m_shortSamples)
+                search(stretch);
+        }
+        std::sort(m_diagnostics.shortWindows.begin(), m_diagnostics.shortWindows.end(),
+                  [](const StillPoseDetector::ShortWindow& a, const StillPoseDetector::ShortWindow& b) {
+                      return a.startS < b.startS;
+                  });
+        m_diagnostics.stillWindows = m_windows.size();
+        return std::move(m_windows);
+    }
+
+private:
+    void search(const Stretch& stretch)
+    {
+        const IndexRange best = longestWithinBand(m_activity.localMean, stretch.range, m_diagnostics.bandWidthRaw);
+        const bool atBegin = stretch.runBegin && best.begin == stretch.range.begin;
+        const bool atEnd = stretch.runEnd && best.end == stretch.range.end;
+        const std::size_t stillSamples = best.size() + (atBegin ? m_margin : 0) + (atEnd ? m_margin : 0);
+        const double stillS = static_cast<double>(stillSamples) / m_rateHz;
+        if (stillSamples < m_holdSamples) {
+            if (best.size() >= m_shortSamples) {
+                const StillPose pose = describeWindow(m_samples, best, m_rateHz);
+                m_diagnostics.shortWindows.push_back({pose.nearestAxis, pose.startS, stillS});
+            }
+            return;
+        }
+        const IndexRange trimmed =
+            trimMotionAtEdges(m_activity.magnitudes, best, 2 * m_activity.half + 1, m_restNoise, m_holdSamples / 2);
+        StillPose pose = describeWindow(m_samples, trimmed, m_rateHz);
+        pose.stillS = stillS;
+        m_windows.push_back(pose);
+        m_pending.push_back({{stretch.range.begin, best.begin}, stretch.runBegin, false});
+        m_pending.push_back({{best.end, stretch.range.end}, false, stretch.runEnd});
+    }
+
+    std::span<const Sample> m_samples;
+    const LocalActivity& m_activity;
+    double m_rateHz;
+    double m_restNoise;
+    Diagnostics& m_diagnostics;
+    std::size_t m_guard;
+    std::size_t m_holdSamples;
+    std::size_t m_shortSamples;
+    std::size_t m_margin;
+    std::vector<Stretch> m_pending;
+    std::vector<StillPose> m_windows;
+};
+
+/// Means freed of the quantiser's bias, with the noise σ of each axis shared by all windows.
+void removeQuantiserBias(std::span<const Sample> samples, std::vector<StillPose>& windows, Diagnostics& diagnostics)
+{
+    const double step = diagnostics.quantisationStepRaw;
+    for (int axis = 0; axis < 3; ++axis) {
+        std::vector<std::vector<double>> values(windows.size());
+        for (std::size_t w = 0; w < windows.size(); ++w) {
+            for (std::size_t i = windows[w].range.begin; i < windows[w].range.end; ++i)
+                values[w].push_back(samples[i].accelG[axis]);
+        }
+        const double sigma = quantisedNoiseSigma(values, step);
+        diagnostics.quantisedNoiseRaw[axis] = sigma;
+        if (sigma > 0.0) {
+            for (std::size_t w = 0; w < windows.size(); ++w)
+                windows[w].meanRawUnquantised[axis] = unquantisedMean(values[w], step, sigma);
+        }
+    }
+}
+
+/// One pose per orientation: windows grouped best-determined first, so KeepBest keeps
+/// the head of each group.
+std::vector<StillPose> combineRepeats(std::vector<StillPose> windows, const Settings& settings,
+                                      Diagnostics& diagnostics)
+{
+    std::stable_sort(windows.begin(), windows.end(),
+                     [](const StillPose& a, const StillPose& b) { return standardError(a) < standardError(b); });
+    std::vector<std::vector<StillPose>> groups;
+    for (const StillPose& w : windows) {
+        auto group = std::find_if(groups.begin(), groups.end(), [&](const std::vector<StillPose>& g) {
+            return angleBetweenDeg(g.front().meanRaw, w.meanRaw) < settings.sameOrientationDeg;
+        });
+        if (group == groups.end())
+            groups.push_back({w});
+        else
+            group->push_back(w);
+    }
+    std::vector<StillPose> poses;
+    for (const std::vector<StillPose>& group : groups) {
+        diagnostics.repeatsDiscarded += group.size() - 1;
+        poses.push_back(settings.repeated == RepeatedPosePolicy::Merge ? pooled(group) : group.front());
+    }
+    return poses;
+}
+
+/// Time order, and the labels: the nearest axis, or "pose N" far from every axis.
+void labelInTimeOrder(std::vector<StillPose>& poses, double axisPoseMaxDeg)
+{
+    std::sort(poses.begin(), poses.end(), [](const StillPose& a, const StillPose& b) { return a.startS < b.startS; });
+    int freeIndex = 0;
+    for (StillPose& pose : poses) {
+        pose.nearestAxis = nearestAxisLabel(pose.meanRaw);
+        pose.axisAngleDeg = angleToNearestAxisDeg(pose.meanRaw);
+        pose.label = pose.axisAngleDeg <= axisPoseMaxDeg ? pose.nearestAxis : "pose " + std::to_string(++freeIndex);
+    }
+}
+
+} // namespace
 
 std::string nearestAxisLabel(const Vec3& reading)
 {
@@ -361,194 +515,20 @@ void StillPoseDetector::reset()
 std::vector<StillPose> StillPoseDetector::process(std::span<const Sample> samples)
 {
     reset();
-    std::vector<StillPose> poses;
-    const std::size_t n = samples.size();
-    if (n < 3) {
-        m_diagnostics.warnings.push_back("recording has fewer than 3 samples");
-        return poses;
-    }
-
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!samples[i].accelG.allFinite() || !std::isfinite(samples[i].tS)) {
-            m_diagnostics.warnings.push_back("sample " + std::to_string(i) + " is not a finite number");
-            return poses;
-        }
-    }
-
-    double rateHz = m_settings.sampleRateHz;
-    if (rateHz <= 0.0) {
-        const double periodS = medianPeriodS(samples);
-        if (periodS <= 0.0) {
-            m_diagnostics.warnings.push_back("timestamps never increase: the sample rate is unknown");
-            return poses;
-        }
-        rateHz = 1.0 / periodS;
-    }
-    m_diagnostics.sampleRateHz = rateHz;
-
-    // Local mean and standard deviation over a centred window, from prefix sums taken
-    // relative to the first reading so large raw counts do not cancel.
+    if (!usableRecording(samples, m_diagnostics))
+        return {};
+    const double rateHz = sampleRateOf(samples, m_settings, m_diagnostics);
+    if (rateHz <= 0.0)
+        return {};
     const auto half = static_cast<std::size_t>(std::max(1.0, std::round(m_settings.activityWindowS * rateHz / 2.0)));
-    const Vec3 origin = samples.front().accelG;
-    std::vector<Vec3> prefix(n + 1, Vec3::Zero());
-    std::vector<Vec3> prefixSquares(n + 1, Vec3::Zero());
-    std::vector<double> magnitudes(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec3 d = samples[i].accelG - origin;
-        prefix[i + 1] = prefix[i] + d;
-        prefixSquares[i + 1] = prefixSquares[i] + d.cwiseProduct(d);
-        magnitudes[i] = samples[i].accelG.norm();
-    }
-    std::vector<double> localStd(n);
-    std::vector<Vec3> localMean(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t begin = i > half ? i - half : 0;
-        const std::size_t end = std::min(n, i + half + 1);
-        const double count = static_cast<double>(end - begin);
-        const Vec3 mean = (prefix[end] - prefix[begin]) / count;
-        const Vec3 meanSquare = (prefixSquares[end] - prefixSquares[begin]) / count;
-        const Vec3 variance = (meanSquare - mean.cwiseProduct(mean)).cwiseMax(0.0) * (count / std::max(count - 1.0, 1.0));
-        localStd[i] = std::sqrt(variance.maxCoeff());
-        localMean[i] = mean + origin;
-    }
-
-    // Rest noise: most of a calibration recording is still, so a low percentile of the
-    // local std is the sensor's noise at rest. Floors: half a quantisation step (a
-    // quantised quiet sensor may read exactly constant) and a tiny fraction of |g|.
-    const double gravityRaw = percentile(magnitudes, 50.0);
-    const double quantisationStep = smallestStep(samples);
-    const double restNoise = std::max({percentile(localStd, m_settings.restNoisePercentile), quantisationStep / 2.0,
-                                       kNoiseFloorOfGravity * gravityRaw});
-    m_diagnostics.quantisationStepRaw = quantisationStep;
-    m_diagnostics.gravityRaw = gravityRaw;
-    m_diagnostics.restNoiseRaw = restNoise;
-    m_diagnostics.enterThresholdRaw = m_settings.enterFactor * restNoise;
-    m_diagnostics.exitThresholdRaw = m_settings.exitFactor * restNoise;
-    // A hand sways a degree or two while holding a pose; that keeps |f| = g, so it is no
-    // reason to split the pose, and a quiet sensor must not make the band narrower.
-    m_diagnostics.bandWidthRaw = std::max(m_settings.bandFactor * restNoise,
-                                          2.0 * std::sin(m_settings.swayDeg / kRadToDeg) * gravityRaw);
-    if (restNoise > kHighNoiseOfGravity * gravityRaw) {
-        m_diagnostics.warnings.push_back("rest noise is " + std::to_string(100.0 * restNoise / gravityRaw)
-                                         + " % of gravity: the recording may hold few still stretches");
-    }
-
-    // Hysteresis on the local std finds the quiet stretches; a slow turn keeps the local
-    // std low too, so inside each stretch the pose windows are the longest pieces over
-    // which the local mean stays within the band.
-    std::vector<IndexRange> runs;
-    bool inRun = false;
-    std::size_t runStart = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (inRun && localStd[i] > m_diagnostics.exitThresholdRaw) {
-            runs.push_back({runStart, i});
-            inRun = false;
-        }
-        if (!inRun && localStd[i] < m_diagnostics.enterThresholdRaw) {
-            inRun = true;
-            runStart = i;
-        }
-    }
-    if (inRun)
-        runs.push_back({runStart, n});
-
-    const auto guard = static_cast<std::size_t>(std::round(m_settings.guardS * rateHz));
-    const auto holdSamples = static_cast<std::size_t>(std::ceil(m_settings.holdS * rateHz - 1e-9));
-    const auto shortSamples = static_cast<std::size_t>(std::ceil(kShortWindowMinS * rateHz));
-    std::vector<StillPose> windows;
-    const auto describe = [&](IndexRange range) {
-        StillPose pose;
-        windowStatistics(samples, range.begin, range.end, pose.meanRaw, pose.stdRaw);
-        pose.meanRawUnquantised = pose.meanRaw;
-        pose.nearestAxis = nearestAxisLabel(pose.meanRaw);
-        pose.axisAngleDeg = angleToNearestAxisDeg(pose.meanRaw);
-        pose.startS = samples[range.begin].tS;
-        pose.durationS = static_cast<double>(range.size()) / rateHz;
-        pose.sampleCount = range.size();
-        pose.range = range;
-        return pose;
-    };
-    // A stretch of a quiet run; at the run's own ends the activity window and the guard
-    // have already kept `margin` samples of stillness out, which count towards the hold.
-    struct Stretch {
-        IndexRange range;
-        bool runBegin = false;
-        bool runEnd = false;
-    };
-    const std::size_t margin = guard + half;
-    std::vector<Stretch> pending;
-    for (const IndexRange& run : runs) {
-        if (run.size() > 2 * guard)
-            pending.push_back({{run.begin + guard, run.end - guard}, true, true});
-    }
-    while (!pending.empty()) {
-        const Stretch stretch = pending.back();
-        pending.pop_back();
-        if (stretch.range.size() < shortSamples)
-            continue;
-        const IndexRange best = longestWithinBand(localMean, stretch.range, m_diagnostics.bandWidthRaw);
-        const bool atBegin = stretch.runBegin && best.begin == stretch.range.begin;
-        const bool atEnd = stretch.runEnd && best.end == stretch.range.end;
-        const std::size_t stillSamples = best.size() + (atBegin ? margin : 0) + (atEnd ? margin : 0);
-        const double stillS = static_cast<double>(stillSamples) / rateHz;
-        if (stillSamples < holdSamples) {
-            if (best.size() >= shortSamples) {
-                const StillPose pose = describe(best);
-                m_diagnostics.shortWindows.push_back({pose.nearestAxis, pose.startS, stillS});
-            }
-            continue;
-        }
-        StillPose pose = describe(trimMotionAtEdges(magnitudes, best, 2 * half + 1, restNoise, holdSamples / 2));
-        pose.stillS = stillS;
-        windows.push_back(pose);
-        pending.push_back({{stretch.range.begin, best.begin}, stretch.runBegin, false});
-        pending.push_back({{best.end, stretch.range.end}, false, stretch.runEnd});
-    }
-    std::sort(m_diagnostics.shortWindows.begin(), m_diagnostics.shortWindows.end(),
-              [](const ShortWindow& a, const ShortWindow& b) { return a.startS < b.startS; });
-    m_diagnostics.stillWindows = windows.size();
-
-    // Means freed of the quantiser's bias, with the noise σ of each axis shared by all poses.
-    for (int axis = 0; axis < 3; ++axis) {
-        std::vector<std::vector<double>> values(windows.size());
-        for (std::size_t w = 0; w < windows.size(); ++w) {
-            for (std::size_t i = windows[w].range.begin; i < windows[w].range.end; ++i)
-                values[w].push_back(samples[i].accelG[axis]);
-        }
-        const double sigma = quantisedNoiseSigma(values, quantisationStep);
-        m_diagnostics.quantisedNoiseRaw[axis] = sigma;
-        if (sigma > 0.0) {
-            for (std::size_t w = 0; w < windows.size(); ++w)
-                windows[w].meanRawUnquantised[axis] = unquantisedMean(values[w], quantisationStep, sigma);
-        }
-    }
-
-    // Group windows by orientation, best-determined first, so KeepBest keeps the head.
-    std::stable_sort(windows.begin(), windows.end(),
-                     [](const StillPose& a, const StillPose& b) { return standardError(a) < standardError(b); });
-    std::vector<std::vector<StillPose>> groups;
-    for (const StillPose& w : windows) {
-        auto group = std::find_if(groups.begin(), groups.end(), [&](const std::vector<StillPose>& g) {
-            return angleBetweenDeg(g.front().meanRaw, w.meanRaw) < m_settings.sameOrientationDeg;
-        });
-        if (group == groups.end())
-            groups.push_back({w});
-        else
-            group->push_back(w);
-    }
-    for (const std::vector<StillPose>& group : groups) {
-        m_diagnostics.repeatsDiscarded += group.size() - 1;
-        poses.push_back(m_settings.repeated == RepeatedPosePolicy::Merge ? pooled(group) : group.front());
-    }
-
-    std::sort(poses.begin(), poses.end(), [](const StillPose& a, const StillPose& b) { return a.startS < b.startS; });
-    int freeIndex = 0;
-    for (StillPose& pose : poses) {
-        pose.nearestAxis = nearestAxisLabel(pose.meanRaw);
-        pose.axisAngleDeg = angleToNearestAxisDeg(pose.meanRaw);
-        pose.label = pose.axisAngleDeg <= m_settings.axisPoseMaxDeg ? pose.nearestAxis
-                                                                    : "pose " + std::to_string(++freeIndex);
-    }
+    const LocalActivity activity = localActivity(samples, half);
+    const double restNoise = measureRestNoise(samples, activity, m_settings, m_diagnostics);
+    const std::vector<IndexRange> runs = quietRuns(activity.localStd, m_diagnostics);
+    std::vector<StillPose> windows =
+        WindowSearch(samples, activity, rateHz, restNoise, m_settings, m_diagnostics).run(runs);
+    removeQuantiserBias(samples, windows, m_diagnostics);
+    std::vector<StillPose> poses = combineRepeats(std::move(windows), m_settings, m_diagnostics);
+    labelInTimeOrder(poses, m_settings.axisPoseMaxDeg);
     return poses;
 }
 

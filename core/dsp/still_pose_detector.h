@@ -6,6 +6,7 @@
 // sessions, counts for foreign IMUs): every threshold is a multiple of the recording's
 // own rest noise or of its own gravity magnitude, so nothing here assumes a unit.
 
+#include "dsp/quantised_mean.h"
 #include "dsp/types.h"
 
 #include <span>
@@ -93,18 +94,6 @@ private:
     Settings m_settings;
     Diagnostics m_diagnostics;
 };
-
-/// Mean of readings quantised to `step`, freed of the quantiser's bias: when the noise is
-/// smaller than a step (the ZSTAR3's 4 mg against 15.6 mg) the plain mean is off by up to
-/// ≈ step/π·exp(−2π²σ²/step²), over 1 mg; the maximum-likelihood mean of a Gaussian seen
-/// through the quantiser is not. `noiseSigma` (raw units) is the noise before quantisation,
-/// ≤ 0 to estimate it from these readings alone. Returns the plain mean when the readings
-/// are not on the grid of `step` or the noise is a step or more (the bias is then negligible).
-[[nodiscard]] double unquantisedMean(const std::vector<double>& values, double step, double noiseSigma = 0.0);
-
-/// Noise σ before quantisation shared by several windows of readings (maximum likelihood,
-/// each window its own mean), raw units; 0 when no window is quantised below a step of noise.
-[[nodiscard]] double quantisedNoiseSigma(const std::vector<std::vector<double>>& windows, double step);
 
 /// Nearest axis label of a reading: the axis with the largest |component| and its sign.
 [[nodiscard]] std::string nearestAxisLabel(const Vec3& reading);
