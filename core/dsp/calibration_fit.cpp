@@ -1,6 +1,7 @@
 #include "dsp/calibration_fit.h"
 
 #include "dsp/calibration_solver.h"
+#include "dsp/statistics.h"
 #include "dsp/calibration_verdict.h"
 
 #include <algorithm>
@@ -143,17 +144,10 @@ CalibrationPose summarisePose(std::span<const Sample> samples, const std::string
     StillPose still;
     still.label = label;
     if (!samples.empty()) {
-        Vec3 sum = Vec3::Zero();
-        for (const Sample& s : samples)
-            sum += s.accelG;
+        const MeanStd3 statistics = meanAndStd(samples);
+        still.meanRaw = statistics.mean;
+        still.stdRaw = statistics.std;
         const double n = static_cast<double>(samples.size());
-        still.meanRaw = sum / n;
-        Vec3 sumSquares = Vec3::Zero();
-        for (const Sample& s : samples) {
-            const Vec3 d = s.accelG - still.meanRaw;
-            sumSquares += d.cwiseProduct(d);
-        }
-        still.stdRaw = n > 1.0 ? Vec3((sumSquares / (n - 1.0)).cwiseSqrt()) : Vec3(Vec3::Zero());
         std::vector<double> axisValues(samples.size());
         for (int axis = 0; axis < 3; ++axis) {
             for (std::size_t i = 0; i < samples.size(); ++i)

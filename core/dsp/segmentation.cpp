@@ -1,6 +1,7 @@
 #include "dsp/segmentation.h"
 
 #include "dsp/rest_levels.h"
+#include "dsp/statistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -295,11 +296,7 @@ double medianOf(const std::vector<double>& before, IndexRange a, const std::vect
         values.push_back(before[k]);
     for (std::size_t k = b.begin; k < b.end; ++k)
         values.push_back(after[k]);
-    if (values.empty())
-        return 0.0;
-    const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-    std::nth_element(values.begin(), mid, values.end());
-    return *mid;
+    return median(std::move(values));
 }
 
 /// Where a motion departs from the rest before and returns to the rest after.

@@ -156,6 +156,86 @@ Vec3 turnPath(const Vec3& a, const Vec3& b, double s)
     return Vec3(onCircle + lift * std::sin(std::numbers::pi * s) * normal).normalized();
 }
 
+// --- the steps of simulateCalibrationSession ------------------------------------------
+
+/// The directions of gravity to hold, unit vectors in the body: the six axis directions
+/// unless the settings name others (those of zero length or not finite are skipped).
+std::vector<Vec3> calibrationDirections(const CalibrationRecordingSettings& settings)
+{
+    std::vector<Vec3> ideal;
+    if (settings.poseDirections.empty()) {
+        ideal = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
+    } else {
+        for (const Vec3& d : settings.poseDirections) {
+            if (d.allFinite() && d.norm() > 1.0e-9)
+                ideal.push_back(d.normalized());
+        }
+    }
+    return ideal;
+}
+
+std::vector<HeldPose> planHeldPoses(std::mt19937_64& rng, const std::vector<Vec3>& ideal, double handTremorDeg)
+{
+    const double tremorRad = std::max(0.0, handTremorDeg) * kDegToRad;
+    std::vector<HeldPose> held;
+    held.reserve(ideal.size());
+    for (const Vec3& d : ideal)
+        held.push_back(planHeldPose(rng, d, tremorRad));
+    return held;
+}
+
+/// Each pose is held for holdS, then turned to the next in transitionS.
+struct CalibrationSchedule {
+    double holdS = 0.0;
+    double transitionS = 0.0;
+    double periodS = 0.0;
+    double totalS = 0.0;
+    std::size_t poseCount = 0;
+
+    /// The pose held, or being turned away from, at tS.
+    [[nodiscard]] std::size_t poseAt(double tS) const
+    {
+        return std::min(poseCount - 1, static_cast<std::size_t>(std::floor(tS / periodS)));
+    }
+};
+
+CalibrationSchedule calibrationSchedule(const CalibrationRecordingSettings& settings, std::size_t poseCount)
+{
+    CalibrationSchedule out;
+    out.holdS = std::max(0.0, settings.holdS);
+    out.transitionS = std::max(0.0, settings.transitionS);
+    out.periodS = out.holdS + out.transitionS;
+    out.poseCount = poseCount;
+    out.totalS = static_cast<double>(poseCount) * out.holdS + static_cast<double>(poseCount - 1) * out.transitionS;
+    return out;
+}
+
+/// The recording's poses with their still intervals; the mean force is summed later.
+std::vector<SimulatedPose> scheduledPoses(const std::vector<Vec3>& ideal, const CalibrationSchedule& schedule)
+{
+    std::vector<SimulatedPose> poses(schedule.poseCount);
+    for (std::size_t i = 0; i < schedule.poseCount; ++i) {
+        poses[i].directionBody = ideal[i];
+        poses[i].stillStartS = static_cast<double>(i) * schedule.periodS;
+        poses[i].stillEndS = poses[i].stillStartS + schedule.holdS;
+    }
+    return poses;
+}
+
+/// Gravity's direction in the body `localS` after pose i's hold began: the held pose with
+/// its tremor, or the turn to the next pose.
+Vec3 gravityDirectionAt(const std::vector<HeldPose>& held, const CalibrationSchedule& schedule, std::size_t i,
+                        double localS)
+{
+    if (localS < schedule.holdS || i + 1 == schedule.poseCount)
+        return held[i].directionAt(localS);
+    // A smooth hand-made turn, still-to-still (minimum-jerk progress).
+    const double tau = (localS - schedule.holdS) / schedule.transitionS;
+    const Vec3 from = held[i].directionAt(schedule.holdS);
+    const Vec3 to = held[i + 1].directionAt(0.0);
+    return turnPath(from, to, minimumJerkPosition(tau));
+}
+
 } // namespace
 
 Calibration DeviceErrors::trueCalibration() const
@@ -441,16 +521,7 @@ CalibrationRecording simulateCalibrationSession(const DeviceErrors& device, cons
     CalibrationRecording rec;
     if (!(settings.sampleRateHz > 0.0))
         return rec;
-
-    std::vector<Vec3> ideal;
-    if (settings.poseDirections.empty()) {
-        ideal = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), -Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitZ()};
-    } else {
-        for (const Vec3& d : settings.poseDirections) {
-            if (d.allFinite() && d.norm() > 1.0e-9)
-                ideal.push_back(d.normalized());
-        }
-    }
+    const std::vector<Vec3> ideal = calibrationDirections(settings);
     if (ideal.empty())
         return rec;
 
@@ -458,49 +529,23 @@ CalibrationRecording simulateCalibrationSession(const DeviceErrors& device, cons
     std::mt19937_64 noiseRng(settings.seed ^ kNoiseStreamSalt);
     double spare = 0.0;
     bool hasSpare = false;
-
-    const double tremorRad = std::max(0.0, settings.handTremorDeg) * kDegToRad;
-    std::vector<HeldPose> held;
-    held.reserve(ideal.size());
-    for (const Vec3& d : ideal)
-        held.push_back(planHeldPose(rng, d, tremorRad));
-
-    const double holdS = std::max(0.0, settings.holdS);
-    const double transitionS = std::max(0.0, settings.transitionS);
-    const double periodS = holdS + transitionS;
-    const std::size_t poseCount = held.size();
-    const double totalS = static_cast<double>(poseCount) * holdS + static_cast<double>(poseCount - 1) * transitionS;
-    if (!(periodS > 0.0) || !(totalS > 0.0))
+    const std::vector<HeldPose> held = planHeldPoses(rng, ideal, settings.handTremorDeg);
+    const CalibrationSchedule schedule = calibrationSchedule(settings, held.size());
+    if (!(schedule.periodS > 0.0) || !(schedule.totalS > 0.0))
         return rec;
 
-    rec.poses.resize(poseCount);
-    std::vector<std::size_t> stillCounts(poseCount, 0);
-    for (std::size_t i = 0; i < poseCount; ++i) {
-        rec.poses[i].directionBody = ideal[i];
-        rec.poses[i].stillStartS = static_cast<double>(i) * periodS;
-        rec.poses[i].stillEndS = rec.poses[i].stillStartS + holdS;
-    }
-
-    const auto sampleCount = static_cast<std::size_t>(std::ceil(totalS * settings.sampleRateHz));
+    rec.poses = scheduledPoses(ideal, schedule);
+    std::vector<std::size_t> stillCounts(schedule.poseCount, 0);
+    const auto sampleCount = static_cast<std::size_t>(std::ceil(schedule.totalS * settings.sampleRateHz));
     rec.samples.reserve(sampleCount);
     for (std::size_t k = 0; k < sampleCount; ++k) {
         const double tS = static_cast<double>(k) / settings.sampleRateHz;
-        if (tS >= totalS)
+        if (tS >= schedule.totalS)
             break;
-        const std::size_t i = std::min(poseCount - 1, static_cast<std::size_t>(std::floor(tS / periodS)));
-        const double localS = tS - static_cast<double>(i) * periodS;
-        Vec3 direction;
-        if (localS < holdS || i + 1 == poseCount) {
-            direction = held[i].directionAt(localS);
-        } else {
-            // A smooth hand-made turn, still-to-still (minimum-jerk progress).
-            const double tau = (localS - holdS) / transitionS;
-            const Vec3 from = held[i].directionAt(holdS);
-            const Vec3 to = held[i + 1].directionAt(0.0);
-            direction = turnPath(from, to, minimumJerkPosition(tau));
-        }
-        const Vec3 forceG = settings.gravityG * direction;
-        if (localS < holdS) {
+        const std::size_t i = schedule.poseAt(tS);
+        const double localS = tS - static_cast<double>(i) * schedule.periodS;
+        const Vec3 forceG = settings.gravityG * gravityDirectionAt(held, schedule, i, localS);
+        if (localS < schedule.holdS) {
             rec.poses[i].meanForceBodyG += forceG;
             ++stillCounts[i];
         }
@@ -511,7 +556,7 @@ CalibrationRecording simulateCalibrationSession(const DeviceErrors& device, cons
         s.accelG = quantiseReading(rawG, settings.countsPerG, settings.rangeG);
         rec.samples.push_back(s);
     }
-    for (std::size_t i = 0; i < poseCount; ++i) {
+    for (std::size_t i = 0; i < schedule.poseCount; ++i) {
         if (stillCounts[i] > 0)
             rec.poses[i].meanForceBodyG /= static_cast<double>(stillCounts[i]);
     }

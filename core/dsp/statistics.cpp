@@ -48,4 +48,51 @@ double median(std::vector<double> values)
     return (lower + upper) / 2.0;
 }
 
+double percentile(std::vector<double> values, double percent)
+{
+    if (values.empty())
+        return 0.0;
+    const double rank = std::clamp(percent, 0.0, 100.0) / 100.0 * static_cast<double>(values.size() - 1);
+    const auto lower = static_cast<std::size_t>(std::floor(rank));
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(lower), values.end());
+    const double below = values[lower];
+    const double fraction = rank - static_cast<double>(lower);
+    if (fraction <= 0.0 || lower + 1 >= values.size())
+        return below;
+    const double above = *std::min_element(values.begin() + static_cast<std::ptrdiff_t>(lower + 1), values.end());
+    return below + fraction * (above - below);
+}
+
+MeanStd3 meanAndStd(std::span<const Sample> samples)
+{
+    MeanStd3 out;
+    if (samples.empty())
+        return out;
+    for (const Sample& s : samples)
+        out.mean += s.accelG;
+    const double n = static_cast<double>(samples.size());
+    out.mean /= n;
+    if (samples.size() < 2)
+        return out;
+    Vec3 sumSquares = Vec3::Zero();
+    for (const Sample& s : samples) {
+        const Vec3 d = s.accelG - out.mean;
+        sumSquares += d.cwiseProduct(d);
+    }
+    out.std = (sumSquares / (n - 1.0)).cwiseSqrt();
+    return out;
+}
+
+double medianSamplePeriodS(std::span<const Sample> samples)
+{
+    std::vector<double> periods;
+    periods.reserve(samples.size());
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+        const double dt = samples[i].tS - samples[i - 1].tS;
+        if (dt > 0.0)
+            periods.push_back(dt);
+    }
+    return median(std::move(periods));
+}
+
 } // namespace accelnav::dsp

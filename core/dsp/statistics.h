@@ -1,7 +1,14 @@
 #pragma once
 
-// The one definition of the small statistics accelnav reports: mean, standard deviation,
-// root mean square and median over a range of values. Plain C++, no Qt.
+// The one definition of the small statistics accelnav uses: mean, standard deviation,
+// root mean square, median and percentile over a range of values, and the median sample
+// period of a recording. Plain C++, no Qt.
+//
+// The median of an even count is the mean of the two middle values (as numpy, MATLAB and
+// the report's cross-checks have it), and a percentile interpolates linearly between the
+// two nearest ranks (numpy's default), so percentile(v, 50) is the median.
+
+#include "dsp/types.h"
 
 #include <span>
 #include <vector>
@@ -20,5 +27,20 @@ struct MeanStd {
 [[nodiscard]] double rootMeanSquare(std::span<const double> values);
 /// The middle value, or the mean of the two middle values for an even count; 0 for none.
 [[nodiscard]] double median(std::vector<double> values);
+/// The value `percent` % (clamped to 0..100) of the way from the smallest to the largest,
+/// interpolated between the two nearest ranks; 0 for none.
+[[nodiscard]] double percentile(std::vector<double> values, double percent);
+
+/// Per-axis mean and sample standard deviation (n − 1) of readings; std is 0 for fewer
+/// than two readings, both are 0 for none.
+struct MeanStd3 {
+    Vec3 mean = Vec3::Zero();
+    Vec3 std = Vec3::Zero();
+};
+
+[[nodiscard]] MeanStd3 meanAndStd(std::span<const Sample> samples);
+
+/// Median of the steps between timestamps that go forward, s; 0 when none does.
+[[nodiscard]] double medianSamplePeriodS(std::span<const Sample> samples);
 
 } // namespace accelnav::dsp

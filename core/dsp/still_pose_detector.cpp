@@ -1,5 +1,7 @@
 #include "dsp/still_pose_detector.h"
 
+#include "dsp/statistics.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -22,29 +24,6 @@ double angleBetweenDeg(const Vec3& a, const Vec3& b)
     return std::atan2(a.cross(b).norm(), a.dot(b)) * kRadToDeg;
 }
 
-double percentile(std::vector<double> values, double percent)
-{
-    if (values.empty())
-        return 0.0;
-    const double clamped = std::clamp(percent, 0.0, 100.0);
-    const auto k = static_cast<std::size_t>(std::floor(clamped / 100.0 * static_cast<double>(values.size() - 1)));
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-    return values[k];
-}
-
-/// Median sample period from the timestamps; 0 when they never increase.
-double medianPeriodS(std::span<const Sample> samples)
-{
-    std::vector<double> periods;
-    periods.reserve(samples.size());
-    for (std::size_t i = 1; i < samples.size(); ++i) {
-        const double dt = samples[i].tS - samples[i - 1].tS;
-        if (dt > 0.0)
-            periods.push_back(dt);
-    }
-    return percentile(std::move(periods), 50.0);
-}
-
 /// Smallest non-zero step between consecutive readings: the quantisation step of an
 /// integer-valued sensor (1 count, or 1/64 g for the ZSTAR3), tiny for analog data.
 double smallestStep(std::span<const Sample> samples)
@@ -58,22 +37,6 @@ double smallestStep(std::span<const Sample> samples)
         }
     }
     return step;
-}
-
-/// Mean and per-axis sample standard deviation of samples [begin, end).
-void windowStatistics(std::span<const Sample> samples, std::size_t begin, std::size_t end, Vec3& mean, Vec3& stdDev)
-{
-    mean = Vec3::Zero();
-    for (std::size_t i = begin; i < end; ++i)
-        mean += samples[i].accelG;
-    const double n = static_cast<double>(end - begin);
-    mean /= n;
-    Vec3 sumSquares = Vec3::Zero();
-    for (std::size_t i = begin; i < end; ++i) {
-        const Vec3 d = samples[i].accelG - mean;
-        sumSquares += d.cwiseProduct(d);
-    }
-    stdDev = n > 1.0 ? Vec3((sumSquares / (n - 1.0)).cwiseSqrt()) : Vec3(Vec3::Zero());
 }
 
 /// Standard error of the pose's mean on its noisiest axis: small is a well-determined pose.
@@ -218,7 +181,7 @@ double sampleRateOf(std::span<const Sample> samples, const Settings& settings, D
 {
     double rateHz = settings.sampleRateHz;
     if (rateHz <= 0.0) {
-        const double periodS = medianPeriodS(samples);
+        const double periodS = medianSamplePeriodS(samples);
         if (periodS <= 0.0) {
             diagnostics.warnings.push_back("timestamps never increase: the sample rate is unknown");
             return 0.0;
@@ -275,7 +238,7 @@ LocalActivity localActivity(std::span<const Sample> samples, std::size_t half)
 double measureRestNoise(std::span<const Sample> samples, const LocalActivity& activity, const Settings& settings,
                         Diagnostics& diagnostics)
 {
-    const double gravityRaw = percentile(activity.magnitudes, 50.0);
+    const double gravityRaw = median(activity.magnitudes);
     const double quantisationStep = smallestStep(samples);
     const double restNoise = std::max({percentile(activity.localStd, settings.restNoisePercentile),
                                        quantisationStep / 2.0, kNoiseFloorOfGravity * gravityRaw});
@@ -320,7 +283,9 @@ std::vector<IndexRange> quietRuns(const std::vector<double>& localStd, const Dia
 StillPose describeWindow(std::span<const Sample> samples, IndexRange range, double rateHz)
 {
     StillPose pose;
-    windowStatistics(samples, range.begin, range.end, pose.meanRaw, pose.stdRaw);
+    const MeanStd3 statistics = meanAndStd(samples.subspan(range.begin, range.size()));
+    pose.meanRaw = statistics.mean;
+    pose.stdRaw = statistics.std;
     pose.meanRawUnquantised = pose.meanRaw;
     pose.nearestAxis = nearestAxisLabel(pose.meanRaw);
     pose.axisAngleDeg = angleToNearestAxisDeg(pose.meanRaw);

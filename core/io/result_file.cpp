@@ -63,26 +63,10 @@ void writeChained(json::TextWriter& out, const dsp::ChainedStroke& chained)
     out.value(chained.distanceSigmaM * kCmPerM, kLengthCm);
 }
 
-[[nodiscard]] std::string documentTail(int strokes, const std::vector<std::string>& warnings)
-{
-    std::string text = strokes > 0 ? "\n  ]," : "],";
-    text += "\n  \"warnings\": [";
-    for (std::size_t i = 0; i < warnings.size(); ++i) {
-        text += i == 0 ? "\n    " : ",\n    ";
-        text += json::quoteString(warnings[i]);
-    }
-    text += warnings.empty() ? "]" : "\n  ]";
-    text += "\n}\n";
-    return text;
-}
-
-} // namespace
-
-std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory, const dsp::ChainedStroke* chained)
+/// Times, lengths and the tilt change: what the plain output prints of a stroke.
+void writeMeasures(json::TextWriter& out, const dsp::StrokeResult& stroke)
 {
     using namespace result_decimals;
-    json::TextWriter out(json::TextWriter::Layout::Compact);
-    out.beginObject();
     out.key("index");
     out.value(stroke.index);
     out.key("start_s");
@@ -102,11 +86,21 @@ std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory, const
     out.value(stroke.uncertaintyCm, kLengthCm);
     out.key("tilt_change_deg");
     out.value(stroke.tiltChangeDeg, kAngleDeg);
+}
+
+void writeWarnings(json::TextWriter& out, const dsp::StrokeResult& stroke)
+{
     out.key("warnings");
     out.beginArray();
     for (const std::string& warning : stroke.warnings)
         out.value(warning);
     out.endArray();
+}
+
+/// The button's times, the peak acceleration and the tilt at both ends.
+void writeButtonAndTilt(json::TextWriter& out, const dsp::StrokeResult& stroke)
+{
+    using namespace result_decimals;
     out.key("button_start_s");
     out.value(stroke.buttonStartS, kTimeS);
     out.key("button_end_s");
@@ -121,42 +115,77 @@ std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory, const
     out.value(stroke.tiltEnd.rollRad * kDegPerRad, kAngleDeg);
     out.key("pitch_end_deg");
     out.value(stroke.tiltEnd.pitchRad * kDegPerRad, kAngleDeg);
+}
+
+void writeUncertaintyTerms(json::TextWriter& out, const dsp::UncertaintyBreakdown& terms)
+{
+    const std::array<std::pair<const char*, double>, 6> entries = {{
+        {"noise", terms.noiseCm},
+        {"tilt", terms.tiltCm},
+        {"bias", terms.biasCm},
+        {"segmentation", terms.segmentationCm},
+        {"resolution", terms.resolutionCm},
+        {"quantisation", terms.quantisationCm},
+    }};
     out.key("uncertainty_terms_cm");
     out.beginObject();
-    out.key("noise");
-    out.value(stroke.uncertainty.noiseCm, kLengthCm);
-    out.key("tilt");
-    out.value(stroke.uncertainty.tiltCm, kLengthCm);
-    out.key("bias");
-    out.value(stroke.uncertainty.biasCm, kLengthCm);
-    out.key("segmentation");
-    out.value(stroke.uncertainty.segmentationCm, kLengthCm);
-    out.key("resolution");
-    out.value(stroke.uncertainty.resolutionCm, kLengthCm);
-    out.key("quantisation");
-    out.value(stroke.uncertainty.quantisationCm, kLengthCm);
+    for (const auto& [name, valueCm] : entries) {
+        out.key(name);
+        out.value(valueCm, result_decimals::kLengthCm);
+    }
     out.endObject();
-    if (chained)
-        writeChained(out, *chained);
-    if (trajectory) {
-        const std::size_t count = std::min(stroke.trajectoryTS.size(), stroke.positionNavM.size());
-        out.key("trajectory");
-        out.beginObject();
-        out.key("t_s");
+}
+
+/// The stroke's positions over time, one array per axis.
+void writeTrajectory(json::TextWriter& out, const dsp::StrokeResult& stroke)
+{
+    using namespace result_decimals;
+    const std::size_t count = std::min(stroke.trajectoryTS.size(), stroke.positionNavM.size());
+    out.key("trajectory");
+    out.beginObject();
+    out.key("t_s");
+    out.beginArray();
+    for (std::size_t i = 0; i < count; ++i)
+        out.value(stroke.trajectoryTS[i], kTimeS);
+    out.endArray();
+    const std::array<const char*, 3> axes = {"x_cm", "y_cm", "z_cm"};
+    for (Eigen::Index axis = 0; axis < 3; ++axis) {
+        out.key(axes[static_cast<std::size_t>(axis)]);
         out.beginArray();
         for (std::size_t i = 0; i < count; ++i)
-            out.value(stroke.trajectoryTS[i], kTimeS);
+            out.value(stroke.positionNavM[i][axis] * kCmPerM, kLengthCm);
         out.endArray();
-        const std::array<const char*, 3> axes = {"x_cm", "y_cm", "z_cm"};
-        for (Eigen::Index axis = 0; axis < 3; ++axis) {
-            out.key(axes[static_cast<std::size_t>(axis)]);
-            out.beginArray();
-            for (std::size_t i = 0; i < count; ++i)
-                out.value(stroke.positionNavM[i][axis] * kCmPerM, kLengthCm);
-            out.endArray();
-        }
-        out.endObject();
     }
+    out.endObject();
+}
+
+[[nodiscard]] std::string documentTail(int strokes, const std::vector<std::string>& warnings)
+{
+    std::string text = strokes > 0 ? "\n  ]," : "],";
+    text += "\n  \"warnings\": [";
+    for (std::size_t i = 0; i < warnings.size(); ++i) {
+        text += i == 0 ? "\n    " : ",\n    ";
+        text += json::quoteString(warnings[i]);
+    }
+    text += warnings.empty() ? "]" : "\n  ]";
+    text += "\n}\n";
+    return text;
+}
+
+} // namespace
+
+std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory, const dsp::ChainedStroke* chained)
+{
+    json::TextWriter out(json::TextWriter::Layout::Compact);
+    out.beginObject();
+    writeMeasures(out, stroke);
+    writeWarnings(out, stroke);
+    writeButtonAndTilt(out, stroke);
+    writeUncertaintyTerms(out, stroke.uncertainty);
+    if (chained)
+        writeChained(out, *chained);
+    if (trajectory)
+        writeTrajectory(out, stroke);
     out.endObject();
     return out.text();
 }

@@ -1,5 +1,8 @@
 #include "io/session_reader.h"
 
+#include "dsp/statistics.h"
+
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -586,10 +589,7 @@ void SessionReader::probeSampleRate()
                    "sample_rate_hz missing and too few time steps to estimate it");
         return;
     }
-    std::vector<double> sorted = stepsS;
-    const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-    std::nth_element(sorted.begin(), middle, sorted.end());
-    const double medianS = *middle;
+    const double medianS = dsp::median(stepsS);
     // ...then refined as the mean of the steps near the median, because stamps printed
     // to 6 decimals make single steps at 120 Hz alternate between 8333 and 8334 µs.
     double sumS = 0.0;

@@ -208,15 +208,34 @@ void Zstar3Decoder::completeFrame(DecodedBatch& out, std::vector<Zstar3Frame>* f
 void Zstar3Decoder::acceptFrame(Zstar3Frame& frame, DecodedBatch& out, std::vector<Zstar3Frame>* framesOut)
 {
     const Zstar3Format& format = m_settings.format;
-    const double periodS = format.samplePeriodS();
-    const std::size_t count = frame.sampleCount;
-    const double framePeriodTicks = static_cast<double>(count) * periodS / format.tickS;
+    const double framePeriodTicks = static_cast<double>(frame.sampleCount) * format.samplePeriodS() / format.tickS;
+    advanceTime(frame, framePeriodTicks, out);
 
+    const std::uint8_t sensor = frame.sensorIndex();
+    if ((m_settings.acceptedSensorMask & (1u << sensor)) == 0) {
+        ++m_diagnostics.framesOtherSensor;
+        return;
+    }
+    BoardTrack& board = m_boards[sensor];
+    if (board.seen)
+        checkForDroppedFrames(board, frame, framePeriodTicks, out);
+
+    const double frameTimeS = m_timeOriginS + static_cast<double>(m_ticks) * format.tickS + m_firstFrameLeadS;
+    appendSamples(board, frame, frameTimeS, out);
+    if (framesOut) {
+        frame.receiveTimeS = frameTimeS;
+        framesOut->push_back(frame);
+    }
+}
+
+void Zstar3Decoder::advanceTime(const Zstar3Frame& frame, double framePeriodTicks, DecodedBatch& out)
+{
     // Unwrap the 24-bit counter over all boards' frames (they share the stick's clock).
+    const std::size_t count = frame.sampleCount;
     if (!m_timeStarted) {
         m_timeStarted = true;
         m_ticks = 0;
-        m_firstFrameLeadS = static_cast<double>(count - 1) * periodS;
+        m_firstFrameLeadS = static_cast<double>(count - 1) * m_settings.format.samplePeriodS();
     } else {
         const std::uint32_t step = (frame.receiveTicks - m_lastRawTicks) & (kZstar3TickModulus - 1);
         if (step >= kHalfTickModulus) {
@@ -235,38 +254,40 @@ void Zstar3Decoder::acceptFrame(Zstar3Frame& frame, DecodedBatch& out, std::vect
         }
     }
     m_lastRawTicks = frame.receiveTicks;
+}
 
-    const std::uint8_t sensor = frame.sensorIndex();
-    if ((m_settings.acceptedSensorMask & (1u << sensor)) == 0) {
-        ++m_diagnostics.framesOtherSensor;
+void Zstar3Decoder::checkForDroppedFrames(const BoardTrack& board, const Zstar3Frame& frame, double framePeriodTicks,
+                                          DecodedBatch& out)
+{
+    const std::size_t count = frame.sampleCount;
+    const auto gapTicks = static_cast<double>(m_ticks - board.lastTicks);
+    if (gapTicks <= m_settings.dropThresholdFrames * framePeriodTicks)
         return;
-    }
+    const long long missing = std::llround(gapTicks / framePeriodTicks) - 1;
+    const auto dropped = static_cast<std::uint64_t>(missing < 1 ? 1 : missing);
+    m_diagnostics.droppedFrames += dropped;
+    m_diagnostics.droppedSamples += dropped * count;
+    DecoderWarning warning;
+    warning.kind = DecoderWarningKind::DroppedFrames;
+    warning.byteOffset = frame.byteOffset;
+    warning.byteCount = 0;
+    warning.count = dropped;
+    warning.reason = QStringLiteral("board %1: %2 frame(s) (%3 samples) missing in a %4 ms gap")
+                         .arg(frame.sensorIndex())
+                         .arg(dropped)
+                         .arg(dropped * count)
+                         .arg(gapTicks * m_settings.format.tickS * 1e3, 0, 'f', 1);
+    out.warnings.push_back(std::move(warning));
+}
 
-    BoardTrack& board = m_boards[sensor];
-    if (board.seen) {
-        const auto gapTicks = static_cast<double>(m_ticks - board.lastTicks);
-        if (gapTicks > m_settings.dropThresholdFrames * framePeriodTicks) {
-            const long long missing = std::llround(gapTicks / framePeriodTicks) - 1;
-            const auto dropped = static_cast<std::uint64_t>(missing < 1 ? 1 : missing);
-            m_diagnostics.droppedFrames += dropped;
-            m_diagnostics.droppedSamples += dropped * count;
-            DecoderWarning warning;
-            warning.kind = DecoderWarningKind::DroppedFrames;
-            warning.byteOffset = frame.byteOffset;
-            warning.byteCount = 0;
-            warning.count = dropped;
-            warning.reason = QStringLiteral("board %1: %2 frame(s) (%3 samples) missing in a %4 ms gap")
-                                 .arg(sensor)
-                                 .arg(dropped)
-                                 .arg(dropped * count)
-                                 .arg(gapTicks * format.tickS * 1e3, 0, 'f', 1);
-            out.warnings.push_back(std::move(warning));
-        }
-    }
-
-    const double frameTimeS = m_timeOriginS + static_cast<double>(m_ticks) * format.tickS + m_firstFrameLeadS;
+void Zstar3Decoder::appendSamples(BoardTrack& board, const Zstar3Frame& frame, double frameTimeS, DecodedBatch& out)
+{
+    const Zstar3Format& format = m_settings.format;
+    const double periodS = format.samplePeriodS();
+    const std::size_t count = frame.sampleCount;
     const double countsPerG = format.countsPerG(frame.width);
     const bool button = (frame.frameStatus & format.buttonMask) != 0;
+    const std::uint8_t sensor = frame.sensorIndex();
     for (std::size_t k = 0; k < count; ++k) {
         double tS = frameTimeS - static_cast<double>(count - 1 - k) * periodS;
         if (board.seen && tS < board.lastSampleS) {
@@ -285,11 +306,6 @@ void Zstar3Decoder::acceptFrame(Zstar3Frame& frame, DecodedBatch& out, std::vect
     }
     board.lastTicks = m_ticks;
     m_diagnostics.samplesDecoded += count;
-
-    if (framesOut) {
-        frame.receiveTimeS = frameTimeS;
-        framesOut->push_back(frame);
-    }
 }
 
 } // namespace accelnav::io

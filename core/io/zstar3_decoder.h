@@ -98,6 +98,13 @@ private:
     void completeFrame(DecodedBatch& out, std::vector<Zstar3Frame>* framesOut);
     void badFrame(DecoderWarningKind kind, std::uint64_t byteCount, const QString& reason, DecodedBatch& out);
     void acceptFrame(Zstar3Frame& frame, DecodedBatch& out, std::vector<Zstar3Frame>* framesOut);
+    /// Unwraps the frame's receive counter into m_ticks (a step back re-anchors, warned).
+    void advanceTime(const Zstar3Frame& frame, double framePeriodTicks, DecodedBatch& out);
+    /// Warns of the frames a board lost since its last one, from the gap in receive time.
+    void checkForDroppedFrames(const BoardTrack& board, const Zstar3Frame& frame, double framePeriodTicks,
+                               DecodedBatch& out);
+    /// The frame's samples, stamped back from the frame's time and never before the board's last.
+    void appendSamples(BoardTrack& board, const Zstar3Frame& frame, double frameTimeS, DecodedBatch& out);
     void flushGarbage(DecodedBatch& out);
 
     Settings m_settings;
