@@ -10,6 +10,7 @@ accelnav_add_test(NAME tst_rotation SOURCES tst_rotation.cpp LIBS accelnav_dsp L
 accelnav_add_test(NAME tst_gravity_removal SOURCES tst_gravity_removal.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_calibration_apply SOURCES tst_calibration_apply.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_zvc SOURCES tst_zvc.cpp LIBS accelnav_dsp LABELS dsp)
+accelnav_add_test(NAME tst_statistics SOURCES tst_statistics.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_error_model SOURCES tst_error_model.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_segmentation SOURCES tst_segmentation.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_stroke_estimator SOURCES tst_stroke_estimator.cpp LIBS accelnav_dsp LABELS dsp)
