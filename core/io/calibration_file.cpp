@@ -1,6 +1,8 @@
 #include "io/calibration_file.h"
 
+#include "io/file_io.h"
 #include "io/json_fields.h"
+#include "io/text_fields.h"
 
 #include <Eigen/LU>
 
@@ -15,16 +17,6 @@ namespace {
 // determinant is near 1; one this small maps distinct readings onto nearly the same one.
 constexpr double kMinAbsDeterminant = 1e-6;
 
-[[nodiscard]] std::string inQuotes(std::string_view text)
-{
-    std::string out;
-    out.reserve(text.size() + 2);
-    out += '"';
-    out.append(text);
-    out += '"';
-    return out;
-}
-
 [[nodiscard]] std::optional<FileError> refuse(FileErrorKind kind, const std::string& name, std::string reason)
 {
     return makeFileError(kind, name, 0, std::move(reason));
@@ -34,7 +26,7 @@ constexpr double kMinAbsDeterminant = 1e-6;
 {
     if (std::isfinite(value))
         return std::nullopt;
-    return refuse(FileErrorKind::NonFinite, name, inQuotes(field) + " is not finite");
+    return refuse(FileErrorKind::NonFinite, name, doubleQuoted(field) + " is not finite");
 }
 
 [[nodiscard]] std::optional<FileError> requirePositive(double value, const std::string& name, const std::string& field,
@@ -45,7 +37,7 @@ constexpr double kMinAbsDeterminant = 1e-6;
     if (value > 0.0 || (allowZero && value == 0.0))
         return std::nullopt;
     return refuse(FileErrorKind::InvalidValue, name,
-                  inQuotes(field) + " must be " + (allowZero ? "zero or positive" : "positive") + ", found "
+                  doubleQuoted(field) + " must be " + (allowZero ? "zero or positive" : "positive") + ", found "
                       + json::formatNumber(value));
 }
 
@@ -90,7 +82,7 @@ std::optional<FileError> validateCalibration(const dsp::Calibration& calibration
         const dsp::CalibrationPose& pose = calibration.poses[i];
         const std::string path = "poses[" + std::to_string(i) + "].";
         if (!pose.meanRawG.allFinite())
-            return refuse(FileErrorKind::NonFinite, name, inQuotes(path + "mean_raw_g") + " is not finite");
+            return refuse(FileErrorKind::NonFinite, name, doubleQuoted(path + "mean_raw_g") + " is not finite");
         if (std::optional<FileError> problem = requirePositive(pose.stdMg, name, path + "std_mg", true))
             return problem;
         if (std::optional<FileError> problem = requireFinite(pose.startS, name, path + "start_s"))
@@ -171,7 +163,7 @@ std::optional<FileError> writeCalibration(const std::string& path, const dsp::Ca
     QByteArray json;
     if (std::optional<FileError> problem = calibrationToJson(calibration, json, path))
         return problem;
-    return json::writeFileBytes(path, json);
+    return writeFileBytes(path, json);
 }
 
 std::optional<FileError> parseCalibration(const QByteArray& bytes, const std::string& name, dsp::Calibration& out)
@@ -192,7 +184,7 @@ std::optional<FileError> parseCalibration(const QByteArray& bytes, const std::st
                       "model \"identity\" is not a calibration (expected \"six-position\" or \"full\")");
     if (!dsp::parseCalibrationModel(model, calibration.model))
         return refuse(FileErrorKind::InvalidValue, name,
-                      "model must be \"six-position\" or \"full\", found " + inQuotes(model));
+                      "model must be \"six-position\" or \"full\", found " + doubleQuoted(model));
     const bool full = calibration.model == dsp::CalibrationModel::Full;
 
     read.vec3(root, "", "bias_g", calibration.biasG, json::Need::Required);
@@ -214,7 +206,7 @@ std::optional<FileError> parseCalibration(const QByteArray& bytes, const std::st
     for (qsizetype i = 0; i < poses.size() && read.ok(); ++i) {
         const std::string path = "poses[" + std::to_string(i) + "]";
         if (!poses.at(i).isObject()) {
-            read.fail(FileErrorKind::WrongType, inQuotes(path) + " must be an object");
+            read.fail(FileErrorKind::WrongType, doubleQuoted(path) + " must be an object");
             break;
         }
         const QJsonObject item = poses.at(i).toObject();
@@ -242,7 +234,7 @@ std::optional<FileError> parseCalibration(const QByteArray& bytes, const std::st
 std::optional<FileError> readCalibration(const std::string& path, dsp::Calibration& out)
 {
     QByteArray bytes;
-    if (std::optional<FileError> problem = json::readFileBytes(path, kCalibrationMaxBytes, bytes))
+    if (std::optional<FileError> problem = readFileBytes(path, kCalibrationMaxBytes, bytes))
         return problem;
     return parseCalibration(bytes, path, out);
 }

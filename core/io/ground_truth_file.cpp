@@ -1,5 +1,6 @@
 #include "io/ground_truth_file.h"
 
+#include "io/file_io.h"
 #include "io/json_fields.h"
 
 #include <array>
@@ -179,7 +180,7 @@ std::optional<FileError> writeGroundTruth(const std::string& path, const GroundT
     QByteArray json;
     if (std::optional<FileError> problem = groundTruthToJson(truth, json, path))
         return problem;
-    return json::writeFileBytes(path, json);
+    return writeFileBytes(path, json);
 }
 
 std::optional<FileError> parseGroundTruth(const QByteArray& bytes, const std::string& name, GroundTruth& out)
@@ -240,7 +241,7 @@ std::optional<FileError> parseGroundTruth(const QByteArray& bytes, const std::st
 std::optional<FileError> readGroundTruth(const std::string& path, GroundTruth& out)
 {
     QByteArray bytes;
-    if (std::optional<FileError> problem = json::readFileBytes(path, kGroundTruthMaxBytes, bytes))
+    if (std::optional<FileError> problem = readFileBytes(path, kGroundTruthMaxBytes, bytes))
         return problem;
     return parseGroundTruth(bytes, path, out);
 }

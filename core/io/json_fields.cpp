@@ -1,9 +1,9 @@
 #include "io/json_fields.h"
 
-#include <QFile>
+#include "io/text_fields.h"
+
 #include <QJsonDocument>
 #include <QJsonParseError>
-#include <QSaveFile>
 
 #include <algorithm>
 #include <array>
@@ -15,23 +15,6 @@
 namespace accelnav::io::json {
 
 namespace {
-
-[[nodiscard]] std::string shortest(double value)
-{
-    std::array<char, 32> buffer{};
-    const std::to_chars_result result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
-}
-
-[[nodiscard]] std::string inQuotes(std::string_view text)
-{
-    std::string out;
-    out.reserve(text.size() + 2);
-    out += '"';
-    out.append(text);
-    out += '"';
-    return out;
-}
 
 /// Qt's parse errors in accelnav's words, so messages do not change with the Qt version.
 [[nodiscard]] const char* describe(QJsonParseError::ParseError error)
@@ -235,36 +218,6 @@ void TextWriter::numbers(const dsp::Mat3& matrix, int decimals)
     endArray();
 }
 
-std::optional<FileError> readFileBytes(const std::string& path, qint64 maxBytes, QByteArray& out)
-{
-    QFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::ReadOnly))
-        return makeFileError(FileErrorKind::OpenFailed, path, 0, "cannot open: " + file.errorString().toStdString());
-    // Read one byte past the limit: sequential files (pipes) have no size to ask for.
-    out = file.read(maxBytes + 1);
-    if (file.error() != QFileDevice::NoError)
-        return makeFileError(FileErrorKind::ReadFailed, path, 0, "read error: " + file.errorString().toStdString());
-    if (out.size() > maxBytes)
-        return makeFileError(FileErrorKind::FileTooLarge, path, 0,
-                             "file too large (over " + std::to_string(maxBytes) + " bytes)");
-    return std::nullopt;
-}
-
-std::optional<FileError> writeFileBytes(const std::string& path, const QByteArray& bytes)
-{
-    QSaveFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::WriteOnly))
-        return makeFileError(FileErrorKind::OpenFailed, path, 0, "cannot create: " + file.errorString().toStdString());
-    if (file.write(bytes) != bytes.size()) {
-        const std::string reason = "cannot write: " + file.errorString().toStdString();
-        file.cancelWriting();
-        return makeFileError(FileErrorKind::WriteFailed, path, 0, reason);
-    }
-    if (!file.commit())
-        return makeFileError(FileErrorKind::WriteFailed, path, 0, "cannot write: " + file.errorString().toStdString());
-    return std::nullopt;
-}
-
 std::optional<FileError> parseObject(const QByteArray& bytes, const std::string& fileName, QJsonObject& out)
 {
     if (bytes.trimmed().isEmpty() || bytes == "\xEF\xBB\xBF")
@@ -331,7 +284,7 @@ std::optional<QJsonValue> FieldReader::find(const QJsonObject& object, const std
     const QJsonValue value = object.value(QString::fromUtf8(key.data(), static_cast<qsizetype>(key.size())));
     if (value.isUndefined()) {
         if (need == Need::Required)
-            fail(FileErrorKind::MissingField, "missing field " + inQuotes(join(path, key)));
+            fail(FileErrorKind::MissingField, "missing field " + doubleQuoted(join(path, key)));
         return std::nullopt;
     }
     return value;
@@ -340,10 +293,10 @@ std::optional<QJsonValue> FieldReader::find(const QJsonObject& object, const std
 bool FieldReader::readNumber(const QJsonValue& value, const std::string& where, double& out)
 {
     if (!value.isDouble())
-        return fail(FileErrorKind::WrongType, inQuotes(where) + " must be a number");
+        return fail(FileErrorKind::WrongType, doubleQuoted(where) + " must be a number");
     const double number = value.toDouble();
     if (!std::isfinite(number))
-        return fail(FileErrorKind::NonFinite, inQuotes(where) + " is not finite");
+        return fail(FileErrorKind::NonFinite, doubleQuoted(where) + " is not finite");
     out = number;
     return true;
 }
@@ -355,7 +308,7 @@ bool FieldReader::formatAndVersion(const QJsonObject& object, std::string_view e
         return false;
     if (format != expected)
         return fail(FileErrorKind::WrongFormat,
-                    "format must be " + inQuotes(expected) + ", found " + inQuotes(format));
+                    "format must be " + doubleQuoted(expected) + ", found " + doubleQuoted(format));
     std::int64_t found = 0;
     if (!integer(object, "", "version", found, Need::Required, std::numeric_limits<std::int64_t>::min(),
                  std::numeric_limits<std::int64_t>::max()))
@@ -383,14 +336,14 @@ bool FieldReader::integer(const QJsonObject& object, const std::string& path, st
         return ok();
     const std::string where = join(path, key);
     if (!value->isDouble())
-        return fail(FileErrorKind::WrongType, inQuotes(where) + " must be an integer");
+        return fail(FileErrorKind::WrongType, doubleQuoted(where) + " must be an integer");
     // Qt keeps integer literals exact up to 64 bits; toInteger() refuses fractions.
     constexpr qint64 kNotInteger = std::numeric_limits<qint64>::min();
     const qint64 number = value->toInteger(kNotInteger);
     if (number == kNotInteger)
-        return fail(FileErrorKind::WrongType, inQuotes(where) + " must be an integer");
+        return fail(FileErrorKind::WrongType, doubleQuoted(where) + " must be an integer");
     if (number < minimum || number > maximum)
-        return fail(FileErrorKind::InvalidValue, inQuotes(where) + " must be from " + std::to_string(minimum) + " to "
+        return fail(FileErrorKind::InvalidValue, doubleQuoted(where) + " must be from " + std::to_string(minimum) + " to "
                                                      + std::to_string(maximum) + ", found " + std::to_string(number));
     out = number;
     return true;
@@ -403,7 +356,7 @@ bool FieldReader::string(const QJsonObject& object, const std::string& path, std
     if (!value)
         return ok();
     if (!value->isString())
-        return fail(FileErrorKind::WrongType, inQuotes(join(path, key)) + " must be a string");
+        return fail(FileErrorKind::WrongType, doubleQuoted(join(path, key)) + " must be a string");
     out = value->toString().toStdString();
     return true;
 }
@@ -416,11 +369,11 @@ bool FieldReader::vec3(const QJsonObject& object, const std::string& path, std::
         return ok();
     const std::string where = join(path, key);
     if (!value->isArray())
-        return fail(FileErrorKind::WrongType, inQuotes(where) + " must be an array of 3 numbers");
+        return fail(FileErrorKind::WrongType, doubleQuoted(where) + " must be an array of 3 numbers");
     const QJsonArray items = value->toArray();
     if (items.size() != 3)
         return fail(FileErrorKind::WrongArrayLength,
-                    inQuotes(where) + " must have 3 elements, found " + std::to_string(items.size()));
+                    doubleQuoted(where) + " must have 3 elements, found " + std::to_string(items.size()));
     dsp::Vec3 result;
     for (qsizetype i = 0; i < 3; ++i) {
         if (!readNumber(items.at(i), where + "[" + std::to_string(i) + "]", result[static_cast<Eigen::Index>(i)]))
@@ -438,20 +391,20 @@ bool FieldReader::mat3(const QJsonObject& object, const std::string& path, std::
         return ok();
     const std::string where = join(path, key);
     if (!value->isArray())
-        return fail(FileErrorKind::WrongType, inQuotes(where) + " must be an array of 3 rows of 3 numbers");
+        return fail(FileErrorKind::WrongType, doubleQuoted(where) + " must be an array of 3 rows of 3 numbers");
     const QJsonArray rows = value->toArray();
     if (rows.size() != 3)
         return fail(FileErrorKind::WrongArrayLength,
-                    inQuotes(where) + " must have 3 rows, found " + std::to_string(rows.size()));
+                    doubleQuoted(where) + " must have 3 rows, found " + std::to_string(rows.size()));
     dsp::Mat3 result;
     for (qsizetype row = 0; row < 3; ++row) {
         const std::string rowWhere = where + "[" + std::to_string(row) + "]";
         if (!rows.at(row).isArray())
-            return fail(FileErrorKind::WrongType, inQuotes(rowWhere) + " must be an array of 3 numbers");
+            return fail(FileErrorKind::WrongType, doubleQuoted(rowWhere) + " must be an array of 3 numbers");
         const QJsonArray items = rows.at(row).toArray();
         if (items.size() != 3)
             return fail(FileErrorKind::WrongArrayLength,
-                        inQuotes(rowWhere) + " must have 3 elements, found " + std::to_string(items.size()));
+                        doubleQuoted(rowWhere) + " must have 3 elements, found " + std::to_string(items.size()));
         for (qsizetype column = 0; column < 3; ++column) {
             if (!readNumber(items.at(column), rowWhere + "[" + std::to_string(column) + "]",
                             result(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(column))))
@@ -469,7 +422,7 @@ bool FieldReader::array(const QJsonObject& object, const std::string& path, std:
     if (!value)
         return ok();
     if (!value->isArray())
-        return fail(FileErrorKind::WrongType, inQuotes(join(path, key)) + " must be an array");
+        return fail(FileErrorKind::WrongType, doubleQuoted(join(path, key)) + " must be an array");
     out = value->toArray();
     return true;
 }
@@ -481,7 +434,7 @@ bool FieldReader::object(const QJsonObject& object, const std::string& path, std
     if (!value)
         return ok();
     if (!value->isObject())
-        return fail(FileErrorKind::WrongType, inQuotes(join(path, key)) + " must be an object");
+        return fail(FileErrorKind::WrongType, doubleQuoted(join(path, key)) + " must be an object");
     out = value->toObject();
     return true;
 }
@@ -492,9 +445,9 @@ bool FieldReader::positive(const std::string& path, std::string_view key, double
         return false;
     if (value > 0.0 || (allowZero && value == 0.0))
         return true;
-    return fail(FileErrorKind::InvalidValue, inQuotes(join(path, key)) + " must be "
+    return fail(FileErrorKind::InvalidValue, doubleQuoted(join(path, key)) + " must be "
                                                  + (allowZero ? "zero or positive" : "positive") + ", found "
-                                                 + shortest(value));
+                                                 + shortestNumber(value));
 }
 
 } // namespace accelnav::io::json

@@ -1,8 +1,9 @@
 #pragma once
 
-// Shared plumbing of accelnav's JSON documents (calibration, ground truth): reading a
-// file within a size limit, parsing with messages that name the line, and reading
-// typed fields that name their path ("poses[2].mean_raw_g") when they are wrong.
+// Shared plumbing of accelnav's JSON documents (calibration, ground truth): writing them
+// in a fixed key order, parsing with messages that name the line, and reading typed
+// fields that name their path ("poses[2].mean_raw_g") when they are wrong. Reading and
+// writing the files themselves is io/file_io.h.
 
 #include "dsp/types.h"
 #include "io/file_error.h"
@@ -65,11 +66,6 @@ private:
     std::vector<Scope> m_scopes;
     bool m_afterKey = false;
 };
-
-/// Reads a whole file, refusing one larger than maxBytes.
-[[nodiscard]] std::optional<FileError> readFileBytes(const std::string& path, qint64 maxBytes, QByteArray& out);
-/// Writes a whole file atomically (a crash leaves the old file or the new one, never half).
-[[nodiscard]] std::optional<FileError> writeFileBytes(const std::string& path, const QByteArray& bytes);
 
 /// Parses a document whose top level must be an object; syntax errors name the line.
 [[nodiscard]] std::optional<FileError> parseObject(const QByteArray& bytes, const std::string& fileName,

@@ -1,5 +1,7 @@
 #include "io/line_decoder.h"
 
+#include "io/text_fields.h"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -10,41 +12,31 @@ namespace accelnav::io {
 
 namespace {
 
-enum class NumberStatus : std::uint8_t { Ok, NotNumber, NotFinite };
-
-[[nodiscard]] std::string_view trimmed(std::string_view text)
-{
-    constexpr std::string_view kBlank = " \t\r";
-    const std::size_t first = text.find_first_not_of(kBlank);
-    if (first == std::string_view::npos)
-        return {};
-    const std::size_t last = text.find_last_not_of(kBlank);
-    return text.substr(first, last - first + 1);
-}
+enum class FieldNumber : std::uint8_t { Ok, NotNumber, NotFinite };
 
 /// Locale-independent decimal parse of a whole field ('.' decimal separator, SPEC §5).
-[[nodiscard]] NumberStatus parseNumber(std::string_view field, double& value)
+[[nodiscard]] FieldNumber parseFieldNumber(std::string_view field, double& value)
 {
-    std::string_view text = trimmed(field);
+    std::string_view text = trimBlanks(field);
     if (text.size() > 1 && text.front() == '+' && text[1] != '-' && text[1] != '+')
         text.remove_prefix(1);
     if (text.empty())
-        return NumberStatus::NotNumber;
+        return FieldNumber::NotNumber;
     const char* end = text.data() + text.size();
     const std::from_chars_result result = std::from_chars(text.data(), end, value, std::chars_format::general);
     if (result.ptr != end)
-        return NumberStatus::NotNumber;
+        return FieldNumber::NotNumber;
     if (result.ec == std::errc::result_out_of_range)
-        return NumberStatus::NotFinite;
+        return FieldNumber::NotFinite;
     if (result.ec != std::errc{})
-        return NumberStatus::NotNumber;
-    return std::isfinite(value) ? NumberStatus::Ok : NumberStatus::NotFinite;
+        return FieldNumber::NotNumber;
+    return std::isfinite(value) ? FieldNumber::Ok : FieldNumber::NotFinite;
 }
 
 [[nodiscard]] QString quoted(std::string_view field)
 {
     constexpr std::size_t kShown = 24;
-    const std::string_view text = trimmed(field);
+    const std::string_view text = trimBlanks(field);
     const QString shown = QString::fromLatin1(text.data(), static_cast<qsizetype>(std::min(text.size(), kShown)));
     return QStringLiteral("\"%1%2\"").arg(shown, text.size() > kShown ? QStringLiteral("…") : QString());
 }
@@ -144,7 +136,7 @@ void LineDecoder::badLine(DecoderWarningKind kind, std::uint64_t byteCount, cons
 
 bool LineDecoder::parseLine(std::string_view line, DecodedBatch& out)
 {
-    if (trimmed(line).empty()) {
+    if (trimBlanks(line).empty()) {
         ++m_diagnostics.emptyLines;
         return true;
     }
@@ -172,14 +164,14 @@ bool LineDecoder::parseLine(std::string_view line, DecodedBatch& out)
 
     std::array<double, kMaxFields> values{};
     for (std::size_t i = 0; i < fieldCount; ++i) {
-        switch (parseNumber(fields[i], values[i])) {
-        case NumberStatus::Ok:
+        switch (parseFieldNumber(fields[i], values[i])) {
+        case FieldNumber::Ok:
             break;
-        case NumberStatus::NotNumber:
+        case FieldNumber::NotNumber:
             badLine(DecoderWarningKind::NonNumericField, lineBytes,
                     QStringLiteral("%1 %2 is not a number").arg(QLatin1String(kFieldNames[i]), quoted(fields[i])), out);
             return false;
-        case NumberStatus::NotFinite:
+        case FieldNumber::NotFinite:
             badLine(DecoderWarningKind::NonFiniteValue, lineBytes,
                     QStringLiteral("%1 %2 is not finite").arg(QLatin1String(kFieldNames[i]), quoted(fields[i])), out);
             return false;

@@ -1,6 +1,7 @@
 #include "io/result_file.h"
 
 #include "io/json_fields.h"
+#include "io/text_fields.h"
 
 #include <algorithm>
 #include <array>
@@ -19,20 +20,6 @@ constexpr double kCmPerM = 100.0;
 [[nodiscard]] std::string csvNumber(double value, int decimals)
 {
     return std::isfinite(value) ? json::formatNumber(value, decimals) : std::string("nan");
-}
-
-[[nodiscard]] std::string csvText(const std::string& text)
-{
-    if (text.find_first_of(",\"\r\n") == std::string::npos)
-        return text;
-    std::string quoted = "\"";
-    for (const char c : text) {
-        if (c == '"')
-            quoted += '"';
-        quoted += c;
-    }
-    quoted += '"';
-    return quoted;
 }
 
 [[nodiscard]] std::string documentHead(const ResultOptions& options)
@@ -238,7 +225,7 @@ std::string strokeToCsvRow(const dsp::StrokeResult& stroke)
         row += csvNumber(value, decimals);
     }
     row += ',';
-    row += csvText(warnings);
+    row += csvField(warnings);
     row += '\n';
     return row;
 }

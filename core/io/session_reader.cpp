@@ -1,6 +1,7 @@
 #include "io/session_reader.h"
 
 #include "dsp/statistics.h"
+#include "io/text_fields.h"
 
 
 #include <algorithm>
@@ -22,156 +23,6 @@ constexpr double kMaxSampleRateHz = 1.0e6;
 /// Nor below a millihertz, where the same windows round to nothing and the filter's
 /// cut-off underflows.
 constexpr double kMinSampleRateHz = 1.0e-3;
-constexpr std::size_t kMaxQuotedChars = 32;
-
-[[nodiscard]] bool isBlank(char c)
-{
-    return c == ' ' || c == '\t' || c == '\r';
-}
-
-[[nodiscard]] std::string_view trim(std::string_view text)
-{
-    while (!text.empty() && isBlank(text.front()))
-        text.remove_prefix(1);
-    while (!text.empty() && isBlank(text.back()))
-        text.remove_suffix(1);
-    return text;
-}
-
-/// A field as it appears in a message: quoted, and cut if it is long.
-[[nodiscard]] std::string inQuotes(std::string_view field)
-{
-    std::string text = "'";
-    if (field.size() > kMaxQuotedChars) {
-        text.append(field.substr(0, kMaxQuotedChars));
-        text += "...";
-    } else {
-        text.append(field);
-    }
-    text += '\'';
-    return text;
-}
-
-/// Shortest text that reads back as the same double.
-[[nodiscard]] std::string shortest(double value)
-{
-    std::array<char, 32> buffer{};
-    const std::to_chars_result result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    return std::string(buffer.data(), result.ptr);
-}
-
-enum class NumberStatus { Ok, NotNumber, NotFinite, OutOfRange };
-
-/// std::from_chars over a trimmed field; a leading '+' is accepted as spreadsheets write it.
-/// Plain decimals ("-0.031250") of at most 19 digits whose digits form an integer below
-/// 2^53 with at most 22 after the point: m / 10^k of two exact doubles, which IEEE
-/// division rounds correctly, so the result is the same double std::from_chars gives
-/// (Clinger's fast path). Anything else (exponents, long mantissas) returns false.
-[[nodiscard]] bool parsePlainDecimal(std::string_view text, double& out)
-{
-    static constexpr std::array<double, 23> kPowersOfTen = {
-        1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-        1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-    constexpr std::uint64_t kMaxExactInteger = std::uint64_t{1} << 53;
-    std::size_t i = 0;
-    const bool negative = !text.empty() && text[0] == '-';
-    if (negative)
-        ++i;
-    std::uint64_t mantissa = 0;
-    int digits = 0;
-    int fractionDigits = 0;
-    bool point = false;
-    for (; i < text.size(); ++i) {
-        const char c = text[i];
-        if (c >= '0' && c <= '9') {
-            if (++digits > 19)
-                return false;
-            mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
-            if (point)
-                ++fractionDigits;
-        } else if (c == '.' && !point) {
-            point = true;
-        } else {
-            return false;
-        }
-    }
-    if (digits == 0 || mantissa > kMaxExactInteger || fractionDigits >= static_cast<int>(kPowersOfTen.size()))
-        return false;
-    const double value = static_cast<double>(mantissa) / kPowersOfTen[static_cast<std::size_t>(fractionDigits)];
-    out = negative ? -value : value;
-    return true;
-}
-
-[[nodiscard]] NumberStatus parseNumber(std::string_view text, double& out)
-{
-    if (parsePlainDecimal(text, out))
-        return NumberStatus::Ok;
-    text = trim(text);
-    if (text.size() > 1 && text.front() == '+' && text[1] != '-' && text[1] != '+')
-        text.remove_prefix(1);
-    if (text.empty())
-        return NumberStatus::NotNumber;
-    const char* first = text.data();
-    const char* last = first + text.size();
-    const std::from_chars_result result = std::from_chars(first, last, out);
-    if (result.ec == std::errc::result_out_of_range)
-        return NumberStatus::OutOfRange;
-    if (result.ec != std::errc() || result.ptr != last)
-        return NumberStatus::NotNumber;
-    if (!std::isfinite(out))
-        return NumberStatus::NotFinite;
-    return NumberStatus::Ok;
-}
-
-[[nodiscard]] bool parseInteger(std::string_view text, int& out)
-{
-    text = trim(text);
-    const char* first = text.data();
-    const char* last = first + text.size();
-    const std::from_chars_result result = std::from_chars(first, last, out);
-    return !text.empty() && result.ec == std::errc() && result.ptr == last;
-}
-
-[[nodiscard]] std::string systemMessage(int errorNumber)
-{
-    return std::generic_category().message(errorNumber);
-}
-
-/// Length of the valid UTF-8 sequence starting at text[i], or 0 if it is not one.
-[[nodiscard]] std::size_t utf8SequenceLength(std::string_view text, std::size_t i)
-{
-    const auto byteAt = [&text](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-    const unsigned char lead = byteAt(i);
-    std::size_t length = 0;
-    unsigned char secondMin = 0x80;
-    unsigned char secondMax = 0xBF;
-    if (lead >= 0xC2 && lead <= 0xDF) {
-        length = 2;
-    } else if (lead >= 0xE0 && lead <= 0xEF) {
-        length = 3;
-        if (lead == 0xE0)
-            secondMin = 0xA0;   // no overlong forms
-        if (lead == 0xED)
-            secondMax = 0x9F;   // no UTF-16 surrogates
-    } else if (lead >= 0xF0 && lead <= 0xF4) {
-        length = 4;
-        if (lead == 0xF0)
-            secondMin = 0x90;
-        if (lead == 0xF4)
-            secondMax = 0x8F;   // nothing above U+10FFFF
-    } else {
-        return 0;
-    }
-    if (i + length > text.size())
-        return 0;
-    if (byteAt(i + 1) < secondMin || byteAt(i + 1) > secondMax)
-        return 0;
-    for (std::size_t k = i + 2; k < i + length; ++k) {
-        if (byteAt(k) < 0x80 || byteAt(k) > 0xBF)
-            return 0;
-    }
-    return length;
-}
 
 } // namespace
 
@@ -188,45 +39,6 @@ SessionReader::SessionReader(const Settings& settings)
 SessionReader::~SessionReader()
 {
     close();
-}
-
-void SessionReader::close()
-{
-    if (m_file != nullptr) {
-        std::fclose(m_file);
-        m_file = nullptr;
-    }
-    m_memory.clear();
-    m_memoryPos = 0;
-    m_fromMemory = false;
-}
-
-bool SessionReader::open(const std::string& path)
-{
-    close();
-    resetState();
-    m_fileName = path;
-    errno = 0;
-    m_file = std::fopen(path.c_str(), "rb");
-    if (m_file == nullptr) {
-        const int errorNumber = errno;
-        m_dataEnded = true;
-        fail(FileErrorKind::OpenFailed, 0,
-             "cannot open: " + (errorNumber != 0 ? systemMessage(errorNumber) : std::string("unknown error")));
-        return false;
-    }
-    return start();
-}
-
-bool SessionReader::openBytes(std::string bytes, const std::string& name)
-{
-    close();
-    resetState();
-    m_fileName = name;
-    m_memory = std::move(bytes);
-    m_memoryPos = 0;
-    m_fromMemory = true;
-    return start();
 }
 
 void SessionReader::resetState()
@@ -274,150 +86,6 @@ bool SessionReader::start()
     return true;
 }
 
-bool SessionReader::refill()
-{
-    if (m_begin > 0) {
-        const std::size_t remaining = m_end - m_begin;
-        if (remaining > 0)
-            std::memmove(m_buffer.data(), m_buffer.data() + m_begin, remaining);
-        m_bufferOffset += static_cast<std::int64_t>(m_begin);
-        m_end = remaining;
-        m_begin = 0;
-    }
-    const std::size_t room = m_buffer.size() - m_end;
-    if (room == 0)
-        return true;
-    std::size_t got = 0;
-    if (m_fromMemory) {
-        got = std::min(room, m_memory.size() - m_memoryPos);
-        std::memcpy(m_buffer.data() + m_end, m_memory.data() + m_memoryPos, got);
-        m_memoryPos += got;
-    } else {
-        errno = 0;
-        got = std::fread(m_buffer.data() + m_end, 1, room, m_file);
-        if (got < room && std::ferror(m_file) != 0) {
-            const int errorNumber = errno;
-            fail(FileErrorKind::ReadFailed, 0,
-                 "read error: " + (errorNumber != 0 ? systemMessage(errorNumber) : std::string("unknown error")));
-            m_error->byteOffset = m_bufferOffset + static_cast<std::int64_t>(m_end + got);
-            return false;
-        }
-    }
-    m_end += got;
-    if (got == 0)
-        m_eof = true;
-    return true;
-}
-
-SessionReader::LineStatus SessionReader::nextLine(std::string_view& line)
-{
-    for (;;) {
-        if (m_atStart) {
-            // A UTF-8 byte order mark (written by some Windows editors) is not content.
-            while (m_end - m_begin < 3 && !m_eof) {
-                if (!refill())
-                    return LineStatus::Failed;
-            }
-            m_atStart = false;
-            if (m_end - m_begin >= 3 && std::memcmp(m_buffer.data() + m_begin, "\xEF\xBB\xBF", 3) == 0)
-                m_begin += 3;
-        }
-        const char* start = m_buffer.data() + m_begin;
-        const std::size_t available = m_end - m_begin;
-        const void* newline = available > 0 ? std::memchr(start, '\n', available) : nullptr;
-        if (newline != nullptr) {
-            const std::size_t length = static_cast<std::size_t>(static_cast<const char*>(newline) - start);
-            line = std::string_view(start, length);
-            m_lineOffset = m_bufferOffset + static_cast<std::int64_t>(m_begin);
-            m_begin += length + 1;
-            m_lineUnterminated = false;
-            ++m_diagnostics.lines;
-            if (!line.empty() && line.back() == '\r')
-                line.remove_suffix(1);
-            return LineStatus::Line;
-        }
-        if (m_eof) {
-            if (available == 0)
-                return LineStatus::End;
-            line = std::string_view(start, available);
-            m_lineOffset = m_bufferOffset + static_cast<std::int64_t>(m_begin);
-            m_begin = m_end;
-            m_lineUnterminated = true;
-            ++m_diagnostics.lines;
-            if (!line.empty() && line.back() == '\r')
-                line.remove_suffix(1);
-            return LineStatus::Line;
-        }
-        if (m_begin == 0 && m_end == m_buffer.size()) {
-            // The line does not fit the buffer: report it, then drop it up to its newline,
-            // so memory stays bounded whatever the file holds.
-            ++m_diagnostics.lines;
-            m_lineOffset = m_bufferOffset;
-            if (!reportBadLine(FileErrorKind::LineTooLong,
-                               "line longer than " + std::to_string(m_buffer.size()) + " bytes")) {
-                return LineStatus::Failed;
-            }
-            for (;;) {
-                m_begin = m_end;
-                if (m_eof)
-                    break;
-                if (!refill())
-                    return LineStatus::Failed;
-                const void* end = m_end > 0 ? std::memchr(m_buffer.data(), '\n', m_end) : nullptr;
-                if (end != nullptr) {
-                    m_begin = static_cast<std::size_t>(static_cast<const char*>(end) - m_buffer.data()) + 1;
-                    break;
-                }
-            }
-            continue;
-        }
-        if (!refill())
-            return LineStatus::Failed;
-    }
-}
-
-bool SessionReader::checkText(std::string_view line)
-{
-    // Eight bytes at a time while all are printable ASCII (the whole of a normal
-    // session); the first word holding anything else is looked at byte by byte.
-    constexpr std::uint64_t kOnes = 0x0101010101010101ULL;
-    constexpr std::uint64_t kHighBits = 0x8080808080808080ULL;
-    std::size_t start = 0;
-    for (; start + 8 <= line.size(); start += 8) {
-        std::uint64_t word = 0;
-        std::memcpy(&word, line.data() + start, sizeof word);
-        const std::uint64_t belowSpace = (word - 0x20 * kOnes) & ~word & kHighBits;
-        const std::uint64_t delOrHigh = ((word + kOnes) | word) & kHighBits;
-        if ((belowSpace | delOrHigh) != 0)
-            break;
-    }
-    for (std::size_t i = start; i < line.size(); ++i) {
-        const auto c = static_cast<unsigned char>(line[i]);
-        if (c >= 0x20 && c < 0x7F)
-            continue;
-        if (c == '\t')
-            continue;
-        if (c == '\r')   // a final CR is already gone: this one is inside the line
-            return reportBadLine(FileErrorKind::BinaryData, "carriage return inside a line at column "
-                                                                + std::to_string(i + 1)
-                                                                + " (lines must end with LF or CRLF)");
-        if (c >= 0x80) {
-            const std::size_t length = utf8SequenceLength(line, i);
-            if (length > 0) {
-                i += length - 1;
-                continue;
-            }
-            return reportBadLine(FileErrorKind::BinaryData,
-                                 "not text: invalid UTF-8 at column " + std::to_string(i + 1));
-        }
-        std::array<char, 8> hex{};
-        std::snprintf(hex.data(), hex.size(), "0x%02X", static_cast<unsigned>(c));
-        return reportBadLine(FileErrorKind::BinaryData,
-                             std::string("binary data: byte ") + hex.data() + " at column " + std::to_string(i + 1));
-    }
-    return true;
-}
-
 bool SessionReader::readHeader()
 {
     bool sawContent = false;
@@ -435,7 +103,7 @@ bool SessionReader::readHeader()
         }
         if (!checkText(line))
             return false;
-        const std::string_view text = trim(line);
+        const std::string_view text = trimBlanks(line);
         if (text.empty())
             continue;
         sawContent = true;
@@ -450,12 +118,12 @@ bool SessionReader::readHeader()
 
 bool SessionReader::parseMetadataLine(std::string_view body)
 {
-    const std::string_view text = trim(body);
+    const std::string_view text = trimBlanks(body);
     const std::size_t colon = text.find(':');
     if (colon == std::string_view::npos)
         return true;   // a plain comment
-    const std::string_view key = trim(text.substr(0, colon));
-    const std::string_view value = trim(text.substr(colon + 1));
+    const std::string_view key = trimBlanks(text.substr(0, colon));
+    const std::string_view value = trimBlanks(text.substr(colon + 1));
     if (key.empty())
         return true;
     m_metadata.entries.emplace_back(std::string(key), std::string(value));
@@ -464,7 +132,7 @@ bool SessionReader::parseMetadataLine(std::string_view body)
         int version = 0;
         if (!parseInteger(value, version))
             return reportBadLine(FileErrorKind::BadMetadata,
-                                 "accelnav-session must be an integer, found " + inQuotes(value));
+                                 "accelnav-session must be an integer, found " + quotedForMessage(value));
         if (version != kSessionFormatVersion) {
             fail(FileErrorKind::UnsupportedVersion, m_diagnostics.lines,
                  "unsupported session format version " + std::to_string(version) + " (this build reads "
@@ -476,15 +144,15 @@ bool SessionReader::parseMetadataLine(std::string_view body)
         double number = 0.0;
         if (parseNumber(value, number) != NumberStatus::Ok || number <= 0.0)
             return reportBadLine(FileErrorKind::BadMetadata,
-                                 std::string(key) + " must be a positive number, found " + inQuotes(value));
+                                 std::string(key) + " must be a positive number, found " + quotedForMessage(value));
         if (key == session_key::kSampleRateHz && number > kMaxSampleRateHz)
             return reportBadLine(FileErrorKind::BadMetadata,
                                  std::string(key) + " must be at most "
                                      + std::to_string(static_cast<long long>(kMaxSampleRateHz)) + " Hz, found "
-                                     + inQuotes(value));
+                                     + quotedForMessage(value));
         if (key == session_key::kSampleRateHz && number < kMinSampleRateHz)
             return reportBadLine(FileErrorKind::BadMetadata,
-                                 std::string(key) + " must be at least 0.001 Hz, found " + inQuotes(value));
+                                 std::string(key) + " must be at least 0.001 Hz, found " + quotedForMessage(value));
         if (key == session_key::kSampleRateHz)
             m_metadata.sampleRateHz = number;
         else
@@ -503,7 +171,7 @@ bool SessionReader::noteReference(std::string_view value)
     double tS = 0.0;
     if (parseNumber(value, tS) != NumberStatus::Ok)
         return reportBadLine(FileErrorKind::BadMetadata,
-                             std::string(session_key::kReference) + " must be a time in seconds, found " + inQuotes(value));
+                             std::string(session_key::kReference) + " must be a time in seconds, found " + quotedForMessage(value));
     m_referenceTimesS.push_back(tS);
     return true;
 }
@@ -513,7 +181,7 @@ bool SessionReader::parseHeaderLine(std::string_view line)
     std::size_t pos = 0;
     for (;;) {
         const std::size_t comma = line.find(',', pos);
-        std::string_view name = trim(line.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos));
+        std::string_view name = trimBlanks(line.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos));
         if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
             name = name.substr(1, name.size() - 2);
         m_columnNames.emplace_back(name);
@@ -539,7 +207,7 @@ bool SessionReader::parseHeaderLine(std::string_view line)
                 continue;
             if (found[k]) {
                 fail(FileErrorKind::DuplicateColumn, m_diagnostics.lines,
-                     "duplicate column " + inQuotes(known[k].first));
+                     "duplicate column " + quotedForMessage(known[k].first));
                 return false;
             }
             found[k] = true;
@@ -560,7 +228,7 @@ bool SessionReader::parseHeaderLine(std::string_view line)
                  "missing header line: found a data row where the column names should be");
         } else {
             fail(FileErrorKind::MissingColumn, m_diagnostics.lines,
-                 "missing required column " + inQuotes(known[k].first));
+                 "missing required column " + quotedForMessage(known[k].first));
         }
         return false;
     }
@@ -604,7 +272,7 @@ void SessionReader::probeSampleRate()
     if (!(estimateHz >= kMinSampleRateHz && estimateHz <= kMaxSampleRateHz)) {
         // Steps too small (or stamps too far apart) to stand for a sampling rate.
         addWarning(FileErrorKind::SampleRateEstimated, 0,
-                   "sample_rate_hz missing and the time steps (median " + shortest(medianS)
+                   "sample_rate_hz missing and the time steps (median " + shortestNumber(medianS)
                        + " s) give no usable rate");
         return;
     }
@@ -650,19 +318,19 @@ bool SessionReader::readRow(dsp::Sample& out)
             m_dataEnded = true;
             return false;
         }
-        const std::string_view text = trim(line);
+        const std::string_view text = trimBlanks(line);
         if (text.empty())
             continue;
         if (text.front() == '#') {
             // Comments after the header are allowed; gap and reference markers are among them.
             ++m_diagnostics.commentLines;
-            const std::string_view body = trim(text.substr(1));
+            const std::string_view body = trimBlanks(text.substr(1));
             if (body.substr(0, session_key::kGap.size()) == session_key::kGap
                 && body.substr(session_key::kGap.size(), 1) == ":")
                 ++m_diagnostics.gapMarkers;
             if (body.substr(0, session_key::kReference.size()) == session_key::kReference
                 && body.substr(session_key::kReference.size(), 1) == ":"
-                && !noteReference(trim(body.substr(session_key::kReference.size() + 1)))) {
+                && !noteReference(trimBlanks(body.substr(session_key::kReference.size() + 1)))) {
                 m_dataEnded = true;
                 return false;
             }
@@ -686,22 +354,9 @@ bool SessionReader::readRow(dsp::Sample& out)
 
 SessionReader::RowStatus SessionReader::parseRow(std::string_view line, dsp::Sample& out)
 {
-    const auto skipOrStop = [this](FileErrorKind kind, std::string reason) {
-        return reportBadLine(kind, std::move(reason)) ? RowStatus::Skip : RowStatus::Stop;
-    };
     const std::size_t fieldCount = 1 + static_cast<std::size_t>(std::count(line.begin(), line.end(), ','));
-    if (fieldCount != m_columnCount) {
-        if (m_lineUnterminated && fieldCount < m_columnCount) {
-            // What a crash during recording leaves: keep what came before, invent nothing.
-            addWarning(FileErrorKind::TruncatedLastLine, m_diagnostics.lines,
-                       "truncated last line: " + std::to_string(fieldCount) + " of " + std::to_string(m_columnCount)
-                           + " fields and no final newline; the line is ignored");
-            return RowStatus::Truncated;
-        }
-        return skipOrStop(FileErrorKind::WrongFieldCount, "expected " + std::to_string(m_columnCount)
-                                                              + " fields, found " + std::to_string(fieldCount));
-    }
-
+    if (fieldCount != m_columnCount)
+        return wrongFieldCount(fieldCount);
     dsp::Sample sample;
     std::size_t pos = 0;
     for (std::size_t column = 0; column < m_columnCount; ++column) {
@@ -709,60 +364,86 @@ SessionReader::RowStatus SessionReader::parseRow(std::string_view line, dsp::Sam
         const std::string_view field =
             line.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos);
         pos = comma == std::string_view::npos ? line.size() : comma + 1;
-        const Role role = m_roles[column];
-        if (role == Role::Ignored)
+        if (m_roles[column] == Role::Ignored)
             continue;
-
-        double value = 0.0;
-        const NumberStatus status = parseNumber(field, value);
-        const bool lastField = column + 1 == m_columnCount;
-        if (status == NumberStatus::NotNumber && lastField && m_lineUnterminated) {
-            addWarning(FileErrorKind::TruncatedLastLine, m_diagnostics.lines,
-                       "truncated last line: field " + std::to_string(column + 1) + " (" + m_columnNames[column]
-                           + ") is incomplete (" + inQuotes(trim(field))
-                           + ") and there is no final newline; the line is ignored");
-            return RowStatus::Truncated;
-        }
-        const auto where = [this, column] {
-            return "field " + std::to_string(column + 1) + " (" + m_columnNames[column] + ")";
-        };
-        switch (role) {
-        case Role::Time:
-        case Role::Ax:
-        case Role::Ay:
-        case Role::Az:
-            if (status == NumberStatus::NotNumber)
-                return skipOrStop(FileErrorKind::NonNumeric, where() + " is not a number: " + inQuotes(trim(field)));
-            if (status == NumberStatus::NotFinite)
-                return skipOrStop(FileErrorKind::NonFinite, where() + " is not finite: " + inQuotes(trim(field)));
-            if (status == NumberStatus::OutOfRange)
-                return skipOrStop(FileErrorKind::NonFinite, where() + " is out of range: " + inQuotes(trim(field)));
-            if (role == Role::Time)
-                sample.tS = value;
-            else
-                sample.accelG[role == Role::Ax ? 0 : role == Role::Ay ? 1 : 2] = value;
-            break;
-        case Role::Button:
-            if (status != NumberStatus::Ok || (value != 0.0 && value != 1.0))
-                return skipOrStop(FileErrorKind::BadButton, "button must be 0 or 1, found " + inQuotes(trim(field)));
-            sample.button = value == 1.0;
-            break;
-        case Role::Sensor:
-            if (status != NumberStatus::Ok || value < 0.0 || value > 15.0 || value != std::floor(value))
-                return skipOrStop(FileErrorKind::BadSensor,
-                                  "sensor must be an integer from 0 to 15, found " + inQuotes(trim(field)));
-            sample.sensor = static_cast<std::uint8_t>(value);
-            break;
-        case Role::Ignored:
-            break;
-        }
+        const RowStatus status = parseField(column, field, sample);
+        if (status != RowStatus::Sample)
+            return status;
     }
     if (m_haveLastTime && sample.tS < m_lastTimeS)
-        return skipOrStop(FileErrorKind::DecreasingTime,
-                          "time goes backwards: t_s " + shortest(sample.tS) + " after " + shortest(m_lastTimeS));
+        return skipOrStop(FileErrorKind::DecreasingTime, "time goes backwards: t_s " + shortestNumber(sample.tS)
+                                                             + " after " + shortestNumber(m_lastTimeS));
     m_lastTimeS = sample.tS;
     m_haveLastTime = true;
     out = sample;
+    return RowStatus::Sample;
+}
+
+SessionReader::RowStatus SessionReader::skipOrStop(FileErrorKind kind, std::string reason)
+{
+    return reportBadLine(kind, std::move(reason)) ? RowStatus::Skip : RowStatus::Stop;
+}
+
+SessionReader::RowStatus SessionReader::wrongFieldCount(std::size_t fieldCount)
+{
+    if (m_lineUnterminated && fieldCount < m_columnCount) {
+        // What a crash during recording leaves: keep what came before, invent nothing.
+        addWarning(FileErrorKind::TruncatedLastLine, m_diagnostics.lines,
+                   "truncated last line: " + std::to_string(fieldCount) + " of " + std::to_string(m_columnCount)
+                       + " fields and no final newline; the line is ignored");
+        return RowStatus::Truncated;
+    }
+    return skipOrStop(FileErrorKind::WrongFieldCount,
+                      "expected " + std::to_string(m_columnCount) + " fields, found " + std::to_string(fieldCount));
+}
+
+SessionReader::RowStatus SessionReader::parseField(std::size_t column, std::string_view field, dsp::Sample& sample)
+{
+    double value = 0.0;
+    const NumberStatus status = parseNumber(field, value);
+    const bool lastField = column + 1 == m_columnCount;
+    if (status == NumberStatus::NotNumber && lastField && m_lineUnterminated) {
+        addWarning(FileErrorKind::TruncatedLastLine, m_diagnostics.lines,
+                   "truncated last line: field " + std::to_string(column + 1) + " (" + m_columnNames[column]
+                       + ") is incomplete (" + quotedForMessage(trimBlanks(field))
+                       + ") and there is no final newline; the line is ignored");
+        return RowStatus::Truncated;
+    }
+    const Role role = m_roles[column];
+    const auto shown = [field] { return quotedForMessage(trimBlanks(field)); };   // only for messages
+    switch (role) {
+    case Role::Time:
+    case Role::Ax:
+    case Role::Ay:
+    case Role::Az: {
+        const auto where = [this, column] {
+            return "field " + std::to_string(column + 1) + " (" + m_columnNames[column] + ")";
+        };
+        if (status == NumberStatus::NotNumber)
+            return skipOrStop(FileErrorKind::NonNumeric, where() + " is not a number: " + shown());
+        if (status == NumberStatus::NotFinite)
+            return skipOrStop(FileErrorKind::NonFinite, where() + " is not finite: " + shown());
+        if (status == NumberStatus::OutOfRange)
+            return skipOrStop(FileErrorKind::NonFinite, where() + " is out of range: " + shown());
+        if (role == Role::Time)
+            sample.tS = value;
+        else
+            sample.accelG[role == Role::Ax ? 0 : role == Role::Ay ? 1 : 2] = value;
+        break;
+    }
+    case Role::Button:
+        if (status != NumberStatus::Ok || (value != 0.0 && value != 1.0))
+            return skipOrStop(FileErrorKind::BadButton, "button must be 0 or 1, found " + shown());
+        sample.button = value == 1.0;
+        break;
+    case Role::Sensor:
+        if (status != NumberStatus::Ok || value < 0.0 || value > 15.0 || value != std::floor(value))
+            return skipOrStop(FileErrorKind::BadSensor, "sensor must be an integer from 0 to 15, found " + shown());
+        sample.sensor = static_cast<std::uint8_t>(value);
+        break;
+    case Role::Ignored:
+        break;
+    }
     return RowStatus::Sample;
 }
 

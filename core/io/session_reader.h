@@ -92,6 +92,12 @@ private:
     bool noteReference(std::string_view value);
     bool parseHeaderLine(std::string_view line);
     RowStatus parseRow(std::string_view line, dsp::Sample& out);
+    /// A row with too many or too few fields: a truncated last line ends the data.
+    RowStatus wrongFieldCount(std::size_t fieldCount);
+    /// One field of a data row into `sample`; Sample when it was good.
+    RowStatus parseField(std::size_t column, std::string_view field, dsp::Sample& sample);
+    /// Reports a bad row: Skip when the settings allow it, Stop otherwise.
+    RowStatus skipOrStop(FileErrorKind kind, std::string reason);
     bool readRow(dsp::Sample& out);
     void probeSampleRate();
     void finishData();

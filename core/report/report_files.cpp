@@ -1,6 +1,8 @@
 #include "report/report_files.h"
 
+#include "io/file_io.h"
 #include "io/json_fields.h"
+#include "io/text_fields.h"
 #include "report/thesis_appendix.h"
 
 #include <QByteArray>
@@ -15,6 +17,7 @@ namespace accelnav::report {
 
 namespace {
 
+using io::csvField;
 using io::json::formatNumber;
 
 // --- JSON ---
@@ -240,16 +243,6 @@ void writeSkipped(io::json::TextWriter& out, const std::vector<Skipped>& skipped
 
 // --- CSV ---
 
-std::string csvField(const std::string& text)
-{
-    if (text.find_first_of(",\"\n\r") == std::string::npos)
-        return text;
-    std::string quoted = "\"";
-    for (char c : text)
-        quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return quoted + '"';
-}
-
 /// One CSV line from already formatted fields.
 std::string csvLine(const std::vector<std::string>& fields)
 {
@@ -376,7 +369,7 @@ std::optional<io::FileError> writeReportCsv(const ExperimentReport& report, cons
     const QDir dir(QString::fromStdString(directory));
     for (const auto& [name, table] : tables) {
         const std::string path = dir.filePath(QString::fromLatin1(name)).toStdString();
-        if (std::optional<io::FileError> error = io::json::writeFileBytes(path, QByteArray::fromStdString(table(report))))
+        if (std::optional<io::FileError> error = io::writeFileBytes(path, QByteArray::fromStdString(table(report))))
             return error;
     }
     return std::nullopt;
