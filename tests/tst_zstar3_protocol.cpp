@@ -4,7 +4,7 @@
 // the API, which is checked exhaustively for the commands and by a randomised session run.
 
 #include "io/zstar3_decoder.h"
-#include "io/zstar3_protocol.h"
+#include "io/zstar3_session.h"
 
 #include <QTest>
 

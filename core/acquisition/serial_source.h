@@ -16,7 +16,7 @@
 #include "acquisition/sample_source.h"
 #include "io/line_decoder.h"
 #include "io/zstar3_decoder.h"
-#include "io/zstar3_protocol.h"
+#include "io/zstar3_session.h"
 
 #include <QSerialPort>
 

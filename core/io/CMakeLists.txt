@@ -1,6 +1,8 @@
 # Sources of accelnav_core's io part.
 target_sources(accelnav_core PRIVATE
     zstar3_protocol.cpp
+    zstar3_commands.cpp
+    zstar3_session.cpp
     zstar3_decoder.cpp
     line_decoder.cpp
     session_reader.cpp
