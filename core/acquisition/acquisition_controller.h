@@ -34,6 +34,9 @@ public:
     explicit AcquisitionController(const AcquisitionWorker::Settings& workerSettings, QObject* parent = nullptr);
     ~AcquisitionController() override;   ///< stops the worker: stop, quit, bounded wait, delete
 
+    // A deliberate mirror of AcquisitionWorker's slots and signals (acquisition_worker.h):
+    // each slot here posts the same command to the worker's thread, each signal forwards
+    // the worker's result on the GUI thread; the worker's header documents them.
 public slots:
     void start(const accelnav::acquisition::SourceConfig& config);
     void stop();

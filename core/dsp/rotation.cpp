@@ -62,18 +62,15 @@ void GravityRemover::process(const std::vector<double>& tS, const std::vector<Ve
 
     Vec3 before = meanOver(accelBodyG, restBefore);
     Vec3 after = meanOver(accelBodyG, restAfter);
-    if (restBefore.empty())
-        before = after;
-    if (restAfter.empty())
-        after = before;
+    shareMissingRest(before, after, restBefore, restAfter);
     m_diagnostics.gravityBeforeBodyG = before;
     m_diagnostics.gravityAfterBodyG = after;
     m_diagnostics.gravityResidualMg = ((before.norm() + after.norm()) / 2.0 - 1.0) * 1000.0;
 
     const bool observed = m_settings.mode == Mode::Observed && !(restBefore.empty() && restAfter.empty());
-    const double t1 = motion.begin < tS.size() ? tS[motion.begin] : 0.0;
-    const double t2 = motion.end > 0 && motion.end <= tS.size() ? tS[motion.end - 1] : t1;
-    const double span = t2 - t1;
+    const MotionTimes times = motionTimes(tS, motion);
+    const double t1 = times.startS;
+    const double span = times.spanS();
     const Vec3 gravityNav(0.0, 0.0, g);
     for (std::size_t k = 0; k < accelBodyG.size(); ++k) {
         const Mat3 c = bodyToNav(tilt[k]);

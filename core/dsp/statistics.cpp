@@ -83,16 +83,21 @@ MeanStd3 meanAndStd(std::span<const Sample> samples)
     return out;
 }
 
-double medianSamplePeriodS(std::span<const Sample> samples)
+std::vector<double> forwardStepsS(std::span<const Sample> samples)
 {
-    std::vector<double> periods;
-    periods.reserve(samples.size());
+    std::vector<double> steps;
+    steps.reserve(samples.size());
     for (std::size_t i = 1; i < samples.size(); ++i) {
         const double dt = samples[i].tS - samples[i - 1].tS;
         if (dt > 0.0)
-            periods.push_back(dt);
+            steps.push_back(dt);
     }
-    return median(std::move(periods));
+    return steps;
+}
+
+double medianSamplePeriodS(std::span<const Sample> samples)
+{
+    return median(forwardStepsS(samples));
 }
 
 } // namespace accelnav::dsp

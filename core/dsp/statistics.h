@@ -40,6 +40,8 @@ struct MeanStd3 {
 
 [[nodiscard]] MeanStd3 meanAndStd(std::span<const Sample> samples);
 
+/// The steps between consecutive timestamps that go forward (> 0), s, in order.
+[[nodiscard]] std::vector<double> forwardStepsS(std::span<const Sample> samples);
 /// Median of the steps between timestamps that go forward, s; 0 when none does.
 [[nodiscard]] double medianSamplePeriodS(std::span<const Sample> samples);
 

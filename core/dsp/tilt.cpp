@@ -66,10 +66,7 @@ void TiltEstimator::estimate(const std::vector<double>& tS, const std::vector<Ve
 {
     Tilt before = averageTilt(accelBodyG, restBefore);
     Tilt after = averageTilt(accelBodyG, restAfter);
-    if (restBefore.empty())
-        before = after;
-    if (restAfter.empty())
-        after = before;
+    shareMissingRest(before, after, restBefore, restAfter);
     m_diagnostics.before = before;
     m_diagnostics.after = after;
     const Vec3 gBefore = gravityInBody(before, 1.0);
@@ -77,9 +74,9 @@ void TiltEstimator::estimate(const std::vector<double>& tS, const std::vector<Ve
     m_diagnostics.tiltChangeRad = std::acos(std::clamp(gBefore.dot(gAfter), -1.0, 1.0));
 
     out.resize(tS.size());
-    const double t1 = motion.begin < tS.size() ? tS[motion.begin] : 0.0;
-    const double t2 = motion.end > 0 && motion.end <= tS.size() ? tS[motion.end - 1] : t1;
-    const double span = t2 - t1;
+    const MotionTimes times = motionTimes(tS, motion);
+    const double t1 = times.startS;
+    const double span = times.spanS();
     for (std::size_t k = 0; k < tS.size(); ++k) {
         if (k < motion.begin) {
             out[k] = before;

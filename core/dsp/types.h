@@ -32,6 +32,32 @@ struct IndexRange {
     [[nodiscard]] bool empty() const { return end <= begin; }
 };
 
+/// A level measured over the rest before and over the rest after a motion: each stands
+/// in for the other when its rest range is empty.
+template <typename Level>
+void shareMissingRest(Level& before, Level& after, IndexRange restBefore, IndexRange restAfter)
+{
+    if (restBefore.empty())
+        before = after;
+    if (restAfter.empty())
+        after = before;
+}
+
+/// Time of a motion's first and last sample, s (the first's, or 0, where tS has none).
+struct MotionTimes {
+    double startS = 0.0;
+    double endS = 0.0;
+    [[nodiscard]] double spanS() const { return endS - startS; }
+};
+
+[[nodiscard]] inline MotionTimes motionTimes(const std::vector<double>& tS, IndexRange motion)
+{
+    MotionTimes out;
+    out.startS = motion.begin < tS.size() ? tS[motion.begin] : 0.0;
+    out.endS = motion.end > 0 && motion.end <= tS.size() ? tS[motion.end - 1] : out.startS;
+    return out;
+}
+
 /// Mean of v over range (zero for an empty range).
 [[nodiscard]] inline Vec3 meanOver(const std::vector<Vec3>& v, IndexRange range)
 {

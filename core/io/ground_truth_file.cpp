@@ -83,8 +83,7 @@ void writeSettings(json::TextWriter& out, const dsp::SimulatorSettings& settings
     out.beginObject();
     out.key("seed");
     writeSeed(out, settings.seed);
-    out.key("strokes");
-    out.value(settings.strokes);
+    out.field("strokes", settings.strokes);
     for (const auto& [name, member] : kSettingsFields) {
         out.key(name);
         out.value(settings.*member);
@@ -128,14 +127,11 @@ std::optional<FileError> groundTruthToJson(const GroundTruth& truth, QByteArray&
 
     json::TextWriter out;
     out.beginObject();
-    out.key("format");
-    out.value(kGroundTruthFormat);
-    out.key("version");
-    out.value(kGroundTruthVersion);
+    out.field("format", kGroundTruthFormat);
+    out.field("version", kGroundTruthVersion);
     out.key("seed");
     writeSeed(out, truth.seed);
-    out.key("sample_rate_hz");
-    out.value(truth.sampleRateHz);
+    out.field("sample_rate_hz", truth.sampleRateHz);
     out.key("device");
     out.beginObject();
     out.key("bias_g");
@@ -151,22 +147,15 @@ std::optional<FileError> groundTruthToJson(const GroundTruth& truth, QByteArray&
     out.beginArray();
     for (const dsp::GroundTruthStroke& stroke : truth.strokes) {
         out.beginObject(true);
-        out.key("index");
-        out.value(stroke.index);
-        out.key("motion_start_s");
-        out.value(stroke.motionStartS);
-        out.key("motion_end_s");
-        out.value(stroke.motionEndS);
-        out.key("press_s");
-        out.value(stroke.pressS);
-        out.key("release_s");
-        out.value(stroke.releaseS);
+        out.field("index", stroke.index);
+        out.field("motion_start_s", stroke.motionStartS);
+        out.field("motion_end_s", stroke.motionEndS);
+        out.field("press_s", stroke.pressS);
+        out.field("release_s", stroke.releaseS);
         out.key("displacement_cm");
         out.numbers(stroke.displacementCm);
-        out.key("length_cm");
-        out.value(stroke.lengthCm);
-        out.key("peak_accel_g");
-        out.value(stroke.peakAccelG);
+        out.field("length_cm", stroke.lengthCm);
+        out.field("peak_accel_g", stroke.peakAccelG);
         out.endObject();
     }
     out.endArray();

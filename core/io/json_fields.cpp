@@ -361,16 +361,11 @@ bool FieldReader::string(const QJsonObject& object, const std::string& path, std
     return true;
 }
 
-bool FieldReader::vec3(const QJsonObject& object, const std::string& path, std::string_view key, dsp::Vec3& out,
-                       Need need)
+bool FieldReader::readVec3(const QJsonValue& value, const std::string& where, dsp::Vec3& out)
 {
-    const std::optional<QJsonValue> value = find(object, path, key, need);
-    if (!value)
-        return ok();
-    const std::string where = join(path, key);
-    if (!value->isArray())
+    if (!value.isArray())
         return fail(FileErrorKind::WrongType, doubleQuoted(where) + " must be an array of 3 numbers");
-    const QJsonArray items = value->toArray();
+    const QJsonArray items = value.toArray();
     if (items.size() != 3)
         return fail(FileErrorKind::WrongArrayLength,
                     doubleQuoted(where) + " must have 3 elements, found " + std::to_string(items.size()));
@@ -381,6 +376,15 @@ bool FieldReader::vec3(const QJsonObject& object, const std::string& path, std::
     }
     out = result;
     return true;
+}
+
+bool FieldReader::vec3(const QJsonObject& object, const std::string& path, std::string_view key, dsp::Vec3& out,
+                       Need need)
+{
+    const std::optional<QJsonValue> value = find(object, path, key, need);
+    if (!value)
+        return ok();
+    return readVec3(*value, join(path, key), out);
 }
 
 bool FieldReader::mat3(const QJsonObject& object, const std::string& path, std::string_view key, dsp::Mat3& out,
@@ -398,18 +402,10 @@ bool FieldReader::mat3(const QJsonObject& object, const std::string& path, std::
                     doubleQuoted(where) + " must have 3 rows, found " + std::to_string(rows.size()));
     dsp::Mat3 result;
     for (qsizetype row = 0; row < 3; ++row) {
-        const std::string rowWhere = where + "[" + std::to_string(row) + "]";
-        if (!rows.at(row).isArray())
-            return fail(FileErrorKind::WrongType, doubleQuoted(rowWhere) + " must be an array of 3 numbers");
-        const QJsonArray items = rows.at(row).toArray();
-        if (items.size() != 3)
-            return fail(FileErrorKind::WrongArrayLength,
-                        doubleQuoted(rowWhere) + " must have 3 elements, found " + std::to_string(items.size()));
-        for (qsizetype column = 0; column < 3; ++column) {
-            if (!readNumber(items.at(column), rowWhere + "[" + std::to_string(column) + "]",
-                            result(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(column))))
-                return false;
-        }
+        dsp::Vec3 rowValues;
+        if (!readVec3(rows.at(row), where + "[" + std::to_string(row) + "]", rowValues))
+            return false;
+        result.row(static_cast<Eigen::Index>(row)) = rowValues.transpose();
     }
     out = result;
     return true;

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace accelnav::io::json {
@@ -49,6 +50,13 @@ public:
     /// A value already formatted as JSON (a stroke object, say).
     void rawValue(std::string_view json);
     void numbers(const dsp::Vec3& vector, int decimals = -1);
+    /// One member of an object: key(name), then value(arguments…).
+    template <typename... Arguments>
+    void field(std::string_view name, Arguments&&... arguments)
+    {
+        key(name);
+        value(std::forward<Arguments>(arguments)...);
+    }
     void numbers(const dsp::Mat3& matrix, int decimals = -1);
 
     [[nodiscard]] const std::string& text() const { return m_text; }
@@ -117,6 +125,8 @@ private:
     std::optional<QJsonValue> find(const QJsonObject& object, const std::string& path, std::string_view key,
                                    Need need);
     bool readNumber(const QJsonValue& value, const std::string& where, double& out);
+    /// An array of 3 numbers at `where`; messages name `where` and its elements.
+    bool readVec3(const QJsonValue& value, const std::string& where, dsp::Vec3& out);
 
     std::string m_fileName;
     std::optional<FileError> m_error;

@@ -38,41 +38,30 @@ constexpr double kCmPerM = 100.0;
 void writeChained(json::TextWriter& out, const dsp::ChainedStroke& chained)
 {
     using namespace result_decimals;
-    out.key("stroke_number");
-    out.value(chained.number);
+    out.field("stroke_number", chained.number);
     out.key("position_cm");
     out.numbers(dsp::Vec3(chained.positionM * kCmPerM), kLengthCm);
     out.key("position_uncertainty_cm");
     out.numbers(dsp::Vec3(chained.positionSigmaM * kCmPerM), kLengthCm);
-    out.key("distance_from_reference_cm");
-    out.value(chained.distanceFromReferenceM * kCmPerM, kLengthCm);
-    out.key("distance_from_reference_uncertainty_cm");
-    out.value(chained.distanceSigmaM * kCmPerM, kLengthCm);
+    out.field("distance_from_reference_cm", chained.distanceFromReferenceM * kCmPerM, kLengthCm);
+    out.field("distance_from_reference_uncertainty_cm", chained.distanceSigmaM * kCmPerM, kLengthCm);
 }
 
 /// Times, lengths and the tilt change: what the plain output prints of a stroke.
 void writeMeasures(json::TextWriter& out, const dsp::StrokeResult& stroke)
 {
     using namespace result_decimals;
-    out.key("index");
-    out.value(stroke.index);
-    out.key("start_s");
-    out.value(stroke.startS, kTimeS);
-    out.key("end_s");
-    out.value(stroke.endS, kTimeS);
-    out.key("duration_s");
-    out.value(stroke.durationS(), kTimeS);
-    out.key("distance_cm");
-    out.value(stroke.distanceCm(), kLengthCm);
+    out.field("index", stroke.index);
+    out.field("start_s", stroke.startS, kTimeS);
+    out.field("end_s", stroke.endS, kTimeS);
+    out.field("duration_s", stroke.durationS(), kTimeS);
+    out.field("distance_cm", stroke.distanceCm(), kLengthCm);
     out.key("displacement_cm");
     const dsp::Vec3 displacementCm = stroke.displacementM * kCmPerM;
     out.numbers(displacementCm, kLengthCm);
-    out.key("path_length_cm");
-    out.value(stroke.pathLengthCm(), kLengthCm);
-    out.key("uncertainty_cm");
-    out.value(stroke.uncertaintyCm, kLengthCm);
-    out.key("tilt_change_deg");
-    out.value(stroke.tiltChangeDeg, kAngleDeg);
+    out.field("path_length_cm", stroke.pathLengthCm(), kLengthCm);
+    out.field("uncertainty_cm", stroke.uncertaintyCm, kLengthCm);
+    out.field("tilt_change_deg", stroke.tiltChangeDeg, kAngleDeg);
 }
 
 void writeWarnings(json::TextWriter& out, const dsp::StrokeResult& stroke)
@@ -88,20 +77,13 @@ void writeWarnings(json::TextWriter& out, const dsp::StrokeResult& stroke)
 void writeButtonAndTilt(json::TextWriter& out, const dsp::StrokeResult& stroke)
 {
     using namespace result_decimals;
-    out.key("button_start_s");
-    out.value(stroke.buttonStartS, kTimeS);
-    out.key("button_end_s");
-    out.value(stroke.buttonEndS, kTimeS);
-    out.key("peak_accel_ms2");
-    out.value(stroke.peakAccelMs2, kAccelMs2);
-    out.key("roll_start_deg");
-    out.value(stroke.tiltStart.rollRad * kDegPerRad, kAngleDeg);
-    out.key("pitch_start_deg");
-    out.value(stroke.tiltStart.pitchRad * kDegPerRad, kAngleDeg);
-    out.key("roll_end_deg");
-    out.value(stroke.tiltEnd.rollRad * kDegPerRad, kAngleDeg);
-    out.key("pitch_end_deg");
-    out.value(stroke.tiltEnd.pitchRad * kDegPerRad, kAngleDeg);
+    out.field("button_start_s", stroke.buttonStartS, kTimeS);
+    out.field("button_end_s", stroke.buttonEndS, kTimeS);
+    out.field("peak_accel_ms2", stroke.peakAccelMs2, kAccelMs2);
+    out.field("roll_start_deg", stroke.tiltStart.rollRad * kDegPerRad, kAngleDeg);
+    out.field("pitch_start_deg", stroke.tiltStart.pitchRad * kDegPerRad, kAngleDeg);
+    out.field("roll_end_deg", stroke.tiltEnd.rollRad * kDegPerRad, kAngleDeg);
+    out.field("pitch_end_deg", stroke.tiltEnd.pitchRad * kDegPerRad, kAngleDeg);
 }
 
 void writeUncertaintyTerms(json::TextWriter& out, const dsp::UncertaintyBreakdown& terms)

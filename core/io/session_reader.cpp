@@ -245,13 +245,7 @@ void SessionReader::probeSampleRate()
     while (m_pending.size() < wanted && readRow(sample))
         m_pending.push_back(sample);
 
-    std::vector<double> stepsS;
-    stepsS.reserve(m_pending.size());
-    for (std::size_t i = 1; i < m_pending.size(); ++i) {
-        const double stepS = m_pending[i].tS - m_pending[i - 1].tS;
-        if (stepS > 0.0)
-            stepsS.push_back(stepS);
-    }
+    const std::vector<double> stepsS = dsp::forwardStepsS(m_pending);
     if (stepsS.empty()) {
         addWarning(FileErrorKind::SampleRateEstimated, 0,
                    "sample_rate_hz missing and too few time steps to estimate it");

@@ -29,10 +29,8 @@ void Zstar3Session::send(Output& out, std::optional<QByteArray> command, std::in
     m_deadlineMs = nowMs + m_settings.replyTimeoutMs;
 }
 
-void Zstar3Session::enter(State state, Output& out, std::int64_t nowMs)
+void Zstar3Session::sendCommandOf(State state, Output& out, std::int64_t nowMs)
 {
-    m_state = state;
-    m_attemptsUsed = 1;
     switch (state) {
     case State::StoppingPrevious:
     case State::Stopping:
@@ -43,7 +41,6 @@ void Zstar3Session::enter(State state, Output& out, std::int64_t nowMs)
         break;
     case State::AwaitingBurstAck:
         m_ackMaskBytesPending = 0;
-        m_ackMask = 0;
         send(out, zstar3::startBurst(m_burstMask, m_settings.maskByteOrder), nowMs);
         break;
     case State::Idle:
@@ -54,24 +51,20 @@ void Zstar3Session::enter(State state, Output& out, std::int64_t nowMs)
     }
 }
 
+void Zstar3Session::enter(State state, Output& out, std::int64_t nowMs)
+{
+    m_state = state;
+    m_attemptsUsed = 1;
+    if (state == State::AwaitingBurstAck)
+        m_ackMask = 0;
+    sendCommandOf(state, out, nowMs);
+}
+
 void Zstar3Session::resend(Output& out, std::int64_t nowMs)
 {
     ++m_attemptsUsed;
     ++m_diagnostics.retries;
-    switch (m_state) {
-    case State::Stopping:
-        send(out, zstar3::stopBurst(), nowMs);
-        break;
-    case State::AwaitingMode:
-        send(out, zstar3::selectMode(m_settings.width), nowMs);
-        break;
-    case State::AwaitingBurstAck:
-        m_ackMaskBytesPending = 0;
-        send(out, zstar3::startBurst(m_burstMask, m_settings.maskByteOrder), nowMs);
-        break;
-    default:
-        break;
-    }
+    sendCommandOf(m_state, out, nowMs);
 }
 
 void Zstar3Session::fail(const QString& reason)

@@ -82,6 +82,8 @@ public:
 private:
     void send(Output& out, std::optional<QByteArray> command, std::int64_t nowMs);
     void enter(State state, Output& out, std::int64_t nowMs);
+    /// The command a state waits on a reply to, sent on entry and on each retry.
+    void sendCommandOf(State state, Output& out, std::int64_t nowMs);
     void resend(Output& out, std::int64_t nowMs);
     void fail(const QString& reason);
 

@@ -26,8 +26,7 @@ void writeStatistics(io::json::TextWriter& out, const dsp::AccuracySummary& s)
 {
     const bool coverageKnown = s.withUncertainty > 0;
     out.beginObject();
-    out.key("n");
-    out.value(static_cast<std::int64_t>(s.strokes));
+    out.field("n", static_cast<std::int64_t>(s.strokes));
     const std::pair<const char*, double> numbers[] = {
         {"rms_cm", s.rmsErrorCm},         {"mean_cm", s.meanErrorCm},  {"median_cm", s.medianErrorCm},
         {"std_cm", s.stdErrorCm},         {"min_cm", s.minErrorCm},    {"max_cm", s.maxErrorCm},
@@ -42,52 +41,35 @@ void writeStatistics(io::json::TextWriter& out, const dsp::AccuracySummary& s)
     coverageKnown ? out.value(s.coveredAt1Sigma) : out.rawValue("null");
     out.key("covered_2sigma");
     coverageKnown ? out.value(s.coveredByUncertainty) : out.rawValue("null");
-    out.key("missed");
-    out.value(static_cast<std::int64_t>(s.missed));
-    out.key("extra");
-    out.value(static_cast<std::int64_t>(s.spurious));
+    out.field("missed", static_cast<std::int64_t>(s.missed));
+    out.field("extra", static_cast<std::int64_t>(s.spurious));
     out.endObject();
 }
 
 void writeAverages(io::json::TextWriter& out, const MotionAverages& a)
 {
     out.beginObject();
-    out.key("duration_s");
-    out.value(a.durationS);
-    out.key("accel_mean_cm_s2");
-    out.value(a.accelMeanCmS2);
-    out.key("accel_std_cm_s2");
-    out.value(a.accelStdCmS2);
-    out.key("distance_cm");
-    out.value(a.distanceCm);
+    out.field("duration_s", a.durationS);
+    out.field("accel_mean_cm_s2", a.accelMeanCmS2);
+    out.field("accel_std_cm_s2", a.accelStdCmS2);
+    out.field("distance_cm", a.distanceCm);
     out.endObject();
 }
 
 void writeStroke(io::json::TextWriter& out, const StrokeRow& row)
 {
     out.beginObject(true);
-    out.key("session");
-    out.value(row.session);
-    out.key("index");
-    out.value(row.match.resultIndex);
-    out.key("truth_index");
-    out.value(row.match.truthIndex);
-    out.key("start_s");
-    out.value(row.startS);
-    out.key("duration_s");
-    out.value(row.durationS);
-    out.key("accel_mean_cm_s2");
-    out.value(row.accelMeanCmS2);
-    out.key("accel_std_cm_s2");
-    out.value(row.accelStdCmS2);
-    out.key("distance_cm");
-    out.value(row.match.estimatedCm);
-    out.key("true_cm");
-    out.value(row.match.trueLengthCm);
-    out.key("error_cm");
-    out.value(row.match.errorCm);
-    out.key("signed_error_cm");
-    out.value(row.match.signedErrorCm);
+    out.field("session", row.session);
+    out.field("index", row.match.resultIndex);
+    out.field("truth_index", row.match.truthIndex);
+    out.field("start_s", row.startS);
+    out.field("duration_s", row.durationS);
+    out.field("accel_mean_cm_s2", row.accelMeanCmS2);
+    out.field("accel_std_cm_s2", row.accelStdCmS2);
+    out.field("distance_cm", row.match.estimatedCm);
+    out.field("true_cm", row.match.trueLengthCm);
+    out.field("error_cm", row.match.errorCm);
+    out.field("signed_error_cm", row.match.signedErrorCm);
     out.key("uncertainty_cm");
     row.match.hasUncertainty ? out.value(row.match.uncertaintyCm) : out.rawValue("null");
     out.endObject();
@@ -96,16 +78,14 @@ void writeStroke(io::json::TextWriter& out, const StrokeRow& row)
 void writeConfiguration(io::json::TextWriter& out, const ConfigurationReport& c)
 {
     out.beginObject();
-    out.key("name");
-    out.value(c.name);
+    out.field("name", c.name);
     out.key("statistics");
     writeStatistics(out, c.statistics);
     out.key("averages");
     writeAverages(out, c.averages);
     out.key("histogram");
     out.beginObject(true);
-    out.key("bin_cm");
-    out.value(kHistogramBinCm);
+    out.field("bin_cm", kHistogramBinCm);
     out.key("counts");
     out.beginArray(true);
     for (int count : c.histogram)
@@ -126,14 +106,11 @@ void writeTruth(io::json::TextWriter& out, const TruthSettings& truth)
     out.key("kind");
     if (truth.kind == TruthKind::ExpectedLength) {
         out.value("expected-length");
-        out.key("length_cm");
-        out.value(truth.expectedLengthCm);
+        out.field("length_cm", truth.expectedLengthCm);
     } else {
         out.value("ground-truth");
-        out.key("directory");
-        out.value(truth.groundTruthDirectory);
-        out.key("match");
-        out.value(toString(truth.match));
+        out.field("directory", truth.groundTruthDirectory);
+        out.field("match", toString(truth.match));
     }
     out.endObject();
 }
@@ -145,16 +122,11 @@ void writeCalibration(io::json::TextWriter& out, const ExperimentReport& report)
         return;
     }
     out.beginObject(true);
-    out.key("path");
-    out.value(report.calibrationPath);
-    out.key("model");
-    out.value(dsp::toString(report.calibration.model));
-    out.key("device");
-    out.value(report.calibration.device);
-    out.key("created");
-    out.value(report.calibration.created);
-    out.key("residual_mg");
-    out.value(report.calibration.residualMg);
+    out.field("path", report.calibrationPath);
+    out.field("model", dsp::toString(report.calibration.model));
+    out.field("device", report.calibration.device);
+    out.field("created", report.calibration.created);
+    out.field("residual_mg", report.calibration.residualMg);
     out.endObject();
 }
 
@@ -163,14 +135,11 @@ void writeSessions(io::json::TextWriter& out, const std::vector<SessionSummary>&
     out.beginArray();
     for (const SessionSummary& s : sessions) {
         out.beginObject(true);
-        out.key("session");
-        out.value(s.path);
+        out.field("session", s.path);
         out.key("ground_truth");
         s.groundTruth.empty() ? out.rawValue("null") : out.value(s.groundTruth);
-        out.key("sample_rate_hz");
-        out.value(s.sampleRateHz);
-        out.key("samples");
-        out.value(s.samples);
+        out.field("sample_rate_hz", s.sampleRateHz);
+        out.field("samples", s.samples);
         out.key("warnings");
         out.beginArray(true);
         for (const std::string& w : s.warnings)
@@ -192,8 +161,7 @@ void writePrintedTables(io::json::TextWriter& out, const ExperimentReport& repor
         {"mean_duration_s", printed.meanDurationS}, {"mean_accel_cm_s2", printed.meanAccelCmS2},
         {"mean_accel_std_cm_s2", printed.meanAccelStdCmS2}, {"mean_distance_cm", printed.meanDistanceCm},
     };
-    out.key("n");
-    out.value(printed.strokes);
+    out.field("n", printed.strokes);
     for (const auto& [name, value] : numbers) {
         out.key(name);
         out.value(value);
@@ -201,8 +169,7 @@ void writePrintedTables(io::json::TextWriter& out, const ExperimentReport& repor
     const auto appendix = std::find_if(report.configurations.begin(), report.configurations.end(),
                                        [](const ConfigurationReport& c) { return c.isThesisAppendix(); });
     if (appendix != report.configurations.end()) {
-        out.key("note");
-        out.value(printedTableNote(*appendix).toStdString());
+        out.field("note", printedTableNote(*appendix).toStdString());
     }
     out.endObject();
 }
@@ -212,16 +179,11 @@ void writeUnmatched(io::json::TextWriter& out, const std::vector<Unmatched>& unm
     out.beginArray();
     for (const Unmatched& u : unmatched) {
         out.beginObject(true);
-        out.key("configuration");
-        out.value(u.configuration);
-        out.key("session");
-        out.value(u.session);
-        out.key("kind");
-        out.value(toString(u.kind));
-        out.key("index");
-        out.value(u.index);
-        out.key("time_s");
-        out.value(u.timeS);
+        out.field("configuration", u.configuration);
+        out.field("session", u.session);
+        out.field("kind", toString(u.kind));
+        out.field("index", u.index);
+        out.field("time_s", u.timeS);
         out.endObject();
     }
     out.endArray();
@@ -232,10 +194,8 @@ void writeSkipped(io::json::TextWriter& out, const std::vector<Skipped>& skipped
     out.beginArray();
     for (const Skipped& s : skipped) {
         out.beginObject(true);
-        out.key("session");
-        out.value(s.session);
-        out.key("reason");
-        out.value(s.reason);
+        out.field("session", s.session);
+        out.field("reason", s.reason);
         out.endObject();
     }
     out.endArray();
@@ -328,10 +288,8 @@ std::string reportToJson(const ExperimentReport& report)
 {
     io::json::TextWriter out;
     out.beginObject();
-    out.key("format");
-    out.value(kReportFormat);
-    out.key("version");
-    out.value(kReportVersion);
+    out.field("format", kReportFormat);
+    out.field("version", kReportVersion);
     out.key("truth");
     writeTruth(out, report.truth);
     out.key("calibration");
@@ -352,8 +310,7 @@ std::string reportToJson(const ExperimentReport& report)
     writeUnmatched(out, report.unmatched);
     out.key("skipped");
     writeSkipped(out, report.skipped);
-    out.key("cancelled");
-    out.value(report.cancelled);
+    out.field("cancelled", report.cancelled);
     out.endObject();
     return out.text() + "\n";
 }
