@@ -2,7 +2,10 @@ add_library(accelnav_dsp STATIC
     finding.cpp
     calibration.cpp
     still_pose_detector.cpp
+    quantised_mean.cpp
     calibration_fit.cpp
+    calibration_solver.cpp
+    calibration_verdict.cpp
     fir_filter.cpp
     integrator.cpp
     tilt.cpp

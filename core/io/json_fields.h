@@ -1,8 +1,9 @@
 #pragma once
 
-// Shared plumbing of accelnav's JSON documents (calibration, ground truth): reading a
-// file within a size limit, parsing with messages that name the line, and reading
-// typed fields that name their path ("poses[2].mean_raw_g") when they are wrong.
+// Shared plumbing of accelnav's JSON documents (calibration, ground truth): writing them
+// in a fixed key order, parsing with messages that name the line, and reading typed
+// fields that name their path ("poses[2].mean_raw_g") when they are wrong. Reading and
+// writing the files themselves is io/file_io.h.
 
 #include "dsp/types.h"
 #include "io/file_error.h"
@@ -15,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace accelnav::io::json {
@@ -48,6 +50,13 @@ public:
     /// A value already formatted as JSON (a stroke object, say).
     void rawValue(std::string_view json);
     void numbers(const dsp::Vec3& vector, int decimals = -1);
+    /// One member of an object: key(name), then value(arguments…).
+    template <typename... Arguments>
+    void field(std::string_view name, Arguments&&... arguments)
+    {
+        key(name);
+        value(std::forward<Arguments>(arguments)...);
+    }
     void numbers(const dsp::Mat3& matrix, int decimals = -1);
 
     [[nodiscard]] const std::string& text() const { return m_text; }
@@ -65,11 +74,6 @@ private:
     std::vector<Scope> m_scopes;
     bool m_afterKey = false;
 };
-
-/// Reads a whole file, refusing one larger than maxBytes.
-[[nodiscard]] std::optional<FileError> readFileBytes(const std::string& path, qint64 maxBytes, QByteArray& out);
-/// Writes a whole file atomically (a crash leaves the old file or the new one, never half).
-[[nodiscard]] std::optional<FileError> writeFileBytes(const std::string& path, const QByteArray& bytes);
 
 /// Parses a document whose top level must be an object; syntax errors name the line.
 [[nodiscard]] std::optional<FileError> parseObject(const QByteArray& bytes, const std::string& fileName,
@@ -121,6 +125,8 @@ private:
     std::optional<QJsonValue> find(const QJsonObject& object, const std::string& path, std::string_view key,
                                    Need need);
     bool readNumber(const QJsonValue& value, const std::string& where, double& out);
+    /// An array of 3 numbers at `where`; messages name `where` and its elements.
+    bool readVec3(const QJsonValue& value, const std::string& where, dsp::Vec3& out);
 
     std::string m_fileName;
     std::optional<FileError> m_error;

@@ -1,6 +1,7 @@
 #include "io/result_file.h"
 
 #include "io/json_fields.h"
+#include "io/text_fields.h"
 
 #include <algorithm>
 #include <array>
@@ -21,20 +22,6 @@ constexpr double kCmPerM = 100.0;
     return std::isfinite(value) ? json::formatNumber(value, decimals) : std::string("nan");
 }
 
-[[nodiscard]] std::string csvText(const std::string& text)
-{
-    if (text.find_first_of(",\"\r\n") == std::string::npos)
-        return text;
-    std::string quoted = "\"";
-    for (const char c : text) {
-        if (c == '"')
-            quoted += '"';
-        quoted += c;
-    }
-    quoted += '"';
-    return quoted;
-}
-
 [[nodiscard]] std::string documentHead(const ResultOptions& options)
 {
     return std::string("{\n  \"format\": ") + json::quoteString(kResultFormat) + ",\n  \"version\": "
@@ -51,16 +38,94 @@ constexpr double kCmPerM = 100.0;
 void writeChained(json::TextWriter& out, const dsp::ChainedStroke& chained)
 {
     using namespace result_decimals;
-    out.key("stroke_number");
-    out.value(chained.number);
+    out.field("stroke_number", chained.number);
     out.key("position_cm");
     out.numbers(dsp::Vec3(chained.positionM * kCmPerM), kLengthCm);
     out.key("position_uncertainty_cm");
     out.numbers(dsp::Vec3(chained.positionSigmaM * kCmPerM), kLengthCm);
-    out.key("distance_from_reference_cm");
-    out.value(chained.distanceFromReferenceM * kCmPerM, kLengthCm);
-    out.key("distance_from_reference_uncertainty_cm");
-    out.value(chained.distanceSigmaM * kCmPerM, kLengthCm);
+    out.field("distance_from_reference_cm", chained.distanceFromReferenceM * kCmPerM, kLengthCm);
+    out.field("distance_from_reference_uncertainty_cm", chained.distanceSigmaM * kCmPerM, kLengthCm);
+}
+
+/// Times, lengths and the tilt change: what the plain output prints of a stroke.
+void writeMeasures(json::TextWriter& out, const dsp::StrokeResult& stroke)
+{
+    using namespace result_decimals;
+    out.field("index", stroke.index);
+    out.field("start_s", stroke.startS, kTimeS);
+    out.field("end_s", stroke.endS, kTimeS);
+    out.field("duration_s", stroke.durationS(), kTimeS);
+    out.field("distance_cm", stroke.distanceCm(), kLengthCm);
+    out.key("displacement_cm");
+    const dsp::Vec3 displacementCm = stroke.displacementM * kCmPerM;
+    out.numbers(displacementCm, kLengthCm);
+    out.field("path_length_cm", stroke.pathLengthCm(), kLengthCm);
+    out.field("uncertainty_cm", stroke.uncertaintyCm, kLengthCm);
+    out.field("tilt_change_deg", stroke.tiltChangeDeg, kAngleDeg);
+}
+
+void writeWarnings(json::TextWriter& out, const dsp::StrokeResult& stroke)
+{
+    out.key("warnings");
+    out.beginArray();
+    for (const dsp::Finding& warning : stroke.warnings)
+        out.value(dsp::toString(warning.code));
+    out.endArray();
+}
+
+/// The button's times, the peak acceleration and the tilt at both ends.
+void writeButtonAndTilt(json::TextWriter& out, const dsp::StrokeResult& stroke)
+{
+    using namespace result_decimals;
+    out.field("button_start_s", stroke.buttonStartS, kTimeS);
+    out.field("button_end_s", stroke.buttonEndS, kTimeS);
+    out.field("peak_accel_ms2", stroke.peakAccelMs2, kAccelMs2);
+    out.field("roll_start_deg", stroke.tiltStart.rollRad * kDegPerRad, kAngleDeg);
+    out.field("pitch_start_deg", stroke.tiltStart.pitchRad * kDegPerRad, kAngleDeg);
+    out.field("roll_end_deg", stroke.tiltEnd.rollRad * kDegPerRad, kAngleDeg);
+    out.field("pitch_end_deg", stroke.tiltEnd.pitchRad * kDegPerRad, kAngleDeg);
+}
+
+void writeUncertaintyTerms(json::TextWriter& out, const dsp::UncertaintyBreakdown& terms)
+{
+    const std::array<std::pair<const char*, double>, 6> entries = {{
+        {"noise", terms.noiseCm},
+        {"tilt", terms.tiltCm},
+        {"bias", terms.biasCm},
+        {"segmentation", terms.segmentationCm},
+        {"resolution", terms.resolutionCm},
+        {"quantisation", terms.quantisationCm},
+    }};
+    out.key("uncertainty_terms_cm");
+    out.beginObject();
+    for (const auto& [name, valueCm] : entries) {
+        out.key(name);
+        out.value(valueCm, result_decimals::kLengthCm);
+    }
+    out.endObject();
+}
+
+/// The stroke's positions over time, one array per axis.
+void writeTrajectory(json::TextWriter& out, const dsp::StrokeResult& stroke)
+{
+    using namespace result_decimals;
+    const std::size_t count = std::min(stroke.trajectoryTS.size(), stroke.positionNavM.size());
+    out.key("trajectory");
+    out.beginObject();
+    out.key("t_s");
+    out.beginArray();
+    for (std::size_t i = 0; i < count; ++i)
+        out.value(stroke.trajectoryTS[i], kTimeS);
+    out.endArray();
+    const std::array<const char*, 3> axes = {"x_cm", "y_cm", "z_cm"};
+    for (Eigen::Index axis = 0; axis < 3; ++axis) {
+        out.key(axes[static_cast<std::size_t>(axis)]);
+        out.beginArray();
+        for (std::size_t i = 0; i < count; ++i)
+            out.value(stroke.positionNavM[i][axis] * kCmPerM, kLengthCm);
+        out.endArray();
+    }
+    out.endObject();
 }
 
 [[nodiscard]] std::string documentTail(int strokes, const std::vector<std::string>& warnings)
@@ -80,83 +145,16 @@ void writeChained(json::TextWriter& out, const dsp::ChainedStroke& chained)
 
 std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory, const dsp::ChainedStroke* chained)
 {
-    using namespace result_decimals;
     json::TextWriter out(json::TextWriter::Layout::Compact);
     out.beginObject();
-    out.key("index");
-    out.value(stroke.index);
-    out.key("start_s");
-    out.value(stroke.startS, kTimeS);
-    out.key("end_s");
-    out.value(stroke.endS, kTimeS);
-    out.key("duration_s");
-    out.value(stroke.durationS(), kTimeS);
-    out.key("distance_cm");
-    out.value(stroke.distanceCm(), kLengthCm);
-    out.key("displacement_cm");
-    const dsp::Vec3 displacementCm = stroke.displacementM * kCmPerM;
-    out.numbers(displacementCm, kLengthCm);
-    out.key("path_length_cm");
-    out.value(stroke.pathLengthCm(), kLengthCm);
-    out.key("uncertainty_cm");
-    out.value(stroke.uncertaintyCm, kLengthCm);
-    out.key("tilt_change_deg");
-    out.value(stroke.tiltChangeDeg, kAngleDeg);
-    out.key("warnings");
-    out.beginArray();
-    for (const dsp::Finding& warning : stroke.warnings)
-        out.value(dsp::toString(warning.code));
-    out.endArray();
-    out.key("button_start_s");
-    out.value(stroke.buttonStartS, kTimeS);
-    out.key("button_end_s");
-    out.value(stroke.buttonEndS, kTimeS);
-    out.key("peak_accel_ms2");
-    out.value(stroke.peakAccelMs2, kAccelMs2);
-    out.key("roll_start_deg");
-    out.value(stroke.tiltStart.rollRad * kDegPerRad, kAngleDeg);
-    out.key("pitch_start_deg");
-    out.value(stroke.tiltStart.pitchRad * kDegPerRad, kAngleDeg);
-    out.key("roll_end_deg");
-    out.value(stroke.tiltEnd.rollRad * kDegPerRad, kAngleDeg);
-    out.key("pitch_end_deg");
-    out.value(stroke.tiltEnd.pitchRad * kDegPerRad, kAngleDeg);
-    out.key("uncertainty_terms_cm");
-    out.beginObject();
-    out.key("noise");
-    out.value(stroke.uncertainty.noiseCm, kLengthCm);
-    out.key("tilt");
-    out.value(stroke.uncertainty.tiltCm, kLengthCm);
-    out.key("bias");
-    out.value(stroke.uncertainty.biasCm, kLengthCm);
-    out.key("segmentation");
-    out.value(stroke.uncertainty.segmentationCm, kLengthCm);
-    out.key("resolution");
-    out.value(stroke.uncertainty.resolutionCm, kLengthCm);
-    out.key("quantisation");
-    out.value(stroke.uncertainty.quantisationCm, kLengthCm);
-    out.endObject();
+    writeMeasures(out, stroke);
+    writeWarnings(out, stroke);
+    writeButtonAndTilt(out, stroke);
+    writeUncertaintyTerms(out, stroke.uncertainty);
     if (chained)
         writeChained(out, *chained);
-    if (trajectory) {
-        const std::size_t count = std::min(stroke.trajectoryTS.size(), stroke.positionNavM.size());
-        out.key("trajectory");
-        out.beginObject();
-        out.key("t_s");
-        out.beginArray();
-        for (std::size_t i = 0; i < count; ++i)
-            out.value(stroke.trajectoryTS[i], kTimeS);
-        out.endArray();
-        const std::array<const char*, 3> axes = {"x_cm", "y_cm", "z_cm"};
-        for (Eigen::Index axis = 0; axis < 3; ++axis) {
-            out.key(axes[static_cast<std::size_t>(axis)]);
-            out.beginArray();
-            for (std::size_t i = 0; i < count; ++i)
-                out.value(stroke.positionNavM[i][axis] * kCmPerM, kLengthCm);
-            out.endArray();
-        }
-        out.endObject();
-    }
+    if (trajectory)
+        writeTrajectory(out, stroke);
     out.endObject();
     return out.text();
 }
@@ -204,7 +202,7 @@ std::string strokeToCsvRow(const dsp::StrokeResult& stroke)
         row += csvNumber(value, decimals);
     }
     row += ',';
-    row += csvText(warnings);
+    row += csvField(warnings);
     row += '\n';
     return row;
 }
