@@ -1,4 +1,4 @@
-// accelnav-cli: the estimator pipeline without the console (SPEC §7).
+// accelnav-cli: the estimator pipeline without the console (docs/cli.md).
 
 #include "cli/cli.h"
 

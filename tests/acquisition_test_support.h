@@ -25,7 +25,7 @@
 
 namespace accelnav::testing {
 
-/// The seed's experiment (SPEC §8) with a fixed number of strokes and a short rest jitter.
+/// The seed's experiment (docs/simulator.md §2) with a fixed number of strokes and a short rest jitter.
 [[nodiscard]] inline dsp::SimulatorSettings shortSimulation(int strokes, std::uint64_t seed = 11)
 {
     dsp::SimulatorSettings s;

@@ -98,7 +98,7 @@ private:
     bool m_hasSpare = false;
 };
 
-/// C_b^n = Rz(ψ)·Ry(θ)·Rx(φ) from Eigen's elementary rotations (SPEC §3), independent of
+/// C_b^n = Rz(ψ)·Ry(θ)·Rx(φ) from Eigen's elementary rotations (docs/pipeline.md §1), independent of
 /// dsp::bodyToNav so that the tests can check it.
 [[nodiscard]] inline dsp::Mat3 elementaryBodyToNav(const dsp::Tilt& tilt, double yawRad = 0.0)
 {
@@ -109,7 +109,7 @@ private:
 }
 
 /// What a still or moving sensor at this tilt reads, in g: f_b = (C_b^n)^T (a_n + [0, 0, g]) / g
-/// (SPEC §3), so the tests build body-frame samples from physics, not from the code under test.
+/// (docs/pipeline.md §1), so the tests build body-frame samples from physics, not from the code under test.
 [[nodiscard]] inline dsp::Vec3 bodyReadingG(const dsp::Tilt& tilt, const dsp::Vec3& accelNavMs2,
                                            double gravityMs2 = dsp::kStandardGravityMs2)
 {

@@ -1,7 +1,7 @@
 #pragma once
 
 // A ZSTAR3 USB stick stand-in on a pseudo-terminal, for the acquisition tests and the
-// latency benchmark. It answers the session handshake of SPEC §6 ('x'→'X', 'r'→'z',
+// latency benchmark. It answers the session handshake of docs/protocols.md §3 ('x'→'X', 'r'→'z',
 // 'R'→'N', 'X'+mask→'x'+mask) and, once burst mode is on, streams burst frames of strokes
 // from the core simulator: 4 samples per frame at 120 Hz, stamped by a 24-bit receive-time
 // counter in 4 µs steps that starts close to its wrap. The host reaches it through a

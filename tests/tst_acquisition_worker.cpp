@@ -92,7 +92,7 @@ private slots:
         QCOMPARE(log.strokes.size(), truth.size());
         for (std::size_t i = 0; i < truth.size(); ++i) {
             // The improved preset on the seed's simulated experiment with the device's true
-            // calibration: within 0.5 cm of the 3 cm strokes (SPEC §8 counts < 1 cm as good).
+            // calibration: within 0.5 cm of the 3 cm strokes (docs/simulator.md §2 counts < 1 cm as good).
             const double errorCm = log.strokes[i].distanceCm() - truth[i].lengthCm;
             QVERIFY2(std::abs(errorCm) < 0.5, qPrintable(QStringLiteral("stroke %1: %2 cm").arg(i).arg(errorCm)));
             QVERIFY(log.strokes[i].startS < truth[i].motionEndS && log.strokes[i].endS > truth[i].motionStartS);

@@ -1,4 +1,4 @@
-// Unit tests of applying a calibration (seed §2.2.3, §3.3.1, Table 4.1; SPEC §4.1).
+// Unit tests of applying a calibration (seed §2.2.3, §3.3.1, Table 4.1; docs/pipeline.md §3).
 // Fitting a calibration from poses lives in calibration_fit.h and is not tested here.
 
 #include "dsp/calibration.h"

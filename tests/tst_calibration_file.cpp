@@ -1,4 +1,4 @@
-// Tests of the calibration file (SPEC §5): the JSON fields written for both models,
+// Tests of the calibration file (docs/formats.md §3): the JSON fields written for both models,
 // a bit-exact round trip, and every refusal with its exact "file: reason".
 
 #include "io/calibration_file.h"
@@ -136,7 +136,7 @@ void TestCalibrationFile::sixPositionJsonHoldsTheSeedTable41Values()
     QCOMPARE(root.value("format").toString(), QStringLiteral("accelnav-calibration"));
     QCOMPARE(root.value("version").toInt(), 1);
     QCOMPARE(root.value("model").toString(), QStringLiteral("six-position"));
-    QVERIFY(!root.contains("matrix"));   // SPEC §5: full model only
+    QVERIFY(!root.contains("matrix"));   // docs/formats.md §3: full model only
     // seed Table 4.1 through eqs. 2.5 and 2.6, computed here from the printed readings.
     const double plus[3] = {1.095238095, 1.015079365, 1.034126984};
     const double minus[3] = {-1.014578032, -1.007142857, -0.98015873};

@@ -1,5 +1,5 @@
 // Tests of calibration fitting and its verdict (seed §2.2.3, §3.3.1, eqs. 2.5–2.8,
-// Table 4.1; SPEC §4.1): the six-position model reproduces the seed's equations, the
+// Table 4.1; docs/pipeline.md §3): the six-position model reproduces the seed's equations, the
 // full model recovers a simulated device's bias and its |corrected| = 1 g in every
 // direction, bad pose sets are refused with a reason, and the real imucal recording
 // gives the calibration published with it.

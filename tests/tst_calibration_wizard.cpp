@@ -40,7 +40,7 @@ void publish(ui::RawSampleFeed& feed, const std::vector<dsp::Sample>& samples)
     }
 }
 
-/// Writes samples as an accelnav session (SPEC §5) for the command line.
+/// Writes samples as an accelnav session (docs/formats.md §2) for the command line.
 bool writeSession(const QString& path, const std::vector<dsp::Sample>& samples)
 {
     std::FILE* f = std::fopen(path.toLocal8Bit().constData(), "w");

@@ -1,5 +1,5 @@
 // accelnav-cli as a user runs it: a separate process, its exit code and its output
-// (SPEC §7), on the bundled demo session and on the broken-file fixtures.
+// (docs/cli.md), on the bundled demo session and on the broken-file fixtures.
 
 #include "io/ground_truth_file.h"
 

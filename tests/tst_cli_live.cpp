@@ -135,7 +135,7 @@ private slots:
         QCOMPARE(lines.size(), 4);   // three strokes and the summary
         for (int i = 0; i < 3; ++i) {
             const QJsonObject stroke = QJsonDocument::fromJson(lines[i]).object();
-            QCOMPARE(stroke, processed[i].toObject());   // the stroke object of SPEC §5, as `process` prints it
+            QCOMPARE(stroke, processed[i].toObject());   // the stroke object of docs/formats.md §5, as `process` prints it
         }
         const QJsonObject summary = run.summary();
         QCOMPARE(summary.value(QStringLiteral("format")).toString(), QStringLiteral("accelnav-live-summary"));
@@ -279,7 +279,7 @@ private slots:
             QCOMPARE(live.value(QStringLiteral("distance_cm")).toDouble(),
                      processed[i].toObject().value(QStringLiteral("distance_cm")).toDouble());
             QCOMPARE(live.value(QStringLiteral("displacement_cm")), processed[i].toObject().value(QStringLiteral("displacement_cm")));
-            // The file holds the times to 1 µs (SPEC §5: 6 decimals), the live run had them exactly.
+            // The file holds the times to 1 µs (docs/formats.md §2.5: 6 decimals), the live run had them exactly.
             for (const char* key : {"start_s", "end_s", "duration_s"})
                 QVERIFY(std::abs(live.value(QLatin1String(key)).toDouble() - processed[i].toObject().value(QLatin1String(key)).toDouble()) <= 2e-6);
         }

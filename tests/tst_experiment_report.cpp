@@ -201,7 +201,7 @@ private slots:
         QCOMPARE(s.shareUnder1Cm, under1 / 150.0);
         QVERIFY(std::abs(a.averages.distanceCm - distance / 150.0) < 1e-12);
         QCOMPARE(s.withUncertainty, std::size_t(0));
-        // SPEC §8's reading of the same rows.
+        // docs/simulator.md §2's reading of the same rows.
         QVERIFY(std::abs(s.rmsErrorCm - 1.62) < 0.005);
         QVERIFY(std::abs(s.meanErrorCm - 1.234) < 0.0005);
         QVERIFY(std::abs(s.maxErrorCm - 7.02) < 0.0005);
@@ -366,7 +366,7 @@ private slots:
 
     void reportEqualsTheDirectPipelineRun()
     {
-        // bench_accuracy's computation (SPEC §8's experiment, 150 strokes): the pipeline over
+        // bench_accuracy's computation (docs/simulator.md §2's experiment, 150 strokes): the pipeline over
         // the session's samples, matched by time and summarised, against the report's numbers.
         const SimulatedSession sim = writeSimulated(m_dir.filePath(QStringLiteral("bench")), 7, 150);
         const io::SessionData data = io::readSession(sim.session);

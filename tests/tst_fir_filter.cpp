@@ -1,4 +1,4 @@
-// Unit tests of the windowed-sinc low-pass (seed §3.3.2; SPEC §4.2): order 20, 10 Hz
+// Unit tests of the windowed-sinc low-pass (seed §3.3.2; docs/pipeline.md §4): order 20, 10 Hz
 // at 120 Hz, Hamming window.
 
 #include "dsp/fir_filter.h"

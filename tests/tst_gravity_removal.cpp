@@ -1,4 +1,4 @@
-// Unit tests of gravity removal a_n = C_b^n f_b − g_ref (seed §3.6, §5.3; SPEC §4.5), in
+// Unit tests of gravity removal a_n = C_b^n f_b − g_ref (seed §3.6, §5.3; docs/pipeline.md §6), in
 // the seed's Nominal mode and the Observed mode that subtracts the gravity the still
 // sensor actually read.
 

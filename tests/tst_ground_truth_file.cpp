@@ -1,4 +1,4 @@
-// Tests of the simulator's ground-truth file (SPEC §8): a bit-exact round trip of the
+// Tests of the simulator's ground-truth file (docs/formats.md §4): a bit-exact round trip of the
 // device errors, strokes and settings, seeds beyond the int64 range, the truth of a
 // real simulator run, and the refusals with their exact "file: reason".
 

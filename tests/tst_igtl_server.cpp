@@ -1,4 +1,4 @@
-// IgtlServer (SPEC §6) against clients that unpack with libOpenIGTLink: STATUS on connect,
+// IgtlServer (docs/protocols.md §9) against clients that unpack with libOpenIGTLink: STATUS on connect,
 // TRANSFORM values and rate, STRING JSON, version-2 and unknown messages skipped without
 // losing framing, several clients, a client that vanishes or stalls, loopback by default,
 // the port reusable at once, and errors that name the address.

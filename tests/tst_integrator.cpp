@@ -1,4 +1,4 @@
-// Unit tests of the digital integrators (seed §2.2.5, §3.8; SPEC §4.6). Every expected
+// Unit tests of the digital integrators (seed §2.2.5, §3.8; docs/pipeline.md §7). Every expected
 // value is what the recursion gives from rest (x and y zero before k = 0), derived by
 // hand in the comments.
 

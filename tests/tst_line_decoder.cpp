@@ -1,4 +1,4 @@
-// Tests of the line-protocol decoder (SPEC §6): `t_ms,ax,ay,az[,button]` per line, LF or
+// Tests of the line-protocol decoder (docs/protocols.md §7): `t_ms,ax,ay,az[,button]` per line, LF or
 // CRLF, partial lines across reads, every kind of malformed line counted with its byte
 // offset, and a buffer that stays bounded however long a line or a burst of noise is.
 

@@ -102,7 +102,7 @@ private slots:
         QCOMPARE(window.trajectoryView()->uncertaintyRadiusCm(), uncertaintyCm);
         QVERIFY2(window.readout()->valueText().contains(QLocale().toString(distanceCm, 'f', 2)),
                  qPrintable(window.readout()->valueText()));
-        // The simulated pointer draws 3 cm strokes (SPEC §8).
+        // The simulated pointer draws 3 cm strokes (docs/simulator.md §2).
         QVERIFY2(distanceCm > 1.5 && distanceCm < 4.5, qPrintable(QString::number(distanceCm)));
 
         // Live plots and link health: samples at 120 Hz, nothing stale.

@@ -3,7 +3,7 @@
 // serial byte streams mutated the same way and fed to the decoders in random reads. The
 // mutations are drawn from fixed seeds, so every row is the same input on every run.
 //
-// What must hold (SPEC §5–§7): accelnav-cli ends within a timeout with exit code 0, 1 or 2
+// What must hold (docs/formats.md, docs/protocols.md and docs/cli.md): accelnav-cli ends within a timeout with exit code 0, 1 or 2
 // and no sanitizer report; 0 prints a result, 1 a message; 2 names the refused file and a
 // line or byte offset (a JSON field path for a calibration whose syntax is fine but whose
 // field is wrong, since JSON values keep no line; nothing more for the few problems of a
@@ -276,7 +276,7 @@ private:
         return r;
     }
 
-    /// Empty when the run kept SPEC §7's promises; otherwise what it broke.
+    /// Empty when the run kept docs/cli.md §8's promises; otherwise what it broke.
     static QString brokenPromise(const CliRun& r, const QStringList& files)
     {
         if (!r.finished)

@@ -1,4 +1,4 @@
-// PositionTracker (SPEC §4.9): the chaining arithmetic exactly, then simulated multi-stroke
+// PositionTracker (docs/pipeline.md §11): the chaining arithmetic exactly, then simulated multi-stroke
 // sessions with a known path through the improved pipeline, against ground truth.
 
 #include "dsp/pipeline_settings.h"

@@ -1,4 +1,4 @@
-// Tests of the result files (SPEC §5): every field of a hand-made StrokeResult in the
+// Tests of the result files (docs/formats.md §5): every field of a hand-made StrokeResult in the
 // JSON document, the one-line stroke object, the CSV, and ResultWriter streaming the
 // same text incrementally and reporting write failures.
 
@@ -158,7 +158,7 @@ void TestResultFile::strokeObjectIsOneCompactLine()
     stroke.pathLengthM = 0.0301;
     stroke.uncertaintyCm = 0.2;
     stroke.tiltChangeDeg = 0.8;
-    // The SPEC §5 example stroke, then the extra fields, with trailing zeros dropped.
+    // The docs/formats.md §5 example stroke, then the extra fields, with trailing zeros dropped.
     QCOMPARE(QString::fromStdString(accelnav::io::strokeToJson(stroke)),
              QStringLiteral("{\"index\":0,\"start_s\":1.02,\"end_s\":1.61,\"duration_s\":0.59,\"distance_cm\":2.9717,"
                             "\"displacement_cm\":[0.1,2.97,0],\"path_length_cm\":3.01,\"uncertainty_cm\":0.2,"

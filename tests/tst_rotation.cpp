@@ -1,5 +1,5 @@
 // Unit tests of the body-to-navigation rotation C_b^n = Rz(ψ)·Ry(θ)·Rx(φ)
-// (seed eqs. 2.18/3.3; SPEC §3).
+// (seed eqs. 2.18/3.3; docs/pipeline.md §1).
 
 #include "dsp/rotation.h"
 #include "dsp/tilt.h"

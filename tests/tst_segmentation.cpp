@@ -1,4 +1,4 @@
-// Unit tests of stroke segmentation (seed §3.5, §5.5; SPEC §4.3): the streaming
+// Unit tests of stroke segmentation (seed §3.5, §5.5; docs/pipeline.md §5): the streaming
 // StrokeSegmenter on synthetic sessions with button presses (and without, in auto
 // mode), and refineMotionBounds on a synthetic minimum-jerk stroke behind a lagging button.
 

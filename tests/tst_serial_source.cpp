@@ -112,7 +112,7 @@ private slots:
         QCOMPARE(log.count(LinkHealth::State::Connecting), 1);
         QCOMPARE(log.count(LinkHealth::State::Connected), 1);
 
-        // SPEC §6: 'x' (a burst left running), 'r' (16-bit mode), 'X' + mask 0x0001 high byte first.
+        // docs/protocols.md §3: 'x' (a burst left running), 'r' (16-bit mode), 'X' + mask 0x0001 high byte first.
         const std::string expectedStart = std::string("xrX") + '\x00' + '\x01';
         QCOMPARE(fake.bytesFromHost().substr(0, 5), expectedStart);
         QCOMPARE(fake.burstStarts(), 1);

@@ -1,4 +1,4 @@
-// Tests of io::SessionReader: the SPEC §5 session format, every kind of broken file
+// Tests of io::SessionReader: the docs/formats.md §2 session format, every kind of broken file
 // with its exact "file:line: reason", the truncated-recording case, the sample-rate
 // estimate, and streaming a long session through a small buffer.
 

@@ -101,7 +101,7 @@ private slots:
             QVERIFY(std::abs(column(model, r, StrokeTableModel::Uncertainty) - s.value(QStringLiteral("uncertainty_cm")).toDouble())
                     <= 0.5e-4);
         }
-        // The simulated strokes are 3 cm (SPEC §8): the review's numbers are distances.
+        // The simulated strokes are 3 cm (docs/simulator.md §2): the review's numbers are distances.
         double sum = 0.0;
         for (int r = 0; r < 20; ++r)
             sum += column(model, r, StrokeTableModel::Distance);

@@ -1,4 +1,4 @@
-// Tests of io::SessionWriter: the exact SPEC §5 text it writes, the round trip through
+// Tests of io::SessionWriter: the exact docs/formats.md §2 text it writes, the round trip through
 // SessionReader to the printed precision, gap markers, refused samples, and every
 // operating-system failure (disk full, missing directory, permission) as a FileError.
 
@@ -94,7 +94,7 @@ void TestSessionWriter::writesTheSpecHeaderAndRows()
     QVERIFY(!writer.write(makeSample(1.0 / 120.0, 1.0 / 3.0, -2.0 / 3.0, 0.984375, true)));
     QVERIFY(!writer.close());
     QCOMPARE(writer.samplesWritten(), std::int64_t{2});
-    // SPEC §5's example, byte for byte; 1/120 s prints as 0.008333, 1/3 g as 0.333333.
+    // docs/formats.md §2's example, byte for byte; 1/120 s prints as 0.008333, 1/3 g as 0.333333.
     QCOMPARE(text(fileText(path)), QStringLiteral("# accelnav-session: 1\n"
                                                   "# sample_rate_hz: 120\n"
                                                   "# device: ZSTAR3 MMA7456L\n"

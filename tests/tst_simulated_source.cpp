@@ -111,7 +111,7 @@ private slots:
         QCOMPARE(log.strokes.size(), truth.size());
         for (std::size_t i = 0; i < truth.size(); ++i) {
             const double errorCm = log.strokes[i].distanceCm() - truth[i].lengthCm;
-            // The improved preset with the true calibration: within 0.5 cm of 3 cm (SPEC §8).
+            // The improved preset with the true calibration: within 0.5 cm of 3 cm (docs/simulator.md §2).
             QVERIFY2(std::abs(errorCm) < 0.5, qPrintable(QStringLiteral("stroke %1: %2 cm").arg(i).arg(errorCm)));
             // Along nav y as simulated (direction 90°): the y component dominates.
             QVERIFY(std::abs(log.strokes[i].displacementM.y()) > 3.0 * std::abs(log.strokes[i].displacementM.x()));

@@ -1,4 +1,4 @@
-// Tests of the seed-experiment simulator (SPEC §8): the kinematics it encodes in the
+// Tests of the seed-experiment simulator (docs/simulator.md §2): the kinematics it encodes in the
 // raw samples, its device errors, noise, quantisation, button lags and calibration poses.
 
 #include "dsp/simulator.h"

@@ -1,4 +1,4 @@
-// Tests of the still-pose detector (seed §3.3.1; SPEC §4.1): still windows found from
+// Tests of the still-pose detector (seed §3.3.1; docs/pipeline.md §3): still windows found from
 // the recording's own noise, classified by the axis that points up, in any order and
 // in any raw unit, with transitions, short holds and slow turns rejected; and the real
 // imucal recording, whose poses are found without its label column.

@@ -1,4 +1,4 @@
-// Unit tests of the stroke estimator (SPEC §4.8) on synthetic windows built from physics:
+// Unit tests of the stroke estimator (docs/pipeline.md §9) on synthetic windows built from physics:
 // a 3 cm minimum-jerk stroke along nav y, f_b = (C_b^n)^T ([0, a_y, 0] + [0, 0, g]) with
 // C_b^n from Eigen's elementary rotations at a fixed tilt, inside rests, behind a
 // button that lags the motion as the seed's operator did (§5.5).

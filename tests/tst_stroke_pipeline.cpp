@@ -1,4 +1,4 @@
-// End to end: the seed's experiment simulated (SPEC §8), through the streaming
+// End to end: the seed's experiment simulated (docs/simulator.md §2), through the streaming
 // pipeline, against ground truth. These are the accuracy claims of the README.
 
 #include "dsp/accuracy.h"

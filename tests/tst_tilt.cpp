@@ -1,4 +1,4 @@
-// Unit tests of roll/pitch from gravity (seed eqs. 5.12–5.16, SPEC §3) and of the tilt
+// Unit tests of roll/pitch from gravity (seed eqs. 5.12–5.16, docs/pipeline.md §1) and of the tilt
 // estimator through a stroke (seed §3.4, eqs. 3.9–3.18).
 
 #include "dsp/tilt.h"

@@ -126,7 +126,7 @@ private slots:
         QCOMPARE(view.endPointCm().x(), stroke.positionNavM.back().x() * 100.0);
         QCOMPARE(view.endPointCm().y(), stroke.positionNavM.back().y() * 100.0);
         QCOMPARE(view.uncertaintyRadiusCm(), stroke.uncertaintyCm);
-        // The simulated strokes are 3 cm along y (SPEC §8): the end point says so within
+        // The simulated strokes are 3 cm along y (docs/simulator.md §2): the end point says so within
         // the estimator's error on this stroke.
         QVERIFY2(std::abs(view.endPointCm().y() - 3.0) < 1.0, qPrintable(QString::number(view.endPointCm().y())));
         // The circle item spans the end point ± the radius.

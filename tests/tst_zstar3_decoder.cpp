@@ -1,4 +1,4 @@
-// Tests of the ZSTAR3 burst-frame decoder (SPEC §6): the manual's real frame, both
+// Tests of the ZSTAR3 burst-frame decoder (docs/protocols.md §6): the manual's real frame, both
 // widths, resynchronisation on every kind of damage, the 24-bit time counter, dropped
 // frames and bounded memory. Frames are written by encodeZstar3Frame, whose output for
 // the manual's frame is checked byte for byte against the manual first.
@@ -146,7 +146,7 @@ void TestZstar3Decoder::manualFrameDecodesToTheListedValues()
     QCOMPARE(frame.sampleCount, std::uint8_t{4});
     QCOMPARE(frame.byteOffset, std::uint64_t{0});
 
-    // The manual's listed counts (SPEC §6) and their g at 16384 counts per g.
+    // The manual's listed counts (docs/protocols.md §4) and their g at 16384 counts per g.
     const std::array<std::array<std::uint16_t, 3>, 4> rawHex = {{
         {0xD000, 0x1400, 0x4000}, {0xD600, 0x2C00, 0x4100}, {0xD900, 0x2D00, 0x3D00}, {0xE100, 0x2F00, 0x3D00}}};
     const std::array<std::array<double, 3>, 4> expectedG = {{

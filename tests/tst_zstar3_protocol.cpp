@@ -1,4 +1,4 @@
-// Tests of the ZSTAR3 command bytes and the session start/stop state machine (SPEC §6;
+// Tests of the ZSTAR3 command bytes and the session start/stop state machine (docs/protocols.md §2, §3;
 // manual Tables 5-4, 5-7, 5-8). The session is driven with scripted stick replies and a
 // fake millisecond clock; no port is involved. The boot-loader byte 'Z' must never leave
 // the API, which is checked exhaustively for the commands and by a randomised session run.

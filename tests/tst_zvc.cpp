@@ -1,5 +1,5 @@
 // Unit tests of zero-velocity compensation (seed §3.7 eq. 3.19, §5.4.2 eqs. 5.35–5.37;
-// SPEC §4.7). Windows are rest [0, m0), motion [m0, m1), rest [m1, n) at 120 Hz, with
+// docs/pipeline.md §8). Windows are rest [0, m0), motion [m0, m1), rest [m1, n) at 120 Hz, with
 // the motion's edges on samples.
 
 #include "dsp/integrator.h"

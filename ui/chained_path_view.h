@@ -1,6 +1,6 @@
 #pragma once
 
-// The chained path (SPEC §4.9): every stroke since the reference placed end to end in the
+// The chained path (docs/pipeline.md §11): every stroke since the reference placed end to end in the
 // reference frame's horizontal plane (Pnx against Pny, equal scales, cm grid), each stroke's
 // end numbered, the reference at the origin, and the tip now with its 1σ distance
 // uncertainty as a circle; above it, the tip's position and distance from the reference.

@@ -1,7 +1,7 @@
 #pragma once
 
 // The live panels: acceleration x/y/z (raw or filtered) and roll/pitch with the
-// estimate of SPEC §4.4, scrolling over a bounded window of recent time. Data arrives in
+// estimate of docs/pipeline.md §6, scrolling over a bounded window of recent time. Data arrives in
 // blocks (20–50 Hz); the plots are redrawn by the PlotRefresher, never per block.
 
 #include "acquisition/live_types.h"

@@ -93,7 +93,7 @@ public:
     [[nodiscard]] QString recordingText() const;
     /// Strokes finished since the window opened (the table may hold fewer).
     [[nodiscard]] int strokesFinished() const { return m_strokesFinished; }
-    /// The chained position since the reference (SPEC §4.9) and its view.
+    /// The chained position since the reference (docs/pipeline.md §11) and its view.
     [[nodiscard]] acquisition::LiveNavigation* navigation() const { return m_navigation; }
     [[nodiscard]] ChainedPathView* chainedPathView() const { return m_chain; }
     /// The OpenIGTLink server while Settings ▸ OpenIGTLink has it on, else nullptr.

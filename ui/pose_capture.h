@@ -1,6 +1,6 @@
 #pragma once
 
-// Live recognition of calibration poses for the wizard (seed §2.2.3.1, §3.3.1; SPEC §4.1):
+// Live recognition of calibration poses for the wizard (seed §2.2.3.1, §3.3.1; docs/pipeline.md §3):
 // raw samples stream in, the orientation is recognised from gravity, a pose is captured
 // once the pointer has been still for the hold time, and it keeps averaging while it is
 // held. Poses come in any order; a moving, drifting, duplicate or (six-position) tilted

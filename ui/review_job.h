@@ -36,10 +36,10 @@ struct ReviewSession {
     std::vector<dsp::Sample> samples;      ///< raw readings
     std::vector<io::FileWarning> warnings;
     std::int64_t warningCount = 0;         ///< all warnings, kept or not
-    std::vector<double> referenceTimesS;   ///< its "# reference:" lines (SPEC §4.9), replayed by every run
+    std::vector<double> referenceTimesS;   ///< its "# reference:" lines (docs/pipeline.md §11), replayed by every run
 };
 
-/// The pipeline choices of a run: a preset and what is changed from it (SPEC §7 options).
+/// The pipeline choices of a run: a preset and what is changed from it (docs/cli.md §2 options).
 struct ReviewChoice : dsp::PipelineChoice {
     /// "improved", or "thesis · simpson38 · auto" when something was changed.
     [[nodiscard]] QString label() const;

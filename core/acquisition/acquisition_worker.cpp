@@ -56,7 +56,7 @@ SampleSource* AcquisitionWorker::createSource(const SourceConfig& config, QObjec
     case SourceConfig::Kind::Serial:
         if (!config.portName.isEmpty())
             return new SerialSource(SerialSource::settingsFrom(config), parent);
-        break;   // no port configured: the simulated pointer (SPEC §6)
+        break;   // no port configured: the simulated pointer (docs/architecture.md §4.1)
     case SourceConfig::Kind::Replay: {
         FileReplaySource::Settings s;
         s.path = config.replayPath;

@@ -40,7 +40,7 @@ public:
     struct Settings {
         std::chrono::milliseconds minBlockInterval{20};    ///< blocks at most 50 Hz
         std::chrono::milliseconds maxBlockInterval{50};    ///< and at least 20 Hz while running (empty ones carry the health)
-        std::chrono::milliseconds flushInterval{200};      ///< the recording reaches the OS at least this often (SPEC: 250 ms)
+        std::chrono::milliseconds flushInterval{200};      ///< the recording reaches the OS at least this often (docs/architecture.md §5: at most 250 ms)
         std::chrono::milliseconds healthInterval{1000};    ///< measured-rate window and linkHealthChanged/recorderStatusChanged period
         std::size_t maxBlockSamples = 8192;  ///< a block keeps at most the newest this many samples (fast replay)
     };
@@ -70,7 +70,7 @@ public slots:
     /// Applies from the next sample (the rate follows the source); a stroke in progress is dropped.
     /// Settings whose low-pass cannot be designed are refused: linkHealthChanged says why.
     void setPipelineSettings(const accelnav::dsp::PipelineSettings& settings);
-    /// Records "# reference: tS" in the session being recorded (SPEC §4.9).
+    /// Records "# reference: tS" in the session being recorded (docs/pipeline.md §11).
     void markReference(double tS);
 
 signals:

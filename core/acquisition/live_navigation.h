@@ -1,6 +1,6 @@
 #pragma once
 
-// The live tip position (SPEC §4.9): the acquisition's blocks and finished strokes turned into
+// The live tip position (docs/pipeline.md §11): the acquisition's blocks and finished strokes turned into
 // the pose a navigation display or an OpenIGTLink client wants, through one PositionTracker.
 // Lives on the thread of the AcquisitionController that feeds it (the GUI or the CLI loop).
 //

@@ -27,7 +27,7 @@ struct SourceConfig {
 
     Kind kind = Kind::Simulated;
 
-    // Serial (SPEC §6)
+    // Serial (docs/protocols.md §8)
     QString portName;              ///< device path, a symbolic link to a tty allowed (never resolved)
     Protocol protocol = Protocol::Zstar3;
     int baud = 0;                  ///< 0: the protocol's default (ZSTAR3 38400, unverified; line 115200)

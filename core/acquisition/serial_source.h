@@ -1,12 +1,12 @@
 #pragma once
 
-// A pointer on a serial port (SPEC §6): the ZSTAR3 USB stick in burst mode or a home-built
+// A pointer on a serial port (docs/protocols.md §8): the ZSTAR3 USB stick in burst mode or a home-built
 // pointer speaking the line protocol. The QSerialPort is created by start(), on the thread
 // that runs the source (the worker's); the decoders do the parsing, this class only opens
 // the port, drives the ZSTAR3 handshake, forwards bytes and survives disconnects.
 //
 // Disconnects: a pseudo-terminal whose other end went away makes QSerialPort report
-// ReadError again and again, a pulled USB stick ResourceError (SPEC §6). Either closes the
+// ReadError again and again, a pulled USB stick ResourceError (docs/protocols.md §8). Either closes the
 // port, reports Disconnected and retries the SAME path every reconnectIntervalMs (a symbolic
 // link stays the link, so another device on another port is never picked up). When the
 // path opens again the ZSTAR3 handshake runs again and the decoder starts a new time line
@@ -31,7 +31,7 @@ class SerialSource final : public SampleSource {
     Q_OBJECT
 public:
     static constexpr int kZstar3DefaultBaud = 38400;   ///< unverified for the ZSTAR3 (the older ZSTAR used it)
-    static constexpr int kLineDefaultBaud = 115200;    ///< SPEC §6
+    static constexpr int kLineDefaultBaud = 115200;    ///< docs/protocols.md §7
 
     struct Settings {
         QString portPath;                              ///< opened as given, never resolved

@@ -1,6 +1,6 @@
 #pragma once
 
-// The worker's recording of a session (SPEC §5): every sample is written as it arrives and
+// The worker's recording of a session (docs/formats.md §2): every sample is written as it arrives and
 // handed to the operating system at least every flush interval and at every stroke end, so
 // after a hard kill the file reads back up to the last flush; close() fsyncs. Gaps of a
 // reconnect become "# gap:" lines. The raw byte stream may be recorded beside it.

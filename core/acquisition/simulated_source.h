@@ -1,6 +1,6 @@
 #pragma once
 
-// The simulated pointer (SPEC §6, §8): the core's stroke simulator as a live source, so the
+// The simulated pointer (docs/architecture.md §4.1, docs/simulator.md §2): the core's stroke simulator as a live source, so the
 // console does something real on a machine with no hardware. A stroke every few seconds
 // (rest, minimum-jerk motion, rest), the button included, paced by a timer against the
 // steady clock; the samples carry the simulator's time. In its calibration mode the same

@@ -1,9 +1,9 @@
 #pragma once
 
-// The acquisition path's one clock (SPEC §6, "the source owns time"): every batch is
-// stamped with a steady-clock time point at capture, and the worker's watchdog, rate
-// window and block pacing measure std::chrono durations against it. Nothing here counts
-// integer nanoseconds by hand.
+// The acquisition path's one clock (docs/architecture.md §3, step 1: the source stamps
+// at capture): every batch is stamped with a steady-clock time point at capture, and the
+// worker's watchdog, rate window and block pacing measure std::chrono durations against
+// it. Nothing here counts integer nanoseconds by hand.
 
 #include <chrono>
 

@@ -8,7 +8,7 @@
 
 namespace accelnav::cli {
 
-/// Exit codes of SPEC §7.
+/// Exit codes of docs/cli.md §8.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailed = 1;
 inline constexpr int kExitUsage = 2;

@@ -1,4 +1,4 @@
-// accelnav-cli record and live (SPEC §7): serial, replayed or simulated acquisition through
+// accelnav-cli record and live (docs/cli.md §5, §6): serial, replayed or simulated acquisition through
 // the same worker thread as the console, in a QCoreApplication event loop. SIGINT/SIGTERM
 // end the run cleanly (the session file closed and fsynced): the handler only writes a byte
 // to a pipe, the event loop reads it through a QSocketNotifier and asks the worker to stop.
@@ -259,7 +259,7 @@ private:
     int m_exitCode = kExitOk;
     bool m_stopRequested = false;
     QElapsedTimer m_wall;
-    // SPEC §4.9: the chain starts at the first sample (--reference-at-start is the only
+    // docs/pipeline.md §11: the chain starts at the first sample (--reference-at-start is the only
     // reference a command line can set).
     acquisition::LiveNavigation m_navigation;
     std::optional<openigtlink::IgtlServer> m_server;

@@ -43,7 +43,7 @@ const std::map<std::string, std::string>& commandUsage()
          "accelnav-cli simulate [--strokes N] [--length-cm L] [--seed S] [--rate-hz 120] [--noise-mg M]\n"
          "             [--scenario NAME] -o DIR\n"
          "    Writes DIR/session.csv, DIR/ground_truth.json, DIR/calibration_session.csv and\n"
-         "    DIR/calibration.json for the simulated device (SPEC §8). --scenario picks a family\n"
+         "    DIR/calibration.json for the simulated device (docs/simulator.md §2). --scenario picks a family\n"
          "    of pointer behaviour (docs/simulator.md): seed, drift, turn-linear, turn-progress,\n"
          "    drift-turn, tremor, sixteen-bit, thesis-hand.\n"},
         {"record",

@@ -1,6 +1,6 @@
 #pragma once
 
-// Command-line grammar of accelnav-cli (SPEC §7), parsed into plain values with no
+// Command-line grammar of accelnav-cli (docs/cli.md §1), parsed into plain values with no
 // side effects, so it can be tested and fuzzed on its own.
 
 #include "acquisition/live_types.h"

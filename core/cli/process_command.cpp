@@ -96,7 +96,7 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
     resultOptions.sampleRateHz = settings.sampleRateHz;
     resultOptions.trajectory = options.trajectory;
     const io::ResultFormat format = options.format == OutputFormat::Csv ? io::ResultFormat::Csv : io::ResultFormat::Json;
-    // SPEC §4.9: the session's own "# reference:" lines, unless told to chain from the start.
+    // docs/pipeline.md §11: the session's own "# reference:" lines, unless told to chain from the start.
     const std::vector<dsp::ChainedStroke> chained =
         dsp::chainStrokes(strokes, options.referenceAtStart ? std::vector<double>{} : reader.referenceTimesS());
     out.flush();

@@ -1,6 +1,6 @@
 #pragma once
 
-// Accuracy of estimated strokes against ground truth, as SPEC §8 and the seed's Table 4.3
+// Accuracy of estimated strokes against ground truth, as docs/simulator.md §2 and the seed's Table 4.3
 // report it: RMS, mean, median, min and max distance error, its spread and sign, the
 // shares under 0.5 and 1 cm, the mean estimate and how often the uncertainty covers it.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Applying a sensor calibration (seed §2.2.3, §3.3.1; SPEC §4.1). The fitting of a
+// Applying a sensor calibration (seed §2.2.3, §3.3.1; docs/pipeline.md §3). The fitting of a
 // calibration from still poses lives in calibration_fit.h.
 
 #include "dsp/enum_names.h"

@@ -1,6 +1,6 @@
 #pragma once
 
-// Fitting a calibration from still poses (seed §2.2.3, §3.3.1, eqs. 2.5–2.8; SPEC §4.1)
+// Fitting a calibration from still poses (seed §2.2.3, §3.3.1, eqs. 2.5–2.8; docs/pipeline.md §3)
 // and judging whether it can be trusted. A pure function from poses to a model: the
 // input is raw (uncalibrated) readings in any unit; an active calibration is never
 // applied to calibration input.

@@ -1,6 +1,6 @@
 #pragma once
 
-// The numerics of the calibration fit (seed eqs. 2.5–2.8; SPEC §4.1): the full model's
+// The numerics of the calibration fit (seed eqs. 2.5–2.8; docs/pipeline.md §3): the full model's
 // Levenberg–Marquardt solution with its conditioning and predicted error, and the
 // misalignment angles. No judgement here: calibration_verdict.h decides what the numbers
 // allow. Internal to the calibration fit.

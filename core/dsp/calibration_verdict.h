@@ -1,6 +1,6 @@
 #pragma once
 
-// The verdict on a calibration fit (seed §3.3.1; SPEC §4.1): the checks that refuse a
+// The verdict on a calibration fit (seed §3.3.1; docs/pipeline.md §3): the checks that refuse a
 // fitted model or warn about it, kept apart from the numerics that produce it
 // (calibration_solver.h). Internal to the calibration fit: callers use
 // fitCalibration and read CalibrationFitResult::verdict.

@@ -18,7 +18,7 @@ namespace accelnav::dsp {
 
 /// Every finding a dsp stage can report.
 enum class FindingCode {
-    // A stroke (StrokeResult::warnings; SPEC §4.8, docs/pipeline.md)
+    // A stroke (StrokeResult::warnings; docs/pipeline.md §9, docs/pipeline.md)
     MovedDuringRest,    ///< the pointer moved in the rest before or after the stroke
     Saturated,          ///< the acceleration reached the end of the range during the motion
     ShortRest,          ///< a rest too short to measure the tilt well

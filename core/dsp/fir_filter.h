@@ -1,6 +1,6 @@
 #pragma once
 
-// Windowed-sinc FIR low-pass (seed §3.3.2; SPEC §4.2): order 20, 10 Hz at 120 Hz.
+// Windowed-sinc FIR low-pass (seed §3.3.2; docs/pipeline.md §4): order 20, 10 Hz at 120 Hz.
 
 #include "dsp/enum_names.h"
 #include "dsp/finding.h"

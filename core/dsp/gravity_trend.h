@@ -1,7 +1,7 @@
 #pragma once
 
 // The still gravity vector as a straight line in time through both rest windows of a
-// stroke (SPEC §4.5 "observed gravity, interpolated across the stroke"). A line fitted
+// stroke (docs/pipeline.md §6.2, "observed-trend"). A line fitted
 // to all rest samples places the slow tilt drift at the right times, where two window
 // means would date it to the middle of each window; with a quantised sensor and little
 // noise it also recovers the sub-count level from when the reading flips.

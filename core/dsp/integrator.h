@@ -1,6 +1,6 @@
 #pragma once
 
-// The digital integrators of seed §2.2.5 and §3.8 (SPEC §4.6).
+// The digital integrators of seed §2.2.5 and §3.8 (docs/pipeline.md §7).
 
 #include "dsp/enum_names.h"
 #include "dsp/types.h"
@@ -48,7 +48,7 @@ private:
     std::array<Vec3, 3> m_y;   ///< y_{k−1}, y_{k−2}, y_{k−3}
 };
 
-/// The integrators' names (SPEC §7's --integrator), in the order they are offered.
+/// The integrators' names (docs/cli.md's --integrator), in the order they are offered.
 inline constexpr EnumNames<IntegratorKind, 6> kIntegratorNames = {{
     {IntegratorKind::RunningSum, "running-sum"},
     {IntegratorKind::Trapezoid, "trapezoid"},

@@ -1,7 +1,7 @@
 #pragma once
 
 // A pipeline as a user names it: a preset and what is changed from it, written as a
-// spec such as "thesis,integrator=trapezoid" (SPEC §7's --preset/--integrator/
+// spec such as "thesis,integrator=trapezoid" (docs/cli.md §2's --preset/--integrator/
 // --segmentation/--zvc, and accelnav-cli report's --config). The one place where a
 // preset and its overrides become PipelineSettings, so the command line, the review
 // and the report compute the same.

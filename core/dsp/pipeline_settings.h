@@ -1,6 +1,6 @@
 #pragma once
 
-// The settings of the whole estimator pipeline and its two named presets (SPEC §4).
+// The settings of the whole estimator pipeline and its two named presets (docs/pipeline.md §2).
 
 #include "dsp/enum_names.h"
 #include "dsp/fir_filter.h"
@@ -20,7 +20,7 @@ enum class Preset {
     Improved,  ///< the default: what the benchmark shows is better
 };
 
-/// What is taken as gravity and tilt through a stroke (SPEC §4.4–4.5).
+/// What is taken as gravity and tilt through a stroke (docs/pipeline.md §6).
 enum class GravityReference {
     Nominal,        ///< tilt from the rests, interpolated; [0, 0, 1 g] subtracted (seed §3.4, §3.6)
     ObservedMeans,  ///< tilt as above; the rests' mean gravity vectors subtracted, interpolated
@@ -54,7 +54,7 @@ struct PipelineSettings {
 
 [[nodiscard]] PipelineSettings presetSettings(Preset preset, double sampleRateHz = 120.0);
 
-/// The presets' names (SPEC §7's --preset), the default first as choices list them.
+/// The presets' names (docs/cli.md §2's --preset), the default first as choices list them.
 inline constexpr EnumNames<Preset, 2> kPresetNames = {{
     {Preset::Improved, "improved"},
     {Preset::Thesis, "thesis"},

@@ -1,6 +1,6 @@
 #pragma once
 
-// Chained position (SPEC §4.9): each stroke's displacement placed end to end from a
+// Chained position (docs/pipeline.md §11): each stroke's displacement placed end to end from a
 // reference point, with the accumulated 1σ uncertainty.
 //
 // Assumptions, stated because an accelerometer cannot check them:

@@ -1,7 +1,7 @@
 #pragma once
 
 // Gravity through a stroke from the rests on both sides of it, assuming nothing about
-// when the tilt changes (docs/pipeline.md, "Gravity from the rest levels").
+// when the tilt changes (docs/pipeline.md §6.3).
 //
 // Each rest has its own level; the two share one drift rate. A pointer that drifts
 // steadily fits this exactly (the two levels then differ by the drift over the stroke),

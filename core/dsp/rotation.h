@@ -1,7 +1,7 @@
 #pragma once
 
-// Body-to-navigation rotation (seed eq. 2.18/3.3 with ψ = 0; SPEC §3) and gravity
-// removal (seed §3.6, SPEC §4.5).
+// Body-to-navigation rotation (seed eq. 2.18/3.3 with ψ = 0; docs/pipeline.md §1) and gravity
+// removal (seed §3.6, docs/pipeline.md §6).
 
 #include "dsp/tilt.h"
 #include "dsp/types.h"

@@ -1,6 +1,6 @@
 #pragma once
 
-// Stroke segmentation (seed §3.5, §5.5; SPEC §4.3). The streaming segmenter cuts a
+// Stroke segmentation (seed §3.5, §5.5; docs/pipeline.md §5). The streaming segmenter cuts a
 // continuous recording into stroke windows (rest, stroke, rest) so that memory stays
 // bounded however long a session is; `refineMotionBounds` then finds the motion
 // inside a window from the data.
@@ -21,7 +21,7 @@ enum class SegmentationMode {
     Auto,     ///< no button: motion found from the data alone
 };
 
-/// The segmentations' names (SPEC §7's --segmentation), in the order they are offered.
+/// The segmentations' names (docs/cli.md's --segmentation), in the order they are offered.
 inline constexpr EnumNames<SegmentationMode, 3> kSegmentationNames = {{
     {SegmentationMode::Button, "button"},
     {SegmentationMode::Refined, "refined"},
@@ -152,7 +152,7 @@ struct MotionBounds {
 };
 
 /// Finds where the acceleration leaves and returns to the still gravity vector near
-/// the button edges, with a threshold from the noise of the rest (SPEC §4.3).
+/// the button edges, with a threshold from the noise of the rest (docs/pipeline.md §5).
 [[nodiscard]] MotionBounds refineMotionBounds(const std::vector<Vec3>& accelFilteredG,
                                               std::size_t pressIndex, std::size_t releaseIndex,
                                               double sampleRateHz, const RefineSettings& settings);

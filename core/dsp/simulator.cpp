@@ -501,7 +501,7 @@ bool PointerSimulator::next(Sample& out, SampleTruth& truth)
     truth.strokeIndex = g.index;
     truth.moving = tS >= g.motionStartS && tS < g.motionEndS;
 
-    // SPEC §3: f_b = (C_b^n)^T (a_n + [0, 0, g]), in g.
+    // docs/pipeline.md §1: f_b = (C_b^n)^T (a_n + [0, 0, g]), in g.
     const Mat3 bodyToNavigation = bodyToNav(truth.tilt);
     const Vec3 forceNavG = truth.accelNavMs2 / kStandardGravityMs2 + Vec3(0.0, 0.0, m_settings.gravityG) + tremorAt(tS);
     truth.specificForceBodyG = bodyToNavigation.transpose() * forceNavG;

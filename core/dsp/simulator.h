@@ -1,6 +1,6 @@
 #pragma once
 
-// Simulator of the seed's experiment (SPEC §8, seed §3.10), deterministic for a seed:
+// Simulator of the seed's experiment (docs/simulator.md §2, seed §3.10), deterministic for a seed:
 // minimum-jerk strokes with rest windows, slow tilt drift, per-device bias/scale/cross-axis
 // error, white noise, quantisation with clipping, and a button lagging the motion.
 // Random numbers come from std::mt19937_64 through the simulator's own uniform and

@@ -65,7 +65,7 @@ struct Family {
 const std::vector<Family>& families()
 {
     static const std::vector<Family> all = {
-        {{"seed", "the seed's experiment (SPEC §8): 3 cm along y, durations of Table 4.2, button 0.1 s late, "
+        {{"seed", "the seed's experiment (docs/simulator.md §2): 3 cm along y, durations of Table 4.2, button 0.1 s late, "
                   "slow drift, 4 mg"},
          [](SimulatorSettings&, std::mt19937_64&) {}},
         {{"drift", "a hand: the tilt drifts slowly (±0.5 °/s) through rests and strokes alike, no turn while moving"},

@@ -31,7 +31,7 @@ struct SimulatorScenario {
                                                                 int strokes);
 
 /// The six axis poses and the eight corners of the cube: enough orientations for the
-/// full model with redundancy (SPEC §4.1).
+/// full model with redundancy (docs/pipeline.md §3).
 [[nodiscard]] std::vector<Vec3> fullCalibrationPoseDirections();
 
 /// A simulated session as a user would have it: the samples, and the calibration

@@ -1,6 +1,6 @@
 #pragma once
 
-// Still-pose detection for calibration (seed §2.2.3.1, §3.3.1; SPEC §4.1): finds the
+// Still-pose detection for calibration (seed §2.2.3.1, §3.3.1; docs/pipeline.md §3): finds the
 // windows of a continuous raw recording in which the pointer was held still, and which
 // axis pointed up in each. Raw, uncalibrated input in any unit (g for accelnav
 // sessions, counts for foreign IMUs): every threshold is a multiple of the recording's

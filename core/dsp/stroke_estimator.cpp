@@ -140,7 +140,7 @@ void StrokeEstimator::lowPass(double sampleRateHz, std::vector<Finding>& warning
 MotionBounds StrokeEstimator::findMotion(const StrokeWindow& window, double resolutionG,
                                          std::vector<Finding>& warnings) const
 {
-    // seed §3.5 / docs/pipeline.md: where the motion is.
+    // seed §3.5, docs/pipeline.md §5.2: where the motion is.
     const std::size_t n = m_tS.size();
     if (m_settings.segmentation == SegmentationMode::Button)
         return buttonMotionBounds(n, window.pressIndex, window.releaseIndex);
@@ -267,7 +267,7 @@ void StrokeEstimator::describe(const StrokeWindow& window, const MotionBounds& b
 
 void StrokeEstimator::addWarnings(const StrokeWindow& window, const MotionBounds& bounds, StrokeResult& r) const
 {
-    // SPEC §4.8 / docs/pipeline.md.
+    // docs/pipeline.md §9.
     const PipelineSettings& s = m_settings;
     const double minRest = s.refine.minRestS * window.sampleRateHz;
     const auto before = static_cast<double>(bounds.restBefore.size());
@@ -312,7 +312,7 @@ void StrokeEstimator::addWarnings(const StrokeWindow& window, const MotionBounds
 void StrokeEstimator::addUncertainty(const StrokeWindow& window, const MotionBounds& bounds,
                                      const GravityOutcome& gravity, double resolutionG, StrokeResult& r) const
 {
-    // Uncertainty (seed ch. 5, docs/pipeline.md "Uncertainty").
+    // Uncertainty (seed ch. 5, docs/pipeline.md §10).
     const PipelineSettings& s = m_settings;
     const double rateHz = window.sampleRateHz;
     const IndexRange motionOnly{bounds.motion.begin, bounds.stillTail.empty() ? bounds.motion.end : bounds.stillTail.begin};

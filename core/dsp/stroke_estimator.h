@@ -1,6 +1,6 @@
 #pragma once
 
-// The stroke estimator: one StrokeWindow in, every output of SPEC §4.8 out.
+// The stroke estimator: one StrokeWindow in, every output of docs/pipeline.md §9 out.
 
 #include "dsp/finding.h"
 #include "dsp/pipeline_settings.h"

@@ -1,6 +1,6 @@
 #pragma once
 
-// Roll and pitch from gravity (seed eqs. 5.12–5.16, SPEC §3) and the tilt estimator
+// Roll and pitch from gravity (seed eqs. 5.12–5.16, docs/pipeline.md §1) and the tilt estimator
 // of seed §3.4: means over the still windows, linear interpolation through the stroke.
 
 #include "dsp/types.h"

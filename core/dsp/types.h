@@ -13,7 +13,7 @@ namespace accelnav::dsp {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-/// Standard gravity in m/s² (SPEC §3); a calibration may carry a measured local value.
+/// Standard gravity in m/s² (docs/pipeline.md §1); a calibration may carry a measured local value.
 inline constexpr double kStandardGravityMs2 = 9.80665;
 
 /// One accelerometer reading as a sensor or a session file delivers it.

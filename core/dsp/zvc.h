@@ -1,6 +1,6 @@
 #pragma once
 
-// Zero-velocity compensation (seed §3.7 eq. 3.19, §5.4.2 eqs. 5.35–5.37; SPEC §4.7).
+// Zero-velocity compensation (seed §3.7 eq. 3.19, §5.4.2 eqs. 5.35–5.37; docs/pipeline.md §8).
 
 #include "dsp/enum_names.h"
 #include "dsp/integrator.h"
@@ -55,7 +55,7 @@ private:
     Integrator m_integrator;
 };
 
-/// The compensations' names (SPEC §7's --zvc), in the order they are offered.
+/// The compensations' names (docs/cli.md's --zvc), in the order they are offered.
 inline constexpr EnumNames<ZvcMode, 3> kZvcModeNames = {{
     {ZvcMode::None, "none"},
     {ZvcMode::Constant, "constant"},

@@ -1,6 +1,6 @@
 #pragma once
 
-// OpenIGTLink messages as accelnav sends and reads them (SPEC §6): built with Debian's
+// OpenIGTLink messages as accelnav sends and reads them (docs/protocols.md §9): built with Debian's
 // libOpenIGTLink 1.11, which writes header version 1 (the 58-byte big-endian header with the
 // CRC-64 of the body) that 3D Slicer's OpenIGTLinkIF and PLUS read. Incoming headers are
 // parsed here by hand, whatever their version, because only the body size is needed to

@@ -1,8 +1,8 @@
 #pragma once
 
-// The OpenIGTLink server (SPEC §6): the tip's pose as TRANSFORM "StylusTipToReference" (mm,
+// The OpenIGTLink server (docs/protocols.md §9): the tip's pose as TRANSFORM "StylusTipToReference" (mm,
 // rotation from roll and pitch, yaw 0) at a fixed rate while acquiring, STRING "StrokeResult"
-// (the stroke's JSON object of SPEC §5, with its chained position) at each stroke end, and a
+// (the stroke's JSON object of docs/formats.md §5, with its chained position) at each stroke end, and a
 // STATUS to each client as it connects. Header version 1.
 //
 // Robustness, because a navigation display must never cost a sample:

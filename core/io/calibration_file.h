@@ -1,6 +1,6 @@
 #pragma once
 
-// Calibration files (SPEC §5): dsp::Calibration as "accelnav-calibration" JSON, version 1.
+// Calibration files (docs/formats.md §3): dsp::Calibration as "accelnav-calibration" JSON, version 1.
 // The reader checks every field and refuses a file the pipeline could not use safely
 // (identity model, zero scale, singular matrix), naming the field that is wrong.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// What the serial-input decoders (ZSTAR3 burst frames, line protocol; SPEC §6) hand
+// What the serial-input decoders (ZSTAR3 burst frames, line protocol; docs/protocols.md §6, §7) hand
 // back besides samples: typed warnings that name the byte offset in the stream, so a
 // link-health display can count them and a log can say exactly where the stream broke.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Ground truth of a simulated session (SPEC §8): the device's true errors and every
+// Ground truth of a simulated session (docs/formats.md §4): the device's true errors and every
 // stroke's true timing and displacement, as "accelnav-ground-truth" JSON, version 1.
 // Numbers are written in their shortest exact form, so a read gives back the same bits.
 

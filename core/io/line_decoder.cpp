@@ -14,7 +14,7 @@ namespace {
 
 enum class FieldNumber : std::uint8_t { Ok, NotNumber, NotFinite };
 
-/// Locale-independent decimal parse of a whole field ('.' decimal separator, SPEC §5).
+/// Locale-independent decimal parse of a whole field ('.' decimal separator, docs/formats.md §1).
 [[nodiscard]] FieldNumber parseFieldNumber(std::string_view field, double& value)
 {
     std::string_view text = trimBlanks(field);

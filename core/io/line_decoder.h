@@ -1,6 +1,6 @@
 #pragma once
 
-// Streaming decoder of the line protocol of home-built pointers (SPEC §6): one sample per
+// Streaming decoder of the line protocol of home-built pointers (docs/protocols.md §7): one sample per
 // line, `t_ms,ax,ay,az[,button]`, ended by "\n" or "\r\n". Values are in g, or raw counts
 // converted with a configured scale. Malformed lines are skipped with a typed warning
 // giving the line's byte offset; a line cut across reads is kept until its newline; a
@@ -32,7 +32,7 @@ class LineDecoder final {
 public:
     /// What the three acceleration fields hold.
     enum class Units : std::uint8_t {
-        G,       ///< g, as SPEC §6 specifies by default
+        G,       ///< g, as docs/protocols.md §5 specifies by default
         Counts,  ///< raw counts: g = (counts − zeroGCounts) / countsPerG
     };
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Result files of accelnav-cli (SPEC §5): the "accelnav-result" JSON document, one
+// Result files of accelnav-cli (docs/formats.md §5): the "accelnav-result" JSON document, one
 // compact JSON line per stroke (accelnav-cli live) and a CSV with one row per stroke.
 // Strokes are written as they come, so an eight-hour session never holds its strokes'
 // per-sample data.
@@ -41,7 +41,7 @@ enum class ResultFormat {
 };
 
 /// One stroke as a compact one-line JSON object (no newline). With `chained`, the object also
-/// holds the chained position (SPEC §4.9): position_cm, position_uncertainty_cm (1σ per axis),
+/// holds the chained position (docs/pipeline.md §11): position_cm, position_uncertainty_cm (1σ per axis),
 /// distance_from_reference_cm and its 1σ, and the stroke's number since the reference.
 [[nodiscard]] std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory = false,
                                        const dsp::ChainedStroke* chained = nullptr);

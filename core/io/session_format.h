@@ -1,6 +1,6 @@
 #pragma once
 
-// The session file format of SPEC §5, shared by SessionReader and SessionWriter: the
+// The session file format of docs/formats.md §2, shared by SessionReader and SessionWriter: the
 // metadata keys, the column names and the metadata block itself.
 
 #include <optional>
@@ -21,7 +21,7 @@ inline constexpr std::string_view kDevice = "device";
 inline constexpr std::string_view kRangeG = "range_g";
 inline constexpr std::string_view kGap = "gap";   ///< "# gap: <from_s> <to_s>" after the header
 /// "# reference: <t_s>": the user set the chained position's reference at that stream time
-/// (SPEC §4.9); anywhere in the file, as often as it was set.
+/// (docs/pipeline.md §11); anywhere in the file, as often as it was set.
 inline constexpr std::string_view kReference = "reference";
 } // namespace session_key
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Streaming reader of session files (SPEC §5). It pulls one sample at a time through a
+// Streaming reader of session files (docs/formats.md §2). It pulls one sample at a time through a
 // fixed buffer, so an eight-hour session takes no more memory than a short one, and it
 // parses numbers with std::from_chars without allocating per line.
 

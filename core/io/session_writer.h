@@ -1,6 +1,6 @@
 #pragma once
 
-// Writer of session files (SPEC §5): the metadata header, the column names, then one
+// Writer of session files (docs/formats.md §2): the metadata header, the column names, then one
 // row per sample through a buffer. Every failure of the operating system comes back as
 // a FileError; nothing is thrown.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Streaming decoder of the ZSTAR3 burst-mode frames (SPEC §6): bytes in, time-stamped
+// Streaming decoder of the ZSTAR3 burst-mode frames (docs/protocols.md §6): bytes in, time-stamped
 // samples and typed warnings out, never a port. It resynchronises on every '[' and keeps
 // at most one frame body (66 bytes), however much garbage arrives. Hex digits of either
 // case are accepted; CR, LF, tab and space between frames are ignored, not counted as
@@ -37,7 +37,7 @@ namespace accelnav::io {
 class Zstar3Decoder final {
 public:
     struct Settings {
-        Zstar3Format format;                                        ///< the unverified facts, SPEC §6 defaults
+        Zstar3Format format;                                        ///< the unverified facts, docs/protocols.md §5 defaults
         Zstar3WidthChoice widthChoice = Zstar3WidthChoice::FromLength;
         double dropThresholdFrames = 1.5;       ///< per-sensor gap, in frame periods, above which frames count as dropped
         std::uint16_t acceptedSensorMask = 0xFFFF;  ///< boards whose frames become samples (bit i = board i)

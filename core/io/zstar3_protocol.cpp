@@ -76,7 +76,7 @@ bool Zstar3Frame::sameWireContent(const Zstar3Frame& other) const
 double Zstar3Format::countsPerG(Zstar3SampleWidth width) const
 {
     const double atTwoG = width == Zstar3SampleWidth::Bits8 ? countsPerG8BitAt2G : countsPerG16BitAt2G;
-    // MMA7456L: doubling the range halves the sensitivity (SPEC §2).
+    // MMA7456L: doubling the range halves the sensitivity (docs/protocols.md §1).
     return gRangeG > 0 ? atTwoG * 2.0 / static_cast<double>(gRangeG) : atTwoG;
 }
 

@@ -1,13 +1,13 @@
 #pragma once
 
-// The ZSTAR3 USB stick's serial protocol (SPEC §6; ZSTAR3 Reference Design Manual
+// The ZSTAR3 USB stick's serial protocol (docs/protocols.md §1–§5; ZSTAR3 Reference Design Manual
 // Rev. 0.1, §5.4, Tables 5-4, 5-7, 5-8): the burst-mode frame layout with a parser and
 // an encoder, and the ASCII command bytes; the session start/stop handshake is
 // zstar3_session.h.
 //
 // Verified by the manual: the command letters and their replies, the frame layout
 // `[ttttttmm(xxyyzz|xxxxyyyyzzzz)dd…ss]` with 1–4 samples, 24-bit receive time in 4 µs
-// steps. NOT verified, hence settings with the defaults SPEC §6 fixes: the baud rate,
+// steps. NOT verified, hence settings with the defaults docs/protocols.md §5 fixes: the baud rate,
 // the data-rate and g-range codes, the 16-bit scaling, the bit maps of the manage and
 // status bytes (sensor index = low nibble, button = status bit 0), and the byte order
 // of the burst sensor mask.
@@ -102,7 +102,7 @@ struct Zstar3Frame {
     [[nodiscard]] bool sameWireContent(const Zstar3Frame& other) const;
 };
 
-/// The unverified facts of the frame format, with SPEC §6's defaults, shared by the decoder and the encoder.
+/// The unverified facts of the frame format, with docs/protocols.md §5's defaults, shared by the decoder and the encoder.
 struct Zstar3Format {
     double countsPerG16BitAt2G = 16384.0;  ///< counts per g of a 16-bit field at ±2 g (0x4000 = 1 g)
     double countsPerG8BitAt2G = 64.0;      ///< counts per g of an 8-bit field at ±2 g (MMA7456L)

@@ -1,6 +1,6 @@
 #pragma once
 
-// The ZSTAR3 session handshake (SPEC §6; manual §5.4) as a state machine fed with bytes
+// The ZSTAR3 session handshake (docs/protocols.md §3; manual §5.4) as a state machine fed with bytes
 // and a clock, so tests and a stand-in stick need no port.
 
 #include "io/zstar3_protocol.h"

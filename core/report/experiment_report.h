@@ -23,7 +23,7 @@ inline constexpr const char* kThesisAppendixName = "thesis-appendix-a";
 /// Where the true length of each stroke comes from.
 enum class TruthKind {
     ExpectedLength,     ///< every stroke has the same known length (the seed's 3 cm)
-    GroundTruthFiles,   ///< an "accelnav-ground-truth" JSON per session (SPEC §5)
+    GroundTruthFiles,   ///< an "accelnav-ground-truth" JSON per session (docs/formats.md §4)
 };
 
 /// How estimated strokes find their true strokes in a ground-truth file.

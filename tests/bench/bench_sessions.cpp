@@ -4,7 +4,7 @@
 //
 //   bench_sessions DIR [--calibration CAL.json] [--max-duration-s 1]
 //
-// DIR holds session_*.csv with truth_*.json beside each (SPEC §5 ground truth); the
+// DIR holds session_*.csv with truth_*.json beside each (docs/formats.md §4 ground truth); the
 // calibration defaults to DIR/cal_six.json.
 
 #include "bench_variants.h"

@@ -50,7 +50,7 @@ import time
 import numpy as np
 import pandas as pd
 
-STANDARD_GRAVITY_MS2 = 9.80665  # SPEC §3
+STANDARD_GRAVITY_MS2 = 9.80665  # docs/pipeline.md §1
 
 # The `improved` preset (docs/pipeline.md) and the defaults it keeps.
 FIR_ORDER = 20

@@ -1,4 +1,4 @@
-// The argument parser's promises on any argv (core/cli/options.h, SPEC §7): it gives either
+// The argument parser's promises on any argv (core/cli/options.h, docs/cli.md §1): it gives either
 // options or a one-line usage error (exit code 2), never both and never neither; what it
 // accepts is within the ranges the commands rely on and has what each command needs.
 

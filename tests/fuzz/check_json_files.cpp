@@ -1,5 +1,5 @@
 // The JSON readers' promises on any document (core/io/calibration_file.h,
-// core/io/ground_truth_file.h, SPEC §5): a refusal is a typed error naming the file, with
+// core/io/ground_truth_file.h, docs/formats.md §3, §4): a refusal is a typed error naming the file, with
 // the line and byte offset for a syntax error and the field's path ("poses[2].std_mg") for
 // a wrong field; what is accepted passes validation and survives a write/read round trip
 // byte for byte, so a file the console saves is always one it can open again.

@@ -1,4 +1,4 @@
-// The line-protocol decoder's promises on any byte stream (core/io/line_decoder.h, SPEC §6):
+// The line-protocol decoder's promises on any byte stream (core/io/line_decoder.h, docs/protocols.md §7):
 // never more than maxLineBytes buffered, finite samples whose time never goes back and
 // starts at the origin, one located warning per bad line, and exactly the same samples,
 // warnings and counts however the reads are split.

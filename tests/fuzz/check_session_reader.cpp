@@ -1,4 +1,4 @@
-// The session reader's promises on any file (core/io/session_reader.h, SPEC §5): it ends,
+// The session reader's promises on any file (core/io/session_reader.h, docs/formats.md §2): it ends,
 // it hands out only finite samples in non-decreasing time with valid button and sensor
 // values, a refusal is a typed error naming the file and the line (or byte offset) unless
 // the problem has no line (an empty file, a file ending before its header), the warning list

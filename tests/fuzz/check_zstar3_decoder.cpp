@@ -1,4 +1,4 @@
-// The ZSTAR3 decoder's promises on any byte stream (core/io/zstar3_decoder.h, SPEC §6):
+// The ZSTAR3 decoder's promises on any byte stream (core/io/zstar3_decoder.h, docs/protocols.md §6):
 // at most one frame body buffered, every byte accounted for (a good frame, discarded,
 // ignored whitespace or the frame still open), per-board time that never goes back, finite
 // samples within the g-range, and the same samples and counts however the reads are split.

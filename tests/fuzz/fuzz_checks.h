@@ -1,6 +1,6 @@
 #pragma once
 
-// What accelnav promises about every input that comes from outside (SPEC §5–§7, issue 6),
+// What accelnav promises about every input that comes from outside (docs/formats.md, docs/protocols.md and docs/cli.md, issue 6),
 // written as checks that run on arbitrary bytes: the libFuzzer targets call them, and
 // tst_fuzz_regressions feeds them the inputs that once broke a promise, so a fuzzer finding
 // and its regression test exercise exactly the same code.

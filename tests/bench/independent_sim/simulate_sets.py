@@ -1,17 +1,17 @@
 #!/usr/bin/python3
 """Independent simulator of the thesis experiment for accelnav (Python 3 + numpy only).
 
-Written from the physics and from SPEC §3/§5 alone, to test accelnav's estimator on data
+Written from the physics and from docs/pipeline.md §1 and docs/formats.md alone, to test accelnav's estimator on data
 that does not come from its own simulator. See README.md in this directory.
 
     simulate_sets.py --out DIR --set NAME [--n 150] [--seed S]
     simulate_sets.py --list
     simulate_sets.py --self-check
 
-Conventions (SPEC §3): navigation frame n with z up, yaw 0; body frame b = sensor axes;
+Conventions (docs/pipeline.md §1): navigation frame n with z up, yaw 0; body frame b = sensor axes;
 C_b^n = Ry(pitch)·Rx(roll); the accelerometer measures the specific force
 f_b = (C_b^n)^T (a_n + [0, 0, g]) / g in g, so a still sensor lying flat reads (0, 0, +1).
-Device model (SPEC §4.1 full model inverted): raw = S·f_b + bias + noise, then quantised,
+Device model (docs/pipeline.md §3 full model inverted): raw = S·f_b + bias + noise, then quantised,
 so that corrected = S^-1·(raw − bias) recovers f_b.
 """
 
@@ -26,7 +26,7 @@ import zlib
 import numpy as np
 from numpy.polynomial import Polynomial
 
-G = 9.80665          # m/s², SPEC §3
+G = 9.80665          # m/s², docs/pipeline.md §1
 FS = 120.0           # Hz, thesis sample rate
 DEG = math.pi / 180.0
 
@@ -103,7 +103,7 @@ SETS = {
 }
 
 # --------------------------------------------------------------------------------------
-# Rotation and specific force (SPEC §3)
+# Rotation and specific force (docs/pipeline.md §1)
 # --------------------------------------------------------------------------------------
 
 
@@ -147,7 +147,7 @@ def specific_force_g(a_n, roll, pitch):
 
 
 def roll_pitch_of(f):
-    """SPEC §3 eqs. 5.15–5.16."""
+    """docs/pipeline.md §1, seed eqs. 5.15–5.16."""
     f = np.atleast_2d(f)
     roll = np.arctan2(f[:, 1], f[:, 2])
     pitch = np.arctan2(-f[:, 0], np.hypot(f[:, 1], f[:, 2]))
@@ -655,17 +655,17 @@ def self_check():
         print("%-66s %.3e  (limit %.0e)  %s" % (name, value, limit, "ok" if good else "FAIL"))
 
     rng = np.random.default_rng(12345)
-    # 1. SPEC §3 closed forms and a still sensor flat
+    # 1. docs/pipeline.md §1 closed forms and a still sensor flat
     f = specific_force_g(np.zeros((1, 3)), 0.0, 0.0)[0]
     report("still, flat: |f - (0, 0, 1)| (g)", float(np.abs(f - [0, 0, 1]).max()), 1e-15)
     roll = rng.uniform(-0.6, 0.6, 1000)
     pitch = rng.uniform(-0.6, 0.6, 1000)
     f = specific_force_g(np.zeros((1000, 3)), roll, pitch)
     closed = np.stack([-np.sin(pitch), np.sin(roll) * np.cos(pitch), np.cos(roll) * np.cos(pitch)], axis=1)
-    report("still, tilted: f against SPEC eqs. 5.12-5.14 (g)", float(np.abs(f - closed).max()), 1e-14)
+    report("still, tilted: f against seed eqs. 5.12-5.14 (g)", float(np.abs(f - closed).max()), 1e-14)
     report("still, tilted: | |f| - 1 | before device errors (g)", float(np.abs(np.linalg.norm(f, axis=1) - 1).max()), 1e-14)
     r2, p2 = roll_pitch_of(f)
-    report("roll/pitch recovered by SPEC eqs. 5.15-5.16 (rad)", float(max(np.abs(r2 - roll).max(), np.abs(p2 - pitch).max())), 1e-14)
+    report("roll/pitch recovered by seed eqs. 5.15-5.16 (rad)", float(max(np.abs(r2 - roll).max(), np.abs(p2 - pitch).max())), 1e-14)
     c = c_b_n(np.array([0.3]), np.array([-0.2]))[0]
     report("C_b^n = Ry(pitch) Rx(roll) against explicit product", float(np.abs(c - rot_y(-0.2) @ rot_x(0.3)).max()), 1e-15)
     report("C_b^n orthonormal", float(np.abs(c @ c.T - np.eye(3)).max()), 1e-15)
