@@ -24,7 +24,6 @@
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QRadioButton>
-#include <QSaveFile>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QThread>
@@ -639,13 +638,7 @@ bool ExperimentReportWindow::exportJson(const QString& path, QString& error) con
 {
     if (!m_report)
         return false;
-    QSaveFile file(path);
-    const QByteArray json = QByteArray::fromStdString(report::reportToJson(*m_report));
-    if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit()) {
-        error = path + QStringLiteral(": ") + file.errorString();
-        return false;
-    }
-    return true;
+    return FileChoosers::writeWhole(path, QByteArray::fromStdString(report::reportToJson(*m_report)), error);
 }
 
 void ExperimentReportWindow::chooseExportPdf()

@@ -1,6 +1,7 @@
 #include "ui/file_choosers.h"
 
 #include "io/calibration_file.h"
+#include "io/file_io.h"
 
 #include <QFileDialog>
 #include <QMessageBox>
@@ -23,6 +24,15 @@ std::optional<ChosenCalibration> FileChoosers::calibrationToRead(QWidget* parent
         return std::nullopt;
     }
     return chosen;
+}
+
+bool FileChoosers::writeWhole(const QString& path, const QByteArray& bytes, QString& error)
+{
+    if (const std::optional<io::FileError> failure = io::writeFileBytes(path.toStdString(), bytes)) {
+        error = QString::fromStdString(failure->toString());
+        return false;
+    }
+    return true;
 }
 
 } // namespace accelnav::ui

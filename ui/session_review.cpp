@@ -19,7 +19,6 @@
 #include <QLocale>
 #include <QMessageBox>
 #include <QProgressDialog>
-#include <QSaveFile>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
@@ -412,13 +411,7 @@ bool SessionReviewWindow::exportResults(const QString& path, QString& error) con
         options.sampleRateHz = m_run->settings.sampleRateHz;
         text = io::resultToJson(m_run->strokes, options, m_run->warnings, &m_run->chained);
     }
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size())
-        || !file.commit()) {
-        error = tr("%1: %2").arg(path, file.errorString());
-        return false;
-    }
-    return true;
+    return FileChoosers::writeWhole(path, QByteArray::fromStdString(text), error);
 }
 
 bool SessionReviewWindow::exportFigures(const QString& path, QString& error)

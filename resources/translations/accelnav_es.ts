@@ -1172,12 +1172,12 @@ z %3 g
         <translation>…</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>by time</source>
         <translation>por tiempo</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>by order</source>
         <translation>por orden</translation>
     </message>
@@ -1459,7 +1459,7 @@ z %3 g
         <translation>error RMS = %1 cm</translation>
     </message>
     <message>
-        <location line="+85"/>
+        <location line="+79"/>
         <source>Export the report as PDF</source>
         <translation>Exportar el informe en PDF</translation>
     </message>
@@ -1494,7 +1494,7 @@ z %3 g
 <context>
     <name>accelnav::ui::FileChoosers</name>
     <message>
-        <location filename="../../ui/file_choosers.cpp" line="+12"/>
+        <location filename="../../ui/file_choosers.cpp" line="+13"/>
         <source>Sessions (*.csv);;All files (*)</source>
         <translation>Sesiones (*.csv);;Todos los archivos (*)</translation>
     </message>
@@ -2181,7 +2181,7 @@ z %3 g
         <translation>mejorado</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>thesis</source>
         <translation>tesis</translation>
     </message>
@@ -2197,23 +2197,23 @@ z %3 g
     </message>
     <message>
         <location line="+1"/>
-        <location line="+7"/>
-        <location line="+5"/>
+        <location line="+4"/>
+        <location line="+4"/>
         <source>preset&apos;s</source>
         <translation>del preajuste</translation>
     </message>
     <message>
-        <location line="-6"/>
+        <location line="-5"/>
         <source> Segmentation </source>
         <translation> Segmentación </translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source> ZVC </source>
         <translation> ZVC </translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>Export results…</source>
         <translation>Exportar resultados…</translation>
     </message>
@@ -2223,7 +2223,7 @@ z %3 g
         <translation>Exportar figuras…</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+46"/>
         <source>accelnav — %1</source>
         <translation>accelnav — %1</translation>
     </message>
@@ -2238,12 +2238,17 @@ z %3 g
         <translation>Cancelar</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+20"/>
+        <source>not used (raw readings taken as calibrated): %1</source>
+        <translation>no usada (lecturas en bruto tomadas como calibradas): %1</translation>
+    </message>
+    <message>
+        <location line="+32"/>
         <source>Running %1…</source>
         <translation>Procesando %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+32"/>
+        <location line="+34"/>
         <source>%1: %n stroke(s) in %2 s</source>
         <translation>
             <numerusform>%1: %n trazo en %2 s</numerusform>
@@ -2256,7 +2261,7 @@ z %3 g
         <translation>No se pudieron recalcular las señales de este trazo</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>none (raw readings taken as calibrated)</source>
         <translation>ninguna (lecturas en bruto tomadas como calibradas)</translation>
     </message>
@@ -2276,7 +2281,8 @@ z %3 g
         <translation>seis posiciones</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-66"/>
+        <location line="+67"/>
         <source>Calibration: %1</source>
         <translation>Calibración: %1</translation>
     </message>
@@ -2322,12 +2328,7 @@ z %3 g
         <translation>Aún no hay resultados que exportar</translation>
     </message>
     <message>
-        <location line="+17"/>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <location line="+9"/>
+        <location line="+20"/>
         <source>Select a stroke first</source>
         <translation>Seleccione primero un trazo</translation>
     </message>
@@ -2377,7 +2378,7 @@ z %3 g
         <translation>Figuras escritas en %1</translation>
     </message>
     <message>
-        <location line="-104"/>
+        <location line="-98"/>
         <source>Open a session file with “Open session…”.</source>
         <translation>Abra un archivo de sesión con «Abrir sesión…».</translation>
     </message>
@@ -2491,18 +2492,18 @@ z %3 g
 <context>
     <name>accelnav::ui::SourcePanel</name>
     <message>
-        <location filename="../../ui/source_panel.cpp" line="+31"/>
+        <location filename="../../ui/source_panel.cpp" line="+33"/>
         <source>real time</source>
         <translation>tiempo real</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+116"/>
+        <location line="+117"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location line="-112"/>
+        <location line="-113"/>
         <source>Source:</source>
         <translation>Fuente:</translation>
     </message>
@@ -2542,17 +2543,17 @@ z %3 g
         <translation>Actualizar la lista de puertos serie</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>ZSTAR3 burst</source>
         <translation>ZSTAR3 ráfaga</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Line protocol</source>
         <translation>Protocolo de líneas</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>default baud</source>
         <translation>baudios por defecto</translation>
     </message>
