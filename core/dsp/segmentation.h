@@ -58,7 +58,7 @@ public:
         double restBeforeS = 1.5;     ///< history kept before the press
         double restAfterS = 1.0;      ///< wait after the release before the window closes
         double minStrokeS = 0.05;     ///< shorter button presses are ignored as bounces
-        double maxStrokeS = 20.0;     ///< longer strokes are cut off with a warning
+        double maxStrokeS = 20.0;     ///< a press held longer is dropped and counted (Diagnostics::strokesTooLong)
         // Auto mode only:
         double autoThresholdSigma = 4.0;  ///< motion when the deviation exceeds this many rest σ
         double autoMinThresholdG = 0.0156;///< floor of that threshold: one count of a 64 counts/g sensor
