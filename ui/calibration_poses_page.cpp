@@ -52,28 +52,7 @@ CalibrationPosesPage::CalibrationPosesPage(CalibrationWizard& wizard)
     layout->addLayout(grid, 3);
 
     auto* side = new QVBoxLayout;
-    auto* live = new QGroupBox(tr("Now"), this);
-    auto* liveLayout = new QVBoxLayout(live);
-    QFont mono = m_vector->font();
-    mono.setFamily(QStringLiteral("DejaVu Sans Mono"));
-    mono.setStyleHint(QFont::Monospace);
-    m_vector->setFont(mono);
-    m_vector->setObjectName(QStringLiteral("gravityVector"));
-    liveLayout->addWidget(m_vector);
-    QFont big = m_orientation->font();
-    big.setBold(true);
-    big.setPointSizeF(big.pointSizeF() * 1.3);
-    m_orientation->setFont(big);
-    liveLayout->addWidget(m_orientation);
-    liveLayout->addWidget(new QLabel(tr("Stillness"), live));
-    m_stillness->setRange(0, 100);
-    m_stillness->setTextVisible(true);
-    liveLayout->addWidget(m_stillness);
-    liveLayout->addWidget(new QLabel(tr("Hold"), live));
-    m_hold->setRange(0, 100);
-    liveLayout->addWidget(m_hold);
-    side->addWidget(live);
-
+    side->addWidget(buildLiveBox());
     m_freePoses->setWordWrap(true);
     side->addWidget(m_freePoses);
     m_missing->setWordWrap(true);
@@ -107,6 +86,33 @@ CalibrationPosesPage::CalibrationPosesPage(CalibrationWizard& wizard)
     connect(&wizard, &CalibrationWizard::poseMessage, this, &CalibrationPosesPage::addMessage);
     refreshLive();
     refreshPoses();
+}
+
+/// The live reading: the gravity vector, the orientation it is nearest, stillness and hold.
+QGroupBox* CalibrationPosesPage::buildLiveBox()
+{
+    auto* live = new QGroupBox(tr("Now"), this);
+    auto* liveLayout = new QVBoxLayout(live);
+    QFont mono = m_vector->font();
+    mono.setFamily(QStringLiteral("DejaVu Sans Mono"));
+    mono.setStyleHint(QFont::Monospace);
+    m_vector->setFont(mono);
+    m_vector->setObjectName(QStringLiteral("gravityVector"));
+    liveLayout->addWidget(m_vector);
+    QFont big = m_orientation->font();
+    big.setBold(true);
+    big.setPointSizeF(big.pointSizeF() * 1.3);
+    m_orientation->setFont(big);
+    liveLayout->addWidget(m_orientation);
+    liveLayout->addWidget(new QLabel(tr("Stillness"), live));
+    m_stillness->setRange(0, 100);
+    m_stillness->setTextVisible(true);
+    liveLayout->addWidget(m_stillness);
+    liveLayout->addWidget(new QLabel(tr("Hold"), live));
+    m_hold->setRange(0, 100);
+    liveLayout->addWidget(m_hold);
+
+    return live;
 }
 
 void CalibrationPosesPage::initializePage()

@@ -11,6 +11,7 @@
 #include <vector>
 
 class QComboBox;
+class QGroupBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -37,6 +38,7 @@ public:
     [[nodiscard]] PosePicture* picture(int index) const { return m_pictures[static_cast<std::size_t>(index)]; }
 
 private:
+    QGroupBox* buildLiveBox();
     void refreshLive();
     void refreshPoses();
     void addMessage(const QString& label, const QString& text, bool refusal);

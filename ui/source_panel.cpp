@@ -42,7 +42,23 @@ SourcePanel::SourcePanel(QWidget* parent)
     m_kind->setObjectName(QStringLiteral("sourceKind"));
     layout->addWidget(m_kind);
 
-    // Simulated pointer: the seed picks the device and the strokes.
+    m_pages->addWidget(buildSimulatedPage());
+    m_pages->addWidget(buildSerialPage());
+    m_pages->addWidget(buildReplayPage());
+    layout->addWidget(m_pages, 1);
+    m_connect->setObjectName(QStringLiteral("connectButton"));
+    m_connect->setMinimumWidth(110);
+    layout->addWidget(m_connect);
+
+    connect(m_kind, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
+    connect(m_refresh, &QToolButton::clicked, this, &SourcePanel::refreshPorts);
+    connect(m_connect, &QPushButton::clicked, this, &SourcePanel::toggleConnection);
+    refreshPorts();
+}
+
+/// Simulated pointer: the seed picks the device and the strokes.
+QWidget* SourcePanel::buildSimulatedPage()
+{
     auto* simulated = new QWidget(this);
     auto* simLayout = new QHBoxLayout(simulated);
     simLayout->setContentsMargins(0, 0, 0, 0);
@@ -51,9 +67,12 @@ SourcePanel::SourcePanel(QWidget* parent)
     m_seed->setToolTip(tr("The simulated device and its strokes follow from the seed"));
     simLayout->addWidget(m_seed);
     simLayout->addStretch();
-    m_pages->addWidget(simulated);
+    return simulated;
+}
 
-    // Serial port: the list, refresh, protocol and baud.
+/// Serial port: the list, refresh, protocol and baud.
+QWidget* SourcePanel::buildSerialPage()
+{
     auto* serial = new QWidget(this);
     auto* serialLayout = new QHBoxLayout(serial);
     serialLayout->setContentsMargins(0, 0, 0, 0);
@@ -75,9 +94,12 @@ SourcePanel::SourcePanel(QWidget* parent)
         m_baud->addItem(QString::number(baud), baud);
     m_baud->setToolTip(tr("Baud rate; the default is 38400 for the ZSTAR3 and 115200 for the line protocol"));
     serialLayout->addWidget(m_baud);
-    m_pages->addWidget(serial);
+    return serial;
+}
 
-    // Replay of a session file.
+/// Replay of a session file.
+QWidget* SourcePanel::buildReplayPage()
+{
     auto* replay = new QWidget(this);
     auto* replayLayout = new QHBoxLayout(replay);
     replayLayout->setContentsMargins(0, 0, 0, 0);
@@ -88,21 +110,11 @@ SourcePanel::SourcePanel(QWidget* parent)
     browse->setText(tr("…"));
     browse->setToolTip(tr("Choose a session file to replay"));
     replayLayout->addWidget(browse);
+    connect(browse, &QToolButton::clicked, this, &SourcePanel::browseReplay);
     m_replayRealTime->setChecked(true);
     m_replayRealTime->setToolTip(tr("Replay at the recorded speed; unchecked: as fast as possible"));
     replayLayout->addWidget(m_replayRealTime);
-    m_pages->addWidget(replay);
-
-    layout->addWidget(m_pages, 1);
-    m_connect->setObjectName(QStringLiteral("connectButton"));
-    m_connect->setMinimumWidth(110);
-    layout->addWidget(m_connect);
-
-    connect(m_kind, &QComboBox::currentIndexChanged, m_pages, &QStackedWidget::setCurrentIndex);
-    connect(m_refresh, &QToolButton::clicked, this, &SourcePanel::refreshPorts);
-    connect(browse, &QToolButton::clicked, this, &SourcePanel::browseReplay);
-    connect(m_connect, &QPushButton::clicked, this, &SourcePanel::toggleConnection);
-    refreshPorts();
+    return replay;
 }
 
 SourceConfig SourcePanel::config() const

@@ -40,6 +40,9 @@ signals:
     void disconnectRequested();
 
 private:
+    QWidget* buildSimulatedPage();
+    QWidget* buildSerialPage();
+    QWidget* buildReplayPage();
     void browseReplay();
     void toggleConnection();
 
