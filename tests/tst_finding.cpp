@@ -50,6 +50,8 @@ void TestFinding::everyCodeKeepsItsStableText_data()
         {FindingCode::BelowResolution, "below-resolution"}, {FindingCode::NotRefined, "refinement-failed"},
         {FindingCode::LargeTiltChange, "large-tilt-change"}, {FindingCode::Truncated, "truncated-by-end-of-data"},
         {FindingCode::ButtonWindow, "button-window"}, {FindingCode::LowPassSkipped, "low-pass-skipped"},
+        {FindingCode::PressTooShort, "press-too-short"}, {FindingCode::GyroSaturated, "gyro-saturated"},
+        {FindingCode::GyroStuck, "gyro-stuck"}, {FindingCode::TimeGap, "time-gap"},
         {FindingCode::NoPoses, "no-poses"}, {FindingCode::UnsupportedModel, "unsupported-model"},
         {FindingCode::InvalidPose, "invalid-pose"}, {FindingCode::MissingPose, "missing-pose"},
         {FindingCode::TooFewPoses, "too-few-poses"}, {FindingCode::PoorlyConditioned, "poorly-conditioned"},
@@ -59,7 +61,9 @@ void TestFinding::everyCodeKeepsItsStableText_data()
         {FindingCode::LowRedundancy, "low-redundancy"}, {FindingCode::DuplicatePose, "duplicate-pose"},
         {FindingCode::DetectionWarning, "detection-warning"}, {FindingCode::TooFewSamples, "too-few-samples"},
         {FindingCode::NonFiniteSample, "non-finite-sample"}, {FindingCode::UnknownSampleRate, "unknown-sample-rate"},
-        {FindingCode::NoisyRest, "noisy-rest"}, {FindingCode::FirDesignRefused, "fir-design-refused"},
+        {FindingCode::NoisyRest, "noisy-rest"}, {FindingCode::PivotTooFewSamples, "pivot-too-few-samples"},
+        {FindingCode::PivotSingleAxis, "pivot-single-axis"}, {FindingCode::PivotSweepTooSmall, "pivot-sweep-too-small"},
+        {FindingCode::PivotNoGyro, "pivot-no-gyro"}, {FindingCode::FirDesignRefused, "fir-design-refused"},
     };
     QCOMPARE(rows.size(), allCodes().size());
     for (const auto& [code, text] : rows)

@@ -6,6 +6,7 @@
 #include "dsp/enum_names.h"
 #include "dsp/types.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct Calibration {
     double rangeG = 2.0;
     std::string resolutionMode;         ///< e.g. "8-bit"
     int sensorIndex = 0;
+    // A 6-axis pointer (docs/formats.md §3):
+    std::optional<Vec3> gyroBiasDps;     ///< gyro reading at rest, deg/s, from the still poses
+    std::optional<Vec3> tipOffsetCm;     ///< sensor to tip, body frame, cm, from a pivot calibration
+    std::optional<double> pivotResidualMm;///< RMS residual of that pivot fit, mm
 
     /// Raw reading in g to calibrated specific force in g.
     [[nodiscard]] Vec3 apply(const Vec3& rawG) const;

@@ -28,6 +28,10 @@ constexpr std::array kCodeNames{
     CodeName{FindingCode::Truncated, "truncated-by-end-of-data"},
     CodeName{FindingCode::ButtonWindow, "button-window"},
     CodeName{FindingCode::LowPassSkipped, "low-pass-skipped"},
+    CodeName{FindingCode::PressTooShort, "press-too-short"},
+    CodeName{FindingCode::GyroSaturated, "gyro-saturated"},
+    CodeName{FindingCode::GyroStuck, "gyro-stuck"},
+    CodeName{FindingCode::TimeGap, "time-gap"},
     CodeName{FindingCode::NoPoses, "no-poses"},
     CodeName{FindingCode::UnsupportedModel, "unsupported-model"},
     CodeName{FindingCode::InvalidPose, "invalid-pose"},
@@ -47,6 +51,10 @@ constexpr std::array kCodeNames{
     CodeName{FindingCode::NonFiniteSample, "non-finite-sample"},
     CodeName{FindingCode::UnknownSampleRate, "unknown-sample-rate"},
     CodeName{FindingCode::NoisyRest, "noisy-rest"},
+    CodeName{FindingCode::PivotTooFewSamples, "pivot-too-few-samples"},
+    CodeName{FindingCode::PivotSingleAxis, "pivot-single-axis"},
+    CodeName{FindingCode::PivotSweepTooSmall, "pivot-sweep-too-small"},
+    CodeName{FindingCode::PivotNoGyro, "pivot-no-gyro"},
     CodeName{FindingCode::FirDesignRefused, "fir-design-refused"},
 };
 

@@ -29,6 +29,10 @@ enum class FindingCode {
     Truncated,          ///< the data ended before the rest after the stroke was complete
     ButtonWindow,       ///< refinement doubtful: measured over the widened button window
     LowPassSkipped,     ///< the low-pass could not be designed for the window's rate: unfiltered
+    PressTooShort,      ///< the button was held too briefly to measure a stroke: no stroke, counted
+    GyroSaturated,      ///< the angular rate reached the end of the gyro's range during the stroke
+    GyroStuck,          ///< the gyro repeated the same reading while the pointer moved
+    TimeGap,            ///< the time stamps jump inside the stroke: samples are missing
     // A calibration (CalibrationVerdict)
     NoPoses,            ///< no still pose at all
     UnsupportedModel,   ///< the identity model was asked for: nothing to fit
@@ -50,6 +54,11 @@ enum class FindingCode {
     NonFiniteSample,    ///< a reading or time stamp is not a finite number
     UnknownSampleRate,  ///< the time stamps never increase
     NoisyRest,          ///< the rest noise is a large part of gravity
+    // A pivot calibration (PivotVerdict)
+    PivotTooFewSamples, ///< too few still-tip samples to fit a tip offset
+    PivotSingleAxis,    ///< the pointer turned about fewer than two independent axes
+    PivotSweepTooSmall, ///< the pointer turned by less than the minimum angle
+    PivotNoGyro,        ///< the recording has no gyroscope columns
     // A filter design (FirFilter::check)
     FirDesignRefused,   ///< order or cut-off outside what the windowed-sinc design can build
 };

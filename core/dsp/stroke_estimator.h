@@ -8,6 +8,9 @@
 #include "dsp/tilt.h"
 #include "dsp/types.h"
 
+#include <Eigen/Geometry>
+
+#include <optional>
 #include <vector>
 
 namespace accelnav::dsp {
@@ -55,6 +58,9 @@ struct StrokeResult {
     std::vector<double> trajectoryTS;    ///< times of the positions below
     std::vector<Vec3> positionNavM;      ///< P_n(t) from t1 to t2
     StrokeTraces traces;                 ///< filled when PipelineSettings::keepTraces
+    // A 6-axis pointer (preset imu, docs/pipeline.md §14):
+    std::optional<double> headingDeg;            ///< rotation about the navigation z since the reference, at the end
+    std::optional<Eigen::Quaterniond> orientationEnd;   ///< body to navigation at the end
 
     [[nodiscard]] double durationS() const { return endS - startS; }
     [[nodiscard]] double distanceCm() const { return displacementM.norm() * 100.0; }

@@ -16,10 +16,13 @@ using Mat3 = Eigen::Matrix3d;
 /// Standard gravity in m/s² (docs/pipeline.md §1); a calibration may carry a measured local value.
 inline constexpr double kStandardGravityMs2 = 9.80665;
 
-/// One accelerometer reading as a sensor or a session file delivers it.
+/// One reading as a sensor or a session file delivers it: the accelerometer always, the
+/// gyroscope where the pointer has one (docs/formats.md §2).
 struct Sample {
     double tS = 0.0;                ///< capture time in seconds
     Vec3 accelG = Vec3::Zero();     ///< specific force in g (raw or calibrated, as the context says)
+    Vec3 gyroDps = Vec3::Zero();    ///< angular rate about the accelerometer's body axes, deg/s, right-hand rule
+    bool hasGyro = false;           ///< gyroDps holds a reading (a 6-axis pointer)
     bool button = false;            ///< stroke switch held
     std::uint8_t sensor = 0;        ///< board index 0–15
 };
