@@ -1,0 +1,190 @@
+#include "dsp/inertial/error_state_filter.h"
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+
+namespace accelnav::dsp::inertial {
+
+namespace {
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+
+[[nodiscard]] Eigen::Matrix3d rotationAboutZ(double angleRad)
+{
+    return Eigen::AngleAxisd(angleRad, Vec3::UnitZ()).toRotationMatrix();
+}
+
+} // namespace
+
+Mat3 skew(const Vec3& v)
+{
+    Mat3 m;
+    m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+    return m;
+}
+
+ErrorStateFilter::ErrorStateFilter() : ErrorStateFilter(Settings{}) {}
+
+ErrorStateFilter::ErrorStateFilter(const Settings& settings) : m_settings(settings) {}
+
+void ErrorStateFilter::reset(const NavigationState& initial, const ImuReading& firstReading)
+{
+    using namespace error_index;
+    m_state = initial;
+    m_last = firstReading;
+    m_lastAccelNavMs2 = navigationAcceleration(m_state, m_last, m_settings.gravityMs2);
+    m_covariance.setZero();
+    const double tilt = m_settings.initialTiltSigmaDeg * kRadPerDeg;
+    m_covariance.diagonal().segment<3>(kVelocity).setConstant(std::pow(m_settings.zeroVelocitySigmaMps, 2));
+    m_covariance(kAttitude, kAttitude) = tilt * tilt;
+    m_covariance(kAttitude + 1, kAttitude + 1) = tilt * tilt;
+    m_covariance.diagonal().segment<3>(kAccelBias).setConstant(std::pow(m_settings.initialAccelBiasSigmaMs2, 2));
+    m_covariance.diagonal().segment<3>(kGyroBias).setConstant(std::pow(m_settings.initialGyroBiasSigmaDps * kRadPerDeg, 2));
+    m_strokeStartCross.setZero();
+    m_strokeStartTipCovariance.setZero();
+}
+
+const ErrorStateFilter::Step& ErrorStateFilter::predict(const ImuReading& current)
+{
+    using namespace error_index;
+    m_step.strapdown = propagate(m_state, m_lastAccelNavMs2, m_last, current, m_settings.gravityMs2);
+    m_lastAccelNavMs2 = m_step.strapdown.accelNavMs2;
+    m_last = current;
+
+    // Solà eq. 270 with the angle error in the navigation frame, first order in dt.
+    const double dt = m_step.strapdown.dtS;
+    const Mat3 bodyToNav = m_state.qBodyToNav.toRotationMatrix();
+    ErrorCovariance& phi = m_step.transition;
+    phi.setIdentity();
+    phi.block<3, 3>(kPosition, kVelocity) = Mat3::Identity() * dt;
+    phi.block<3, 3>(kVelocity, kAttitude) = -skew(m_step.strapdown.specificForceNavMs2) * dt;
+    phi.block<3, 3>(kVelocity, kAccelBias) = -bodyToNav * dt;
+    phi.block<3, 3>(kAttitude, kGyroBias) = -bodyToNav * dt;
+
+    ErrorCovariance q = ErrorCovariance::Zero();
+    q.diagonal().segment<3>(kVelocity).setConstant(std::pow(m_settings.accelNoiseMs2PerRtHz, 2) * dt);
+    q.diagonal().segment<3>(kAttitude).setConstant(std::pow(m_settings.gyroNoiseDpsPerRtHz * kRadPerDeg, 2) * dt);
+    q.diagonal().segment<3>(kAccelBias).setConstant(std::pow(m_settings.accelBiasWalkMs2PerRtS, 2) * dt);
+    q.diagonal().segment<3>(kGyroBias).setConstant(std::pow(m_settings.gyroBiasWalkDpsPerRtS * kRadPerDeg, 2) * dt);
+
+    m_covariance = phi * m_covariance * phi.transpose() + q;
+    m_strokeStartCross = phi * m_strokeStartCross;
+    m_step.predictedCovariance = m_covariance;
+    return m_step;
+}
+
+template <int Rows>
+ErrorVector ErrorStateFilter::update(const Eigen::Matrix<double, Rows, kErrorStates>& h,
+                                     const Eigen::Matrix<double, Rows, 1>& innovation, double sigma)
+{
+    using RowsMatrix = Eigen::Matrix<double, Rows, Rows>;
+    const RowsMatrix r = RowsMatrix::Identity() * sigma * sigma;
+    const RowsMatrix s = h * m_covariance * h.transpose() + r;
+    const Eigen::Matrix<double, kErrorStates, Rows> gain = (s.ldlt().solve(h * m_covariance)).transpose();
+    const ErrorVector correction = gain * innovation;
+    // Joseph form: stays symmetric and positive under round-off over hours of rests.
+    const ErrorCovariance iMinusKh = ErrorCovariance::Identity() - gain * h;
+    m_covariance = iMinusKh * m_covariance * iMinusKh.transpose() + gain * r * gain.transpose();
+    m_covariance = 0.5 * (m_covariance + m_covariance.transpose()).eval();
+    m_strokeStartCross = iMinusKh * m_strokeStartCross;
+    inject(correction);
+    return correction;
+}
+
+ErrorVector ErrorStateFilter::zeroVelocityUpdate(const Vec3& tipOffsetBodyM)
+{
+    using namespace error_index;
+    const Mat3 bodyToNav = m_state.qBodyToNav.toRotationMatrix();
+    const Vec3 leverVelocity = bodyToNav * correctedRateRadps().cross(tipOffsetBodyM);
+    Eigen::Matrix<double, 3, kErrorStates> h = Eigen::Matrix<double, 3, kErrorStates>::Zero();
+    h.block<3, 3>(0, kVelocity) = Mat3::Identity();
+    h.block<3, 3>(0, kAttitude) = -skew(leverVelocity);
+    h.block<3, 3>(0, kGyroBias) = bodyToNav * skew(tipOffsetBodyM);
+    const Vec3 innovation = -(m_state.velocityMps + leverVelocity);
+    return update<3>(h, innovation, m_settings.zeroVelocitySigmaMps);
+}
+
+ErrorVector ErrorStateFilter::zeroRateUpdate()
+{
+    Eigen::Matrix<double, 3, kErrorStates> h = Eigen::Matrix<double, 3, kErrorStates>::Zero();
+    h.block<3, 3>(0, error_index::kGyroBias) = Mat3::Identity();
+    const Vec3 innovation = correctedRateRadps();
+    return update<3>(h, innovation, m_settings.zeroRateSigmaDps * kRadPerDeg);
+}
+
+void ErrorStateFilter::inject(const ErrorVector& correction)
+{
+    using namespace error_index;
+    m_state.positionM += correction.segment<3>(kPosition);
+    m_state.velocityMps += correction.segment<3>(kVelocity);
+    m_state.qBodyToNav = (quaternionFromRotationVector(correction.segment<3>(kAttitude)) * m_state.qBodyToNav).normalized();
+    m_state.accelBiasMs2 += correction.segment<3>(kAccelBias);
+    m_state.gyroBiasRadps += correction.segment<3>(kGyroBias);
+    m_lastAccelNavMs2 = navigationAcceleration(m_state, m_last, m_settings.gravityMs2);
+}
+
+void ErrorStateFilter::setReferenceHere(const Vec3& tipOffsetBodyM)
+{
+    using namespace error_index;
+    const Mat3 turn = rotationAboutZ(-headingDeg(m_state.qBodyToNav) * kRadPerDeg);
+    const Vec3 tip = tipPositionM(tipOffsetBodyM);
+    m_state.positionM = turn * (m_state.positionM - tip);
+    m_state.velocityMps = turn * m_state.velocityMps;
+    m_state.qBodyToNav = (Quat(turn) * m_state.qBodyToNav).normalized();
+    ErrorCovariance t = ErrorCovariance::Identity();
+    t.block<3, 3>(kPosition, kPosition) = turn;
+    t.block<3, 3>(kVelocity, kVelocity) = turn;
+    t.block<3, 3>(kAttitude, kAttitude) = turn;
+    m_covariance = t * m_covariance * t.transpose();
+    // The tip's position and the heading define the new frame: they are exact there.
+    for (int i : {kPosition, kPosition + 1, kPosition + 2, kAttitude + 2}) {
+        m_covariance.row(i).setZero();
+        m_covariance.col(i).setZero();
+    }
+    m_lastAccelNavMs2 = navigationAcceleration(m_state, m_last, m_settings.gravityMs2);
+    markStrokeStart(tipOffsetBodyM);
+}
+
+void ErrorStateFilter::markStrokeStart(const Vec3& tipOffsetBodyM)
+{
+    const TipJacobian j = tipPositionJacobian(tipOffsetBodyM);
+    m_strokeStartCross = m_covariance * j.transpose();
+    m_strokeStartTipCovariance = j * m_covariance * j.transpose();
+    m_strokeStartTipOffset = tipOffsetBodyM;
+}
+
+Vec3 ErrorStateFilter::tipPositionM(const Vec3& tipOffsetBodyM) const
+{
+    return m_state.positionM + m_state.qBodyToNav * tipOffsetBodyM;
+}
+
+Vec3 ErrorStateFilter::tipVelocityMps(const Vec3& tipOffsetBodyM) const
+{
+    return m_state.velocityMps + m_state.qBodyToNav * correctedRateRadps().cross(tipOffsetBodyM);
+}
+
+ErrorStateFilter::TipJacobian ErrorStateFilter::tipPositionJacobian(const Vec3& tipOffsetBodyM) const
+{
+    // δp_tip = δp + δθ × (C r) = δp − [C r]× δθ.
+    TipJacobian j = TipJacobian::Zero();
+    j.block<3, 3>(0, error_index::kPosition) = Mat3::Identity();
+    j.block<3, 3>(0, error_index::kAttitude) = -skew(m_state.qBodyToNav * tipOffsetBodyM);
+    return j;
+}
+
+Mat3 ErrorStateFilter::tipPositionCovariance(const Vec3& tipOffsetBodyM) const
+{
+    const TipJacobian j = tipPositionJacobian(tipOffsetBodyM);
+    return j * m_covariance * j.transpose();
+}
+
+Mat3 ErrorStateFilter::tipDisplacementCovariance(const Vec3& tipOffsetBodyM) const
+{
+    const TipJacobian j = tipPositionJacobian(tipOffsetBodyM);
+    const Mat3 cross = j * m_strokeStartCross;
+    Mat3 c = j * m_covariance * j.transpose() - cross - cross.transpose() + m_strokeStartTipCovariance;
+    return 0.5 * (c + c.transpose());
+}
+
+} // namespace accelnav::dsp::inertial

@@ -1,0 +1,111 @@
+#pragma once
+
+// The error-state Kalman filter of a 6-axis pointer (docs/pipeline.md §14.3; Solà 2017,
+// "Quaternion kinematics for the error-state Kalman filter", §6–7, with the angle error in
+// the navigation frame; Groves 2013 §14.2 for the zero-velocity and zero-rate updates).
+//
+// Error state δx = [δp, δv, δθ, δa_b, δω_b] (15): the nominal NavigationState carries the
+// motion, the filter only its errors. Zero-velocity updates hold the TIP still through the
+// lever arm, so a pointer turned about its still tip is at rest.
+
+#include "dsp/inertial/strapdown.h"
+
+#include <Eigen/Core>
+
+namespace accelnav::dsp::inertial {
+
+inline constexpr int kErrorStates = 15;
+using ErrorVector = Eigen::Matrix<double, kErrorStates, 1>;
+using ErrorCovariance = Eigen::Matrix<double, kErrorStates, kErrorStates>;
+
+/// Where each part of the error state starts.
+namespace error_index {
+inline constexpr int kPosition = 0;
+inline constexpr int kVelocity = 3;
+inline constexpr int kAttitude = 6;
+inline constexpr int kAccelBias = 9;
+inline constexpr int kGyroBias = 12;
+} // namespace error_index
+
+class ErrorStateFilter final {
+public:
+    /// Noise model and initial uncertainty; defaults in docs/pipeline.md §14.3.
+    struct Settings {
+        double accelNoiseMs2PerRtHz = 0.05;       ///< velocity random walk (accelerometer noise and model error)
+        double gyroNoiseDpsPerRtHz = 0.1;         ///< angle random walk
+        double accelBiasWalkMs2PerRtS = 1e-3;     ///< accelerometer bias instability
+        double gyroBiasWalkDpsPerRtS = 1e-3;      ///< gyro bias instability
+        double initialTiltSigmaDeg = 1.0;         ///< roll and pitch after levelling
+        double initialAccelBiasSigmaMs2 = 0.1;
+        double initialGyroBiasSigmaDps = 1.0;
+        double zeroVelocitySigmaMps = 0.01;       ///< how still a rest is
+        double zeroRateSigmaDps = 0.3;            ///< how still a still pointer's rate is
+        double gravityMs2 = kStandardGravityMs2;
+    };
+
+    /// What a step did, for the smoother: the transition and the prediction's covariance.
+    struct Step {
+        StrapdownStep strapdown;
+        ErrorCovariance transition = ErrorCovariance::Identity();   ///< Φ
+        ErrorCovariance predictedCovariance = ErrorCovariance::Zero();
+    };
+
+    ErrorStateFilter();
+    explicit ErrorStateFilter(const Settings& settings);
+
+    /// Starts from a levelled state with the settings' initial uncertainty (position and
+    /// heading exact: they define the navigation frame).
+    void reset(const NavigationState& initial, const ImuReading& firstReading);
+
+    /// Propagates the nominal state and the covariance to `current`.
+    const Step& predict(const ImuReading& current);
+    /// The tip, tipOffsetBodyM from the sensor, is still: v + C_nb(ω × r) = 0. Returns the correction applied.
+    ErrorVector zeroVelocityUpdate(const Vec3& tipOffsetBodyM);
+    /// The pointer does not turn: the gyro reads its bias. Returns the correction applied.
+    ErrorVector zeroRateUpdate();
+
+    /// The tip, at rest, becomes the origin and the frame turns to its heading (docs/pipeline.md §14.1).
+    void setReferenceHere(const Vec3& tipOffsetBodyM);
+    /// Remembers the tip's error now, so tipDisplacementCovariance can give the stroke's.
+    void markStrokeStart(const Vec3& tipOffsetBodyM);
+
+    [[nodiscard]] Vec3 tipPositionM(const Vec3& tipOffsetBodyM) const;
+    [[nodiscard]] Vec3 tipVelocityMps(const Vec3& tipOffsetBodyM) const;
+    /// Covariance of the tip's position, navigation frame, m².
+    [[nodiscard]] Mat3 tipPositionCovariance(const Vec3& tipOffsetBodyM) const;
+    /// Covariance of the tip's displacement since markStrokeStart, m².
+    [[nodiscard]] Mat3 tipDisplacementCovariance(const Vec3& tipOffsetBodyM) const;
+
+    [[nodiscard]] const NavigationState& state() const { return m_state; }
+    [[nodiscard]] const ErrorCovariance& covariance() const { return m_covariance; }
+    [[nodiscard]] const ImuReading& lastReading() const { return m_last; }
+    [[nodiscard]] const Settings& settings() const { return m_settings; }
+    /// The last predict()'s transition and predicted covariance.
+    [[nodiscard]] const Step& lastStep() const { return m_step; }
+    /// The bias-corrected rate of the last reading, rad/s.
+    [[nodiscard]] Vec3 correctedRateRadps() const { return m_last.angularRateRadps - m_state.gyroBiasRadps; }
+
+private:
+    using TipJacobian = Eigen::Matrix<double, 3, kErrorStates>;
+    [[nodiscard]] TipJacobian tipPositionJacobian(const Vec3& tipOffsetBodyM) const;
+    template <int Rows>
+    ErrorVector update(const Eigen::Matrix<double, Rows, kErrorStates>& h, const Eigen::Matrix<double, Rows, 1>& innovation,
+                       double sigma);
+    void inject(const ErrorVector& correction);
+
+    Settings m_settings;
+    NavigationState m_state;
+    ErrorCovariance m_covariance = ErrorCovariance::Zero();
+    ImuReading m_last;
+    Vec3 m_lastAccelNavMs2 = Vec3::Zero();
+    Step m_step;
+    // Cov(δx, δp_tip at the stroke's start) and Var(δp_tip at the start), for the displacement.
+    Eigen::Matrix<double, kErrorStates, 3> m_strokeStartCross = Eigen::Matrix<double, kErrorStates, 3>::Zero();
+    Mat3 m_strokeStartTipCovariance = Mat3::Zero();
+    Vec3 m_strokeStartTipOffset = Vec3::Zero();
+};
+
+/// The skew-symmetric matrix of v: [v]× w = v × w.
+[[nodiscard]] Mat3 skew(const Vec3& v);
+
+} // namespace accelnav::dsp::inertial

@@ -1,0 +1,389 @@
+#include "dsp/inertial/imu_pipeline.h"
+
+#include "dsp/tilt.h"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+
+namespace accelnav::dsp::inertial {
+
+namespace {
+
+constexpr double kRadPerDeg = M_PI / 180.0;
+constexpr double kDegPerRad = 180.0 / M_PI;
+
+[[nodiscard]] Tilt tiltOf(const Quat& qBodyToNav)
+{
+    return tiltFromGravity(qBodyToNav.conjugate() * Vec3::UnitZ());
+}
+
+[[nodiscard]] double sigmaAlong(const Mat3& covariance, const Vec3& direction)
+{
+    if (direction.norm() < 1e-9)
+        return std::sqrt(std::max(0.0, covariance.diagonal().maxCoeff()));
+    const Vec3 u = direction.normalized();
+    return std::sqrt(std::max(0.0, u.dot(covariance * u)));
+}
+
+} // namespace
+
+ImuPipeline::ImuPipeline(const Settings& settings, const Calibration& calibration, bool hasButton)
+    : m_settings(settings)
+    , m_calibration(calibration)
+    , m_hasButton(hasButton)
+    , m_tipOffsetM(calibration.tipOffsetCm.value_or(Vec3::Zero()) / 100.0)
+    , m_detector(settings.detector)
+    , m_filter(settings.filter)
+{
+}
+
+ImuReading ImuPipeline::toReading(const Sample& raw) const
+{
+    ImuReading r;
+    r.tS = raw.tS;
+    r.specificForceMs2 = m_calibration.apply(raw.accelG) * m_settings.gravityMs2;
+    const Vec3 rateDps = raw.gyroDps - m_calibration.gyroBiasDps.value_or(Vec3::Zero());
+    r.angularRateRadps = rateDps * kRadPerDeg;
+    return r;
+}
+
+std::vector<ImuStroke> ImuPipeline::push(const Sample& raw)
+{
+    std::vector<ImuStroke> out;
+    ++m_diagnostics.samples;
+    if (m_haveInput && !(raw.tS > m_lastInputS)) {
+        ++m_diagnostics.repeatedTimeStamps;   // a repeated row adds no time to integrate over
+        return out;
+    }
+    if (m_haveInput) {
+        const double dt = raw.tS - m_lastInputS;
+        m_nominalPeriodS = m_nominalPeriodS > 0.0 ? std::min(m_nominalPeriodS * 1.001, std::max(dt, 0.999 * m_nominalPeriodS))
+                                                  : dt;
+    }
+    m_lastInputS = raw.tS;
+    m_haveInput = true;
+    if (auto verdict = m_detector.push(toReading(raw)))
+        label(*verdict, raw.button, raw.gyroDps);
+    // The button of the verdict's reading: the detector lags by half its window.
+    releaseSettled(out, false);
+    return out;
+}
+
+std::vector<ImuStroke> ImuPipeline::finish()
+{
+    std::vector<ImuStroke> out;
+    for (const ZeroVelocityDetector::Verdict& v : m_detector.finish())
+        label(v, m_pending.empty() ? false : m_pending.back().button, Vec3::Constant(std::nan("")));
+    releaseSettled(out, true);
+    if (m_inMotion && m_diagnostics.aligned) {
+        out.push_back(finishStroke(ErrorVector::Zero(), true));
+        m_inMotion = false;
+    }
+    return out;
+}
+
+void ImuPipeline::setReference(double tS)
+{
+    m_references.push_back(tS);
+}
+
+void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, bool button, const Vec3& rawGyroDps)
+{
+    Labelled s;
+    s.reading = verdict.reading;
+    s.rawGyroDps = rawGyroDps;
+    s.button = button;
+    s.detectorStill = verdict.still;
+    if (m_hasButton) {
+        s.motion = button;
+        if (button) {
+            widenPressBackwards(s.reading.tS);
+            m_lastButtonS = s.reading.tS;
+            m_widenAfterRelease = true;
+        } else if (m_widenAfterRelease && !s.detectorStill
+                   && s.reading.tS - m_lastButtonS <= m_settings.maxEdgeExtensionS) {
+            s.motion = true;   // the hand let go of the button before the tip stopped
+        } else {
+            m_widenAfterRelease = false;
+        }
+    } else {
+        s.motion = !s.detectorStill;
+        if (s.motion)
+            dropShortStillRun();
+    }
+    m_pending.push_back(s);
+}
+
+void ImuPipeline::widenPressBackwards(double pressS)
+{
+    // The tip often starts before the button goes down (seed §5.5): motion the detector sees
+    // right before the press is the stroke's.
+    for (auto it = m_pending.rbegin(); it != m_pending.rend(); ++it) {
+        if (it->motion)
+            break;
+        if (it->detectorStill || pressS - it->reading.tS > m_settings.maxEdgeExtensionS)
+            break;
+        it->motion = true;
+    }
+}
+
+void ImuPipeline::dropShortStillRun()
+{
+    auto it = m_pending.rbegin();
+    if (it == m_pending.rend() || it->motion)
+        return;
+    const double lastStillS = it->reading.tS;
+    auto first = it;
+    while (it != m_pending.rend() && !it->motion) {
+        first = it;
+        ++it;
+    }
+    if (it == m_pending.rend())
+        return;   // the run began among released samples: it was long enough
+    if (lastStillS - first->reading.tS >= m_settings.minStillS)
+        return;
+    for (auto jt = m_pending.rbegin(); jt != it; ++jt)
+        jt->motion = true;
+}
+
+void ImuPipeline::releaseSettled(std::vector<ImuStroke>& out, bool all)
+{
+    const double lookaheadS = std::max(m_settings.minStillS, m_settings.maxEdgeExtensionS) + 0.05;
+    while (!m_pending.empty()
+           && (all || m_pending.back().reading.tS - m_pending.front().reading.tS > lookaheadS)) {
+        const Labelled s = m_pending.front();
+        m_pending.pop_front();
+        process(s, out);
+    }
+}
+
+void ImuPipeline::process(const Labelled& sample, std::vector<ImuStroke>& out)
+{
+    if (!m_diagnostics.aligned) {
+        align(sample);
+        return;
+    }
+    const ErrorStateFilter::Step& step = m_filter.predict(sample.reading);
+    if (sample.motion) {
+        if (!m_inMotion)
+            startStroke(sample);
+        motionStep(sample, step);
+        return;
+    }
+    restStep(sample, out);
+}
+
+void ImuPipeline::align(const Labelled& sample)
+{
+    const double restS = m_alignmentRest.empty() ? 0.0 : sample.reading.tS - m_alignmentRest.front().reading.tS;
+    const bool ready = sample.motion ? restS >= m_settings.minAlignmentS : restS >= m_settings.alignmentS;
+    if (!ready) {
+        if (sample.motion) {
+            m_diagnostics.samplesBeforeAlignment += m_alignmentRest.size() + 1;
+            m_alignmentRest.clear();
+        } else {
+            m_alignmentRest.push_back(sample);
+        }
+        return;
+    }
+    Vec3 meanForce = Vec3::Zero();
+    Vec3 meanRate = Vec3::Zero();
+    for (const Labelled& s : m_alignmentRest) {
+        meanForce += s.reading.specificForceMs2;
+        meanRate += s.reading.angularRateRadps;
+    }
+    meanForce /= static_cast<double>(m_alignmentRest.size());
+    meanRate /= static_cast<double>(m_alignmentRest.size());
+    NavigationState initial;
+    initial.qBodyToNav = levelledAttitude(meanForce);
+    initial.gyroBiasRadps = meanRate;   // the bias now, whatever the calibration said
+    initial.positionM = -(initial.qBodyToNav * m_tipOffsetM);   // the tip at the origin
+    m_filter.reset(initial, m_alignmentRest.back().reading);
+    m_filter.markStrokeStart(m_tipOffsetM);
+    m_alignmentRest.clear();
+    m_diagnostics.aligned = true;
+    // The levelled frame is the first reference (docs/pipeline.md §14.1).
+    while (!m_references.empty() && m_references.front() <= sample.reading.tS)
+        m_references.pop_front();
+    const ErrorStateFilter::Step& step = m_filter.predict(sample.reading);
+    if (sample.motion) {
+        startStroke(sample);
+        motionStep(sample, step);
+    } else {
+        m_filter.zeroVelocityUpdate(m_tipOffsetM);
+    }
+}
+
+void ImuPipeline::applyReferences(double tS)
+{
+    bool reference = false;
+    while (!m_references.empty() && m_references.front() <= tS) {
+        m_references.pop_front();
+        reference = true;
+    }
+    if (!reference)
+        return;
+    m_filter.setReferenceHere(m_tipOffsetM);
+    m_strokesSinceReference = 0;
+}
+
+void ImuPipeline::restStep(const Labelled& sample, std::vector<ImuStroke>& out)
+{
+    ErrorVector correction = m_filter.zeroVelocityUpdate(m_tipOffsetM);
+    if (m_filter.correctedRateRadps().norm() * kDegPerRad < m_settings.zeroRateMaxDps)
+        correction += m_filter.zeroRateUpdate();
+    m_diagnostics.gyroBiasDps = m_filter.state().gyroBiasRadps * kDegPerRad;
+    if (m_inMotion) {
+        m_inMotion = false;
+        out.push_back(finishStroke(correction, false));
+    }
+    applyReferences(sample.reading.tS);
+    m_filter.markStrokeStart(m_tipOffsetM);
+}
+
+void ImuPipeline::startStroke(const Labelled& sample)
+{
+    m_inMotion = true;
+    m_stroke = OpenStroke{};
+    m_stroke.startS = sample.reading.tS;
+    // The filter has stepped to this sample: the tip left the rest one sample earlier.
+    m_stroke.tipStartM = m_filter.tipPositionM(m_tipOffsetM);
+    m_stroke.qStart = m_filter.state().qBodyToNav;
+}
+
+void ImuPipeline::motionStep(const Labelled& sample, const ErrorStateFilter::Step& step)
+{
+    checkMotionSample(sample, step.strapdown.dtS);
+    m_stroke.peakAccelMs2 = std::max(m_stroke.peakAccelMs2, step.strapdown.accelNavMs2.norm());
+    if (m_stroke.smoothable && sample.reading.tS - m_stroke.startS > m_settings.maxSmoothedS) {
+        m_stroke.smoothable = false;
+        std::vector<StepRecord>().swap(m_stroke.steps);
+    }
+    if (m_stroke.smoothable)
+        m_stroke.steps.push_back({m_filter.state(), m_filter.covariance(), step.transition, step.predictedCovariance});
+    if (m_settings.keepTrajectory || m_stroke.smoothable)
+        m_stroke.stepTimesS.push_back(sample.reading.tS);
+}
+
+void ImuPipeline::checkMotionSample(const Labelled& sample, double dtS)
+{
+    if (sample.button) {
+        if (m_stroke.buttonStartS < 0.0)
+            m_stroke.buttonStartS = sample.reading.tS;
+        m_stroke.buttonEndS = sample.reading.tS;
+    }
+    if (m_nominalPeriodS > 0.0 && dtS > m_settings.gapFactor * m_nominalPeriodS) {
+        ++m_diagnostics.timeGaps;
+        addFindingOnce(m_stroke.warnings, FindingCode::TimeGap,
+                       "the time stamps jump by " + fixedText(dtS * 1000.0, 1) + " ms inside the stroke");
+    }
+    const Vec3& rate = sample.rawGyroDps;
+    if (m_settings.gyroRangeDps > 0.0 && rate.allFinite() && rate.cwiseAbs().maxCoeff() >= 0.99 * m_settings.gyroRangeDps)
+        addFindingOnce(m_stroke.warnings, FindingCode::GyroSaturated,
+                       "the angular rate reached " + fixedText(rate.cwiseAbs().maxCoeff(), 0) + " deg/s of a "
+                           + fixedText(m_settings.gyroRangeDps, 0) + " deg/s range");
+    m_stroke.sameGyroRun = rate == m_stroke.lastRawGyroDps ? m_stroke.sameGyroRun + 1 : 0;
+    m_stroke.lastRawGyroDps = rate;
+    if (m_stroke.sameGyroRun + 1 >= m_settings.stuckGyroSamples)
+        addFindingOnce(m_stroke.warnings, FindingCode::GyroStuck,
+                       "the gyro repeated one reading " + std::to_string(m_stroke.sameGyroRun + 1)
+                           + " times while the pointer moved");
+}
+
+ImuStroke ImuPipeline::finishStroke(const ErrorVector& endCorrection, bool truncated)
+{
+    ImuStroke out;
+    StrokeResult& r = out.stroke;
+    r.index = m_strokeIndex++;
+    r.startS = m_stroke.startS;
+    r.endS = m_filter.lastReading().tS;
+    const bool pressed = m_stroke.buttonStartS >= 0.0;
+    r.buttonStartS = pressed ? m_stroke.buttonStartS : r.startS;
+    r.buttonEndS = pressed ? m_stroke.buttonEndS : r.endS;
+    const Vec3 tipEnd = m_filter.tipPositionM(m_tipOffsetM);
+    r.displacementM = tipEnd - m_stroke.tipStartM;
+    r.uncertaintyCm = sigmaAlong(m_filter.tipDisplacementCovariance(m_tipOffsetM), r.displacementM) * 100.0;
+    r.tiltStart = tiltOf(m_stroke.qStart);
+    r.tiltEnd = tiltOf(m_filter.state().qBodyToNav);
+    r.tiltChangeDeg = m_stroke.qStart.angularDistance(m_filter.state().qBodyToNav) * kDegPerRad;
+    r.peakAccelMs2 = m_stroke.peakAccelMs2;
+    r.warnings = m_stroke.warnings;
+    if (truncated)
+        addFindingOnce(r.warnings, FindingCode::Truncated, "the data ended before the tip came to rest");
+    r.headingDeg = headingDeg(m_filter.state().qBodyToNav);
+    r.orientationEnd = m_filter.state().qBodyToNav;
+    if (m_settings.smooth && m_stroke.smoothable && !truncated && !m_stroke.steps.empty())
+        smoothPath(endCorrection, r);
+    else
+        forwardPath(r);
+    if (!m_settings.keepTrajectory) {
+        std::vector<double>().swap(r.trajectoryTS);
+        std::vector<Vec3>().swap(r.positionNavM);
+    }
+    ++m_strokesSinceReference;
+    out.chained = chainedHere(r);
+    ++m_diagnostics.strokes;
+    return out;
+}
+
+void ImuPipeline::smoothPath(const ErrorVector& endCorrection, StrokeResult& r) const
+{
+    // Rauch–Tung–Striebel backwards from the rest that ended the stroke (Groves §3.4.5): the
+    // correction the zero-velocity update made there is spread over the stroke as the
+    // filter's own model says the errors grew.
+    const std::vector<StepRecord>& steps = m_stroke.steps;
+    const std::size_t n = steps.size();
+    std::vector<Vec3> tip(n + 1);
+    tip[n] = m_filter.tipPositionM(m_tipOffsetM);
+    ErrorVector error = endCorrection;
+    const ErrorStateFilter::Step& last = m_filter.lastStep();
+    ErrorCovariance nextTransition = last.transition;
+    ErrorCovariance nextPredicted = last.predictedCovariance;
+    for (std::size_t j = n; j-- > 0;) {
+        const StepRecord& s = steps[j];
+        const ErrorCovariance gainT =
+            nextPredicted.ldlt().solve(nextTransition * s.covariance);   // (P Φᵀ P⁻¹_pred)ᵀ
+        error = gainT.transpose() * error;
+        const Quat q = (quaternionFromRotationVector(error.segment<3>(error_index::kAttitude)) * s.state.qBodyToNav);
+        tip[j] = s.state.positionM + error.segment<3>(error_index::kPosition) + q * m_tipOffsetM;
+        nextTransition = s.transition;
+        nextPredicted = s.predictedCovariance;
+    }
+    r.pathLengthM = 0.0;
+    Vec3 previous = m_stroke.tipStartM;
+    r.trajectoryTS.clear();
+    r.positionNavM.clear();
+    for (std::size_t j = 0; j <= n; ++j) {
+        r.pathLengthM += (tip[j] - previous).norm();
+        previous = tip[j];
+        r.trajectoryTS.push_back(j < n ? m_stroke.stepTimesS[j] : r.endS);
+        r.positionNavM.push_back(tip[j] - m_stroke.tipStartM);
+    }
+}
+
+void ImuPipeline::forwardPath(StrokeResult& r) const
+{
+    // Without the smoother only the ends are kept: the path is the straight line between them.
+    r.pathLengthM = r.displacementM.norm();
+    r.trajectoryTS = {r.startS, r.endS};
+    r.positionNavM = {Vec3::Zero(), r.displacementM};
+}
+
+ChainedStroke ImuPipeline::chainedHere(const StrokeResult& r) const
+{
+    ChainedStroke c;
+    c.index = r.index;
+    c.number = m_strokesSinceReference;
+    c.positionM = m_filter.tipPositionM(m_tipOffsetM);
+    c.startPositionM = m_stroke.tipStartM;
+    const Mat3 covariance = m_filter.tipPositionCovariance(m_tipOffsetM);
+    c.positionSigmaM = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+    c.distanceFromReferenceM = c.positionM.norm();
+    c.distanceSigmaM = sigmaAlong(covariance, c.positionM);
+    c.tiltStart = r.tiltStart;
+    return c;
+}
+
+} // namespace accelnav::dsp::inertial

@@ -1,0 +1,143 @@
+#pragma once
+
+// Preset imu (docs/pipeline.md §14): the whole 6-axis pipeline, raw samples in, strokes of the
+// TIP out, each with its place in one navigation frame fixed at the reference.
+//
+//   calibrate → zero-velocity detector → rest/motion labels (button, widened by the detector)
+//   → error-state filter (strapdown; zero tip velocity and zero rate at rests)
+//   → per stroke: RTS smoothing of the path, the tip's displacement and its covariance.
+
+#include "dsp/calibration.h"
+#include "dsp/inertial/error_state_filter.h"
+#include "dsp/inertial/zero_velocity_detector.h"
+#include "dsp/position_tracker.h"
+#include "dsp/stroke_estimator.h"
+
+#include <deque>
+#include <vector>
+
+namespace accelnav::dsp::inertial {
+
+/// One stroke of the tip and where it left the tip.
+struct ImuStroke {
+    StrokeResult stroke;
+    ChainedStroke chained;
+};
+
+class ImuPipeline final {
+public:
+    /// Defaults and their sources in docs/pipeline.md §14.
+    struct Settings {
+        ErrorStateFilter::Settings filter;
+        ZeroVelocityDetector::Settings detector;
+        double minStillS = 0.05;           ///< no button: still runs shorter than this are motion
+        double maxEdgeExtensionS = 0.3;    ///< button: motion the detector finds next to a press belongs to it
+        double minStrokeS = 0.1;           ///< no button: shorter motions are integrated but not reported
+        double zeroRateMaxDps = 2.0;       ///< zero-rate update at rests turning slower than this
+        double alignmentS = 0.5;           ///< rest levelled on before the first stroke
+        double minAlignmentS = 0.1;        ///< least rest to level on when motion comes early
+        double gyroRangeDps = 0.0;         ///< full scale, for gyro-saturated (0 = unknown: not checked)
+        int stuckGyroSamples = 20;         ///< identical gyro readings in motion that mean gyro-stuck
+        double gapFactor = 3.0;            ///< a step over this many nominal periods is a gap
+        double maxSmoothedS = 30.0;        ///< longer motions keep the forward path (memory bound)
+        bool smooth = true;                ///< Rauch–Tung–Striebel over each stroke (offline)
+        bool keepTrajectory = false;       ///< keep the per-sample tip path of each stroke
+        double gravityMs2 = kStandardGravityMs2;
+    };
+
+    struct Diagnostics {
+        std::size_t samples = 0;
+        std::size_t repeatedTimeStamps = 0;   ///< rows whose time does not advance: not integrated
+        std::size_t samplesBeforeAlignment = 0;
+        std::size_t strokes = 0;
+        std::size_t unreportedMotions = 0;    ///< motions shorter than minStrokeS
+        std::size_t timeGaps = 0;
+        bool aligned = false;
+        Vec3 gyroBiasDps = Vec3::Zero();      ///< the filter's current estimate (after calibration)
+    };
+
+    ImuPipeline(const Settings& settings, const Calibration& calibration, bool hasButton);
+
+    /// Feeds one raw sample; returns the strokes it completed (usually none).
+    [[nodiscard]] std::vector<ImuStroke> push(const Sample& raw);
+    /// End of data: the stroke still open, if any.
+    [[nodiscard]] std::vector<ImuStroke> finish();
+    /// The tip, at rest at stream time tS, becomes the origin of a new frame (docs/pipeline.md §14.1).
+    void setReference(double tS);
+
+    [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }
+    [[nodiscard]] const Settings& settings() const { return m_settings; }
+    [[nodiscard]] const ErrorStateFilter& filter() const { return m_filter; }
+    [[nodiscard]] Vec3 tipOffsetBodyM() const { return m_tipOffsetM; }
+
+private:
+    struct Labelled {
+        ImuReading reading;
+        Vec3 rawGyroDps = Vec3::Zero();
+        bool button = false;
+        bool detectorStill = false;
+        bool motion = false;
+    };
+    /// What the smoother needs of one step inside a stroke.
+    struct StepRecord {
+        NavigationState state;
+        ErrorCovariance covariance;
+        ErrorCovariance transition;
+        ErrorCovariance predictedCovariance;
+    };
+    struct OpenStroke {
+        double startS = 0.0;
+        double buttonStartS = -1.0;
+        double buttonEndS = -1.0;
+        Vec3 tipStartM = Vec3::Zero();
+        Quat qStart = Quat::Identity();
+        double peakAccelMs2 = 0.0;
+        std::vector<StepRecord> steps;
+        std::vector<double> stepTimesS;
+        bool smoothable = true;
+        std::vector<Finding> warnings;
+        Vec3 lastRawGyroDps = Vec3::Constant(std::nan(""));
+        int sameGyroRun = 0;
+    };
+
+    [[nodiscard]] ImuReading toReading(const Sample& raw) const;
+    void label(const ZeroVelocityDetector::Verdict& verdict, bool button, const Vec3& rawGyroDps);
+    void widenPressBackwards(double pressS);
+    void dropShortStillRun();
+    void releaseSettled(std::vector<ImuStroke>& out, bool all);
+    void process(const Labelled& sample, std::vector<ImuStroke>& out);
+    void align(const Labelled& sample);
+    void applyReferences(double tS);
+    void restStep(const Labelled& sample, std::vector<ImuStroke>& out);
+    void motionStep(const Labelled& sample, const ErrorStateFilter::Step& step);
+    void checkMotionSample(const Labelled& sample, double dtS);
+    void startStroke(const Labelled& sample);
+    [[nodiscard]] ImuStroke finishStroke(const ErrorVector& endCorrection, bool truncated);
+    void smoothPath(const ErrorVector& endCorrection, StrokeResult& r) const;
+    void forwardPath(StrokeResult& r) const;
+    [[nodiscard]] ChainedStroke chainedHere(const StrokeResult& r) const;
+
+    Settings m_settings;
+    Calibration m_calibration;
+    bool m_hasButton = false;
+    Vec3 m_tipOffsetM = Vec3::Zero();
+    ZeroVelocityDetector m_detector;
+    ErrorStateFilter m_filter;
+    Diagnostics m_diagnostics;
+
+    std::deque<Labelled> m_pending;       ///< labelled, waiting for the labels around them
+    double m_lastInputS = 0.0;
+    bool m_haveInput = false;
+    double m_nominalPeriodS = 0.0;
+    double m_lastButtonS = -1.0e300;
+    bool m_widenAfterRelease = false;
+
+    std::vector<Labelled> m_alignmentRest;
+    bool m_inMotion = false;
+    OpenStroke m_stroke;
+    int m_strokeIndex = 0;
+    int m_strokesSinceReference = 0;
+    std::deque<double> m_references;
+};
+
+} // namespace accelnav::dsp::inertial
