@@ -122,6 +122,11 @@ private slots:
     void numbersReadAreTheDoublesFromCharsGives();
     void mutatedFilesNeverCrashOrInventData();
     void longSessionStreamsInBoundedMemory();
+    void readsGyroColumnsAndTheGyroRange();
+    void accelerometerOnlyFileHasNoGyro();
+    void refusesBadGyroFilesWithFileLineAndReason_data();
+    void refusesBadGyroFilesWithFileLineAndReason();
+    void countsRepeatedTimeStampsWithoutAWarningForItsOwnFiles();
 };
 
 void TestSessionReader::readsMetadataHeaderAndRows()
@@ -682,6 +687,117 @@ void TestSessionReader::longSessionStreamsInBoundedMemory()
     // The file is about 20 MB; a streaming read keeps only its 4 KiB buffer.
     if (residentBefore > 0 && residentAfter > 0)
         QVERIFY2(residentAfter - residentBefore < 4 * 1024 * 1024, std::to_string(residentAfter - residentBefore).c_str());
+}
+
+void TestSessionReader::readsGyroColumnsAndTheGyroRange()
+{
+    // docs/formats.md §2.2: the gyro columns in any order, the button and sensor columns optional.
+    const std::string bytes = "# accelnav-session: 1\n"
+                              "# sample_rate_hz: 200\n"
+                              "# gyro_range_dps: 2000\n"
+                              "gz_dps,t_s,ax_g,ay_g,az_g,gx_dps,gy_dps,sensor\n"
+                              "-90.5,0.000,0.015625,-0.03125,1.0,0.25,-1.5,2\n"
+                              "1e-3,0.005,0,0,1,+0.125,2000,2\n";
+    SessionReader reader;
+    const ReadOutcome outcome = readBytes(reader, bytes, "six_axis.csv");
+    QVERIFY(outcome.opened);
+    QVERIFY2(!outcome.error, outcome.error ? outcome.error->toString().c_str() : "");
+    QVERIFY(outcome.warnings.empty());
+    QVERIFY(reader.hasGyroColumns());
+    QVERIFY(!reader.hasButtonColumn());
+    QVERIFY(reader.hasSensorColumn());
+    QCOMPARE(reader.layout(), accelnav::io::SessionLayout::Accelnav);
+    QCOMPARE(reader.metadata().gyroRangeDps.value_or(0.0), 2000.0);
+    QCOMPARE(outcome.samples.size(), std::size_t{2});
+    for (const Sample& sample : outcome.samples)
+        QVERIFY(sample.hasGyro);
+    // The values as std::from_chars reads the decimals.
+    QCOMPARE(outcome.samples[0].gyroDps.x(), 0.25);
+    QCOMPARE(outcome.samples[0].gyroDps.y(), -1.5);
+    QCOMPARE(outcome.samples[0].gyroDps.z(), -90.5);
+    QCOMPARE(outcome.samples[0].accelG.x(), 0.015625);
+    QCOMPARE(outcome.samples[1].gyroDps.x(), 0.125);
+    QCOMPARE(outcome.samples[1].gyroDps.y(), 2000.0);
+    QCOMPARE(outcome.samples[1].gyroDps.z(), 0.001);
+    QCOMPARE(outcome.samples[1].tS, 0.005);
+    QCOMPARE(outcome.samples[1].sensor, std::uint8_t{2});
+}
+
+void TestSessionReader::accelerometerOnlyFileHasNoGyro()
+{
+    SessionReader reader;
+    const ReadOutcome outcome = readAll(reader, fixture("valid.csv"));
+    QVERIFY(!outcome.error);
+    QVERIFY(!reader.hasGyroColumns());
+    QCOMPARE(reader.layout(), accelnav::io::SessionLayout::Accelnav);
+    QVERIFY(!reader.metadata().gyroRangeDps);
+    for (const Sample& sample : outcome.samples) {
+        QVERIFY(!sample.hasGyro);
+        QVERIFY(sample.gyroDps == accelnav::dsp::Vec3::Zero());
+    }
+    const accelnav::io::SessionData data = accelnav::io::readSession(fixture("valid.csv"));
+    QVERIFY(!data.hasGyro);
+    QCOMPARE(data.layout, accelnav::io::SessionLayout::Accelnav);
+}
+
+void TestSessionReader::refusesBadGyroFilesWithFileLineAndReason_data()
+{
+    QTest::addColumn<QString>("bytes");
+    QTest::addColumn<FileErrorKind>("kind");
+    QTest::addColumn<QString>("where");   // what follows the name in toString()
+    QTest::addColumn<int>("samplesBefore");
+
+    const QString header = QStringLiteral("# accelnav-session: 1\n# sample_rate_hz: 100\n");
+    QTest::newRow("only gx_dps") << header + "t_s,ax_g,ay_g,az_g,gx_dps,button\n0,0,0,1,0,0\n"
+                                 << FileErrorKind::MissingColumn
+                                 << ":3: incomplete gyroscope columns: 'gy_dps', 'gz_dps' missing (a gyroscope "
+                                    "needs all three axes or none)"
+                                 << 0;
+    QTest::newRow("two gyro axes") << header + "t_s,ax_g,ay_g,az_g,gx_dps,gz_dps\n0,0,0,1,0,0\n"
+                                   << FileErrorKind::MissingColumn
+                                   << ":3: incomplete gyroscope columns: 'gy_dps' missing (a gyroscope needs all "
+                                      "three axes or none)"
+                                   << 0;
+    QTest::newRow("duplicate gyro column")
+        << header + "t_s,ax_g,ay_g,az_g,gx_dps,gy_dps,gz_dps,gy_dps\n" << FileErrorKind::DuplicateColumn
+        << ":3: duplicate column 'gy_dps'" << 0;
+    const QString six = header + "t_s,ax_g,ay_g,az_g,gx_dps,gy_dps,gz_dps,button\n0,0,0,1,0,0,0,0\n";
+    QTest::newRow("gyro not a number") << six + "0.01,0,0,1,0,x1,0,0\n" << FileErrorKind::NonNumeric
+                                       << ":5: field 6 (gy_dps) is not a number: 'x1'" << 1;
+    QTest::newRow("gyro not finite") << six + "0.01,0,0,1,0,0,nan,1\n" << FileErrorKind::NonFinite
+                                     << ":5: field 7 (gz_dps) is not finite: 'nan'" << 1;
+    QTest::newRow("gyro field missing") << six + "0.01,0,0,1,0,0,1\n" << FileErrorKind::WrongFieldCount
+                                        << ":5: expected 8 fields, found 7" << 1;
+    QTest::newRow("bad gyro range") << "# gyro_range_dps: -250\nt_s,ax_g,ay_g,az_g\n" << FileErrorKind::BadMetadata
+                                    << ":1: gyro_range_dps must be a positive number, found '-250'" << 0;
+}
+
+void TestSessionReader::refusesBadGyroFilesWithFileLineAndReason()
+{
+    QFETCH(QString, bytes);
+    QFETCH(FileErrorKind, kind);
+    QFETCH(QString, where);
+    QFETCH(int, samplesBefore);
+    SessionReader reader;
+    const ReadOutcome outcome = readBytes(reader, bytes.toStdString(), "gyro.csv");
+    QVERIFY(outcome.error);
+    QCOMPARE(outcome.error->kind, kind);
+    QCOMPARE(text(outcome.error->toString()), QStringLiteral("gyro.csv") + where);
+    QCOMPARE(static_cast<int>(outcome.samples.size()), samplesBefore);
+}
+
+void TestSessionReader::countsRepeatedTimeStampsWithoutAWarningForItsOwnFiles()
+{
+    // Equal times were always allowed in accelnav's own files; they are counted now, and
+    // the warnings stay what they were.
+    const std::string bytes = "# sample_rate_hz: 100\nt_s,ax_g,ay_g,az_g\n0,0,0,1\n0,0,0,1\n0.01,0,0,1\n"
+                              "0.02,0,0,1\n0.02,0,0,1\n0.02,0,0,1\n";
+    SessionReader reader;
+    const ReadOutcome outcome = readBytes(reader, bytes, "repeats.csv");
+    QVERIFY(!outcome.error);
+    QVERIFY(outcome.warnings.empty());
+    QCOMPARE(outcome.samples.size(), std::size_t{6});
+    QCOMPARE(reader.diagnostics().repeatedTimeStamps, std::int64_t{3});
 }
 
 QTEST_APPLESS_MAIN(TestSessionReader)

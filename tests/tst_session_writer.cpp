@@ -46,6 +46,17 @@ SessionMetadata specMetadata()
     return metadata;
 }
 
+Sample makeGyroSample(double tS, const Vec3& accelG, const Vec3& gyroDps, bool button)
+{
+    Sample sample;
+    sample.tS = tS;
+    sample.accelG = accelG;
+    sample.gyroDps = gyroDps;
+    sample.hasGyro = true;
+    sample.button = button;
+    return sample;
+}
+
 Sample makeSample(double tS, double x, double y, double z, bool button, int sensor = 0)
 {
     Sample sample;
@@ -82,6 +93,11 @@ private slots:
     void missingDirectoryIsAnOpenError();
     void readOnlyDirectoryIsAnOpenError();
     void useAfterCloseIsNotOpen();
+    void writesTheGyroColumnsAndRangeWhenAsked();
+    void gyroRoundTripIsExactToThePrintedPrecision();
+    void firstSampleDecidesTheGyroColumns();
+    void refusesASampleWhoseGyroDoesNotMatchTheColumns();
+    void refusesABadGyroRange();
 };
 
 void TestSessionWriter::writesTheSpecHeaderAndRows()
@@ -359,6 +375,145 @@ void TestSessionWriter::useAfterCloseIsNotOpen()
     QVERIFY(late);
     QCOMPARE(text(late->toString()), text(path) + ": the session file is not open");
     QVERIFY(!writer.close());   // closing twice is harmless
+}
+
+void TestSessionWriter::writesTheGyroColumnsAndRangeWhenAsked()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/gyro.csv").toStdString();
+    SessionWriter::Settings settings;
+    settings.gyroColumns = SessionWriter::GyroColumns::Present;
+    SessionWriter writer(settings);
+    SessionMetadata metadata = specMetadata();
+    metadata.device = "MPU-6050";
+    metadata.rangeG = 4.0;
+    metadata.gyroRangeDps = 500.0;
+    metadata.set("gyro_range_dps", "1");   // typed field wins over a stray entry
+    QVERIFY(!writer.open(path, metadata));
+    QVERIFY(!writer.write(makeGyroSample(0.0, Vec3(0.015625, -0.03125, 1.0), Vec3(0.5, -1.25, 90.0), false)));
+    QVERIFY(!writer.write(makeGyroSample(1.0 / 120.0, Vec3(0.0, 0.0, 1.0), Vec3(1.0 / 3.0, -250.0, 0.0), true)));
+    QVERIFY(!writer.close());
+    QVERIFY(writer.hasGyroColumns());
+    // docs/formats.md §2.2's 6-axis example, byte for byte.
+    QCOMPARE(text(fileText(path)), QStringLiteral("# accelnav-session: 1\n"
+                                                  "# sample_rate_hz: 120\n"
+                                                  "# device: MPU-6050\n"
+                                                  "# range_g: 4\n"
+                                                  "# gyro_range_dps: 500\n"
+                                                  "t_s,ax_g,ay_g,az_g,gx_dps,gy_dps,gz_dps,button\n"
+                                                  "0.000000,0.015625,-0.031250,1.000000,0.500000,-1.250000,90.000000,0\n"
+                                                  "0.008333,0.000000,0.000000,1.000000,0.333333,-250.000000,0.000000,1\n"));
+    SessionReader reader;
+    QVERIFY(reader.open(path));
+    QVERIFY(reader.hasGyroColumns());
+    QCOMPARE(reader.metadata().gyroRangeDps.value_or(0.0), 500.0);
+}
+
+void TestSessionWriter::gyroRoundTripIsExactToThePrintedPrecision()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/gyro_random.csv").toStdString();
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> accel(-8.0, 8.0);
+    std::uniform_real_distribution<double> rate(-2000.0, 2000.0);
+    std::vector<Sample> written;
+    for (int i = 0; i < 3000; ++i)
+        written.push_back(makeGyroSample(i / 200.0, Vec3(accel(rng), accel(rng), accel(rng)),
+                                         Vec3(rate(rng), rate(rng), rate(rng)), rng() % 2 == 0));
+    SessionWriter::Settings settings;
+    settings.gyroColumns = SessionWriter::GyroColumns::Present;
+    settings.sensorColumn = true;
+    SessionWriter writer(settings);
+    QVERIFY(!writer.open(path, specMetadata()));
+    for (const Sample& sample : written)
+        QVERIFY(!writer.write(sample));
+    QVERIFY(!writer.close());
+
+    const accelnav::io::SessionData data = accelnav::io::readSession(path);
+    QVERIFY(!data.error);
+    QVERIFY(data.hasGyro);
+    QVERIFY(data.hasSensorColumn);
+    QCOMPARE(data.samples.size(), written.size());
+    for (std::size_t i = 0; i < written.size(); ++i) {
+        const Sample& a = written[i];
+        const Sample& b = data.samples[i];
+        QVERIFY(b.hasGyro);
+        QVERIFY(withinPrintedPrecision(a.tS, b.tS, 6));
+        for (Eigen::Index axis = 0; axis < 3; ++axis) {
+            QVERIFY(withinPrintedPrecision(a.accelG[axis], b.accelG[axis], 6));
+            QVERIFY(withinPrintedPrecision(a.gyroDps[axis], b.gyroDps[axis], 6));
+        }
+        QCOMPARE(b.button, a.button);
+    }
+}
+
+void TestSessionWriter::firstSampleDecidesTheGyroColumns()
+{
+    QTemporaryDir dir;
+    SessionWriter::Settings settings;
+    settings.gyroColumns = SessionWriter::GyroColumns::FromFirstSample;
+    for (const bool gyro : {true, false}) {
+        const std::string path = (dir.path() + (gyro ? "/first_gyro.csv" : "/first_accel.csv")).toStdString();
+        SessionWriter writer(settings);
+        QVERIFY(!writer.open(path, specMetadata()));
+        QVERIFY(!writer.hasGyroColumns());
+        Sample sample = makeGyroSample(0.5, Vec3(0.0, 0.0, 1.0), Vec3(1.0, 2.0, 3.0), false);
+        sample.hasGyro = gyro;
+        QVERIFY(!writer.write(sample));
+        QCOMPARE(writer.hasGyroColumns(), gyro);
+        QVERIFY(!writer.close());
+        const std::string columns = gyro ? "t_s,ax_g,ay_g,az_g,gx_dps,gy_dps,gz_dps,button\n0.500000,0.000000,0.000000,"
+                                           "1.000000,1.000000,2.000000,3.000000,0\n"
+                                         : "t_s,ax_g,ay_g,az_g,button\n0.500000,0.000000,0.000000,1.000000,0\n";
+        QVERIFY(fileText(path).ends_with("# range_g: 2\n" + columns));
+    }
+    // No sample at all: the file still has its (accelerometer-only) column names.
+    const std::string empty = (dir.path() + "/first_none.csv").toStdString();
+    SessionWriter writer(settings);
+    QVERIFY(!writer.open(empty, specMetadata()));
+    QVERIFY(!writer.close());
+    QVERIFY(fileText(empty).ends_with("# range_g: 2\nt_s,ax_g,ay_g,az_g,button\n"));
+}
+
+void TestSessionWriter::refusesASampleWhoseGyroDoesNotMatchTheColumns()
+{
+    QTemporaryDir dir;
+    const std::string path = (dir.path() + "/mixed.csv").toStdString();
+    SessionWriter::Settings settings;
+    settings.gyroColumns = SessionWriter::GyroColumns::Present;
+    SessionWriter writer(settings);
+    QVERIFY(!writer.open(path, specMetadata()));
+    const std::optional<accelnav::io::FileError> noGyro = writer.write(makeSample(0.0, 0.0, 0.0, 1.0, false));
+    QVERIFY(noGyro);
+    QCOMPARE(noGyro->kind, FileErrorKind::InvalidValue);
+    QCOMPARE(text(noGyro->toString()),
+             text(path) + ": sample 1 not written: no gyroscope reading in a session with gyro columns");
+    Sample nanRate = makeGyroSample(0.0, Vec3(0.0, 0.0, 1.0), Vec3(0.0, NAN, 0.0), false);
+    QVERIFY(writer.write(nanRate));
+    QVERIFY(!writer.write(makeGyroSample(0.0, Vec3(0.0, 0.0, 1.0), Vec3(0.0, 1.0, 0.0), false)));
+    QVERIFY(!writer.close());
+    QCOMPARE(writer.samplesWritten(), std::int64_t{1});
+
+    // The other way: an accelerometer-only writer does not drop a gyro reading silently.
+    SessionWriter accelOnly;
+    QVERIFY(!accelOnly.open((dir.path() + "/accel.csv").toStdString(), specMetadata()));
+    const std::optional<accelnav::io::FileError> gyro =
+        accelOnly.write(makeGyroSample(0.0, Vec3(0.0, 0.0, 1.0), Vec3(0.0, 1.0, 0.0), false));
+    QVERIFY(gyro);
+    QVERIFY(gyro->reason.ends_with("a gyroscope reading in a session without gyro columns"));
+    QVERIFY(!accelOnly.close());
+}
+
+void TestSessionWriter::refusesABadGyroRange()
+{
+    QTemporaryDir dir;
+    SessionMetadata metadata = specMetadata();
+    metadata.gyroRangeDps = -250.0;
+    SessionWriter writer;
+    const std::optional<accelnav::io::FileError> problem = writer.open((dir.path() + "/range.csv").toStdString(), metadata);
+    QVERIFY(problem);
+    QCOMPARE(problem->kind, FileErrorKind::InvalidValue);
+    QVERIFY(problem->reason.ends_with("gyro_range_dps must be a positive number"));
 }
 
 QTEST_APPLESS_MAIN(TestSessionWriter)

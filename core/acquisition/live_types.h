@@ -96,6 +96,8 @@ struct RecorderStatus {
     QString rawPath;               ///< the raw byte stream beside it, empty when not recorded
     quint64 samplesWritten = 0;
     quint64 gapsMarked = 0;        ///< "# gap:" lines written (reconnects)
+    quint64 samplesRefused = 0;    ///< samples not written (time going back, non-finite, gyro present or not unlike the first)
+    QString firstRefusal;          ///< why the first of them was refused, naming the file; empty when none
     QString error;                 ///< first write error, naming the file; acquisition goes on regardless
 };
 

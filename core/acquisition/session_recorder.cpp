@@ -22,11 +22,11 @@ bool SessionRecorder::open(const QString& path, const io::SessionMetadata& metad
     m_status.path = path;
     m_held.clear();
     m_newestS = 0.0;
-    m_refused = 0;
     m_rawActive = false;
 
     io::SessionWriter::Settings writerSettings;
     writerSettings.sensorColumn = settings.sensorColumn;
+    writerSettings.gyroColumns = io::SessionWriter::GyroColumns::FromFirstSample;
     m_writer = std::make_unique<io::SessionWriter>(writerSettings);
     if (const std::optional<io::FileError> problem = m_writer->open(path.toStdString(), metadata)) {
         m_status.error = QStringLiteral("recording not started: %1").arg(QString::fromStdString(problem->toString()));
@@ -64,10 +64,13 @@ void SessionRecorder::writeNow(const dsp::Sample& sample)
     if (!m_writer || m_writer->error())
         return;
     if (const std::optional<io::FileError> problem = m_writer->write(sample)) {
-        if (problem->kind == io::FileErrorKind::InvalidValue)
-            ++m_refused;   // this sample only; the file stays usable
-        else
+        if (problem->kind == io::FileErrorKind::InvalidValue) {
+            // This sample only; the file stays usable.
+            if (m_status.samplesRefused++ == 0)
+                m_status.firstRefusal = QString::fromStdString(problem->toString());
+        } else {
             failSession(*problem);
+        }
     }
 }
 

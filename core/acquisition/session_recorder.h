@@ -5,6 +5,10 @@
 // after a hard kill the file reads back up to the last flush; close() fsyncs. Gaps of a
 // reconnect become "# gap:" lines. The raw byte stream may be recorded beside it.
 //
+// The first sample decides whether the file has the gyro columns (docs/formats.md §2.2): a
+// 6-axis stream gets gx_dps,gy_dps,gz_dps; a later sample unlike the first is refused and
+// counted, never written into the other kind of file.
+//
 // A write that fails (disk full, permission, device gone) ends the recording with an error
 // naming the file; the caller goes on acquiring. Samples of several boards can arrive out of
 // time order (each ZSTAR3 frame spans a few sample periods back from its receive time), so
@@ -58,8 +62,11 @@ public:
     /// True while samples are being written (open and no write error yet).
     [[nodiscard]] bool isWriting() const { return m_status.recording && m_status.error.isEmpty(); }
     [[nodiscard]] const RecorderStatus& status() const;
-    /// Samples the writer refused (time going back beyond the reorder window, non-finite values).
-    [[nodiscard]] quint64 samplesRefused() const { return m_refused; }
+    /// Samples the writer refused (time going back beyond the reorder window, non-finite values,
+    /// a gyro reading present or absent unlike in the first sample).
+    [[nodiscard]] quint64 samplesRefused() const { return m_status.samplesRefused; }
+    /// True once the first sample has put the gyro columns in the file.
+    [[nodiscard]] bool hasGyroColumns() const { return m_writer && m_writer->hasGyroColumns(); }
 
 private:
     void writeNow(const dsp::Sample& sample);
@@ -75,7 +82,6 @@ private:
     bool m_rawActive = false;
     std::deque<dsp::Sample> m_held;
     double m_newestS = 0.0;
-    quint64 m_refused = 0;
     mutable RecorderStatus m_status;
 };
 

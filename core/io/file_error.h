@@ -35,6 +35,7 @@ enum class FileErrorKind {
     TruncatedLastLine,   ///< the last line lacks its newline and is incomplete (a recording cut short)
     NoSamples,           ///< a session with a header but no data rows
     SampleRateEstimated, ///< sample_rate_hz was missing and was estimated from the time stamps
+    RepeatedTimeStamps,  ///< rows repeating the previous time stamp, counted (an x-io file)
     InvalidJson,         ///< the text is not JSON
     WrongFormat,         ///< a JSON document of another format
     MissingField,        ///< a required JSON field is absent
@@ -125,6 +126,7 @@ using FileWarning = FileError;
     case FileErrorKind::TruncatedLastLine: return "truncated-last-line";
     case FileErrorKind::NoSamples: return "no-samples";
     case FileErrorKind::SampleRateEstimated: return "sample-rate-estimated";
+    case FileErrorKind::RepeatedTimeStamps: return "repeated-time-stamps";
     case FileErrorKind::InvalidJson: return "invalid-json";
     case FileErrorKind::WrongFormat: return "wrong-format";
     case FileErrorKind::MissingField: return "missing-field";

@@ -57,6 +57,12 @@ void SessionReader::resetState()
     m_buttonColumn = -1;
     m_sensorColumn = -1;
     m_columnCount = 0;
+    m_known = {};
+    m_found = {};
+    m_layout = SessionLayout::Accelnav;
+    m_secondsPerTimeUnit = 1.0;
+    m_hasGyro = false;
+    m_lastTimeField = 0.0;
     m_pending.clear();
     m_pendingPos = 0;
     m_dataEnded = false;
@@ -140,7 +146,7 @@ bool SessionReader::parseMetadataLine(std::string_view body)
             return false;
         }
         m_metadata.formatVersion = version;
-    } else if (key == session_key::kSampleRateHz || key == session_key::kRangeG) {
+    } else if (key == session_key::kSampleRateHz || key == session_key::kRangeG || key == session_key::kGyroRangeDps) {
         double number = 0.0;
         if (parseNumber(value, number) != NumberStatus::Ok || number <= 0.0)
             return reportBadLine(FileErrorKind::BadMetadata,
@@ -155,8 +161,10 @@ bool SessionReader::parseMetadataLine(std::string_view body)
                                  std::string(key) + " must be at least 0.001 Hz, found " + quotedForMessage(value));
         if (key == session_key::kSampleRateHz)
             m_metadata.sampleRateHz = number;
-        else
+        else if (key == session_key::kRangeG)
             m_metadata.rangeG = number;
+        else
+            m_metadata.gyroRangeDps = number;
     } else if (key == session_key::kDevice) {
         m_metadata.device = std::string(value);
     } else if (key == session_key::kReference) {
@@ -191,35 +199,71 @@ bool SessionReader::parseHeaderLine(std::string_view line)
     }
     m_columnCount = m_columnNames.size();
     m_roles.assign(m_columnCount, Role::Ignored);
+    return assignRoles() && checkRequiredColumns(line);
+}
 
-    const std::array<std::pair<std::string_view, Role>, 6> known = {{
-        {session_column::kTimeS, Role::Time},
-        {session_column::kAxG, Role::Ax},
-        {session_column::kAyG, Role::Ay},
-        {session_column::kAzG, Role::Az},
-        {session_column::kButton, Role::Button},
+bool SessionReader::assignRoles()
+{
+    const auto hasColumn = [this](std::string_view name) {
+        return std::find(m_columnNames.begin(), m_columnNames.end(), name) != m_columnNames.end();
+    };
+    // accelnav's own t_s wins; otherwise x-io's time column tells which of its exports this is.
+    m_layout = SessionLayout::Accelnav;
+    if (!hasColumn(session_column::kTimeS)) {
+        if (hasColumn(xio_column::kNgimuTimeS))
+            m_layout = SessionLayout::XioNgimu;
+        else if (hasColumn(xio_column::kXimu3TimeUs))
+            m_layout = SessionLayout::Ximu3;
+    }
+    m_secondsPerTimeUnit = m_layout == SessionLayout::Ximu3 ? 1.0e-6 : 1.0;
+
+    // In the order checkRequiredColumns() relies on: time, ax, ay, az, gx, gy, gz, the optional ones.
+    const KnownColumns accelnav = {{
+        {session_column::kTimeS, Role::Time},   {session_column::kAxG, Role::Ax},
+        {session_column::kAyG, Role::Ay},       {session_column::kAzG, Role::Az},
+        {session_column::kGxDps, Role::Gx},     {session_column::kGyDps, Role::Gy},
+        {session_column::kGzDps, Role::Gz},     {session_column::kButton, Role::Button},
         {session_column::kSensor, Role::Sensor},
     }};
-    std::array<bool, 6> found{};
+    const KnownColumns xio = {{
+        {m_layout == SessionLayout::Ximu3 ? xio_column::kXimu3TimeUs : xio_column::kNgimuTimeS, Role::Time},
+        {xio_column::kAccelX, Role::Ax},
+        {xio_column::kAccelY, Role::Ay},
+        {xio_column::kAccelZ, Role::Az},
+        {xio_column::kGyroX, Role::Gx},
+        {xio_column::kGyroY, Role::Gy},
+        {xio_column::kGyroZ, Role::Gz},
+        {{}, Role::Ignored},   // x-io's files have no button and no sensor column
+        {{}, Role::Ignored},
+    }};
+    m_known = m_layout == SessionLayout::Accelnav ? accelnav : xio;
+    m_found = {};
     for (std::size_t column = 0; column < m_columnCount; ++column) {
-        for (std::size_t k = 0; k < known.size(); ++k) {
-            if (m_columnNames[column] != known[k].first)
+        for (std::size_t k = 0; k < m_known.size(); ++k) {
+            if (m_known[k].name.empty() || m_columnNames[column] != m_known[k].name)
                 continue;
-            if (found[k]) {
+            if (m_found[k]) {
                 fail(FileErrorKind::DuplicateColumn, m_diagnostics.lines,
-                     "duplicate column " + quotedForMessage(known[k].first));
+                     "duplicate column " + quotedForMessage(m_known[k].name));
                 return false;
             }
-            found[k] = true;
-            m_roles[column] = known[k].second;
-            if (known[k].second == Role::Button)
+            m_found[k] = true;
+            const Role role = m_known[k].role;
+            m_roles[column] = role;
+            if (role == Role::Button)
                 m_buttonColumn = static_cast<int>(column);
-            if (known[k].second == Role::Sensor)
+            if (role == Role::Sensor)
                 m_sensorColumn = static_cast<int>(column);
         }
     }
+    return true;
+}
+
+bool SessionReader::checkRequiredColumns(std::string_view line)
+{
+    // m_known holds time, ax, ay, az, gx, gy, gz, then the optional columns.
     for (std::size_t k = 0; k < 4; ++k) {
-        if (found[k])
+        if (m_found[k])
             continue;
         double number = 0.0;
         const std::string_view first = line.substr(0, line.find(','));
@@ -228,10 +272,22 @@ bool SessionReader::parseHeaderLine(std::string_view line)
                  "missing header line: found a data row where the column names should be");
         } else {
             fail(FileErrorKind::MissingColumn, m_diagnostics.lines,
-                 "missing required column " + quotedForMessage(known[k].first));
+                 "missing required column " + quotedForMessage(m_known[k].name));
         }
         return false;
     }
+    const int gyroAxes = static_cast<int>(m_found[4]) + static_cast<int>(m_found[5]) + static_cast<int>(m_found[6]);
+    if (gyroAxes != 0 && gyroAxes != 3) {
+        std::string missing;
+        for (std::size_t k = 4; k < 7; ++k) {
+            if (!m_found[k])
+                missing += (missing.empty() ? "" : ", ") + quotedForMessage(m_known[k].name);
+        }
+        fail(FileErrorKind::MissingColumn, m_diagnostics.lines,
+             "incomplete gyroscope columns: " + missing + " missing (a gyroscope needs all three axes or none)");
+        return false;
+    }
+    m_hasGyro = gyroAxes == 3;
     return true;
 }
 
@@ -352,6 +408,8 @@ SessionReader::RowStatus SessionReader::parseRow(std::string_view line, dsp::Sam
     if (fieldCount != m_columnCount)
         return wrongFieldCount(fieldCount);
     dsp::Sample sample;
+    sample.hasGyro = m_hasGyro;
+    double timeField = 0.0;
     std::size_t pos = 0;
     for (std::size_t column = 0; column < m_columnCount; ++column) {
         const std::size_t comma = line.find(',', pos);
@@ -360,14 +418,23 @@ SessionReader::RowStatus SessionReader::parseRow(std::string_view line, dsp::Sam
         pos = comma == std::string_view::npos ? line.size() : comma + 1;
         if (m_roles[column] == Role::Ignored)
             continue;
-        const RowStatus status = parseField(column, field, sample);
+        const RowStatus status = parseField(column, field, sample, timeField);
         if (status != RowStatus::Sample)
             return status;
     }
-    if (m_haveLastTime && sample.tS < m_lastTimeS)
-        return skipOrStop(FileErrorKind::DecreasingTime, "time goes backwards: t_s " + shortestNumber(sample.tS)
-                                                             + " after " + shortestNumber(m_lastTimeS));
+    if (m_haveLastTime && sample.tS < m_lastTimeS) {
+        const std::string_view timeName =
+            m_layout == SessionLayout::Accelnav ? session_column::kTimeS : m_known[0].name;
+        return skipOrStop(FileErrorKind::DecreasingTime, "time goes backwards: " + std::string(timeName) + " "
+                                                             + shortestNumber(timeField) + " after "
+                                                             + shortestNumber(m_lastTimeField));
+    }
+    // Equal stamps are allowed (docs/formats.md §2.2) and delivered as they are; x-io's
+    // files have many, so they are counted and summed up in one warning at the end.
+    if (m_haveLastTime && sample.tS == m_lastTimeS)
+        ++m_diagnostics.repeatedTimeStamps;
     m_lastTimeS = sample.tS;
+    m_lastTimeField = timeField;
     m_haveLastTime = true;
     out = sample;
     return RowStatus::Sample;
@@ -391,7 +458,8 @@ SessionReader::RowStatus SessionReader::wrongFieldCount(std::size_t fieldCount)
                       "expected " + std::to_string(m_columnCount) + " fields, found " + std::to_string(fieldCount));
 }
 
-SessionReader::RowStatus SessionReader::parseField(std::size_t column, std::string_view field, dsp::Sample& sample)
+SessionReader::RowStatus SessionReader::parseField(std::size_t column, std::string_view field, dsp::Sample& sample,
+                                                  double& timeField)
 {
     double value = 0.0;
     const NumberStatus status = parseNumber(field, value);
@@ -409,7 +477,10 @@ SessionReader::RowStatus SessionReader::parseField(std::size_t column, std::stri
     case Role::Time:
     case Role::Ax:
     case Role::Ay:
-    case Role::Az: {
+    case Role::Az:
+    case Role::Gx:
+    case Role::Gy:
+    case Role::Gz: {
         const auto where = [this, column] {
             return "field " + std::to_string(column + 1) + " (" + m_columnNames[column] + ")";
         };
@@ -419,10 +490,14 @@ SessionReader::RowStatus SessionReader::parseField(std::size_t column, std::stri
             return skipOrStop(FileErrorKind::NonFinite, where() + " is not finite: " + shown());
         if (status == NumberStatus::OutOfRange)
             return skipOrStop(FileErrorKind::NonFinite, where() + " is out of range: " + shown());
-        if (role == Role::Time)
-            sample.tS = value;
-        else
+        if (role == Role::Time) {
+            timeField = value;
+            sample.tS = value * m_secondsPerTimeUnit;
+        } else if (role == Role::Ax || role == Role::Ay || role == Role::Az) {
             sample.accelG[role == Role::Ax ? 0 : role == Role::Ay ? 1 : 2] = value;
+        } else {
+            sample.gyroDps[role == Role::Gx ? 0 : role == Role::Gy ? 1 : 2] = value;
+        }
         break;
     }
     case Role::Button:
@@ -446,6 +521,11 @@ void SessionReader::finishData()
     m_dataEnded = true;
     if (m_diagnostics.samples == 0 && !m_error)
         addWarning(FileErrorKind::NoSamples, 0, "no data rows after the header");
+    // accelnav's own files are read exactly as before; for x-io's the repeats are worth a word.
+    if (m_layout != SessionLayout::Accelnav && m_diagnostics.repeatedTimeStamps > 0 && !m_error)
+        addWarning(FileErrorKind::RepeatedTimeStamps, 0,
+                   std::to_string(m_diagnostics.repeatedTimeStamps)
+                       + " rows repeat the previous time stamp (kept as they are)");
 }
 
 bool SessionReader::reportBadLine(FileErrorKind kind, std::string reason)
@@ -495,6 +575,9 @@ SessionData readSession(const std::string& path, const SessionReader::Settings& 
     data.sampleRateEstimated = reader.sampleRateEstimated();
     data.hasButtonColumn = reader.hasButtonColumn();
     data.hasSensorColumn = reader.hasSensorColumn();
+    data.hasGyro = reader.hasGyroColumns();
+    data.layout = reader.layout();
+    data.repeatedTimeStamps = reader.diagnostics().repeatedTimeStamps;
     data.warnings = reader.warnings();
     data.referenceTimesS = reader.referenceTimesS();
     data.error = reader.error();

@@ -8,6 +8,7 @@
 #include "io/file_error.h"
 #include "io/session_format.h"
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <optional>
@@ -42,6 +43,9 @@ public:
         std::int64_t gapMarkers = 0;      ///< "# gap:" comments among them
         std::int64_t referenceMarkers = 0;///< "# reference:" lines, in the metadata or among the comments
         std::int64_t warnings = 0;        ///< all warnings, kept or not
+        /// Rows whose time equals the previous row's, delivered as they are (x-io files
+        /// repeat about one row in 80; docs/formats.md §2.6).
+        std::int64_t repeatedTimeStamps = 0;
     };
 
     SessionReader();
@@ -71,6 +75,10 @@ public:
     [[nodiscard]] bool sampleRateEstimated() const { return m_sampleRateEstimated; }
     [[nodiscard]] bool hasButtonColumn() const { return m_buttonColumn >= 0; }
     [[nodiscard]] bool hasSensorColumn() const { return m_sensorColumn >= 0; }
+    /// The file has gx_dps, gy_dps, gz_dps (or x-io's gyroscope columns): every sample has hasGyro set.
+    [[nodiscard]] bool hasGyroColumns() const { return m_hasGyro; }
+    /// Which layout the header showed (accelnav's own or one of x-io's, docs/formats.md §2.6).
+    [[nodiscard]] SessionLayout layout() const { return m_layout; }
     /// Column names of the header in file order.
     [[nodiscard]] const std::vector<std::string>& columns() const { return m_columnNames; }
     [[nodiscard]] const Diagnostics& diagnostics() const { return m_diagnostics; }
@@ -91,11 +99,16 @@ private:
     /// Keeps the time of a "# reference:" line; false (an error) or a warning when it is not a number.
     bool noteReference(std::string_view value);
     bool parseHeaderLine(std::string_view line);
+    /// Gives each column its role by name for the layout the names show; false on a duplicate.
+    bool assignRoles();
+    /// Refuses a header without the time and the three accelerations, or with only some gyro axes.
+    bool checkRequiredColumns(std::string_view line);
     RowStatus parseRow(std::string_view line, dsp::Sample& out);
     /// A row with too many or too few fields: a truncated last line ends the data.
     RowStatus wrongFieldCount(std::size_t fieldCount);
     /// One field of a data row into `sample`; Sample when it was good.
-    RowStatus parseField(std::size_t column, std::string_view field, dsp::Sample& sample);
+    /// timeField gets the time as written (µs for x-IMU3), sample.tS the time in seconds.
+    RowStatus parseField(std::size_t column, std::string_view field, dsp::Sample& sample, double& timeField);
     /// Reports a bad row: Skip when the settings allow it, Stop otherwise.
     RowStatus skipOrStop(FileErrorKind kind, std::string reason);
     bool readRow(dsp::Sample& out);
@@ -125,8 +138,19 @@ private:
 
     SessionMetadata m_metadata;
     std::vector<std::string> m_columnNames;
-    enum class Role : std::uint8_t { Ignored, Time, Ax, Ay, Az, Button, Sensor };
+    enum class Role : std::uint8_t { Ignored, Time, Ax, Ay, Az, Gx, Gy, Gz, Button, Sensor };
+    struct NamedRole {
+        std::string_view name;   // empty: no such column in this layout
+        Role role = Role::Ignored;
+    };
+    using KnownColumns = std::array<NamedRole, 9>;
     std::vector<Role> m_roles;
+    KnownColumns m_known{};               // the layout's column names, see assignRoles()
+    std::array<bool, 9> m_found{};        // which of them the header has
+    SessionLayout m_layout = SessionLayout::Accelnav;
+    double m_secondsPerTimeUnit = 1.0;    // x-IMU3 stamps are in microseconds
+    bool m_hasGyro = false;
+    double m_lastTimeField = 0.0;         // the previous row's time as written, for messages
     int m_buttonColumn = -1;
     int m_sensorColumn = -1;
     std::size_t m_columnCount = 0;
@@ -153,6 +177,9 @@ struct SessionData {
     bool sampleRateEstimated = false;
     bool hasButtonColumn = false;
     bool hasSensorColumn = false;
+    bool hasGyro = false;                 ///< the samples carry gyroDps (SessionReader::hasGyroColumns)
+    SessionLayout layout = SessionLayout::Accelnav;
+    std::int64_t repeatedTimeStamps = 0;  ///< rows repeating the previous time stamp
     std::vector<dsp::Sample> samples;
     std::vector<FileWarning> warnings;
     std::vector<double> referenceTimesS;   ///< "# reference: T" lines, in file order

@@ -65,6 +65,7 @@ SessionWriter::SessionWriter(const Settings& settings)
 {
     m_settings.timeDecimals = std::clamp(m_settings.timeDecimals, 0, kMaxDecimals);
     m_settings.accelDecimals = std::clamp(m_settings.accelDecimals, 0, kMaxDecimals);
+    m_settings.gyroDecimals = std::clamp(m_settings.gyroDecimals, 0, kMaxDecimals);
 }
 
 SessionWriter::~SessionWriter()
@@ -101,6 +102,8 @@ std::optional<FileError> SessionWriter::open(const std::string& path, const Sess
     m_error.reset();
     m_samples = 0;
     m_lastTimeS = -std::numeric_limits<double>::infinity();
+    m_columnsWritten = false;
+    m_gyroColumns = false;
     m_used = 0;
     m_buffer.assign(std::max(m_settings.bufferBytes, kMinBufferBytes), '\0');
 
@@ -118,6 +121,8 @@ std::optional<FileError> SessionWriter::open(const std::string& path, const Sess
         return makeFileError(FileErrorKind::InvalidValue, m_path, 0, "sample_rate_hz must be a positive number");
     if (metadata.rangeG && !(std::isfinite(*metadata.rangeG) && *metadata.rangeG > 0.0))
         return makeFileError(FileErrorKind::InvalidValue, m_path, 0, "range_g must be a positive number");
+    if (metadata.gyroRangeDps && !(std::isfinite(*metadata.gyroRangeDps) && *metadata.gyroRangeDps > 0.0))
+        return makeFileError(FileErrorKind::InvalidValue, m_path, 0, "gyro_range_dps must be a positive number");
 
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0)
@@ -131,28 +136,61 @@ std::optional<FileError> SessionWriter::open(const std::string& path, const Sess
         header += "# " + std::string(session_key::kDevice) + ": " + metadata.device + "\n";
     if (metadata.rangeG)
         header += "# " + std::string(session_key::kRangeG) + ": " + shortestText(*metadata.rangeG) + "\n";
+    if (metadata.gyroRangeDps)
+        header += "# " + std::string(session_key::kGyroRangeDps) + ": " + shortestText(*metadata.gyroRangeDps) + "\n";
     for (const auto& [key, value] : metadata.entries) {
         if (!SessionMetadata::isTypedKey(key))
             header += "# " + key + ": " + value + "\n";
     }
-    header += "t_s,ax_g,ay_g,az_g,button";
-    if (m_settings.sensorColumn)
-        header += ",sensor";
-    header += '\n';
-    return append(header);
+    if (std::optional<FileError> problem = append(header))
+        return problem;
+    if (m_settings.gyroColumns == GyroColumns::FromFirstSample)
+        return std::nullopt;
+    return writeColumnNames(m_settings.gyroColumns == GyroColumns::Present);
 }
 
-std::optional<FileError> SessionWriter::write(const dsp::Sample& sample)
+std::optional<FileError> SessionWriter::writeColumnNames(bool gyroColumns)
 {
-    if (std::optional<FileError> problem = notWritable())
-        return problem;
-    if (!std::isfinite(sample.tS) || !sample.accelG.allFinite())
+    if (m_columnsWritten)
+        return std::nullopt;
+    m_columnsWritten = true;
+    m_gyroColumns = gyroColumns;
+    std::string names = "t_s,ax_g,ay_g,az_g";
+    if (gyroColumns)
+        names += ",gx_dps,gy_dps,gz_dps";
+    names += ",button";
+    if (m_settings.sensorColumn)
+        names += ",sensor";
+    names += '\n';
+    return append(names);
+}
+
+std::optional<FileError> SessionWriter::checkSample(const dsp::Sample& sample) const
+{
+    if (!std::isfinite(sample.tS) || !sample.accelG.allFinite() || (m_gyroColumns && !sample.gyroDps.allFinite()))
         return invalidSample("not finite");
     if (sample.tS < m_lastTimeS)
         return invalidSample("time goes backwards (" + shortestText(sample.tS) + " s after "
                              + shortestText(m_lastTimeS) + " s)");
     if (sample.sensor > 15)
         return invalidSample("sensor " + std::to_string(sample.sensor) + " is above 15");
+    // A session is 6-axis or not from its header on; mixing the two would lose readings silently.
+    if (sample.hasGyro != m_gyroColumns)
+        return invalidSample(m_gyroColumns ? "no gyroscope reading in a session with gyro columns"
+                                           : "a gyroscope reading in a session without gyro columns");
+    return std::nullopt;
+}
+
+std::optional<FileError> SessionWriter::write(const dsp::Sample& sample)
+{
+    if (std::optional<FileError> problem = notWritable())
+        return problem;
+    if (!m_columnsWritten) {
+        if (std::optional<FileError> problem = writeColumnNames(sample.hasGyro))
+            return problem;
+    }
+    if (std::optional<FileError> problem = checkSample(sample))
+        return problem;
 
     std::array<char, kRowScratchBytes> row{};
     char* cursor = row.data();
@@ -161,6 +199,10 @@ std::optional<FileError> SessionWriter::write(const dsp::Sample& sample)
     for (Eigen::Index axis = 0; axis < 3 && fits; ++axis) {
         *cursor++ = ',';
         fits = appendFixed(cursor, end, sample.accelG[axis], m_settings.accelDecimals);
+    }
+    for (Eigen::Index axis = 0; axis < 3 && fits && m_gyroColumns; ++axis) {
+        *cursor++ = ',';
+        fits = appendFixed(cursor, end, sample.gyroDps[axis], m_settings.gyroDecimals);
     }
     if (!fits)
         return invalidSample("a value is too large to print");
@@ -261,7 +303,10 @@ std::optional<FileError> SessionWriter::close()
 {
     if (!isOpen())
         return m_error;
-    std::optional<FileError> problem = sync();
+    // No sample came to decide: the file still gets its column names, so it reads as a session.
+    std::optional<FileError> problem = notWritable() ? std::nullopt : writeColumnNames(false);
+    if (!problem)
+        problem = sync();
     if (::close(m_fd) != 0 && !problem && errno != EINTR) {
         m_error = systemError(FileErrorKind::WriteFailed, "cannot close", errno);
         problem = m_error;
