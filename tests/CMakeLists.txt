@@ -23,6 +23,7 @@ accelnav_add_test(NAME tst_simulator SOURCES tst_simulator.cpp LIBS accelnav_dsp
 # --- io: session, calibration and result files ---
 accelnav_add_test(NAME tst_session_reader SOURCES tst_session_reader.cpp LIBS accelnav_core LABELS io)
 accelnav_add_test(NAME tst_session_writer SOURCES tst_session_writer.cpp LIBS accelnav_core LABELS io)
+accelnav_add_test(NAME tst_xio_reader SOURCES tst_xio_reader.cpp LIBS accelnav_core LABELS io)
 accelnav_add_test(NAME tst_calibration_file SOURCES tst_calibration_file.cpp LIBS accelnav_core LABELS io)
 accelnav_add_test(NAME tst_result_file SOURCES tst_result_file.cpp LIBS accelnav_core LABELS io)
 accelnav_add_test(NAME tst_ground_truth_file SOURCES tst_ground_truth_file.cpp LIBS accelnav_core LABELS io)

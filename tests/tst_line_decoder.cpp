@@ -1,5 +1,5 @@
-// Tests of the line-protocol decoder (docs/protocols.md §7): `t_ms,ax,ay,az[,button]` per line, LF or
-// CRLF, partial lines across reads, every kind of malformed line counted with its byte
+// Tests of the line-protocol decoder (docs/protocols.md §7): `t_ms,ax,ay,az[,button]` or
+// `t_ms,ax,ay,az,gx,gy,gz[,button]` per line, LF or CRLF, partial lines across reads, every kind of malformed line counted with its byte
 // offset, and a buffer that stays bounded however long a line or a burst of noise is.
 
 #include "io/line_decoder.h"
@@ -40,7 +40,8 @@ struct WarningKey {
     if (a.size() != b.size())
         return false;
     for (std::size_t i = 0; i < a.size(); ++i)
-        if (a[i].tS != b[i].tS || a[i].accelG != b[i].accelG || a[i].button != b[i].button)
+        if (a[i].tS != b[i].tS || a[i].accelG != b[i].accelG || a[i].gyroDps != b[i].gyroDps
+            || a[i].hasGyro != b[i].hasGyro || a[i].button != b[i].button)
             return false;
     return true;
 }
@@ -64,6 +65,9 @@ private slots:
     void equalTimesAreAccepted();
     void startsMidLineDiscardsTheFirstPartialLine();
     void restartTimeForgetsTheDeviceClock();
+    void sixAxisLinesCarryTheAngularRate();
+    void rawGyroCountsAreScaled();
+    void wrongFieldCountNamesBothLineShapes();
 };
 
 void TestLineDecoder::wellFormedLinesDecode_data()
@@ -193,6 +197,10 @@ void TestLineDecoder::malformedLineIsCountedAtItsByteOffset_data()
     QTest::newRow("hex float") << QByteArray("10,0x1p0,0,1\n") << DecoderWarningKind::NonNumericField;
     QTest::newRow("3 fields") << QByteArray("10,0,1\n") << DecoderWarningKind::WrongFieldCount;
     QTest::newRow("6 fields") << QByteArray("10,0,0,1,0,7\n") << DecoderWarningKind::WrongFieldCount;
+    QTest::newRow("9 fields") << QByteArray("10,0,0,1,0,0,0,1,0\n") << DecoderWarningKind::WrongFieldCount;
+    QTest::newRow("word in a gyro field") << QByteArray("10,0,0,1,0,x,0\n") << DecoderWarningKind::NonNumericField;
+    QTest::newRow("NaN gyro") << QByteArray("10,0,0,1,0,0,nan,1\n") << DecoderWarningKind::NonFiniteValue;
+    QTest::newRow("6-axis button 2") << QByteArray("10,0,0,1,0,0,0,2\n") << DecoderWarningKind::BadButtonField;
     QTest::newRow("no comma") << QByteArray("hello\r\n") << DecoderWarningKind::WrongFieldCount;
     QTest::newRow("NaN") << QByteArray("10,nan,0,1\n") << DecoderWarningKind::NonFiniteValue;
     QTest::newRow("infinity") << QByteArray("10,0,-inf,1\n") << DecoderWarningKind::NonFiniteValue;
@@ -325,6 +333,69 @@ void TestLineDecoder::restartTimeForgetsTheDeviceClock()
     QVERIFY(std::abs(batch.samples[3].tS - 2.52) < kTol);
     QCOMPARE(decoder.diagnostics().bytesDiscarded, std::uint64_t{4});
     QCOMPARE(decoder.streamOffset(), std::uint64_t{22 + 4 + 18});
+}
+
+void TestLineDecoder::sixAxisLinesCarryTheAngularRate()
+{
+    // 7 fields (no button) and 8 (with it), among accelerometer-only lines, CRLF and LF.
+    const QByteArray stream = "1000,0.015625,-0.03125,1,0.5,-250,1e-3\r\n"
+                              "1005,0,0,1, +12.25 ,-0.125,2000,1\n"
+                              "1010,0,0,1,1\n";
+    LineDecoder decoder;
+    const DecodedBatch batch = decoder.feed(stream);
+    QVERIFY(batch.warnings.empty());
+    QCOMPARE(batch.samples.size(), std::size_t{3});
+    const dsp::Sample& seven = batch.samples[0];
+    QVERIFY(seven.hasGyro);
+    QVERIFY(seven.gyroDps == dsp::Vec3(0.5, -250.0, 0.001));
+    QVERIFY(seven.accelG == dsp::Vec3(0.015625, -0.03125, 1.0));
+    QVERIFY(!seven.button);
+    QCOMPARE(seven.tS, 0.0);
+    const dsp::Sample& eight = batch.samples[1];
+    QVERIFY(eight.hasGyro);
+    QVERIFY(eight.gyroDps == dsp::Vec3(12.25, -0.125, 2000.0));
+    QVERIFY(eight.button);
+    QVERIFY(std::abs(eight.tS - 0.005) < kTol);
+    const dsp::Sample& four = batch.samples[2];
+    QVERIFY(!four.hasGyro);
+    QVERIFY(four.gyroDps == dsp::Vec3::Zero());
+    QVERIFY(four.button);   // the fifth field of a 5-field line is the button, not gx
+    QCOMPARE(decoder.diagnostics().linesOk, std::uint64_t{3});
+    QCOMPARE(decoder.diagnostics().gyroLines, std::uint64_t{2});
+}
+
+void TestLineDecoder::rawGyroCountsAreScaled()
+{
+    // MPU-6050 at ±250 deg/s: 131 counts per deg/s; accelerometer at ±2 g: 16384 counts per g.
+    LineDecoder::Settings settings;
+    settings.units = LineDecoder::Units::Counts;
+    settings.countsPerG = 16384.0;
+    const LineDecoder defaults(settings);
+    QCOMPARE(defaults.settings().gyroCountsPerDps, 131.0);
+    LineDecoder decoder(settings);
+    const DecodedBatch batch = decoder.feed(QByteArray("0,16384,-8192,0,131,-262,32767,1\n"));
+    QCOMPARE(batch.samples.size(), std::size_t{1});
+    const dsp::Sample& s = batch.samples[0];
+    QVERIFY(std::abs(s.accelG.x() - 1.0) < kTol);
+    QVERIFY(std::abs(s.accelG.y() + 0.5) < kTol);
+    QVERIFY(std::abs(s.gyroDps.x() - 1.0) < kTol);
+    QVERIFY(std::abs(s.gyroDps.y() + 2.0) < kTol);
+    QVERIFY(std::abs(s.gyroDps.z() - 32767.0 / 131.0) < kTol);
+}
+
+void TestLineDecoder::wrongFieldCountNamesBothLineShapes()
+{
+    LineDecoder decoder;
+    const DecodedBatch batch = decoder.feed(QByteArray("0,0,0,1\n10,0,0,1,0,7\n20,0,0,1,0,7,1\n"));
+    QCOMPARE(batch.samples.size(), std::size_t{2});
+    QCOMPARE(batch.warnings.size(), std::size_t{1});
+    QCOMPARE(batch.warnings[0].toString(),
+             QStringLiteral("byte 8 (line 2): 6 fields; expected t_ms,ax,ay,az[,button] or t_ms,ax,ay,az,gx,gy,gz[,button]"));
+    QCOMPARE(decoder.diagnostics().badLines, std::uint64_t{1});
+    const DecodedBatch gyroName = decoder.feed(QByteArray("30,0,0,1,0,0,abc,0\n"));
+    QCOMPARE(gyroName.warnings.size(), std::size_t{1});
+    QVERIFY2(gyroName.warnings[0].toString().endsWith(QStringLiteral("gz \"abc\" is not a number")),
+             qPrintable(gyroName.warnings[0].toString()));
 }
 
 QTEST_APPLESS_MAIN(TestLineDecoder)

@@ -28,7 +28,7 @@ enum class DecoderWarningKind : std::uint8_t {
     TimeSteppedBack,        ///< the receive-time counter went backwards; the time line was re-anchored
     // line protocol; every kind here is one bad line
     LineTooLong,            ///< no newline within the line length limit; discarded up to the next newline
-    WrongFieldCount,        ///< not 4 (t_ms,ax,ay,az) or 5 (…,button) comma-separated fields
+    WrongFieldCount,        ///< not 4 (t_ms,ax,ay,az), 5 (…,button), 7 (…,gx,gy,gz) or 8 (…,gz,button) comma-separated fields
     NonNumericField,        ///< a field is not a decimal number
     NonFiniteValue,         ///< a field is NaN or infinite
     BadButtonField,         ///< the button field is not 0 or 1

@@ -41,7 +41,14 @@ enum class FieldNumber : std::uint8_t { Ok, NotNumber, NotFinite };
     return QStringLiteral("\"%1%2\"").arg(shown, text.size() > kShown ? QStringLiteral("…") : QString());
 }
 
-constexpr std::array<const char*, 5> kFieldNames = {"t_ms", "ax", "ay", "az", "button"};
+constexpr std::array<const char*, 5> kAccelFieldNames = {"t_ms", "ax", "ay", "az", "button"};
+constexpr std::array<const char*, 8> kGyroFieldNames = {"t_ms", "ax", "ay", "az", "gx", "gy", "gz", "button"};
+
+/// 4 or 5 fields: t_ms,ax,ay,az[,button]; 7 or 8: the same with gx,gy,gz before the button.
+[[nodiscard]] bool isGyroLine(std::size_t fieldCount)
+{
+    return fieldCount == 7 || fieldCount == 8;
+}
 
 } // namespace
 
@@ -142,7 +149,7 @@ bool LineDecoder::parseLine(std::string_view line, DecodedBatch& out)
     }
     const auto lineBytes = static_cast<std::uint64_t>(line.size() + 1);
 
-    constexpr std::size_t kMaxFields = 5;
+    constexpr std::size_t kMaxFields = 8;
     std::array<std::string_view, kMaxFields> fields{};
     std::size_t fieldCount = 0;
     std::size_t start = 0;
@@ -156,11 +163,17 @@ bool LineDecoder::parseLine(std::string_view line, DecodedBatch& out)
             break;
         start = comma + 1;
     }
-    if (fieldCount != 4 && fieldCount != 5) {
+    if (fieldCount != 4 && fieldCount != 5 && !isGyroLine(fieldCount)) {
         badLine(DecoderWarningKind::WrongFieldCount, lineBytes,
-                QStringLiteral("%1 fields; expected t_ms,ax,ay,az[,button]").arg(fieldCount), out);
+                QStringLiteral("%1 fields; expected t_ms,ax,ay,az[,button] or t_ms,ax,ay,az,gx,gy,gz[,button]")
+                    .arg(fieldCount),
+                out);
         return false;
     }
+    const bool hasGyro = isGyroLine(fieldCount);
+    const auto fieldName = [hasGyro](std::size_t i) {
+        return QLatin1String(hasGyro ? kGyroFieldNames[i] : kAccelFieldNames[i]);
+    };
 
     std::array<double, kMaxFields> values{};
     for (std::size_t i = 0; i < fieldCount; ++i) {
@@ -169,18 +182,19 @@ bool LineDecoder::parseLine(std::string_view line, DecodedBatch& out)
             break;
         case FieldNumber::NotNumber:
             badLine(DecoderWarningKind::NonNumericField, lineBytes,
-                    QStringLiteral("%1 %2 is not a number").arg(QLatin1String(kFieldNames[i]), quoted(fields[i])), out);
+                    QStringLiteral("%1 %2 is not a number").arg(fieldName(i), quoted(fields[i])), out);
             return false;
         case FieldNumber::NotFinite:
             badLine(DecoderWarningKind::NonFiniteValue, lineBytes,
-                    QStringLiteral("%1 %2 is not finite").arg(QLatin1String(kFieldNames[i]), quoted(fields[i])), out);
+                    QStringLiteral("%1 %2 is not finite").arg(fieldName(i), quoted(fields[i])), out);
             return false;
         }
     }
-    const bool hasButton = fieldCount == 5;
-    if (hasButton && values[4] != 0.0 && values[4] != 1.0) {
+    const bool hasButton = fieldCount == 5 || fieldCount == 8;
+    const std::size_t buttonField = fieldCount - 1;
+    if (hasButton && values[buttonField] != 0.0 && values[buttonField] != 1.0) {
         badLine(DecoderWarningKind::BadButtonField, lineBytes,
-                QStringLiteral("button %1 is neither 0 nor 1").arg(quoted(fields[4])), out);
+                QStringLiteral("button %1 is neither 0 nor 1").arg(quoted(fields[buttonField])), out);
         return false;
     }
     const double timeMs = values[0];
@@ -207,7 +221,14 @@ bool LineDecoder::parseLine(std::string_view line, DecodedBatch& out)
     sample.accelG = dsp::Vec3(values[1], values[2], values[3]);
     if (m_settings.units == Units::Counts)
         sample.accelG = (sample.accelG - dsp::Vec3::Constant(m_settings.zeroGCounts)) / m_settings.countsPerG;
-    sample.button = hasButton && values[4] == 1.0;
+    if (hasGyro) {
+        sample.hasGyro = true;
+        sample.gyroDps = dsp::Vec3(values[4], values[5], values[6]);
+        if (m_settings.units == Units::Counts)
+            sample.gyroDps /= m_settings.gyroCountsPerDps;
+        ++m_diagnostics.gyroLines;
+    }
+    sample.button = hasButton && values[buttonField] == 1.0;
     sample.sensor = m_settings.sensor;
     out.samples.push_back(sample);
     ++m_diagnostics.linesOk;

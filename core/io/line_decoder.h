@@ -1,8 +1,9 @@
 #pragma once
 
 // Streaming decoder of the line protocol of home-built pointers (docs/protocols.md §7): one sample per
-// line, `t_ms,ax,ay,az[,button]`, ended by "\n" or "\r\n". Values are in g, or raw counts
-// converted with a configured scale. Malformed lines are skipped with a typed warning
+// line, `t_ms,ax,ay,az[,button]` or, from a 6-axis pointer, `t_ms,ax,ay,az,gx,gy,gz[,button]`
+// (4, 5, 7 or 8 fields), ended by "\n" or "\r\n". Accelerations are in g and angular rates
+// in deg/s, or raw counts converted with a configured scale. Malformed lines are skipped with a typed warning
 // giving the line's byte offset; a line cut across reads is kept until its newline; a
 // line longer than maxLineBytes is discarded up to the next newline, so the buffer never
 // exceeds maxLineBytes.
@@ -33,13 +34,14 @@ public:
     /// What the three acceleration fields hold.
     enum class Units : std::uint8_t {
         G,       ///< g, as docs/protocols.md §5 specifies by default
-        Counts,  ///< raw counts: g = (counts − zeroGCounts) / countsPerG
+        Counts,  ///< raw counts: g = (counts − zeroGCounts) / countsPerG, deg/s = counts / gyroCountsPerDps
     };
 
     struct Settings {
         Units units = Units::G;
         double countsPerG = 64.0;        ///< counts per g when units is Counts (MMA7456L 8-bit at ±2 g)
         double zeroGCounts = 0.0;        ///< counts at 0 g when units is Counts (e.g. 512 for an analog sensor on a 10-bit ADC)
+        double gyroCountsPerDps = 131.0; ///< gyro counts per deg/s when units is Counts (MPU-6050 at ±250 deg/s)
         std::size_t maxLineBytes = 256;  ///< bytes before the '\n' (a '\r' included) beyond which a line is discarded
         std::uint8_t sensor = 0;         ///< board index given to every sample
         bool startsMidLine = false;      ///< discard up to the first '\n' (a port opened while the device streams)
@@ -49,6 +51,7 @@ public:
     struct Diagnostics {
         std::uint64_t bytesReceived = 0;
         std::uint64_t linesOk = 0;
+        std::uint64_t gyroLines = 0;         ///< good lines with the three angular rates (7 or 8 fields)
         std::uint64_t badLines = 0;          ///< one per bad-line warning (isBadLine)
         std::uint64_t emptyLines = 0;        ///< blank lines, skipped without a warning
         std::uint64_t bytesDiscarded = 0;    ///< bytes of bad lines and of a skipped first partial line

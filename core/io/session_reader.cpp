@@ -525,7 +525,8 @@ void SessionReader::finishData()
     if (m_layout != SessionLayout::Accelnav && m_diagnostics.repeatedTimeStamps > 0 && !m_error)
         addWarning(FileErrorKind::RepeatedTimeStamps, 0,
                    std::to_string(m_diagnostics.repeatedTimeStamps)
-                       + " rows repeat the previous time stamp (kept as they are)");
+                       + (m_diagnostics.repeatedTimeStamps == 1 ? " row repeats" : " rows repeat")
+                       + " the previous time stamp (kept as they are)");
 }
 
 bool SessionReader::reportBadLine(FileErrorKind kind, std::string reason)

@@ -46,7 +46,7 @@ Decode decode(std::span<const char> bytes, const LineDecoder::Settings& settings
             verdict.violate(prefix + "streamOffset differs from the bytes fed");
         for (; checked < result.batch.samples.size(); ++checked) {
             const dsp::Sample& s = result.batch.samples[checked];
-            if (!std::isfinite(s.tS) || !s.accelG.allFinite()) {
+            if (!std::isfinite(s.tS) || !s.accelG.allFinite() || !s.gyroDps.allFinite()) {
                 verdict.violate(prefix + "non-finite sample " + std::to_string(checked) + " (t "
                                 + std::to_string(s.tS) + " s)");
             }
@@ -55,6 +55,8 @@ Decode decode(std::span<const char> bytes, const LineDecoder::Settings& settings
             if (checked > 0 && s.tS < lastTimeS)
                 verdict.violate(prefix + "time went back at sample " + std::to_string(checked));
             lastTimeS = s.tS;
+            if (!s.hasGyro && s.gyroDps != dsp::Vec3::Zero())
+                verdict.violate(prefix + "gyro values on sample " + std::to_string(checked) + " without a gyro");
             if (s.sensor != settings.sensor)
                 verdict.violate(prefix + "a sample of another sensor than the configured one");
         }
@@ -94,7 +96,8 @@ void compareDecodes(const Decode& whole, const Decode& split, FuzzVerdict& verdi
         return;
     }
     for (std::size_t i = 0; i < a.size(); ++i) {
-        if (!sameBits(a[i].tS, b[i].tS) || a[i].accelG != b[i].accelG || a[i].button != b[i].button) {
+        if (!sameBits(a[i].tS, b[i].tS) || a[i].accelG != b[i].accelG || a[i].gyroDps != b[i].gyroDps
+            || a[i].hasGyro != b[i].hasGyro || a[i].button != b[i].button) {
             verdict.violate("split reads changed sample " + std::to_string(i));
             return;
         }

@@ -1,8 +1,9 @@
 // The session reader's promises on any file (core/io/session_reader.h, docs/formats.md §2): it ends,
 // it hands out only finite samples in non-decreasing time with valid button and sensor
-// values, a refusal is a typed error naming the file and the line (or byte offset) unless
-// the problem has no line (an empty file, a file ending before its header), the warning list
-// stays bounded, and the size of the read buffer changes nothing for lines that fit it.
+// values and a gyro reading exactly when the header has gyro columns, a refusal is a typed
+// error naming the file and the line (or byte offset) unless the problem has no line (an
+// empty file, a file ending before its header), the warning list stays bounded, and the
+// size of the read buffer changes nothing for lines that fit it.
 
 #include "fuzz_checks.h"
 #include "fuzz_support.h"
@@ -35,7 +36,8 @@ struct Read {
 [[nodiscard]] bool hasNoLine(FileErrorKind kind)
 {
     return kind == FileErrorKind::EmptyFile || kind == FileErrorKind::MissingHeader
-        || kind == FileErrorKind::NoSamples || kind == FileErrorKind::SampleRateEstimated;
+        || kind == FileErrorKind::NoSamples || kind == FileErrorKind::SampleRateEstimated
+        || kind == FileErrorKind::RepeatedTimeStamps;
 }
 
 void checkProblem(const FileError& problem, std::int64_t lines, std::size_t bytes, FuzzVerdict& verdict,
@@ -82,8 +84,12 @@ Read read(const std::string& bytes, const SessionReader::Settings& settings, Fuz
     double lastTimeS = 0.0;
     for (std::size_t i = 0; i < result.samples.size(); ++i) {
         const dsp::Sample& s = result.samples[i];
-        if (!std::isfinite(s.tS) || !s.accelG.allFinite())
+        if (!std::isfinite(s.tS) || !s.accelG.allFinite() || !s.gyroDps.allFinite())
             verdict.violate(prefix + "non-finite sample " + std::to_string(i));
+        if (s.hasGyro != reader.hasGyroColumns())
+            verdict.violate(prefix + "sample " + std::to_string(i) + " has a gyro unlike the header says");
+        if (!s.hasGyro && s.gyroDps != dsp::Vec3::Zero())
+            verdict.violate(prefix + "sample " + std::to_string(i) + " has gyro values without a gyro");
         if (i > 0 && s.tS < lastTimeS)
             verdict.violate(prefix + "time went back at sample " + std::to_string(i));
         if (s.sensor > 15)
@@ -134,7 +140,8 @@ void compareReads(const Read& a, const Read& b, FuzzVerdict& verdict, const std:
     for (std::size_t i = 0; i < a.samples.size(); ++i) {
         const dsp::Sample& x = a.samples[i];
         const dsp::Sample& y = b.samples[i];
-        if (!sameBits(x.tS, y.tS) || x.accelG != y.accelG || x.button != y.button || x.sensor != y.sensor) {
+        if (!sameBits(x.tS, y.tS) || x.accelG != y.accelG || x.gyroDps != y.gyroDps || x.hasGyro != y.hasGyro
+            || x.button != y.button || x.sensor != y.sensor) {
             verdict.violate(what + ": sample " + std::to_string(i) + " differs");
             return;
         }
