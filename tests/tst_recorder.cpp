@@ -8,6 +8,7 @@
 #include "acquisition/session_recorder.h"
 #include "acquisition_test_support.h"
 #include "fake_zstar3_stick.h"
+#include "io/line_decoder.h"
 #include "io/session_reader.h"
 #include "io/zstar3_decoder.h"
 
@@ -18,9 +19,14 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <pty.h>
 #include <signal.h>
+#include <termios.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <random>
 
 using namespace accelnav;
 using accelnav::acquisition::AcquisitionController;
@@ -49,6 +55,61 @@ namespace {
     s.sensor = sensor;
     return s;
 }
+
+/// A 6-axis pointer's line stream (docs/protocols.md §7): 200 Hz, t_ms,ax,ay,az,gx,gy,gz[,button]
+/// with 6 decimals, the button field on every other line (8 fields) and absent on the others (7).
+[[nodiscard]] std::string sixAxisLines(int count, std::uint64_t seed)
+{
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> accel(-2.0, 2.0);
+    std::uniform_real_distribution<double> rate(-500.0, 500.0);
+    std::string text;
+    for (int i = 0; i < count; ++i) {
+        char line[160];
+        std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f%s\n", 5000 + 5 * i, accel(rng), accel(rng),
+                      accel(rng), rate(rng), rate(rng), rate(rng), i % 2 == 0 ? (i % 4 == 0 ? ",1" : ",0") : "");
+        text += line;
+    }
+    return text;
+}
+
+/// |a − b| within half a unit of the 6th decimal (and the binary rounding of both).
+[[nodiscard]] bool equalToSixDecimals(double a, double b)
+{
+    return std::abs(a - b) <= 0.5e-6 * (1.0 + 1e-9) + 1e-15 * std::abs(a);
+}
+
+/// A pseudo-terminal whose slave a symlink names: a line-protocol pointer stand-in.
+struct LinePty {
+    int master = -1;
+    int slave = -1;
+    bool open(const std::string& link)
+    {
+        char name[128] = {};
+        if (::openpty(&master, &slave, name, nullptr, nullptr) != 0)
+            return false;
+        termios raw{};
+        ::tcgetattr(slave, &raw);
+        ::cfmakeraw(&raw);
+        ::tcsetattr(slave, TCSANOW, &raw);
+        ::unlink(link.c_str());
+        return ::symlink(name, link.c_str()) == 0;
+    }
+    [[nodiscard]] bool write(const std::string& text) const
+    {
+        return ::write(master, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+    }
+    ~LinePty()
+    {
+        if (master >= 0)
+            ::close(master);
+        if (slave >= 0)
+            ::close(slave);
+    }
+    LinePty() = default;
+    LinePty(const LinePty&) = delete;
+    LinePty& operator=(const LinePty&) = delete;
+};
 
 [[nodiscard]] std::int64_t steadyNs()
 {
@@ -340,6 +401,132 @@ private slots:
         QCOMPARE(acquisition::RawByteRecorder::rawPathFor("/data/run 1.csv"), std::string("/data/run 1.raw"));
         QCOMPARE(acquisition::RawByteRecorder::rawPathFor("/data/run"), std::string("/data/run.raw"));
         QCOMPARE(acquisition::RawByteRecorder::rawPathFor(".csv"), std::string(".csv.raw"));
+    }
+
+    void aSixAxisLineStreamIsRecordedAndReadBackEqual()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("six_axis.csv"));
+        io::LineDecoder decoder;
+        const io::DecodedBatch decoded = decoder.feed(QByteArray::fromStdString(sixAxisLines(400, 5)));
+        QVERIFY(decoded.warnings.empty());
+        QCOMPARE(decoded.samples.size(), std::size_t{400});
+
+        io::SessionMetadata metadata = metadata120();
+        metadata.sampleRateHz = 200.0;
+        metadata.gyroRangeDps = 500.0;
+        SessionRecorder recorder;
+        QVERIFY(recorder.open(path, metadata, {}));
+        for (const dsp::Sample& sample : decoded.samples)
+            recorder.write(sample);
+        QVERIFY(recorder.hasGyroColumns());
+        recorder.close();
+        QCOMPARE(recorder.status().samplesWritten, quint64{400});
+        QCOMPARE(recorder.status().samplesRefused, quint64{0});
+        QVERIFY(recorder.status().error.isEmpty());
+
+        const io::SessionData data = io::readSession(path.toStdString());
+        QVERIFY(!data.error);
+        QVERIFY(data.hasGyro);
+        QCOMPARE(data.metadata.gyroRangeDps.value_or(0.0), 500.0);
+        QCOMPARE(data.samples.size(), decoded.samples.size());
+        for (std::size_t i = 0; i < data.samples.size(); ++i) {
+            const dsp::Sample& sent = decoded.samples[i];
+            const dsp::Sample& read = data.samples[i];
+            QVERIFY(read.hasGyro);
+            QVERIFY(equalToSixDecimals(sent.tS, read.tS));
+            for (Eigen::Index axis = 0; axis < 3; ++axis) {
+                // The stream already has 6 decimals, so the file gives the stream's numbers back.
+                QCOMPARE(read.accelG[axis], sent.accelG[axis]);
+                QCOMPARE(read.gyroDps[axis], sent.gyroDps[axis]);
+            }
+            QCOMPARE(read.button, sent.button);
+        }
+    }
+
+    void aSampleUnlikeTheFirstIsRefusedAndReportedNotMixed()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("mixed.csv"));
+        io::LineDecoder decoder;
+        // Two 6-axis lines, then a device that falls back to 4 fields, then 6-axis again.
+        const io::DecodedBatch decoded =
+            decoder.feed(QByteArray("0,0,0,1,1,2,3\n5,0,0,1,1,2,3,1\n10,0,0,1\n15,0,0,1,0\n20,0,0,1,4,5,6\n"));
+        QCOMPARE(decoded.samples.size(), std::size_t{5});
+        SessionRecorder recorder;
+        QVERIFY(recorder.open(path, metadata120(), {}));
+        for (const dsp::Sample& sample : decoded.samples)
+            recorder.write(sample);
+        recorder.close();
+        QCOMPARE(recorder.status().samplesWritten, quint64{3});
+        QCOMPARE(recorder.status().samplesRefused, quint64{2});
+        QCOMPARE(recorder.samplesRefused(), quint64{2});
+        QCOMPARE(recorder.status().firstRefusal,
+                 path + QStringLiteral(": sample 3 not written: no gyroscope reading in a session with gyro columns"));
+        QVERIFY(recorder.status().error.isEmpty());   // the recording itself went on
+
+        const io::SessionData data = io::readSession(path.toStdString());
+        QVERIFY(!data.error);
+        QVERIFY(data.hasGyro);
+        QCOMPARE(data.samples.size(), std::size_t{3});
+        QCOMPARE(data.samples[2].gyroDps, dsp::Vec3(4.0, 5.0, 6.0));
+
+        // An accelerometer-only first sample makes an accelerometer-only file, as before.
+        const QString accelPath = dir.filePath(QStringLiteral("accel_first.csv"));
+        SessionRecorder accelFirst;
+        QVERIFY(accelFirst.open(accelPath, metadata120(), {}));
+        for (std::size_t i = 2; i < decoded.samples.size(); ++i)
+            accelFirst.write(decoded.samples[i]);
+        accelFirst.close();
+        QCOMPARE(accelFirst.status().samplesWritten, quint64{2});
+        QCOMPARE(accelFirst.status().samplesRefused, quint64{1});
+        const io::SessionData accel = io::readSession(accelPath.toStdString());
+        QVERIFY(!accel.hasGyro);
+        QCOMPARE(accel.samples.size(), std::size_t{2});
+    }
+
+    void aSixAxisPointerOnTheLineProtocolIsRecordedThroughTheWorker()
+    {
+        QTemporaryDir dir;
+        const std::string link = testing::linkPathIn(dir, "line6");
+        LinePty pty;
+        QVERIFY(pty.open(link));
+        const QString session = dir.filePath(QStringLiteral("line6.csv"));
+
+        SourceConfig config;
+        config.kind = SourceConfig::Kind::Serial;
+        config.protocol = SourceConfig::Protocol::Line;
+        config.portName = QString::fromStdString(link);
+        config.sampleRateHz = 200.0;
+        AcquisitionController controller;
+        ControllerLog log;
+        log.attach(controller, this);
+        controller.startRecording(session, false);
+        controller.start(config);
+        QTRY_VERIFY_WITH_TIMEOUT(log.saw(acquisition::LinkHealth::State::Connected), 10000);
+
+        // The port opened mid-stream: the first line is dropped as a possible fragment.
+        const std::string lines = sixAxisLines(300, 9);
+        QVERIFY(pty.write("1,0,0,1,0,0,0\n" + lines));
+        QTRY_COMPARE_WITH_TIMEOUT(log.lastBlockHealth.samples, quint64{300}, 10000);
+        controller.stop();
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 5000);
+        QVERIFY(log.recorder.back().error.isEmpty());
+        QCOMPARE(log.recorder.back().samplesWritten, quint64{300});
+
+        io::LineDecoder decoder;
+        const io::DecodedBatch expected = decoder.feed(QByteArray::fromStdString(lines));
+        const io::SessionData data = io::readSession(session.toStdString());
+        QVERIFY(!data.error);
+        QVERIFY(data.hasGyro);
+        QCOMPARE(data.samples.size(), expected.samples.size());
+        for (std::size_t i = 0; i < data.samples.size(); ++i) {
+            // Times relative to the first recorded line; values as the device sent them.
+            QVERIFY(equalToSixDecimals(data.samples[i].tS - data.samples[0].tS, expected.samples[i].tS));
+            QCOMPARE(data.samples[i].accelG, expected.samples[i].accelG);
+            QCOMPARE(data.samples[i].gyroDps, expected.samples[i].gyroDps);
+            QCOMPARE(data.samples[i].button, expected.samples[i].button);
+        }
     }
 };
 
