@@ -250,6 +250,8 @@ private:
 
     QTemporaryDir m_dir;
     QByteArray m_session;              ///< the demo session's first 600 lines: two strokes
+    QByteArray m_sixAxisSession;       ///< the same with gx_dps,gy_dps,gz_dps columns (docs/formats.md §2.2)
+    QByteArray m_xioSession;           ///< the first 600 lines of x-io's short walk (docs/formats.md §2.6)
     QByteArray m_calibration;          ///< the demo calibration (full model)
     QByteArray m_calibrationSession;   ///< the demo calibration recording
     std::array<int, 3> m_sessionExits{};
@@ -319,6 +321,32 @@ private:
 
     QString path(const QString& name) const { return m_dir.filePath(name); }
 
+    /// A session's lines with three gyro columns after az_g: a slow turn about z, small x and y rates.
+    static QByteArray withGyroColumns(const QList<QByteArray>& lines)
+    {
+        QByteArray out;
+        int row = 0;
+        for (const QByteArray& line : lines) {
+            if (line.startsWith('#') || line.isEmpty()) {
+                out += line + '\n';
+                continue;
+            }
+            QList<QByteArray> fields = line.split(',');
+            if (fields.size() < 4) {
+                out += line + '\n';
+                continue;
+            }
+            const bool header = fields[0] == "t_s";
+            char rates[64];
+            std::snprintf(rates, sizeof rates, "%.6f,%.6f,%.6f", 0.25 * std::sin(row * 0.01), -0.125, 12.5);
+            fields.insert(4, header ? QByteArray("gx_dps,gy_dps,gz_dps") : QByteArray(rates));
+            out += fields.join(',') + '\n';
+            if (!header)
+                ++row;
+        }
+        return out;
+    }
+
     static void addSeedRows(const char* prefix, int count)
     {
         QTest::addColumn<int>("seed");
@@ -334,6 +362,10 @@ private slots:
         const QList<QByteArray> lines = readFile(QStringLiteral(ACCELNAV_DATA_DIR "/demo/session.csv")).split('\n');
         QVERIFY(lines.size() > 600);
         m_session = lines.mid(0, 600).join('\n') + '\n';
+        m_sixAxisSession = withGyroColumns(lines.mid(0, 600));
+        const QList<QByteArray> walk = readFile(QStringLiteral(ACCELNAV_DATA_DIR "/xio-gait/short_walk.csv")).split('\n');
+        QVERIFY(walk.size() > 600);
+        m_xioSession = walk.mid(0, 600).join('\n') + '\n';
         m_calibration = readFile(QStringLiteral(ACCELNAV_DATA_DIR "/demo/calibration.json"));
         m_calibrationSession = readFile(QStringLiteral(ACCELNAV_DATA_DIR "/demo/calibration_session.csv"));
         QVERIFY(!m_calibration.isEmpty());
@@ -380,6 +412,82 @@ private slots:
         const QString liveProblem = brokenPromise(live, {file});
         QVERIFY2(liveProblem.isEmpty(), qPrintable(QStringLiteral("live --replay (%1): %2").arg(how, liveProblem)));
         QFile::remove(file);
+    }
+
+    void mutatedSixAxisAndXioSessionsNeverCrashTheCli_data()
+    {
+        QTest::addColumn<int>("seed");
+        QTest::addColumn<bool>("xio");
+        for (int seed = 0; seed < 40; ++seed) {
+            QTest::newRow(qPrintable(QStringLiteral("six-axis %1").arg(seed, 3, 10, QLatin1Char('0')))) << seed << false;
+            QTest::newRow(qPrintable(QStringLiteral("x-io %1").arg(seed, 3, 10, QLatin1Char('0')))) << seed << true;
+        }
+    }
+
+    void mutatedSixAxisAndXioSessionsNeverCrashTheCli()
+    {
+        QFETCH(int, seed);
+        QFETCH(bool, xio);
+        Mutator mutate((xio ? 0x0510'0000ULL : 0x6A05'0000ULL) + static_cast<std::uint64_t>(seed));
+        QStringList what;
+        QByteArray bytes = xio ? m_xioSession : m_sixAxisSession;
+        const std::size_t rounds = 1 + mutate.below(3);
+        for (std::size_t i = 0; i < rounds; ++i)
+            bytes = mutate.below(2) == 0 ? mutate.damageBytes(bytes, what) : mutate.damageLines(bytes, what);
+        const QString file = path(QStringLiteral("%1_%2.csv").arg(xio ? QStringLiteral("xio") : QStringLiteral("six"))
+                                      .arg(seed));
+        QVERIFY(writeFile(file, bytes));
+        const QString how = what.join(QStringLiteral(", "));
+
+        const CliRun processed = run({QStringLiteral("process"), file, QStringLiteral("--json")});
+        const QString processProblem = brokenPromise(processed, {file});
+        QVERIFY2(processProblem.isEmpty(), qPrintable(QStringLiteral("process (%1): %2").arg(how, processProblem)));
+        const CliRun live = run({QStringLiteral("live"), QStringLiteral("--replay"), file, QStringLiteral("--fast")});
+        const QString liveProblem = brokenPromise(live, {file});
+        QVERIFY2(liveProblem.isEmpty(), qPrintable(QStringLiteral("live --replay (%1): %2").arg(how, liveProblem)));
+        QFile::remove(file);
+    }
+
+    /// Bad gyro fields and headers are refused by the command line with file:line: reason.
+    void badGyroFieldsAreRefusedWithFileLineAndReason_data()
+    {
+        QTest::addColumn<bool>("xio");
+        QTest::addColumn<int>("line");       // 1-based line of the file to change
+        QTest::addColumn<int>("field");      // 0-based field of that line
+        QTest::addColumn<QString>("value");
+        QTest::addColumn<QString>("expected");   // what follows the file name in the message
+        // The demo session's header is line 6; gyro fields 4–6 in the six-axis copy.
+        QTest::newRow("six-axis gx_dps 'abc'") << false << 50 << 4 << "abc"
+                                               << ":50: field 5 (gx_dps) is not a number: 'abc'";
+        QTest::newRow("six-axis gz_dps nan") << false << 50 << 6 << "nan" << ":50: field 7 (gz_dps) is not finite: 'nan'";
+        QTest::newRow("six-axis header without gy_dps") << false << 6 << 5 << "gyro"
+                                                        << ":6: incomplete gyroscope columns: 'gy_dps' missing (a "
+                                                           "gyroscope needs all three axes or none)";
+        QTest::newRow("x-io Gyroscope Y 'x'") << true << 40 << 2 << "x"
+                                              << ":40: field 3 (Gyroscope Y (deg/s)) is not a number: 'x'";
+        QTest::newRow("x-io Accelerometer Z inf") << true << 40 << 6 << "inf"
+                                                  << ":40: field 7 (Accelerometer Z (g)) is not finite: 'inf'";
+        QTest::newRow("x-io time going back") << true << 40 << 0 << "0.001"
+                                              << ":40: time goes backwards: Time (s) 0.001 after ";
+    }
+
+    void badGyroFieldsAreRefusedWithFileLineAndReason()
+    {
+        QFETCH(bool, xio);
+        QFETCH(int, line);
+        QFETCH(int, field);
+        QFETCH(QString, value);
+        QFETCH(QString, expected);
+        QList<QByteArray> lines = (xio ? m_xioSession : m_sixAxisSession).split('\n');
+        QList<QByteArray> fields = lines[line - 1].split(',');
+        fields[field] = value.toUtf8();
+        lines[line - 1] = fields.join(',');
+        const QString file = path(QStringLiteral("bad_gyro.csv"));
+        QVERIFY(writeFile(file, lines.join('\n')));
+        const CliRun processed = run({QStringLiteral("process"), file, QStringLiteral("--json")});
+        QCOMPARE(processed.exitCode, 2);
+        const QString message = QString::fromUtf8(processed.err);
+        QVERIFY2(message.contains(file + expected), qPrintable(message));
     }
 
     void extremeValueNeverCrashesTheCli_data()
