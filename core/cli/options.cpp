@@ -225,7 +225,10 @@ void CommandParser::addOptions(Command c)
 void CommandParser::addPipelineOptions()
 {
     dsp::PipelineChoice& p = m_options.pipeline;
-    addChoice<dsp::Preset>("--preset", into(p.preset));
+    addChoice<dsp::Preset>("--preset", [this, &p](dsp::Preset preset) {
+        p.preset = preset;
+        m_options.presetGiven = true;
+    });
     addChoice<dsp::IntegratorKind>("--integrator", into(p.integrator));
     addChoice<dsp::SegmentationMode>("--segmentation", into(p.segmentation));
     addChoice<dsp::ZvcMode>("--zvc", into(p.zvc));

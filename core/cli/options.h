@@ -41,6 +41,7 @@ struct Options {
     std::string output;                    ///< -o: file or directory; empty = stdout
     std::string calibration;               ///< --calibration CAL.json
     dsp::PipelineChoice pipeline;          ///< --preset and the --integrator/--segmentation/--zvc overrides
+    bool presetGiven = false;              ///< --preset was on the line (else imu for a session with a gyro)
     OutputFormat format = OutputFormat::Text;
     bool trajectory = false;
     // calibrate

@@ -3,6 +3,7 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/pipeline_options.h"
+#include "dsp/inertial/imu_pipeline.h"
 #include "dsp/position_tracker.h"
 #include "dsp/stroke_pipeline.h"
 #include "io/result_file.h"
@@ -32,6 +33,100 @@ void printTable(const std::vector<dsp::StrokeResult>& strokes, const std::string
     }
 }
 
+/// Drops the per-sample path unless --trajectory asked for it: memory follows the
+/// number of strokes, not the length of the session.
+void dropTrajectoryUnlessAsked(const Options& options, dsp::StrokeResult& r)
+{
+    if (options.trajectory)
+        return;
+    // Assigning {} would keep the capacity; swapping with empties frees it.
+    std::vector<double>().swap(r.trajectoryTS);
+    std::vector<dsp::Vec3>().swap(r.positionNavM);
+}
+
+/// Writes the strokes as JSON or CSV to -o or stdout; the exit code.
+int writeResults(const Options& options, const std::string& preset, double sampleRateHz,
+                 const std::vector<dsp::StrokeResult>& strokes, const std::vector<dsp::ChainedStroke>& chained,
+                 const std::vector<std::string>& runWarnings, std::ostream& out, std::ostream& err)
+{
+    io::ResultOptions resultOptions;
+    resultOptions.preset = preset;
+    resultOptions.sampleRateHz = sampleRateHz;
+    resultOptions.trajectory = options.trajectory;
+    const io::ResultFormat format = options.format == OutputFormat::Csv ? io::ResultFormat::Csv : io::ResultFormat::Json;
+    out.flush();
+    io::ResultWriter writer(format, resultOptions);
+    std::optional<io::FileError> failure = writer.open(options.output.empty() ? "-" : options.output);
+    for (std::size_t i = 0; !failure && i < strokes.size(); ++i)
+        failure = writer.writeStroke(strokes[i], &chained[i]);
+    if (!failure)
+        failure = writer.finish(runWarnings);
+    if (failure) {
+        err << "accelnav-cli: " << failure->toString() << '\n';
+        return kExitFailed;
+    }
+    return kExitOk;
+}
+
+/// The imu preset's settings for a session (docs/pipeline.md §14).
+[[nodiscard]] dsp::inertial::ImuPipeline::Settings imuSettingsFor(const io::SessionReader& reader, bool trajectory)
+{
+    dsp::inertial::ImuPipeline::Settings settings;
+    settings.gyroRangeDps = reader.metadata().gyroRangeDps.value_or(0.0);
+    settings.keepTrajectory = trajectory;
+    return settings;
+}
+
+/// Preset imu over the whole session: the strokes and their places in the reference's frame.
+int runImuProcess(const Options& options, io::SessionReader& reader, const dsp::Calibration& calibration,
+                  std::vector<std::string> runWarnings, std::ostream& out, std::ostream& err)
+{
+    dsp::inertial::ImuPipeline pipeline(imuSettingsFor(reader, options.trajectory), calibration,
+                                        reader.hasButtonColumn());
+    std::vector<dsp::StrokeResult> strokes;
+    std::vector<dsp::ChainedStroke> chained;
+    auto keep = [&](std::vector<dsp::inertial::ImuStroke>&& done) {
+        for (dsp::inertial::ImuStroke& s : done) {
+            strokes.push_back(std::move(s.stroke));
+            chained.push_back(s.chained);
+        }
+    };
+    std::size_t referencesSeen = 0;
+    dsp::Sample sample;
+    while (reader.next(sample)) {
+        // docs/pipeline.md §14.1: a "# reference:" line re-origins the frame at the next rest.
+        for (; !options.referenceAtStart && referencesSeen < reader.referenceTimesS().size(); ++referencesSeen)
+            pipeline.setReference(reader.referenceTimesS()[referencesSeen]);
+        keep(pipeline.push(sample));
+    }
+    if (reader.error()) {
+        err << "accelnav-cli: " << reader.error()->toString() << '\n';
+        return kExitUsage;
+    }
+    keep(pipeline.finish());
+    for (const io::FileWarning& w : reader.warnings()) {
+        err << "accelnav-cli: warning: " << w.toString() << '\n';
+        runWarnings.push_back(w.toString());
+    }
+    const dsp::inertial::ImuPipeline::Diagnostics& d = pipeline.diagnostics();
+    if (!d.aligned)
+        runWarnings.emplace_back("the pointer never rested long enough to level the filter: no strokes");
+    if (d.samplesBeforeAlignment > 0)
+        runWarnings.push_back(std::to_string(d.samplesBeforeAlignment) + " samples before the first rest were not used");
+    if (d.unreportedMotions > 0)
+        runWarnings.push_back(std::to_string(d.unreportedMotions) + " motions too short to report were integrated into the position");
+    if (options.format == OutputFormat::Text && options.output.empty()) {
+        printTable(strokes, dsp::toString(dsp::Preset::Imu), out);
+        for (const std::string& w : runWarnings)
+            out << "warning: " << w << '\n';
+        return kExitOk;
+    }
+    for (dsp::StrokeResult& r : strokes)
+        dropTrajectoryUnlessAsked(options, r);
+    return writeResults(options, dsp::toString(dsp::Preset::Imu), reader.sampleRateHz(), strokes, chained, runWarnings,
+                        out, err);
+}
+
 } // namespace
 
 int runProcess(const Options& options, std::ostream& out, std::ostream& err)
@@ -51,6 +146,15 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
     std::vector<std::string> runWarnings;
     if (options.calibration.empty())
         runWarnings.emplace_back("no calibration given: raw readings are taken as calibrated");
+    // docs/pipeline.md §14: a session with a gyro gets the imu preset unless another is asked for.
+    const bool imu = options.presetGiven ? options.pipeline.preset == dsp::Preset::Imu : reader.hasGyroColumns();
+    if (imu && !reader.hasGyroColumns()) {
+        err << "accelnav-cli: " << options.input
+            << ": preset imu needs a gyroscope (columns gx_dps, gy_dps, gz_dps); use --preset improved\n";
+        return kExitUsage;
+    }
+    if (imu)
+        return runImuProcess(options, reader, calibration, runWarnings, out, err);
 
     const double rangeG = reader.metadata().rangeG.value_or(0.0);
     const dsp::PipelineSettings settings = options.pipeline.settingsFor(reader.sampleRateHz(), rangeG);
@@ -60,11 +164,7 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
     // not the length of the session.
     std::vector<dsp::StrokeResult> strokes;
     auto keep = [&](dsp::StrokeResult&& r) {
-        if (!options.trajectory) {
-            // Assigning {} would keep the capacity; swapping with empties frees it.
-            std::vector<double>().swap(r.trajectoryTS);
-            std::vector<dsp::Vec3>().swap(r.positionNavM);
-        }
+        dropTrajectoryUnlessAsked(options, r);
         strokes.push_back(std::move(r));
     };
     dsp::Sample sample;
@@ -91,26 +191,11 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
             out << "warning: " << w << '\n';
         return kExitOk;
     }
-    io::ResultOptions resultOptions;
-    resultOptions.preset = dsp::toString(options.pipeline.preset);
-    resultOptions.sampleRateHz = settings.sampleRateHz;
-    resultOptions.trajectory = options.trajectory;
-    const io::ResultFormat format = options.format == OutputFormat::Csv ? io::ResultFormat::Csv : io::ResultFormat::Json;
     // docs/pipeline.md §11: the session's own "# reference:" lines, unless told to chain from the start.
     const std::vector<dsp::ChainedStroke> chained =
         dsp::chainStrokes(strokes, options.referenceAtStart ? std::vector<double>{} : reader.referenceTimesS());
-    out.flush();
-    io::ResultWriter writer(format, resultOptions);
-    std::optional<io::FileError> failure = writer.open(options.output.empty() ? "-" : options.output);
-    for (std::size_t i = 0; !failure && i < strokes.size(); ++i)
-        failure = writer.writeStroke(strokes[i], &chained[i]);
-    if (!failure)
-        failure = writer.finish(runWarnings);
-    if (failure) {
-        err << "accelnav-cli: " << failure->toString() << '\n';
-        return kExitFailed;
-    }
-    return kExitOk;
+    return writeResults(options, dsp::toString(options.pipeline.preset), settings.sampleRateHz, strokes, chained,
+                        runWarnings, out, err);
 }
 
 } // namespace accelnav::cli

@@ -17,7 +17,8 @@ namespace accelnav::dsp {
 
 enum class Preset {
     Thesis,    ///< the seed's pipeline exactly as printed
-    Improved,  ///< the default: what the benchmark shows is better
+    Improved,  ///< the default for an accelerometer: what the benchmark shows is better
+    Imu,       ///< a 6-axis pointer: the error-state filter of core/dsp/inertial (docs/pipeline.md §14)
 };
 
 /// What is taken as gravity and tilt through a stroke (docs/pipeline.md §6).
@@ -55,9 +56,10 @@ struct PipelineSettings {
 [[nodiscard]] PipelineSettings presetSettings(Preset preset, double sampleRateHz = 120.0);
 
 /// The presets' names (docs/cli.md §2's --preset), the default first as choices list them.
-inline constexpr EnumNames<Preset, 2> kPresetNames = {{
+inline constexpr EnumNames<Preset, 3> kPresetNames = {{
     {Preset::Improved, "improved"},
     {Preset::Thesis, "thesis"},
+    {Preset::Imu, "imu"},
 }};
 constexpr const auto& enumNames(Preset) { return kPresetNames; }
 

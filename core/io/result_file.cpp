@@ -47,6 +47,22 @@ void writeChained(json::TextWriter& out, const dsp::ChainedStroke& chained)
     out.field("distance_from_reference_uncertainty_cm", chained.distanceSigmaM * kCmPerM, kLengthCm);
 }
 
+/// A 6-axis pointer's heading and end orientation (docs/formats.md §5).
+void writeOrientation(json::TextWriter& out, const dsp::StrokeResult& stroke)
+{
+    using namespace result_decimals;
+    if (stroke.headingDeg)
+        out.field("heading_deg", *stroke.headingDeg, kAngleDeg);
+    if (stroke.orientationEnd) {
+        const Eigen::Quaterniond& q = *stroke.orientationEnd;
+        out.key("orientation_end");
+        out.beginArray(true);
+        for (double c : {q.w(), q.x(), q.y(), q.z()})
+            out.value(c, kQuaternion);
+        out.endArray();
+    }
+}
+
 /// Times, lengths and the tilt change: what the plain output prints of a stroke.
 void writeMeasures(json::TextWriter& out, const dsp::StrokeResult& stroke)
 {
@@ -151,6 +167,7 @@ std::string strokeToJson(const dsp::StrokeResult& stroke, bool trajectory, const
     writeWarnings(out, stroke);
     writeButtonAndTilt(out, stroke);
     writeUncertaintyTerms(out, stroke.uncertainty);
+    writeOrientation(out, stroke);
     if (chained)
         writeChained(out, *chained);
     if (trajectory)

@@ -25,6 +25,7 @@ inline constexpr int kTimeS = 6;
 inline constexpr int kLengthCm = 4;
 inline constexpr int kAngleDeg = 4;
 inline constexpr int kAccelMs2 = 4;
+inline constexpr int kQuaternion = 9;   ///< orientation_end: 1e-9, well under the 1e-6 a pose is compared to
 } // namespace result_decimals
 
 /// What the result document says about the run as a whole.

@@ -32,11 +32,11 @@ public:
     /// Noise model and initial uncertainty; defaults in docs/pipeline.md §14.3.
     struct Settings {
         double accelNoiseMs2PerRtHz = 0.05;       ///< velocity random walk (accelerometer noise and model error)
-        double gyroNoiseDpsPerRtHz = 0.1;         ///< angle random walk
+        double gyroNoiseDpsPerRtHz = 0.01;        ///< angle random walk
         double accelBiasWalkMs2PerRtS = 1e-3;     ///< accelerometer bias instability
         double gyroBiasWalkDpsPerRtS = 1e-3;      ///< gyro bias instability
         double initialTiltSigmaDeg = 1.0;         ///< roll and pitch after levelling
-        double initialAccelBiasSigmaMs2 = 0.1;
+        double initialAccelBiasSigmaMs2 = 0.02;
         double initialGyroBiasSigmaDps = 1.0;
         double zeroVelocitySigmaMps = 0.01;       ///< how still a rest is
         double zeroRateSigmaDps = 0.3;            ///< how still a still pointer's rate is
