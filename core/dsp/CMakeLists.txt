@@ -24,6 +24,7 @@ add_library(accelnav_dsp STATIC
     stroke_pipeline.cpp
     accuracy.cpp
     position_tracker.cpp
+    inertial/pivot_calibration.cpp
 )
 target_include_directories(accelnav_dsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(accelnav_dsp PUBLIC Eigen3::Eigen PRIVATE accelnav_warnings)
