@@ -126,6 +126,11 @@ private slots:
     void writerRefusesWhatTheReaderWouldRefuse();
     void fileErrorsNameThePath();
     void mutatedJsonNeverCrashes();
+    void pointerFieldsRoundTrip();
+    void filesWithoutPointerFieldsAreWrittenAsBefore();
+    void tipOnlyCalibrationIsAnIdentityWithATip();
+    void refusesBadPointerFieldsNamingTheLine_data();
+    void refusesBadPointerFieldsNamingTheLine();
 };
 
 void TestCalibrationFile::sixPositionJsonHoldsTheSeedTable41Values()
@@ -201,6 +206,7 @@ void TestCalibrationFile::roundTripIsBitExact()
     const std::optional<accelnav::io::FileError> failure = accelnav::io::readCalibration(path, read);
     QVERIFY2(!failure, failure ? failure->toString().c_str() : "");
     compareCalibrations(original, read);
+    QVERIFY(!read.gyroBiasDps && !read.tipOffsetCm && !read.pivotResidualMm);
     // The read calibration corrects a reading exactly as the original does.
     const Vec3 raw(0.3, -0.7, 0.61);
     QVERIFY(read.apply(raw) == original.apply(raw));
@@ -404,4 +410,106 @@ void TestCalibrationFile::mutatedJsonNeverCrashes()
 }
 
 QTEST_APPLESS_MAIN(TestCalibrationFile)
+// A 6-axis pointer's fields (docs/formats.md §3) come back bit for bit, after sensor_index.
+void TestCalibrationFile::pointerFieldsRoundTrip()
+{
+    Calibration original = fullCalibration();
+    original.gyroBiasDps = Vec3(0.61234567890123, -0.4, 0.0251);
+    original.tipOffsetCm = Vec3(1.9876543210987, -1.5, 11.8);
+    original.pivotResidualMm = 2.3456789;
+    const QByteArray json = toJson(original);
+    QVERIFY(!json.isEmpty());
+    QVERIFY(json.indexOf("\"sensor_index\"") < json.indexOf("\"gyro_bias_dps\""));
+    QVERIFY(json.indexOf("\"gyro_bias_dps\"") < json.indexOf("\"tip_offset_cm\""));
+    QVERIFY(json.indexOf("\"tip_offset_cm\"") < json.indexOf("\"pivot_residual_mm\""));
+    Calibration read;
+    const std::optional<accelnav::io::FileError> failure = accelnav::io::parseCalibration(json, "cal.json", read);
+    QVERIFY2(!failure, failure ? failure->toString().c_str() : "");
+    compareCalibrations(original, read);
+    QVERIFY(read.gyroBiasDps && *read.gyroBiasDps == *original.gyroBiasDps);
+    QVERIFY(read.tipOffsetCm && *read.tipOffsetCm == *original.tipOffsetCm);
+    QVERIFY(read.pivotResidualMm && *read.pivotResidualMm == *original.pivotResidualMm);
+    QCOMPARE(toJson(read), json);
+}
+
+// A calibration without them writes exactly the bytes it wrote before they existed, and
+// adding them only appends their lines.
+void TestCalibrationFile::filesWithoutPointerFieldsAreWrittenAsBefore()
+{
+    const Calibration plain = seedCalibration();
+    const QByteArray before = toJson(plain);
+    QVERIFY(!before.contains("gyro_bias_dps") && !before.contains("tip_offset_cm") && !before.contains("pivot_"));
+    Calibration withGyro = plain;
+    withGyro.gyroBiasDps = Vec3(0.5, 0.25, -0.125);
+    const QByteArray after = toJson(withGyro);
+    const qsizetype end = before.lastIndexOf('\n', before.size() - 2);   // before the closing brace
+    QCOMPARE(after.left(end), before.left(end));
+    QCOMPARE(after.mid(end), QByteArray(",\n  \"gyro_bias_dps\": [0.5, 0.25, -0.125]\n}\n"));
+    // The demo calibration in data/ reads and writes back byte for byte.
+    QFile demo(QStringLiteral(ACCELNAV_DATA_DIR "/demo/calibration.json"));
+    QVERIFY(demo.open(QIODevice::ReadOnly));
+    const QByteArray bytes = demo.readAll();
+    Calibration read;
+    QVERIFY(!accelnav::io::parseCalibration(bytes, "calibration.json", read));
+    QCOMPARE(toJson(read), bytes);
+}
+
+// `pivot` without --calibration writes the identity model with the tip: a file that is
+// read back, and whose accelerometer correction is none.
+void TestCalibrationFile::tipOnlyCalibrationIsAnIdentityWithATip()
+{
+    Calibration tip;
+    tip.tipOffsetCm = Vec3(0.5, -0.25, 12.0);
+    tip.pivotResidualMm = 1.5;
+    const QByteArray json = toJson(tip);
+    QVERIFY(json.contains("\"model\": \"identity\""));
+    Calibration read;
+    const std::optional<accelnav::io::FileError> failure = accelnav::io::parseCalibration(json, "tip.json", read);
+    QVERIFY2(!failure, failure ? failure->toString().c_str() : "");
+    QCOMPARE(read.model, CalibrationModel::Identity);
+    QVERIFY(read.tipOffsetCm && *read.tipOffsetCm == *tip.tipOffsetCm);
+    const Vec3 raw(0.3, -0.7, 0.61);
+    QVERIFY(read.apply(raw) == raw);
+}
+
+void TestCalibrationFile::refusesBadPointerFieldsNamingTheLine_data()
+{
+    QTest::addColumn<QByteArray>("json");
+    QTest::addColumn<FileErrorKind>("kind");
+    QTest::addColumn<QString>("message");
+    const QByteArray minimal(kMinimal);
+    const auto with = [&minimal](const char* extra) {
+        QByteArray changed = minimal;
+        return changed.replace("}", extra);
+    };
+    QTest::newRow("gyro bias of two numbers") << with(",\n \"gyro_bias_dps\": [0.1, 0.2]}")
+                                              << FileErrorKind::WrongArrayLength
+                                              << "cal.json:3: \"gyro_bias_dps\" must have 3 elements, found 2";
+    QTest::newRow("gyro bias as text") << with(",\n\n \"gyro_bias_dps\": \"0.1 0.2 0.3\"}") << FileErrorKind::WrongType
+                                       << "cal.json:4: \"gyro_bias_dps\" must be an array of 3 numbers";
+    QTest::newRow("tip element null") << with(",\n \"tip_offset_cm\": [1, null, 12]}") << FileErrorKind::WrongType
+                                      << "cal.json:3: \"tip_offset_cm[1]\" must be a number";
+    QTest::newRow("negative pivot residual") << with(",\n \"pivot_residual_mm\": -0.5}") << FileErrorKind::InvalidValue
+                                             << "cal.json:3: \"pivot_residual_mm\" must be zero or positive, found -0.5";
+    QTest::newRow("pivot residual as text") << with(",\n \"pivot_residual_mm\": \"1\"}") << FileErrorKind::WrongType
+                                            << "cal.json:3: \"pivot_residual_mm\" must be a number";
+    QTest::newRow("identity without a tip") << QByteArray(kMinimal).replace("six-position", "identity")
+                                            << FileErrorKind::InvalidValue
+                                            << "cal.json: model \"identity\" is not a calibration (expected "
+                                               "\"six-position\" or \"full\")";
+}
+
+void TestCalibrationFile::refusesBadPointerFieldsNamingTheLine()
+{
+    QFETCH(QByteArray, json);
+    QFETCH(FileErrorKind, kind);
+    QFETCH(QString, message);
+    Calibration out;
+    const std::optional<accelnav::io::FileError> failure = accelnav::io::parseCalibration(json, "cal.json", out);
+    QVERIFY(failure);
+    QCOMPARE(text(failure->toString()), message);
+    QCOMPARE(failure->kind, kind);
+    QVERIFY(!out.gyroBiasDps && !out.tipOffsetCm);
+}
+
 #include "tst_calibration_file.moc"

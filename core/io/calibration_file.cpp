@@ -6,8 +6,11 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace accelnav::io {
 
@@ -41,16 +44,69 @@ constexpr double kMinAbsDeterminant = 1e-6;
                       + json::formatNumber(value));
 }
 
+/// 1-based line of the first occurrence of "key" in the document, 0 when it is not there.
+[[nodiscard]] std::int64_t lineOfKey(const QByteArray& bytes, const std::string& key)
+{
+    const qsizetype at = bytes.indexOf(QByteArray::fromStdString(doubleQuoted(key)));
+    if (at < 0)
+        return 0;
+    return 1 + static_cast<std::int64_t>(std::count(bytes.cbegin(), bytes.cbegin() + at, '\n'));
+}
+
+/// A 6-axis pointer's fields (docs/formats.md §3): each read only when present, and a
+/// problem names the line of its key.
+[[nodiscard]] std::optional<FileError> readPointerFields(const QJsonObject& root, const QByteArray& bytes,
+                                                         const std::string& name, dsp::Calibration& calibration)
+{
+    const auto located = [&](json::FieldReader& read, const char* key) {
+        FileError error = *read.error();
+        error.line = lineOfKey(bytes, key);
+        return error;
+    };
+    const std::array<std::pair<const char*, std::optional<dsp::Vec3>*>, 2> vectors = {
+        {{"gyro_bias_dps", &calibration.gyroBiasDps}, {"tip_offset_cm", &calibration.tipOffsetCm}}};
+    for (const auto& [key, field] : vectors) {
+        if (!root.contains(QLatin1String(key)))
+            continue;
+        json::FieldReader read(name);
+        dsp::Vec3 value = dsp::Vec3::Zero();
+        if (!read.vec3(root, "", key, value, json::Need::Required))
+            return located(read, key);
+        *field = value;
+    }
+    if (root.contains(QLatin1String("pivot_residual_mm"))) {
+        json::FieldReader read(name);
+        double value = 0.0;
+        if (!read.number(root, "", "pivot_residual_mm", value, json::Need::Required)
+            || !read.positive("", "pivot_residual_mm", value, true))
+            return located(read, "pivot_residual_mm");
+        calibration.pivotResidualMm = value;
+    }
+    return std::nullopt;
+}
+
 } // namespace
 
 std::optional<FileError> validateCalibration(const dsp::Calibration& calibration, const std::string& name)
 {
-    if (calibration.model == dsp::CalibrationModel::Identity)
+    // An identity model carries nothing but a 6-axis pointer's own fields (a tip found
+    // by `pivot` without an accelerometer calibration); on its own it is no calibration.
+    const bool pointerOnly = calibration.tipOffsetCm.has_value() || calibration.gyroBiasDps.has_value();
+    if (calibration.model == dsp::CalibrationModel::Identity && !pointerOnly)
         return refuse(FileErrorKind::InvalidValue, name,
                       "model \"identity\" is not a calibration (expected \"six-position\" or \"full\")");
+    if (calibration.gyroBiasDps && !calibration.gyroBiasDps->allFinite())
+        return refuse(FileErrorKind::NonFinite, name, "\"gyro_bias_dps\" is not finite");
+    if (calibration.tipOffsetCm && !calibration.tipOffsetCm->allFinite())
+        return refuse(FileErrorKind::NonFinite, name, "\"tip_offset_cm\" is not finite");
+    if (calibration.pivotResidualMm) {
+        if (std::optional<FileError> problem =
+                requirePositive(*calibration.pivotResidualMm, name, "pivot_residual_mm", true))
+            return problem;
+    }
     if (!calibration.biasG.allFinite())
         return refuse(FileErrorKind::NonFinite, name, "\"bias_g\" is not finite");
-    if (calibration.model == dsp::CalibrationModel::SixPosition) {
+    if (calibration.model != dsp::CalibrationModel::Full) {
         // seed eq. 2.6: corrected = (raw − bias) / scale, so scale must be usable as a divisor.
         for (Eigen::Index axis = 0; axis < 3; ++axis) {
             if (std::optional<FileError> problem = requirePositive(
@@ -137,6 +193,16 @@ std::optional<FileError> calibrationToJson(const dsp::Calibration& calibration, 
     out.field("range_g", calibration.rangeG);
     out.field("resolution_mode", calibration.resolutionMode);
     out.field("sensor_index", calibration.sensorIndex);
+    if (calibration.gyroBiasDps) {
+        out.key("gyro_bias_dps");
+        out.numbers(*calibration.gyroBiasDps);
+    }
+    if (calibration.tipOffsetCm) {
+        out.key("tip_offset_cm");
+        out.numbers(*calibration.tipOffsetCm);
+    }
+    if (calibration.pivotResidualMm)
+        out.field("pivot_residual_mm", *calibration.pivotResidualMm);
     out.endObject();
     json = QByteArray::fromStdString(out.text() + "\n");
     return std::nullopt;
@@ -163,7 +229,8 @@ std::optional<FileError> parseCalibration(const QByteArray& bytes, const std::st
     std::string model;
     if (!read.string(root, "", "model", model, json::Need::Required))
         return read.error();
-    if (model == dsp::toString(dsp::CalibrationModel::Identity))
+    const bool pointerOnly = root.contains(QLatin1String("tip_offset_cm")) || root.contains(QLatin1String("gyro_bias_dps"));
+    if (model == dsp::toString(dsp::CalibrationModel::Identity) && !pointerOnly)
         return refuse(FileErrorKind::InvalidValue, name,
                       "model \"identity\" is not a calibration (expected \"six-position\" or \"full\")");
     if (!dsp::parseCalibrationModel(model, calibration.model))
@@ -209,6 +276,8 @@ std::optional<FileError> parseCalibration(const QByteArray& bytes, const std::st
     }
     if (!read.ok())
         return read.error();
+    if (std::optional<FileError> problem = readPointerFields(root, bytes, name, calibration))
+        return problem;
     if (std::optional<FileError> problem = validateCalibration(calibration, name))
         return problem;
     out = std::move(calibration);
