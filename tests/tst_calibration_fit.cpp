@@ -161,6 +161,7 @@ private slots:
     void imucalWithALargeOffsetIsAccepted();
     void imucalWithAPoseRemovedIsRefused();
     void imucalWithAPoseTakenWhileMovingIsRefused();
+    void sixAxisRecordingGivesTheGyroBias();
 };
 
 void TestCalibrationFit::seedTable41GivesEquations25And26Exactly()
@@ -977,4 +978,45 @@ void TestCalibrationFit::imucalWithAPoseTakenWhileMovingIsRefused()
 }
 
 QTEST_APPLESS_MAIN(TestCalibrationFit)
+// A 6-axis recording: the gyro reads its bias and white noise in the holds and turns at
+// 60 deg/s between them. The bias is the mean over the detected windows, within 4 of its
+// standard errors (0.1 deg/s over ~2000 samples: ~0.002 deg/s), and no turn leaks in.
+void TestCalibrationFit::sixAxisRecordingGivesTheGyroBias()
+{
+    std::mt19937_64 rng(11);
+    const SyntheticDevice device = randomSyntheticDevice(rng);
+    SyntheticSettings s;
+    s.seed = 111;
+    SyntheticRecording rec = synthesiseRecording(device, sixAxisPoses(), s);
+    const Vec3 biasDps(0.8, -1.3, 0.35);
+    constexpr double kNoiseDps = 0.1;
+    std::normal_distribution<double> noise(0.0, kNoiseDps);
+    for (std::size_t k = 0; k < rec.samples.size(); ++k) {
+        const bool held = std::any_of(rec.holds.begin(), rec.holds.end(),
+                                      [k](const IndexRange& h) { return k >= h.begin && k < h.end; });
+        Sample& sample = rec.samples[k];
+        sample.hasGyro = true;
+        sample.gyroDps = biasDps + Vec3(noise(rng), noise(rng), noise(rng)) + (held ? Vec3::Zero() : Vec3(60.0, -40.0, 20.0));
+    }
+    const CalibrationFitResult result = fitCalibrationFromRecording(rec.samples);
+    QVERIFY(result.verdict.accepted);
+    QVERIFY(result.calibration.gyroBiasDps.has_value());
+    const Vec3 error = *result.calibration.gyroBiasDps - biasDps;
+    const Vec3 standardError = result.fit.gyroBiasStandardErrorDps;
+    QVERIFY(result.fit.gyroSamples > 1000);
+    for (int axis = 0; axis < 3; ++axis) {
+        QVERIFY2(std::abs(standardError[axis] - kNoiseDps / std::sqrt(static_cast<double>(result.fit.gyroSamples))) < 2e-4,
+                 qPrintable(QString::number(standardError[axis])));
+        QVERIFY2(std::abs(error[axis]) < 4.0 * standardError[axis],
+                 qPrintable(QStringLiteral("axis %1: error %2, σ %3").arg(axis).arg(error[axis]).arg(standardError[axis])));
+    }
+    // The accelerometer model is the one the same recording gives without a gyro.
+    for (Sample& sample : rec.samples)
+        sample.hasGyro = false;
+    const CalibrationFitResult accelOnly = fitCalibrationFromRecording(rec.samples);
+    QVERIFY(!accelOnly.calibration.gyroBiasDps.has_value());
+    QVERIFY(accelOnly.calibration.biasG == result.calibration.biasG);
+    QVERIFY(accelOnly.calibration.scale == result.calibration.scale);
+}
+
 #include "tst_calibration_fit.moc"

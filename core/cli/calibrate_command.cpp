@@ -73,6 +73,13 @@ void printSummary(const dsp::CalibrationFitResult& fit, const std::string& input
     }
     std::snprintf(line, sizeof line, "  RMS residual %.2f mg\n", c.residualMg);
     out << line;
+    if (c.gyroBiasDps) {
+        const dsp::Vec3& b = *c.gyroBiasDps;
+        const dsp::Vec3& e = fit.fit.gyroBiasStandardErrorDps;
+        std::snprintf(line, sizeof line, "  gyro bias dps %9.4f %9.4f %9.4f (± %.4f %.4f %.4f, %zu samples)\n", b.x(), b.y(),
+                      b.z(), e.x(), e.y(), e.z(), fit.fit.gyroSamples);
+        out << line;
+    }
     for (const dsp::Finding& f : fit.verdict.warnings)
         out << "  warning: " << f.message << '\n';
     if (fit.verdict.accepted) {
@@ -145,6 +152,11 @@ int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
         verdict[QStringLiteral("warnings")] = findingsToJson(fit.verdict.warnings);
         doc[QStringLiteral("verdict")] = verdict;
         doc[QStringLiteral("poses_found")] = static_cast<int>(fit.detectedPoses.size());
+        if (c.gyroBiasDps) {
+            const dsp::Vec3& e = fit.fit.gyroBiasStandardErrorDps;
+            doc[QStringLiteral("gyro_bias_standard_error_dps")] = QJsonArray{e.x(), e.y(), e.z()};
+            doc[QStringLiteral("gyro_samples")] = static_cast<qint64>(fit.fit.gyroSamples);
+        }
         out << QJsonDocument(doc).toJson(QJsonDocument::Indented).toStdString();
     } else {
         printSummary(fit, options.input, settings.rawPerG, out);

@@ -235,6 +235,36 @@ double quantisationAccuracyMg(const std::vector<StillPose>& poses, double step, 
     return 1000.0 * gravityG * std::sqrt(sumSquares / static_cast<double>(poses.size()));
 }
 
+std::optional<GyroBiasEstimate> gyroBiasFromStillPoses(std::span<const Sample> samples,
+                                                       const std::vector<StillPose>& poses)
+{
+    const bool gyro = !samples.empty()
+        && std::all_of(samples.begin(), samples.end(), [](const Sample& s) { return s.hasGyro; });
+    if (!gyro)
+        return std::nullopt;
+    Vec3 sum = Vec3::Zero();
+    Vec3 sumSquares = Vec3::Zero();
+    std::size_t n = 0;
+    for (const StillPose& pose : poses) {
+        for (std::size_t k = pose.range.begin; k < std::min(pose.range.end, samples.size()); ++k) {
+            sum += samples[k].gyroDps;
+            sumSquares += samples[k].gyroDps.cwiseAbs2();
+            ++n;
+        }
+    }
+    if (n == 0)
+        return std::nullopt;
+    GyroBiasEstimate out;
+    const double count = static_cast<double>(n);
+    out.biasDps = sum / count;
+    out.samples = n;
+    if (n > 1) {
+        const Vec3 variance = ((sumSquares - count * out.biasDps.cwiseAbs2()) / (count - 1.0)).cwiseMax(0.0);
+        out.standardErrorDps = (variance / count).cwiseSqrt();
+    }
+    return out;
+}
+
 CalibrationFitResult fitCalibrationFromRecording(std::span<const Sample> samples, const CalibrationFitSettings& settings)
 {
     StillPoseDetector detector(settings.detector);
@@ -255,6 +285,11 @@ CalibrationFitResult fitCalibrationFromRecording(std::span<const Sample> samples
         warn(result, FindingCode::DetectionWarning, detection.message);
 
     explainMissingPoses(result, settings.detector.holdS);
+    if (const std::optional<GyroBiasEstimate> gyro = gyroBiasFromStillPoses(samples, result.detectedPoses)) {
+        result.calibration.gyroBiasDps = gyro->biasDps;
+        result.fit.gyroBiasStandardErrorDps = gyro->standardErrorDps;
+        result.fit.gyroSamples = gyro->samples;
+    }
     return result;
 }
 

@@ -25,12 +25,17 @@
 // the fitted frame's z is the sensor's z).
 //
 // Residual of a pose: 1000 · (|corrected| − gravityG) / gravityG, mg.
+//
+// A 6-axis recording also gives the gyro bias: the mean gyro reading over the still
+// poses' windows (the pointer does not turn there; the Earth's rate, 0.004 deg/s, is
+// left in), which the accelerometer models ignore.
 
 #include "dsp/calibration.h"
 #include "dsp/finding.h"
 #include "dsp/still_pose_detector.h"
 #include "dsp/types.h"
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -82,6 +87,8 @@ struct CalibrationFitDiagnostics {
     Vec3 predictedBiasErrorMg = Vec3::Zero();  ///< full model: 1σ of the bias
     std::size_t posesUsed = 0;
     double maxAbsResidualMg = 0.0;
+    Vec3 gyroBiasStandardErrorDps = Vec3::Zero();  ///< 6-axis recordings: σ/√n of the gyro bias per axis
+    std::size_t gyroSamples = 0;                   ///< samples the gyro bias is the mean of
 };
 
 /// Everything a caller (CLI, wizard) shows: the model, the verdict and how it was found.
@@ -116,6 +123,16 @@ struct CalibrationFitResult {
 /// Detects the still poses of a raw recording, fits the chosen model, judges it.
 [[nodiscard]] CalibrationFitResult fitCalibrationFromRecording(std::span<const Sample> samples,
                                                                const CalibrationFitSettings& settings = {});
+
+/// The gyro bias of a 6-axis recording: the mean gyro reading over the still poses'
+/// windows, with its standard error per axis (σ/√n). Nothing when a sample has no gyro.
+struct GyroBiasEstimate {
+    Vec3 biasDps = Vec3::Zero();
+    Vec3 standardErrorDps = Vec3::Zero();
+    std::size_t samples = 0;
+};
+[[nodiscard]] std::optional<GyroBiasEstimate> gyroBiasFromStillPoses(std::span<const Sample> samples,
+                                                                      const std::vector<StillPose>& poses);
 
 /// Per-pose residual, mg of gravity: 1000 · (|corrected| − g) / g.
 [[nodiscard]] double poseResidualMg(const Calibration& calibration, const Vec3& rawReading, double gravityG);
