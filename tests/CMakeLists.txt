@@ -81,7 +81,7 @@ add_dependencies(tst_cli_live igtl_receive_client)
 # --- command line ---
 # The grammar in-process, against the parses recorded in fixtures/cli_options.
 accelnav_add_test(NAME tst_cli_options SOURCES tst_cli_options.cpp LIBS accelnav_core LABELS cli)
-accelnav_add_test(NAME tst_cli SOURCES tst_cli.cpp LIBS accelnav_core LABELS cli)
+accelnav_add_test(NAME tst_cli SOURCES tst_cli.cpp pivot_test_recording.h LIBS accelnav_core LABELS cli)
 target_compile_definitions(tst_cli PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
 add_dependencies(tst_cli accelnav-cli)
 accelnav_add_test(NAME tst_report_command SOURCES tst_report_command.cpp LIBS accelnav_core LABELS cli report)

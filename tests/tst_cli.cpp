@@ -1,7 +1,12 @@
 // accelnav-cli as a user runs it: a separate process, its exit code and its output
 // (docs/cli.md), on the bundled demo session and on the broken-file fixtures.
 
+#include "io/calibration_file.h"
 #include "io/ground_truth_file.h"
+#include "io/session_writer.h"
+
+#include "calibration_test_data.h"
+#include "pivot_test_recording.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -38,6 +43,22 @@ private:
     }
 
     static QString data(const char* path) { return QStringLiteral(ACCELNAV_DATA_DIR "/") + QLatin1String(path); }
+
+    /// Writes samples as a session file, with the gyro columns when they have a gyro.
+    static bool writeSession(const QString& path, const std::vector<accelnav::dsp::Sample>& samples, double rateHz)
+    {
+        accelnav::io::SessionWriter::Settings settings;
+        settings.gyroColumns = accelnav::io::SessionWriter::GyroColumns::FromFirstSample;
+        accelnav::io::SessionWriter writer(settings);
+        accelnav::io::SessionMetadata metadata;
+        metadata.sampleRateHz = rateHz;
+        if (writer.open(path.toStdString(), metadata))
+            return false;
+        for (const accelnav::dsp::Sample& s : samples)
+            if (writer.write(s))
+                return false;
+        return !writer.close();
+    }
     static QString fixture(const char* name)
     {
         return QStringLiteral(ACCELNAV_TEST_FIXTURES "/sessions/") + QLatin1String(name);
@@ -401,6 +422,143 @@ private slots:
             QVERIFY2(std::abs(bias[i].toDouble() - publishedBias[i]) < 0.005 * publishedScale[i],
                      qPrintable(QString::number(bias[i].toDouble())));
         }
+    }
+
+    void pivotFindsTheTipOfASimulatedPointer()
+    {
+        // A 6-axis pointer at 200 Hz with a 12 cm tip, turned ±25°/±20° about its tip;
+        // written raw through the demo calibration, which pivot then applies.
+        accelnav::test::PivotRecordingSpec spec;
+        std::vector<accelnav::dsp::Sample> samples = accelnav::test::pivotRecording(spec);
+        accelnav::dsp::Calibration demo;
+        QVERIFY(!accelnav::io::readCalibration(data("demo/calibration.json").toStdString(), demo));
+        const accelnav::dsp::Vec3 offset = demo.apply(accelnav::dsp::Vec3::Zero());
+        accelnav::dsp::Mat3 gain;
+        for (int i = 0; i < 3; ++i)
+            gain.col(i) = demo.apply(accelnav::dsp::Vec3::Unit(i)) - offset;
+        for (accelnav::dsp::Sample& s : samples)
+            s.accelG = gain.inverse() * (s.accelG - offset);
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("pivot.csv"));
+        QVERIFY(writeSession(session, samples, spec.rateHz));
+        const QString out = dir.filePath(QStringLiteral("tip.json"));
+        const Result r = run({QStringLiteral("pivot"), session, QStringLiteral("--calibration"), data("demo/calibration.json"),
+                              QStringLiteral("--json"), QStringLiteral("-o"), out});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        accelnav::dsp::Calibration written;
+        const auto failure = accelnav::io::readCalibration(out.toStdString(), written);
+        QVERIFY2(!failure, failure ? failure->toString().c_str() : "");
+        QVERIFY(written.tipOffsetCm.has_value() && written.pivotResidualMm.has_value());
+        const double errorMm = (*written.tipOffsetCm * 10.0 - spec.tipOffsetM * 1000.0).norm();
+        QVERIFY2(errorMm < 2.0, qPrintable(QStringLiteral("tip off by %1 mm").arg(errorMm)));
+        // Everything the demo calibration had is kept.
+        QCOMPARE(written.model, demo.model);
+        QVERIFY(written.biasG == demo.biasG && written.matrix == demo.matrix);
+        QCOMPARE(written.poses.size(), demo.poses.size());
+        const QJsonObject doc = QJsonDocument::fromJson(r.out).object();
+        QVERIFY(doc[QStringLiteral("verdict")].toObject()[QStringLiteral("accepted")].toBool());
+        QVERIFY(doc[QStringLiteral("pivot")].toObject()[QStringLiteral("swept_deg")].toDouble() > 25.0);
+
+        // Without --calibration: the identity model with the tip, from calibrated data.
+        const QString calibrated = dir.filePath(QStringLiteral("calibrated.csv"));
+        QVERIFY(writeSession(calibrated, accelnav::test::pivotRecording(spec), spec.rateHz));
+        const QString tipOnly = dir.filePath(QStringLiteral("tip_only.json"));
+        const Result bare = run({QStringLiteral("pivot"), calibrated, QStringLiteral("-o"), tipOnly});
+        QVERIFY2(bare.exitCode == 0, bare.err.constData());
+        QVERIFY(bare.out.contains("verdict: accepted"));
+        QVERIFY(bare.err.contains("no calibration given"));
+        accelnav::dsp::Calibration identity;
+        QVERIFY(!accelnav::io::readCalibration(tipOnly.toStdString(), identity));
+        QCOMPARE(identity.model, accelnav::dsp::CalibrationModel::Identity);
+        QVERIFY(identity.tipOffsetCm && (*identity.tipOffsetCm * 10.0 - spec.tipOffsetM * 1000.0).norm() < 2.0);
+    }
+
+    void pivotRefusesWhatCannotGiveTheTip_data()
+    {
+        QTest::addColumn<double>("amplitudeYDeg");
+        QTest::addColumn<double>("amplitudeXDeg");
+        QTest::addColumn<bool>("gyro");
+        QTest::addColumn<QString>("code");
+        QTest::newRow("one axis") << 0.0 << 25.0 << true << QStringLiteral("pivot-single-axis");
+        QTest::newRow("10 degrees") << 7.0 << 9.0 << true << QStringLiteral("pivot-sweep-too-small");
+        QTest::newRow("no gyro") << 20.0 << 25.0 << false << QStringLiteral("pivot-no-gyro");
+    }
+
+    void pivotRefusesWhatCannotGiveTheTip()
+    {
+        QFETCH(double, amplitudeYDeg);
+        QFETCH(double, amplitudeXDeg);
+        QFETCH(bool, gyro);
+        QFETCH(QString, code);
+        accelnav::test::PivotRecordingSpec spec;
+        spec.amplitudeXDeg = amplitudeXDeg;
+        spec.amplitudeYDeg = amplitudeYDeg;
+        std::vector<accelnav::dsp::Sample> samples = accelnav::test::pivotRecording(spec);
+        for (accelnav::dsp::Sample& s : samples)
+            s.hasGyro = gyro;
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("pivot.csv"));
+        QVERIFY(writeSession(session, samples, spec.rateHz));
+        const QString out = dir.filePath(QStringLiteral("tip.json"));
+        const Result r = run({QStringLiteral("pivot"), session, QStringLiteral("--json"), QStringLiteral("-o"), out});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.err.contains("pivot calibration refused"));
+        QVERIFY(!QFile::exists(out));
+        const QJsonArray reasons =
+            QJsonDocument::fromJson(r.out).object()[QStringLiteral("verdict")].toObject()[QStringLiteral("reasons")].toArray();
+        QVERIFY(!reasons.isEmpty());
+        QCOMPARE(reasons[0].toObject()[QStringLiteral("issue")].toString(), code);
+    }
+
+    void pivotNeedsAnOutputAndAReadableRecording()
+    {
+        const Result noOutput = run({QStringLiteral("pivot"), data("demo/session.csv")});
+        QCOMPARE(noOutput.exitCode, 2);
+        QVERIFY(noOutput.err.contains("pivot needs -o FILE"));
+        QTemporaryDir dir;
+        const Result missing = run({QStringLiteral("pivot"), dir.filePath(QStringLiteral("none.csv")), QStringLiteral("-o"),
+                                    dir.filePath(QStringLiteral("tip.json"))});
+        QCOMPARE(missing.exitCode, 2);
+        QVERIFY(missing.err.contains("none.csv"));
+    }
+
+    void calibrateAddsTheGyroBiasOfASixAxisRecording()
+    {
+        // A six-position recording of a 6-axis pointer: the gyro reads its bias and noise
+        // in the holds and turns between them.
+        std::mt19937_64 rng(5);
+        accelnav::test::SyntheticSettings settings;
+        settings.seed = 55;
+        accelnav::test::SyntheticRecording rec = accelnav::test::synthesiseRecording(
+            accelnav::test::randomSyntheticDevice(rng), accelnav::test::sixAxisPoses(), settings);
+        const accelnav::dsp::Vec3 biasDps(-0.7, 0.45, 1.2);
+        std::normal_distribution<double> noise(0.0, 0.1);
+        for (std::size_t k = 0; k < rec.samples.size(); ++k) {
+            const bool held = std::any_of(rec.holds.begin(), rec.holds.end(),
+                                          [k](const accelnav::dsp::IndexRange& h) { return k >= h.begin && k < h.end; });
+            rec.samples[k].hasGyro = true;
+            rec.samples[k].gyroDps = biasDps + accelnav::dsp::Vec3(noise(rng), noise(rng), noise(rng))
+                + (held ? accelnav::dsp::Vec3::Zero() : accelnav::dsp::Vec3(45.0, 30.0, -50.0));
+        }
+        QTemporaryDir dir;
+        const QString session = dir.filePath(QStringLiteral("six_axis.csv"));
+        QVERIFY(writeSession(session, rec.samples, settings.rateHz));
+        const QString cal = dir.filePath(QStringLiteral("cal.json"));
+        const Result r = run({QStringLiteral("calibrate"), session, QStringLiteral("--json"), QStringLiteral("-o"), cal});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject doc = QJsonDocument::fromJson(r.out).object();
+        const QJsonArray bias = doc[QStringLiteral("calibration")].toObject()[QStringLiteral("gyro_bias_dps")].toArray();
+        const QJsonArray standardError = doc[QStringLiteral("gyro_bias_standard_error_dps")].toArray();
+        QCOMPARE(bias.size(), 3);
+        QCOMPARE(standardError.size(), 3);
+        for (int axis = 0; axis < 3; ++axis) {
+            const double error = bias[axis].toDouble() - biasDps[axis];
+            QVERIFY2(std::abs(error) < 4.0 * standardError[axis].toDouble() + 1e-6,
+                     qPrintable(QStringLiteral("axis %1: %2 deg/s off, σ %3").arg(axis).arg(error).arg(standardError[axis].toDouble())));
+        }
+        accelnav::dsp::Calibration written;
+        QVERIFY(!accelnav::io::readCalibration(cal.toStdString(), written));
+        QVERIFY(written.gyroBiasDps.has_value());
     }
 };
 

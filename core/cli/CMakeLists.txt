@@ -8,4 +8,5 @@ target_sources(accelnav_core PRIVATE
     calibrate_command.cpp
     live_command.cpp
     report_command.cpp
+    pivot_command.cpp
 )

@@ -14,5 +14,6 @@ namespace accelnav::cli {
 [[nodiscard]] int runRecord(const Options& options, std::ostream& out, std::ostream& err);
 [[nodiscard]] int runLive(const Options& options, std::ostream& out, std::ostream& err);
 [[nodiscard]] int runReport(const Options& options, std::ostream& out, std::ostream& err);
+[[nodiscard]] int runPivot(const Options& options, std::ostream& out, std::ostream& err);
 
 } // namespace accelnav::cli

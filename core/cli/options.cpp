@@ -63,6 +63,11 @@ const std::map<std::string, std::string>& commandUsage()
          "    Runs the live pipeline and prints one JSON line per finished stroke, then a summary line.\n"
          "    --igtl serves the chained tip position over OpenIGTLink (127.0.0.1 unless ADDR is given;\n"
          "    18944 is the usual port), TRANSFORM StylusTipToReference at HZ (30) and STRING StrokeResult.\n"},
+        {"pivot",
+         "accelnav-cli pivot PIVOT.csv [--calibration CAL.json] [--json] -o OUT.json\n"
+         "    Fits the tip's offset from the sensor to a 6-axis recording of the pointer turned about its\n"
+         "    tip held in a divot (a rest first, then turns about two axes); OUT is CAL with tip_offset_cm\n"
+         "    and pivot_residual_mm. Exits 1 when the recording is refused.\n"},
     };
     return usage;
 }
@@ -200,11 +205,11 @@ void CommandParser::addOptions(Command c)
     Options& o = m_options;
     addFlag("-h,--help", [] { throw CLI::CallForHelp(); });
     addValue("-o,--output", into(o.output));
-    if (c == Command::Process || c == Command::Live || c == Command::Report)
+    if (c == Command::Process || c == Command::Live || c == Command::Report || c == Command::Pivot)
         addValue("--calibration", into(o.calibration));
     if (c == Command::Process || c == Command::Live)
         addPipelineOptions();
-    if (c == Command::Process || c == Command::Calibrate || c == Command::Report)
+    if (c == Command::Process || c == Command::Calibrate || c == Command::Report || c == Command::Pivot)
         addFlag("--json", [&o] { o.format = OutputFormat::Json; });
     if (c == Command::Process) {
         addFlag("--csv", [&o] { o.format = OutputFormat::Csv; });
@@ -346,7 +351,8 @@ std::string CommandParser::missingPart() const
         return "report needs at least one session file or folder (try accelnav-cli report --help)";
     if (c == Command::Report && m_options.expectedLengthCm.has_value() == !m_options.groundTruth.empty())
         return "report needs one of --expected-length-cm L and --ground-truth DIR";
-    if ((c == Command::Calibrate || c == Command::Simulate || c == Command::Record) && m_options.output.empty())
+    if ((c == Command::Calibrate || c == Command::Simulate || c == Command::Record || c == Command::Pivot)
+        && m_options.output.empty())
         return m_name + " needs -o " + (c == Command::Simulate ? "DIR" : "FILE");
     if (c == Command::Record && m_options.port.empty())
         return "record needs --port DEV";
@@ -368,11 +374,12 @@ ParseResult CommandParser::finish()
     std::string problem;
     if (c == Command::Report) {
         m_options.inputs = std::move(positional);
-    } else if (c == Command::Process || c == Command::Calibrate) {
+    } else if (c == Command::Process || c == Command::Calibrate || c == Command::Pivot) {
         if (positional.size() == 1)
             m_options.input = positional.front();
         else
-            problem = m_name + " needs exactly one session file (try accelnav-cli " + m_name + " --help)";
+            problem = m_name + " needs exactly one " + (c == Command::Pivot ? "pivot recording" : "session file")
+                + " (try accelnav-cli " + m_name + " --help)";
     } else if (!positional.empty()) {
         problem = "unexpected argument '" + positional.front() + "' for " + m_name;
     }

@@ -15,16 +15,17 @@
 
 namespace accelnav::cli {
 
-enum class Command { Help, Version, Process, Calibrate, Simulate, Record, Live, Report };
+enum class Command { Help, Version, Process, Calibrate, Simulate, Record, Live, Report, Pivot };
 
 /// The subcommands by the name they are typed with (Help and Version are options, not names).
-inline constexpr dsp::EnumNames<Command, 6> kCommandNames = {{
+inline constexpr dsp::EnumNames<Command, 7> kCommandNames = {{
     {Command::Process, "process"},
     {Command::Calibrate, "calibrate"},
     {Command::Simulate, "simulate"},
     {Command::Record, "record"},
     {Command::Live, "live"},
     {Command::Report, "report"},
+    {Command::Pivot, "pivot"},
 }};
 constexpr const auto& enumNames(Command) { return kCommandNames; }
 
@@ -37,7 +38,7 @@ struct Options {
     Command command = Command::Help;
     std::string helpTopic;                 ///< `accelnav-cli help process`, `process --help`
     // process / calibrate / record
-    std::string input;                     ///< SESSION.csv
+    std::string input;                     ///< SESSION.csv (pivot: PIVOT.csv)
     std::string output;                    ///< -o: file or directory; empty = stdout
     std::string calibration;               ///< --calibration CAL.json
     dsp::PipelineChoice pipeline;          ///< --preset and the --integrator/--segmentation/--zvc overrides

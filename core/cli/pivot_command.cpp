@@ -1,0 +1,144 @@
+// accelnav-cli pivot: a recording of the pointer turned about its tip → the tip's offset
+// from the sensor (docs/pipeline.md §15), added to a calibration file.
+
+#include "cli/cli.h"
+#include "cli/commands.h"
+#include "cli/pipeline_options.h"
+#include "dsp/inertial/pivot_calibration.h"
+#include "io/calibration_file.h"
+#include "io/session_reader.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cstdio>
+#include <ostream>
+#include <string>
+
+namespace accelnav::cli {
+
+namespace {
+
+QJsonArray numbers(const dsp::Vec3& v)
+{
+    return QJsonArray{v.x(), v.y(), v.z()};
+}
+
+QJsonArray findingsToJson(const std::vector<dsp::Finding>& findings)
+{
+    QJsonArray a;
+    for (const dsp::Finding& f : findings) {
+        QJsonObject o;
+        o[QStringLiteral("issue")] = QString::fromLatin1(dsp::toString(f.code));
+        o[QStringLiteral("message")] = QString::fromStdString(f.message);
+        a.append(o);
+    }
+    return a;
+}
+
+QJsonObject pivotToJson(const dsp::PivotCalibrationResult& fit)
+{
+    QJsonObject o;
+    o[QStringLiteral("tip_offset_cm")] = numbers(fit.tipOffsetCm);
+    o[QStringLiteral("tip_offset_sigma_mm")] = numbers(fit.tipOffsetSigmaMm);
+    o[QStringLiteral("residual_mm")] = fit.residualMm;
+    o[QStringLiteral("swept_deg")] = fit.sweptDeg;
+    o[QStringLiteral("sweep_axes_deg")] = numbers(fit.sweepAxesDeg);
+    o[QStringLiteral("gyro_bias_dps")] = numbers(fit.gyroBiasDps);
+    o[QStringLiteral("accel_bias_g")] = numbers(fit.accelBiasG);
+    o[QStringLiteral("rest_gravity_g")] = numbers(fit.restGravityG);
+    o[QStringLiteral("rest_s")] = fit.restS;
+    o[QStringLiteral("turning_s")] = fit.movingS;
+    o[QStringLiteral("sample_rate_hz")] = fit.sampleRateHz;
+    o[QStringLiteral("samples")] = static_cast<qint64>(fit.samplesUsed);
+    return o;
+}
+
+void printSummary(const dsp::PivotCalibrationResult& fit, const std::string& input, std::ostream& out)
+{
+    char line[256];
+    std::snprintf(line, sizeof line, "%s: %.1f s of rest, %.1f s turning, %.0f Hz\n", input.c_str(), fit.restS, fit.movingS,
+                  fit.sampleRateHz);
+    out << line;
+    std::snprintf(line, sizeof line, "  swept %.1f deg at most; RMS %.1f, %.1f, %.1f deg about the principal axes\n",
+                  fit.sweptDeg, fit.sweepAxesDeg.x(), fit.sweepAxesDeg.y(), fit.sweepAxesDeg.z());
+    out << line;
+    std::snprintf(line, sizeof line, "  tip offset cm %9.3f %9.3f %9.3f  (1 sigma %.2f %.2f %.2f mm)\n", fit.tipOffsetCm.x(),
+                  fit.tipOffsetCm.y(), fit.tipOffsetCm.z(), fit.tipOffsetSigmaMm.x(), fit.tipOffsetSigmaMm.y(),
+                  fit.tipOffsetSigmaMm.z());
+    out << line;
+    std::snprintf(line, sizeof line, "  tip distance %.2f cm, residual %.2f mm\n", fit.tipOffsetCm.norm(), fit.residualMm);
+    out << line;
+    std::snprintf(line, sizeof line, "  gyro bias dps %8.4f %8.4f %8.4f, accelerometer bias mg %7.2f %7.2f %7.2f\n",
+                  fit.gyroBiasDps.x(), fit.gyroBiasDps.y(), fit.gyroBiasDps.z(), 1000.0 * fit.accelBiasG.x(),
+                  1000.0 * fit.accelBiasG.y(), 1000.0 * fit.accelBiasG.z());
+    out << line;
+    for (const dsp::Finding& f : fit.warnings)
+        out << "  warning: " << f.message << '\n';
+    if (fit.accepted) {
+        out << "verdict: accepted\n";
+    } else {
+        out << "verdict: refused\n";
+        for (const dsp::Finding& f : fit.reasons)
+            out << "  reason: " << f.message << '\n';
+    }
+}
+
+} // namespace
+
+int runPivot(const Options& options, std::ostream& out, std::ostream& err)
+{
+    const io::SessionData session = io::readSession(options.input);
+    if (session.error) {
+        err << "accelnav-cli: " << session.error->toString() << '\n';
+        return kExitUsage;
+    }
+    for (const io::FileWarning& w : session.warnings)
+        err << "accelnav-cli: warning: " << w.toString() << '\n';
+    dsp::Calibration calibration;
+    std::string error;
+    if (!loadCalibration(options, calibration, error)) {
+        err << "accelnav-cli: " << error << '\n';
+        return kExitUsage;
+    }
+    if (options.calibration.empty())
+        err << "accelnav-cli: warning: no calibration given: the accelerometer's bias is fitted, its scale taken as 1\n";
+
+    const dsp::PivotCalibrationResult fit = dsp::fitPivotCalibration(session.samples, calibration);
+    // OUT is CAL (or the identity model) with the tip.
+    dsp::Calibration result = calibration;
+    result.tipOffsetCm = fit.tipOffsetCm;
+    result.pivotResidualMm = fit.residualMm;
+
+    if (options.format == OutputFormat::Json) {
+        QJsonObject doc;
+        QByteArray calibrationJson;
+        if (fit.accepted && !io::calibrationToJson(result, calibrationJson))
+            doc[QStringLiteral("calibration")] = QJsonDocument::fromJson(calibrationJson).object();
+        doc[QStringLiteral("pivot")] = pivotToJson(fit);
+        QJsonObject verdict;
+        verdict[QStringLiteral("accepted")] = fit.accepted;
+        verdict[QStringLiteral("reasons")] = findingsToJson(fit.reasons);
+        verdict[QStringLiteral("warnings")] = findingsToJson(fit.warnings);
+        doc[QStringLiteral("verdict")] = verdict;
+        out << QJsonDocument(doc).toJson(QJsonDocument::Indented).toStdString();
+    } else {
+        printSummary(fit, options.input, out);
+    }
+
+    if (!fit.accepted) {
+        err << "accelnav-cli: " << options.input << ": pivot calibration refused";
+        for (const dsp::Finding& f : fit.reasons)
+            err << "; " << f.message;
+        err << '\n';
+        return kExitFailed;
+    }
+    if (auto e = io::writeCalibration(options.output, result)) {
+        err << "accelnav-cli: " << e->toString() << '\n';
+        return kExitFailed;
+    }
+    return kExitOk;
+}
+
+} // namespace accelnav::cli
