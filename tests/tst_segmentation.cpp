@@ -94,6 +94,8 @@ private slots:
     void ignoresBouncesShorterThanMinStroke_data();
     void ignoresBouncesShorterThanMinStroke();
     void releaseBounceDoesNotCutTheRestAfter();
+    void isolatedShortPressIsReportedAndABounceIsNot_data();
+    void isolatedShortPressIsReportedAndABounceIsNot();
     void strokesCloserThanTheRestWindowsShareTheirRest();
     void finishClosesAnOpenStroke();
     void finishClosesAStrokeWaitingForItsRest();
@@ -499,4 +501,47 @@ void TestSegmentation::modeNamesRoundTrip()
 }
 
 QTEST_APPLESS_MAIN(TestSegmentation)
+// Issue: a 3 cm stroke whose button was held for 33 ms (4 samples at 120 Hz) gave no
+// stroke and no warning. A press shorter than minStrokeS with no other contact within
+// bounceGapS (0.1 s = 12 samples) is reported as press-too-short; a bounce beside a
+// stroke is not, and the windows are those of before either way.
+void TestSegmentation::isolatedShortPressIsReportedAndABounceIsNot_data()
+{
+    QTest::addColumn<QList<int>>("edges");   // press, release, press, release, …
+    QTest::addColumn<int>("windows");
+    QTest::addColumn<int>("reported");
+    QTest::addColumn<int>("tooShort");
+    using Presses = QList<int>;
+    QTest::newRow("33 ms alone") << Presses{300, 304} << 0 << 1 << 1;
+    QTest::newRow("one sample alone") << Presses{300, 301} << 0 << 1 << 1;
+    QTest::newRow("6 samples: a stroke") << Presses{300, 306} << 1 << 0 << 0;
+    QTest::newRow("press bounce, 2 samples before the stroke") << Presses{300, 303, 305, 380} << 1 << 0 << 1;
+    QTest::newRow("release bounce, 1 sample after") << Presses{300, 370, 371, 372} << 1 << 0 << 1;
+    QTest::newRow("33 ms, 0.5 s after a stroke") << Presses{300, 370, 430, 434} << 1 << 1 << 1;
+    QTest::newRow("two short presses 0.5 s apart") << Presses{200, 204, 260, 263} << 0 << 2 << 2;
+    QTest::newRow("33 ms at the very end") << Presses{690, 694} << 0 << 1 << 1;
+}
+
+void TestSegmentation::isolatedShortPressIsReportedAndABounceIsNot()
+{
+    QFETCH(QList<int>, edges);
+    std::vector<Press> presses;
+    for (qsizetype i = 0; i + 1 < edges.size(); i += 2)
+        presses.push_back({static_cast<std::size_t>(edges[i]), static_cast<std::size_t>(edges[i + 1])});
+    QFETCH(int, windows);
+    QFETCH(int, reported);
+    QFETCH(int, tooShort);
+    StrokeSegmenter segmenter;
+    const std::vector<Emitted> out = segment(buttonSession(700, presses), segmenter);
+    QCOMPARE(static_cast<int>(out.size()), windows);
+    QCOMPARE(static_cast<int>(segmenter.diagnostics().pressesTooShort), reported);
+    QCOMPARE(static_cast<int>(segmenter.diagnostics().strokesTooShort), tooShort);
+    QCOMPARE(static_cast<int>(segmenter.diagnostics().pressTooShortS.size()), reported);
+    if (reported > 0) {
+        // The time of the (last) short press is its first pressed sample.
+        const double expected = static_cast<double>(presses.back().press) / kRateHz;
+        QVERIFY(std::abs(segmenter.diagnostics().pressTooShortS.back() - expected) < 1e-9);
+    }
+}
+
 #include "tst_segmentation.moc"

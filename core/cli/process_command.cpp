@@ -84,6 +84,16 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
     }
     if (pipeline.diagnostics().timeGaps > 0)
         runWarnings.push_back(std::to_string(pipeline.diagnostics().timeGaps) + " gaps in the time stamps");
+    if (const std::size_t shortPresses = pipeline.diagnostics().pressesTooShort; shortPresses > 0) {
+        // docs/formats.md §5: a press too short to measure is never lost without a trace.
+        std::string times;
+        for (const double t : pipeline.diagnostics().pressTooShortS)
+            times += (times.empty() ? "" : ", ") + dsp::fixedText(t, 3) + " s";
+        runWarnings.push_back(std::string(dsp::toString(dsp::FindingCode::PressTooShort)) + ": "
+                              + std::to_string(shortPresses) + " button press" + (shortPresses == 1 ? "" : "es")
+                              + " shorter than " + dsp::fixedText(dsp::segmenterSettingsFor(settings).minStrokeS, 2)
+                              + " s gave no stroke (at " + times + ")");
+    }
 
     if (options.format == OutputFormat::Text && options.output.empty()) {
         printTable(strokes, dsp::toString(options.pipeline.preset), out);

@@ -43,7 +43,52 @@ void StrokeSegmenter::reset()
     m_stillRun = 0;
     m_recent.clear();
     m_startsAtRelease = false;
+    m_buttonDown = false;
+    m_downSamples = 0;
+    m_lastFallS.reset();
+    m_shortPressS.reset();
     m_diagnostics = {};
+}
+
+void StrokeSegmenter::reportShortPress()
+{
+    ++m_diagnostics.pressesTooShort;
+    if (m_diagnostics.pressTooShortS.size() < kMaxPressTimes)
+        m_diagnostics.pressTooShortS.push_back(*m_shortPressS);
+    m_shortPressS.reset();
+}
+
+void StrokeSegmenter::watchShortPresses(const Sample& sample)
+{
+    // The same test as the segmentation's (fewer pressed samples than minStrokeS), on the
+    // button alone; a press with another contact within bounceGapS before or after it is
+    // the switch bouncing beside a stroke, not a stroke of its own.
+    if (m_settings.mode == SegmentationMode::Auto)
+        return;
+    const double t = sample.tS;
+    if (sample.button && !m_buttonDown) {
+        m_buttonDown = true;
+        m_riseS = t;
+        m_downSamples = 0;
+        if (m_shortPressS && t - m_shortPressEndS < m_settings.bounceGapS)
+            m_shortPressS.reset();
+    }
+    if (m_buttonDown && sample.button)
+        ++m_downSamples;
+    if (!sample.button && m_buttonDown) {
+        m_buttonDown = false;
+        const bool tooShort = static_cast<double>(m_downSamples) < m_settings.minStrokeS * m_settings.sampleRateHz;
+        const bool afterContact = m_lastFallS && m_riseS - *m_lastFallS < m_settings.bounceGapS;
+        if (m_shortPressS)
+            reportShortPress();
+        if (tooShort && !afterContact) {
+            m_shortPressS = m_riseS;
+            m_shortPressEndS = t;
+        }
+        m_lastFallS = t;
+    }
+    if (m_shortPressS && !m_buttonDown && t - m_shortPressEndS >= m_settings.bounceGapS)
+        reportShortPress();
 }
 
 bool StrokeSegmenter::strokeHeld(const Sample& sample)
@@ -104,6 +149,7 @@ bool StrokeSegmenter::strokeHeld(const Sample& sample)
 
 bool StrokeSegmenter::update(const Sample& sample)
 {
+    watchShortPresses(sample);
     const bool pressed = strokeHeld(sample);
     m_buffer.push_back(sample);
     const std::size_t last = m_buffer.size() - 1;
@@ -169,6 +215,8 @@ bool StrokeSegmenter::update(const Sample& sample)
 
 bool StrokeSegmenter::finish()
 {
+    if (m_shortPressS)
+        reportShortPress();
     if (m_inStroke) {
         m_releaseIndex = m_buffer.size();
         m_inStroke = false;

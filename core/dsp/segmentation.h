@@ -59,6 +59,7 @@ public:
         double restAfterS = 1.0;      ///< wait after the release before the window closes
         double minStrokeS = 0.05;     ///< shorter button presses are ignored as bounces
         double maxStrokeS = 20.0;     ///< a press held longer is dropped and counted (Diagnostics::strokesTooLong)
+        double bounceGapS = 0.1;      ///< a short press this close to another contact is a bounce; farther, a press too short (button modes)
         // Auto mode only:
         double autoThresholdSigma = 4.0;  ///< motion when the deviation exceeds this many rest σ
         double autoMinThresholdG = 0.0156;///< floor of that threshold: one count of a 64 counts/g sensor
@@ -69,9 +70,14 @@ public:
 
     struct Diagnostics {
         std::size_t windowsEmitted = 0;
-        std::size_t strokesTooShort = 0;
+        std::size_t strokesTooShort = 0;   ///< presses shorter than minStrokeS, bounces included
         std::size_t strokesTooLong = 0;
+        /// Presses shorter than minStrokeS with no other contact within bounceGapS: a
+        /// stroke the hand meant but the pipeline cannot measure (finding press-too-short).
+        std::size_t pressesTooShort = 0;
+        std::vector<double> pressTooShortS;   ///< their press times, s (the first kMaxPressTimes)
     };
+    static constexpr std::size_t kMaxPressTimes = 100;
 
     StrokeSegmenter();
     explicit StrokeSegmenter(const Settings& settings);
@@ -98,6 +104,9 @@ private:
     /// Closes the window [0, windowEnd) of the buffer; returns how many samples it
     /// dropped from the front of the buffer.
     std::size_t emitWindow(bool endOfData, std::size_t windowEnd);
+    /// Follows the button's edges to tell a press too short from a bounce (button modes).
+    void watchShortPresses(const Sample& sample);
+    void reportShortPress();
 
     Settings m_settings;
     Diagnostics m_diagnostics;
@@ -118,6 +127,13 @@ private:
     Vec3 m_plateauG = Vec3::Zero();    ///< level of the current still run during a motion
     std::deque<Vec3> m_recent;         ///< the last autoSmoothingS of readings
     bool m_startsAtRelease = false;    ///< the buffer begins at the last stroke's release
+    // Short-press watch (button modes): the button's last edges and a press waiting to be judged.
+    bool m_buttonDown = false;
+    double m_riseS = 0.0;
+    std::size_t m_downSamples = 0;
+    std::optional<double> m_lastFallS;
+    std::optional<double> m_shortPressS;    ///< a short isolated press, reported once bounceGapS passes without contact
+    double m_shortPressEndS = 0.0;
 };
 
 /// Settings of the data-driven search for the true motion around the button window.

@@ -45,16 +45,29 @@ std::optional<StrokeResult> StrokePipeline::push(const Sample& raw)
     m_last = s;
     m_hasLast = true;
     ++m_diagnostics.samples;
-    if (!m_segmenter.update(s))
+    const bool complete = m_segmenter.update(s);
+    copySegmenterCounts();
+    if (!complete)
         return std::nullopt;
     return takeResult();
 }
 
 std::optional<StrokeResult> StrokePipeline::finish()
 {
-    if (!m_segmenter.finish())
+    const bool complete = m_segmenter.finish();
+    copySegmenterCounts();
+    if (!complete)
         return std::nullopt;
     return takeResult();
+}
+
+void StrokePipeline::copySegmenterCounts()
+{
+    const StrokeSegmenter::Diagnostics& d = m_segmenter.diagnostics();
+    if (d.pressesTooShort == m_diagnostics.pressesTooShort)
+        return;
+    m_diagnostics.pressesTooShort = d.pressesTooShort;
+    m_diagnostics.pressTooShortS = d.pressTooShortS;
 }
 
 std::optional<StrokeResult> StrokePipeline::provisional()

@@ -19,6 +19,8 @@ public:
         std::size_t samples = 0;
         std::size_t strokes = 0;
         std::size_t timeGaps = 0;   ///< steps longer than 1.5 sample periods
+        std::size_t pressesTooShort = 0;    ///< finding press-too-short: presses no stroke could be measured from
+        std::vector<double> pressTooShortS; ///< their press times, s (the first StrokeSegmenter::kMaxPressTimes)
     };
 
     StrokePipeline(const PipelineSettings& settings, const Calibration& calibration);
@@ -44,6 +46,7 @@ public:
 
 private:
     [[nodiscard]] std::optional<StrokeResult> takeResult();
+    void copySegmenterCounts();
     void learnResolution(const Vec3& rawG);
 
     Calibration m_calibration;
