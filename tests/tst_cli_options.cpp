@@ -96,6 +96,7 @@ const char* commandName(Command c)
     case Command::Record: return "record";
     case Command::Live: return "live";
     case Command::Report: return "report";
+    case Command::Pivot: return "pivot";
     }
     return "?";
 }
