@@ -92,6 +92,10 @@ FuzzVerdict checkCliOptions(std::span<const std::uint8_t> input)
         if (o.command == Command::Calibrate)
             verdict.expect(!o.output.empty(), "calibrate accepted without -o");
         break;
+    case Command::Pivot:
+        verdict.expect(args.size() >= 2 && !o.input.empty(), "pivot accepted without its recording");
+        verdict.expect(!o.output.empty(), "pivot accepted without -o");
+        break;
     case Command::Simulate:
         verdict.expect(!o.output.empty(), "simulate accepted without -o");
         break;
