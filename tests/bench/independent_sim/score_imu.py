@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Scores accelnav-cli on a 6-axis set written by simulate_imu_sets.py.
 
-    score_imu.py DIR [--cli PATH] [--workers 2] [--per-stroke] [--json]
+    score_imu.py DIR [--cli PATH] [--workers 2] [--per-stroke] [--json] [--extra-args ARG ...]
 
 For every DIR/session_XXX/ (each its own simulated device) it runs
 
@@ -10,6 +10,7 @@ For every DIR/session_XXX/ (each its own simulated device) it runs
     accelnav-cli pivot pivot_one_axis.csv --calibration cal.json -o one_axis_tip.json  (must be refused)
     accelnav-cli process session.csv --calibration cal_tip.json --json                  (default preset)
     accelnav-cli process session.csv --calibration cal_tip.json --json --preset improved
+                                                       (+ --segmentation auto without a button)
 
 writing the calibrations into the session's directory, matches the estimated strokes with
 truth.json by time overlap and prints the set's figures beside the issue's acceptance. A
@@ -52,12 +53,13 @@ def first_line(text):
     return text.splitlines()[0][:300] if text else ""
 
 
-def process(cli, session, cal, preset):
+def process(cli, session, cal, preset, extra):
     cmd = [cli, "process", session, "--json"]
     if cal:
         cmd += ["--calibration", cal]
     if preset:
         cmd += ["--preset", preset]
+    cmd += extra
     rc, out, err = call(cmd)
     if rc != 0:
         return {"error": "exit %d: %s" % (rc, first_line(err))}
@@ -69,7 +71,7 @@ def process(cli, session, cal, preset):
 
 def run_session(job):
     """All CLI steps of one session directory; returns what each step gave."""
-    cli, sdir = job
+    cli, sdir, has_button, extra = job
     rec = {"dir": sdir}
     cal = os.path.join(sdir, "cal.json")
     tip = os.path.join(sdir, "cal_tip.json")
@@ -78,7 +80,7 @@ def run_session(job):
         if os.path.exists(stale):
             os.remove(stale)
     rc, _, err = call([cli, "calibrate", os.path.join(sdir, "calibration_session.csv"), "--model", "full", "-o", cal])
-    rec["calibrate"] = "ok" if rc == 0 and os.path.exists(cal) else "refused: " + first_line(err)
+    rec["calibrate"] = "ok" if rc == 0 and os.path.exists(cal) else "refused: exit %d: %s" % (rc, first_line(err))
     with_cal = ["--calibration", cal] if rec["calibrate"] == "ok" else []
 
     rc, _, err = call([cli, "pivot", os.path.join(sdir, "pivot_session.csv")] + with_cal + ["-o", tip])
@@ -100,8 +102,10 @@ def run_session(job):
     use = tip if rec["pivot"] == "ok" else (cal if with_cal else None)
     rec["process_calibration"] = os.path.basename(use) if use else None
     session = os.path.join(sdir, "session.csv")
-    rec["default"] = process(cli, session, use, None)
-    rec["improved"] = process(cli, session, use, "improved")
+    rec["default"] = process(cli, session, use, None, extra)
+    # without a button the accelerometer-only presets find strokes only with --segmentation auto
+    rec["improved"] = process(cli, session, use, "improved",
+                              (["--segmentation", "auto"] if not has_button else []) + extra)
     return rec
 
 
@@ -217,6 +221,8 @@ def main():
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--per-stroke", action="store_true", help="one line per stroke and preset")
     ap.add_argument("--json", action="store_true", help="print the summary as JSON")
+    ap.add_argument("--extra-args", nargs=argparse.REMAINDER, default=[],
+                    help="everything after this is passed to both accelnav-cli process runs")
     args = ap.parse_args()
 
     if not os.access(args.cli, os.X_OK):
@@ -224,13 +230,13 @@ def main():
     sdirs = sorted(d for d in glob.glob(os.path.join(args.dir, "session_*")) if os.path.exists(os.path.join(d, "truth.json")))
     if not sdirs:
         sys.exit("score_imu.py: no session_*/truth.json in %s" % args.dir)
-    with multiprocessing.Pool(max(1, args.workers)) as pool:
-        recs = pool.map(run_session, [(args.cli, d) for d in sdirs])
-
     truths = []
     for d in sdirs:
         with open(os.path.join(d, "truth.json"), encoding="utf-8") as f:
             truths.append(json.load(f))
+    with multiprocessing.Pool(max(1, args.workers)) as pool:
+        recs = pool.map(run_session, [(args.cli, d, t.get("has_button", True), args.extra_args)
+                                      for d, t in zip(sdirs, truths)])
     scored = {k: [score_run(t, r[k]) for t, r in zip(truths, recs)] for k in ("default", "improved")}
     summary = {k: summarise(v) for k, v in scored.items()}
     default_preset = summary["default"]["preset"]

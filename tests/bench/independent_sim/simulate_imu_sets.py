@@ -7,6 +7,7 @@ alone; it shares no code with accelnav's C++ simulator (core/dsp). See README.md
     simulate_imu_sets.py --out DIR --set NAME [--n 20] [--seed 1]
     simulate_imu_sets.py --list
     simulate_imu_sets.py --self-check
+    simulate_imu_sets.py --check-files DIR/imu-ideal
 
 Frames: navigation n with z up; body b = the sensor axes; C (= C_nb) rotates body to
 navigation. Every rotation happens about the pointer's tip, which is r (body frame, m) from
@@ -18,10 +19,12 @@ reads ω in deg/s (right-hand rule).
 """
 
 import argparse
+import glob
 import json
 import math
 import os
 import sys
+import tempfile
 import zlib
 
 import numpy as np
@@ -881,8 +884,64 @@ def self_check():
     tg, p, st = double_integrate(pm, 0.0, pend, 2e-5)
     tip = p + np.einsum("nij,j->ni", pm.state(tg)["c"], pm.r)
     report("pivot: tip from the double-integrated sensor path (cm)", float(np.abs(tip).max() * 100), 1e-6)
+    # 10. The files: a strapdown on a written noise-free session reproduces the truth
+    with tempfile.TemporaryDirectory() as tmp:
+        generate_session(tmp, "imu-ideal", SETS["imu-ideal"], 77, 0)
+        worst_d, worst_q = check_files(tmp)
+    report("files: strapdown on session.csv (true device) vs truth displacements (cm)", worst_d, 1e-3)
+    report("files: ... vs truth end orientations (deg)", worst_q, 1e-3)
     print("self-check:", "all ok" if ok else "FAILED")
     return ok
+
+
+def read_recording(path):
+    """A written recording back: t (s), accelerometer (g), gyro (dps), button (or None)."""
+    with open(path, encoding="utf-8") as f:
+        lines = [ln for ln in f.read().splitlines() if ln and not ln.startswith("#")]
+    names = lines[0].split(",")
+    data = np.array([[float(x) for x in ln.split(",")] for ln in lines[1:]])
+    col = {n: k for k, n in enumerate(names)}
+    return (data[:, col["t_s"]], data[:, [col["ax_g"], col["ay_g"], col["az_g"]]],
+            data[:, [col["gx_dps"], col["gy_dps"], col["gz_dps"]]],
+            data[:, col["button"]].astype(int) if "button" in col else None)
+
+
+def check_files(sdir):
+    """Strapdown on a written session with the device's true errors removed: per stroke the tip's
+    displacement (sensor path + C r, from the rest before to the rest after) and the end attitude,
+    against truth.json. Meaningful on noise-free sets (imu-ideal); returns the worst errors."""
+    with open(os.path.join(sdir, "truth.json"), encoding="utf-8") as f:
+        truth = json.load(f)
+    dev = truth["device"]
+    t, acc, gyr, button = read_recording(os.path.join(sdir, "session.csv"))
+    f_b = (acc - dev["accel_bias_g"]) @ np.linalg.inv(np.array(dev["accel_sensor_matrix"])).T
+    w = (gyr - dev["gyro_bias_dps"]) / np.array(dev["gyro_scale"]) * DEG
+    lever = np.array(dev["tip_offset_cm"]) / 100.0
+    q = np.array(truth["reference_orientation"])
+    a_, b_, c_, d_ = q
+    c = np.array([[1 - 2 * (c_ * c_ + d_ * d_), 2 * (b_ * c_ - a_ * d_), 2 * (b_ * d_ + a_ * c_)],
+                  [2 * (b_ * c_ + a_ * d_), 1 - 2 * (b_ * b_ + d_ * d_), 2 * (c_ * d_ - a_ * b_)],
+                  [2 * (b_ * d_ - a_ * c_), 2 * (c_ * d_ + a_ * b_), 1 - 2 * (b_ * b_ + c_ * c_)]])
+    cs = [c]
+    for k in range(t.shape[0] - 1):     # rotation vector with the coning term, per sample interval
+        dt = t[k + 1] - t[k]
+        phi = (w[k] + w[k + 1]) / 2 * dt + np.cross(w[k], w[k + 1]) * dt * dt / 12
+        c = c @ exp_vec(phi)
+        cs.append(c)
+    cs = np.array(cs)
+    a_n = np.einsum("nij,nj->ni", cs, f_b) * G - G * Z_UP
+    worst_d = worst_q = 0.0
+    for s in truth["strokes"]:
+        k0 = int(np.searchsorted(t, s["motion_start_s"] - 0.3))
+        k1 = int(np.searchsorted(t, s["motion_end_s"] + 0.3))
+        h = np.diff(t[k0:k1 + 1])[:, None]
+        v = np.vstack([np.zeros(3), np.cumsum((a_n[k0 + 1:k1 + 1] + a_n[k0:k1]) * h / 2, axis=0)])
+        dp = np.sum((v[1:] + v[:-1]) * h / 2, axis=0)
+        tip = (dp + (cs[k1] - cs[k0]) @ lever) * 100.0
+        worst_d = max(worst_d, float(np.abs(tip - s["displacement_cm"]).max()))
+        qe = quat_wxyz(cs[k1])
+        worst_q = max(worst_q, 2 * math.degrees(math.acos(min(1.0, abs(float(qe @ np.array(s["orientation_end"])))))))
+    return worst_d, worst_q
 
 
 def main():
@@ -894,7 +953,17 @@ def main():
     ap.add_argument("--flat", action="store_true", help="write the set straight into --out")
     ap.add_argument("--list", action="store_true", help="list the sets")
     ap.add_argument("--self-check", action="store_true", help="verify the physics and exit")
+    ap.add_argument("--check-files", metavar="SET_DIR",
+                    help="strapdown with the true device on every written session against its truth "
+                         "(meaningful on imu-ideal) and exit")
     args = ap.parse_args()
+    if args.check_files:
+        worst = [check_files(d) for d in sorted(glob.glob(os.path.join(args.check_files, "session_*")))]
+        if not worst:
+            ap.error("no session_* in %s" % args.check_files)
+        print("%d sessions: worst tip displacement error %.2e cm, worst end orientation error %.2e deg"
+              % (len(worst), max(w[0] for w in worst), max(w[1] for w in worst)))
+        return 0
     if args.list:
         for name, cfg in SETS.items():
             print("%-18s %s" % (name, cfg["description"]))
