@@ -4,7 +4,7 @@
 #include "acquisition/live_types.h"
 #include "ui/app_icon.h"
 #include "ui/app_settings.h"
-#include "ui/main_window.h"
+#include "ui/live/main_window.h"
 #include "ui/translations.h"
 
 #include <QApplication>

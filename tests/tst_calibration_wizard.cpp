@@ -7,12 +7,12 @@
 #include "dsp/simulator.h"
 #include "io/calibration_file.h"
 #include "io/session_reader.h"
-#include "ui/calibration_check_page.h"
-#include "ui/calibration_intro_page.h"
-#include "ui/calibration_poses_page.h"
-#include "ui/calibration_result_page.h"
-#include "ui/calibration_wizard.h"
-#include "ui/raw_sample_feed.h"
+#include "ui/calibration/calibration_check_page.h"
+#include "ui/calibration/calibration_intro_page.h"
+#include "ui/calibration/calibration_poses_page.h"
+#include "ui/calibration/calibration_result_page.h"
+#include "ui/calibration/calibration_wizard.h"
+#include "ui/calibration/raw_sample_feed.h"
 #include "console_test_support.h"
 
 #include <QAbstractButton>

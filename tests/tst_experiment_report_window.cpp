@@ -4,9 +4,9 @@
 // wrong configuration is refused with its reason; and a picture of the window for people.
 
 #include "ui/app_settings.h"
-#include "ui/experiment_report_window.h"
-#include "ui/main_window.h"
-#include "ui/session_review.h"
+#include "ui/live/main_window.h"
+#include "ui/report/experiment_report_window.h"
+#include "ui/review/session_review.h"
 #include "ui/translations.h"
 #include "report/thesis_appendix.h"
 #include "console_test_support.h"

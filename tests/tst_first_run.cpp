@@ -7,11 +7,11 @@
 #include "acquisition/simulated_source.h"
 #include "dsp/simulator.h"
 #include "ui/app_settings.h"
-#include "ui/calibration_result_page.h"
-#include "ui/calibration_status.h"
-#include "ui/calibration_wizard.h"
-#include "ui/main_window.h"
-#include "ui/stroke_table_model.h"
+#include "ui/calibration/calibration_result_page.h"
+#include "ui/calibration/calibration_wizard.h"
+#include "ui/live/calibration_status.h"
+#include "ui/live/main_window.h"
+#include "ui/widgets/stroke_table_model.h"
 #include "console_test_support.h"
 
 #include <QStandardPaths>

@@ -1,9 +1,9 @@
-// The wizard's live pose recognition (ui/pose_capture.h): poses of a simulated recording
-// are captured with the device's true mean reading, only after the hold time, in any
-// order; moving, drifting, duplicate and tilted poses are refused with their reason.
+// The wizard's live pose recognition (ui/calibration/pose_capture.h): poses of a simulated
+// recording are captured with the device's true mean reading, only after the hold time, in
+// any order; moving, drifting, duplicate and tilted poses are refused with their reason.
 
 #include "dsp/simulator.h"
-#include "ui/pose_capture.h"
+#include "ui/calibration/pose_capture.h"
 #include "console_test_support.h"
 
 #include <QTest>

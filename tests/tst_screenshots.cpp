@@ -5,11 +5,11 @@
 
 #include "dsp/simulator.h"
 #include "ui/app_settings.h"
-#include "ui/calibration_wizard.h"
-#include "ui/main_window.h"
-#include "ui/raw_sample_feed.h"
-#include "ui/session_review.h"
-#include "ui/stroke_table_model.h"
+#include "ui/calibration/calibration_wizard.h"
+#include "ui/calibration/raw_sample_feed.h"
+#include "ui/live/main_window.h"
+#include "ui/review/session_review.h"
+#include "ui/widgets/stroke_table_model.h"
 #include "console_test_support.h"
 
 #include <QDir>

@@ -7,11 +7,11 @@
 #include "io/calibration_file.h"
 #include "io/session_reader.h"
 #include "ui/app_settings.h"
-#include "ui/review_figures.h"
-#include "ui/review_job.h"
-#include "ui/session_review.h"
-#include "ui/stroke_table_model.h"
-#include "ui/trajectory_view.h"
+#include "ui/review/review_figures.h"
+#include "ui/review/review_job.h"
+#include "ui/review/session_review.h"
+#include "ui/widgets/stroke_table_model.h"
+#include "ui/widgets/trajectory_view.h"
 #include "console_test_support.h"
 
 #include <QFile>

@@ -2,7 +2,7 @@
 // stroke or of the widget, the whole path and the uncertainty circle in view, markers at
 // the true ends, a centimetre grid, provisional and compensated paths.
 
-#include "ui/trajectory_view.h"
+#include "ui/widgets/trajectory_view.h"
 #include "console_test_support.h"
 
 #include <qcustomplot.h>

@@ -4,10 +4,10 @@
 
 #include "acquisition/live_types.h"
 #include "ui/app_settings.h"
-#include "ui/main_window.h"
-#include "ui/source_messages.h"
-#include "ui/stroke_table_model.h"
+#include "ui/live/main_window.h"
+#include "ui/live/source_messages.h"
 #include "ui/translations.h"
+#include "ui/widgets/stroke_table_model.h"
 #include "console_test_support.h"
 
 #include <QAbstractButton>

@@ -2,36 +2,42 @@
 # QCustomPlotQt6's target names Qt6::PrintSupport, found at the top level for it).
 
 add_library(accelnav_ui STATIC
+    # console-wide: settings, translations, the window icon
     app_icon.cpp
     app_settings.cpp
-    calibration_check_page.cpp
-    calibration_intro_page.cpp
-    calibration_poses_page.cpp
-    calibration_result_page.cpp
-    calibration_status.cpp
-    calibration_wizard.cpp
-    chained_path_view.cpp
-    controller_sample_feed.cpp
-    experiment_report_window.cpp
-    file_choosers.cpp
-    live_plots.cpp
-    main_window.cpp
-    plot_refresher.cpp
-    igtl_settings_dialog.cpp
-    plot_style.cpp
-    pose_capture.cpp
-    pose_picture.cpp
-    raw_sample_feed.cpp
-    review_figures.cpp
-    review_job.cpp
-    session_review.cpp
-    source_panel.cpp
-    stroke_readout.cpp
-    stroke_table_model.cpp
-    source_messages.cpp
-    stroke_warnings.cpp
-    trajectory_view.cpp
     translations.cpp
+    # live/: the main window, its source panel, plots, readout, chained path, OpenIGTLink settings
+    live/calibration_status.cpp
+    live/chained_path_view.cpp
+    live/controller_sample_feed.cpp
+    live/igtl_settings_dialog.cpp
+    live/live_plots.cpp
+    live/main_window.cpp
+    live/source_messages.cpp
+    live/source_panel.cpp
+    live/stroke_readout.cpp
+    # calibration/: the calibration wizard: its pages and live pose recognition
+    calibration/calibration_check_page.cpp
+    calibration/calibration_intro_page.cpp
+    calibration/calibration_poses_page.cpp
+    calibration/calibration_result_page.cpp
+    calibration/calibration_wizard.cpp
+    calibration/pose_capture.cpp
+    calibration/pose_picture.cpp
+    calibration/raw_sample_feed.cpp
+    # review/: the session review window and its background job
+    review/review_figures.cpp
+    review/review_job.cpp
+    review/session_review.cpp
+    # report/: the experiment report window
+    report/experiment_report_window.cpp
+    # widgets/: shared by the windows: plot helpers, trajectory view, stroke table, choosers
+    widgets/file_choosers.cpp
+    widgets/plot_refresher.cpp
+    widgets/plot_style.cpp
+    widgets/stroke_table_model.cpp
+    widgets/stroke_warnings.cpp
+    widgets/trajectory_view.cpp
 )
 target_include_directories(accelnav_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(accelnav_ui

@@ -59,7 +59,7 @@ void SimulatedSource::start()
     m_nextPoseSample = 0;
     m_poseRound = 0;
     m_poseRoundStartS = 0.0;
-    // The UI translates these notes (ui/source_messages.cpp mirrors their wording).
+    // The UI translates these notes (ui/live/source_messages.cpp mirrors their wording).
     const QString note = m_settings.poseHoldS > 0.0 ? QStringLiteral("simulated pointer holding calibration poses (seed %1)")
                                                     : QStringLiteral("simulated pointer (seed %1)");
     emit stateChanged(LinkHealth::State::Connected, note.arg(m_settings.simulator.seed));

@@ -4,7 +4,7 @@
 <context>
     <name>StrokeWarnings</name>
     <message>
-        <location filename="../../ui/stroke_warnings.cpp" line="+21"/>
+        <location filename="../../ui/widgets/stroke_warnings.cpp" line="+21"/>
         <source>moved during rest</source>
         <translation>movido en reposo</translation>
     </message>
@@ -421,7 +421,7 @@ Modelo %2, dispositivo %3, creada %4, residuo %5 mg.</translation>
 <context>
     <name>accelnav::ui::CalibrationCheckPage</name>
     <message>
-        <location filename="../../ui/calibration_check_page.cpp" line="+31"/>
+        <location filename="../../ui/calibration/calibration_check_page.cpp" line="+31"/>
         <source>Check: |a| must read 1 g</source>
         <translation>Comprobación: |a| debe marcar 1 g</translation>
     </message>
@@ -474,7 +474,7 @@ Modelo %2, dispositivo %3, creada %4, residuo %5 mg.</translation>
 <context>
     <name>accelnav::ui::CalibrationIntroPage</name>
     <message>
-        <location filename="../../ui/calibration_intro_page.cpp" line="+18"/>
+        <location filename="../../ui/calibration/calibration_intro_page.cpp" line="+18"/>
         <source>Six-position (seed §2.2.3): bias and scale per axis from the six axis poses</source>
         <translation>Seis posiciones (tesis §2.2.3): sesgo y escala por eje a partir de las seis posiciones de los ejes</translation>
     </message>
@@ -557,7 +557,7 @@ Modelo %2, dispositivo %3, creada %4, residuo %5 mg.</translation>
 <context>
     <name>accelnav::ui::CalibrationPosesPage</name>
     <message>
-        <location filename="../../ui/calibration_poses_page.cpp" line="+39"/>
+        <location filename="../../ui/calibration/calibration_poses_page.cpp" line="+39"/>
         <source>Retake</source>
         <translation>Repetir</translation>
     </message>
@@ -572,7 +572,7 @@ Modelo %2, dispositivo %3, creada %4, residuo %5 mg.</translation>
         <translation>En cualquier orden. Una posición se toma tras estar quieta el tiempo de espera; siga quieto para afinarla.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+51"/>
         <source>Now</source>
         <translation>Ahora</translation>
     </message>
@@ -587,7 +587,7 @@ Modelo %2, dispositivo %3, creada %4, residuo %5 mg.</translation>
         <translation>Espera</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-50"/>
         <source>Messages</source>
         <translation>Mensajes</translation>
     </message>
@@ -597,7 +597,7 @@ Modelo %2, dispositivo %3, creada %4, residuo %5 mg.</translation>
         <translation>Descartar la posición elegida y tomarla de nuevo</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+100"/>
         <source>no samples yet</source>
         <translation>aún sin muestras</translation>
     </message>
@@ -681,7 +681,7 @@ z %3 g
 <context>
     <name>accelnav::ui::CalibrationResultPage</name>
     <message>
-        <location filename="../../ui/calibration_result_page.cpp" line="+27"/>
+        <location filename="../../ui/calibration/calibration_result_page.cpp" line="+27"/>
         <source>Make it the active calibration</source>
         <translation>Convertirla en la calibración activa</translation>
     </message>
@@ -824,7 +824,7 @@ z %3 g
 <context>
     <name>accelnav::ui::CalibrationStatus</name>
     <message>
-        <location filename="../../ui/calibration_status.cpp" line="+25"/>
+        <location filename="../../ui/live/calibration_status.cpp" line="+25"/>
         <source>made for “%1”, connected: “%2”</source>
         <translation>hecha para «%1», conectado: «%2»</translation>
     </message>
@@ -912,7 +912,7 @@ z %3 g
 <context>
     <name>accelnav::ui::CalibrationWizard</name>
     <message>
-        <location filename="../../ui/calibration_wizard.cpp" line="+42"/>
+        <location filename="../../ui/calibration/calibration_wizard.cpp" line="+42"/>
         <source>Calibration wizard</source>
         <translation>Asistente de calibración</translation>
     </message>
@@ -1065,7 +1065,7 @@ z %3 g
 <context>
     <name>accelnav::ui::ChainedPathView</name>
     <message>
-        <location filename="../../ui/chained_path_view.cpp" line="+42"/>
+        <location filename="../../ui/live/chained_path_view.cpp" line="+42"/>
         <source>Path since the reference (Pnx against Pny)</source>
         <translation>Recorrido desde la referencia (Pnx frente a Pny)</translation>
     </message>
@@ -1106,7 +1106,7 @@ z %3 g
 <context>
     <name>accelnav::ui::ExperimentReportWindow</name>
     <message>
-        <location filename="../../ui/experiment_report_window.cpp" line="+79"/>
+        <location filename="../../ui/report/experiment_report_window.cpp" line="+79"/>
         <source>Experiment report — accelnav</source>
         <translation>Informe de experimento — accelnav</translation>
     </message>
@@ -1494,7 +1494,7 @@ z %3 g
 <context>
     <name>accelnav::ui::FileChoosers</name>
     <message>
-        <location filename="../../ui/file_choosers.cpp" line="+13"/>
+        <location filename="../../ui/widgets/file_choosers.cpp" line="+13"/>
         <source>Sessions (*.csv);;All files (*)</source>
         <translation>Sesiones (*.csv);;Todos los archivos (*)</translation>
     </message>
@@ -1512,7 +1512,7 @@ z %3 g
 <context>
     <name>accelnav::ui::IgtlSettingsDialog</name>
     <message>
-        <location filename="../../ui/igtl_settings_dialog.cpp" line="+17"/>
+        <location filename="../../ui/live/igtl_settings_dialog.cpp" line="+17"/>
         <source>Serve the tip pose over OpenIGTLink</source>
         <translation>Servir la pose de la punta por OpenIGTLink</translation>
     </message>
@@ -1565,7 +1565,7 @@ z %3 g
 <context>
     <name>accelnav::ui::LivePlots</name>
     <message>
-        <location filename="../../ui/live_plots.cpp" line="+36"/>
+        <location filename="../../ui/live/live_plots.cpp" line="+36"/>
         <source>Acceleration</source>
         <translation>Aceleración</translation>
     </message>
@@ -1634,7 +1634,7 @@ z %3 g
 <context>
     <name>accelnav::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/main_window.cpp" line="+112"/>
+        <location filename="../../ui/live/main_window.cpp" line="+112"/>
         <source>accelnav — navigation console</source>
         <translation>accelnav — consola de navegación</translation>
     </message>
@@ -2021,7 +2021,7 @@ z %3 g
 <context>
     <name>accelnav::ui::PosePicture</name>
     <message>
-        <location filename="../../ui/pose_picture.cpp" line="+286"/>
+        <location filename="../../ui/calibration/pose_picture.cpp" line="+286"/>
         <source>%1 up</source>
         <translation>%1 arriba</translation>
     </message>
@@ -2029,7 +2029,7 @@ z %3 g
 <context>
     <name>accelnav::ui::ReviewFigures</name>
     <message>
-        <location filename="../../ui/review_figures.cpp" line="+63"/>
+        <location filename="../../ui/review/review_figures.cpp" line="+63"/>
         <source>Fig. 4.1 Acceleration, calibrated</source>
         <translation>Fig. 4.1 Aceleración calibrada</translation>
     </message>
@@ -2128,7 +2128,7 @@ z %3 g
 <context>
     <name>accelnav::ui::ReviewJob</name>
     <message>
-        <location filename="../../ui/review_job.cpp" line="+307"/>
+        <location filename="../../ui/review/review_job.cpp" line="+307"/>
         <source>Reading the session</source>
         <translation>Leyendo la sesión</translation>
     </message>
@@ -2141,7 +2141,7 @@ z %3 g
 <context>
     <name>accelnav::ui::SessionReviewWindow</name>
     <message>
-        <location filename="../../ui/session_review.cpp" line="+67"/>
+        <location filename="../../ui/review/session_review.cpp" line="+67"/>
         <source>accelnav — session review</source>
         <translation>accelnav — revisión de sesiones</translation>
     </message>
@@ -2394,7 +2394,7 @@ z %3 g
 <context>
     <name>accelnav::ui::SourceMessages</name>
     <message>
-        <location filename="../../ui/source_messages.cpp" line="+19"/>
+        <location filename="../../ui/live/source_messages.cpp" line="+19"/>
         <source>simulated pointer</source>
         <translation>apuntador simulado</translation>
     </message>
@@ -2492,18 +2492,18 @@ z %3 g
 <context>
     <name>accelnav::ui::SourcePanel</name>
     <message>
-        <location filename="../../ui/source_panel.cpp" line="+33"/>
+        <location filename="../../ui/live/source_panel.cpp" line="+33"/>
         <source>real time</source>
         <translation>tiempo real</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+117"/>
+        <location line="+129"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location line="-113"/>
+        <location line="-125"/>
         <source>Source:</source>
         <translation>Fuente:</translation>
     </message>
@@ -2523,7 +2523,7 @@ z %3 g
         <translation>Reproducir archivo</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+24"/>
         <source>seed</source>
         <translation>semilla</translation>
     </message>
@@ -2533,7 +2533,7 @@ z %3 g
         <translation>El dispositivo simulado y sus trazos dependen de la semilla</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+14"/>
         <source>Serial device; a path such as /dev/ttyACM0 or a symbolic link may be typed</source>
         <translation>Dispositivo serie; se puede escribir una ruta como /dev/ttyACM0 o un enlace simbólico</translation>
     </message>
@@ -2563,7 +2563,7 @@ z %3 g
         <translation>Velocidad en baudios; por defecto 38400 para el ZSTAR3 y 115200 para el protocolo de líneas</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+11"/>
         <source>session file (.csv)</source>
         <translation>archivo de sesión (.csv)</translation>
     </message>
@@ -2578,12 +2578,12 @@ z %3 g
         <translation>Elegir un archivo de sesión para reproducir</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Replay at the recorded speed; unchecked: as fast as possible</source>
         <translation>Reproducir a la velocidad grabada; desmarcado: lo más rápido posible</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+48"/>
         <source>Disconnect</source>
         <translation>Desconectar</translation>
     </message>
@@ -2601,7 +2601,7 @@ z %3 g
 <context>
     <name>accelnav::ui::StrokeReadout</name>
     <message>
-        <location filename="../../ui/stroke_readout.cpp" line="+45"/>
+        <location filename="../../ui/live/stroke_readout.cpp" line="+45"/>
         <source>Stroke %1</source>
         <translation>Trazo %1</translation>
     </message>
@@ -2644,7 +2644,7 @@ z %3 g
 <context>
     <name>accelnav::ui::StrokeTableModel</name>
     <message>
-        <location filename="../../ui/stroke_table_model.cpp" line="+168"/>
+        <location filename="../../ui/widgets/stroke_table_model.cpp" line="+168"/>
         <source>Start of the motion, seconds since the source started (t1)</source>
         <translation>Inicio del movimiento, segundos desde que arrancó la fuente (t1)</translation>
     </message>
@@ -2722,12 +2722,12 @@ z %3 g
 <context>
     <name>accelnav::ui::TrajectoryView</name>
     <message>
-        <location filename="../../ui/trajectory_view.cpp" line="+50"/>
+        <location filename="../../ui/widgets/trajectory_view.cpp" line="+50"/>
         <source>Trajectory (Pnx against Pny)</source>
         <translation>Trayectoria (Pnx contra Pny)</translation>
     </message>
     <message>
-        <location filename="../../ui/plot_style.cpp" line="+121"/>
+        <location filename="../../ui/widgets/plot_style.cpp" line="+121"/>
         <source>Pnx (cm)</source>
         <translation>Pnx (cm)</translation>
     </message>
@@ -2737,7 +2737,7 @@ z %3 g
         <translation>Pny (cm)</translation>
     </message>
     <message>
-        <location filename="../../ui/trajectory_view.cpp" line="+2"/>
+        <location filename="../../ui/widgets/trajectory_view.cpp" line="+2"/>
         <source>provisional</source>
         <translation>provisional</translation>
     </message>

@@ -12,10 +12,10 @@
 
 #include "fake_zstar3_stick.h"
 #include "ui/app_settings.h"
-#include "ui/live_plots.h"
-#include "ui/main_window.h"
-#include "ui/plot_refresher.h"
-#include "ui/stroke_table_model.h"
+#include "ui/live/live_plots.h"
+#include "ui/live/main_window.h"
+#include "ui/widgets/plot_refresher.h"
+#include "ui/widgets/stroke_table_model.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

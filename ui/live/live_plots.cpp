@@ -1,0 +1,227 @@
+#include "ui/live/live_plots.h"
+
+#include "ui/widgets/plot_refresher.h"
+#include "ui/widgets/plot_style.h"
+
+#include <qcustomplot.h>
+
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace accelnav::ui {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+} // namespace
+
+LivePlots::LivePlots(PlotRefresher& refresher, QWidget* parent)
+    : QWidget(parent)
+    , m_refresher(refresher)
+    , m_accel(new QCustomPlot(this))
+    , m_tilt(new QCustomPlot(this))
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    layout->addWidget(m_accel, 3);
+    layout->addWidget(m_tilt, 2);
+    m_accel->setMinimumHeight(150);
+    m_tilt->setMinimumHeight(110);
+
+    setupPlot(*m_accel, tr("Acceleration"));
+    m_accel->xAxis->setLabel(tr("time (s)"));
+    m_accel->yAxis->setLabel(tr("acceleration (g)"));
+    // The button, shaded on a hidden 0–1 axis behind the curves.
+    m_button = m_accel->addGraph(m_accel->xAxis, m_accel->yAxis2);
+    m_button->setName(tr("button held"));
+    m_button->setLineStyle(QCPGraph::lsStepLeft);
+    m_button->setPen(Qt::NoPen);
+    m_button->setBrush(QColor(255, 200, 0, 70));
+    m_accel->yAxis2->setRange(0.0, 1.0);
+    for (int a = 0; a < 3; ++a) {
+        m_raw[static_cast<std::size_t>(a)] =
+            addComponentGraph(*m_accel, componentColour(a), tr("%1 raw").arg(componentName(a)), 1.0);
+        m_filtered[static_cast<std::size_t>(a)] =
+            addComponentGraph(*m_accel, componentColour(a), tr("%1 filtered").arg(componentName(a)), 1.6);
+    }
+
+    setupPlot(*m_tilt, tr("Roll and pitch"));
+    m_tilt->xAxis->setLabel(tr("time (s)"));
+    m_tilt->yAxis->setLabel(tr("angle (°)"));
+    const std::array<QString, 2> names{tr("roll φ"), tr("pitch θ")};
+    for (std::size_t k = 0; k < 2; ++k) {
+        const QColor colour = tiltColour(static_cast<int>(k));
+        QColor light = colour;
+        light.setAlpha(150);
+        m_tiltSample[k] = addComponentGraph(*m_tilt, light, names[k], 1.0);
+        m_tiltEstimate[k] = addComponentGraph(*m_tilt, colour.darker(130), tr("%1 estimate").arg(names[k]), 2.6);
+    }
+    placeLegendBelow(*m_accel);
+    placeLegendBelow(*m_tilt);
+    setShowFiltered(true);
+}
+
+void LivePlots::appendBlock(const acquisition::LiveBlock& block)
+{
+    const std::size_t n = block.tS.size();
+    if (n == 0)
+        return;
+    const double delayS = block.filterDelayS;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double t = block.tS[k];
+        if (k < block.rawG.size()) {
+            for (std::size_t a = 0; a < 3; ++a)
+                m_raw[a]->addData(t, block.rawG[k][static_cast<Eigen::Index>(a)]);
+        }
+        // The streaming filter and the tilt from it lag by the FIR's group delay: drawn
+        // where the motion happened, so raw and filtered line up.
+        if (k < block.filteredG.size()) {
+            for (std::size_t a = 0; a < 3; ++a)
+                m_filtered[a]->addData(t - delayS, block.filteredG[k][static_cast<Eigen::Index>(a)]);
+        }
+        if (k < block.tilt.size()) {
+            m_tiltSample[0]->addData(t - delayS, block.tilt[k].rollRad * kRadToDeg);
+            m_tiltSample[1]->addData(t - delayS, block.tilt[k].pitchRad * kRadToDeg);
+        }
+        if (k < block.button.size())
+            m_button->addData(t, block.button[k] ? 1.0 : 0.0);
+    }
+    if (!m_haveData)
+        m_firstS = block.tS.front();
+    m_latestS = std::max(m_latestS, block.tS.back());
+    m_haveData = true;
+    trim();
+    updateAxes();
+    m_refresher.markDirty(m_accel);
+    m_refresher.markDirty(m_tilt);
+}
+
+void LivePlots::addStroke(const dsp::StrokeResult& stroke)
+{
+    const dsp::StrokeTraces& traces = stroke.traces;
+    if (!traces.tS.empty() && traces.tiltEstimate.size() == traces.tS.size()) {
+        // Consecutive windows overlap in their rests: the newer estimate replaces the older.
+        // Each stroke's estimate is its own segment: a NaN on either side breaks the line.
+        const double gapS = 1e-6;
+        for (QCPGraph* g : m_tiltEstimate) {
+            g->data()->remove(traces.tS.front() - 2.0 * gapS, traces.tS.back() + 2.0 * gapS);
+            g->addData(traces.tS.front() - gapS, qQNaN());
+            g->addData(traces.tS.back() + gapS, qQNaN());
+        }
+        for (std::size_t k = 0; k < traces.tS.size(); ++k) {
+            m_tiltEstimate[0]->addData(traces.tS[k], traces.tiltEstimate[k].rollRad * kRadToDeg);
+            m_tiltEstimate[1]->addData(traces.tS[k], traces.tiltEstimate[k].pitchRad * kRadToDeg);
+        }
+    } else {
+        // Without traces: the estimator's shape, constant in the rests and linear across
+        // the motion (seed eqs. 3.9–3.14).
+        const double restS = 0.4;
+        for (QCPGraph* g : m_tiltEstimate)
+            g->data()->remove(stroke.startS - restS, stroke.endS + restS + 1e-9);
+        const std::array<double, 4> t{stroke.startS - restS, stroke.startS, stroke.endS, stroke.endS + restS};
+        const std::array<dsp::Tilt, 4> v{stroke.tiltStart, stroke.tiltStart, stroke.tiltEnd, stroke.tiltEnd};
+        for (std::size_t k = 0; k < 4; ++k) {
+            m_tiltEstimate[0]->addData(t[k], v[k].rollRad * kRadToDeg);
+            m_tiltEstimate[1]->addData(t[k], v[k].pitchRad * kRadToDeg);
+        }
+    }
+    for (QCustomPlot* plot : {m_accel, m_tilt}) {
+        auto* band = new QCPItemRect(plot);
+        band->topLeft->setTypeX(QCPItemPosition::ptPlotCoords);
+        band->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
+        band->bottomRight->setTypeX(QCPItemPosition::ptPlotCoords);
+        band->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
+        band->topLeft->setCoords(stroke.startS, 0.0);
+        band->bottomRight->setCoords(stroke.endS, 1.0);
+        band->setPen(QPen(QColor(0x1f, 0x77, 0xb4, 160), 1.0, Qt::DashLine));
+        band->setBrush(QColor(0x1f, 0x77, 0xb4, 28));
+        band->setClipToAxisRect(true);
+        m_strokeBands.push_back(band);
+    }
+    trim();
+    m_refresher.markDirty(m_accel);
+    m_refresher.markDirty(m_tilt);
+}
+
+void LivePlots::setShowFiltered(bool filtered)
+{
+    m_showFiltered = filtered;
+    for (std::size_t a = 0; a < 3; ++a) {
+        m_raw[a]->setVisible(!filtered);
+        m_filtered[a]->setVisible(filtered);
+        if (filtered) {
+            m_raw[a]->removeFromLegend();
+            m_filtered[a]->addToLegend();
+        } else {
+            m_filtered[a]->removeFromLegend();
+            m_raw[a]->addToLegend();
+        }
+    }
+    m_accel->yAxis->setLabel(filtered ? tr("calibrated, filtered (g)") : tr("raw (g)"));
+    updateAxes();
+    m_refresher.markDirty(m_accel);
+}
+
+void LivePlots::setHistoryS(double historyS)
+{
+    m_historyS = std::clamp(historyS, 1.0, 600.0);
+    trim();
+    updateAxes();
+    m_refresher.markDirty(m_accel);
+    m_refresher.markDirty(m_tilt);
+}
+
+void LivePlots::clear()
+{
+    for (QCustomPlot* plot : {m_accel, m_tilt}) {
+        for (int i = 0; i < plot->graphCount(); ++i)
+            plot->graph(i)->data()->clear();
+    }
+    for (QCPItemRect* band : m_strokeBands)
+        band->parentPlot()->removeItem(band);
+    m_strokeBands.clear();
+    m_haveData = false;
+    m_latestS = 0.0;
+    m_firstS = 0.0;
+    m_refresher.markDirty(m_accel);
+    m_refresher.markDirty(m_tilt);
+}
+
+int LivePlots::heldSamples() const
+{
+    return m_raw[0]->dataCount();
+}
+
+void LivePlots::trim()
+{
+    // Bounded history: a little more than the window, so the left edge never shows a gap.
+    const double oldestS = m_latestS - m_historyS - 1.0;
+    for (QCustomPlot* plot : {m_accel, m_tilt}) {
+        for (int i = 0; i < plot->graphCount(); ++i)
+            plot->graph(i)->data()->removeBefore(oldestS);
+    }
+    while (!m_strokeBands.empty() && m_strokeBands.front()->bottomRight->coords().x() < oldestS) {
+        QCPItemRect* band = m_strokeBands.front();
+        band->parentPlot()->removeItem(band);
+        m_strokeBands.pop_front();
+    }
+}
+
+void LivePlots::updateAxes()
+{
+    if (!m_haveData)
+        return;
+    // Until the window is full it starts at the first sample, so nothing is empty on the left.
+    const double lowerS = std::max(m_firstS, m_latestS - m_historyS);
+    for (QCustomPlot* plot : {m_accel, m_tilt})
+        plot->xAxis->setRange(lowerS, lowerS + m_historyS);
+    fitValueAxis(*m_accel, 0.25);
+    fitValueAxis(*m_tilt, 4.0);
+}
+
+} // namespace accelnav::ui
