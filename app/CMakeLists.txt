@@ -15,8 +15,7 @@ install(TARGETS accelnav-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 accelnav_add_man_page(accelnav-cli INCLUDE ${PROJECT_SOURCE_DIR}/resources/man/accelnav-cli.h2m)
 if(ACCELNAV_BUILD_GUI)
     install(TARGETS accelnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-    # The console needs a platform to print its --help: offscreen needs no display.
-    accelnav_add_man_page(accelnav INCLUDE ${PROJECT_SOURCE_DIR}/resources/man/accelnav.h2m
-        ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+    # --help and --version need no display (gui_main.cpp answers them before the QApplication).
+    accelnav_add_man_page(accelnav INCLUDE ${PROJECT_SOURCE_DIR}/resources/man/accelnav.h2m)
 endif()
 install(DIRECTORY ${ACCELNAV_DATA_DIR}/demo/ DESTINATION ${ACCELNAV_INSTALL_DEMODIR})

@@ -11,9 +11,11 @@
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QSettings>
+#include <QStringList>
 #include <QTimer>
 
 #include <cstdio>
+#include <optional>
 
 namespace {
 
@@ -39,6 +41,15 @@ bool sourceFromOptions(const QCommandLineParser& parser, SourceConfig& config, Q
     } else if (parser.isSet(QStringLiteral("simulate"))) {
         config.kind = SourceConfig::Kind::Simulated;
     }
+    if (parser.isSet(QStringLiteral("seed"))) {
+        bool ok = false;
+        const qulonglong seed = parser.value(QStringLiteral("seed")).toULongLong(&ok);
+        if (!ok || seed < 1 || seed > 1000000) {
+            error = QStringLiteral("--seed: a whole number from 1 to 1000000");
+            return false;
+        }
+        config.simulatorSeed = seed;
+    }
     if (parser.isSet(QStringLiteral("protocol"))) {
         const QString protocol = parser.value(QStringLiteral("protocol"));
         if (!accelnav::dsp::parseEnum(protocol.toStdString(), config.protocol)) {
@@ -57,17 +68,9 @@ bool sourceFromOptions(const QCommandLineParser& parser, SourceConfig& config, Q
     return true;
 }
 
-} // namespace
-
-int main(int argc, char* argv[])
+/// The console's options (docs/cli.md §9).
+void describeOptions(QCommandLineParser& parser)
 {
-    QApplication app(argc, argv);
-    QCoreApplication::setOrganizationName(QStringLiteral("accelnav"));
-    QCoreApplication::setApplicationName(QStringLiteral("accelnav"));
-    QCoreApplication::setApplicationVersion(QStringLiteral(ACCELNAV_VERSION));
-    QApplication::setWindowIcon(accelnav::ui::appIcon());
-
-    QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("accelnav navigation console for an accelerometer-only surgical pointer"));
     parser.addHelpOption();
     parser.addVersionOption();
@@ -77,12 +80,50 @@ int main(int argc, char* argv[])
         {QStringLiteral("protocol"), QStringLiteral("Serial protocol: zstar3 or line."), QStringLiteral("NAME")},
         {QStringLiteral("baud"), QStringLiteral("Serial baud rate."), QStringLiteral("N")},
         {QStringLiteral("simulate"), QStringLiteral("Use the simulated pointer (the default).")},
+        {QStringLiteral("seed"), QStringLiteral("The simulated pointer's seed: its device and strokes."), QStringLiteral("S")},
         {QStringLiteral("calibration"), QStringLiteral("Make a calibration file the active one."), QStringLiteral("CAL.json")},
         {QStringLiteral("review"), QStringLiteral("Open a session in the review window."), QStringLiteral("FILE")},
         {QStringLiteral("language"), QStringLiteral("Language: en or es (default: the system's)."), QStringLiteral("CODE")},
         {QStringLiteral("screenshot"), QStringLiteral("Save a PNG of the main window (with --quit-after)."), QStringLiteral("PATH")},
         {QStringLiteral("quit-after"), QStringLiteral("Quit after this many seconds."), QStringLiteral("SECONDS")},
     });
+}
+
+/// --help and --version, answered before the QApplication so that they need no display;
+/// the exit code when one was asked for. Anything else, malformed options included, is left
+/// to the QApplication's parse, which knows the window system's own options (-platform …).
+std::optional<int> answerWithoutDisplay(QCommandLineParser& parser, int& argc, char** argv)
+{
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i)
+        arguments << QString::fromLocal8Bit(argv[i]);
+    static_cast<void>(parser.parse(arguments));
+    const bool help = parser.isSet(QStringLiteral("help"));
+    if (!help && !parser.isSet(QStringLiteral("version")))
+        return std::nullopt;
+    // The usage line names the program as it was called, which needs an application object.
+    const QCoreApplication core(argc, argv);
+    if (help)
+        std::fputs(qPrintable(parser.helpText()), stdout);
+    else
+        std::printf("%s %s\n", qPrintable(QCoreApplication::applicationName()), ACCELNAV_VERSION);
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("accelnav"));
+    QCoreApplication::setApplicationName(QStringLiteral("accelnav"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(ACCELNAV_VERSION));
+    QCommandLineParser parser;
+    describeOptions(parser);
+    if (const std::optional<int> code = answerWithoutDisplay(parser, argc, argv))
+        return *code;
+
+    QApplication app(argc, argv);
+    QApplication::setWindowIcon(accelnav::ui::appIcon());
     parser.process(app);
 
     QSettings store;

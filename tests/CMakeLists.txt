@@ -120,6 +120,14 @@ if(ACCELNAV_BUILD_GUI)
     accelnav_add_test(NAME tst_translations SOURCES tst_translations.cpp console_test_support.h
         LIBS accelnav_ui GUI LABELS ui)
     target_compile_definitions(tst_translations PRIVATE ACCELNAV_TS_FILE="${PROJECT_SOURCE_DIR}/resources/translations/accelnav_es.ts")
+    # The real console binary with an empty environment: --help, --version and its manual page.
+    accelnav_add_test(NAME tst_console_command_line SOURCES tst_console_command_line.cpp LIBS Qt6::Core LABELS ui)
+    target_compile_definitions(tst_console_command_line PRIVATE
+        ACCELNAV_CONSOLE="$<TARGET_FILE:accelnav>" ACCELNAV_VERSION="${PROJECT_VERSION}"
+        ACCELNAV_CMAKE="${CMAKE_COMMAND}" ACCELNAV_HELP2MAN="${ACCELNAV_HELP2MAN}" ACCELNAV_GZIP="${ACCELNAV_GZIP}"
+        ACCELNAV_MAN_PAGE_SCRIPT="${PROJECT_SOURCE_DIR}/cmake/accelnav_make_man_page.cmake"
+        ACCELNAV_MAN_INCLUDE="${PROJECT_SOURCE_DIR}/resources/man/accelnav.h2m")
+    add_dependencies(tst_console_command_line accelnav)
     # The screenshots land in the build tree, never in the sources.
     target_compile_definitions(tst_screenshots PRIVATE ACCELNAV_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
     if(ACCELNAV_BUILD_BENCHMARKS)

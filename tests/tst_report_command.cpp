@@ -1,6 +1,7 @@
 // accelnav-cli report as a user runs it (a child process): the "accelnav-report" JSON
 // shape, its numbers against `process --json` of each session computed here, the seed's
-// appendix row, the CSV tables and the PDF, usage errors and the exit codes.
+// appendix row, the CSV tables and the PDF (on a headless machine, with nothing but
+// accelnav's own messages), usage errors and the exit codes.
 
 #include <QDir>
 #include <QFile>
@@ -8,6 +9,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -21,9 +23,10 @@ struct Result {
     QByteArray err;
 };
 
-Result runCli(const QStringList& args)
+Result runCli(const QStringList& args, const QProcessEnvironment& environment = QProcessEnvironment::systemEnvironment())
 {
     QProcess p;
+    p.setProcessEnvironment(environment);
     p.start(QStringLiteral(ACCELNAV_CLI), args);
     Result r;
     if (!p.waitForFinished(300000) || p.exitStatus() != QProcess::NormalExit)
@@ -218,6 +221,28 @@ private slots:
         const Result r = runCli(args);
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(message.toUtf8()), r.err.constData());
+    }
+
+    void aPdfOnAHeadlessMachineShowsOnlyAccelnavsMessages()
+    {
+        // A fresh headless machine: no runtime directory, no display, no platform chosen.
+        QProcessEnvironment headless = QProcessEnvironment::systemEnvironment();
+        for (const char* name : {"XDG_RUNTIME_DIR", "QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"})
+            headless.remove(QString::fromLatin1(name));
+        const QString pdf = m_dir.filePath(QStringLiteral("headless.pdf"));
+        // No calibration: accelnav's own warning must still get through.
+        const Result r = runCli({QStringLiteral("report"), m_sessions.first(), QStringLiteral("--expected-length-cm"),
+                                 QStringLiteral("3"), QStringLiteral("-o"), pdf},
+                                headless);
+        QCOMPARE(r.exitCode, 0);
+        QFile file(pdf);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY(file.read(5) == "%PDF-");
+        QVERIFY2(r.err.contains("accelnav-cli: warning: no calibration given"), r.err.constData());
+        for (const QByteArray& line : r.err.split('\n')) {
+            QVERIFY2(!line.startsWith("QStandardPaths"), r.err.constData());
+            QVERIFY2(line.isEmpty() || line.startsWith("accelnav-cli: "), r.err.constData());
+        }
     }
 
     void unreadableCalibrationExitsTwo()

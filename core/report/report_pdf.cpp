@@ -17,7 +17,9 @@
 #include <algorithm>
 #include <functional>
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace accelnav::report {
@@ -664,24 +666,59 @@ private:
     std::size_t m_commonPrefix = 0;
 };
 
-/// A QGuiApplication for the length of a call when the process has no application.
-std::unique_ptr<QGuiApplication> guiForFonts()
-{
-    if (QCoreApplication::instance())
-        return nullptr;
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    static int argc = 1;
-    static char name[] = "accelnav-cli";
-    static char* argv[] = {name, nullptr};
-    return std::make_unique<QGuiApplication>(argc, argv);
-}
+/// Drops, while it lives, Qt's note that XDG_RUNTIME_DIR is unset: on a headless machine Qt
+/// prints it when its platform starts, about a directory accelnav never uses (Qt only looks
+/// there for a Flatpak marker). Every other message goes on to the handler installed before.
+class RuntimeDirNoteFilter final {
+public:
+    RuntimeDirNoteFilter() { s_previous = qInstallMessageHandler(&RuntimeDirNoteFilter::handle); }
+    ~RuntimeDirNoteFilter() { qInstallMessageHandler(s_previous); }
+    RuntimeDirNoteFilter(const RuntimeDirNoteFilter&) = delete;
+    RuntimeDirNoteFilter& operator=(const RuntimeDirNoteFilter&) = delete;
+
+private:
+    static void handle(QtMsgType type, const QMessageLogContext& context, const QString& message)
+    {
+        if (type == QtWarningMsg && message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set")))
+            return;
+        if (s_previous)
+            s_previous(type, context, message);
+        else
+            std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, message)));
+    }
+
+    static inline QtMessageHandler s_previous = nullptr;
+};
+
+/// A QGuiApplication on the offscreen platform for the length of a call when the process
+/// has no application (accelnav-cli), started without Qt's runtime-directory note.
+class GuiForFonts final {
+public:
+    GuiForFonts()
+    {
+        if (QCoreApplication::instance())
+            return;
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        static int argc = 1;
+        static char name[] = "accelnav-cli";
+        static char* argv[] = {name, nullptr};
+        m_filter.emplace();
+        m_app = std::make_unique<QGuiApplication>(argc, argv);
+    }
+    GuiForFonts(const GuiForFonts&) = delete;
+    GuiForFonts& operator=(const GuiForFonts&) = delete;
+
+private:
+    std::optional<RuntimeDirNoteFilter> m_filter;   ///< outlives the application: its farewell is filtered too
+    std::unique_ptr<QGuiApplication> m_app;
+};
 
 } // namespace
 
 bool renderReportPage(const ExperimentReport& report, int page, QImage& image, const QLocale& locale)
 {
-    const std::unique_ptr<QGuiApplication> app = guiForFonts();
+    const GuiForFonts app;
     return PdfReport(report, locale).paintPage(page, image);
 }
 
@@ -693,7 +730,7 @@ int reportPdfPageCount(const ExperimentReport& report)
 std::optional<io::FileError> writeReportPdf(const ExperimentReport& report, const std::string& path,
                                             const QLocale& locale)
 {
-    const std::unique_ptr<QGuiApplication> app = guiForFonts();
+    const GuiForFonts app;
     if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance()))
         return io::makeFileError(io::FileErrorKind::WriteFailed, path, 0,
                                  "a PDF needs a QGuiApplication, and this process has a QCoreApplication");
