@@ -2,10 +2,12 @@
 // in the table, the trajectory view and the readout within seconds; a fast replay of the
 // demo session lists its 20 strokes as the pipeline computes them; stale data and a
 // calibration made for another device are shown; the plot history stays bounded; the
-// source and calibration are remembered.
+// source and calibration are remembered; the console and accelnav-cli live measure the
+// same simulated strokes alike.
 
 #include "acquisition/acquisition_controller.h"
 #include "acquisition/live_navigation.h"
+#include "cli/cli.h"
 #include "dsp/position_tracker.h"
 #include "igtl/igtl_server.h"
 #include "ui/live/chained_path_view.h"
@@ -27,6 +29,8 @@
 
 #include <QAction>
 #include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QStandardPaths>
@@ -34,6 +38,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <sstream>
 
 using namespace accelnav;
 using accelnav::acquisition::LinkHealth;
@@ -114,6 +119,47 @@ private slots:
         QVERIFY(window.refresher()->replots() > 10);
         window.disconnectSource();
         QTRY_VERIFY(!window.isConnected());
+    }
+
+    void consoleAndCliLiveMeasureTheSameSimulatedStrokes()
+    {
+        // docs/architecture.md §4.1: with no calibration chosen both apply the simulated
+        // device's factory calibration, so the same seed gives the same strokes, alike.
+        constexpr int kStrokes = 6;
+        constexpr quint64 kSeed = 7;
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        MainWindow window(settings);
+        window.show();
+        SourceConfig simulated;
+        simulated.simulatorSeed = kSeed;
+        simulated.simulatorStrokes = kStrokes;
+        simulated.simulatorRealTime = false;
+        window.connectSource(simulated);
+        QTRY_VERIFY_WITH_TIMEOUT(!window.isConnected(), 30000);
+        QCOMPARE(int(window.calibrationStatus()->origin()), int(ui::CalibrationOrigin::SimulatedFactory));
+        const StrokeTableModel& model = *window.strokeModel();
+        QCOMPARE(model.rowCount(), kStrokes);
+
+        std::ostringstream out;
+        std::ostringstream err;
+        const int code = cli::run({"live", "--simulate", "--seed", std::to_string(kSeed), "--fast", "--duration", "0.5"}, out, err);
+        QVERIFY2(code == 0, err.str().c_str());
+        QVERIFY2(err.str().find("factory calibration") != std::string::npos, err.str().c_str());
+        QList<QByteArray> lines = QByteArray::fromStdString(out.str()).trimmed().split('\n');
+        lines.removeLast();   // the summary line
+        QVERIFY2(lines.size() >= kStrokes, qPrintable(QString::number(lines.size())));
+        for (int i = 0; i < kStrokes; ++i) {
+            const QJsonObject cliStroke = QJsonDocument::fromJson(lines[i]).object();
+            const double consoleCm = model.data(model.index(i, StrokeTableModel::Distance), StrokeTableModel::kValueRole).toDouble();
+            const double cliCm = cliStroke.value(QStringLiteral("distance_cm")).toDouble();
+            // The same stroke (start to the JSON's 1 µs), the same length (its 1e-4 cm rounding).
+            QVERIFY(std::abs(cliStroke.value(QStringLiteral("start_s")).toDouble() - model.row(i).startS) < 1e-5);
+            QVERIFY2(std::abs(consoleCm - cliCm) < 0.001,
+                     qPrintable(QStringLiteral("stroke %1: console %2 cm, cli %3 cm").arg(i + 1).arg(consoleCm).arg(cliCm)));
+            // The simulated pointer draws 3 cm strokes (docs/simulator.md §2).
+            QVERIFY2(std::abs(cliCm - 3.0) < 0.5, qPrintable(QString::number(cliCm)));
+        }
     }
 
     void fastReplayListsTheSessionsStrokes()

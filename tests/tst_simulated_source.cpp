@@ -1,6 +1,7 @@
 // The simulated pointer as a live source: the simulator's samples with its own time and
 // button, paced in real time or as fast as possible, strokes of the simulated length through
-// the worker, and the default source when no port is configured.
+// the worker, its factory calibration only when none was chosen, and the default source
+// when no port is configured.
 
 #include "acquisition/acquisition_controller.h"
 #include "acquisition/acquisition_worker.h"
@@ -12,6 +13,7 @@
 #include <QTest>
 
 #include <memory>
+#include <optional>
 
 using namespace accelnav;
 using accelnav::acquisition::AcquisitionController;
@@ -118,6 +120,35 @@ private slots:
         }
         ACCELNAV_COMPARE_STATE(log.state(), LinkHealth::State::Finished);
         QCOMPARE(log.health.front().sourceName, QStringLiteral("simulated pointer"));
+    }
+
+    void itsFactoryCalibrationAppliesOnlyWhenNoneWasChosen()
+    {
+        // The console and accelnav-cli live both ask factoryCalibrationFor (docs/architecture.md §4.1).
+        const SourceConfig config = simulated(0, true, 7);
+        const std::optional<dsp::Calibration> factory = SimulatedSource::factoryCalibrationFor(config, dsp::Calibration{});
+        QVERIFY(factory.has_value());
+        // The exact inverse of the device errors the simulator draws for this seed.
+        const dsp::Calibration truth = dsp::PointerSimulator(SimulatedSource::settingsFrom(config).simulator).device().trueCalibration();
+        QCOMPARE(int(factory->model), int(truth.model));
+        QVERIFY(factory->model != dsp::CalibrationModel::Identity);
+        QVERIFY((factory->biasG - truth.biasG).norm() == 0.0);
+        QVERIFY((factory->scale - truth.scale).norm() == 0.0);
+        QVERIFY((factory->matrix - truth.matrix).norm() == 0.0);
+        QCOMPARE(factory->device, std::string(SimulatedSource::deviceName()));
+        // Another seed is another device.
+        const auto other = SimulatedSource::factoryCalibrationFor(simulated(0, true, 8), dsp::Calibration{});
+        QVERIFY(other && (other->biasG - factory->biasG).norm() > 1e-6);
+
+        // A calibration the user chose wins; a real pointer or a replay never gets it.
+        QVERIFY(!SimulatedSource::factoryCalibrationFor(config, dsp::Calibration::fromSeedTable41()));
+        SourceConfig serial;
+        serial.kind = SourceConfig::Kind::Serial;
+        serial.portName = QStringLiteral("/dev/ttyUSB0");
+        QVERIFY(!SimulatedSource::factoryCalibrationFor(serial, dsp::Calibration{}));
+        SourceConfig replay;
+        replay.kind = SourceConfig::Kind::Replay;
+        QVERIFY(!SimulatedSource::factoryCalibrationFor(replay, dsp::Calibration{}));
     }
 
     void theSimulatedPointerIsTheDefaultWithoutAPort()

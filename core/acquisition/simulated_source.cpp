@@ -31,6 +31,15 @@ dsp::Calibration SimulatedSource::factoryCalibration(const Settings& settings)
     return c;
 }
 
+std::optional<dsp::Calibration> SimulatedSource::factoryCalibrationFor(const SourceConfig& config,
+                                                                      const dsp::Calibration& chosen)
+{
+    // A calibration the user chose always wins, and a real pointer never gets this one.
+    if (config.kind != SourceConfig::Kind::Simulated || chosen.model != dsp::CalibrationModel::Identity)
+        return std::nullopt;
+    return factoryCalibration(settingsFrom(config));
+}
+
 SimulatedSource::SimulatedSource(const Settings& settings, QObject* parent)
     : PacedSource(settings.pacing, parent)
     , m_settings(settings)

@@ -33,6 +33,12 @@ public:
     /// The simulated device's own calibration, as its factory would have measured it: the
     /// exact inverse of the device errors the simulator draws for this seed.
     [[nodiscard]] static dsp::Calibration factoryCalibration(const Settings& settings);
+    /// The factory calibration a live run on `config` applies when the user chose `chosen`:
+    /// the simulated pointer's own when no calibration was chosen (identity), none (the
+    /// chosen one applies) otherwise or for any other source. The console and
+    /// `accelnav-cli live` both ask here, so they measure the same pointer the same way.
+    [[nodiscard]] static std::optional<dsp::Calibration> factoryCalibrationFor(const SourceConfig& config,
+                                                                               const dsp::Calibration& chosen);
     /// The device name the simulated pointer gives in its sessions and its calibration.
     [[nodiscard]] static const char* deviceName() { return "accelnav simulated pointer"; }
 

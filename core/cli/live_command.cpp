@@ -5,6 +5,7 @@
 
 #include "acquisition/acquisition_controller.h"
 #include "acquisition/live_navigation.h"
+#include "acquisition/simulated_source.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/pipeline_options.h"
@@ -118,6 +119,7 @@ constexpr int kConnectTimeoutMs = 5000;
         config.replayRealTime = options.realTime;
     } else {
         config.kind = SourceConfig::Kind::Simulated;
+        config.simulatorSeed = options.seed;
         config.simulatorRealTime = options.realTime;
     }
     return config;
@@ -202,6 +204,11 @@ struct RunInputs {
     if (!loadCalibration(options, inputs.calibration, error)) {
         err << "accelnav-cli: " << error << '\n';
         return std::nullopt;
+    }
+    // docs/architecture.md §4.1: the simulated pointer's factory calibration, as the console applies it.
+    if (const auto factory = acquisition::SimulatedSource::factoryCalibrationFor(config, inputs.calibration)) {
+        inputs.calibration = *factory;
+        err << "accelnav-cli: live: no --calibration given: the simulated pointer's factory calibration\n";
     }
     inputs.settings = options.pipeline.settingsFor(sampleRateHz, rangeG);
     return inputs;

@@ -57,10 +57,12 @@ const std::map<std::string, std::string>& commandUsage()
          "    by default both presets and every integrator on the thesis preset), with the seed's\n"
          "    Appendix A beside them. Exits 1 when a session was skipped.\n"},
         {"live",
-         "accelnav-cli live (--port DEV | --replay FILE [--fast] | --simulate) [--protocol " + enumChoices<Protocol>() + "] [--baud N]\n"
-         "             [--duration S] [--calibration CAL.json] [--preset " + enumChoices<dsp::Preset>() + "]\n"
-         "             [--reference-at-start] [--igtl [ADDR:]PORT] [--igtl-rate-hz HZ]\n"
+         "accelnav-cli live (--port DEV | --replay FILE [--fast] | --simulate [--seed S] [--fast])\n"
+         "             [--protocol " + enumChoices<Protocol>() + "] [--baud N] [--duration S] [--calibration CAL.json]\n"
+         "             [--preset " + enumChoices<dsp::Preset>() + "] [--reference-at-start] [--igtl [ADDR:]PORT] [--igtl-rate-hz HZ]\n"
          "    Runs the live pipeline and prints one JSON line per finished stroke, then a summary line.\n"
+         "    --simulate is the console's simulated pointer (seed S, 1 by default) with its factory\n"
+         "    calibration unless --calibration is given.\n"
          "    --igtl serves the chained tip position over OpenIGTLink (127.0.0.1 unless ADDR is given;\n"
          "    18944 is the usual port), TRANSFORM StylusTipToReference at HZ (30) and STRING StrokeResult.\n"},
     };
@@ -253,6 +255,7 @@ void CommandParser::addSourceOptions(Command c)
         choose(LiveSource::Replay);
     });
     addFlag("--simulate", [choose] { choose(LiveSource::Simulate); });
+    addRange<long long>("--seed", 0, 1LL << 62, into(o.seed));
     addFlag("--fast", [&o] { o.realTime = false; });
     addValue("--igtl", [&o](const std::string& v) {
         parseEndpoint(v, o.igtlAddress, o.igtlPort);

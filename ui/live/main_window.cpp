@@ -46,6 +46,7 @@
 #include <QVBoxLayout>
 
 #include <memory>
+#include <optional>
 
 namespace accelnav::ui {
 
@@ -710,10 +711,10 @@ void MainWindow::applyLiveCalibration()
 {
     // The simulated pointer comes with its own device's calibration, as a factory would
     // give it; a calibration the user chose always wins, and a real pointer never gets it.
-    const bool factory = m_calibration.model == dsp::CalibrationModel::Identity && m_sourceStarted
-        && m_source.kind == SourceConfig::Kind::Simulated;
+    const std::optional<dsp::Calibration> factory =
+        m_sourceStarted ? acquisition::SimulatedSource::factoryCalibrationFor(m_source, m_calibration) : std::nullopt;
     if (factory) {
-        m_liveCalibration = acquisition::SimulatedSource::factoryCalibration(acquisition::SimulatedSource::settingsFrom(m_source));
+        m_liveCalibration = *factory;
         m_calibrationStatus->setCalibration(m_liveCalibration, {}, CalibrationOrigin::SimulatedFactory);
     } else {
         m_liveCalibration = m_calibration;
