@@ -87,13 +87,13 @@
 <context>
     <name>accelnav::report::PdfReport</name>
     <message>
-        <location filename="../../core/report/report_pdf.cpp" line="+183"/>
-        <location line="+521"/>
+        <location filename="../../core/report/report_pdf.cpp" line="+185"/>
+        <location line="+556"/>
         <source>accelnav experiment report</source>
         <translation>informe de experimento de accelnav</translation>
     </message>
     <message>
-        <location line="-520"/>
+        <location line="-555"/>
         <source>Accuracy of the stroke length on recorded sessions, as the seed&apos;s chapter 4 reports it: Appendix A, Tables 4.2–4.3, Figures 4.10–4.11</source>
         <translation>Exactitud de la longitud de los trazos en sesiones grabadas, como la presenta el capítulo 4 de la tesis: Anexo A, tablas 4.2–4.3, figuras 4.10–4.11</translation>
     </message>
@@ -1634,7 +1634,7 @@ z %3 g
 <context>
     <name>accelnav::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/live/main_window.cpp" line="+112"/>
+        <location filename="../../ui/live/main_window.cpp" line="+113"/>
         <source>accelnav — navigation console</source>
         <translation>accelnav — consola de navegación</translation>
     </message>
