@@ -31,6 +31,15 @@ dsp::Calibration SimulatedSource::factoryCalibration(const Settings& settings)
     return c;
 }
 
+std::optional<dsp::Calibration> SimulatedSource::factoryCalibrationFor(const SourceConfig& config,
+                                                                      const dsp::Calibration& chosen)
+{
+    // A calibration the user chose always wins, and a real pointer never gets this one.
+    if (config.kind != SourceConfig::Kind::Simulated || chosen.model != dsp::CalibrationModel::Identity)
+        return std::nullopt;
+    return factoryCalibration(settingsFrom(config));
+}
+
 SimulatedSource::SimulatedSource(const Settings& settings, QObject* parent)
     : PacedSource(settings.pacing, parent)
     , m_settings(settings)
@@ -59,7 +68,7 @@ void SimulatedSource::start()
     m_nextPoseSample = 0;
     m_poseRound = 0;
     m_poseRoundStartS = 0.0;
-    // The UI translates these notes (ui/source_messages.cpp mirrors their wording).
+    // The UI translates these notes (ui/live/source_messages.cpp mirrors their wording).
     const QString note = m_settings.poseHoldS > 0.0 ? QStringLiteral("simulated pointer holding calibration poses (seed %1)")
                                                     : QStringLiteral("simulated pointer (seed %1)");
     emit stateChanged(LinkHealth::State::Connected, note.arg(m_settings.simulator.seed));
