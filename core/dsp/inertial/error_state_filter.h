@@ -39,7 +39,7 @@ public:
         double initialAccelBiasSigmaMs2 = 0.02;
         double initialGyroBiasSigmaDps = 1.0;
         double zeroVelocitySigmaMps = 0.01;       ///< how still a rest is
-        double zeroRateSigmaDps = 0.3;            ///< how still a still pointer's rate is
+        double zeroRateSigmaDps = 1.0;            ///< how still a still hand turns: tremor, not only gyro noise
         double gravityMs2 = kStandardGravityMs2;
     };
 

@@ -96,13 +96,16 @@ void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, bool butto
     s.rawGyroDps = rawGyroDps;
     s.button = button;
     s.detectorStill = verdict.still;
+    // A stroke's start and end are gentle next to a foot's swing: the press is widened on a
+    // finer test than the rest detector's.
+    s.edgeMoving = verdict.accelDeviationRmsMs2 > m_settings.edgeAccelMs2 || verdict.rateRmsDps > m_settings.edgeRateDps;
     if (m_hasButton) {
         s.motion = button;
         if (button) {
             widenPressBackwards(s.reading.tS);
             m_lastButtonS = s.reading.tS;
             m_widenAfterRelease = true;
-        } else if (m_widenAfterRelease && !s.detectorStill
+        } else if (m_widenAfterRelease && s.edgeMoving
                    && s.reading.tS - m_lastButtonS <= m_settings.maxEdgeExtensionS) {
             s.motion = true;   // the hand let go of the button before the tip stopped
         } else {
@@ -123,7 +126,7 @@ void ImuPipeline::widenPressBackwards(double pressS)
     for (auto it = m_pending.rbegin(); it != m_pending.rend(); ++it) {
         if (it->motion)
             break;
-        if (it->detectorStill || pressS - it->reading.tS > m_settings.maxEdgeExtensionS)
+        if (!it->edgeMoving || pressS - it->reading.tS > m_settings.maxEdgeExtensionS)
             break;
         it->motion = true;
     }
@@ -177,10 +180,12 @@ void ImuPipeline::process(const Labelled& sample, std::vector<ImuStroke>& out)
 
 void ImuPipeline::align(const Labelled& sample)
 {
+    // Levelled on readings the detector finds still as well: a button up is not enough.
+    const bool moving = sample.motion || !sample.detectorStill;
     const double restS = m_alignmentRest.empty() ? 0.0 : sample.reading.tS - m_alignmentRest.front().reading.tS;
-    const bool ready = sample.motion ? restS >= m_settings.minAlignmentS : restS >= m_settings.alignmentS;
+    const bool ready = moving ? restS >= m_settings.minAlignmentS : restS >= m_settings.alignmentS;
     if (!ready) {
-        if (sample.motion) {
+        if (moving) {
             m_diagnostics.samplesBeforeAlignment += m_alignmentRest.size() + 1;
             m_alignmentRest.clear();
         } else {

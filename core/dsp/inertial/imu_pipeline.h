@@ -31,9 +31,11 @@ public:
         ErrorStateFilter::Settings filter;
         ZeroVelocityDetector::Settings detector;
         double minStillS = 0.05;           ///< no button: still runs shorter than this are motion
-        double maxEdgeExtensionS = 0.3;    ///< button: motion the detector finds next to a press belongs to it
+        double maxEdgeExtensionS = 0.3;    ///< button: motion found next to a press belongs to it
+        double edgeAccelMs2 = 0.1;         ///< button: motion next to a press is an RMS force change over this (3× a 3 mg noise)
+        double edgeRateDps = 3.0;          ///< … or an RMS rate over this
         double minStrokeS = 0.1;           ///< no button: shorter motions are integrated but not reported
-        double zeroRateMaxDps = 2.0;       ///< zero-rate update at rests turning slower than this
+        double zeroRateMaxDps = 0.5;       ///< zero-rate update at rests turning slower than this
         double alignmentS = 0.5;           ///< rest levelled on before the first stroke
         double minAlignmentS = 0.1;        ///< least rest to level on when motion comes early
         double gyroRangeDps = 0.0;         ///< full scale, for gyro-saturated (0 = unknown: not checked)
@@ -76,6 +78,7 @@ private:
         Vec3 rawGyroDps = Vec3::Zero();
         bool button = false;
         bool detectorStill = false;
+        bool edgeMoving = false;   ///< moving by the finer test used next to a press
         bool motion = false;
     };
     /// What the smoother needs of one step inside a stroke.

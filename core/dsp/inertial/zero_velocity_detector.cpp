@@ -28,14 +28,18 @@ ZeroVelocityDetector::Verdict ZeroVelocityDetector::judge(std::size_t centre, st
     const double accelVariance = m_settings.accelSigmaMs2 * m_settings.accelSigmaMs2;
     const double gyroSigmaRadps = m_settings.gyroSigmaDps * M_PI / 180.0;
     const double gyroVariance = gyroSigmaRadps * gyroSigmaRadps;
-    double sum = 0.0;
+    double accelSum = 0.0;
+    double rateSum = 0.0;
     for (std::size_t j = begin; j < end; ++j) {
-        sum += (m_window[j].specificForceMs2 - m_settings.gravityMs2 * gravityDirection).squaredNorm() / accelVariance;
-        sum += m_window[j].angularRateRadps.squaredNorm() / gyroVariance;
+        accelSum += (m_window[j].specificForceMs2 - m_settings.gravityMs2 * gravityDirection).squaredNorm();
+        rateSum += m_window[j].angularRateRadps.squaredNorm();
     }
+    const auto count = static_cast<double>(end - begin);
     Verdict verdict;
     verdict.reading = m_window[centre];
-    verdict.statistic = sum / static_cast<double>(end - begin);
+    verdict.statistic = (accelSum / accelVariance + rateSum / gyroVariance) / count;
+    verdict.accelDeviationRmsMs2 = std::sqrt(accelSum / count);
+    verdict.rateRmsDps = std::sqrt(rateSum / count) * 180.0 / M_PI;
     verdict.still = verdict.statistic < m_settings.threshold;
     return verdict;
 }

@@ -32,6 +32,8 @@ public:
         ImuReading reading;
         double statistic = 0.0;
         bool still = false;
+        double accelDeviationRmsMs2 = 0.0;   ///< √(mean |f − g f̄/|f̄||²) over the window
+        double rateRmsDps = 0.0;             ///< √(mean |ω|²) over the window
     };
 
     ZeroVelocityDetector();

@@ -1,0 +1,338 @@
+// Preset imu (docs/pipeline.md §14) against exact kinematics and against x-io's two real
+// foot-mounted walks in data/xio-gait (MIT, x-io Technologies).
+
+#include "dsp/calibration.h"
+#include "dsp/inertial/imu_pipeline.h"
+#include "dsp/inertial/zero_velocity_detector.h"
+#include "io/session_reader.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+using namespace accelnav;
+using namespace accelnav::dsp;
+using namespace accelnav::dsp::inertial;
+
+namespace {
+
+constexpr double kG = kStandardGravityMs2;
+constexpr double kDeg = M_PI / 180.0;
+
+/// Where the tip is and how the pointer is turned at a time, and whether the button is held.
+struct Pose {
+    Vec3 tipM = Vec3::Zero();
+    Quat qBodyToNav = Quat::Identity();
+    bool button = false;
+};
+using Motion = std::function<Pose(double)>;
+
+/// Minimum-jerk progress 0 → 1 over [t0, t0 + T].
+double minimumJerk(double t, double t0, double duration)
+{
+    const double s = std::clamp((t - t0) / duration, 0.0, 1.0);
+    return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+}
+
+/// Exact readings of a pointer whose tip follows `motion`, the sensor tipOffset behind it:
+/// f_b = C_nbᵀ(s̈ + g), ω_b = 2 (q* q̇), by central differences of the analytic pose (h = 1e-4 s).
+std::vector<Sample> readingsOf(const Motion& motion, const Vec3& tipOffsetM, double durationS, double rateHz)
+{
+    auto sensorAt = [&](double t) {
+        const Pose p = motion(t);
+        return Vec3(p.tipM - p.qBodyToNav * tipOffsetM);
+    };
+    const double h = 1e-4;
+    std::vector<Sample> out;
+    for (int k = 0; k * (1.0 / rateHz) <= durationS; ++k) {
+        const double t = k / rateHz;
+        const Pose p = motion(t);
+        const Vec3 accelNav = (sensorAt(t + h) - 2.0 * sensorAt(t) + sensorAt(t - h)) / (h * h);
+        const Quat qPlus = motion(t + h).qBodyToNav;
+        const Quat qMinus = motion(t - h).qBodyToNav;
+        const Quat dq((qPlus.coeffs() - qMinus.coeffs()) / (2.0 * h));
+        const Quat rate = p.qBodyToNav.conjugate() * dq;
+        Sample s;
+        s.tS = t;
+        s.accelG = (p.qBodyToNav.conjugate() * (accelNav + Vec3(0.0, 0.0, kG))) / kG;
+        s.gyroDps = 2.0 * rate.vec() / kDeg;
+        s.hasGyro = true;
+        s.button = p.button;
+        out.push_back(s);
+    }
+    return out;
+}
+
+std::vector<ImuStroke> runPipeline(const std::vector<Sample>& samples, const Calibration& calibration, bool button,
+                                   ImuPipeline::Settings settings = {})
+{
+    ImuPipeline pipeline(settings, calibration, button);
+    std::vector<ImuStroke> strokes;
+    for (const Sample& s : samples)
+        for (ImuStroke& done : pipeline.push(s))
+            strokes.push_back(std::move(done));
+    for (ImuStroke& done : pipeline.finish())
+        strokes.push_back(std::move(done));
+    return strokes;
+}
+
+Quat yawPitch(double yawRad, double pitchRad)
+{
+    return Quat(Eigen::AngleAxisd(yawRad, Vec3::UnitZ())) * Quat(Eigen::AngleAxisd(pitchRad, Vec3::UnitY()));
+}
+
+/// A 3 cm square drawn by the tip: each side 0.6 s with the button held (pressed 50 ms late),
+/// the pointer pitching by 20° and back while it draws, and turned 90° about the vertical on
+/// its still tip (1.2 s) before every side after the first.
+Pose squareWithTurns(double t)
+{
+    const double sideM = 0.03;
+    const double restS = 1.0, sideS = 0.6, turnS = 1.2, cycleS = restS + turnS + restS + sideS;
+    const Vec3 corners[5] = {{0, 0, 0}, {sideM, 0, 0}, {sideM, sideM, 0}, {0, sideM, 0}, {0, 0, 0}};
+    Pose p;
+    p.qBodyToNav = Quat(Eigen::AngleAxisd(-30.0 * kDeg, Vec3::UnitY()));   // held 30° from horizontal
+    const int side = std::clamp(static_cast<int>(std::floor(t / cycleS)), 0, 3);
+    const double local = t - side * cycleS;
+    double yaw = side * 90.0 * kDeg;
+    if (side > 0 && local < restS + turnS)
+        yaw -= 90.0 * kDeg * (1.0 - minimumJerk(local, restS, turnS));
+    const double drawStart = restS + turnS + restS;
+    const double progress = minimumJerk(local, drawStart, sideS);
+    const double pitch = 20.0 * kDeg * std::sin(M_PI * progress);
+    p.tipM = corners[side] + (corners[side + 1] - corners[side]) * progress;
+    p.qBodyToNav = yawPitch(yaw, pitch) * p.qBodyToNav;
+    p.button = local > drawStart + 0.05 && local < drawStart + sideS - 0.02;
+    return p;
+}
+
+std::string walkPath(const char* name)
+{
+    return std::string(ACCELNAV_DATA_DIR) + "/xio-gait/" + name;
+}
+
+} // namespace
+
+class TestImuPipeline : public QObject {
+    Q_OBJECT
+private slots:
+    void aStillPointerStaysStill();
+    void detectorSeparatesRestFromMotion();
+    void aTurnAboutTheStillTipIsARest();
+    void aSquareDrawnWithTurnsCloses();
+    void rtsPathEndsWhereTheFilterEnds();
+    void aSaturatedGyroIsReported();
+    void repeatedTimeStampsAreNotIntegrated();
+    void xioWalksEndNearTheirStart_data();
+    void xioWalksEndNearTheirStart();
+};
+
+void TestImuPipeline::aStillPointerStaysStill()
+{
+    const Quat attitude = yawPitch(40.0 * kDeg, -25.0 * kDeg);
+    auto still = [&](double) {
+        Pose p;
+        p.qBodyToNav = attitude;
+        return p;
+    };
+    const std::vector<Sample> samples = readingsOf(still, Vec3(-0.1, 0, 0), 10.0, 200.0);
+    ImuPipeline pipeline({}, Calibration{}, true);
+    for (const Sample& s : samples)
+        QVERIFY(pipeline.push(s).empty());
+    QVERIFY(pipeline.finish().empty());
+    QVERIFY(pipeline.diagnostics().aligned);
+    // Exact rest readings: nothing to integrate, the tip stays at the origin.
+    QVERIFY(pipeline.filter().tipPositionM(pipeline.tipOffsetBodyM()).norm() < 1e-9);
+    QVERIFY(pipeline.filter().state().velocityMps.norm() < 1e-9);
+}
+
+void TestImuPipeline::detectorSeparatesRestFromMotion()
+{
+    // Skog et al.'s statistic of a still reading is 0 and of a reading turning at 20 deg/s
+    // is (20/σ_ω)² = 4e4 with σ_ω = 0.1 deg/s: above the default γ = 3e4.
+    ZeroVelocityDetector detector;
+    ImuReading still;
+    still.specificForceMs2 = Vec3(0, 0, kG);
+    ImuReading turning = still;
+    turning.angularRateRadps = Vec3(0, 0, 20.0 * kDeg);
+    std::vector<ZeroVelocityDetector::Verdict> verdicts;
+    for (int k = 0; k < 20; ++k) {
+        ImuReading r = k < 10 ? still : turning;
+        r.tS = k * 0.01;
+        if (auto v = detector.push(r))
+            verdicts.push_back(*v);
+    }
+    for (const auto& v : detector.finish())
+        verdicts.push_back(v);
+    QCOMPARE(verdicts.size(), std::size_t{20});
+    for (int k = 0; k < 20; ++k)
+        QCOMPARE(verdicts[k].reading.tS, k * 0.01);
+    QVERIFY(verdicts[3].still);
+    QCOMPARE(verdicts[3].statistic, 0.0);
+    QVERIFY(!verdicts[15].still);
+    QVERIFY(std::abs(verdicts[15].statistic - 4.0e4) < 1.0);
+}
+
+void TestImuPipeline::aTurnAboutTheStillTipIsARest()
+{
+    // 90° about the vertical on the still tip with the button up: the sensor, 12 cm behind the
+    // tip, moves 17 cm, yet no stroke is reported and the tip stays put.
+    const Vec3 tipOffset(0.12, 0.0, 0.0);
+    auto turn = [](double t) {
+        Pose p;
+        p.qBodyToNav = yawPitch(90.0 * kDeg * minimumJerk(t, 1.0, 1.5), -30.0 * kDeg);
+        return p;
+    };
+    Calibration calibration;
+    calibration.tipOffsetCm = tipOffset * 100.0;
+    const std::vector<Sample> samples = readingsOf(turn, tipOffset, 4.0, 200.0);
+    ImuPipeline pipeline({}, calibration, true);
+    for (const Sample& s : samples)
+        QVERIFY(pipeline.push(s).empty());
+    QVERIFY(pipeline.finish().empty());
+    QVERIFY2(pipeline.filter().tipPositionM(tipOffset).norm() < 1e-3,
+             qPrintable(QString::number(pipeline.filter().tipPositionM(tipOffset).norm())));
+    QVERIFY2(std::abs(headingDeg(pipeline.filter().state().qBodyToNav) - 90.0) < 0.1,
+             qPrintable(QString::number(headingDeg(pipeline.filter().state().qBodyToNav))));
+}
+
+void TestImuPipeline::aSquareDrawnWithTurnsCloses()
+{
+    const Vec3 tipOffset(0.10, 0.0, -0.02);
+    Calibration calibration;
+    calibration.tipOffsetCm = tipOffset * 100.0;
+    const std::vector<Sample> samples = readingsOf(squareWithTurns, tipOffset, 4 * 3.8 + 1.0, 200.0);
+    const std::vector<ImuStroke> strokes = runPipeline(samples, calibration, true);
+    QCOMPARE(strokes.size(), std::size_t{4});
+    for (const ImuStroke& s : strokes) {
+        // Exact readings: what is left is the trapezoid's step error (well under 0.1 mm).
+        QVERIFY2(std::abs(s.stroke.distanceCm() - 3.0) < 0.01, qPrintable(QString::number(s.stroke.distanceCm())));
+        QVERIFY(s.stroke.warnings.empty());
+    }
+    const ImuStroke& last = strokes.back();
+    QVERIFY2(last.chained.positionM.norm() < 1e-4, qPrintable(QString::number(last.chained.positionM.norm())));
+    QCOMPARE(last.chained.number, 4);
+    // The heading since the reference is the three turns, 270° = −90°.
+    QVERIFY(std::abs(*last.stroke.headingDeg - (-90.0)) < 0.05);
+    const Quat truth = squareWithTurns(4 * 3.8 + 1.0).qBodyToNav;
+    QVERIFY(last.stroke.orientationEnd->angularDistance(truth) < 0.05 * kDeg);
+    // The second side runs along +y, in the reference frame whatever the pointer's heading.
+    QVERIFY(std::abs(strokes[1].stroke.displacementM.y() - 0.03) < 1e-4);
+}
+
+void TestImuPipeline::rtsPathEndsWhereTheFilterEnds()
+{
+    const Vec3 tipOffset(0.10, 0.0, -0.02);
+    Calibration calibration;
+    calibration.tipOffsetCm = tipOffset * 100.0;
+    std::vector<Sample> samples = readingsOf(squareWithTurns, tipOffset, 4 * 3.8 + 1.0, 200.0);
+    // 2 mg of bias on x: the zero-velocity update at the end of each side corrects what it did.
+    for (Sample& s : samples)
+        s.accelG.x() += 0.002;
+    ImuPipeline::Settings settings;
+    settings.keepTrajectory = true;
+    const std::vector<ImuStroke> strokes = runPipeline(samples, calibration, true, settings);
+    QCOMPARE(strokes.size(), std::size_t{4});
+    for (const ImuStroke& s : strokes) {
+        const std::vector<Vec3>& path = s.stroke.positionNavM;
+        QVERIFY(path.size() > 100);
+        QVERIFY((path.back() - s.stroke.displacementM).norm() < 1e-12);
+        QVERIFY(path.front().norm() < 2e-4);   // one sample after the rest: the tip has barely moved
+        QVERIFY(s.stroke.pathLengthM >= s.stroke.displacementM.norm() - 1e-12);
+        QVERIFY(std::abs(s.stroke.distanceCm() - 3.0) < 0.1);
+    }
+}
+
+void TestImuPipeline::aSaturatedGyroIsReported()
+{
+    const Vec3 tipOffset(0.10, 0.0, 0.0);
+    Calibration calibration;
+    calibration.tipOffsetCm = tipOffset * 100.0;
+    std::vector<Sample> samples = readingsOf(squareWithTurns, tipOffset, 3.8 + 0.5, 200.0);
+    // The pitch while drawing peaks near 90 deg/s: a 60 deg/s gyro clips there.
+    ImuPipeline::Settings settings;
+    settings.gyroRangeDps = 60.0;
+    for (Sample& s : samples)
+        s.gyroDps = s.gyroDps.cwiseMax(-60.0).cwiseMin(60.0);
+    const std::vector<ImuStroke> strokes = runPipeline(samples, calibration, true, settings);
+    QCOMPARE(strokes.size(), std::size_t{1});
+    QVERIFY(hasFinding(strokes[0].stroke.warnings, FindingCode::GyroSaturated));
+}
+
+void TestImuPipeline::repeatedTimeStampsAreNotIntegrated()
+{
+    const Vec3 tipOffset(0.10, 0.0, -0.02);
+    Calibration calibration;
+    calibration.tipOffsetCm = tipOffset * 100.0;
+    const std::vector<Sample> once = readingsOf(squareWithTurns, tipOffset, 4 * 3.8 + 1.0, 200.0);
+    std::vector<Sample> twice;
+    for (std::size_t k = 0; k < once.size(); ++k) {
+        twice.push_back(once[k]);
+        if (k % 80 == 7)
+            twice.push_back(once[k]);   // as x-io's files repeat about one row in 80
+    }
+    ImuPipeline pipeline({}, calibration, true);
+    std::vector<ImuStroke> a;
+    for (const Sample& s : twice)
+        for (ImuStroke& d : pipeline.push(s))
+            a.push_back(std::move(d));
+    for (ImuStroke& d : pipeline.finish())
+        a.push_back(std::move(d));
+    const std::vector<ImuStroke> b = runPipeline(once, calibration, true);
+    QCOMPARE(pipeline.diagnostics().repeatedTimeStamps, twice.size() - once.size());
+    QCOMPARE(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        QVERIFY((a[i].chained.positionM - b[i].chained.positionM).norm() < 1e-12);
+}
+
+void TestImuPipeline::xioWalksEndNearTheirStart_data()
+{
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<int>("minStrides");
+    QTest::addColumn<double>("maxHorizontalMm");
+    // x-io's README: 16 and 38 strides, both walks end where they began. x-io's own method ends
+    // 59 and 362 mm away horizontally. These bounds are what preset imu reaches today with a
+    // small margin (docs/pipeline.md §14.6): 59 and 309 mm; the vertical is not yet solved.
+    QTest::newRow("short_walk") << "short_walk.csv" << 16 << 75.0;
+    QTest::newRow("long_walk") << "long_walk.csv" << 38 << 340.0;
+}
+
+void TestImuPipeline::xioWalksEndNearTheirStart()
+{
+    QFETCH(QString, file);
+    QFETCH(int, minStrides);
+    QFETCH(double, maxHorizontalMm);
+    io::SessionReader reader;
+    QVERIFY(reader.open(walkPath(qPrintable(file))));
+    QVERIFY(reader.hasGyroColumns());
+    QVERIFY(!reader.hasButtonColumn());
+    ImuPipeline pipeline({}, Calibration{}, false);
+    std::vector<ImuStroke> strokes;
+    Sample s;
+    while (reader.next(s))
+        for (ImuStroke& d : pipeline.push(s))
+            strokes.push_back(std::move(d));
+    for (ImuStroke& d : pipeline.finish())
+        strokes.push_back(std::move(d));
+    QVERIFY(!reader.error());
+    QVERIFY(static_cast<int>(strokes.size()) >= minStrides);
+    QVERIFY(static_cast<int>(strokes.size()) <= minStrides + 6);
+    const Vec3 endMm = strokes.back().chained.positionM * 1000.0;
+    const double horizontalMm = std::hypot(endMm.x(), endMm.y());
+    qInfo("%s: %zu strides, end %.1f %.1f %.1f mm (horizontal %.1f mm)", qPrintable(file), strokes.size(), endMm.x(),
+          endMm.y(), endMm.z(), horizontalMm);
+    QVERIFY2(horizontalMm < maxHorizontalMm, qPrintable(QString::number(horizontalMm)));
+    // The stated horizontal 1σ covers the horizontal end error within 3σ.
+    const Vec3 sigmaMm = strokes.back().chained.positionSigmaM * 1000.0;
+    QVERIFY(horizontalMm < 3.0 * std::hypot(sigmaMm.x(), sigmaMm.y()));
+    // The strides chain: their displacements add up to the end (rests move the tip by little).
+    Vec3 sum = Vec3::Zero();
+    for (const ImuStroke& d : strokes)
+        sum += d.stroke.displacementM;
+    QVERIFY((sum - strokes.back().chained.positionM).norm() < 0.05);
+}
+
+QTEST_APPLESS_MAIN(TestImuPipeline)
+#include "tst_imu_pipeline.moc"
