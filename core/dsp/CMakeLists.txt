@@ -17,6 +17,7 @@ add_library(accelnav_dsp STATIC
     error_model.cpp
     simulator.cpp
     simulator_scenarios.cpp
+    simulator_imu.cpp
     pipeline_settings.cpp
     pipeline_choice.cpp
     statistics.cpp

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 namespace accelnav::dsp {
@@ -292,6 +293,24 @@ double minimumJerkPosition(double tau)
     return t3 * (10.0 + tau * (-15.0 + 6.0 * tau));
 }
 
+double minimumJerkVelocity(double tau)
+{
+    if (tau <= 0.0 || tau >= 1.0)
+        return 0.0;
+    const double t2 = tau * tau;
+    return t2 * (30.0 + tau * (-60.0 + 30.0 * tau));
+}
+
+double uniformDraw(std::mt19937_64& rng)
+{
+    return uniform01(rng);
+}
+
+double normalDraw(std::mt19937_64& rng)
+{
+    return standardNormal(rng);
+}
+
 double minimumJerkAcceleration(double tau)
 {
     if (tau <= 0.0 || tau >= 1.0)
@@ -516,38 +535,83 @@ bool PointerSimulator::next(Sample& out, SampleTruth& truth)
     return true;
 }
 
+/// The recording's motion: each pose as the hand holds it and the turns between them.
+struct CalibrationPath::Plan {
+    std::vector<HeldPose> held;
+    CalibrationSchedule schedule;
+    std::vector<SimulatedPose> poses;
+};
+
+CalibrationPath::CalibrationPath(const CalibrationRecordingSettings& settings)
+{
+    const std::vector<Vec3> ideal = calibrationDirections(settings);
+    if (ideal.empty())
+        return;
+    std::mt19937_64 rng(settings.seed);
+    auto plan = std::make_shared<Plan>();
+    plan->held = planHeldPoses(rng, ideal, settings.handTremorDeg);
+    plan->schedule = calibrationSchedule(settings, plan->held.size());
+    if (!(plan->schedule.periodS > 0.0) || !(plan->schedule.totalS > 0.0))
+        return;
+    plan->poses = scheduledPoses(ideal, plan->schedule);
+    m_plan = std::move(plan);
+}
+
+double CalibrationPath::durationS() const
+{
+    return m_plan ? m_plan->schedule.totalS : 0.0;
+}
+
+const std::vector<SimulatedPose>& CalibrationPath::poses() const
+{
+    static const std::vector<SimulatedPose> none;
+    return m_plan ? m_plan->poses : none;
+}
+
+int CalibrationPath::heldPoseAt(double tS) const
+{
+    if (!m_plan)
+        return -1;
+    const CalibrationSchedule& schedule = m_plan->schedule;
+    const std::size_t i = schedule.poseAt(std::max(0.0, tS));
+    const double localS = tS - static_cast<double>(i) * schedule.periodS;
+    return localS < schedule.holdS ? static_cast<int>(i) : -1;
+}
+
+Vec3 CalibrationPath::gravityDirectionBody(double tS) const
+{
+    if (!m_plan)
+        return Vec3::UnitZ();
+    const CalibrationSchedule& schedule = m_plan->schedule;
+    const std::size_t i = schedule.poseAt(std::max(0.0, tS));
+    const double localS = tS - static_cast<double>(i) * schedule.periodS;
+    return gravityDirectionAt(m_plan->held, schedule, i, localS);
+}
+
 CalibrationRecording simulateCalibrationSession(const DeviceErrors& device, const CalibrationRecordingSettings& settings)
 {
     CalibrationRecording rec;
     if (!(settings.sampleRateHz > 0.0))
         return rec;
-    const std::vector<Vec3> ideal = calibrationDirections(settings);
-    if (ideal.empty())
+    const CalibrationPath path(settings);
+    if (path.empty())
         return rec;
 
-    std::mt19937_64 rng(settings.seed);
     std::mt19937_64 noiseRng(settings.seed ^ kNoiseStreamSalt);
     double spare = 0.0;
     bool hasSpare = false;
-    const std::vector<HeldPose> held = planHeldPoses(rng, ideal, settings.handTremorDeg);
-    const CalibrationSchedule schedule = calibrationSchedule(settings, held.size());
-    if (!(schedule.periodS > 0.0) || !(schedule.totalS > 0.0))
-        return rec;
-
-    rec.poses = scheduledPoses(ideal, schedule);
-    std::vector<std::size_t> stillCounts(schedule.poseCount, 0);
-    const auto sampleCount = static_cast<std::size_t>(std::ceil(schedule.totalS * settings.sampleRateHz));
+    rec.poses = path.poses();
+    std::vector<std::size_t> stillCounts(rec.poses.size(), 0);
+    const auto sampleCount = static_cast<std::size_t>(std::ceil(path.durationS() * settings.sampleRateHz));
     rec.samples.reserve(sampleCount);
     for (std::size_t k = 0; k < sampleCount; ++k) {
         const double tS = static_cast<double>(k) / settings.sampleRateHz;
-        if (tS >= schedule.totalS)
+        if (tS >= path.durationS())
             break;
-        const std::size_t i = schedule.poseAt(tS);
-        const double localS = tS - static_cast<double>(i) * schedule.periodS;
-        const Vec3 forceG = settings.gravityG * gravityDirectionAt(held, schedule, i, localS);
-        if (localS < schedule.holdS) {
-            rec.poses[i].meanForceBodyG += forceG;
-            ++stillCounts[i];
+        const Vec3 forceG = settings.gravityG * path.gravityDirectionBody(tS);
+        if (const int held = path.heldPoseAt(tS); held >= 0) {
+            rec.poses[static_cast<std::size_t>(held)].meanForceBodyG += forceG;
+            ++stillCounts[static_cast<std::size_t>(held)];
         }
         const Vec3 noiseG = noiseVector(noiseRng, settings.noiseMg / 1000.0, spare, hasSpare);
         const Vec3 rawG = device.sensorMatrix * forceG + device.biasG + noiseG;
@@ -556,7 +620,7 @@ CalibrationRecording simulateCalibrationSession(const DeviceErrors& device, cons
         s.accelG = quantiseReading(rawG, settings.countsPerG, settings.rangeG);
         rec.samples.push_back(s);
     }
-    for (std::size_t i = 0; i < schedule.poseCount; ++i) {
+    for (std::size_t i = 0; i < rec.poses.size(); ++i) {
         if (stillCounts[i] > 0)
             rec.poses[i].meanForceBodyG /= static_cast<double>(stillCounts[i]);
     }

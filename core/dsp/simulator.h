@@ -11,7 +11,11 @@
 #include "dsp/tilt.h"
 #include "dsp/types.h"
 
+#include <Eigen/Geometry>
+
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -39,6 +43,12 @@ struct GroundTruthStroke {
     double peakAccelG = 0.0;              ///< 10/√3 · length / T², in standard g
     Tilt tiltAtStart;                     ///< true roll/pitch at motionStartS
     Tilt tiltAtEnd;                       ///< true roll/pitch at motionEndS
+    // A 6-axis pointer (simulator_imu.h, docs/simulator.md §5), in the navigation frame of
+    // the reference: z up, x the horizontal direction of the body x axis at the session's
+    // start, y = z × x, origin the tip at the start.
+    std::optional<Vec3> tipEndCm;                       ///< the tip at motionEndS
+    std::optional<double> headingEndDeg;                ///< yaw of the body at motionEndS, (−180, 180]
+    std::optional<Eigen::Quaterniond> orientationEnd;   ///< body to navigation at motionEndS
 };
 
 /// What the simulator knows about the sample it has just produced.
@@ -201,6 +211,28 @@ struct CalibrationRecording {
     std::vector<SimulatedPose> poses;
 };
 
+/// How a simulated calibration recording moves (the same for a seed whatever the device):
+/// each pose as a hand holds it (an offset from the ideal and a slow wobble) and the
+/// smooth turns between poses. The 6-axis recording reads its body rates off it.
+class CalibrationPath final {
+public:
+    explicit CalibrationPath(const CalibrationRecordingSettings& settings);
+
+    /// No poses, or a schedule of zero length.
+    [[nodiscard]] bool empty() const { return !m_plan; }
+    [[nodiscard]] double durationS() const;
+    /// The poses with their still windows (meanForceBodyG zero: the recording sums it).
+    [[nodiscard]] const std::vector<SimulatedPose>& poses() const;
+    /// Index of the pose held at tS, or −1 in a turn between poses.
+    [[nodiscard]] int heldPoseAt(double tS) const;
+    /// Unit direction of gravity in the body at tS.
+    [[nodiscard]] Vec3 gravityDirectionBody(double tS) const;
+
+private:
+    struct Plan;
+    std::shared_ptr<const Plan> m_plan;
+};
+
 /// Simulates a calibration recording of the given device, with its ground truth.
 [[nodiscard]] CalibrationRecording simulateCalibrationSession(const DeviceErrors& device,
                                                               const CalibrationRecordingSettings& settings);
@@ -219,10 +251,17 @@ struct CalibrationRecording {
 /// countsPerG ≤ 0 skips the rounding (then clipping is ±rangeG); rangeG ≤ 0 skips clipping.
 [[nodiscard]] Vec3 quantiseReading(const Vec3& rawG, double countsPerG, double rangeG);
 
+/// Uniform in [0, 1) from the top 53 bits of one draw: the same on every standard library.
+[[nodiscard]] double uniformDraw(std::mt19937_64& rng);
+/// Standard normal by Box–Muller from two uniform draws (the second value is discarded).
+[[nodiscard]] double normalDraw(std::mt19937_64& rng);
+
 /// Minimum-jerk position profile s(τ) = 10τ³ − 15τ⁴ + 6τ⁵ and its second derivative;
 /// s is 0 before τ = 0 and 1 after τ = 1, the acceleration 0 outside [0, 1].
 [[nodiscard]] double minimumJerkPosition(double tau);
 [[nodiscard]] double minimumJerkAcceleration(double tau);
+/// Its first derivative s'(τ) = 30τ² − 60τ³ + 30τ⁴, 0 outside [0, 1].
+[[nodiscard]] double minimumJerkVelocity(double tau);
 /// Largest |s''(τ)| = 10/√3, at τ = (3 ∓ √3)/6.
 inline constexpr double kMinimumJerkPeakAcceleration = 5.773502691896258;
 

@@ -184,4 +184,164 @@ SimulatedSession simulateSession(const SimulatorSettings& settings, CalibrationM
     return session;
 }
 
+// --- the 6-axis families --------------------------------------------------------------------
+
+namespace {
+
+constexpr std::uint64_t kImuSessionDrawSalt = 0x9B05688C2B3E6C1FULL;
+constexpr std::uint64_t kPivotSeedOffset = 2;
+
+/// Turns of a hand drawing a polygon with a 6-axis pointer: up to maxDrawDeg while the tip
+/// moves, up to maxTipDeg about the vertical through the still tip between strokes.
+void imuTurns(ImuPointerSettings& s, double maxDrawDeg, double maxTipDeg)
+{
+    s.drawTurnMinDeg = 0.0;
+    s.drawTurnMaxDeg = maxDrawDeg;
+    s.tipTurnMinDeg = 0.0;
+    s.tipTurnMaxDeg = maxTipDeg;
+}
+
+struct ImuFamily {
+    ImuScenario scenario;
+    double maxDrawTurnDeg = 30.0;
+    double maxTipTurnDeg = 180.0;
+};
+
+const std::vector<ImuFamily>& imuFamilies()
+{
+    static const std::vector<ImuFamily> all = {
+        {{"imu-square", "a square of 2–5 cm sides: turns of up to 30° while drawing and up to 180° about the tip between sides", 4},
+         30.0, 180.0},
+        {{"imu-triangle", "a triangle of 2–5 cm sides: turns of up to 30° while drawing and up to 180° about the tip", 3},
+         30.0, 180.0},
+        {{"imu-pentagon", "a pentagon of 2–5 cm sides: turns of up to 30° while drawing and up to 180° about the tip", 5},
+         30.0, 180.0},
+        {{"imu-turns", "a square whose every gap turns the pointer by 90–180° about the tip, and 15–30° while drawing", 4},
+         30.0, 180.0},
+        {{"imu-steady", "a square drawn nearly without turning (up to 3° while drawing, none about the tip): "
+                        "what the accelerometer alone can do",
+          4},
+         3.0, 0.0},
+    };
+    return all;
+}
+
+} // namespace
+
+const std::vector<ImuScenario>& imuScenarios()
+{
+    static const std::vector<ImuScenario> list = [] {
+        std::vector<ImuScenario> out;
+        for (const ImuFamily& f : imuFamilies())
+            out.push_back(f.scenario);
+        return out;
+    }();
+    return list;
+}
+
+const ImuScenario* findImuScenario(std::string_view name)
+{
+    const auto& all = imuScenarios();
+    const auto found = std::find_if(all.begin(), all.end(), [&](const ImuScenario& s) { return s.name == name; });
+    return found == all.end() ? nullptr : &*found;
+}
+
+std::optional<ImuPointerSettings> imuScenarioSettings(std::string_view name, std::uint64_t seed, int strokes)
+{
+    const auto& all = imuFamilies();
+    const auto found = std::find_if(all.begin(), all.end(), [&](const ImuFamily& f) { return f.scenario.name == name; });
+    if (found == all.end())
+        return std::nullopt;
+    ImuPointerSettings s;
+    s.base.seed = seed;
+    s.base.strokes = strokes;
+    imuTurns(s, found->maxDrawTurnDeg, found->maxTipTurnDeg);
+    if (found->scenario.name == "imu-turns") {
+        s.drawTurnMinDeg = 15.0;
+        s.tipTurnMinDeg = 90.0;
+    }
+    std::mt19937_64 sessionRng(seed ^ kImuSessionDrawSalt);
+    // A regular polygon: one side length for the session, its first side in any direction.
+    s.base.lengthSpread = Spread::Normal;
+    s.base.lengthSdCm = 0.0;
+    s.base.lengthCm = sessionUniform(sessionRng, 2.0, 5.0);
+    const double firstDeg = sessionUniform(sessionRng, 0.0, 360.0);
+    const double sense = sessionUniform(sessionRng, 0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+    s.base.noiseMg = sessionUniform(sessionRng, 1.0, 3.0);
+    const int sides = found->scenario.sides;
+    s.base.directionCycleDeg.clear();
+    for (int k = 0; k < sides; ++k)
+        s.base.directionCycleDeg.push_back(firstDeg + sense * 360.0 * k / sides);
+    return s;
+}
+
+CalibrationRecordingSettings imuCalibrationRecordingSettings(const ImuPointerSettings& settings, CalibrationModel model)
+{
+    CalibrationRecordingSettings recording;
+    recording.seed = settings.base.seed + 1;
+    recording.sampleRateHz = settings.base.sampleRateHz;
+    recording.noiseMg = settings.base.noiseMg;
+    recording.countsPerG = settings.base.countsPerG;
+    recording.rangeG = settings.base.rangeG;
+    recording.gravityG = settings.base.gravityG;
+    if (model == CalibrationModel::Full)
+        recording.poseDirections = fullCalibrationPoseDirections();
+    return recording;
+}
+
+PivotRecordingSettings imuPivotRecordingSettings(const ImuPointerSettings& settings)
+{
+    PivotRecordingSettings pivot;
+    pivot.seed = settings.base.seed + kPivotSeedOffset;
+    pivot.sampleRateHz = settings.base.sampleRateHz;
+    pivot.noiseMg = settings.base.noiseMg;
+    pivot.countsPerG = settings.base.countsPerG;
+    pivot.rangeG = settings.base.rangeG;
+    pivot.gravityG = settings.base.gravityG;
+    return pivot;
+}
+
+Vec3 meanGyroOverStillPoses(const CalibrationRecording& recording)
+{
+    Vec3 sum = Vec3::Zero();
+    std::size_t count = 0;
+    for (const SimulatedPose& pose : recording.poses) {
+        for (const Sample& s : recording.samples) {
+            if (s.tS >= pose.stillStartS && s.tS < pose.stillEndS) {
+                sum += s.gyroDps;
+                ++count;
+            }
+        }
+    }
+    return count > 0 ? Vec3(sum / static_cast<double>(count)) : Vec3::Zero();
+}
+
+SimulatedImuSession simulateImuSession(const ImuPointerSettings& settings, CalibrationModel model)
+{
+    SimulatedImuSession session;
+    session.settings = settings;
+    ImuPointerSimulator simulator(settings);
+    Sample sample;
+    while (simulator.next(sample))
+        session.samples.push_back(sample);
+    session.truth = simulator.strokes();
+    session.device = simulator.device();
+    session.gyro = simulator.gyro();
+    session.tipOffsetCm = simulator.tipOffsetCm();
+    session.orientationAtStart = simulator.orientationAtStart();
+    session.calibrationRecording = simulateImuCalibrationSession(session.device, session.gyro, settings.gyro,
+                                                                 imuCalibrationRecordingSettings(settings, model));
+    session.pivotRecording = simulatePivotRecording(session.device, session.gyro, settings.gyro, session.tipOffsetCm,
+                                                    imuPivotRecordingSettings(settings));
+
+    CalibrationFitSettings fit;
+    fit.model = model;
+    const CalibrationFitResult fitted = fitCalibrationFromRecording(session.calibrationRecording.samples, fit);
+    session.calibrationFitted = fitted.verdict.accepted;
+    session.calibration = fitted.verdict.accepted ? fitted.calibration : session.device.trueCalibration();
+    session.calibration.gyroBiasDps = meanGyroOverStillPoses(session.calibrationRecording);
+    session.calibration.tipOffsetCm = session.tipOffsetCm;
+    return session;
+}
+
 } // namespace accelnav::dsp
