@@ -2,9 +2,12 @@
 // raw samples, its device errors, noise, quantisation, button lags and calibration poses.
 
 #include "dsp/simulator.h"
+#include "dsp/simulator_imu.h"
+#include "dsp/simulator_scenarios.h"
 
 #include <QTest>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -120,6 +123,52 @@ std::vector<Vec3> twelvePoseDirections()
     return d;
 }
 
+/// A 6-axis pointer with every sensor error switched off: only kinematics left.
+ImuPointerSettings idealImuSettings(int strokes)
+{
+    ImuPointerSettings s;
+    s.base.seed = 11;
+    s.base.strokes = strokes;
+    s.base.biasMaxG = 0.0;
+    s.base.scaleErrorMax = 0.0;
+    s.base.crossAxisMax = 0.0;
+    s.base.noiseMg = 0.0;
+    s.base.countsPerG = 0.0;
+    s.base.rangeG = 0.0;
+    s.gyro.biasMaxDps = 0.0;
+    s.gyro.biasWalkDpsPerSqrtS = 0.0;
+    s.gyro.noiseDps = 0.0;
+    s.gyro.scaleErrorMax = 0.0;
+    s.gyro.crossAxisMax = 0.0;
+    s.gyro.countsPerDps = 0.0;
+    s.gyro.rangeDps = 0.0;
+    return s;
+}
+
+struct ImuRun {
+    std::vector<Sample> samples;
+    std::vector<ImuSampleTruth> truths;
+    std::vector<GroundTruthStroke> strokes;
+    Vec3 tipOffsetCm = Vec3::Zero();
+    GyroErrors gyro;
+};
+
+ImuRun runImuSimulator(const ImuPointerSettings& settings)
+{
+    ImuRun run;
+    ImuPointerSimulator sim(settings);
+    Sample s;
+    ImuSampleTruth truth;
+    while (sim.next(s, truth)) {
+        run.samples.push_back(s);
+        run.truths.push_back(truth);
+    }
+    run.strokes = sim.strokes();
+    run.tipOffsetCm = sim.tipOffsetCm();
+    run.gyro = sim.gyro();
+    return run;
+}
+
 } // namespace
 
 class TestSimulator final : public QObject {
@@ -147,6 +196,14 @@ private slots:
     void calibrationRecordingHoldsStillPosesNearTheRequestedDirections_data();
     void calibrationRecordingHoldsStillPosesNearTheRequestedDirections();
     void calibrationRecordingIsDeterministicAndRejectsDegenerateInput();
+    void imuAtRestTheAccelerometerReadsOneGAndTheGyroItsBias();
+    void imuGyroIntegralOverATurnAboutTheTipIsTheTrueTurn();
+    void imuTipPathEndsWhereTheGroundTruthSays();
+    void imuAccelerometerReadsTheSecondDerivativeOfTheSensorPosition();
+    void imuPureRotationAboutTheTipReadsTheLeverArmForce();
+    void imuSameSeedGivesTheSameSessionAndOtherSeedsDiffer();
+    void imuCalibrationRecordingStillPosesReadTheGyroBias();
+    void imuPivotRecordingKeepsTheTipStillWhileSweepingTwoAxes();
 };
 
 void TestSimulator::minimumJerkProfileIsAUnitStrokeWithExactPeak()
@@ -870,6 +927,254 @@ void TestSimulator::calibrationRecordingIsDeterministicAndRejectsDegenerateInput
     Sample s;
     QVERIFY(!sim.next(s));
     QVERIFY(sim.strokes().empty());
+}
+
+void TestSimulator::imuAtRestTheAccelerometerReadsOneGAndTheGyroItsBias()
+{
+    ImuPointerSettings settings;
+    settings.base.seed = 5;
+    settings.base.strokes = 2;
+    const ImuRun run = runImuSimulator(settings);
+    ImuPointerSimulator sim(settings);
+    const Calibration exact = sim.device().trueCalibration();
+    // The first rest: at least firstRestS still, 1.5 s of it well clear of any press.
+    std::vector<double> magnitudeG;
+    Vec3 gyroMinusBias = Vec3::Zero();
+    std::vector<double> gyroX;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < run.samples.size() && run.samples[k].tS < 1.5; ++k) {
+        QVERIFY(run.samples[k].hasGyro);
+        QVERIFY(!run.truths[k].moving && !run.truths[k].turningAboutTip);
+        QVERIFY(run.truths[k].rateBodyRadS.norm() == 0.0);
+        const Vec3 corrected = exact.matrix * (run.samples[k].accelG - exact.biasG);
+        magnitudeG.push_back(corrected.norm());
+        gyroMinusBias += run.samples[k].gyroDps - run.truths[k].gyroBiasDps;
+        gyroX.push_back(run.samples[k].gyroDps.x());
+        ++n;
+    }
+    QCOMPARE(n, std::size_t(300));
+    double mean = 0.0;
+    for (double m : magnitudeG)
+        mean += m;
+    mean /= static_cast<double>(n);
+    // 2 mg noise per axis: the mean of 300 magnitudes is within 1 mg of 1 g (5σ ≈ 0.6 mg).
+    QVERIFY2(std::abs(mean - 1.0) < 1.0e-3, qPrintable(QString::number(mean, 'g', 10)));
+    QVERIFY(standardDeviation(magnitudeG) > 1.0e-3 && standardDeviation(magnitudeG) < 3.5e-3);
+    // The gyro's mean minus its bias: 0.07 °/s noise and 1/16.4 °/s counts over 300 samples,
+    // 5σ ≈ 0.021 °/s.
+    gyroMinusBias /= static_cast<double>(n);
+    QVERIFY2(gyroMinusBias.cwiseAbs().maxCoeff() < 0.025, qPrintable(QString::number(gyroMinusBias.norm())));
+    QVERIFY(std::abs(run.truths.front().gyroBiasDps.x() - run.gyro.biasDps.x()) < 1e-15);
+    QVERIFY(run.gyro.biasDps.cwiseAbs().maxCoeff() <= settings.gyro.biasMaxDps);
+    const double sd = standardDeviation(gyroX);
+    QVERIFY2(sd > 0.06 && sd < 0.085, qPrintable(QString::number(sd)));
+}
+
+void TestSimulator::imuGyroIntegralOverATurnAboutTheTipIsTheTrueTurn()
+{
+    ImuPointerSettings settings = idealImuSettings(2);
+    settings.drawTurnMaxDeg = 0.0;
+    settings.tipTurnMinDeg = 120.0;
+    settings.tipTurnMaxDeg = 120.0;
+    const ImuRun run = runImuSimulator(settings);
+    const double dtS = 1.0 / settings.base.sampleRateHz;
+    Vec3 integralDeg = Vec3::Zero();
+    std::size_t first = run.samples.size();
+    std::size_t last = 0;
+    for (std::size_t k = 0; k < run.samples.size(); ++k) {
+        if (!run.truths[k].turningAboutTip)
+            continue;
+        first = std::min(first, k);
+        last = k;
+        integralDeg += run.samples[k].gyroDps * dtS;
+        // The tip is still, the sensor on a horizontal circle about it.
+        QVERIFY((run.truths[k].tipPositionNavM - run.truths[first].tipPositionNavM).norm() < 1e-15);
+        QVERIFY(std::abs(run.truths[k].sensorPositionNavM.z() - run.truths[first].sensorPositionNavM.z()) < 1e-12);
+        QVERIFY(std::abs((run.truths[k].sensorPositionNavM - run.truths[k].tipPositionNavM).norm()
+                         - run.tipOffsetCm.norm() / 100.0) < 1e-12);
+    }
+    QVERIFY(last > first + 150);   // 1–2 s at 200 Hz
+    // The rate is zero at both ends (minimum jerk), so the rectangle sum is the trapezoid's.
+    QVERIFY2(std::abs(integralDeg.norm() - 120.0) < 0.01, qPrintable(QString::number(integralDeg.norm(), 'g', 10)));
+    // About the vertical: the body axis of the integral is the vertical seen from the body.
+    const Vec3 upBody = run.truths[first].qBodyToNav.conjugate() * Vec3::UnitZ();
+    QVERIFY(std::abs(std::abs(integralDeg.normalized().dot(upBody)) - 1.0) < 1e-9);
+    // The true turn: the heading changed by ±120° from the end of stroke 0 to that of stroke 1.
+    const double change = std::remainder(*run.strokes[1].headingEndDeg - *run.strokes[0].headingEndDeg, 360.0);
+    QVERIFY2(std::abs(std::abs(change) - 120.0) < 1e-9, qPrintable(QString::number(change, 'g', 12)));
+    QVERIFY(std::abs(integralDeg.dot(upBody) - change) < 0.01);
+}
+
+void TestSimulator::imuTipPathEndsWhereTheGroundTruthSays()
+{
+    const ImuPointerSettings settings = *imuScenarioSettings("imu-square", 7, 4);
+    const ImuRun run = runImuSimulator(settings);
+    QCOMPARE(run.strokes.size(), std::size_t(4));
+    const Vec3 rM = run.tipOffsetCm / 100.0;
+    QVERIFY(rM.norm() >= 0.08 && rM.norm() <= 0.15);
+    // The reference: the tip at the origin, body x horizontal along nav x.
+    QVERIFY(run.truths.front().tipPositionNavM.norm() == 0.0);
+    QVERIFY(std::abs(headingDeg(run.truths.front().qBodyToNav)) < 1e-12);
+    for (const GroundTruthStroke& g : run.strokes) {
+        QVERIFY(g.tipEndCm && g.headingEndDeg && g.orientationEnd);
+        std::size_t k = 0;
+        while (k < run.samples.size() && run.samples[k].tS < g.motionEndS)
+            ++k;
+        QVERIFY(k < run.samples.size());
+        const ImuSampleTruth& t = run.truths[k];
+        const Vec3 tipM = t.sensorPositionNavM + t.qBodyToNav.toRotationMatrix() * rM;
+        QVERIFY2((tipM * 100.0 - *g.tipEndCm).norm() < 1e-10, qPrintable(QString::number((tipM * 100.0 - *g.tipEndCm).norm())));
+        QVERIFY(t.qBodyToNav.angularDistance(*g.orientationEnd) < 1e-12);
+        QVERIFY(std::abs(headingDeg(t.qBodyToNav) - *g.headingEndDeg) < 1e-9);
+        QVERIFY(std::abs(g.displacementCm.norm() - g.lengthCm) < 1e-12);
+    }
+    // A closed square: the last stroke ends at the start.
+    QVERIFY(run.strokes.back().tipEndCm->norm() < 1e-12);
+    // The pointer turned: some stroke ends more than 20° from the start heading.
+    double largest = 0.0;
+    for (const GroundTruthStroke& g : run.strokes)
+        largest = std::max(largest, std::abs(*g.headingEndDeg));
+    QVERIFY(largest > 20.0);
+}
+
+void TestSimulator::imuAccelerometerReadsTheSecondDerivativeOfTheSensorPosition()
+{
+    ImuPointerSettings settings = idealImuSettings(4);
+    settings.drawTurnMinDeg = 20.0;
+    settings.drawTurnMaxDeg = 30.0;
+    // Sampled finely: the jerk jumps where a motion or a turn starts and ends, where a
+    // central difference errs by about h times the jump.
+    settings.base.sampleRateHz = 4000.0;
+    const ImuRun run = runImuSimulator(settings);
+    const double dtS = 1.0 / settings.base.sampleRateHz;
+    double worstMs2 = 0.0;
+    double peakMs2 = 0.0;
+    for (std::size_t k = 1; k + 1 < run.samples.size(); ++k) {
+        const Vec3 secondDifference = (run.truths[k + 1].sensorPositionNavM - 2.0 * run.truths[k].sensorPositionNavM
+                                       + run.truths[k - 1].sensorPositionNavM) / (dtS * dtS);
+        // docs/pipeline.md §1: a_n = C f_b − [0, 0, g]
+        const Vec3 fromAccelerometer = (run.truths[k].qBodyToNav.toRotationMatrix() * run.samples[k].accelG - Vec3::UnitZ())
+            * kStandardGravityMs2;
+        worstMs2 = std::max(worstMs2, (secondDifference - fromAccelerometer).norm());
+        peakMs2 = std::max(peakMs2, fromAccelerometer.norm());
+    }
+    // h²/12 times the fourth derivative, h/4 times a jump of the jerk: under 5 mm/s² here.
+    QVERIFY2(worstMs2 < 0.005, qPrintable(QString::number(worstMs2)));
+    QVERIFY(peakMs2 > 0.5);
+}
+
+void TestSimulator::imuPureRotationAboutTheTipReadsTheLeverArmForce()
+{
+    ImuPointerSettings settings = idealImuSettings(2);
+    settings.drawTurnMaxDeg = 0.0;
+    settings.tipTurnMinDeg = 150.0;
+    settings.tipTurnMaxDeg = 150.0;
+    settings.base.sampleRateHz = 4000.0;   // for the central difference below
+    const ImuRun run = runImuSimulator(settings);
+    const Vec3 rM = run.tipOffsetCm / 100.0;
+    const double dtS = 1.0 / settings.base.sampleRateHz;
+    std::size_t checked = 0;
+    double largestLeverG = 0.0;
+    for (std::size_t k = 1; k + 1 < run.samples.size(); ++k) {
+        if (!run.truths[k].turningAboutTip)
+            continue;
+        const Vec3 omega = run.samples[k].gyroDps * kDegToRad;   // an ideal gyro reads ω
+        const Vec3 alpha = run.truths[k].angularAccelBodyRadS2;
+        // α is dω/dt: the gyro's central difference agrees to h/4 times a jump of dα/dt.
+        const Vec3 alphaDifference = (run.samples[k + 1].gyroDps - run.samples[k - 1].gyroDps) * kDegToRad / (2.0 * dtS);
+        QVERIFY2((alphaDifference - alpha).norm() < 0.005, qPrintable(QString::number((alphaDifference - alpha).norm())));
+        const Mat3 bodyToNav = run.truths[k].qBodyToNav.toRotationMatrix();
+        const Vec3 leverG = -(alpha.cross(rM) + omega.cross(omega.cross(rM))) / kStandardGravityMs2;
+        const Vec3 expected = leverG + bodyToNav.transpose() * Vec3::UnitZ();
+        QVERIFY2((run.samples[k].accelG - expected).norm() < 1e-12,
+                 qPrintable(QString::number((run.samples[k].accelG - expected).norm())));
+        largestLeverG = std::max(largestLeverG, leverG.norm());
+        ++checked;
+    }
+    QVERIFY(checked > 3000);
+    QVERIFY(largestLeverG > 0.01);   // the lever arm is felt: not a trivial check
+}
+
+void TestSimulator::imuSameSeedGivesTheSameSessionAndOtherSeedsDiffer()
+{
+    const ImuPointerSettings settings = *imuScenarioSettings("imu-pentagon", 3, 5);
+    const ImuRun a = runImuSimulator(settings);
+    const ImuRun b = runImuSimulator(settings);
+    QCOMPARE(a.samples.size(), b.samples.size());
+    for (std::size_t k = 0; k < a.samples.size(); ++k) {
+        QVERIFY(a.samples[k].tS == b.samples[k].tS && a.samples[k].accelG == b.samples[k].accelG
+                && a.samples[k].gyroDps == b.samples[k].gyroDps && a.samples[k].button == b.samples[k].button);
+    }
+    const ImuRun c = runImuSimulator(*imuScenarioSettings("imu-pentagon", 4, 5));
+    QVERIFY(c.samples.size() != a.samples.size() || c.samples[500].gyroDps != a.samples[500].gyroDps);
+    // The button is pressed once per stroke and released before the turn about the tip.
+    for (const GroundTruthStroke& g : a.strokes)
+        QVERIFY(g.releaseS > g.pressS + 0.09);
+    for (std::size_t k = 0; k < a.samples.size(); ++k)
+        QVERIFY(!(a.samples[k].button && a.truths[k].turningAboutTip));
+}
+
+void TestSimulator::imuCalibrationRecordingStillPosesReadTheGyroBias()
+{
+    ImuPointerSettings settings;
+    const ImuPointerSimulator sim(settings);
+    CalibrationRecordingSettings recording = imuCalibrationRecordingSettings(settings, CalibrationModel::SixPosition);
+    const CalibrationRecording rec = simulateImuCalibrationSession(sim.device(), sim.gyro(), settings.gyro, recording);
+    QCOMPARE(rec.poses.size(), std::size_t(6));
+    QVERIFY(!rec.samples.empty() && rec.samples.front().hasGyro);
+    // The hand's slow wobble turns by at most 0.28° within a 3 s hold (under 0.1 °/s on
+    // average), the noise and the walk add under 0.02 °/s.
+    const Vec3 mean = meanGyroOverStillPoses(rec);
+    QVERIFY2((mean - sim.gyro().biasDps).cwiseAbs().maxCoeff() < 0.06,
+             qPrintable(QString::number((mean - sim.gyro().biasDps).norm())));
+    // The turns between poses are seen by the gyro: over the first one it turns by 90°.
+    double turnDeg = 0.0;
+    for (const Sample& s : rec.samples)
+        if (s.tS >= rec.poses[0].stillEndS && s.tS < rec.poses[1].stillStartS)
+            turnDeg += (s.gyroDps - sim.gyro().biasDps).norm() / recording.sampleRateHz;
+    QVERIFY2(turnDeg > 85.0, qPrintable(QString::number(turnDeg)));
+}
+
+void TestSimulator::imuPivotRecordingKeepsTheTipStillWhileSweepingTwoAxes()
+{
+    const ImuPointerSettings settings = idealImuSettings(1);
+    const ImuPointerSimulator sim(settings);
+    PivotRecordingSettings pivot = imuPivotRecordingSettings(settings);
+    pivot.noiseMg = 0.0;
+    pivot.countsPerG = 0.0;
+    pivot.rangeG = 0.0;
+    const std::vector<Sample> samples = simulatePivotRecording(sim.device(), sim.gyro(), settings.gyro, sim.tipOffsetCm(), pivot);
+    const double dtS = 1.0 / pivot.sampleRateHz;
+    QCOMPARE(samples.size(), static_cast<std::size_t>(std::llround((pivot.restStartS + pivot.sweepS + pivot.restEndS) / dtS)));
+    // Integrate the gyro into the body's turn since the start and check the accelerometer
+    // against the lever-arm force of a still tip, with α from the gyro's differences.
+    const Vec3 rM = sim.tipOffsetCm() / 100.0;
+    const Vec3 upAtStart = samples.front().accelG;
+    QVERIFY(std::abs(upAtStart.norm() - 1.0) < 1e-12);
+    Eigen::Quaterniond turned = Eigen::Quaterniond::Identity();   // body now to body at the start
+    double largestTurnDeg = 0.0;
+    double worstG = 0.0;
+    Vec3 axisSwing = Vec3::Zero();
+    for (std::size_t k = 1; k + 1 < samples.size(); ++k) {
+        const Vec3 omegaMid = 0.5 * (samples[k - 1].gyroDps + samples[k].gyroDps) * kDegToRad;
+        if (omegaMid.norm() > 0.0)
+            turned = turned * Eigen::Quaterniond(Eigen::AngleAxisd(omegaMid.norm() * dtS, omegaMid.normalized()));
+        largestTurnDeg = std::max(largestTurnDeg, 2.0 * std::acos(std::min(1.0, std::abs(turned.w()))) * kRadToDeg);
+        const Vec3 omega = samples[k].gyroDps * kDegToRad;
+        const Vec3 alpha = (samples[k + 1].gyroDps - samples[k - 1].gyroDps) * kDegToRad / (2.0 * dtS);
+        const Vec3 expected = turned.conjugate() * upAtStart - (alpha.cross(rM) + omega.cross(omega.cross(rM))) / kStandardGravityMs2;
+        worstG = std::max(worstG, (samples[k].accelG - expected).norm());
+        // How far the pointer's axis (sensor to tip) swung, per axis of the start's body frame.
+        axisSwing = axisSwing.cwiseMax((turned * rM.normalized() - rM.normalized()).cwiseAbs());
+    }
+    QVERIFY2(worstG < 2e-3, qPrintable(QString::number(worstG)));
+    QVERIFY2(largestTurnDeg > 20.0 && largestTurnDeg < 60.0, qPrintable(QString::number(largestTurnDeg)));
+    // Two independent axes: the pointer's axis swings in two directions, not one.
+    std::vector<double> swing{axisSwing.x(), axisSwing.y(), axisSwing.z()};
+    std::sort(swing.begin(), swing.end());
+    QVERIFY2(swing[1] > 0.2, qPrintable(QString::number(swing[1])));
+    // Still at both ends.
+    QVERIFY(samples.front().gyroDps.norm() == 0.0 && samples.back().gyroDps.norm() == 0.0);
 }
 
 QTEST_APPLESS_MAIN(TestSimulator)
