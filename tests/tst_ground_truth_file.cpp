@@ -93,6 +93,9 @@ private slots:
     void minimalFileIsAccepted();
     void refusesBadFiles_data();
     void refusesBadFiles();
+    void imuFieldsRoundTripBitExactly();
+    void imuSimulatorRunIsWrittenAsItsTruth();
+    void accelerometerOnlyFilesHaveNoImuFields();
 };
 
 void TestGroundTruthFile::minimalFileIsAccepted()
@@ -257,6 +260,19 @@ void TestGroundTruthFile::refusesBadFiles_data()
                                        << "gt.json: \"strokes[0].displacement_cm\" must be an array of 3 numbers";
     QTest::newRow("bad settings field") << with("\"strokes\": [", "\"settings\": {\"noise_mg\": \"4\"}, \"strokes\": [")
                                         << FileErrorKind::WrongType << "gt.json: \"settings.noise_mg\" must be a number";
+    QTest::newRow("orientation of three numbers")
+        << with("\"peak_accel_g\": 0.05}", "\"peak_accel_g\": 0.05, \"orientation_end\": [1, 0, 0]}")
+        << FileErrorKind::WrongType << "gt.json: \"strokes[0].orientation_end\" must be 4 numbers [w, x, y, z]";
+    QTest::newRow("orientation not unit")
+        << with("\"peak_accel_g\": 0.05}", "\"peak_accel_g\": 0.05, \"orientation_end\": [1, 0, 0, 0.1]}")
+        << FileErrorKind::InvalidValue << "gt.json: \"strokes[0].orientation_end\" must be a unit quaternion";
+    QTest::newRow("heading text")
+        << with("\"peak_accel_g\": 0.05}", "\"peak_accel_g\": 0.05, \"heading_end_deg\": \"north\"}")
+        << FileErrorKind::WrongType << "gt.json: \"strokes[0].heading_end_deg\" must be a number";
+    QTest::newRow("imu without tip offset")
+        << with("\"strokes\": [", "\"imu\": {\"gyro_bias_dps\": [1, 2, 3], \"gyro_scale_matrix\": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "
+                                 "\"orientation_start\": [1, 0, 0, 0]}, \"strokes\": [")
+        << FileErrorKind::MissingField << "gt.json: missing field \"imu.tip_offset_cm\"";
     QTest::newRow("syntax error on line 3") << with("\"press_s\": 1.1,", "\"press_s\" 1.1,") << FileErrorKind::InvalidJson
                                             << "gt.json:3: invalid JSON: missing ':' after a name";
 }
@@ -273,6 +289,85 @@ void TestGroundTruthFile::refusesBadFiles()
     QCOMPARE(QString::fromStdString(failure->toString()), message);
     QCOMPARE(failure->kind, kind);
     QCOMPARE(out.seed, std::uint64_t{77});
+}
+
+void TestGroundTruthFile::imuFieldsRoundTripBitExactly()
+{
+    GroundTruth truth = randomTruth(9);
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (GroundTruthStroke& stroke : truth.strokes) {
+        stroke.tipEndCm = Vec3(5.0 * unit(rng), 5.0 * unit(rng), 0.0);
+        stroke.headingEndDeg = 180.0 * unit(rng);
+        stroke.orientationEnd = Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)).normalized();
+    }
+    accelnav::io::GroundTruthImu imu;
+    imu.gyro.biasDps = Vec3(1.5, -0.25, 0.125 * unit(rng));
+    imu.gyro.scaleMatrix(0, 1) = 0.001 * unit(rng);
+    imu.tipOffsetCm = Vec3(1.0, -2.0, -11.0 + unit(rng));
+    imu.orientationStart = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Vec3(1.0, 2.0, 0.5).normalized()));
+    truth.imu = imu;
+    QByteArray json;
+    QVERIFY(!accelnav::io::groundTruthToJson(truth, json));
+    GroundTruth read;
+    const std::optional<accelnav::io::FileError> failure = accelnav::io::parseGroundTruth(json, "gt.json", read);
+    QVERIFY2(!failure, failure ? failure->toString().c_str() : "");
+    compareTruths(truth, read);
+    for (std::size_t i = 0; i < truth.strokes.size(); ++i) {
+        QVERIFY(read.strokes[i].tipEndCm && *read.strokes[i].tipEndCm == *truth.strokes[i].tipEndCm);
+        QVERIFY(read.strokes[i].headingEndDeg && *read.strokes[i].headingEndDeg == *truth.strokes[i].headingEndDeg);
+        QVERIFY(read.strokes[i].orientationEnd
+                && read.strokes[i].orientationEnd->coeffs() == truth.strokes[i].orientationEnd->coeffs());
+    }
+    QVERIFY(read.imu);
+    QVERIFY(read.imu->gyro.biasDps == imu.gyro.biasDps);
+    QVERIFY(read.imu->gyro.scaleMatrix == imu.gyro.scaleMatrix);
+    QVERIFY(read.imu->tipOffsetCm == imu.tipOffsetCm);
+    QVERIFY(read.imu->orientationStart.coeffs() == imu.orientationStart.coeffs());
+}
+
+void TestGroundTruthFile::imuSimulatorRunIsWrittenAsItsTruth()
+{
+    accelnav::dsp::ImuPointerSettings settings;
+    settings.base.seed = 21;
+    settings.base.strokes = 3;
+    accelnav::dsp::ImuPointerSimulator simulator(settings);
+    accelnav::dsp::Sample sample;
+    while (simulator.next(sample)) {
+    }
+    const GroundTruth truth = accelnav::io::groundTruthOf(simulator);
+    QCOMPARE(truth.strokes.size(), std::size_t{3});
+    QCOMPARE(truth.sampleRateHz, 200.0);
+    QVERIFY(truth.imu);
+    QVERIFY(truth.imu->tipOffsetCm == simulator.tipOffsetCm());
+    QVERIFY(truth.imu->gyro.biasDps == simulator.gyro().biasDps);
+    QByteArray json;
+    QVERIFY(!accelnav::io::groundTruthToJson(truth, json));
+    QVERIFY(json.contains("\"tip_end_cm\""));
+    QVERIFY(json.contains("\"orientation_end\""));
+    GroundTruth read;
+    QVERIFY(!accelnav::io::parseGroundTruth(json, "gt.json", read));
+    // The tip's end is the sum of the strokes' displacements from the start.
+    Vec3 sumCm = Vec3::Zero();
+    for (const GroundTruthStroke& stroke : read.strokes) {
+        sumCm += stroke.displacementCm;
+        QVERIFY((*stroke.tipEndCm - sumCm).norm() < 1e-12);
+    }
+}
+
+void TestGroundTruthFile::accelerometerOnlyFilesHaveNoImuFields()
+{
+    const GroundTruth truth = randomTruth(5);
+    QByteArray json;
+    QVERIFY(!accelnav::io::groundTruthToJson(truth, json));
+    QVERIFY(!json.contains("imu"));
+    QVERIFY(!json.contains("tip_end_cm"));
+    QVERIFY(!json.contains("heading_end_deg"));
+    QVERIFY(!json.contains("orientation_end"));
+    GroundTruth read;
+    QVERIFY(!accelnav::io::parseGroundTruth(kMinimal, "gt.json", read));
+    QVERIFY(!read.imu);
+    QVERIFY(!read.strokes[0].tipEndCm && !read.strokes[0].headingEndDeg && !read.strokes[0].orientationEnd);
 }
 
 QTEST_APPLESS_MAIN(TestGroundTruthFile)

@@ -105,7 +105,87 @@ bool readSettings(json::FieldReader& read, const QJsonObject& object, dsp::Simul
     return read.ok();
 }
 
+/// A unit quaternion as [w, x, y, z].
+void writeQuaternion(json::TextWriter& out, const Eigen::Quaterniond& q)
+{
+    out.beginArray(true);
+    out.value(q.w());
+    out.value(q.x());
+    out.value(q.y());
+    out.value(q.z());
+    out.endArray();
+}
+
+/// Reads [w, x, y, z] at key when present: four finite numbers of unit norm (to 1e-6).
+bool readQuaternion(json::FieldReader& read, const QJsonObject& object, const std::string& path, std::string_view key,
+                    std::optional<Eigen::Quaterniond>& out)
+{
+    if (!object.contains(QString::fromUtf8(key.data(), static_cast<qsizetype>(key.size()))))
+        return read.ok();
+    QJsonArray values;
+    if (!read.array(object, path, key, values, json::Need::Required))
+        return false;
+    const std::string where = "\"" + json::FieldReader::join(path, key) + "\"";
+    if (values.size() != 4)
+        return read.fail(FileErrorKind::WrongType, where + " must be 4 numbers [w, x, y, z]");
+    double wxyz[4] = {};
+    for (qsizetype i = 0; i < 4; ++i) {
+        if (!values.at(i).isDouble() || !std::isfinite(values.at(i).toDouble()))
+            return read.fail(FileErrorKind::WrongType, where + " must be 4 finite numbers [w, x, y, z]");
+        wxyz[i] = values.at(i).toDouble();
+    }
+    const Eigen::Quaterniond q(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+    if (std::abs(q.norm() - 1.0) > 1.0e-6)
+        return read.fail(FileErrorKind::InvalidValue, where + " must be a unit quaternion");
+    out = q;
+    return true;
+}
+
+void writeImu(json::TextWriter& out, const GroundTruthImu& imu)
+{
+    out.beginObject();
+    out.key("gyro_bias_dps");
+    out.numbers(imu.gyro.biasDps);
+    out.key("gyro_scale_matrix");
+    out.numbers(imu.gyro.scaleMatrix);
+    out.key("tip_offset_cm");
+    out.numbers(imu.tipOffsetCm);
+    out.key("orientation_start");
+    writeQuaternion(out, imu.orientationStart);
+    out.endObject();
+}
+
+bool readImu(json::FieldReader& read, const QJsonObject& object, GroundTruthImu& out)
+{
+    const std::string path = "imu";
+    read.vec3(object, path, "gyro_bias_dps", out.gyro.biasDps, json::Need::Required);
+    read.mat3(object, path, "gyro_scale_matrix", out.gyro.scaleMatrix, json::Need::Required);
+    read.vec3(object, path, "tip_offset_cm", out.tipOffsetCm, json::Need::Required);
+    std::optional<Eigen::Quaterniond> start;
+    if (!object.contains(QStringLiteral("orientation_start")))
+        return read.fail(FileErrorKind::MissingField, "missing field \"imu.orientation_start\"");
+    if (readQuaternion(read, object, path, "orientation_start", start) && start)
+        out.orientationStart = *start;
+    return read.ok();
+}
+
 } // namespace
+
+GroundTruth groundTruthOf(const dsp::ImuPointerSimulator& simulator)
+{
+    GroundTruth truth;
+    truth.seed = simulator.settings().base.seed;
+    truth.sampleRateHz = simulator.settings().base.sampleRateHz;
+    truth.device = simulator.device();
+    truth.strokes = simulator.strokes();
+    truth.settings = simulator.settings().base;
+    GroundTruthImu imu;
+    imu.gyro = simulator.gyro();
+    imu.tipOffsetCm = simulator.tipOffsetCm();
+    imu.orientationStart = simulator.orientationAtStart();
+    truth.imu = imu;
+    return truth;
+}
 
 GroundTruth groundTruthOf(const dsp::PointerSimulator& simulator)
 {
@@ -124,6 +204,9 @@ std::optional<FileError> groundTruthToJson(const GroundTruth& truth, QByteArray&
         return makeFileError(FileErrorKind::InvalidValue, name, 0, "\"sample_rate_hz\" must be positive");
     if (!truth.device.biasG.allFinite() || !truth.device.sensorMatrix.allFinite())
         return makeFileError(FileErrorKind::NonFinite, name, 0, "\"device\" is not finite");
+    if (truth.imu && (!truth.imu->gyro.biasDps.allFinite() || !truth.imu->gyro.scaleMatrix.allFinite()
+                      || !truth.imu->tipOffsetCm.allFinite() || !truth.imu->orientationStart.coeffs().allFinite()))
+        return makeFileError(FileErrorKind::NonFinite, name, 0, "\"imu\" is not finite");
 
     json::TextWriter out;
     out.beginObject();
@@ -143,6 +226,10 @@ std::optional<FileError> groundTruthToJson(const GroundTruth& truth, QByteArray&
         out.key("settings");
         writeSettings(out, *truth.settings);
     }
+    if (truth.imu) {
+        out.key("imu");
+        writeImu(out, *truth.imu);
+    }
     out.key("strokes");
     out.beginArray();
     for (const dsp::GroundTruthStroke& stroke : truth.strokes) {
@@ -156,6 +243,16 @@ std::optional<FileError> groundTruthToJson(const GroundTruth& truth, QByteArray&
         out.numbers(stroke.displacementCm);
         out.field("length_cm", stroke.lengthCm);
         out.field("peak_accel_g", stroke.peakAccelG);
+        if (stroke.tipEndCm) {
+            out.key("tip_end_cm");
+            out.numbers(*stroke.tipEndCm);
+        }
+        if (stroke.headingEndDeg)
+            out.field("heading_end_deg", *stroke.headingEndDeg);
+        if (stroke.orientationEnd) {
+            out.key("orientation_end");
+            writeQuaternion(out, *stroke.orientationEnd);
+        }
         out.endObject();
     }
     out.endArray();
@@ -197,6 +294,12 @@ std::optional<FileError> parseGroundTruth(const QByteArray& bytes, const std::st
         if (readSettings(read, settings, simulator))
             truth.settings = simulator;
     }
+    QJsonObject imu;
+    if (root.contains(QStringLiteral("imu")) && read.object(root, "", "imu", imu, json::Need::Required)) {
+        GroundTruthImu six;
+        if (readImu(read, imu, six))
+            truth.imu = six;
+    }
     QJsonArray strokes;
     read.array(root, "", "strokes", strokes, json::Need::Required);
     truth.strokes.reserve(static_cast<std::size_t>(strokes.size()));
@@ -219,6 +322,18 @@ std::optional<FileError> parseGroundTruth(const QByteArray& bytes, const std::st
         if (read.number(item, path, "length_cm", stroke.lengthCm, json::Need::Required))
             read.positive(path, "length_cm", stroke.lengthCm, true);
         read.number(item, path, "peak_accel_g", stroke.peakAccelG, json::Need::Required);
+        // A 6-axis pointer's fields, each optional (docs/formats.md §4).
+        if (item.contains(QStringLiteral("tip_end_cm"))) {
+            dsp::Vec3 tipEnd = dsp::Vec3::Zero();
+            if (read.vec3(item, path, "tip_end_cm", tipEnd, json::Need::Required))
+                stroke.tipEndCm = tipEnd;
+        }
+        if (item.contains(QStringLiteral("heading_end_deg"))) {
+            double heading = 0.0;
+            if (read.number(item, path, "heading_end_deg", heading, json::Need::Required))
+                stroke.headingEndDeg = heading;
+        }
+        readQuaternion(read, item, path, "orientation_end", stroke.orientationEnd);
         truth.strokes.push_back(stroke);
     }
     if (!read.ok())

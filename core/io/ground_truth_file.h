@@ -5,6 +5,7 @@
 // Numbers are written in their shortest exact form, so a read gives back the same bits.
 
 #include "dsp/simulator.h"
+#include "dsp/simulator_imu.h"
 #include "io/file_error.h"
 
 #include <QByteArray>
@@ -20,6 +21,14 @@ inline constexpr const char* kGroundTruthFormat = "accelnav-ground-truth";
 inline constexpr int kGroundTruthVersion = 1;
 inline constexpr qint64 kGroundTruthMaxBytes = 256 * 1024 * 1024;
 
+/// What only a 6-axis pointer has (docs/formats.md §4): its gyroscope's errors, the tip's
+/// offset from the sensor and the orientation the session started in.
+struct GroundTruthImu {
+    dsp::GyroErrors gyro;
+    dsp::Vec3 tipOffsetCm = dsp::Vec3::Zero();                                     ///< body frame, sensor to tip
+    Eigen::Quaterniond orientationStart = Eigen::Quaterniond::Identity();  ///< body to navigation
+};
+
 /// What the simulator knew while it generated a session.
 struct GroundTruth {
     std::uint64_t seed = 0;
@@ -28,10 +37,15 @@ struct GroundTruth {
     std::vector<dsp::GroundTruthStroke> strokes;
     /// The settings that generated the session, written when known so a run can be repeated.
     std::optional<dsp::SimulatorSettings> settings;
+    /// A 6-axis pointer's own truth; absent for the accelerometer-only simulator.
+    std::optional<GroundTruthImu> imu;
 };
 
 /// The ground truth of a simulator after (or while) it ran.
 [[nodiscard]] GroundTruth groundTruthOf(const dsp::PointerSimulator& simulator);
+
+/// The ground truth of a 6-axis simulator after (or while) it ran; `settings` holds its base.
+[[nodiscard]] GroundTruth groundTruthOf(const dsp::ImuPointerSimulator& simulator);
 
 /// The JSON text of a ground truth (indented, strokes one per line).
 [[nodiscard]] std::optional<FileError> groundTruthToJson(const GroundTruth& truth, QByteArray& json,
