@@ -45,7 +45,9 @@ const std::map<std::string, std::string>& commandUsage()
          "    Writes DIR/session.csv, DIR/ground_truth.json, DIR/calibration_session.csv and\n"
          "    DIR/calibration.json for the simulated device (docs/simulator.md §2). --scenario picks a family\n"
          "    of pointer behaviour (docs/simulator.md): seed, drift, turn-linear, turn-progress,\n"
-         "    drift-turn, tremor, sixteen-bit, thesis-hand.\n"},
+         "    drift-turn, tremor, sixteen-bit, thesis-hand; a 6-axis pointer (accelerometer and gyroscope,\n"
+         "    200 Hz unless --rate-hz) with imu-square, imu-triangle, imu-pentagon, imu-turns, imu-steady,\n"
+         "    which also writes DIR/pivot_session.csv (docs/simulator.md §5).\n"},
         {"record",
          "accelnav-cli record --port DEV [--protocol " + enumChoices<Protocol>() + "] [--baud N] [--duration S] -o SESSION.csv\n"
          "    Records a serial pointer to a session file until the duration or Ctrl-C.\n"},
@@ -267,14 +269,19 @@ void CommandParser::addSimulateOptions()
     addRange<long long>("--strokes", 1, 100000, into(o.strokes));
     addRange("--length-cm", 0.01, 100.0, into(o.lengthCm));
     addRange<long long>("--seed", 0, 1LL << 62, into(o.seed));
-    addRange("--rate-hz", 10.0, 2000.0, into(o.rateHz));
+    addRange("--rate-hz", 10.0, 2000.0, [&o](double v) {
+        o.rateHz = v;
+        o.rateGiven = true;
+    });
     addRange("--noise-mg", 0.0, 500.0, into(o.noiseMg));
     addValue("--scenario", [&o](const std::string& v) {
         o.scenario = v;
         std::string names;
         for (const dsp::SimulatorScenario& sc : dsp::simulatorScenarios())
             names += (names.empty() ? "" : "|") + std::string(sc.name);
-        if (!dsp::scenarioSettings(v, 1, 1))
+        for (const dsp::ImuScenario& sc : dsp::imuScenarios())
+            names += "|" + std::string(sc.name);
+        if (!dsp::scenarioSettings(v, 1, 1) && !dsp::findImuScenario(v))
             refuse("option --scenario: '" + v + "' is not one of " + names);
     });
 }

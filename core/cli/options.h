@@ -51,6 +51,7 @@ struct Options {
     double lengthCm = 3.0;
     unsigned long long seed = 1;
     double rateHz = 120.0;
+    bool rateGiven = false;                ///< --rate-hz was given (the 6-axis families default to 200 Hz)
     std::optional<double> noiseMg;
     std::string scenario;                  ///< --scenario: a family of simulator_scenarios.h; empty = the seed's experiment
     // record / live

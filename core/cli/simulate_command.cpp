@@ -1,10 +1,13 @@
 // accelnav-cli simulate: a session of the seed's experiment with its ground truth, and
-// a calibration recording of the same simulated device with the fitted calibration.
+// a calibration recording of the same simulated device with the fitted calibration; for a
+// 6-axis family (imu-…, docs/simulator.md §5) the session, calibration and pivot recordings
+// have the gyro columns.
 
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "dsp/calibration_fit.h"
 #include "dsp/simulator.h"
+#include "dsp/simulator_imu.h"
 #include "dsp/simulator_scenarios.h"
 #include "io/calibration_file.h"
 #include "io/ground_truth_file.h"
@@ -39,15 +42,104 @@ io::SessionMetadata simulatedMetadata(const dsp::SimulatorSettings& settings, co
 }
 
 std::optional<io::FileError> writeSamples(const std::string& path, const io::SessionMetadata& metadata,
-                                          const std::vector<dsp::Sample>& samples)
+                                          const std::vector<dsp::Sample>& samples, bool gyroColumns = false)
 {
-    io::SessionWriter writer;
+    io::SessionWriter::Settings columns;
+    columns.gyroColumns = gyroColumns ? io::SessionWriter::GyroColumns::Present : io::SessionWriter::GyroColumns::Absent;
+    io::SessionWriter writer(columns);
     if (auto e = writer.open(path, metadata))
         return e;
     for (const dsp::Sample& s : samples)
         if (auto e = writer.write(s))
             return e;
     return writer.close();
+}
+
+io::SessionMetadata imuMetadata(const dsp::ImuPointerSettings& settings, const std::string& scenario)
+{
+    io::SessionMetadata m;
+    m.formatVersion = 1;
+    m.sampleRateHz = settings.base.sampleRateHz;
+    char device[128];
+    std::snprintf(device, sizeof device, "accelnav simulated 6-axis pointer (%.0f counts/g, %.4g counts/(deg/s))",
+                  settings.base.countsPerG, settings.gyro.countsPerDps);
+    m.device = device;
+    m.rangeG = settings.base.rangeG;
+    if (settings.gyro.rangeDps > 0.0)
+        m.gyroRangeDps = settings.gyro.rangeDps;
+    m.set("simulator_seed", std::to_string(settings.base.seed));
+    m.set("simulator_scenario", scenario);
+    return m;
+}
+
+/// A 6-axis family: session, ground truth, 6-axis calibration and pivot recordings of the
+/// same device, and the calibration fitted from the calibration recording.
+int runSimulateImu(const Options& options, const std::string& dir, std::ostream& out, std::ostream& err)
+{
+    dsp::ImuPointerSettings settings = *dsp::imuScenarioSettings(options.scenario, options.seed, options.strokes);
+    if (options.rateGiven)
+        settings.base.sampleRateHz = options.rateHz;
+    if (options.noiseMg)
+        settings.base.noiseMg = *options.noiseMg;
+    dsp::ImuPointerSimulator simulator(settings);
+
+    const io::SessionMetadata metadata = imuMetadata(settings, options.scenario);
+    io::SessionWriter::Settings columns;
+    columns.gyroColumns = io::SessionWriter::GyroColumns::Present;
+    io::SessionWriter writer(columns);
+    std::optional<io::FileError> failure = writer.open(dir + "session.csv", metadata);
+    dsp::Sample sample;
+    while (!failure && simulator.next(sample))
+        failure = writer.write(sample);
+    if (!failure)
+        failure = writer.close();
+    if (!failure)
+        failure = io::writeGroundTruth(dir + "ground_truth.json", io::groundTruthOf(simulator));
+
+    const dsp::CalibrationRecording calRecording = dsp::simulateImuCalibrationSession(
+        simulator.device(), simulator.gyro(), settings.gyro, dsp::imuCalibrationRecordingSettings(settings, dsp::CalibrationModel::Full));
+    if (!failure)
+        failure = writeSamples(dir + "calibration_session.csv", metadata, calRecording.samples, true);
+    const std::vector<dsp::Sample> pivot = dsp::simulatePivotRecording(simulator.device(), simulator.gyro(), settings.gyro,
+                                                                       simulator.tipOffsetCm(),
+                                                                       dsp::imuPivotRecordingSettings(settings));
+    if (!failure)
+        failure = writeSamples(dir + "pivot_session.csv", metadata, pivot, true);
+    if (failure) {
+        err << "accelnav-cli: " << failure->toString() << '\n';
+        return kExitFailed;
+    }
+
+    dsp::CalibrationFitSettings fit;
+    fit.model = dsp::CalibrationModel::Full;
+    dsp::CalibrationFitResult calibration = dsp::fitCalibrationFromRecording(calRecording.samples, fit);
+    if (!calibration.verdict.accepted) {
+        err << "accelnav-cli: the simulated calibration recording was refused:";
+        for (const dsp::Finding& f : calibration.verdict.reasons)
+            err << ' ' << f.message << ';';
+        err << '\n';
+        return kExitFailed;
+    }
+    calibration.calibration.device = metadata.device;
+    calibration.calibration.rangeG = settings.base.rangeG;
+    calibration.calibration.resolutionMode = "16-bit";
+    calibration.calibration.gyroBiasDps = dsp::meanGyroOverStillPoses(calRecording);
+    if (auto e = io::writeCalibration(dir + "calibration.json", calibration.calibration)) {
+        err << "accelnav-cli: " << e->toString() << '\n';
+        return kExitFailed;
+    }
+
+    out << "simulated " << simulator.strokes().size() << " strokes of the " << options.scenario << " scenario (6-axis, tip "
+        << simulator.tipOffsetCm().norm() << " cm from the sensor) at " << settings.base.sampleRateHz << " Hz (seed "
+        << settings.base.seed << ") into " << options.output << ":\n"
+        << "  session.csv              the raw session, with the gyro columns\n"
+        << "  ground_truth.json        the true strokes, tip positions, headings and device errors\n"
+        << "  calibration_session.csv  a 6-axis calibration recording of the same device (" << calRecording.poses.size()
+        << " poses)\n"
+        << "  pivot_session.csv        a pivot recording of the same device (tip in a divot)\n"
+        << "  calibration.json         the full calibration fitted from it (residual "
+        << calibration.calibration.residualMg << " mg)\n";
+    return kExitOk;
 }
 
 } // namespace
@@ -59,6 +151,8 @@ int runSimulate(const Options& options, std::ostream& out, std::ostream& err)
         return kExitUsage;
     }
     const std::string dir = options.output + "/";
+    if (dsp::findImuScenario(options.scenario))
+        return runSimulateImu(options, dir, out, err);
 
     dsp::SimulatorSettings settings;
     if (!options.scenario.empty())
