@@ -8,9 +8,17 @@
 //                  [--worst N] [--first-seed F]
 //
 // --markdown prints the README's table (default preset, strokes of at most 1 s).
+//
+// Then the 6-axis families (imu-…, docs/simulator.md §5): per estimator (imuEstimators(),
+// the accelerometer-only `improved` on the same accelerations beside the 6-axis ones) the
+// per-stroke length error and the polygon's closure, the distance of the chained end of the
+// last stroke from the true end (the start, for a closed polygon), median over sessions.
+//   --laps L   polygons per 6-axis session (default 1)
 
 #include "dsp/accuracy.h"
 #include "dsp/pipeline_settings.h"
+#include "dsp/position_tracker.h"
+#include "dsp/statistics.h"
 #include "dsp/simulator_scenarios.h"
 #include "dsp/stroke_pipeline.h"
 #include "bench_variants.h"
@@ -38,6 +46,7 @@ struct BenchOptions {
     bool markdown = false;
     int worst = 0;        ///< print this many worst strokes of the default preset per family
     std::uint64_t firstSeed = 0;   ///< non-zero: the sessions' seeds are firstSeed + i (as a test's)
+    int laps = 1;                  ///< polygons per 6-axis session
 };
 
 BenchOptions parseOptions(int argc, char** argv)
@@ -57,25 +66,153 @@ BenchOptions parseOptions(int argc, char** argv)
             o.firstSeed = std::strtoull(argv[++i], nullptr, 10);
         else if (!std::strcmp(argv[i], "--worst") && hasValue)
             o.worst = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--laps") && hasValue)
+            o.laps = std::max(1, std::atoi(argv[++i]));
         else if (!std::strcmp(argv[i], "--markdown"))
             o.markdown = true;
     }
     return o;
 }
 
-std::vector<StrokeResult> runPipeline(const PipelineSettings& settings, const SimulatedSession& session)
+std::vector<StrokeResult> runPipeline(const PipelineSettings& settings, const std::vector<Sample>& samples,
+                                      double sampleRateHz, const Calibration& calibration)
 {
     PipelineSettings s = settings;
-    s.sampleRateHz = session.settings.sampleRateHz;
-    s.lowPass.sampleRateHz = session.settings.sampleRateHz;
-    StrokePipeline pipeline(s, session.calibration);
+    s.sampleRateHz = sampleRateHz;
+    s.lowPass.sampleRateHz = sampleRateHz;
+    StrokePipeline pipeline(s, calibration);
     std::vector<StrokeResult> results;
-    for (const Sample& sample : session.samples)
+    for (const Sample& sample : samples)
         if (auto r = pipeline.push(sample))
             results.push_back(std::move(*r));
     if (auto r = pipeline.finish())
         results.push_back(std::move(*r));
     return results;
+}
+
+std::vector<StrokeResult> runPipeline(const PipelineSettings& settings, const SimulatedSession& session)
+{
+    return runPipeline(settings, session.samples, session.settings.sampleRateHz, session.calibration);
+}
+
+// --- the 6-axis families -----------------------------------------------------------------
+
+/// What an estimator makes of a 6-axis session: its strokes and where it puts the tip at
+/// the end of the last one, in the frame of the reference (the session's start).
+struct ImuEstimate {
+    std::vector<StrokeResult> strokes;
+    Vec3 endPositionM = Vec3::Zero();
+};
+
+/// An estimator compared on the 6-axis families, given the session with the calibration a
+/// user would have (SimulatedImuSession::calibration: the fitted accelerometer, the gyro
+/// bias of the calibration recording's still poses, the tip offset).
+struct ImuEstimator {
+    std::string name;
+    std::function<ImuEstimate(const SimulatedImuSession&)> run;
+};
+
+/// The accelerometer-only default on the same accelerations (the gyro columns unused); its
+/// chained position from dsp::chainStrokes, with the reference at the start.
+ImuEstimate accelerometerOnly(const SimulatedImuSession& session)
+{
+    ImuEstimate out;
+    out.strokes = runPipeline(presetSettings(Preset::Improved), session.samples, session.settings.base.sampleRateHz,
+                              session.calibration);
+    const std::vector<ChainedStroke> chain = chainStrokes(out.strokes, {});
+    if (!chain.empty())
+        out.endPositionM = chain.back().positionM;
+    return out;
+}
+
+/// The estimators of the 6-axis rows, in print order. The 6-axis preset (`imu`, from
+/// core/dsp/inertial/) goes first in this list when it is there: its strokes from a
+/// StrokePipeline with presetSettings(Preset::Imu) and its end from the last stroke's
+/// chained position.
+std::vector<ImuEstimator> imuEstimators()
+{
+    return {
+        {"improved (accelerometer only)", accelerometerOnly},
+    };
+}
+
+/// One estimator over one 6-axis family.
+struct ImuPooled {
+    std::vector<StrokeMatch> matches;
+    std::size_t truth = 0;
+    std::size_t results = 0;
+    std::vector<double> closureCm;   ///< per session
+};
+
+void printImuHeader()
+{
+    std::printf("  %-31s %5s %7s %7s %7s %7s %6s | %8s %8s\n", "estimator (all strokes)", "n", "RMS cm", "median", "max cm",
+                ">0.5cm", "1sigma", "closure", "max");
+    std::printf("  %-31s %5s %7s %7s %7s %7s %6s | %8s %8s\n", "", "", "length", "", "", "", "", "median cm", "cm");
+}
+
+void printImuRow(const std::string& name, const ImuPooled& p)
+{
+    const AccuracySummary s = summarise(p.matches, p.truth, p.results);
+    std::size_t over = 0;
+    for (const StrokeMatch& m : p.matches)
+        over += m.errorCm > 0.5 ? 1 : 0;
+    const double closureMax = p.closureCm.empty() ? 0.0 : *std::max_element(p.closureCm.begin(), p.closureCm.end());
+    std::printf("  %-31s %5zu %7.3f %7.3f %7.3f %7zu %5.0f%% | %8.3f %8.3f\n", name.c_str(), s.strokes, s.rmsErrorCm,
+                s.medianErrorCm, s.maxErrorCm, over, 100.0 * s.coveredAt1Sigma,
+                p.closureCm.empty() ? 0.0 : median(p.closureCm), closureMax);
+}
+
+void runImuFamilies(const BenchOptions& options)
+{
+    const std::vector<ImuEstimator> estimators = imuEstimators();
+    std::vector<ImuPooled> pooled(estimators.size());
+    bool any = false;
+    for (std::size_t f = 0; f < imuScenarios().size(); ++f) {
+        const ImuScenario& scenario = imuScenarios()[f];
+        if (!options.family.empty() && scenario.name != options.family)
+            continue;
+        if (!any)
+            std::printf("\n6-axis pointers (docs/simulator.md §5): %d sessions x %d polygon(s) per family\n\n",
+                        options.sessions, options.laps);
+        any = true;
+        std::vector<ImuPooled> family(estimators.size());
+        for (int i = 0; i < options.sessions; ++i) {
+            const std::uint64_t seed = options.firstSeed > 0 ? options.firstSeed + static_cast<std::uint64_t>(i)
+                                                             : options.seed * 2000003ULL + 1000ULL * f + static_cast<std::uint64_t>(i);
+            const ImuPointerSettings settings = *imuScenarioSettings(scenario.name, seed, scenario.sides * options.laps);
+            const CalibrationModel model = i % 2 == 0 ? CalibrationModel::SixPosition : CalibrationModel::Full;
+            const SimulatedImuSession session = simulateImuSession(settings, model);
+            const Vec3 trueEndM = session.truth.empty() || !session.truth.back().tipEndCm
+                ? Vec3::Zero()
+                : Vec3(*session.truth.back().tipEndCm / 100.0);
+            for (std::size_t e = 0; e < estimators.size(); ++e) {
+                const ImuEstimate estimate = estimators[e].run(session);
+                const std::vector<StrokeMatch> matches = matchStrokes(session.truth, estimate.strokes);
+                family[e].matches.insert(family[e].matches.end(), matches.begin(), matches.end());
+                family[e].truth += session.truth.size();
+                family[e].results += estimate.strokes.size();
+                family[e].closureCm.push_back(100.0 * (estimate.endPositionM - trueEndM).norm());
+            }
+        }
+        std::printf("%.*s: %.*s\n", static_cast<int>(scenario.name.size()), scenario.name.data(),
+                    static_cast<int>(scenario.models.size()), scenario.models.data());
+        printImuHeader();
+        for (std::size_t e = 0; e < estimators.size(); ++e) {
+            printImuRow(estimators[e].name, family[e]);
+            pooled[e].matches.insert(pooled[e].matches.end(), family[e].matches.begin(), family[e].matches.end());
+            pooled[e].truth += family[e].truth;
+            pooled[e].results += family[e].results;
+            pooled[e].closureCm.insert(pooled[e].closureCm.end(), family[e].closureCm.begin(), family[e].closureCm.end());
+        }
+        std::printf("\n");
+    }
+    if (!any)
+        return;
+    std::printf("6-axis families pooled:\n");
+    printImuHeader();
+    for (std::size_t e = 0; e < estimators.size(); ++e)
+        printImuRow(estimators[e].name, pooled[e]);
 }
 
 /// All matches of one variant over a family's sessions, and the counts behind them.
@@ -263,5 +400,6 @@ int main(int argc, char** argv)
         std::printf("\nthroughput of the improved pipeline: %.3g samples/s (%.0fx real time at 120 Hz)\n",
                     static_cast<double>(pipelineSamples) / pipelineSeconds,
                     static_cast<double>(pipelineSamples) / pipelineSeconds / 120.0);
+    runImuFamilies(options);
     return 0;
 }
