@@ -279,8 +279,8 @@ void CommandParser::addSimulateOptions()
         std::string names;
         for (const dsp::SimulatorScenario& sc : dsp::simulatorScenarios())
             names += (names.empty() ? "" : "|") + std::string(sc.name);
-        for (const dsp::ImuScenario& sc : dsp::imuScenarios())
-            names += "|" + std::string(sc.name);
+        // The message lists the accelerometer-only families as it always has; the 6-axis
+        // ones (imu-…) are in the command's help.
         if (!dsp::scenarioSettings(v, 1, 1) && !dsp::findImuScenario(v))
             refuse("option --scenario: '" + v + "' is not one of " + names);
     });
