@@ -16,6 +16,8 @@
 //   --laps L   polygons per 6-axis session (default 1)
 
 #include "dsp/accuracy.h"
+#include "dsp/inertial/imu_pipeline.h"
+#include "dsp/inertial/pivot_calibration.h"
 #include "dsp/pipeline_settings.h"
 #include "dsp/position_tracker.h"
 #include "dsp/statistics.h"
@@ -125,13 +127,32 @@ ImuEstimate accelerometerOnly(const SimulatedImuSession& session)
     return out;
 }
 
-/// The estimators of the 6-axis rows, in print order. The 6-axis preset (`imu`, from
-/// core/dsp/inertial/) goes first in this list when it is there: its strokes from a
-/// StrokePipeline with presetSettings(Preset::Imu) and its end from the last stroke's
-/// chained position.
+/// Preset imu (docs/pipeline.md §14) with the tip offset the device's own pivot recording
+/// gives (docs/pipeline.md §15), not the true one; its end is the last stroke's chained position.
+ImuEstimate imuPreset(const SimulatedImuSession& session)
+{
+    Calibration calibration = session.calibration;
+    const PivotCalibrationResult pivot = fitPivotCalibration(session.pivotRecording, calibration);
+    calibration.tipOffsetCm = pivot.accepted ? std::optional<Vec3>(pivot.tipOffsetCm) : std::nullopt;
+    inertial::ImuPipeline pipeline({}, calibration, true);
+    ImuEstimate out;
+    auto keep = [&](std::vector<inertial::ImuStroke>&& done) {
+        for (inertial::ImuStroke& d : done) {
+            out.endPositionM = d.chained.positionM;
+            out.strokes.push_back(std::move(d.stroke));
+        }
+    };
+    for (const Sample& sample : session.samples)
+        keep(pipeline.push(sample));
+    keep(pipeline.finish());
+    return out;
+}
+
+/// The estimators of the 6-axis rows, in print order.
 std::vector<ImuEstimator> imuEstimators()
 {
     return {
+        {"imu (pivot-fitted tip)", imuPreset},
         {"improved (accelerometer only)", accelerometerOnly},
     };
 }

@@ -139,7 +139,7 @@ private slots:
         // Every command of --help is in the page, its usage line joined to its continuation.
         for (const char* command : {"process", "calibrate", "simulate", "record", "live", "report"})
             QVERIFY2(page.out.contains(QByteArray("accelnav\\-cli ") + command), command);
-        QVERIFY(page.out.contains("[\\-\\-preset improved|\\:thesis]\n[\\-\\-integrator"));
+        QVERIFY(page.out.contains("[\\-\\-preset improved|\\:thesis|\\:imu]\n[\\-\\-integrator"));
     }
 
     void installedCliPrintsItsVersion()
