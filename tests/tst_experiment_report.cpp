@@ -6,11 +6,14 @@
 
 #include "dsp/accuracy.h"
 #include "dsp/simulator.h"
+#include "dsp/simulator_imu.h"
+#include "dsp/simulator_scenarios.h"
 #include "dsp/stroke_pipeline.h"
 #include "io/ground_truth_file.h"
 #include "io/session_reader.h"
 #include "io/session_writer.h"
 #include "report/experiment_runner.h"
+#include "report/imu_session_run.h"
 #include "report/report_files.h"
 #include "report/report_pdf.h"
 #include "report/session_inputs.h"
@@ -61,6 +64,41 @@ SimulatedSession writeSimulated(const QString& dir, std::uint64_t seed, int stro
     if (failure)
         qFatal("%s", failure->toString().c_str());
     out.calibration = simulator.device().trueCalibration();
+    return out;
+}
+
+/// A simulated 6-axis session (docs/simulator.md §5) with its ground truth; the calibration
+/// is the device's exact inverse with its gyro bias and tip offset.
+SimulatedSession writeSimulatedImu(const QString& dir, std::uint64_t seed, int strokes)
+{
+    QDir().mkpath(dir);
+    const std::optional<dsp::ImuPointerSettings> settings = dsp::imuScenarioSettings("imu-square", seed, strokes);
+    if (!settings)
+        qFatal("no imu-square scenario");
+    dsp::ImuPointerSimulator simulator(*settings);
+    io::SessionMetadata metadata;
+    metadata.sampleRateHz = settings->base.sampleRateHz;
+    metadata.rangeG = settings->base.rangeG;
+    metadata.gyroRangeDps = settings->gyro.rangeDps;
+    io::SessionWriter::Settings columns;
+    columns.gyroColumns = io::SessionWriter::GyroColumns::Present;
+    io::SessionWriter writer(columns);
+    SimulatedSession out;
+    out.session = QDir(dir).filePath(QStringLiteral("session.csv")).toStdString();
+    out.groundTruth = QDir(dir).filePath(QStringLiteral("ground_truth.json")).toStdString();
+    std::optional<io::FileError> failure = writer.open(out.session, metadata);
+    dsp::Sample sample;
+    while (!failure && simulator.next(sample))
+        failure = writer.write(sample);
+    if (!failure)
+        failure = writer.close();
+    if (!failure)
+        failure = io::writeGroundTruth(out.groundTruth, io::groundTruthOf(simulator));
+    if (failure)
+        qFatal("%s", failure->toString().c_str());
+    out.calibration = simulator.device().trueCalibration();
+    out.calibration.gyroBiasDps = simulator.gyro().biasDps;
+    out.calibration.tipOffsetCm = simulator.tipOffsetCm();
     return out;
 }
 
@@ -400,6 +438,83 @@ private slots:
         }
         QVERIFY(r.configurations[0].statistics.rmsErrorCm < r.configurations[1].statistics.rmsErrorCm);
         QCOMPARE(r.configurations[static_cast<std::size_t>(r.bestConfiguration())].name, std::string("improved"));
+    }
+
+    void imuSessionIsScoredByImuAsProcessRunsIt()
+    {
+        // Preset imu through the report is the loop accelnav-cli process runs (report/imu_session_run.h):
+        // the same distances.
+        const QString folder = m_dir.filePath(QStringLiteral("imu"));
+        const SimulatedSession sim = writeSimulatedImu(folder, 5, 4);
+        report::ExperimentSettings s = settingsFor({sim.session});
+        s.calibration = sim.calibration;
+        s.truth.groundTruthDirectory = folder.toStdString();
+        s.configurations = {configuration("imu"), configuration("improved")};
+        const report::ExperimentReport r = report::runExperiment(s);
+        QVERIFY(r.skipped.empty());
+        const report::ConfigurationReport& imu = r.configurations[0];
+        QCOMPARE(imu.name, std::string("imu"));
+        QCOMPARE(imu.strokes.size(), std::size_t(4));
+
+        io::SessionReader reader;
+        QVERIFY(reader.open(sim.session));
+        QVERIFY(reader.hasGyroColumns());
+        report::ImuSessionRun direct(report::imuSettingsFor(reader.metadata(), false), sim.calibration,
+                                     reader.hasButtonColumn());
+        dsp::Sample sample;
+        while (reader.next(sample))
+            direct.push(sample, reader.referenceTimesS());
+        direct.finish();
+        QCOMPARE(direct.strokes().size(), std::size_t(4));
+        for (std::size_t k = 0; k < 4; ++k)
+            QCOMPARE(imu.strokes[k].match.estimatedCm, direct.strokes()[k].distanceCm());
+        // With the device's exact calibration and tip offset preset imu measures the square's
+        // sides to under a millimetre here (0.04 cm RMS measured), the accelerometer-only preset
+        // blind to the turns while drawing far worse.
+        QVERIFY2(imu.statistics.rmsErrorCm <= 0.1, std::to_string(imu.statistics.rmsErrorCm).c_str());
+        QCOMPARE(r.configurations[1].strokes.size(), std::size_t(4));
+        QVERIFY(r.configurations[1].statistics.rmsErrorCm > 3.0 * imu.statistics.rmsErrorCm);
+        // Preset imu keeps no acceleration traces: its Appendix A acceleration columns are 0.
+        QCOMPARE(imu.strokes.front().accelMeanCmS2, 0.0);
+    }
+
+    void imuOnAnAccelerometerSessionIsSkippedForImuOnly()
+    {
+        const SimulatedSession sim = writeSimulatedImu(m_dir.filePath(QStringLiteral("imu2")), 6, 4);
+        report::ExperimentSettings s = settingsFor({m_sessions[0].session, sim.session});
+        s.truth.kind = report::TruthKind::ExpectedLength;
+        s.configurations = {configuration("imu"), configuration("improved")};
+        const report::ExperimentReport r = report::runExperiment(s);
+        QCOMPARE(r.sessions.size(), std::size_t(2));
+        QCOMPARE(r.skipped.size(), std::size_t(1));
+        QCOMPARE(r.skipped[0].session, m_sessions[0].session);
+        QVERIFY2(r.skipped[0].reason.find("configuration imu needs a gyroscope") != std::string::npos,
+                 r.skipped[0].reason.c_str());
+        // imu scores the 6-axis session only; improved scores both (12 + 4 strokes).
+        for (const report::StrokeRow& row : r.configurations[0].strokes)
+            QCOMPARE(row.session, sim.session);
+        QCOMPARE(r.configurations[0].strokes.size(), std::size_t(4));
+        QCOMPARE(r.configurations[1].strokes.size(), std::size_t(16));
+        for (const report::Unmatched& u : r.unmatched)
+            QVERIFY(!(u.configuration == "imu" && u.session == m_sessions[0].session));
+    }
+
+    void defaultsAddImuWhenASessionHasAGyro()
+    {
+        const SimulatedSession sim = writeSimulatedImu(m_dir.filePath(QStringLiteral("imu3")), 8, 2);
+        std::vector<std::string> plain;
+        for (const report::Configuration& c : report::defaultConfigurations())
+            plain.push_back(c.name);
+        std::vector<std::string> names;
+        for (const report::Configuration& c : report::defaultConfigurationsFor({m_sessions[0].session}))
+            names.push_back(c.name);
+        QCOMPARE(names, plain);
+        names.clear();
+        for (const report::Configuration& c : report::defaultConfigurationsFor({m_sessions[0].session, sim.session}))
+            names.push_back(c.name);
+        std::vector<std::string> withImu = plain;
+        withImu.insert(withImu.begin() + 1, "imu");
+        QCOMPARE(names, withImu);
     }
 
     void pdfHasItsPagesAndFigures()

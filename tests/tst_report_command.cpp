@@ -149,6 +149,78 @@ private slots:
         QVERIFY(r.err.contains("no calibration given"));
     }
 
+    void gyroSessionsCompareImuWithImproved()
+    {
+        // A simulated 6-axis square (docs/simulator.md §5) in its own folder, so the other
+        // tests' folder keeps its three accelerometer sessions.
+        QTemporaryDir dir;
+        const Result sim = runCli({QStringLiteral("simulate"), QStringLiteral("--scenario"), QStringLiteral("imu-square"),
+                                   QStringLiteral("--strokes"), QStringLiteral("4"), QStringLiteral("--seed"),
+                                   QStringLiteral("21"), QStringLiteral("-o"), dir.path()});
+        QCOMPARE(sim.exitCode, 0);
+        const QString session = dir.filePath(QStringLiteral("session.csv"));
+        // The tip offset from the simulated pivot recording, as a user finds it (docs/cli.md pivot).
+        const QString calibration = dir.filePath(QStringLiteral("calibration_tip.json"));
+        const Result pivot = runCli({QStringLiteral("pivot"), dir.filePath(QStringLiteral("pivot_session.csv")),
+                                     QStringLiteral("--calibration"), dir.filePath(QStringLiteral("calibration.json")),
+                                     QStringLiteral("-o"), calibration});
+        QCOMPARE(pivot.exitCode, 0);
+        const Result r = runCli({QStringLiteral("report"), session, QStringLiteral("--ground-truth"), dir.path(),
+                                 QStringLiteral("--calibration"), calibration, QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject report = parse(r.out);
+        QStringList names;
+        for (const QJsonValue& c : report.value(QStringLiteral("configurations")).toArray())
+            names.append(c.toObject().value(QStringLiteral("name")).toString());
+        // The defaults with imu beside improved (docs/formats.md §8).
+        QCOMPARE(names.mid(0, 3), (QStringList{QStringLiteral("improved"), QStringLiteral("imu"), QStringLiteral("thesis")}));
+        QCOMPARE(names.size(), 9);
+        QVERIFY(report.value(QStringLiteral("skipped")).toArray().isEmpty());
+
+        // The imu rows are process --json's strokes (4 decimals in both documents).
+        const Result p = runCli({QStringLiteral("process"), session, QStringLiteral("--calibration"), calibration,
+                                 QStringLiteral("--json")});
+        QCOMPARE(p.exitCode, 0);
+        const QJsonArray processed = parse(p.out).value(QStringLiteral("strokes")).toArray();
+        const QJsonObject imu = configurationNamed(report, QStringLiteral("imu"));
+        const QJsonArray rows = imu.value(QStringLiteral("strokes")).toArray();
+        QCOMPARE(processed.size(), 4);
+        QCOMPARE(rows.size(), 4);
+        for (int k = 0; k < 4; ++k)
+            QVERIFY(std::abs(rows.at(k).toObject().value(QStringLiteral("distance_cm")).toDouble()
+                             - processed.at(k).toObject().value(QStringLiteral("distance_cm")).toDouble()) <= 1e-4);
+        // The square's sides turn by up to 30° while drawn: the accelerometer-only preset,
+        // blind to the turn, is the worse of the two on the same strokes (seed 21: imu 0.81 cm
+        // RMS, improved several cm).
+        const QJsonObject improved = configurationNamed(report, QStringLiteral("improved"));
+        QCOMPARE(improved.value(QStringLiteral("statistics")).toObject().value(QStringLiteral("n")).toInt(), 4);
+        const double rmsImu = imu.value(QStringLiteral("statistics")).toObject().value(QStringLiteral("rms_cm")).toDouble();
+        const double rmsImproved = improved.value(QStringLiteral("statistics")).toObject().value(QStringLiteral("rms_cm")).toDouble();
+        QVERIFY2(rmsImu < rmsImproved, qPrintable(QStringLiteral("%1 %2").arg(rmsImu).arg(rmsImproved)));
+    }
+
+    void imuOnAnAccelerometerSessionIsSkippedWithItsReason()
+    {
+        const Result r = runCli({QStringLiteral("report"), m_sessions.first(), QStringLiteral("--expected-length-cm"),
+                                 QStringLiteral("3"), QStringLiteral("--calibration"), m_calibration, QStringLiteral("--config"),
+                                 QStringLiteral("imu"), QStringLiteral("--config"), QStringLiteral("improved"),
+                                 QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject report = parse(r.out);
+        const QJsonArray skipped = report.value(QStringLiteral("skipped")).toArray();
+        QCOMPARE(skipped.size(), 1);
+        const QString reason = skipped.first().toObject().value(QStringLiteral("reason")).toString();
+        QVERIFY2(reason.contains(QStringLiteral("configuration imu needs a gyroscope")), qPrintable(reason));
+        QVERIFY(reason.startsWith(m_sessions.first()));
+        const QJsonObject imu = configurationNamed(report, QStringLiteral("imu"));
+        QCOMPARE(imu.value(QStringLiteral("statistics")).toObject().value(QStringLiteral("n")).toInt(), 0);
+        // The session is still scored by improved, and imu lists no missed stroke for it.
+        QCOMPARE(configurationNamed(report, QStringLiteral("improved")).value(QStringLiteral("statistics")).toObject()
+                     .value(QStringLiteral("n")).toInt(), 15);
+        for (const QJsonValue& u : report.value(QStringLiteral("unmatched")).toArray())
+            QVERIFY(u.toObject().value(QStringLiteral("configuration")).toString() != QStringLiteral("imu"));
+    }
+
     void groundTruthFolderAndFiles()
     {
         const QString csv = m_dir.filePath(QStringLiteral("csv"));

@@ -14,6 +14,7 @@
 #include "ui/widgets/trajectory_view.h"
 #include "console_test_support.h"
 
+#include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
@@ -40,6 +41,18 @@ namespace {
 
 const QString kDemoSession = QStringLiteral(ACCELNAV_DATA_DIR "/demo/session.csv");
 const QString kDemoCalibration = QStringLiteral(ACCELNAV_DATA_DIR "/demo/calibration.json");
+/// x-io's NGIMU on a foot, 400 Hz, no button (data/xio-gait/README.md, MIT).
+const QString kShortWalk = QStringLiteral(ACCELNAV_DATA_DIR "/xio-gait/short_walk.csv");
+
+/// The whole `accelnav-cli process FILE --json` document.
+QJsonObject cliDocument(const QString& session)
+{
+    QProcess cli;
+    cli.start(QStringLiteral(ACCELNAV_CLI), {QStringLiteral("process"), session, QStringLiteral("--json")});
+    if (!cli.waitForFinished(60000) || cli.exitCode() != 0)
+        return {};
+    return QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
+}
 
 /// The strokes `accelnav-cli process --json` reports: distance and start of each.
 QJsonArray cliStrokes(const QStringList& extra)
@@ -221,6 +234,75 @@ private slots:
         const QByteArray pdfBytes = pdfFile.readAll();
         QVERIFY(pdfBytes.startsWith("%PDF"));
         QCOMPARE(pdfBytes.count("/Type /Page\n") + pdfBytes.count("/Type /Page\r") + pdfBytes.count("/Type /Page "), qsizetype(9));
+    }
+
+    void xioWalkOpensWithPresetImuAndExportsWhatProcessWrites()
+    {
+        QTemporaryDir dir;
+        SessionReviewWindow review(*m_settings);
+        review.show();
+        QSignalSpy finished(&review, &SessionReviewWindow::runFinished);
+        review.openSession(kShortWalk);
+        QVERIFY(finished.wait(60000));
+        // A session with a gyro runs preset imu, as process does, and the combo offers it.
+        QCOMPARE(review.choice().preset, dsp::Preset::Imu);
+        QVERIFY(review.findChild<QComboBox*>(QStringLiteral("reviewPreset"))->findData(static_cast<int>(dsp::Preset::Imu)) >= 0);
+        const int strokes = review.strokeModel()->rowCount();
+        QVERIFY2(strokes >= 16, qPrintable(QString::number(strokes)));
+
+        // The path view: the tip since the start, through every stroke up to the last.
+        review.selectStroke(strokes - 1);
+        const ui::TrajectoryView& path = *review.figures()->trajectory();
+        QVERIFY(path.hasStroke());
+        QVERIFY2(path.pathPointCount() > 50 * strokes, qPrintable(QString::number(path.pathPointCount())));
+
+        const QString json = dir.filePath(QStringLiteral("walk.json"));
+        QString error;
+        QVERIFY2(review.exportResults(json, error), qPrintable(error));
+        QFile file(json);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QJsonObject exported = QJsonDocument::fromJson(file.readAll()).object();
+        QCOMPARE(exported.value(QStringLiteral("preset")).toString(), QStringLiteral("imu"));
+        const QJsonArray mine = exported.value(QStringLiteral("strokes")).toArray();
+        const QJsonArray cli = cliDocument(kShortWalk).value(QStringLiteral("strokes")).toArray();
+        QCOMPARE(mine.size(), strokes);
+        QCOMPARE(cli.size(), strokes);
+        for (int k = 0; k < strokes; ++k) {
+            const QJsonObject a = mine.at(k).toObject();
+            const QJsonObject b = cli.at(k).toObject();
+            QVERIFY2(a.value(QStringLiteral("heading_deg")).isDouble(), qPrintable(QString::number(k)));
+            QCOMPARE(a.value(QStringLiteral("orientation_end")).toArray().size(), 4);
+            const QJsonArray pa = a.value(QStringLiteral("position_cm")).toArray();
+            const QJsonArray pb = b.value(QStringLiteral("position_cm")).toArray();
+            QCOMPARE(pa.size(), 3);
+            QCOMPARE(pb.size(), 3);
+            for (int axis = 0; axis < 3; ++axis)
+                QVERIFY2(std::abs(pa.at(axis).toDouble() - pb.at(axis).toDouble()) <= 1e-4,
+                         qPrintable(QStringLiteral("stroke %1 axis %2").arg(k).arg(axis)));
+            QVERIFY(std::abs(a.value(QStringLiteral("heading_deg")).toDouble()
+                             - b.value(QStringLiteral("heading_deg")).toDouble()) <= 1e-4);
+        }
+        // The path's end is the last stroke's chained position (top view, cm).
+        const QJsonArray last = mine.at(strokes - 1).toObject().value(QStringLiteral("position_cm")).toArray();
+        QVERIFY(std::abs(path.endPointCm().x() - last.at(0).toDouble()) < 1e-3);
+        QVERIFY(std::abs(path.endPointCm().y() - last.at(1).toDouble()) < 1e-3);
+    }
+
+    void accelerometerSessionDoesNotOfferImu()
+    {
+        SessionReviewWindow review(*m_settings);
+        review.show();
+        QSignalSpy finished(&review, &SessionReviewWindow::runFinished);
+        review.openSession(kShortWalk);
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(review.choice().preset, dsp::Preset::Imu);
+        review.openSession(kDemoSession);
+        QVERIFY(finished.wait(20000));
+        QCOMPARE(review.choice().preset, dsp::Preset::Improved);
+        const auto* presets = review.findChild<QComboBox*>(QStringLiteral("reviewPreset"));
+        QCOMPARE(presets->findData(static_cast<int>(dsp::Preset::Imu)), -1);
+        QCOMPARE(presets->count(), 2);
+        QCOMPARE(review.strokeModel()->rowCount(), 20);
     }
 
     void unreadableSessionIsReportedWithItsLine()

@@ -3,11 +3,11 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/pipeline_options.h"
-#include "dsp/inertial/imu_pipeline.h"
 #include "dsp/position_tracker.h"
 #include "dsp/stroke_pipeline.h"
 #include "io/result_file.h"
 #include "io/session_reader.h"
+#include "report/imu_session_run.h"
 
 #include <cstdio>
 #include <ostream>
@@ -68,53 +68,28 @@ int writeResults(const Options& options, const std::string& preset, double sampl
     return kExitOk;
 }
 
-/// The imu preset's settings for a session (docs/pipeline.md §14).
-[[nodiscard]] dsp::inertial::ImuPipeline::Settings imuSettingsFor(const io::SessionReader& reader, bool trajectory)
-{
-    dsp::inertial::ImuPipeline::Settings settings;
-    settings.gyroRangeDps = reader.metadata().gyroRangeDps.value_or(0.0);
-    settings.keepTrajectory = trajectory;
-    return settings;
-}
-
 /// Preset imu over the whole session: the strokes and their places in the reference's frame.
 int runImuProcess(const Options& options, io::SessionReader& reader, const dsp::Calibration& calibration,
                   std::vector<std::string> runWarnings, std::ostream& out, std::ostream& err)
 {
-    dsp::inertial::ImuPipeline pipeline(imuSettingsFor(reader, options.trajectory), calibration,
-                                        reader.hasButtonColumn());
-    std::vector<dsp::StrokeResult> strokes;
-    std::vector<dsp::ChainedStroke> chained;
-    auto keep = [&](std::vector<dsp::inertial::ImuStroke>&& done) {
-        for (dsp::inertial::ImuStroke& s : done) {
-            strokes.push_back(std::move(s.stroke));
-            chained.push_back(s.chained);
-        }
-    };
-    std::size_t referencesSeen = 0;
+    report::ImuSessionRun run(report::imuSettingsFor(reader.metadata(), options.trajectory), calibration,
+                              reader.hasButtonColumn());
+    const std::vector<double> none;
     dsp::Sample sample;
-    while (reader.next(sample)) {
-        // docs/pipeline.md §14.1: a "# reference:" line re-origins the frame at the next rest.
-        for (; !options.referenceAtStart && referencesSeen < reader.referenceTimesS().size(); ++referencesSeen)
-            pipeline.setReference(reader.referenceTimesS()[referencesSeen]);
-        keep(pipeline.push(sample));
-    }
+    while (reader.next(sample))
+        run.push(sample, options.referenceAtStart ? none : reader.referenceTimesS());
     if (reader.error()) {
         err << "accelnav-cli: " << reader.error()->toString() << '\n';
         return kExitUsage;
     }
-    keep(pipeline.finish());
+    run.finish();
     for (const io::FileWarning& w : reader.warnings()) {
         err << "accelnav-cli: warning: " << w.toString() << '\n';
         runWarnings.push_back(w.toString());
     }
-    const dsp::inertial::ImuPipeline::Diagnostics& d = pipeline.diagnostics();
-    if (!d.aligned)
-        runWarnings.emplace_back("the pointer never rested long enough to level the filter: no strokes");
-    if (d.samplesBeforeAlignment > 0)
-        runWarnings.push_back(std::to_string(d.samplesBeforeAlignment) + " samples before the first rest were not used");
-    if (d.unreportedMotions > 0)
-        runWarnings.push_back(std::to_string(d.unreportedMotions) + " motions too short to report were integrated into the position");
+    for (std::string& w : run.warnings())
+        runWarnings.push_back(std::move(w));
+    std::vector<dsp::StrokeResult>& strokes = run.strokes();
     if (options.format == OutputFormat::Text && options.output.empty()) {
         printTable(strokes, dsp::toString(dsp::Preset::Imu), out);
         for (const std::string& w : runWarnings)
@@ -123,8 +98,8 @@ int runImuProcess(const Options& options, io::SessionReader& reader, const dsp::
     }
     for (dsp::StrokeResult& r : strokes)
         dropTrajectoryUnlessAsked(options, r);
-    return writeResults(options, dsp::toString(dsp::Preset::Imu), reader.sampleRateHz(), strokes, chained, runWarnings,
-                        out, err);
+    return writeResults(options, dsp::toString(dsp::Preset::Imu), reader.sampleRateHz(), strokes, run.chained(),
+                        runWarnings, out, err);
 }
 
 } // namespace

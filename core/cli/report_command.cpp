@@ -7,6 +7,7 @@
 #include "report/experiment_runner.h"
 #include "report/report_files.h"
 #include "report/report_pdf.h"
+#include "report/session_inputs.h"
 
 #include <cstdio>
 #include <iostream>
@@ -105,7 +106,8 @@ int runReport(const Options& options, std::ostream& out, std::ostream& err)
         err << "accelnav-cli: " << error << '\n';
         return kExitUsage;
     }
-    settings.configurations = options.configs.empty() ? report::defaultConfigurations() : report::configurationsOf(options.configs);
+    settings.configurations = options.configs.empty() ? report::defaultConfigurationsFor(options.inputs)
+                                                      : report::configurationsOf(options.configs);
     settings.sessions = options.inputs;
     settings.calibrationPath = options.calibration;
     settings.truth = truthFrom(options);
@@ -114,11 +116,15 @@ int runReport(const Options& options, std::ostream& out, std::ostream& err)
         err << "accelnav-cli: warning: no calibration given: raw readings are taken as calibrated\n";
 
     const report::ExperimentReport r = report::runExperiment(settings, terminalProgress(err));
-    for (const report::Skipped& s : r.skipped)
-        err << "accelnav-cli: " << s.reason << " (session skipped)\n";
+    bool sessionSkipped = false;
+    for (const report::Skipped& s : r.skipped) {
+        err << "accelnav-cli: " << s.reason << (s.wholeSession() ? " (session skipped)\n" : "\n");
+        sessionSkipped = sessionSkipped || s.wholeSession();
+    }
     if (!writeOutputs(options, r, out, err))
         return kExitFailed;
-    return r.skipped.empty() ? kExitOk : kExitFailed;
+    // A configuration that cannot run a session (imu without a gyro) is said, not a failure.
+    return sessionSkipped ? kExitFailed : kExitOk;
 }
 
 } // namespace accelnav::cli

@@ -5,6 +5,7 @@ target_sources(accelnav_core PRIVATE
     thesis_appendix.cpp
     session_inputs.cpp
     experiment_runner.cpp
+    imu_session_run.cpp
     report_files.cpp
     report_pdf.cpp
 )

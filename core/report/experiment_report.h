@@ -104,6 +104,9 @@ struct Unmatched {
 struct Skipped {
     std::string session;
     std::string reason;
+    std::string configuration;   ///< empty: the whole session; else only this configuration could not run it
+
+    [[nodiscard]] bool wholeSession() const { return configuration.empty(); }
 };
 
 /// A session the report read.

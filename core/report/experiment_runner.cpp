@@ -4,6 +4,7 @@
 #include "dsp/stroke_pipeline.h"
 #include "io/ground_truth_file.h"
 #include "io/session_reader.h"
+#include "report/imu_session_run.h"
 #include "report/session_inputs.h"
 #include "report/thesis_appendix.h"
 
@@ -40,6 +41,7 @@ struct ConfigurationOutcome {
 
 struct SessionOutcome {
     std::optional<Skipped> skipped;
+    std::vector<Skipped> configurationsSkipped;   ///< configurations this session could not run
     SessionSummary summary;
     std::vector<ConfigurationOutcome> configurations;
     bool cancelled = false;
@@ -86,16 +88,31 @@ std::optional<io::GroundTruth> loadGroundTruth(const std::string& session, const
         std::string looked;
         for (const std::string& c : candidates)
             looked += (looked.empty() ? "" : ", ") + c;
-        outcome.skipped = Skipped{session, session + ": no ground truth (looked for " + looked + ")"};
+        outcome.skipped = Skipped{session, session + ": no ground truth (looked for " + looked + ")", {}};
         return std::nullopt;
     }
     io::GroundTruth gt;
     if (const std::optional<io::FileError> error = io::readGroundTruth(*found, gt)) {
-        outcome.skipped = Skipped{session, error->toString()};
+        outcome.skipped = Skipped{session, error->toString(), {}};
         return std::nullopt;
     }
     outcome.summary.groundTruth = *found;
     return gt;
+}
+
+/// One configuration's pipeline on one session: the accelerometer pipeline, preset imu's
+/// (report/imu_session_run.h, as accelnav-cli process runs it) or none when the session
+/// cannot feed it.
+struct ConfigurationPipeline {
+    std::optional<dsp::StrokePipeline> strokes;
+    std::optional<ImuSessionRun> imu;
+    std::vector<Estimate> estimates;
+};
+
+/// Whether the session has what the configuration reads: preset imu needs a gyroscope.
+bool canRun(const Configuration& configuration, const io::SessionReader& reader)
+{
+    return configuration.choice.preset != dsp::Preset::Imu || reader.hasGyroColumns();
 }
 
 /// Streams the session once through one pipeline per configuration.
@@ -103,14 +120,24 @@ std::vector<std::vector<Estimate>> runPipelines(io::SessionReader& reader, const
                                                 const std::atomic<bool>* cancel, SessionOutcome& outcome)
 {
     const double rangeG = reader.metadata().rangeG.value_or(0.0);
-    std::vector<dsp::StrokePipeline> pipelines;
-    pipelines.reserve(settings.configurations.size());
-    for (const Configuration& c : settings.configurations) {
-        dsp::PipelineSettings s = c.choice.settingsFor(reader.sampleRateHz(), rangeG);
-        s.keepTraces = true;   // for the acceleration columns; dropped stroke by stroke
-        pipelines.emplace_back(s, settings.calibration);
+    std::vector<ConfigurationPipeline> pipelines(settings.configurations.size());
+    for (std::size_t k = 0; k < pipelines.size(); ++k) {
+        const Configuration& c = settings.configurations[k];
+        if (!canRun(c, reader)) {
+            outcome.configurationsSkipped.push_back(
+                {outcome.summary.path,
+                 outcome.summary.path + ": configuration " + c.name
+                     + " needs a gyroscope (columns gx_dps, gy_dps, gz_dps); scored by the other configurations only",
+                 c.name});
+        } else if (c.choice.preset == dsp::Preset::Imu) {
+            pipelines[k].imu.emplace(imuSettingsFor(reader.metadata(), false), settings.calibration,
+                                     reader.hasButtonColumn());
+        } else {
+            dsp::PipelineSettings s = c.choice.settingsFor(reader.sampleRateHz(), rangeG);
+            s.keepTraces = true;   // for the acceleration columns; dropped stroke by stroke
+            pipelines[k].strokes.emplace(s, settings.calibration);
+        }
     }
-    std::vector<std::vector<Estimate>> estimates(pipelines.size());
     dsp::Sample sample;
     std::int64_t count = 0;
     while (reader.next(sample)) {
@@ -118,13 +145,27 @@ std::vector<std::vector<Estimate>> runPipelines(io::SessionReader& reader, const
             outcome.cancelled = true;
             return {};
         }
-        for (std::size_t k = 0; k < pipelines.size(); ++k)
-            if (std::optional<dsp::StrokeResult> r = pipelines[k].push(sample))
-                estimates[k].push_back(keepEstimate(std::move(*r)));
+        for (ConfigurationPipeline& p : pipelines) {
+            if (p.imu)
+                p.imu->push(sample, reader.referenceTimesS());
+            else if (p.strokes)
+                if (std::optional<dsp::StrokeResult> r = p.strokes->push(sample))
+                    p.estimates.push_back(keepEstimate(std::move(*r)));
+        }
     }
-    for (std::size_t k = 0; k < pipelines.size(); ++k)
-        if (std::optional<dsp::StrokeResult> r = pipelines[k].finish())
-            estimates[k].push_back(keepEstimate(std::move(*r)));
+    std::vector<std::vector<Estimate>> estimates;
+    for (ConfigurationPipeline& p : pipelines) {
+        if (p.imu) {
+            p.imu->finish();
+            // Preset imu keeps no acceleration traces: its Appendix A acceleration columns stay 0.
+            for (dsp::StrokeResult& r : p.imu->strokes())
+                p.estimates.push_back(keepEstimate(std::move(r)));
+        } else if (p.strokes) {
+            if (std::optional<dsp::StrokeResult> r = p.strokes->finish())
+                p.estimates.push_back(keepEstimate(std::move(*r)));
+        }
+        estimates.push_back(std::move(p.estimates));
+    }
     outcome.summary.samples = count;
     return estimates;
 }
@@ -196,7 +237,7 @@ SessionOutcome scoreSession(const std::string& session, const ExperimentSettings
     }
     io::SessionReader reader;
     if (!reader.open(session)) {
-        outcome.skipped = Skipped{session, reader.error() ? reader.error()->toString() : session + ": cannot open"};
+        outcome.skipped = Skipped{session, reader.error() ? reader.error()->toString() : session + ": cannot open", {}};
         return outcome;
     }
     outcome.summary.sampleRateHz = reader.sampleRateHz();
@@ -206,14 +247,16 @@ SessionOutcome scoreSession(const std::string& session, const ExperimentSettings
     // A session that stops on a bad line is left out whole: half a session would skew
     // the statistics without saying so.
     if (reader.error()) {
-        outcome.skipped = Skipped{session, reader.error()->toString()};
+        outcome.skipped = Skipped{session, reader.error()->toString(), {}};
         return outcome;
     }
     for (const io::FileWarning& w : reader.warnings())
         outcome.summary.warnings.push_back(w.toString());
     for (std::size_t k = 0; k < settings.configurations.size(); ++k)
-        outcome.configurations.push_back(scoreConfiguration(settings.configurations[k].name, session, estimates[k],
-                                                            truth, settings.truth));
+        outcome.configurations.push_back(canRun(settings.configurations[k], reader)
+                                             ? scoreConfiguration(settings.configurations[k].name, session,
+                                                                  estimates[k], truth, settings.truth)
+                                             : ConfigurationOutcome{});
     return outcome;
 }
 
@@ -253,6 +296,7 @@ void assemble(const ExperimentSettings& settings, std::vector<SessionOutcome>& o
         if (o.cancelled || o.configurations.size() != settings.configurations.size())
             continue;
         report.sessions.push_back(o.summary);
+        report.skipped.insert(report.skipped.end(), o.configurationsSkipped.begin(), o.configurationsSkipped.end());
         for (std::size_t k = 0; k < o.configurations.size(); ++k) {
             ConfigurationOutcome& c = o.configurations[k];
             std::vector<StrokeRow>& rows = report.configurations[k].strokes;
@@ -297,7 +341,7 @@ ExperimentReport runExperiment(const ExperimentSettings& settings, const Progres
         } catch (const std::exception& e) {
             // Out of memory on one huge session should not lose the others.
             outcomes[i] = SessionOutcome{};
-            outcomes[i].skipped = Skipped{inputs.files[i], inputs.files[i] + ": " + e.what()};
+            outcomes[i].skipped = Skipped{inputs.files[i], inputs.files[i] + ": " + e.what(), {}};
         }
         const std::lock_guard lock(progressMutex);
         ++done;

@@ -196,6 +196,8 @@ void writeSkipped(io::json::TextWriter& out, const std::vector<Skipped>& skipped
         out.beginObject(true);
         out.field("session", s.session);
         out.field("reason", s.reason);
+        if (!s.wholeSession())
+            out.field("configuration", s.configuration);
         out.endObject();
     }
     out.endArray();

@@ -1,5 +1,7 @@
 #include "report/session_inputs.h"
 
+#include "io/session_reader.h"
+
 #include <QDir>
 #include <QDirIterator>
 #include <QFileInfo>
@@ -44,7 +46,7 @@ SessionInputs expandSessionInputs(const std::vector<std::string>& inputs)
         }
         const QStringList files = sessionsInFolder(path);
         if (files.isEmpty())
-            out.skipped.push_back({input, input + ": no session files (*.csv) in the folder"});
+            out.skipped.push_back({input, input + ": no session files (*.csv) in the folder", {}});
         for (const QString& file : files)
             add(file);
     }
@@ -64,6 +66,26 @@ std::vector<std::string> groundTruthCandidates(const std::string& session, const
     if (QDir(dir.absolutePath()) == info.absoluteDir())
         candidates.push_back(dir.filePath(QStringLiteral("ground_truth.json")).toStdString());
     return candidates;
+}
+
+bool anySessionHasGyro(const std::vector<std::string>& inputs)
+{
+    const SessionInputs expanded = expandSessionInputs(inputs);
+    return std::any_of(expanded.files.begin(), expanded.files.end(), [](const std::string& file) {
+        io::SessionReader reader;
+        return reader.open(file) && reader.hasGyroColumns();
+    });
+}
+
+std::vector<Configuration> defaultConfigurationsFor(const std::vector<std::string>& inputs)
+{
+    std::vector<Configuration> configurations = defaultConfigurations();
+    if (anySessionHasGyro(inputs)) {
+        dsp::PipelineChoice imu;
+        imu.preset = dsp::Preset::Imu;
+        configurations.insert(configurations.begin() + 1, Configuration{imu.spec(), imu});
+    }
+    return configurations;
 }
 
 } // namespace accelnav::report

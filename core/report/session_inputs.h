@@ -26,4 +26,11 @@ struct SessionInputs {
 /// when DIR is the session's own folder, DIR/ground_truth.json.
 [[nodiscard]] std::vector<std::string> groundTruthCandidates(const std::string& session, const std::string& directory);
 
+/// Whether any of the sessions (files and folders, as given) has gyro columns.
+[[nodiscard]] bool anySessionHasGyro(const std::vector<std::string>& inputs);
+
+/// The report's configurations when the user names none: defaultConfigurations(), with
+/// preset imu beside improved when any of the sessions has a gyroscope (docs/formats.md §8).
+[[nodiscard]] std::vector<Configuration> defaultConfigurationsFor(const std::vector<std::string>& inputs);
+
 } // namespace accelnav::report

@@ -2,6 +2,7 @@
 
 #include "dsp/stroke_pipeline.h"
 #include "io/session_reader.h"
+#include "report/imu_session_run.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -38,9 +39,38 @@ QString ReviewChoice::label() const
     return parts.join(QStringLiteral(" · "));
 }
 
+ReviewChoice ReviewChoice::forSession(const ReviewSession& session) const
+{
+    if (session.hasGyro) {
+        ReviewChoice imu;
+        imu.preset = dsp::Preset::Imu;
+        return imu;
+    }
+    ReviewChoice c = *this;
+    if (c.preset == dsp::Preset::Imu)
+        c.preset = dsp::Preset::Improved;
+    return c;
+}
+
+std::vector<dsp::Vec3> ReviewRun::chainedPathM(std::size_t stroke) const
+{
+    std::vector<dsp::Vec3> path;
+    if (stroke >= strokes.size() || stroke >= chained.size())
+        return path;
+    const std::size_t first = stroke + 1 - std::min(stroke + 1, static_cast<std::size_t>(std::max(1, chained[stroke].number)));
+    for (std::size_t k = first; k <= stroke; ++k) {
+        if (strokes[k].positionNavM.empty())
+            path.push_back(chained[k].startPositionM);
+        for (const dsp::Vec3& p : strokes[k].positionNavM)
+            path.push_back(chained[k].startPositionM + p);
+        path.push_back(chained[k].positionM);
+    }
+    return path;
+}
+
 std::optional<dsp::StrokeResult> ReviewRun::strokeWithTraces(const ReviewSession& session, std::size_t stroke) const
 {
-    if (stroke >= strokes.size() || stroke >= spans.size() || !spans[stroke].valid)
+    if (choice.preset == dsp::Preset::Imu || stroke >= strokes.size() || stroke >= spans.size() || !spans[stroke].valid)
         return std::nullopt;
     const StrokeSpan& span = spans[stroke];
     if (span.first + span.count > session.samples.size())
@@ -109,9 +139,57 @@ std::size_t indexOfTime(const std::vector<double>& tS, double t, std::size_t fal
     return it == tS.end() ? fallback : static_cast<std::size_t>(it - tS.begin());
 }
 
+/// The run's warnings about the calibration and the file, worded as accelnav-cli words them.
+void addInputWarnings(const ReviewSession& session, const dsp::Calibration& calibration, ReviewRun& run)
+{
+    if (calibration.model == dsp::CalibrationModel::Identity)
+        run.warnings.emplace_back("no calibration given: raw readings are taken as calibrated");
+    for (const io::FileWarning& w : session.warnings)
+        run.warnings.push_back(w.toString());
+}
+
+/// Preset imu over the session, through the loop accelnav-cli process runs
+/// (report/imu_session_run.h), so the review lists the strokes process --json writes.
+ReviewRun runImuPipeline(const ReviewSession& session, const ReviewChoice& choice, const dsp::Calibration& calibration,
+                         const std::atomic<bool>* cancel, std::atomic<double>* fraction)
+{
+    QElapsedTimer clock;
+    clock.start();
+    ReviewRun run;
+    run.choice = choice;
+    run.calibration = calibration;
+    run.settings = dsp::presetSettings(dsp::Preset::Imu, session.sampleRateHz);
+    addInputWarnings(session, calibration, run);
+    if (!session.hasGyro) {
+        run.warnings.emplace_back("preset imu needs a gyroscope (columns gx_dps, gy_dps, gz_dps); use preset improved");
+        return run;
+    }
+    report::ImuSessionRun imu(report::imuSettingsFor(session.metadata, true), calibration, session.hasButton);
+    const std::size_t n = session.samples.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i % kCheckEvery == 0) {
+            if (cancel != nullptr && cancel->load())
+                throw Cancelled{};
+            if (fraction != nullptr)
+                fraction->store(static_cast<double>(i) / static_cast<double>(n));
+        }
+        imu.push(session.samples[i], session.referenceTimesS);
+    }
+    imu.finish();
+    run.strokes = std::move(imu.strokes());
+    run.chained = imu.chained();
+    run.spans.assign(run.strokes.size(), StrokeSpan{});
+    for (std::string& w : imu.warnings())
+        run.warnings.push_back(std::move(w));
+    run.elapsedS = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+    return run;
+}
+
 ReviewRun runPipeline(const ReviewSession& session, const ReviewChoice& choice, const dsp::Calibration& calibration,
                       const std::atomic<bool>* cancel, std::atomic<double>* fraction)
 {
+    if (choice.preset == dsp::Preset::Imu)
+        return runImuPipeline(session, choice, calibration, cancel, fraction);
     QElapsedTimer clock;
     clock.start();
     ReviewRun run;
@@ -160,10 +238,7 @@ ReviewRun runPipeline(const ReviewSession& session, const ReviewChoice& choice, 
     run.chained = dsp::chainStrokes(run.strokes, session.referenceTimesS);
 
     // The run's warnings, worded as accelnav-cli words them.
-    if (calibration.model == dsp::CalibrationModel::Identity)
-        run.warnings.emplace_back("no calibration given: raw readings are taken as calibrated");
-    for (const io::FileWarning& w : session.warnings)
-        run.warnings.push_back(w.toString());
+    addInputWarnings(session, calibration, run);
     if (pipeline.diagnostics().timeGaps > 0)
         run.warnings.push_back(std::to_string(pipeline.diagnostics().timeGaps) + " gaps in the time stamps");
     run.elapsedS = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
@@ -277,12 +352,15 @@ void ReviewJob::start(std::shared_ptr<Shared> shared)
                 loaded->warnings = reader.warnings();
                 loaded->referenceTimesS = reader.referenceTimesS();
                 loaded->warningCount = reader.diagnostics().warnings;
+                loaded->hasGyro = reader.hasGyroColumns();
+                loaded->hasButton = reader.hasButtonColumn();
                 if (!(loaded->sampleRateHz > 0.0)) {
                     shared->error = shared->path + QStringLiteral(": no sample rate in the file and too few samples to estimate it");
                     return;
                 }
                 shared->loadedSession = loaded;
                 session = loaded;
+                shared->choice = shared->choice.forSession(*loaded);
                 shared->stage = 1;
                 shared->fraction = 0.0;
             }

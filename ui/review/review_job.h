@@ -37,12 +37,18 @@ struct ReviewSession {
     std::vector<io::FileWarning> warnings;
     std::int64_t warningCount = 0;         ///< all warnings, kept or not
     std::vector<double> referenceTimesS;   ///< its "# reference:" lines (docs/pipeline.md §11), replayed by every run
+    bool hasGyro = false;                  ///< gyro columns (a 6-axis session or an x-io CSV): preset imu can run
+    bool hasButton = false;                ///< a button column; without one preset imu cuts at the rests it finds
 };
 
 /// The pipeline choices of a run: a preset and what is changed from it (docs/cli.md §2 options).
 struct ReviewChoice : dsp::PipelineChoice {
     /// "improved", or "thesis · simpson38 · auto" when something was changed.
     [[nodiscard]] QString label() const;
+    /// The choice a newly opened session starts with, as accelnav-cli process chooses
+    /// (docs/pipeline.md §14): preset imu for a session with a gyro, and an accelerometer
+    /// preset (improved, for imu) for one without.
+    [[nodiscard]] ReviewChoice forSession(const ReviewSession& session) const;
 };
 
 /// Where one stroke's window lies in the session, to recompute its traces.
@@ -63,11 +69,16 @@ struct ReviewRun {
     std::vector<dsp::StrokeResult> strokes;   ///< without traces, trajectories kept
     std::vector<StrokeSpan> spans;            ///< per stroke
     std::vector<dsp::ChainedStroke> chained;  ///< per stroke: placed from the session's references, as live
+                                              ///< (preset imu: the tip in the filter's frame, as process --json)
     std::vector<std::string> warnings;        ///< of the run, as accelnav-cli reports them
     double elapsedS = 0.0;
 
-    /// The stroke with its per-sample traces, recomputed from the session (figures 4.1–4.9).
+    /// The stroke with its per-sample traces, recomputed from the session (figures 4.1–4.9);
+    /// none for preset imu, whose strokes keep their tip path only.
     [[nodiscard]] std::optional<dsp::StrokeResult> strokeWithTraces(const ReviewSession& session, std::size_t stroke) const;
+    /// Preset imu: the tip's path in the reference's frame from the first stroke of the
+    /// chain `stroke` belongs to up to the end of `stroke`, m (docs/pipeline.md §14.1).
+    [[nodiscard]] std::vector<dsp::Vec3> chainedPathM(std::size_t stroke) const;
 };
 
 /// Runs one load or pipeline run at a time on a worker thread.

@@ -8,6 +8,7 @@
 #include "ui/widgets/enum_combo.h"
 #include "ui/widgets/file_choosers.h"
 #include "ui/widgets/stroke_table_model.h"
+#include "ui/widgets/trajectory_view.h"
 
 #include <QCloseEvent>
 #include <QComboBox>
@@ -25,6 +26,9 @@
 #include <QTableView>
 #include <QToolBar>
 #include <QVBoxLayout>
+
+#include <cmath>
+#include <utility>
 
 namespace accelnav::ui {
 
@@ -46,6 +50,17 @@ void setComboChoice(QComboBox* combo, const std::optional<Enum>& value)
 {
     const int data = value ? static_cast<int>(*value) : kPresetDefault;
     combo->setCurrentIndex(std::max(0, combo->findData(data)));
+}
+
+/// The preset's name as the combo shows it.
+QString presetLabel(dsp::Preset preset)
+{
+    switch (preset) {
+    case dsp::Preset::Thesis: return SessionReviewWindow::tr("thesis");
+    case dsp::Preset::Improved: return SessionReviewWindow::tr("improved");
+    case dsp::Preset::Imu: return SessionReviewWindow::tr("imu");
+    }
+    return SessionReviewWindow::tr("improved");
 }
 
 } // namespace
@@ -139,9 +154,11 @@ void SessionReviewWindow::buildToolBar()
     bar->addAction(tr("Calibration…"), this, &SessionReviewWindow::chooseCalibration);
     bar->addSeparator();
     bar->addWidget(new QLabel(tr(" Preset "), bar));
-    addEnumItems<dsp::Preset>(*m_preset, [](dsp::Preset p) { return p == dsp::Preset::Thesis ? tr("thesis") : tr("improved"); });
+    addEnumItems<dsp::Preset>(*m_preset, presetLabel);
     m_preset->setObjectName(QStringLiteral("reviewPreset"));
-    m_preset->setToolTip(tr("thesis: the seed's pipeline as printed; improved: what the benchmark shows is better"));
+    m_preset->setToolTip(tr("thesis: the seed's pipeline as printed; improved: what the benchmark shows is better; "
+                            "imu: the error-state filter of a pointer with a gyroscope (sessions with gyro columns)"));
+    offerImu(false);
     bar->addWidget(m_preset);
     bar->addWidget(new QLabel(tr(" Integrator "), bar));
     m_integrator->addItem(tr("preset's"), kPresetDefault);
@@ -174,13 +191,33 @@ ReviewChoice SessionReviewWindow::choice() const
 
 void SessionReviewWindow::setChoice(const ReviewChoice& c)
 {
-    m_settingChoice = true;
+    showChoice(c);
+    choiceChanged();
+}
+
+void SessionReviewWindow::offerImu(bool offered)
+{
+    // docs/pipeline.md §14: preset imu reads the gyro columns, so only a session with them offers it.
+    const int at = m_preset->findData(static_cast<int>(dsp::Preset::Imu));
+    const bool settingBefore = std::exchange(m_settingChoice, true);   // the run that follows shows its own choice
+    if (offered && at < 0)
+        m_preset->addItem(presetLabel(dsp::Preset::Imu), static_cast<int>(dsp::Preset::Imu));
+    else if (!offered && at >= 0)
+        m_preset->removeItem(at);
+    m_settingChoice = settingBefore;
+}
+
+void SessionReviewWindow::showChoice(const ReviewChoice& c)
+{
+    const bool settingBefore = std::exchange(m_settingChoice, true);
     m_preset->setCurrentIndex(std::max(0, m_preset->findData(static_cast<int>(c.preset))));
     setComboChoice(m_integrator, c.integrator);
     setComboChoice(m_segmentation, c.segmentation);
     setComboChoice(m_zvc, c.zvc);
-    m_settingChoice = false;
-    choiceChanged();
+    // Preset imu has no integrator, segmentation or ZVC to choose (docs/pipeline.md §14).
+    for (QComboBox* combo : {m_integrator, m_segmentation, m_zvc})
+        combo->setEnabled(c.preset != dsp::Preset::Imu);
+    m_settingChoice = settingBefore;
 }
 
 bool SessionReviewWindow::isBusy() const
@@ -248,7 +285,10 @@ void SessionReviewWindow::setCalibration(const dsp::Calibration& calibration, co
 
 void SessionReviewWindow::choiceChanged()
 {
-    if (m_settingChoice || !m_session)
+    if (m_settingChoice)
+        return;
+    showChoice(choice());
+    if (!m_session)
         return;
     if (m_job->busy()) {
         m_rerunPending = true;   // after the run in progress
@@ -275,6 +315,7 @@ void SessionReviewWindow::showProgress(double fraction, const QString& stage)
 void SessionReviewWindow::takeSession(std::shared_ptr<const ReviewSession> session)
 {
     m_session = std::move(session);
+    offerImu(m_session->hasGyro);
     emit sessionLoaded();
 }
 
@@ -285,6 +326,9 @@ void SessionReviewWindow::takeRun(std::shared_ptr<const ReviewRun> run)
     if (m_run)
         m_previous = m_run;
     m_run = std::move(run);
+    // A newly opened session may have started on another preset than the one shown (ReviewChoice::forSession).
+    if (!m_rerunPending)
+        showChoice(m_run->choice);
     m_model->setStrokes(m_run->strokes);
     if (m_previous)
         m_model->setComparison(m_previous->strokes, m_previous->choice.label());
@@ -330,6 +374,10 @@ void SessionReviewWindow::selectStroke(int row)
             return;
     }
     m_selected = row;
+    if (m_run->choice.preset == dsp::Preset::Imu) {
+        showImuStroke(static_cast<std::size_t>(row));
+        return;
+    }
     const std::optional<dsp::StrokeResult> stroke = m_run->strokeWithTraces(*m_session, static_cast<std::size_t>(row));
     if (!stroke) {
         m_figures->clear();
@@ -342,6 +390,24 @@ void SessionReviewWindow::selectStroke(int row)
             previous = &m_previous->strokes[*match];
     }
     m_figures->showStroke(*stroke, previous, m_previous ? m_previous->choice.label() : QString());
+}
+
+void SessionReviewWindow::showImuStroke(std::size_t row)
+{
+    // Preset imu keeps the tip's path, not the accelerometer pipeline's traces: figures
+    // 4.1–4.8 stay empty and the trajectory shows the tip since the reference (top view).
+    m_figures->clear();
+    const dsp::ChainedStroke& chained = m_run->chained[row];
+    const dsp::StrokeResult& stroke = m_run->strokes[row];
+    const QLocale locale;
+    const double sigmaCm = std::hypot(chained.positionSigmaM.x(), chained.positionSigmaM.y()) * 100.0;
+    QString label = tr("Stroke %1: %2 ± %3 cm; tip %4 cm from the reference")
+                        .arg(stroke.index + 1)
+                        .arg(locale.toString(stroke.distanceCm(), 'f', 2), locale.toString(stroke.uncertaintyCm, 'f', 2),
+                             locale.toString(chained.distanceFromReferenceM * 100.0, 'f', 1));
+    if (stroke.headingDeg)
+        label += tr(", heading %1°").arg(locale.toString(*stroke.headingDeg, 'f', 1));
+    m_figures->trajectory()->showPath(m_run->chainedPathM(row), sigmaCm, label);
 }
 
 QString SessionReviewWindow::summaryText() const

@@ -75,6 +75,12 @@ private:
     /// Tells the user how an export went: `done` in the status bar, or the error.
     void sayExported(bool written, const QString& error, const QString& done);
     void choiceChanged();
+    /// Offers preset imu in the preset combo, or takes it away (a session without a gyro).
+    void offerImu(bool offered);
+    /// Shows a choice in the combos without running it.
+    void showChoice(const ReviewChoice& choice);
+    /// Preset imu's stroke `row`: the tip's path since the reference in the trajectory view.
+    void showImuStroke(std::size_t row);
     void startRun();
     void showProgress(double fraction, const QString& stage);
     void takeSession(std::shared_ptr<const ReviewSession> session);

@@ -144,12 +144,30 @@ void TrajectoryView::showStroke(const dsp::StrokeResult& stroke)
     m_hasStroke = true;
     m_provisional = false;
     m_provisionalPath->data()->clear();
+    m_path->setName(tr("compensated path"));
     setPath(m_path, stroke);
     setMarkers(stroke, true);
     const QLocale locale;
     m_label->setText(tr("Stroke %1: %2 ± %3 cm")
                          .arg(stroke.index + 1)
                          .arg(locale.toString(stroke.distanceCm(), 'f', 2), locale.toString(stroke.uncertaintyCm, 'f', 2)));
+    changed();
+}
+
+void TrajectoryView::showPath(const std::vector<dsp::Vec3>& positionsM, double radiusCm, const QString& label)
+{
+    // The path as the one stroke setPath and setMarkers draw: its points and its end's circle.
+    dsp::StrokeResult path;
+    path.positionNavM = positionsM;
+    path.uncertaintyCm = radiusCm;
+    m_hasStroke = true;
+    m_provisional = false;
+    m_provisionalPath->data()->clear();
+    m_comparisonPath->data()->clear();
+    m_path->setName(tr("tip since the reference"));
+    setPath(m_path, path);
+    setMarkers(path, true);
+    m_label->setText(label);
     changed();
 }
 

@@ -13,6 +13,8 @@
 #include <QString>
 #include <QWidget>
 
+#include <vector>
+
 class QCustomPlot;
 class QCPCurve;
 class QCPGraph;
@@ -35,6 +37,9 @@ public:
     void showProvisional(const dsp::StrokeResult& stroke);
     /// A finished stroke: its compensated path, markers and uncertainty circle.
     void showStroke(const dsp::StrokeResult& stroke);
+    /// A path of points (m, navigation frame; drawn x against y) such as a 6-axis pointer's
+    /// tip since the reference, its end with a 1σ circle of radiusCm, and a label.
+    void showPath(const std::vector<dsp::Vec3>& positionsM, double radiusCm, const QString& label);
     /// The same stroke from another run, drawn grey and dashed, labelled (e.g. "thesis").
     void showComparison(const dsp::StrokeResult& stroke, const QString& label);
     void clearComparison();
