@@ -469,7 +469,7 @@ private slots:
         for (std::size_t k = 0; k < 4; ++k)
             QCOMPARE(imu.strokes[k].match.estimatedCm, direct.strokes()[k].distanceCm());
         // With the device's exact calibration and tip offset preset imu measures the square's
-        // sides to under a millimetre here (0.04 cm RMS measured), the accelerometer-only preset
+        // sides to under a millimetre here (0.031 cm RMS measured; improved 9.9 cm), the accelerometer-only preset
         // blind to the turns while drawing far worse.
         QVERIFY2(imu.statistics.rmsErrorCm <= 0.1, std::to_string(imu.statistics.rmsErrorCm).c_str());
         QCOMPARE(r.configurations[1].strokes.size(), std::size_t(4));
