@@ -2128,7 +2128,7 @@ z %3 g
 <context>
     <name>accelnav::ui::ReviewJob</name>
     <message>
-        <location filename="../../ui/review/review_job.cpp" line="+307"/>
+        <location filename="../../ui/review/review_job.cpp" line="+385"/>
         <source>Reading the session</source>
         <translation>Leyendo la sesión</translation>
     </message>
@@ -2141,7 +2141,7 @@ z %3 g
 <context>
     <name>accelnav::ui::SessionReviewWindow</name>
     <message>
-        <location filename="../../ui/review/session_review.cpp" line="+67"/>
+        <location filename="../../ui/review/session_review.cpp" line="+82"/>
         <source>accelnav — session review</source>
         <translation>accelnav — revisión de sesiones</translation>
     </message>
@@ -2176,22 +2176,18 @@ z %3 g
         <translation> Preajuste </translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-96"/>
+        <location line="+3"/>
         <source>improved</source>
         <translation>mejorado</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-4"/>
         <source>thesis</source>
         <translation>tesis</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>thesis: the seed&apos;s pipeline as printed; improved: what the benchmark shows is better</source>
-        <translation>tesis: el proceso de la tesis tal como está impreso; mejorado: lo que la evaluación muestra que es mejor</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+104"/>
         <source> Integrator </source>
         <translation> Integrador </translation>
     </message>
@@ -2223,7 +2219,7 @@ z %3 g
         <translation>Exportar figuras…</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+66"/>
         <source>accelnav — %1</source>
         <translation>accelnav — %1</translation>
     </message>
@@ -2243,12 +2239,12 @@ z %3 g
         <translation>no usada (lecturas en bruto tomadas como calibradas): %1</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+35"/>
         <source>Running %1…</source>
         <translation>Procesando %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+34"/>
+        <location line="+38"/>
         <source>%1: %n stroke(s) in %2 s</source>
         <translation>
             <numerusform>%1: %n trazo en %2 s</numerusform>
@@ -2256,12 +2252,22 @@ z %3 g
         </translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+43"/>
         <source>The traces of this stroke could not be recomputed</source>
         <translation>No se pudieron recalcular las señales de este trazo</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+20"/>
+        <source>Stroke %1: %2 ± %3 cm; tip %4 cm from the reference</source>
+        <translation>Trazo %1: %2 ± %3 cm; punta a %4 cm de la referencia</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>, heading %1°</source>
+        <translation>, rumbo %1°</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>none (raw readings taken as calibrated)</source>
         <translation>ninguna (lecturas en bruto tomadas como calibradas)</translation>
     </message>
@@ -2281,13 +2287,23 @@ z %3 g
         <translation>seis posiciones</translation>
     </message>
     <message>
-        <location line="-66"/>
-        <location line="+67"/>
+        <location line="-88"/>
+        <location line="+89"/>
         <source>Calibration: %1</source>
         <translation>Calibración: %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-365"/>
+        <source>imu</source>
+        <translation>imu</translation>
+    </message>
+    <message>
+        <location line="+98"/>
+        <source>thesis: the seed&apos;s pipeline as printed; improved: what the benchmark shows is better; imu: the error-state filter of a pointer with a gyroscope (sessions with gyro columns)</source>
+        <translation>tesis: el proceso de la tesis tal como está impreso; mejorado: lo que la evaluación muestra que es mejor; imu: el filtro de estado de error de un apuntador con giróscopo (sesiones con columnas de giróscopo)</translation>
+    </message>
+    <message>
+        <location line="+269"/>
         <source>Reading…</source>
         <translation>Leyendo…</translation>
     </message>
@@ -2743,11 +2759,12 @@ z %3 g
     </message>
     <message>
         <location line="+1"/>
+        <location line="+94"/>
         <source>compensated path</source>
         <translation>trayectoria compensada</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-92"/>
         <source>previous</source>
         <translation>anterior</translation>
     </message>
@@ -2763,22 +2780,27 @@ z %3 g
     </message>
     <message>
         <location line="+22"/>
-        <location line="+103"/>
+        <location line="+121"/>
         <source>no stroke yet</source>
         <translation>aún no hay trazos</translation>
     </message>
     <message>
-        <location line="-46"/>
+        <location line="-64"/>
         <source>Stroke %1 — measuring… %2 cm</source>
         <translation>Trazo %1 — midiendo… %2 cm</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Stroke %1: %2 ± %3 cm</source>
         <translation>Trazo %1: %2 ± %3 cm</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+16"/>
+        <source>tip since the reference</source>
+        <translation>punta desde la referencia</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>%1: %2 cm</source>
         <translation>%1: %2 cm</translation>
     </message>
