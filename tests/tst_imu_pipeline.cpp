@@ -209,7 +209,7 @@ void TestImuPipeline::aSquareDrawnWithTurnsCloses()
     for (const ImuStroke& s : strokes) {
         // Exact readings: what is left is the trapezoid's step error (well under 0.1 mm).
         QVERIFY2(std::abs(s.stroke.distanceCm() - 3.0) < 0.01, qPrintable(QString::number(s.stroke.distanceCm())));
-        QVERIFY(s.stroke.warnings.empty());
+        QVERIFY2(s.stroke.warnings.empty(), dsp::joinedCodes(s.stroke.warnings, ",").c_str());
     }
     const ImuStroke& last = strokes.back();
     QVERIFY2(last.chained.positionM.norm() < 1e-4, qPrintable(QString::number(last.chained.positionM.norm())));

@@ -127,13 +127,9 @@ ImuEstimate accelerometerOnly(const SimulatedImuSession& session)
     return out;
 }
 
-/// Preset imu (docs/pipeline.md §14) with the tip offset the device's own pivot recording
-/// gives (docs/pipeline.md §15), not the true one; its end is the last stroke's chained position.
-ImuEstimate imuPreset(const SimulatedImuSession& session)
+/// Preset imu (docs/pipeline.md §14) with a calibration; its end is the last stroke's chained position.
+ImuEstimate imuWithCalibration(const SimulatedImuSession& session, const Calibration& calibration)
 {
-    Calibration calibration = session.calibration;
-    const PivotCalibrationResult pivot = fitPivotCalibration(session.pivotRecording, calibration);
-    calibration.tipOffsetCm = pivot.accepted ? std::optional<Vec3>(pivot.tipOffsetCm) : std::nullopt;
     inertial::ImuPipeline pipeline({}, calibration, true);
     ImuEstimate out;
     auto keep = [&](std::vector<inertial::ImuStroke>&& done) {
@@ -148,11 +144,38 @@ ImuEstimate imuPreset(const SimulatedImuSession& session)
     return out;
 }
 
+/// Preset imu with the tip offset the device's own pivot recording gives (docs/pipeline.md §15).
+ImuEstimate imuPreset(const SimulatedImuSession& session)
+{
+    Calibration calibration = session.calibration;
+    const PivotCalibrationResult pivot = fitPivotCalibration(session.pivotRecording, calibration);
+    calibration.tipOffsetCm = pivot.accepted ? std::optional<Vec3>(pivot.tipOffsetCm) : std::nullopt;
+    return imuWithCalibration(session, calibration);
+}
+
+/// The same with the device's true tip offset: what the pivot fit costs.
+ImuEstimate imuTrueTip(const SimulatedImuSession& session)
+{
+    return imuWithCalibration(session, session.calibration);
+}
+
+/// The same with the device's exact accelerometer inverse, its turn-on gyro bias and its tip:
+/// what the calibration fits cost.
+ImuEstimate imuExactDevice(const SimulatedImuSession& session)
+{
+    Calibration calibration = session.device.trueCalibration();
+    calibration.gyroBiasDps = session.gyro.biasDps;
+    calibration.tipOffsetCm = session.tipOffsetCm;
+    return imuWithCalibration(session, calibration);
+}
+
 /// The estimators of the 6-axis rows, in print order.
 std::vector<ImuEstimator> imuEstimators()
 {
     return {
+        {"imu (exact device)", imuExactDevice},
         {"imu (pivot-fitted tip)", imuPreset},
+        {"imu (true tip)", imuTrueTip},
         {"improved (accelerometer only)", accelerometerOnly},
     };
 }

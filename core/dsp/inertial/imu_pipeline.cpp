@@ -76,6 +76,7 @@ std::vector<ImuStroke> ImuPipeline::finish()
     std::vector<ImuStroke> out;
     for (const ZeroVelocityDetector::Verdict& v : m_detector.finish())
         label(v, m_pending.empty() ? false : m_pending.back().button, Vec3::Constant(std::nan("")));
+    widenReleaseForwards();
     releaseSettled(out, true);
     if (m_inMotion && m_diagnostics.aligned) {
         out.push_back(finishStroke(ErrorVector::Zero(), true));
@@ -96,40 +97,92 @@ void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, bool butto
     s.rawGyroDps = rawGyroDps;
     s.button = button;
     s.detectorStill = verdict.still;
-    // A stroke's start and end are gentle next to a foot's swing: the press is widened on a
-    // finer test than the rest detector's.
-    s.edgeMoving = verdict.accelDeviationRmsMs2 > m_settings.edgeAccelMs2 || verdict.rateRmsDps > m_settings.edgeRateDps;
+    s.edgeMoving = movingNearAPress(verdict, button);
     if (m_hasButton) {
         s.motion = button;
         if (button) {
-            widenPressBackwards(s.reading.tS);
+            if (m_lastButtonS < m_lastLabelledS) {   // a new press
+                widenReleaseForwards();
+                widenPressBackwards(s.reading.tS);
+            }
             m_lastButtonS = s.reading.tS;
-            m_widenAfterRelease = true;
-        } else if (m_widenAfterRelease && s.edgeMoving
-                   && s.reading.tS - m_lastButtonS <= m_settings.maxEdgeExtensionS) {
-            s.motion = true;   // the hand let go of the button before the tip stopped
-        } else {
-            m_widenAfterRelease = false;
+            m_releasePending = true;
+        } else if (m_releasePending && s.reading.tS - m_lastButtonS > m_settings.releaseLagS) {
+            widenReleaseForwards();
         }
     } else {
         s.motion = !s.detectorStill;
         if (s.motion)
             dropShortStillRun();
     }
+    m_lastLabelledS = s.reading.tS;
     m_pending.push_back(s);
+}
+
+bool ImuPipeline::movingNearAPress(const ZeroVelocityDetector::Verdict& verdict, bool button)
+{
+    // A stroke starts and ends far more gently than a step: the rest detector's test, which
+    // compares each reading with its own window's direction, finds a 3 cm stroke's first 0.2 s
+    // still. Next to a press the window's mean force is compared with the rest's instead.
+    const bool turning = verdict.rateRmsDps > m_settings.edgeRateDps;
+    if (turning) {
+        m_restForceSamples = 0;   // a turn about the tip: the rest after it has its own level
+        return true;
+    }
+    if (m_restForceSamples == 0)
+        m_restForceMs2 = verdict.meanForceMs2;
+    const bool moving = (verdict.meanForceMs2 - m_restForceMs2).norm() > m_settings.edgeAccelMs2;
+    // The rest detector's still is blind to a slow push, not to a hand that settles: the level
+    // is the mean of the rest since the last turn, then follows a drifting hand.
+    if (!button && verdict.still) {
+        const double dt = m_nominalPeriodS > 0.0 ? m_nominalPeriodS : 0.01;
+        ++m_restForceSamples;
+        const double share = std::max(1.0 / static_cast<double>(m_restForceSamples),
+                                      std::min(1.0, dt / m_settings.restForceTimeConstantS));
+        m_restForceMs2 += share * (verdict.meanForceMs2 - m_restForceMs2);
+    }
+    return moving;
 }
 
 void ImuPipeline::widenPressBackwards(double pressS)
 {
-    // The tip often starts before the button goes down (seed §5.5): motion the detector sees
-    // right before the press is the stroke's.
+    // The tip often starts before the button goes down (seed §5.5): from the earliest motion
+    // found within pressLeadS before the press, the samples are the stroke's. Not only a
+    // contiguous run: halfway through a stroke the tip coasts and the accelerometer sees nothing.
+    auto earliest = m_pending.rend();
     for (auto it = m_pending.rbegin(); it != m_pending.rend(); ++it) {
-        if (it->motion)
+        if (it->motion || pressS - it->reading.tS > m_settings.pressLeadS)
             break;
-        if (!it->edgeMoving || pressS - it->reading.tS > m_settings.maxEdgeExtensionS)
-            break;
-        it->motion = true;
+        if (it->edgeMoving)
+            earliest = it;
     }
+    if (earliest == m_pending.rend())
+        return;
+    for (auto it = m_pending.rbegin(); it != std::next(earliest); ++it)
+        it->motion = true;
+}
+
+void ImuPipeline::widenReleaseForwards()
+{
+    // … and often stops after the release: up to the last motion found within releaseLagS.
+    if (!m_releasePending)
+        return;
+    m_releasePending = false;
+    auto last = m_pending.end();
+    for (auto it = m_pending.begin(); it != m_pending.end(); ++it) {
+        const double sinceRelease = it->reading.tS - m_lastButtonS;
+        if (sinceRelease <= 0.0)
+            continue;
+        if (sinceRelease > m_settings.releaseLagS || it->button)
+            break;
+        if (it->edgeMoving)
+            last = it;
+    }
+    if (last == m_pending.end())
+        return;
+    for (auto it = m_pending.begin(); it != std::next(last); ++it)
+        if (it->reading.tS > m_lastButtonS)
+            it->motion = true;
 }
 
 void ImuPipeline::dropShortStillRun()
@@ -153,7 +206,8 @@ void ImuPipeline::dropShortStillRun()
 
 void ImuPipeline::releaseSettled(std::vector<ImuStroke>& out, bool all)
 {
-    const double lookaheadS = std::max(m_settings.minStillS, m_settings.maxEdgeExtensionS) + 0.05;
+    const double lookaheadS =
+        std::max({m_settings.minStillS, m_settings.pressLeadS, m_settings.releaseLagS}) + 0.05;
     while (!m_pending.empty()
            && (all || m_pending.back().reading.tS - m_pending.front().reading.tS > lookaheadS)) {
         const Labelled s = m_pending.front();
@@ -289,8 +343,11 @@ void ImuPipeline::checkMotionSample(const Labelled& sample, double dtS)
         addFindingOnce(m_stroke.warnings, FindingCode::GyroSaturated,
                        "the angular rate reached " + fixedText(rate.cwiseAbs().maxCoeff(), 0) + " deg/s of a "
                            + fixedText(m_settings.gyroRangeDps, 0) + " deg/s range");
-    m_stroke.sameGyroRun = rate == m_stroke.lastRawGyroDps ? m_stroke.sameGyroRun + 1 : 0;
-    m_stroke.lastRawGyroDps = rate;
+    // Only while the accelerometer sees motion: a still tip before a late press reads one rate.
+    if (sample.edgeMoving) {
+        m_stroke.sameGyroRun = rate == m_stroke.lastRawGyroDps ? m_stroke.sameGyroRun + 1 : 0;
+        m_stroke.lastRawGyroDps = rate;
+    }
     if (m_stroke.sameGyroRun + 1 >= m_settings.stuckGyroSamples)
         addFindingOnce(m_stroke.warnings, FindingCode::GyroStuck,
                        "the gyro repeated one reading " + std::to_string(m_stroke.sameGyroRun + 1)

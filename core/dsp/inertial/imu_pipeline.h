@@ -31,9 +31,11 @@ public:
         ErrorStateFilter::Settings filter;
         ZeroVelocityDetector::Settings detector;
         double minStillS = 0.05;           ///< no button: still runs shorter than this are motion
-        double maxEdgeExtensionS = 0.3;    ///< button: motion found next to a press belongs to it
-        double edgeAccelMs2 = 0.1;         ///< button: motion next to a press is an RMS force change over this (3× a 3 mg noise)
-        double edgeRateDps = 3.0;          ///< … or an RMS rate over this
+        double pressLeadS = 0.4;           ///< button: the tip may start this long before the press (seed §5.5)
+        double releaseLagS = 0.2;          ///< button: … and stop this long after the release
+        double edgeAccelMs2 = 0.1;         ///< button: motion next to a press moves the window's mean force this far from the rest's (4σ of a 3 mg noise)
+        double edgeRateDps = 3.0;          ///< … or turns at an RMS rate over this
+        double restForceTimeConstantS = 1.0;   ///< how fast the rest's force follows a still hand
         double minStrokeS = 0.1;           ///< no button: shorter motions are integrated but not reported
         double zeroRateMaxDps = 0.5;       ///< zero-rate update at rests turning slower than this
         double alignmentS = 0.5;           ///< rest levelled on before the first stroke
@@ -105,7 +107,9 @@ private:
 
     [[nodiscard]] ImuReading toReading(const Sample& raw) const;
     void label(const ZeroVelocityDetector::Verdict& verdict, bool button, const Vec3& rawGyroDps);
+    [[nodiscard]] bool movingNearAPress(const ZeroVelocityDetector::Verdict& verdict, bool button);
     void widenPressBackwards(double pressS);
+    void widenReleaseForwards();
     void dropShortStillRun();
     void releaseSettled(std::vector<ImuStroke>& out, bool all);
     void process(const Labelled& sample, std::vector<ImuStroke>& out);
@@ -133,7 +137,10 @@ private:
     bool m_haveInput = false;
     double m_nominalPeriodS = 0.0;
     double m_lastButtonS = -1.0e300;
-    bool m_widenAfterRelease = false;
+    double m_lastLabelledS = -1.0e300;
+    Vec3 m_restForceMs2 = Vec3::Zero();   ///< the force of the latest rest, body frame (edge test)
+    std::size_t m_restForceSamples = 0;   ///< rest readings in that level since the last turn (0: none yet)
+    bool m_releasePending = false;   ///< the samples after a release still await widenReleaseForwards
 
     std::vector<Labelled> m_alignmentRest;
     bool m_inMotion = false;

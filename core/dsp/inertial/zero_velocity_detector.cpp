@@ -40,6 +40,7 @@ ZeroVelocityDetector::Verdict ZeroVelocityDetector::judge(std::size_t centre, st
     verdict.statistic = (accelSum / accelVariance + rateSum / gyroVariance) / count;
     verdict.accelDeviationRmsMs2 = std::sqrt(accelSum / count);
     verdict.rateRmsDps = std::sqrt(rateSum / count) * 180.0 / M_PI;
+    verdict.meanForceMs2 = meanForce / count;
     verdict.still = verdict.statistic < m_settings.threshold;
     return verdict;
 }

@@ -34,6 +34,7 @@ public:
         bool still = false;
         double accelDeviationRmsMs2 = 0.0;   ///< √(mean |f − g f̄/|f̄||²) over the window
         double rateRmsDps = 0.0;             ///< √(mean |ω|²) over the window
+        Vec3 meanForceMs2 = Vec3::Zero();    ///< f̄ over the window
     };
 
     ZeroVelocityDetector();
