@@ -294,7 +294,7 @@ void TestImuPipeline::xioWalksEndNearTheirStart_data()
     QTest::addColumn<double>("maxHorizontalMm");
     // x-io's README: 16 and 38 strides, both walks end where they began. x-io's own method ends
     // 59 and 362 mm away horizontally. These bounds are what preset imu reaches today with a
-    // small margin (docs/pipeline.md §14.6): 68 and 203 mm; the vertical is not yet solved.
+    // small margin (docs/pipeline.md §14.6): 50 and 220 mm; the vertical is not yet solved.
     QTest::newRow("short_walk") << "short_walk.csv" << 16 << 80.0;
     QTest::newRow("long_walk") << "long_walk.csv" << 38 << 240.0;
 }

@@ -31,7 +31,7 @@ class ErrorStateFilter final {
 public:
     /// Noise model and initial uncertainty; defaults in docs/pipeline.md §14.3.
     struct Settings {
-        double accelNoiseMs2PerRtHz = 0.05;       ///< velocity random walk (accelerometer noise and model error)
+        double accelNoiseMs2PerRtHz = 0.015;      ///< velocity random walk (accelerometer noise and model error)
         double gyroNoiseDpsPerRtHz = 0.01;        ///< angle random walk
         double accelBiasWalkMs2PerRtS = 1e-3;     ///< accelerometer bias instability
         double gyroBiasWalkDpsPerRtS = 1e-3;      ///< gyro bias instability
