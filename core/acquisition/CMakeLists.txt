@@ -19,6 +19,8 @@ target_sources(accelnav_core PRIVATE
     raw_byte_recorder.cpp
     session_recorder.h
     session_recorder.cpp
+    live_pipeline.h
+    live_pipeline.cpp
     acquisition_worker.h
     acquisition_worker.cpp
     acquisition_controller.h

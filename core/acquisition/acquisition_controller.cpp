@@ -14,7 +14,7 @@ namespace {
 
 struct StoppedResult {};
 
-using Result = std::variant<LiveBlock, dsp::StrokeResult, LinkHealth, RecorderStatus, StoppedResult>;
+using Result = std::variant<LiveBlock, LiveStroke, LinkHealth, RecorderStatus, StoppedResult>;
 
 } // namespace
 
@@ -73,7 +73,7 @@ AcquisitionController::AcquisitionController(const AcquisitionWorker::Settings& 
     };
     connect(m_worker, &AcquisitionWorker::blockReady, m_worker, [relay](const LiveBlock& b) { relay(b); },
             Qt::DirectConnection);
-    connect(m_worker, &AcquisitionWorker::strokeFinished, m_worker, [relay](const dsp::StrokeResult& r) { relay(r); },
+    connect(m_worker, &AcquisitionWorker::strokeFinished, m_worker, [relay](const LiveStroke& r) { relay(r); },
             Qt::DirectConnection);
     connect(m_worker, &AcquisitionWorker::linkHealthChanged, m_worker, [relay](const LinkHealth& h) { relay(h); },
             Qt::DirectConnection);
@@ -118,7 +118,7 @@ void AcquisitionController::deliverResults()
     for (const Result& result : results) {
         if (const auto* block = std::get_if<LiveBlock>(&result))
             emit blockReady(*block);
-        else if (const auto* stroke = std::get_if<dsp::StrokeResult>(&result))
+        else if (const auto* stroke = std::get_if<LiveStroke>(&result))
             emit strokeFinished(*stroke);
         else if (const auto* health = std::get_if<LinkHealth>(&result))
             emit linkHealthChanged(*health);

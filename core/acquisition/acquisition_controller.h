@@ -49,7 +49,7 @@ public slots:
 
 signals:
     void blockReady(const accelnav::acquisition::LiveBlock& block);
-    void strokeFinished(const accelnav::dsp::StrokeResult& result);
+    void strokeFinished(const accelnav::acquisition::LiveStroke& result);
     void linkHealthChanged(const accelnav::acquisition::LinkHealth& health);
     void recorderStatusChanged(const accelnav::acquisition::RecorderStatus& status);
     void stopped();

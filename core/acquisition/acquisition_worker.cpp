@@ -125,10 +125,8 @@ void AcquisitionWorker::stopSource(LinkHealth::State finalState, bool emitStoppe
     m_source = nullptr;
     delete source;
 
-    if (m_pipeline) {
-        if (std::optional<dsp::StrokeResult> last = m_pipeline->finish())
-            emitStroke(std::move(*last));
-    }
+    if (m_pipeline)
+        emitStrokes(m_pipeline->finish());
     emitBlock();
     closeRecording();
     m_tickTimer->stop();
@@ -149,12 +147,15 @@ void AcquisitionWorker::rebuildPipeline()
         s.sampleRateHz = rateHz;
         s.lowPass.sampleRateHz = rateHz;
     }
+    LivePipeline::SourceTraits traits;
     if (m_source) {
         const io::SessionMetadata metadata = m_source->sessionMetadata();
         if (metadata.rangeG && *metadata.rangeG > 0.0)
             s.rangeG = *metadata.rangeG;
+        traits.gyroRangeDps = metadata.gyroRangeDps.value_or(0.0);
+        traits.hasButton = m_source->hasButton();
     }
-    m_pipeline.emplace(s, m_calibration);
+    m_pipeline.emplace(s, m_calibration, traits);
     m_displayFilter = dsp::FirFilter(s.lowPass);
     m_block.filterDelayS = m_displayFilter.diagnostics().groupDelayS;
 }
@@ -185,6 +186,8 @@ void AcquisitionWorker::setPipelineSettings(const dsp::PipelineSettings& setting
 void AcquisitionWorker::markReference(double tS)
 {
     m_recorder.markReference(tS);
+    if (m_pipeline)
+        m_pipeline->setReference(tS);
 }
 
 void AcquisitionWorker::startRecording(const QString& path, bool recordRawBytes)
@@ -246,15 +249,15 @@ void AcquisitionWorker::onSamples(const std::vector<dsp::Sample>& samples, Stead
         if (sample.sensor != sensor)
             continue;
         ++m_rateWindowSamples;
-        std::optional<dsp::StrokeResult> finished = m_pipeline->push(sample);
-        const dsp::Vec3 filteredG = m_displayFilter.update(m_pipeline->lastCalibrated().accelG);
+        const std::vector<LiveStroke> finished = m_pipeline->push(sample);
+        const dsp::Vec3 filteredG = m_displayFilter.update(m_pipeline->lastCalibratedG());
         m_block.tS.push_back(sample.tS);
         m_block.rawG.push_back(sample.accelG);
         m_block.filteredG.push_back(filteredG);
         m_block.tilt.push_back(dsp::tiltFromGravity(filteredG));
         m_block.button.push_back(sample.button);
-        if (finished)
-            emitStroke(std::move(*finished));
+        if (!finished.empty())
+            emitStrokes(finished);
     }
     // A bounded window: a fast replay must not grow one block without limit.
     if (m_block.tS.size() > m_settings.maxBlockSamples) {
@@ -275,9 +278,12 @@ void AcquisitionWorker::onSamples(const std::vector<dsp::Sample>& samples, Stead
     scheduleBlock(SteadyClock::now());
 }
 
-void AcquisitionWorker::emitStroke(dsp::StrokeResult result)
+void AcquisitionWorker::emitStrokes(const std::vector<LiveStroke>& strokes)
 {
-    emit strokeFinished(result);
+    if (strokes.empty())
+        return;
+    for (const LiveStroke& stroke : strokes)
+        emit strokeFinished(stroke);
     // A finished stroke is the moment a user would least like to lose.
     if (m_recorder.isWriting()) {
         m_recorder.flush();
@@ -293,8 +299,7 @@ void AcquisitionWorker::finishEndedStroke()
     // the recording would see it. The estimator warns when the rest received is short.
     if (!m_pipeline || !m_pipeline->awaitingRestAfter())
         return;
-    if (std::optional<dsp::StrokeResult> last = m_pipeline->finish())
-        emitStroke(std::move(*last));
+    emitStrokes(m_pipeline->finish());
 }
 
 void AcquisitionWorker::onRawBytes(const QByteArray& bytes)
@@ -369,7 +374,8 @@ void AcquisitionWorker::emitBlock()
     m_block.health = m_health;
     m_block.inStroke = m_pipeline && m_pipeline->inStroke();
     m_block.awaitingRestAfter = m_pipeline && m_pipeline->awaitingRestAfter();
-    m_block.provisional = m_block.inStroke || m_block.awaitingRestAfter ? m_pipeline->provisional() : std::nullopt;
+    m_block.provisional = m_pipeline ? m_pipeline->provisional() : std::nullopt;
+    m_block.filterPose = m_pipeline ? m_pipeline->filterPose() : std::nullopt;
     m_block.newestCapture = m_block.tS.empty() ? std::nullopt : std::optional<SteadyTime>(m_lastSample);
     emit blockReady(m_block);
     m_block.tS.clear();
@@ -378,6 +384,7 @@ void AcquisitionWorker::emitBlock()
     m_block.tilt.clear();
     m_block.button.clear();
     m_block.provisional.reset();
+    m_block.filterPose.reset();
     m_lastBlock = now;
 }
 

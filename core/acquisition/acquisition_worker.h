@@ -2,7 +2,8 @@
 
 // The acquisition worker: lives on its own thread (AcquisitionController owns it), creates
 // the source there, and runs every sample through the recorder, a display filter and the
-// streaming stroke pipeline. The GUI side gets blocks at 20–50 Hz, never a signal per sample:
+// streaming pipeline: StrokePipeline for an accelerometer, ImuPipeline for samples with a gyro
+// (LivePipeline decides at the first sample, docs/architecture.md §4.2). The GUI side gets blocks at 20–50 Hz, never a signal per sample:
 // a block goes out as soon as samples arrive unless one went out less than
 // minBlockInterval ago, and an empty one at least every maxBlockInterval to carry the
 // link health. A finished stroke goes out at once, and the recording is flushed with it.
@@ -11,13 +12,13 @@
 // Stale when a connected source has sent nothing for staleAfterS (the watchdog), the measured
 // rate over the last second, the counters and the age of the last sample.
 
+#include "acquisition/live_pipeline.h"
 #include "acquisition/live_types.h"
 #include "acquisition/session_recorder.h"
 #include "acquisition/steady_time.h"
 #include "dsp/calibration.h"
 #include "dsp/fir_filter.h"
 #include "dsp/pipeline_settings.h"
-#include "dsp/stroke_pipeline.h"
 
 #include <QObject>
 #include <QString>
@@ -70,12 +71,14 @@ public slots:
     /// Applies from the next sample (the rate follows the source); a stroke in progress is dropped.
     /// Settings whose low-pass cannot be designed are refused: linkHealthChanged says why.
     void setPipelineSettings(const accelnav::dsp::PipelineSettings& settings);
-    /// Records "# reference: tS" in the session being recorded (docs/pipeline.md §11).
+    /// Records "# reference: tS" in the session being recorded (docs/pipeline.md §11); preset imu:
+    /// the filter's frame is re-origined at the rest at tS (docs/pipeline.md §14.1).
     void markReference(double tS);
 
 signals:
     void blockReady(const accelnav::acquisition::LiveBlock& block);
-    void strokeFinished(const accelnav::dsp::StrokeResult& result);
+    /// A stroke ended; preset imu: with its place from the filter (LiveStroke::chained).
+    void strokeFinished(const accelnav::acquisition::LiveStroke& result);
     void linkHealthChanged(const accelnav::acquisition::LinkHealth& health);
     void recorderStatusChanged(const accelnav::acquisition::RecorderStatus& status);
     /// The source stopped (asked, or the end of a replay/simulation); everything is closed.
@@ -93,7 +96,7 @@ private:
     void closeRecording();
     void emitBlock();
     void scheduleBlock(SteadyTime now);
-    void emitStroke(dsp::StrokeResult result);
+    void emitStrokes(const std::vector<LiveStroke>& strokes);
     /// The data stopped (link lost, stale): a stroke already released is finished from the rest received.
     void finishEndedStroke();
     void setState(LinkHealth::State state);
@@ -108,7 +111,7 @@ private:
 
     dsp::Calibration m_calibration;
     dsp::PipelineSettings m_pipelineSettings;
-    std::optional<dsp::StrokePipeline> m_pipeline;
+    std::optional<LivePipeline> m_pipeline;
     dsp::FirFilter m_displayFilter;
 
     LiveBlock m_block;

@@ -32,6 +32,7 @@ public:
     [[nodiscard]] double nominalRateHz() const override;
     [[nodiscard]] io::SessionMetadata sessionMetadata() const override;
     [[nodiscard]] bool hasSeveralSensors() const override { return m_open && m_reader.hasSensorColumn(); }
+    [[nodiscard]] bool hasButton() const override { return !m_open || m_reader.hasButtonColumn(); }
 
 private:
     [[nodiscard]] bool produce(dsp::Sample& out) override;

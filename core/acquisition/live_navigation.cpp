@@ -1,6 +1,11 @@
 #include "acquisition/live_navigation.h"
 
+#include "dsp/inertial/strapdown.h"
+
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <cmath>
 
 namespace accelnav::acquisition {
 
@@ -15,6 +20,8 @@ void LiveNavigation::reset()
 {
     m_tracker.reset();
     m_pose = TipPose{};
+    m_filterDriven = false;
+    m_pendingReferenceS.reset();
     m_latestS = 0.0;
     m_hasSamples = false;
 }
@@ -28,7 +35,9 @@ void LiveNavigation::addBlock(const LiveBlock& block)
     m_pose.capturedAt = block.newestCapture;
     m_pose.streamTimeS = block.tS.back();
     m_pose.distanceFromReferenceM = m_tracker.distanceFromReferenceM();
-    if (block.provisional) {
+    if (block.filterPose) {
+        takeFilterPose(*block.filterPose);
+    } else if (block.provisional) {
         m_pose.positionM = m_tracker.provisionalPositionM(*block.provisional);
         m_pose.distanceFromReferenceM = m_pose.positionM.norm();
         m_pose.tilt = block.provisional->tiltStart;
@@ -42,16 +51,58 @@ void LiveNavigation::addBlock(const LiveBlock& block)
     emit poseChanged(m_pose);
 }
 
-void LiveNavigation::addStroke(const dsp::StrokeResult& stroke)
+void LiveNavigation::addStroke(const LiveStroke& stroke)
 {
     // A result proves the data reached its end, even before the block that carried it.
     m_latestS = std::max(m_latestS, stroke.endS);
-    const dsp::ChainedStroke chained = m_tracker.add(stroke);
-    refreshChainedPart();
+    dsp::ChainedStroke chained;
+    if (stroke.chained) {
+        chained = *stroke.chained;
+        if (referencePending(stroke.endS))
+            chained.chainedBeforeReference = true;   // the filter placed it in the frame the reference ended
+        else
+            takeFilterPlace(chained, stroke.orientationEnd);
+    } else {
+        chained = m_tracker.add(stroke);
+        refreshChainedPart();
+    }
     m_pose.tilt = stroke.tiltEnd;
     m_pose.provisional = false;
     emit strokeChained(stroke, chained, m_pose);
     emit poseChanged(m_pose);
+}
+
+bool LiveNavigation::referencePending(double filterTimeS) const
+{
+    return m_pendingReferenceS && filterTimeS < *m_pendingReferenceS;
+}
+
+void LiveNavigation::takeFilterPose(const FilterPose& filter)
+{
+    m_filterDriven = true;
+    m_pose.provisional = filter.inStroke;
+    if (referencePending(filter.streamTimeS))
+        return;   // the tip rests at the new origin until the filter gets there
+    m_pendingReferenceS.reset();
+    m_pose.positionM = filter.tipPositionM;
+    m_pose.positionSigmaM = filter.tipPositionSigmaM;
+    m_pose.distanceFromReferenceM = filter.tipPositionM.norm();
+    m_pose.distanceSigmaM = filter.distanceSigmaM;
+    m_pose.orientation = filter.qBodyToNav;
+    m_pose.tilt = dsp::tiltFromGravity(filter.qBodyToNav.conjugate() * dsp::Vec3::UnitZ());
+}
+
+void LiveNavigation::takeFilterPlace(const dsp::ChainedStroke& chained, const std::optional<Eigen::Quaterniond>& orientation)
+{
+    m_filterDriven = true;
+    m_pendingReferenceS.reset();
+    m_pose.positionM = chained.positionM;
+    m_pose.positionSigmaM = chained.positionSigmaM;
+    m_pose.distanceFromReferenceM = chained.distanceFromReferenceM;
+    m_pose.distanceSigmaM = chained.distanceSigmaM;
+    m_pose.strokesSinceReference = chained.number;
+    if (orientation)
+        m_pose.orientation = *orientation;
 }
 
 void LiveNavigation::setReferenceNow()
@@ -63,6 +114,15 @@ void LiveNavigation::setReference(double tS)
 {
     m_tracker.setReference(tS);
     refreshChainedPart();
+    if (m_filterDriven) {
+        // The worker's markReference re-origins the filter at this rest; its frame's x is then the
+        // pointer's horizontal x now, so the heading starts again from 0 (docs/pipeline.md §14.1).
+        m_pendingReferenceS = tS;
+        if (m_pose.orientation) {
+            const double headingRad = dsp::inertial::headingDeg(*m_pose.orientation) * M_PI / 180.0;
+            m_pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(-headingRad, dsp::Vec3::UnitZ())) * *m_pose.orientation;
+        }
+    }
     emit referenceSet(tS);
     emit poseChanged(m_pose);
 }

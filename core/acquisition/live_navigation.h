@@ -9,6 +9,12 @@
 // is roll and pitch with yaw 0 (heading is not observable), from the stroke's start tilt while
 // it moves (the accelerometer then reads motion as well as gravity) and from the filtered
 // gravity while still.
+//
+// A 6-axis pointer (preset imu, docs/architecture.md §4.2): the filter places the tip, so the pose
+// is the filter's — its tip position and full orientation (heading included) from each block's
+// FilterPose, and at a stroke's end the place the pipeline gave it (LiveStroke::chained); the
+// tracker is not used. "Set reference" re-origins the filter at the rest (the worker's
+// markReference); until the filter has reached that time the tip is shown at the new origin.
 
 #include "acquisition/live_types.h"
 #include "dsp/position_tracker.h"
@@ -17,6 +23,8 @@
 #include "dsp/types.h"
 
 #include <QObject>
+
+#include <Eigen/Geometry>
 
 #include <cstdint>
 #include <optional>
@@ -29,7 +37,8 @@ struct TipPose {
     dsp::Vec3 positionSigmaM = dsp::Vec3::Zero();  ///< 1σ per axis of the chained part
     double distanceFromReferenceM = 0.0;
     double distanceSigmaM = 0.0;
-    dsp::Tilt tilt;                                ///< roll/pitch of the pointer, yaw 0
+    dsp::Tilt tilt;                                ///< roll/pitch of the pointer
+    std::optional<Eigen::Quaterniond> orientation; ///< 6-axis: body to reference frame, heading included (none: roll/pitch only, yaw 0)
     std::optional<SteadyTime> capturedAt;          ///< capture time of the newest sample it uses (none before any)
     double streamTimeS = 0.0;                      ///< stream time of that sample
     bool provisional = false;                      ///< includes a stroke not yet compensated
@@ -51,8 +60,8 @@ public:
 public slots:
     /// A block from the acquisition: updates the tilt and the provisional position.
     void addBlock(const accelnav::acquisition::LiveBlock& block);
-    /// A finished stroke: chains it; the pose becomes its compensated end.
-    void addStroke(const accelnav::dsp::StrokeResult& stroke);
+    /// A finished stroke: chains it (or takes the filter's place for it); the pose becomes its compensated end.
+    void addStroke(const accelnav::acquisition::LiveStroke& stroke);
     /// The tip, at rest now, becomes the origin (stream time of the newest sample).
     void setReferenceNow();
     /// As setReferenceNow() at a given stream time.
@@ -71,9 +80,14 @@ signals:
 
 private:
     void refreshChainedPart();
+    void takeFilterPose(const FilterPose& filter);
+    void takeFilterPlace(const dsp::ChainedStroke& chained, const std::optional<Eigen::Quaterniond>& orientation);
+    [[nodiscard]] bool referencePending(double filterTimeS) const;
 
     dsp::PositionTracker m_tracker;
     TipPose m_pose;
+    bool m_filterDriven = false;                ///< the pose comes from a 6-axis filter
+    std::optional<double> m_pendingReferenceS;  ///< a reference the filter has not reached yet
     double m_latestS = 0.0;
     bool m_hasSamples = false;
 };

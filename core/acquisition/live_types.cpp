@@ -22,6 +22,7 @@ void registerLiveTypes()
     qRegisterMetaType<LiveBlock>();
     qRegisterMetaType<RecorderStatus>();
     qRegisterMetaType<dsp::StrokeResult>();
+    qRegisterMetaType<LiveStroke>();
     qRegisterMetaType<dsp::Calibration>();
     qRegisterMetaType<dsp::PipelineSettings>();
 }

@@ -7,6 +7,7 @@
 #include "dsp/calibration.h"
 #include "dsp/enum_names.h"
 #include "dsp/pipeline_settings.h"
+#include "dsp/position_tracker.h"
 #include "dsp/stroke_estimator.h"
 #include "dsp/tilt.h"
 #include "dsp/types.h"
@@ -14,8 +15,11 @@
 #include <QMetaType>
 #include <QString>
 
+#include <Eigen/Geometry>
+
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace accelnav::acquisition {
@@ -74,6 +78,31 @@ struct LinkHealth {
     bool sourceFailed = false;     ///< the source ended on an error (a replay file that stopped parsing); message says why
 };
 
+/// A finished stroke as the worker reports it: the estimator's result and, from a 6-axis
+/// pointer's filter (preset imu, docs/pipeline.md §14), its place in the reference's frame.
+/// It is a StrokeResult, so a slot that takes one takes this; LiveNavigation reads the rest.
+struct LiveStroke : dsp::StrokeResult {
+    LiveStroke() = default;
+    // Not explicit: an accelerometer-only result is a LiveStroke with nothing more to say.
+    LiveStroke(dsp::StrokeResult result, std::optional<dsp::ChainedStroke> placed = std::nullopt)
+        : dsp::StrokeResult(std::move(result))
+        , chained(std::move(placed))
+    {
+    }
+
+    std::optional<dsp::ChainedStroke> chained;   ///< preset imu: the tip's place from the filter; none: chain it (PositionTracker)
+};
+
+/// The 6-axis filter's tip now (preset imu, docs/architecture.md §4.2): the live pose between and during strokes.
+struct FilterPose {
+    double streamTimeS = 0.0;                           ///< the newest sample the filter took (it lags the stream by its labelling look-ahead)
+    dsp::Vec3 tipPositionM = dsp::Vec3::Zero();         ///< reference frame
+    dsp::Vec3 tipPositionSigmaM = dsp::Vec3::Zero();    ///< 1σ per axis, from the filter's covariance
+    double distanceSigmaM = 0.0;                        ///< 1σ of |tipPositionM|
+    Eigen::Quaterniond qBodyToNav = Eigen::Quaterniond::Identity();   ///< heading included
+    bool inStroke = false;                              ///< the filter is inside a stroke's motion
+};
+
 /// Recent samples of the pipeline's sensor since the previous block, for the live plots.
 struct LiveBlock {
     std::vector<double> tS;
@@ -86,6 +115,7 @@ struct LiveBlock {
     bool awaitingRestAfter = false;     ///< released, its result waits for the rest after it
     std::optional<dsp::StrokeResult> provisional;   ///< the stroke in progress or awaiting its rest, estimated so far (trajectory included)
     std::optional<SteadyTime> newestCapture;   ///< capture time of the newest sample in tS (none: no samples)
+    std::optional<FilterPose> filterPose;      ///< preset imu, once levelled: where the filter has the tip (none: accelerometer only)
     LinkHealth health;
 };
 
@@ -113,5 +143,6 @@ Q_DECLARE_METATYPE(accelnav::acquisition::LinkHealth)
 Q_DECLARE_METATYPE(accelnav::acquisition::LiveBlock)
 Q_DECLARE_METATYPE(accelnav::acquisition::RecorderStatus)
 Q_DECLARE_METATYPE(accelnav::dsp::StrokeResult)
+Q_DECLARE_METATYPE(accelnav::acquisition::LiveStroke)
 Q_DECLARE_METATYPE(accelnav::dsp::Calibration)
 Q_DECLARE_METATYPE(accelnav::dsp::PipelineSettings)

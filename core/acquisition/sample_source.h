@@ -50,6 +50,9 @@ public:
     [[nodiscard]] virtual bool hasRawBytes() const { return false; }
     /// True if samples of several boards interleave (a recording then needs the sensor column).
     [[nodiscard]] virtual bool hasSeveralSensors() const { return false; }
+    /// True if the samples' button is the pointer's (false: a file without a button column;
+    /// the imu preset then cuts strokes at the rests its detector finds, docs/pipeline.md §14).
+    [[nodiscard]] virtual bool hasButton() const { return true; }
 
     [[nodiscard]] const Counters& counters() const { return m_counters; }
     /// True once the source ended on an error (stateChanged's message said why).

@@ -300,7 +300,7 @@ std::optional<int> AcquisitionRun::startIgtlServer()
 void AcquisitionRun::connectController()
 {
     using acquisition::AcquisitionController;
-    QObject::connect(&m_controller, &AcquisitionController::strokeFinished, &m_loop, [this](const dsp::StrokeResult& stroke) {
+    QObject::connect(&m_controller, &AcquisitionController::strokeFinished, &m_loop, [this](const acquisition::LiveStroke& stroke) {
         ++m_totals.strokes;
         m_navigation.addStroke(stroke);
     });

@@ -190,8 +190,11 @@ void IgtlServer::publishStroke(const dsp::StrokeResult& stroke, const dsp::Chain
 
 QByteArray IgtlServer::currentTransform() const
 {
-    return transformMessage(kTransformName, dsp::bodyToNav(m_pose.tilt), dsp::Vec3(m_pose.positionM * 1000.0),
-                            poseWallTime(m_pose));
+    // docs/protocols.md §9: a 6-axis pointer's full orientation, heading included; an accelerometer's
+    // roll and pitch with yaw 0.
+    const dsp::Mat3 rotation = m_pose.orientation ? dsp::Mat3(m_pose.orientation->toRotationMatrix())
+                                                  : dsp::bodyToNav(m_pose.tilt);
+    return transformMessage(kTransformName, rotation, dsp::Vec3(m_pose.positionM * 1000.0), poseWallTime(m_pose));
 }
 
 void IgtlServer::sendTransform()

@@ -1,7 +1,7 @@
 #pragma once
 
-// The OpenIGTLink server (docs/protocols.md §9): the tip's pose as TRANSFORM "StylusTipToReference" (mm,
-// rotation from roll and pitch, yaw 0) at a fixed rate while acquiring, STRING "StrokeResult"
+// The OpenIGTLink server (docs/protocols.md §9): the tip's pose as TRANSFORM "StylusTipToReference" (mm;
+// the rotation a 6-axis pointer's full orientation, heading included, else roll and pitch with yaw 0) at a fixed rate while acquiring, STRING "StrokeResult"
 // (the stroke's JSON object of docs/formats.md §5, with its chained position) at each stroke end, and a
 // STATUS to each client as it connects. Header version 1.
 //

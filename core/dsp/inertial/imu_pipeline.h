@@ -71,6 +71,8 @@ public:
     [[nodiscard]] const Settings& settings() const { return m_settings; }
     [[nodiscard]] const ErrorStateFilter& filter() const { return m_filter; }
     [[nodiscard]] Vec3 tipOffsetBodyM() const { return m_tipOffsetM; }
+    /// The filter is inside a stroke's motion (it lags the input by the labelling look-ahead).
+    [[nodiscard]] bool inStroke() const { return m_inMotion; }
 
 private:
     struct Labelled {

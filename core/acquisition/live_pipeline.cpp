@@ -1,0 +1,139 @@
+#include "acquisition/live_pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace accelnav::acquisition {
+
+namespace {
+
+std::vector<LiveStroke> fromImu(std::vector<dsp::inertial::ImuStroke>&& done)
+{
+    std::vector<LiveStroke> out;
+    out.reserve(done.size());
+    for (dsp::inertial::ImuStroke& s : done)
+        out.emplace_back(std::move(s.stroke), s.chained);
+    return out;
+}
+
+std::vector<LiveStroke> fromAccelerometer(std::optional<dsp::StrokeResult>&& done)
+{
+    std::vector<LiveStroke> out;
+    if (done)
+        out.emplace_back(std::move(*done));
+    return out;
+}
+
+} // namespace
+
+LivePipeline::LivePipeline(const dsp::PipelineSettings& settings, const dsp::Calibration& calibration,
+                           const SourceTraits& traits)
+    : m_settings(settings)
+    , m_calibration(calibration)
+    , m_traits(traits)
+{
+}
+
+dsp::inertial::ImuPipeline::Settings LivePipeline::imuSettings(const SourceTraits& traits)
+{
+    // The same settings as `process` (core/cli/process_command.cpp), so a replay gives its strokes;
+    // the smoother runs at each stroke's end, when the rest after it has come.
+    dsp::inertial::ImuPipeline::Settings s;
+    s.gyroRangeDps = traits.gyroRangeDps;
+    s.keepTrajectory = true;
+    return s;
+}
+
+void LivePipeline::choose(const dsp::Sample& first)
+{
+    // docs/architecture.md §4.2: a gyro runs the imu preset unless the thesis preset was chosen.
+    if (first.hasGyro && m_settings.preset != dsp::Preset::Thesis)
+        m_pipeline.emplace<dsp::inertial::ImuPipeline>(imuSettings(m_traits), m_calibration, m_traits.hasButton);
+    else
+        m_pipeline.emplace<dsp::StrokePipeline>(m_settings, m_calibration);
+}
+
+LivePipeline::Kind LivePipeline::kind() const
+{
+    if (std::holds_alternative<dsp::StrokePipeline>(m_pipeline))
+        return Kind::Accelerometer;
+    if (std::holds_alternative<dsp::inertial::ImuPipeline>(m_pipeline))
+        return Kind::Imu;
+    return Kind::Undecided;
+}
+
+std::vector<LiveStroke> LivePipeline::push(const dsp::Sample& raw)
+{
+    if (std::holds_alternative<std::monostate>(m_pipeline))
+        choose(raw);
+    if (auto* strokes = std::get_if<dsp::StrokePipeline>(&m_pipeline)) {
+        std::optional<dsp::StrokeResult> done = strokes->push(raw);
+        m_lastCalibratedG = strokes->lastCalibrated().accelG;
+        return fromAccelerometer(std::move(done));
+    }
+    auto& imu = std::get<dsp::inertial::ImuPipeline>(m_pipeline);
+    m_lastCalibratedG = m_calibration.apply(raw.accelG);
+    return fromImu(imu.push(raw));
+}
+
+std::vector<LiveStroke> LivePipeline::finish()
+{
+    if (auto* strokes = std::get_if<dsp::StrokePipeline>(&m_pipeline))
+        return fromAccelerometer(strokes->finish());
+    if (auto* imu = std::get_if<dsp::inertial::ImuPipeline>(&m_pipeline))
+        return fromImu(imu->finish());
+    return {};
+}
+
+void LivePipeline::setReference(double tS)
+{
+    if (auto* imu = std::get_if<dsp::inertial::ImuPipeline>(&m_pipeline))
+        imu->setReference(tS);
+}
+
+bool LivePipeline::inStroke() const
+{
+    if (const auto* strokes = std::get_if<dsp::StrokePipeline>(&m_pipeline))
+        return strokes->inStroke();
+    if (const auto* imu = std::get_if<dsp::inertial::ImuPipeline>(&m_pipeline))
+        return imu->inStroke();
+    return false;
+}
+
+bool LivePipeline::awaitingRestAfter() const
+{
+    const auto* strokes = std::get_if<dsp::StrokePipeline>(&m_pipeline);
+    return strokes && strokes->awaitingRestAfter();
+}
+
+std::optional<dsp::StrokeResult> LivePipeline::provisional()
+{
+    auto* strokes = std::get_if<dsp::StrokePipeline>(&m_pipeline);
+    if (!strokes || !(strokes->inStroke() || strokes->awaitingRestAfter()))
+        return std::nullopt;
+    return strokes->provisional();
+}
+
+std::optional<FilterPose> LivePipeline::filterPose() const
+{
+    const auto* imu = std::get_if<dsp::inertial::ImuPipeline>(&m_pipeline);
+    if (!imu || !imu->diagnostics().aligned)
+        return std::nullopt;
+    const dsp::inertial::ErrorStateFilter& filter = imu->filter();
+    const dsp::Vec3 leverM = imu->tipOffsetBodyM();
+    FilterPose pose;
+    pose.streamTimeS = filter.lastReading().tS;
+    pose.tipPositionM = filter.tipPositionM(leverM);
+    const dsp::Mat3 covariance = filter.tipPositionCovariance(leverM);
+    pose.tipPositionSigmaM = covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+    const double distanceM = pose.tipPositionM.norm();
+    pose.distanceSigmaM = distanceM > 1e-9
+        ? std::sqrt(std::max(0.0, pose.tipPositionM.dot(covariance * pose.tipPositionM)) / (distanceM * distanceM))
+        : std::sqrt(std::max(0.0, covariance.diagonal().maxCoeff()));
+    pose.qBodyToNav = filter.state().qBodyToNav;
+    pose.inStroke = imu->inStroke();
+    return pose;
+}
+
+} // namespace accelnav::acquisition
