@@ -24,6 +24,8 @@
 #include <QElapsedTimer>
 #include <QTimer>
 
+#include <Eigen/Geometry>
+
 #include <signal.h>
 
 #include <sstream>
@@ -112,6 +114,28 @@ void writeSimulation(const QTemporaryDir& dir, int strokes, std::string& session
         i += 5;
     }
     return out;
+}
+
+/// A simulated 6-axis session (docs/simulator.md §5) with the device's calibration and its
+/// pivot-fitted tip offset, as files; empty strings when a command failed.
+void writeSixAxisSimulation(const QTemporaryDir& dir, std::string& session, std::string& calibrationPath)
+{
+    const std::string out = dir.path().toStdString();
+    const CliRun simulate = runCli({"simulate", "--scenario", "imu-square", "--strokes", "4", "--seed", "3", "-o", out});
+    QVERIFY2(simulate.exitCode == 0, simulate.err.c_str());
+    calibrationPath = out + "/tip_calibration.json";
+    const CliRun pivot = runCli({"pivot", out + "/pivot_session.csv", "--calibration", out + "/calibration.json", "-o",
+                                 calibrationPath});
+    QVERIFY2(pivot.exitCode == 0, pivot.err.c_str());
+    session = out + "/session.csv";
+}
+
+/// The rotation matrix of a [w, x, y, z] JSON quaternion.
+[[nodiscard]] dsp::Mat3 rotationOf(const QJsonArray& wxyz)
+{
+    return Eigen::Quaterniond(wxyz[0].toDouble(), wxyz[1].toDouble(), wxyz[2].toDouble(), wxyz[3].toDouble())
+        .normalized()
+        .toRotationMatrix();
 }
 
 } // namespace
@@ -251,6 +275,81 @@ private slots:
             const bool seen = std::any_of(printed.begin(), printed.end(), [&](const dsp::Vec3& t) { return (t - expectedMm).cwiseAbs().maxCoeff() <= 0.01; });
             QVERIFY2(seen, qPrintable(QStringLiteral("stroke %1 end not among the printed transforms").arg(i)));
         }
+    }
+
+    void liveReplayOfASixAxisSessionPrintsTheStrokesOfProcess()
+    {
+        QTemporaryDir dir;
+        std::string session;
+        std::string calibration;
+        writeSixAxisSimulation(dir, session, calibration);
+        const QJsonArray processed = processedStrokes(session, calibration);
+        QCOMPARE(processed.size(), 4);
+
+        const CliRun run = runCli({"live", "--replay", session, "--fast", "--calibration", calibration});
+        QVERIFY2(run.exitCode == 0, run.err.c_str());
+        const QList<QByteArray> lines = run.lines();
+        QCOMPARE(lines.size(), 5);   // four strokes and the summary
+        for (int i = 0; i < 4; ++i) {
+            const QJsonObject stroke = QJsonDocument::fromJson(lines[i]).object();
+            const QJsonObject expected = processed[i].toObject();
+            // The same pipeline on the same samples: the printed objects are equal, field for field.
+            QCOMPARE(stroke, expected);
+            QVERIFY(expected.contains(QStringLiteral("heading_deg")));
+            QCOMPARE(expected.value(QStringLiteral("orientation_end")).toArray().size(), 4);
+            QVERIFY(expected.contains(QStringLiteral("position_cm")));
+        }
+        // The square turns the pointer by up to 180° about its tip between sides: the live headings
+        // are the filter's, not an accelerometer's 0.
+        double largestHeadingDeg = 0.0;
+        for (int i = 0; i < 4; ++i)
+            largestHeadingDeg = std::max(largestHeadingDeg, std::abs(QJsonDocument::fromJson(lines[i]).object().value(QStringLiteral("heading_deg")).toDouble()));
+        QVERIFY2(largestHeadingDeg > 90.0, qPrintable(QString::number(largestHeadingDeg)));
+    }
+
+    void liveIgtlSendsTheFullPoseOfASixAxisPointerAtEachStrokeEnd()
+    {
+        QTemporaryDir dir;
+        std::string session;
+        std::string calibration;
+        writeSixAxisSimulation(dir, session, calibration);
+        const QJsonArray processed = processedStrokes(session, calibration);
+        QCOMPARE(processed.size(), 4);
+        const quint16 port = freePort();
+        QVERIFY(port != 0);
+
+        testing::IgtlTestClient client;
+        QTimer::singleShot(300, this, [&] { client.connectTo(port); });
+        const CliRun run = runCli({"live", "--replay", session, "--calibration", calibration, "--igtl",
+                                   std::to_string(port)});
+        QVERIFY2(run.exitCode == 0, run.err.c_str());
+        QTRY_COMPARE_WITH_TIMEOUT(client.strings.size(), std::size_t{4}, 10000);
+        QCOMPARE(client.crcFailures, std::size_t{0});
+        double largestRotationError = 0.0;
+        for (std::size_t i = 0; i < 4; ++i) {
+            const QJsonObject expected = processed[static_cast<qsizetype>(i)].toObject();
+            const QJsonObject got = QJsonDocument::fromJson(QByteArray::fromStdString(client.strings[i].text)).object();
+            QCOMPARE(got, expected);   // the StrokeResult STRING, heading_deg and orientation_end included
+            const auto end = std::find_if(client.transforms.begin(), client.transforms.end(), [&](const auto& t) {
+                return t.messageIndex + 1 == client.strings[i].messageIndex;
+            });
+            QVERIFY(end != client.transforms.end());
+            QCOMPARE(end->deviceName, std::string("StylusTipToReference"));
+            const QJsonArray positionCm = expected.value(QStringLiteral("position_cm")).toArray();
+            for (int axis = 0; axis < 3; ++axis) {
+                const double errorMm = std::abs(static_cast<double>(end->matrix[axis][3]) - positionCm[axis].toDouble() * 10.0);
+                QVERIFY2(errorMm <= 0.01, qPrintable(QStringLiteral("stroke %1 axis %2: %3 mm").arg(i).arg(axis).arg(errorMm)));
+            }
+            // The full orientation, heading included: the rotation of orientation_end (printed to
+            // 1e-9 per component), sent as float32 (1e-7 of a unit entry).
+            const dsp::Mat3 rotation = rotationOf(expected.value(QStringLiteral("orientation_end")).toArray());
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c)
+                    largestRotationError = std::max(
+                        largestRotationError,
+                        std::abs(static_cast<double>(end->matrix[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]) - rotation(r, c)));
+        }
+        QVERIFY2(largestRotationError <= 1e-6, qPrintable(QString::number(largestRotationError)));
     }
 
     void livePortReportsTheDistancesOfProcessOnTheRecordedFile()
