@@ -5,11 +5,16 @@
 
 #include "acquisition/acquisition_controller.h"
 #include "acquisition/acquisition_worker.h"
+#include "acquisition/live_navigation.h"
+#include "acquisition/live_pipeline.h"
 #include "acquisition/serial_source.h"
 #include "acquisition/simulated_source.h"
 #include "acquisition_test_support.h"
 #include "fake_zstar3_stick.h"
+#include "dsp/inertial/imu_pipeline.h"
+#include "dsp/simulator_imu.h"
 #include "io/session_reader.h"
+#include "io/session_writer.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -55,6 +60,48 @@ namespace {
 [[nodiscard]] dsp::PointerSimulator simulatorFor(const SourceConfig& config)
 {
     return dsp::PointerSimulator(acquisition::SimulatedSource::settingsFrom(config).simulator);
+}
+
+/// A simulated 6-axis pointer session (docs/simulator.md §5) as a file; its tip offset.
+[[nodiscard]] dsp::Vec3 writeSixAxisSession(const std::string& path, int strokes)
+{
+    dsp::ImuPointerSettings settings;
+    settings.base.seed = 23;
+    settings.base.strokes = strokes;
+    dsp::ImuPointerSimulator simulator(settings);
+    io::SessionWriter::Settings w;
+    w.gyroColumns = io::SessionWriter::GyroColumns::Present;
+    io::SessionWriter writer(w);
+    io::SessionMetadata metadata;
+    metadata.sampleRateHz = settings.base.sampleRateHz;
+    if (writer.open(path, metadata))
+        return dsp::Vec3::Zero();
+    dsp::Sample sample;
+    while (simulator.next(sample))
+        static_cast<void>(writer.write(sample));
+    static_cast<void>(writer.close());
+    return simulator.tipOffsetCm();
+}
+
+/// What ImuPipeline gives offline for samples, with references set before the first; the
+/// filter's tip at the end in finalTipM.
+[[nodiscard]] std::vector<dsp::inertial::ImuStroke> imuStrokesOf(const std::vector<dsp::Sample>& samples,
+                                                                 const dsp::Calibration& calibration,
+                                                                 const std::vector<double>& referencesS,
+                                                                 dsp::Vec3* finalTipM = nullptr)
+{
+    dsp::inertial::ImuPipeline pipeline(acquisition::LivePipeline::imuSettings({}), calibration, true);
+    for (const double tS : referencesS)
+        pipeline.setReference(tS);
+    std::vector<dsp::inertial::ImuStroke> out;
+    for (const dsp::Sample& s : samples)
+        for (dsp::inertial::ImuStroke& done : pipeline.push(s))
+            out.push_back(std::move(done));
+    for (dsp::inertial::ImuStroke& done : pipeline.finish())
+        out.push_back(std::move(done));
+    if (finalTipM)
+        *finalTipM = pipeline.filter().tipPositionM(pipeline.tipOffsetBodyM());
+    return out;
 }
 
 } // namespace
@@ -247,6 +294,151 @@ private slots:
             QVERIFY2(std::abs(errorCm) < 0.5, qPrintable(QStringLiteral("stroke %1: %2 cm").arg(i).arg(errorCm)));
         }
         ACCELNAV_COMPARE_STATE(log.state(), LinkHealth::State::Finished);
+    }
+
+    void aSixAxisReplayRunsTheImuPipelineAndItsReference()
+    {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath(QStringLiteral("six_axis.csv")).toStdString();
+        dsp::Calibration calibration;
+        calibration.tipOffsetCm = writeSixAxisSession(path, 4);
+        QVERIFY(calibration.tipOffsetCm->norm() > 7.9);
+        const std::vector<dsp::Sample> samples = io::readSession(path).samples;
+        const std::vector<dsp::inertial::ImuStroke> unreferenced = imuStrokesOf(samples, calibration, {});
+        QCOMPARE(unreferenced.size(), std::size_t{4});
+        // "Set reference" in the rest after the second stroke: the filter's frame starts again there.
+        const double referenceS = unreferenced[1].stroke.endS + 0.2;
+        dsp::Vec3 finalTipM = dsp::Vec3::Zero();
+        const std::vector<dsp::inertial::ImuStroke> expected = imuStrokesOf(samples, calibration, {referenceS}, &finalTipM);
+        QCOMPARE(expected[2].chained.number, 1);
+
+        AcquisitionController controller;
+        acquisition::LiveNavigation navigation;
+        ControllerLog log;
+        log.attach(controller, this);
+        std::vector<acquisition::LiveStroke> strokes;
+        std::vector<acquisition::TipPose> strokeEndPoses;
+        std::size_t blocksWithFilterPose = 0;
+        connect(&controller, &AcquisitionController::strokeFinished, this,
+                [&](const acquisition::LiveStroke& s) { strokes.push_back(s); });
+        connect(&controller, &AcquisitionController::strokeFinished, &navigation, &acquisition::LiveNavigation::addStroke);
+        connect(&controller, &AcquisitionController::blockReady, &navigation, &acquisition::LiveNavigation::addBlock);
+        connect(&controller, &AcquisitionController::blockReady, this,
+                [&](const acquisition::LiveBlock& b) { blocksWithFilterPose += b.filterPose ? 1 : 0; });
+        connect(&navigation, &acquisition::LiveNavigation::strokeChained, this,
+                [&](const dsp::StrokeResult&, const dsp::ChainedStroke&, const acquisition::TipPose& pose) {
+                    strokeEndPoses.push_back(pose);
+                });
+        SourceConfig config;
+        config.kind = SourceConfig::Kind::Replay;
+        config.replayPath = QString::fromStdString(path);
+        config.replayRealTime = false;
+        controller.setCalibration(calibration);
+        controller.start(config);
+        controller.markReference(referenceS);   // queued after start, so before the first sample
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 30000);
+
+        // The same pipeline on the same samples: the same strokes and places, to the last bit.
+        QCOMPARE(strokes.size(), expected.size());
+        for (std::size_t i = 0; i < strokes.size(); ++i) {
+            const dsp::inertial::ImuStroke& e = expected[i];
+            QVERIFY(strokes[i].chained);
+            QVERIFY(strokes[i].orientationEnd);
+            QCOMPARE(strokes[i].displacementM, e.stroke.displacementM);
+            QCOMPARE(strokes[i].chained->positionM, e.chained.positionM);
+            QCOMPARE(strokes[i].chained->positionSigmaM, e.chained.positionSigmaM);
+            QCOMPARE(strokes[i].chained->number, e.chained.number);
+            QVERIFY(strokes[i].orientationEnd->isApprox(*e.stroke.orientationEnd, 1e-15));
+            // The live pose at the stroke's end is the filter's place and orientation, not a chain of displacements.
+            QCOMPARE(strokeEndPoses[i].positionM, e.chained.positionM);
+            QCOMPARE(strokeEndPoses[i].strokesSinceReference, e.chained.number);
+            QVERIFY(strokeEndPoses[i].orientation && strokeEndPoses[i].orientation->isApprox(*e.stroke.orientationEnd, 1e-15));
+        }
+        QVERIFY2(blocksWithFilterPose >= 1, qPrintable(QString::number(blocksWithFilterPose)));
+        // At the end the pose is the filter's tip after the last rest's updates, not the last stroke's end.
+        QVERIFY(navigation.pose().orientation);
+        QCOMPARE(navigation.pose().positionM, finalTipM);
+    }
+
+    void theLivePipelineChoosesByTheFirstSampleAndShowsTheFilterBetweenStrokes()
+    {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath(QStringLiteral("six_axis.csv")).toStdString();
+        dsp::Calibration calibration;
+        calibration.tipOffsetCm = writeSixAxisSession(path, 3);
+        const std::vector<dsp::Sample> samples = io::readSession(path).samples;
+
+        acquisition::LivePipeline pipeline(dsp::presetSettings(dsp::Preset::Improved, 200.0), calibration, {});
+        QVERIFY(pipeline.kind() == acquisition::LivePipeline::Kind::Undecided);
+        QVERIFY(!pipeline.filterPose());
+        std::size_t samplesInStroke = 0;
+        std::vector<acquisition::LiveStroke> strokes;
+        for (const dsp::Sample& s : samples) {
+            for (acquisition::LiveStroke& done : pipeline.push(s)) {
+                // At the rest that ended it, the filter's tip is the stroke's place.
+                const std::optional<acquisition::FilterPose> pose = pipeline.filterPose();
+                QVERIFY(pose && done.chained);
+                QVERIFY((pose->tipPositionM - done.chained->positionM).norm() < 1e-12);
+                QVERIFY((pose->tipPositionSigmaM - done.chained->positionSigmaM).norm() < 1e-12);
+                QVERIFY(std::abs(pose->distanceSigmaM - done.chained->distanceSigmaM) < 1e-12);
+                QVERIFY(pose->qBodyToNav.isApprox(*done.orientationEnd, 1e-15));
+                QVERIFY(!pose->inStroke);
+                strokes.push_back(std::move(done));
+            }
+            samplesInStroke += pipeline.filterPose() && pipeline.filterPose()->inStroke ? 1 : 0;
+            QCOMPARE(pipeline.inStroke(), pipeline.filterPose() && pipeline.filterPose()->inStroke);
+            QVERIFY(!pipeline.provisional());   // the filter pose stands for the stroke in progress
+        }
+        QVERIFY(pipeline.kind() == acquisition::LivePipeline::Kind::Imu);
+        QCOMPARE(strokes.size(), std::size_t{3});
+        // The strokes' motions at 200 Hz: the filter was inside one for each motion's samples.
+        double motionS = 0.0;
+        for (const acquisition::LiveStroke& s : strokes)
+            motionS += s.endS - s.startS;
+        QVERIFY2(std::abs(static_cast<double>(samplesInStroke) / 200.0 - motionS) < 0.1,
+                 qPrintable(QStringLiteral("%1 samples in stroke, %2 s of motion").arg(samplesInStroke).arg(motionS)));
+
+        // Without a gyro the same pipeline is the accelerometer's, exactly as before.
+        acquisition::LivePipeline accelerometer(dsp::presetSettings(dsp::Preset::Improved, 200.0), calibration, {});
+        dsp::Sample withoutGyro = samples.front();
+        withoutGyro.hasGyro = false;
+        static_cast<void>(accelerometer.push(withoutGyro));
+        QVERIFY(accelerometer.kind() == acquisition::LivePipeline::Kind::Accelerometer);
+        QVERIFY(!accelerometer.filterPose());
+    }
+
+    void aSixAxisReplayRunsTheThesisPresetOnItsAccelerationsWhenAsked()
+    {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath(QStringLiteral("six_axis.csv")).toStdString();
+        static_cast<void>(writeSixAxisSession(path, 2));
+        const dsp::PipelineSettings thesis = dsp::presetSettings(dsp::Preset::Thesis, 200.0);
+        const std::vector<dsp::StrokeResult> expected = testing::strokesOf(io::readSession(path).samples, thesis, {});
+        QVERIFY(!expected.empty());
+
+        AcquisitionController controller;
+        ControllerLog log;
+        log.attach(controller, this);
+        std::vector<acquisition::LiveStroke> strokes;
+        std::size_t blocksWithFilterPose = 0;
+        connect(&controller, &AcquisitionController::strokeFinished, this,
+                [&](const acquisition::LiveStroke& s) { strokes.push_back(s); });
+        connect(&controller, &AcquisitionController::blockReady, this,
+                [&](const acquisition::LiveBlock& b) { blocksWithFilterPose += b.filterPose ? 1 : 0; });
+        SourceConfig config;
+        config.kind = SourceConfig::Kind::Replay;
+        config.replayPath = QString::fromStdString(path);
+        config.replayRealTime = false;
+        controller.setPipelineSettings(thesis);
+        controller.start(config);
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 30000);
+        QCOMPARE(strokes.size(), expected.size());
+        for (std::size_t i = 0; i < strokes.size(); ++i) {
+            QVERIFY(!strokes[i].chained);
+            QVERIFY(!strokes[i].orientationEnd);
+            QCOMPARE(strokes[i].displacementM, expected[i].displacementM);
+        }
+        QCOMPARE(blocksWithFilterPose, std::size_t{0});
     }
 
     void blocksNeverComeFasterThanFiftyHertz()

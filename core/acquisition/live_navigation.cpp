@@ -28,16 +28,22 @@ void LiveNavigation::reset()
 
 void LiveNavigation::addBlock(const LiveBlock& block)
 {
-    if (block.tS.empty())
+    // The filter's pose moves without new samples too: its look-ahead drains at the end of data.
+    if (block.tS.empty() && !block.filterPose)
         return;
-    m_latestS = block.tS.back();
-    m_hasSamples = true;
-    m_pose.capturedAt = block.newestCapture;
-    m_pose.streamTimeS = block.tS.back();
-    m_pose.distanceFromReferenceM = m_tracker.distanceFromReferenceM();
+    if (!block.tS.empty()) {
+        m_latestS = block.tS.back();
+        m_hasSamples = true;
+        m_pose.capturedAt = block.newestCapture;
+        m_pose.streamTimeS = block.tS.back();
+    }
     if (block.filterPose) {
         takeFilterPose(*block.filterPose);
-    } else if (block.provisional) {
+        emit poseChanged(m_pose);
+        return;
+    }
+    m_pose.distanceFromReferenceM = m_tracker.distanceFromReferenceM();
+    if (block.provisional) {
         m_pose.positionM = m_tracker.provisionalPositionM(*block.provisional);
         m_pose.distanceFromReferenceM = m_pose.positionM.norm();
         m_pose.tilt = block.provisional->tiltStart;

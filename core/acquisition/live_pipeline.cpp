@@ -48,10 +48,14 @@ dsp::inertial::ImuPipeline::Settings LivePipeline::imuSettings(const SourceTrait
 void LivePipeline::choose(const dsp::Sample& first)
 {
     // docs/architecture.md §4.2: a gyro runs the imu preset unless the thesis preset was chosen.
-    if (first.hasGyro && m_settings.preset != dsp::Preset::Thesis)
-        m_pipeline.emplace<dsp::inertial::ImuPipeline>(imuSettings(m_traits), m_calibration, m_traits.hasButton);
-    else
+    if (first.hasGyro && m_settings.preset != dsp::Preset::Thesis) {
+        auto& imu = m_pipeline.emplace<dsp::inertial::ImuPipeline>(imuSettings(m_traits), m_calibration, m_traits.hasButton);
+        for (const double tS : m_referencesBeforeChoice)
+            imu.setReference(tS);
+    } else {
         m_pipeline.emplace<dsp::StrokePipeline>(m_settings, m_calibration);
+    }
+    std::vector<double>().swap(m_referencesBeforeChoice);
 }
 
 LivePipeline::Kind LivePipeline::kind() const
@@ -90,6 +94,8 @@ void LivePipeline::setReference(double tS)
 {
     if (auto* imu = std::get_if<dsp::inertial::ImuPipeline>(&m_pipeline))
         imu->setReference(tS);
+    else if (std::holds_alternative<std::monostate>(m_pipeline))
+        m_referencesBeforeChoice.push_back(tS);
 }
 
 bool LivePipeline::inStroke() const

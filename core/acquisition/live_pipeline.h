@@ -59,6 +59,7 @@ private:
     SourceTraits m_traits;
     std::variant<std::monostate, dsp::StrokePipeline, dsp::inertial::ImuPipeline> m_pipeline;
     dsp::Vec3 m_lastCalibratedG = dsp::Vec3::Zero();
+    std::vector<double> m_referencesBeforeChoice;   ///< set before the first sample: for the imu preset once chosen
 };
 
 } // namespace accelnav::acquisition
