@@ -3,7 +3,7 @@
 // The acquisition worker: lives on its own thread (AcquisitionController owns it), creates
 // the source there, and runs every sample through the recorder, a display filter and the
 // streaming pipeline: StrokePipeline for an accelerometer, ImuPipeline for samples with a gyro
-// (LivePipeline decides at the first sample, docs/architecture.md §4.2). The GUI side gets blocks at 20–50 Hz, never a signal per sample:
+// (LivePipeline decides at the first sample, docs/architecture.md §3). The GUI side gets blocks at 20–50 Hz, never a signal per sample:
 // a block goes out as soon as samples arrive unless one went out less than
 // minBlockInterval ago, and an empty one at least every maxBlockInterval to carry the
 // link health. A finished stroke goes out at once, and the recording is flushed with it.

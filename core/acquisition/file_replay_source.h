@@ -1,6 +1,6 @@
 #pragma once
 
-// Replay of a recorded session (docs/formats.md §2, docs/architecture.md §4.2) through the same worker as live input: at the
+// Replay of a recorded session (docs/formats.md §2, docs/architecture.md §3) through the same worker as live input: at the
 // recorded speed, or as fast as possible. The file is read sample by sample, so a session of
 // any length replays in constant memory; a row that does not parse ends the replay with its
 // "file:line: reason".

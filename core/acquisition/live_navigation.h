@@ -10,7 +10,7 @@
 // it moves (the accelerometer then reads motion as well as gravity) and from the filtered
 // gravity while still.
 //
-// A 6-axis pointer (preset imu, docs/architecture.md §4.2): the filter places the tip, so the pose
+// A 6-axis pointer (preset imu, docs/architecture.md §3): the filter places the tip, so the pose
 // is the filter's — its tip position and full orientation (heading included) from each block's
 // FilterPose, and at a stroke's end the place the pipeline gave it (LiveStroke::chained); the
 // tracker is not used. "Set reference" re-origins the filter at the rest (the worker's

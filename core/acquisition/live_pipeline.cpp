@@ -47,7 +47,7 @@ dsp::inertial::ImuPipeline::Settings LivePipeline::imuSettings(const SourceTrait
 
 void LivePipeline::choose(const dsp::Sample& first)
 {
-    // docs/architecture.md §4.2: a gyro runs the imu preset unless the thesis preset was chosen.
+    // docs/architecture.md §3: a gyro runs the imu preset unless the thesis preset was chosen.
     if (first.hasGyro && m_settings.preset != dsp::Preset::Thesis) {
         auto& imu = m_pipeline.emplace<dsp::inertial::ImuPipeline>(imuSettings(m_traits), m_calibration, m_traits.hasButton);
         for (const double tS : m_referencesBeforeChoice)

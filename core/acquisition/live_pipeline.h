@@ -1,6 +1,6 @@
 #pragma once
 
-// The worker's one seam between the per-sample loop and the estimator (docs/architecture.md §4.2):
+// The worker's one seam between the per-sample loop and the estimator (docs/architecture.md §3):
 // an accelerometer-only source runs StrokePipeline exactly as before; a source whose samples carry
 // a gyro runs ImuPipeline (preset imu, docs/pipeline.md §14) unless the thesis preset was chosen.
 // Which one is decided at the first sample pushed, from its hasGyro.

@@ -93,7 +93,7 @@ struct LiveStroke : dsp::StrokeResult {
     std::optional<dsp::ChainedStroke> chained;   ///< preset imu: the tip's place from the filter; none: chain it (PositionTracker)
 };
 
-/// The 6-axis filter's tip now (preset imu, docs/architecture.md §4.2): the live pose between and during strokes.
+/// The 6-axis filter's tip now (preset imu, docs/architecture.md §3): the live pose between and during strokes.
 struct FilterPose {
     double streamTimeS = 0.0;                           ///< the newest sample the filter took (it lags the stream by its labelling look-ahead)
     dsp::Vec3 tipPositionM = dsp::Vec3::Zero();         ///< reference frame
