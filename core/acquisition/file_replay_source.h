@@ -1,6 +1,6 @@
 #pragma once
 
-// Replay of a recorded session (docs/formats.md §2, docs/architecture.md §4.2) through the same worker as live input: at the
+// Replay of a recorded session (docs/formats.md §2, docs/architecture.md §3) through the same worker as live input: at the
 // recorded speed, or as fast as possible. The file is read sample by sample, so a session of
 // any length replays in constant memory; a row that does not parse ends the replay with its
 // "file:line: reason".
@@ -32,6 +32,7 @@ public:
     [[nodiscard]] double nominalRateHz() const override;
     [[nodiscard]] io::SessionMetadata sessionMetadata() const override;
     [[nodiscard]] bool hasSeveralSensors() const override { return m_open && m_reader.hasSensorColumn(); }
+    [[nodiscard]] bool hasButton() const override { return !m_open || m_reader.hasButtonColumn(); }
 
 private:
     [[nodiscard]] bool produce(dsp::Sample& out) override;
