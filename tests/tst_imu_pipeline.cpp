@@ -327,11 +327,9 @@ void TestImuPipeline::xioWalksEndNearTheirStart()
     // The stated horizontal 1σ covers the horizontal end error within 3σ.
     const Vec3 sigmaMm = strokes.back().chained.positionSigmaM * 1000.0;
     QVERIFY(horizontalMm < 3.0 * std::hypot(sigmaMm.x(), sigmaMm.y()));
-    // The strides chain: their displacements add up to the end (rests move the tip by little).
-    Vec3 sum = Vec3::Zero();
+    // The strides chain in one frame: each stride's displacement is its end minus its start.
     for (const ImuStroke& d : strokes)
-        sum += d.stroke.displacementM;
-    QVERIFY((sum - strokes.back().chained.positionM).norm() < 0.05);
+        QVERIFY((d.chained.positionM - d.chained.startPositionM - d.stroke.displacementM).norm() < 1e-12);
 }
 
 QTEST_APPLESS_MAIN(TestImuPipeline)
