@@ -2,6 +2,7 @@
 
 #include "cli/cli.h"
 #include "cli/commands.h"
+#include "cli/pipeline_options.h"
 #include "dsp/calibration_fit.h"
 #include "io/calibration_file.h"
 #include "io/session_reader.h"
@@ -110,13 +111,10 @@ int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
 {
     // Raw data only: no --calibration option exists here, so an active calibration can
     // never be applied to the data being calibrated.
-    const io::SessionData session = io::readSession(options.input);
-    if (session.error) {
-        err << "accelnav-cli: " << session.error->toString() << '\n';
+    const std::optional<io::SessionData> read = readInputSession(options, err);
+    if (!read)
         return kExitUsage;
-    }
-    for (const io::FileWarning& w : session.warnings)
-        err << "accelnav-cli: warning: " << w.toString() << '\n';
+    const io::SessionData& session = *read;
 
     dsp::CalibrationFitSettings settings;
     settings.model = options.model;

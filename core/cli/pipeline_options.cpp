@@ -16,4 +16,16 @@ bool loadCalibration(const Options& options, dsp::Calibration& out, std::string&
     return true;
 }
 
+std::optional<io::SessionData> readInputSession(const Options& options, std::ostream& err)
+{
+    io::SessionData session = io::readSession(options.input);
+    if (session.error) {
+        err << "accelnav-cli: " << session.error->toString() << '\n';
+        return std::nullopt;
+    }
+    for (const io::FileWarning& w : session.warnings)
+        err << "accelnav-cli: warning: " << w.toString() << '\n';
+    return session;
+}
+
 } // namespace accelnav::cli

@@ -89,13 +89,10 @@ void printSummary(const dsp::PivotCalibrationResult& fit, const std::string& inp
 
 int runPivot(const Options& options, std::ostream& out, std::ostream& err)
 {
-    const io::SessionData session = io::readSession(options.input);
-    if (session.error) {
-        err << "accelnav-cli: " << session.error->toString() << '\n';
+    const std::optional<io::SessionData> read = readInputSession(options, err);
+    if (!read)
         return kExitUsage;
-    }
-    for (const io::FileWarning& w : session.warnings)
-        err << "accelnav-cli: warning: " << w.toString() << '\n';
+    const io::SessionData& session = *read;
     dsp::Calibration calibration;
     std::string error;
     if (!loadCalibration(options, calibration, error)) {
