@@ -160,18 +160,7 @@ int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
         printSummary(fit, options.input, settings.rawPerG, out);
     }
 
-    if (!fit.verdict.accepted) {
-        err << "accelnav-cli: " << options.input << ": calibration refused";
-        for (const dsp::Finding& f : fit.verdict.reasons)
-            err << "; " << f.message;
-        err << '\n';
-        return kExitFailed;
-    }
-    if (auto e = io::writeCalibration(options.output, c)) {
-        err << "accelnav-cli: " << e->toString() << '\n';
-        return kExitFailed;
-    }
-    return kExitOk;
+    return writeFittedCalibration(options, "calibration", fit.verdict.accepted, fit.verdict.reasons, c, err);
 }
 
 } // namespace accelnav::cli

@@ -1,5 +1,6 @@
 #include "cli/pipeline_options.h"
 
+#include "cli/cli.h"
 #include "io/calibration_file.h"
 
 namespace accelnav::cli {
@@ -26,6 +27,24 @@ std::optional<io::SessionData> readInputSession(const Options& options, std::ost
     for (const io::FileWarning& w : session.warnings)
         err << "accelnav-cli: warning: " << w.toString() << '\n';
     return session;
+}
+
+int writeFittedCalibration(const Options& options, const char* what, bool accepted,
+                           const std::vector<dsp::Finding>& reasons, const dsp::Calibration& calibration,
+                           std::ostream& err)
+{
+    if (!accepted) {
+        err << "accelnav-cli: " << options.input << ": " << what << " refused";
+        for (const dsp::Finding& f : reasons)
+            err << "; " << f.message;
+        err << '\n';
+        return kExitFailed;
+    }
+    if (auto e = io::writeCalibration(options.output, calibration)) {
+        err << "accelnav-cli: " << e->toString() << '\n';
+        return kExitFailed;
+    }
+    return kExitOk;
 }
 
 } // namespace accelnav::cli

@@ -124,18 +124,7 @@ int runPivot(const Options& options, std::ostream& out, std::ostream& err)
         printSummary(fit, options.input, out);
     }
 
-    if (!fit.accepted) {
-        err << "accelnav-cli: " << options.input << ": pivot calibration refused";
-        for (const dsp::Finding& f : fit.reasons)
-            err << "; " << f.message;
-        err << '\n';
-        return kExitFailed;
-    }
-    if (auto e = io::writeCalibration(options.output, result)) {
-        err << "accelnav-cli: " << e->toString() << '\n';
-        return kExitFailed;
-    }
-    return kExitOk;
+    return writeFittedCalibration(options, "pivot calibration", fit.accepted, fit.reasons, result, err);
 }
 
 } // namespace accelnav::cli
