@@ -61,7 +61,8 @@ def panel(x0, y0, title, a, b, equal, label_a, label_b, marks):
     for (p, q), colour, name in marks:
         x, y = to_px(p, q)
         out.append(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="4" fill="{colour}"/>')
-        out.append(f'<text x="{x + 6:.1f}" y="{y - 6:.1f}" font-size="11" fill="{colour}">{name}</text>')
+        dy = 16 if name == "end" else -6   # start above, end below: they meet on a closed walk
+        out.append(f'<text x="{x + 6:.1f}" y="{y + dy:.1f}" font-size="11" fill="{colour}">{name}</text>')
     out.append("</g>")
     return out
 
