@@ -296,90 +296,83 @@ ImuPointerSimulator::Turn ImuPointerSimulator::planDrawTurn(const Quaterniond& q
     return turn;
 }
 
-void ImuPointerSimulator::planNextCycle()
+ImuPointerSimulator::CycleDraws ImuPointerSimulator::drawCycle()
+{
+    // Always the same count, in the same order: a setting that goes unused moves no other draw.
+    CycleDraws d;
+    d.u.resize(kCycleUniforms);
+    for (double& v : d.u)
+        v = uniformDraw(m_planRng);
+    d.durationZ = normalDraw(m_planRng);
+    d.lengthZ = normalDraw(m_planRng);
+    d.directionZ = normalDraw(m_planRng);
+    d.pressZ = normalDraw(m_planRng);
+    d.releaseZ = normalDraw(m_planRng);
+    return d;
+}
+
+ImuPointerSimulator::StrokePlan ImuPointerSimulator::planStroke(const CycleDraws& d) const
 {
     const SimulatorSettings& s = m_settings.base;
-    if (m_plannedStrokes > 0 && !m_strokeRecorded)
-        m_strokes.push_back(m_cycle.stroke);
-    if (s.strokes > 0 && m_plannedStrokes >= s.strokes) {
-        m_finished = true;
-        return;
-    }
-
-    Cycle next;
-    if (m_plannedStrokes > 0) {
-        next.startS = m_cycle.endS;
-        next.qStart = orientationAt(m_cycle.endS);
-        next.originM = m_cycle.originM + m_cycle.stroke.displacementCm / 100.0;
-    } else {
-        next.qStart = m_qStart;
-    }
-
-    std::vector<double> u(kCycleUniforms);
-    for (double& v : u)
-        v = uniformDraw(m_planRng);
-    const double durationZ = normalDraw(m_planRng);
-    const double lengthZ = normalDraw(m_planRng);
-    const double directionZ = normalDraw(m_planRng);
-    const double pressZ = normalDraw(m_planRng);
-    const double releaseZ = normalDraw(m_planRng);
-
+    const std::vector<double>& u = d.u;
+    StrokePlan p;
     const double periodS = 1.0 / s.sampleRateHz;
     const double minDurationS = std::max({s.durationMinS, kShortestMotionS, 2.0 * periodS});
-    const double durationS = s.durationSpread == Spread::Uniform
+    p.durationS = s.durationSpread == Spread::Uniform
         ? minDurationS + u[2] * std::max(0.0, s.durationMaxS - minDurationS)
-        : std::clamp(s.durationMeanS + s.durationSdS * durationZ, minDurationS, std::max(minDurationS, s.durationMaxS));
-    const double lengthCm = s.lengthSpread == Spread::Uniform ? std::max(0.0, s.lengthMinCm + u[3] * (s.lengthMaxCm - s.lengthMinCm))
-                                                              : std::max(0.0, s.lengthCm + s.lengthSdCm * lengthZ);
-    double directionDeg = 0.0;
+        : std::clamp(s.durationMeanS + s.durationSdS * d.durationZ, minDurationS, std::max(minDurationS, s.durationMaxS));
+    p.lengthCm = s.lengthSpread == Spread::Uniform ? std::max(0.0, s.lengthMinCm + u[3] * (s.lengthMaxCm - s.lengthMinCm))
+                                                   : std::max(0.0, s.lengthCm + s.lengthSdCm * d.lengthZ);
     if (!s.directionCycleDeg.empty())
-        directionDeg = s.directionCycleDeg[static_cast<std::size_t>(m_plannedStrokes) % s.directionCycleDeg.size()];
+        p.directionDeg = s.directionCycleDeg[static_cast<std::size_t>(m_plannedStrokes) % s.directionCycleDeg.size()];
     else if (s.directionSpread == Spread::Uniform)
-        directionDeg = 360.0 * u[4];
+        p.directionDeg = 360.0 * u[4];
     else
-        directionDeg = s.directionDeg + s.directionSdDeg * directionZ;
+        p.directionDeg = s.directionDeg + s.directionSdDeg * d.directionZ;
     if (s.alternateDirection && m_plannedStrokes % 2 == 1)
-        directionDeg += 180.0;
+        p.directionDeg += 180.0;
 
-    double pressLagS = 0.0;
-    double releaseLagS = 0.0;
-    double releaseBoundS = 0.0;
     if (s.buttonSpread == Spread::Uniform) {
-        pressLagS = std::min(s.pressLagMinS + u[5] * (s.pressLagMaxS - s.pressLagMinS), durationS);
-        releaseLagS = s.releaseLagMinS + u[11] * (s.releaseLagMaxS - s.releaseLagMinS);
-        releaseLagS = std::max(releaseLagS, pressLagS + kShortestButtonS - durationS);
-        releaseBoundS = std::max({0.0, s.releaseLagMaxS, releaseLagS});
+        p.pressLagS = std::min(s.pressLagMinS + u[5] * (s.pressLagMaxS - s.pressLagMinS), p.durationS);
+        p.releaseLagS = s.releaseLagMinS + u[11] * (s.releaseLagMaxS - s.releaseLagMinS);
+        p.releaseLagS = std::max(p.releaseLagS, p.pressLagS + kShortestButtonS - p.durationS);
+        p.releaseBoundS = std::max({0.0, s.releaseLagMaxS, p.releaseLagS});
     } else {
         const double lagMaxS = std::max(0.0, s.lagMaxS);
-        pressLagS = std::clamp(s.pressLagMeanS + s.pressLagSdS * pressZ, 0.0, std::min(lagMaxS, durationS));
-        releaseLagS = std::clamp(s.releaseLagMeanS + s.releaseLagSdS * releaseZ, 0.0, lagMaxS);
-        releaseBoundS = lagMaxS;
+        p.pressLagS = std::clamp(s.pressLagMeanS + s.pressLagSdS * d.pressZ, 0.0, std::min(lagMaxS, p.durationS));
+        p.releaseLagS = std::clamp(s.releaseLagMeanS + s.releaseLagSdS * d.releaseZ, 0.0, lagMaxS);
+        p.releaseBoundS = lagMaxS;
     }
 
     const bool last = s.strokes > 0 && m_plannedStrokes + 1 == s.strokes;
-    const bool turnsAfter = !last && m_settings.tipTurnMaxDeg > 0.0;
-    double restBeforeS = std::max(-std::min(0.0, pressLagS) + periodS, s.restBeforeS + s.restJitterS * (2.0 * u[0] - 1.0));
+    p.turnsAfter = !last && m_settings.tipTurnMaxDeg > 0.0;
+    p.restBeforeS = std::max(-std::min(0.0, p.pressLagS) + periodS, s.restBeforeS + s.restJitterS * (2.0 * u[0] - 1.0));
     if (m_plannedStrokes == 0)
-        restBeforeS = std::max(restBeforeS, m_settings.firstRestS);
-    const double restAfterS = std::max(releaseBoundS + periodS + (turnsAfter ? m_settings.tipTurnRestS : 0.0),
-                                       s.restAfterS + s.restJitterS * (2.0 * u[1] - 1.0));
+        p.restBeforeS = std::max(p.restBeforeS, m_settings.firstRestS);
+    p.restAfterS = std::max(p.releaseBoundS + periodS + (p.turnsAfter ? m_settings.tipTurnRestS : 0.0),
+                            s.restAfterS + s.restJitterS * (2.0 * u[1] - 1.0));
+    return p;
+}
 
+void ImuPointerSimulator::placeStroke(Cycle& next, const StrokePlan& p, const CycleDraws& d) const
+{
+    const std::vector<double>& u = d.u;
     GroundTruthStroke& g = next.stroke;
     g.index = m_plannedStrokes;
-    g.motionStartS = next.startS + restBeforeS;
-    g.motionEndS = g.motionStartS + durationS;
-    g.pressS = g.motionStartS + pressLagS;
-    g.releaseS = g.motionEndS + releaseLagS;
-    g.lengthCm = lengthCm;
-    g.directionDeg = directionDeg;
-    g.displacementCm = lengthCm * Vec3(std::cos(directionDeg * kDegToRad), std::sin(directionDeg * kDegToRad), 0.0);
-    g.peakAccelG = kMinimumJerkPeakAcceleration * (lengthCm / 100.0) / (durationS * durationS) / kStandardGravityMs2;
+    g.motionStartS = next.startS + p.restBeforeS;
+    g.motionEndS = g.motionStartS + p.durationS;
+    g.pressS = g.motionStartS + p.pressLagS;
+    g.releaseS = g.motionEndS + p.releaseLagS;
+    g.lengthCm = p.lengthCm;
+    g.directionDeg = p.directionDeg;
+    g.displacementCm = p.lengthCm * Vec3(std::cos(p.directionDeg * kDegToRad), std::sin(p.directionDeg * kDegToRad), 0.0);
+    g.peakAccelG = kMinimumJerkPeakAcceleration * (p.lengthCm / 100.0) / (p.durationS * p.durationS) / kStandardGravityMs2;
 
     next.draw = planDrawTurn(next.qStart, g.motionStartS, g.motionEndS, u);
     const Quaterniond qDrawn = Quaterniond(next.qStart * AngleAxisd(next.draw.angleRad, next.draw.axisBody)).normalized();
-    next.aboutTip.startS = g.motionEndS + restAfterS;
+    next.aboutTip.startS = g.motionEndS + p.restAfterS;
     next.aboutTip.endS = next.aboutTip.startS;
-    if (turnsAfter) {
+    if (p.turnsAfter) {
         // About the vertical through the tip: a body-fixed axis, the vertical seen from the body.
         next.aboutTip.axisBody = qDrawn.conjugate() * Vec3::UnitZ();
         const double sign = u[12] < 0.5 ? -1.0 : 1.0;
@@ -393,7 +386,27 @@ void ImuPointerSimulator::planNextCycle()
     g.tipEndCm = Vec3((next.originM + g.displacementCm / 100.0) * 100.0);
     g.headingEndDeg = headingDeg(qDrawn);
     g.orientationEnd = qDrawn;
+}
 
+void ImuPointerSimulator::planNextCycle()
+{
+    const SimulatorSettings& s = m_settings.base;
+    if (m_plannedStrokes > 0 && !m_strokeRecorded)
+        m_strokes.push_back(m_cycle.stroke);
+    if (s.strokes > 0 && m_plannedStrokes >= s.strokes) {
+        m_finished = true;
+        return;
+    }
+    Cycle next;
+    if (m_plannedStrokes > 0) {
+        next.startS = m_cycle.endS;
+        next.qStart = orientationAt(m_cycle.endS);
+        next.originM = m_cycle.originM + m_cycle.stroke.displacementCm / 100.0;
+    } else {
+        next.qStart = m_qStart;
+    }
+    const CycleDraws draws = drawCycle();
+    placeStroke(next, planStroke(draws), draws);
     m_cycle = next;
     m_strokeRecorded = false;
     ++m_plannedStrokes;

@@ -158,7 +158,28 @@ private:
         GroundTruthStroke stroke;
     };
 
+    /// The random numbers one cycle is planned from.
+    struct CycleDraws {
+        std::vector<double> u;   ///< uniforms in [0, 1), by index (docs/simulator.md §5)
+        double durationZ = 0.0, lengthZ = 0.0, directionZ = 0.0, pressZ = 0.0, releaseZ = 0.0;   ///< standard normals
+    };
+    /// The stroke's timing, size and direction, and the rests around it.
+    struct StrokePlan {
+        double durationS = 0.0;
+        double lengthCm = 0.0;
+        double directionDeg = 0.0;
+        double pressLagS = 0.0;
+        double releaseLagS = 0.0;
+        double releaseBoundS = 0.0;
+        double restBeforeS = 0.0;
+        double restAfterS = 0.0;
+        bool turnsAfter = false;
+    };
+
     void planNextCycle();
+    [[nodiscard]] CycleDraws drawCycle();
+    [[nodiscard]] StrokePlan planStroke(const CycleDraws& draws) const;
+    void placeStroke(Cycle& next, const StrokePlan& plan, const CycleDraws& draws) const;
     [[nodiscard]] Turn planDrawTurn(const Eigen::Quaterniond& qStart, double motionStartS, double motionEndS,
                                     const std::vector<double>& u) const;
     [[nodiscard]] Eigen::Quaterniond orientationAt(double tS) const;

@@ -147,92 +147,110 @@ bool LineDecoder::parseLine(std::string_view line, DecodedBatch& out)
         ++m_diagnostics.emptyLines;
         return true;
     }
-    const auto lineBytes = static_cast<std::uint64_t>(line.size() + 1);
+    LineFields fields = splitFields(line);
+    fields.bytes = static_cast<std::uint64_t>(line.size() + 1);
+    if (!parseNumbers(fields, out))
+        return false;
+    const std::optional<double> tS = streamTime(fields, out);
+    if (!tS)
+        return false;
+    out.samples.push_back(sampleOf(fields, *tS));
+    ++m_diagnostics.linesOk;
+    return true;
+}
 
-    constexpr std::size_t kMaxFields = 8;
-    std::array<std::string_view, kMaxFields> fields{};
-    std::size_t fieldCount = 0;
+LineDecoder::LineFields LineDecoder::splitFields(std::string_view line)
+{
+    LineFields f;
     std::size_t start = 0;
     while (true) {
         const std::size_t comma = line.find(',', start);
         const std::string_view field = line.substr(start, comma == std::string_view::npos ? line.size() - start : comma - start);
-        if (fieldCount < kMaxFields)
-            fields[fieldCount] = field;
-        ++fieldCount;
+        if (f.count < kMaxLineFields)
+            f.text[f.count] = field;
+        ++f.count;
         if (comma == std::string_view::npos)
-            break;
+            return f;
         start = comma + 1;
     }
-    if (fieldCount != 4 && fieldCount != 5 && !isGyroLine(fieldCount)) {
-        badLine(DecoderWarningKind::WrongFieldCount, lineBytes,
+}
+
+bool LineDecoder::parseNumbers(LineFields& f, DecodedBatch& out)
+{
+    if (f.count != 4 && f.count != 5 && !isGyroLine(f.count)) {
+        badLine(DecoderWarningKind::WrongFieldCount, f.bytes,
                 QStringLiteral("%1 fields; expected t_ms,ax,ay,az[,button] or t_ms,ax,ay,az,gx,gy,gz[,button]")
-                    .arg(fieldCount),
+                    .arg(f.count),
                 out);
         return false;
     }
-    const bool hasGyro = isGyroLine(fieldCount);
+    const bool hasGyro = isGyroLine(f.count);
     const auto fieldName = [hasGyro](std::size_t i) {
         return QLatin1String(hasGyro ? kGyroFieldNames[i] : kAccelFieldNames[i]);
     };
-
-    std::array<double, kMaxFields> values{};
-    for (std::size_t i = 0; i < fieldCount; ++i) {
-        switch (parseFieldNumber(fields[i], values[i])) {
+    for (std::size_t i = 0; i < f.count; ++i) {
+        switch (parseFieldNumber(f.text[i], f.values[i])) {
         case FieldNumber::Ok:
             break;
         case FieldNumber::NotNumber:
-            badLine(DecoderWarningKind::NonNumericField, lineBytes,
-                    QStringLiteral("%1 %2 is not a number").arg(fieldName(i), quoted(fields[i])), out);
+            badLine(DecoderWarningKind::NonNumericField, f.bytes,
+                    QStringLiteral("%1 %2 is not a number").arg(fieldName(i), quoted(f.text[i])), out);
             return false;
         case FieldNumber::NotFinite:
-            badLine(DecoderWarningKind::NonFiniteValue, lineBytes,
-                    QStringLiteral("%1 %2 is not finite").arg(fieldName(i), quoted(fields[i])), out);
+            badLine(DecoderWarningKind::NonFiniteValue, f.bytes,
+                    QStringLiteral("%1 %2 is not finite").arg(fieldName(i), quoted(f.text[i])), out);
             return false;
         }
     }
-    const bool hasButton = fieldCount == 5 || fieldCount == 8;
-    const std::size_t buttonField = fieldCount - 1;
-    if (hasButton && values[buttonField] != 0.0 && values[buttonField] != 1.0) {
-        badLine(DecoderWarningKind::BadButtonField, lineBytes,
-                QStringLiteral("button %1 is neither 0 nor 1").arg(quoted(fields[buttonField])), out);
+    const double button = f.values[f.count - 1];
+    if (f.hasButton() && button != 0.0 && button != 1.0) {
+        badLine(DecoderWarningKind::BadButtonField, f.bytes,
+                QStringLiteral("button %1 is neither 0 nor 1").arg(quoted(f.text[f.count - 1])), out);
         return false;
     }
-    const double timeMs = values[0];
-    if (m_timeStarted && timeMs < m_lastTimeMs) {
-        badLine(DecoderWarningKind::DecreasingTime, lineBytes,
-                QStringLiteral("t_ms %1 is before the previous line's %2").arg(timeMs).arg(m_lastTimeMs), out);
-        return false;
-    }
+    return true;
+}
 
+std::optional<double> LineDecoder::streamTime(const LineFields& f, DecodedBatch& out)
+{
+    const double timeMs = f.values[0];
+    if (m_timeStarted && timeMs < m_lastTimeMs) {
+        badLine(DecoderWarningKind::DecreasingTime, f.bytes,
+                QStringLiteral("t_ms %1 is before the previous line's %2").arg(timeMs).arg(m_lastTimeMs), out);
+        return std::nullopt;
+    }
     // Two finite stamps can still be too far apart for their difference to be a number.
     const double tS = m_timeStarted ? m_timeOriginS + (timeMs - m_firstTimeMs) / 1000.0 : m_timeOriginS;
     if (!std::isfinite(tS)) {
-        badLine(DecoderWarningKind::NonFiniteValue, lineBytes,
+        badLine(DecoderWarningKind::NonFiniteValue, f.bytes,
                 QStringLiteral("t_ms %1 is too far from the first line's %2").arg(timeMs).arg(m_firstTimeMs), out);
-        return false;
+        return std::nullopt;
     }
     if (!m_timeStarted) {
         m_timeStarted = true;
         m_firstTimeMs = timeMs;
     }
     m_lastTimeMs = timeMs;
+    return tS;
+}
+
+dsp::Sample LineDecoder::sampleOf(const LineFields& f, double tS)
+{
     dsp::Sample sample;
     sample.tS = tS;
-    sample.accelG = dsp::Vec3(values[1], values[2], values[3]);
+    sample.accelG = dsp::Vec3(f.values[1], f.values[2], f.values[3]);
     if (m_settings.units == Units::Counts)
         sample.accelG = (sample.accelG - dsp::Vec3::Constant(m_settings.zeroGCounts)) / m_settings.countsPerG;
-    if (hasGyro) {
+    if (isGyroLine(f.count)) {
         sample.hasGyro = true;
-        sample.gyroDps = dsp::Vec3(values[4], values[5], values[6]);
+        sample.gyroDps = dsp::Vec3(f.values[4], f.values[5], f.values[6]);
         if (m_settings.units == Units::Counts)
             sample.gyroDps /= m_settings.gyroCountsPerDps;
         ++m_diagnostics.gyroLines;
     }
-    sample.button = hasButton && values[buttonField] == 1.0;
+    sample.button = f.hasButton() && f.values[f.count - 1] == 1.0;
     sample.sensor = m_settings.sensor;
-    out.samples.push_back(sample);
-    ++m_diagnostics.linesOk;
-    return true;
+    return sample;
 }
 
 } // namespace accelnav::io

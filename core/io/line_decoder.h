@@ -20,8 +20,10 @@
 
 #include <QByteArrayView>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -84,7 +86,23 @@ private:
 
     void endLine(DecodedBatch& out);
     /// False if the line was bad (and a warning was added).
+    static constexpr std::size_t kMaxLineFields = 8;
+    /// One line cut at its commas; count may exceed the fields kept (a line that is refused).
+    struct LineFields {
+        std::array<std::string_view, kMaxLineFields> text{};
+        std::array<double, kMaxLineFields> values{};
+        std::size_t count = 0;
+        std::uint64_t bytes = 0;   ///< the line with its newline, for warnings
+        [[nodiscard]] bool hasButton() const { return count == 5 || count == 8; }
+    };
+
     [[nodiscard]] bool parseLine(std::string_view line, DecodedBatch& out);
+    [[nodiscard]] static LineFields splitFields(std::string_view line);
+    /// The fields as numbers (a field count of a known layout, finite values, a 0/1 button).
+    [[nodiscard]] bool parseNumbers(LineFields& fields, DecodedBatch& out);
+    /// The line's stream time, s; nothing (a warning) when t_ms goes back or overflows.
+    [[nodiscard]] std::optional<double> streamTime(const LineFields& fields, DecodedBatch& out);
+    [[nodiscard]] dsp::Sample sampleOf(const LineFields& fields, double tS);
     void badLine(DecoderWarningKind kind, std::uint64_t byteCount, const QString& reason, DecodedBatch& out);
 
     Settings m_settings;
