@@ -296,7 +296,12 @@ void ImuPipeline::restStep(const Labelled& sample, std::vector<ImuStroke>& out)
     m_diagnostics.gyroBiasDps = m_filter.state().gyroBiasRadps * kDegPerRad;
     if (m_inMotion) {
         m_inMotion = false;
-        out.push_back(finishStroke(correction, false));
+        // Without a button a brief motion is the detector's doubt, not a stroke: the filter has
+        // integrated it (the position holds it), it is only not reported.
+        if (!m_hasButton && sample.reading.tS - m_stroke.startS < m_settings.minStrokeS)
+            ++m_diagnostics.unreportedMotions;
+        else
+            out.push_back(finishStroke(correction, false));
     }
     applyReferences(sample.reading.tS);
     m_filter.markStrokeStart(m_tipOffsetM);
