@@ -64,9 +64,10 @@ std::vector<ImuStroke> ImuPipeline::push(const Sample& raw)
     }
     m_lastInputS = raw.tS;
     m_haveInput = true;
+    // The detector gives a reading's verdict half a window later: its button and raw rate wait.
+    m_awaitingVerdict.push_back({raw.button, raw.gyroDps});
     if (auto verdict = m_detector.push(toReading(raw)))
-        label(*verdict, raw.button, raw.gyroDps);
-    // The button of the verdict's reading: the detector lags by half its window.
+        labelNextVerdict(*verdict);
     releaseSettled(out, false);
     return out;
 }
@@ -75,7 +76,7 @@ std::vector<ImuStroke> ImuPipeline::finish()
 {
     std::vector<ImuStroke> out;
     for (const ZeroVelocityDetector::Verdict& v : m_detector.finish())
-        label(v, m_pending.empty() ? false : m_pending.back().button, Vec3::Constant(std::nan("")));
+        labelNextVerdict(v);
     widenReleaseForwards();
     releaseSettled(out, true);
     if (m_inMotion && m_diagnostics.aligned) {
@@ -88,6 +89,13 @@ std::vector<ImuStroke> ImuPipeline::finish()
 void ImuPipeline::setReference(double tS)
 {
     m_references.push_back(tS);
+}
+
+void ImuPipeline::labelNextVerdict(const ZeroVelocityDetector::Verdict& verdict)
+{
+    const RawExtras extras = m_awaitingVerdict.front();
+    m_awaitingVerdict.pop_front();
+    label(verdict, extras.button, extras.gyroDps);
 }
 
 void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, bool button, const Vec3& rawGyroDps)

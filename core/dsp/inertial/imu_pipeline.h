@@ -108,6 +108,12 @@ private:
     };
 
     [[nodiscard]] ImuReading toReading(const Sample& raw) const;
+    /// What a raw sample carries beside its reading, kept until the detector judges the reading.
+    struct RawExtras {
+        bool button = false;
+        Vec3 gyroDps = Vec3::Zero();
+    };
+    void labelNextVerdict(const ZeroVelocityDetector::Verdict& verdict);
     void label(const ZeroVelocityDetector::Verdict& verdict, bool button, const Vec3& rawGyroDps);
     [[nodiscard]] bool movingNearAPress(const ZeroVelocityDetector::Verdict& verdict, bool button);
     void widenPressBackwards(double pressS);
@@ -134,6 +140,7 @@ private:
     ErrorStateFilter m_filter;
     Diagnostics m_diagnostics;
 
+    std::deque<RawExtras> m_awaitingVerdict;   ///< in step with the detector's window
     std::deque<Labelled> m_pending;       ///< labelled, waiting for the labels around them
     double m_lastInputS = 0.0;
     bool m_haveInput = false;
