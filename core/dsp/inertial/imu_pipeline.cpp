@@ -221,6 +221,10 @@ void ImuPipeline::releaseSettled(std::vector<ImuStroke>& out, bool all)
         const Labelled s = m_pending.front();
         m_pending.pop_front();
         process(s, out);
+        // A stroke is handed over with the filter still at its end, so a live view's pose at
+        // that moment is the stroke's place; the next readings go at the next push.
+        if (!all && !out.empty())
+            return;
     }
 }
 
