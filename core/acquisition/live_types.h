@@ -49,6 +49,8 @@ struct SourceConfig {
     int simulatorStrokes = 0;      ///< 0: strokes forever; N: the source finishes after N strokes
     bool simulatorRealTime = true; ///< false: as fast as possible (tests, demos)
     double simulatorPoseHoldS = 0.0; ///< > 0: holds calibration poses this long each instead of making strokes, s
+    bool simulatorSixAxis = false; ///< a 6-axis pointer (accelerometer + gyroscope, tip offset; docs/simulator.md §5)
+    bool simulatorPivoting = false;///< pivots about its still tip (the wizard's pivot step) instead of making strokes
 
     // Worker
     int pipelineSensor = 0;        ///< board whose samples run through the stroke pipeline and the plots (0–15)
