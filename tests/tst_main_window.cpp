@@ -404,8 +404,10 @@ private slots:
         for (int i = 1; i <= since; ++i)
             numbers << QString::number(i);
         QCOMPARE(view->numberLabels(), numbers);
-        QVERIFY((dsp::Vec3(view->tipCm().x(), view->tipCm().y(), 0.0) - 100.0 * dsp::Vec3(live.positionM().x(), live.positionM().y(), 0.0)).norm() < 1e-9);
-        QVERIFY(std::abs(view->tipRadiusCm() - live.distanceSigmaM() * 100.0) < 1e-9);
+        QCOMPARE(view->numberLabels(ui::ChainedPathView::Projection::Side), numbers);
+        QVERIFY((view->tipCm() - 100.0 * live.positionM()).norm() < 1e-9);
+        QVERIFY((view->tipSigmaCm() - 100.0 * live.positionSigmaM()).norm() < 1e-9);
+        QVERIFY2(view->readoutText().contains(QStringLiteral("heading not observed")), qPrintable(view->readoutText()));
         QVERIFY2(view->readoutText().contains(QLocale().toString(live.distanceFromReferenceM() * 100.0, 'f', 2)),
                  qPrintable(view->readoutText()));
 

@@ -253,6 +253,8 @@ void AcquisitionWorker::onSamples(const std::vector<dsp::Sample>& samples, Stead
         const dsp::Vec3 filteredG = m_displayFilter.update(m_pipeline->lastCalibratedG());
         m_block.tS.push_back(sample.tS);
         m_block.rawG.push_back(sample.accelG);
+        if (sample.hasGyro)
+            m_block.rateDps.push_back(sample.gyroDps);
         m_block.filteredG.push_back(filteredG);
         m_block.tilt.push_back(dsp::tiltFromGravity(filteredG));
         m_block.button.push_back(sample.button);
@@ -264,6 +266,9 @@ void AcquisitionWorker::onSamples(const std::vector<dsp::Sample>& samples, Stead
         const auto excess = static_cast<std::ptrdiff_t>(m_block.tS.size() - m_settings.maxBlockSamples);
         m_block.tS.erase(m_block.tS.begin(), m_block.tS.begin() + excess);
         m_block.rawG.erase(m_block.rawG.begin(), m_block.rawG.begin() + excess);
+        if (m_block.rateDps.size() > m_settings.maxBlockSamples)
+            m_block.rateDps.erase(m_block.rateDps.begin(),
+                                  m_block.rateDps.end() - static_cast<std::ptrdiff_t>(m_settings.maxBlockSamples));
         m_block.filteredG.erase(m_block.filteredG.begin(), m_block.filteredG.begin() + excess);
         m_block.tilt.erase(m_block.tilt.begin(), m_block.tilt.begin() + excess);
         m_block.button.erase(m_block.button.begin(), m_block.button.begin() + excess);
@@ -380,6 +385,7 @@ void AcquisitionWorker::emitBlock()
     emit blockReady(m_block);
     m_block.tS.clear();
     m_block.rawG.clear();
+    m_block.rateDps.clear();
     m_block.filteredG.clear();
     m_block.tilt.clear();
     m_block.button.clear();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 namespace accelnav::acquisition {
@@ -139,6 +140,12 @@ std::optional<FilterPose> LivePipeline::filterPose() const
         : std::sqrt(std::max(0.0, covariance.diagonal().maxCoeff()));
     pose.qBodyToNav = filter.state().qBodyToNav;
     pose.inStroke = imu->inStroke();
+    // The filter estimates what is left after the calibration's bias; the user reads the whole.
+    constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+    pose.gyroBiasDps = m_calibration.gyroBiasDps.value_or(dsp::Vec3::Zero()) + filter.state().gyroBiasRadps * kDegPerRad;
+    const auto biasIndex = dsp::inertial::error_index::kGyroBias;
+    pose.gyroBiasSigmaDps =
+        filter.covariance().block<3, 3>(biasIndex, biasIndex).diagonal().cwiseMax(0.0).cwiseSqrt() * kDegPerRad;
     return pose;
 }
 

@@ -103,12 +103,15 @@ struct FilterPose {
     double distanceSigmaM = 0.0;                        ///< 1σ of |tipPositionM|
     Eigen::Quaterniond qBodyToNav = Eigen::Quaterniond::Identity();   ///< heading included
     bool inStroke = false;                              ///< the filter is inside a stroke's motion
+    dsp::Vec3 gyroBiasDps = dsp::Vec3::Zero();          ///< the gyro's bias as the filter has it now (calibration included), deg/s
+    dsp::Vec3 gyroBiasSigmaDps = dsp::Vec3::Zero();     ///< its 1σ per axis, from the filter's covariance
 };
 
 /// Recent samples of the pipeline's sensor since the previous block, for the live plots.
 struct LiveBlock {
     std::vector<double> tS;
     std::vector<dsp::Vec3> rawG;        ///< as received
+    std::vector<dsp::Vec3> rateDps;     ///< a 6-axis pointer: the gyro as received, deg/s, one per tS (empty: no gyro)
     std::vector<dsp::Vec3> filteredG;   ///< calibrated and low-passed (streaming, delayed by the FIR's group delay)
     std::vector<dsp::Tilt> tilt;        ///< roll/pitch of the filtered samples (seed eqs. 5.15–5.16)
     std::vector<bool> button;

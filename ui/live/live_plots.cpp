@@ -1,5 +1,6 @@
 #include "ui/live/live_plots.h"
 
+#include "dsp/inertial/strapdown.h"
 #include "ui/widgets/plot_refresher.h"
 #include "ui/widgets/plot_style.h"
 
@@ -23,14 +24,17 @@ LivePlots::LivePlots(PlotRefresher& refresher, QWidget* parent)
     : QWidget(parent)
     , m_refresher(refresher)
     , m_accel(new QCustomPlot(this))
+    , m_rate(new QCustomPlot(this))
     , m_tilt(new QCustomPlot(this))
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
     layout->addWidget(m_accel, 3);
+    layout->addWidget(m_rate, 2);
     layout->addWidget(m_tilt, 2);
     m_accel->setMinimumHeight(150);
+    m_rate->setMinimumHeight(110);
     m_tilt->setMinimumHeight(110);
 
     setupPlot(*m_accel, tr("Acceleration"));
@@ -50,7 +54,16 @@ LivePlots::LivePlots(PlotRefresher& refresher, QWidget* parent)
             addComponentGraph(*m_accel, componentColour(a), tr("%1 filtered").arg(componentName(a)), 1.6);
     }
 
-    setupPlot(*m_tilt, tr("Roll and pitch"));
+    // The gyro's plot waits for the first block that carries rates.
+    setupPlot(*m_rate, tr("Angular rate"));
+    m_rate->xAxis->setLabel(tr("time (s)"));
+    m_rate->yAxis->setLabel(tr("rate (°/s)"));
+    for (int a = 0; a < 3; ++a)
+        m_rates[static_cast<std::size_t>(a)] =
+            addComponentGraph(*m_rate, componentColour(a), tr("ω%1").arg(componentName(a)), 1.2);
+    m_rate->setVisible(false);
+
+    m_tiltTitle = setupPlot(*m_tilt, tr("Roll and pitch"));
     m_tilt->xAxis->setLabel(tr("time (s)"));
     m_tilt->yAxis->setLabel(tr("angle (°)"));
     const std::array<QString, 2> names{tr("roll φ"), tr("pitch θ")};
@@ -61,7 +74,19 @@ LivePlots::LivePlots(PlotRefresher& refresher, QWidget* parent)
         m_tiltSample[k] = addComponentGraph(*m_tilt, light, names[k], 1.0);
         m_tiltEstimate[k] = addComponentGraph(*m_tilt, colour.darker(130), tr("%1 estimate").arg(names[k]), 2.6);
     }
+    // The heading (a 6-axis pointer's filter, one point a block) on its own scale at the right.
+    m_heading = m_tilt->addGraph(m_tilt->xAxis, m_tilt->yAxis2);
+    m_heading->setPen(QPen(QColor(0x17, 0xbe, 0xcf).darker(120), 2.0));
+    m_heading->setName(tr("heading ψ (right)"));
+    m_heading->removeFromLegend();
+    m_tilt->yAxis2->setRange(-180.0, 180.0);
+    m_tilt->yAxis2->setLabel(tr("heading (°)"));
+    QSharedPointer<QCPAxisTickerFixed> headingTicks(new QCPAxisTickerFixed);
+    headingTicks->setTickStep(90.0);
+    headingTicks->setScaleStrategy(QCPAxisTickerFixed::ssNone);
+    m_tilt->yAxis2->setTicker(headingTicks);
     placeLegendBelow(*m_accel);
+    placeLegendBelow(*m_rate);
     placeLegendBelow(*m_tilt);
     setShowFiltered(true);
 }
@@ -91,14 +116,57 @@ void LivePlots::appendBlock(const acquisition::LiveBlock& block)
         if (k < block.button.size())
             m_button->addData(t, block.button[k] ? 1.0 : 0.0);
     }
+    if (block.rateDps.size() == n)
+        appendRates(block);
+    if (block.filterPose)
+        appendHeading(*block.filterPose);
     if (!m_haveData)
         m_firstS = block.tS.front();
     m_latestS = std::max(m_latestS, block.tS.back());
     m_haveData = true;
     trim();
     updateAxes();
-    m_refresher.markDirty(m_accel);
-    m_refresher.markDirty(m_tilt);
+    markAllDirty();
+}
+
+void LivePlots::appendRates(const acquisition::LiveBlock& block)
+{
+    if (!m_haveRates)
+        showRates();
+    for (std::size_t k = 0; k < block.tS.size(); ++k) {
+        for (std::size_t a = 0; a < 3; ++a)
+            m_rates[a]->addData(block.tS[k], block.rateDps[k][static_cast<Eigen::Index>(a)]);
+    }
+}
+
+void LivePlots::appendHeading(const acquisition::FilterPose& pose)
+{
+    // The filter lags the stream by its look-ahead: drawn at the time it has reached. A
+    // wrap through ±180° breaks the line rather than drawing a stroke across the plot.
+    const double headingDeg = dsp::inertial::headingDeg(pose.qBodyToNav);
+    if (!m_heading->data()->isEmpty() && pose.streamTimeS <= (m_heading->data()->constEnd() - 1)->key)
+        return;
+    if (!m_heading->data()->isEmpty() && std::abs(headingDeg - m_lastHeadingDeg) > 180.0)
+        m_heading->addData(pose.streamTimeS - 1e-6, qQNaN());
+    m_heading->addData(pose.streamTimeS, headingDeg);
+    m_lastHeadingDeg = headingDeg;
+    if (!m_tilt->yAxis2->visible()) {
+        m_tilt->yAxis2->setVisible(true);
+        m_heading->addToLegend();
+        m_tiltTitle->setText(tr("Roll, pitch and heading"));
+    }
+}
+
+void LivePlots::showRates()
+{
+    m_haveRates = true;
+    m_rate->setVisible(true);
+}
+
+void LivePlots::markAllDirty()
+{
+    for (QCustomPlot* plot : plots())
+        m_refresher.markDirty(plot);
 }
 
 void LivePlots::addStroke(const dsp::StrokeResult& stroke)
@@ -130,7 +198,7 @@ void LivePlots::addStroke(const dsp::StrokeResult& stroke)
             m_tiltEstimate[1]->addData(t[k], v[k].pitchRad * kRadToDeg);
         }
     }
-    for (QCustomPlot* plot : {m_accel, m_tilt}) {
+    for (QCustomPlot* plot : plots()) {
         auto* band = new QCPItemRect(plot);
         band->topLeft->setTypeX(QCPItemPosition::ptPlotCoords);
         band->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
@@ -144,8 +212,7 @@ void LivePlots::addStroke(const dsp::StrokeResult& stroke)
         m_strokeBands.push_back(band);
     }
     trim();
-    m_refresher.markDirty(m_accel);
-    m_refresher.markDirty(m_tilt);
+    markAllDirty();
 }
 
 void LivePlots::setShowFiltered(bool filtered)
@@ -172,13 +239,12 @@ void LivePlots::setHistoryS(double historyS)
     m_historyS = std::clamp(historyS, 1.0, 600.0);
     trim();
     updateAxes();
-    m_refresher.markDirty(m_accel);
-    m_refresher.markDirty(m_tilt);
+    markAllDirty();
 }
 
 void LivePlots::clear()
 {
-    for (QCustomPlot* plot : {m_accel, m_tilt}) {
+    for (QCustomPlot* plot : plots()) {
         for (int i = 0; i < plot->graphCount(); ++i)
             plot->graph(i)->data()->clear();
     }
@@ -188,8 +254,12 @@ void LivePlots::clear()
     m_haveData = false;
     m_latestS = 0.0;
     m_firstS = 0.0;
-    m_refresher.markDirty(m_accel);
-    m_refresher.markDirty(m_tilt);
+    markAllDirty();
+}
+
+int LivePlots::headingPoints() const
+{
+    return m_heading->dataCount();
 }
 
 int LivePlots::heldSamples() const
@@ -201,7 +271,7 @@ void LivePlots::trim()
 {
     // Bounded history: a little more than the window, so the left edge never shows a gap.
     const double oldestS = m_latestS - m_historyS - 1.0;
-    for (QCustomPlot* plot : {m_accel, m_tilt}) {
+    for (QCustomPlot* plot : plots()) {
         for (int i = 0; i < plot->graphCount(); ++i)
             plot->graph(i)->data()->removeBefore(oldestS);
     }
@@ -218,9 +288,10 @@ void LivePlots::updateAxes()
         return;
     // Until the window is full it starts at the first sample, so nothing is empty on the left.
     const double lowerS = std::max(m_firstS, m_latestS - m_historyS);
-    for (QCustomPlot* plot : {m_accel, m_tilt})
+    for (QCustomPlot* plot : plots())
         plot->xAxis->setRange(lowerS, lowerS + m_historyS);
     fitValueAxis(*m_accel, 0.25);
+    fitValueAxis(*m_rate, 20.0);
     fitValueAxis(*m_tilt, 4.0);
 }
 

@@ -372,6 +372,10 @@ void MainWindow::buildStatusBar()
     m_tipLabel->setObjectName(QStringLiteral("tipLabel"));
     m_igtlLabel = new QLabel(this);
     m_igtlLabel->setObjectName(QStringLiteral("igtlStatus"));
+    m_gyroLabel = new QLabel(this);
+    m_gyroLabel->setObjectName(QStringLiteral("gyroBiasStatus"));
+    m_gyroLabel->setVisible(false);
+    statusBar()->addPermanentWidget(m_gyroLabel);
     statusBar()->addPermanentWidget(m_tipLabel);
     statusBar()->addPermanentWidget(m_igtlLabel);
     statusBar()->addPermanentWidget(m_presetLabel);
@@ -430,6 +434,7 @@ void MainWindow::connectSource(const SourceConfig& config)
     m_settings.setSourceConfig(config);
     m_sourcePanel->setConfig(config);
     m_plots->clear();
+    m_gyroLabel->setVisible(false);
     m_trajectory->clear();
     m_readout->clear();
     m_provisionalShown = false;
@@ -543,10 +548,35 @@ void MainWindow::chooseIgtlSettings()
     applyIgtlSettings();
 }
 
+QString MainWindow::gyroBiasText(const acquisition::FilterPose& pose)
+{
+    const QLocale locale;
+    auto dps = [&locale](double v) { return locale.toString(v, 'f', 2); };
+    QString text = tr("gyro bias x %1 y %2 z %3 °/s")
+                       .arg(dps(pose.gyroBiasDps.x()), dps(pose.gyroBiasDps.y()), dps(pose.gyroBiasDps.z()));
+    const double sigmaDps = pose.gyroBiasSigmaDps.maxCoeff();
+    if (sigmaDps > kSettledGyroBiasSigmaDps)
+        text += QStringLiteral(" ") + tr("(settling, ±%1 °/s)").arg(dps(sigmaDps));
+    return text;
+}
+
+void MainWindow::showGyroBias(const acquisition::LiveBlock& block)
+{
+    // A 6-axis pointer only; until the filter has levelled at the first rest there is no estimate yet.
+    if (block.filterPose)
+        m_gyroLabel->setText(gyroBiasText(*block.filterPose));
+    else if (!block.rateDps.empty() && !m_gyroLabel->isVisible())
+        m_gyroLabel->setText(tr("gyro bias: waiting for the first rest"));
+    else
+        return;
+    m_gyroLabel->setVisible(true);
+}
+
 void MainWindow::takeBlock(const acquisition::LiveBlock& block)
 {
     m_sinceHealth.restart();
     m_plots->appendBlock(block);
+    showGyroBias(block);
     if (block.inStroke && block.provisional) {
         m_trajectory->showProvisional(*block.provisional);
         m_readout->showProvisional(*block.provisional);

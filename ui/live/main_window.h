@@ -143,10 +143,14 @@ private:
     void checkStale();
     void showSelectedStroke();
     void showHealth();
+    void showGyroBias(const acquisition::LiveBlock& block);
     void chooseIgtlSettings();
     void showIgtlClients(int clients);
     /// The link state as the status bar names it.
     [[nodiscard]] static QString stateText(acquisition::LinkHealth::State state);
+    /// The status bar's gyro bias: the filter's estimate per axis, "settling" while its 1σ is above kSettledGyroBiasSigmaDps.
+    [[nodiscard]] static QString gyroBiasText(const acquisition::FilterPose& pose);
+    static constexpr double kSettledGyroBiasSigmaDps = 0.05;
     [[nodiscard]] ConnectedDevice deviceFor(const acquisition::SourceConfig& config) const;
     [[nodiscard]] dsp::PipelineSettings livePipelineSettings() const;
 
@@ -172,6 +176,7 @@ private:
     ChainedPathView* m_chain = nullptr;
     QTabWidget* m_views = nullptr;
     QLabel* m_tipLabel = nullptr;
+    QLabel* m_gyroLabel = nullptr;
     QLabel* m_igtlLabel = nullptr;
     openigtlink::IgtlServer* m_igtl = nullptr;
     QTimer* m_watchdog;

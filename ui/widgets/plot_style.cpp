@@ -136,24 +136,36 @@ void setupCentimetreGrid(QCustomPlot& plot)
     }
 }
 
-QSize fitEqualScales(QCustomPlot& plot, const QRectF& boundsCm, double minSpanCm)
+QSize axisRectSize(const QCustomPlot& plot)
 {
     // The axis rect's size comes from the previous layout (corrected through needsRefit).
-    QSize rect = plot.axisRect()->rect().size();
-    if (rect.width() < 20 || rect.height() < 20)
-        rect = QSize(std::max(20, plot.width() - 70), std::max(20, plot.height() - 80));
+    const QSize rect = plot.axisRect()->rect().size();
+    if (rect.width() >= 20 && rect.height() >= 20)
+        return rect;
+    return QSize(std::max(20, plot.width() - 70), std::max(20, plot.height() - 80));
+}
+
+double centimetresPerPixelToShow(const QRectF& boundsCm, const QSize& rect, double minSpanCm)
+{
     const double margin = 1.25;
-    double spanX = std::max(boundsCm.width() * margin, minSpanCm);
-    double spanY = std::max(boundsCm.height() * margin, minSpanCm);
-    const double aspect = static_cast<double>(rect.height()) / rect.width();
-    if (spanY / spanX < aspect)
-        spanY = spanX * aspect;
-    else
-        spanX = spanY / aspect;
-    const QPointF centre = boundsCm.center();
-    plot.xAxis->setRange(centre.x() - spanX / 2.0, centre.x() + spanX / 2.0);
-    plot.yAxis->setRange(centre.y() - spanY / 2.0, centre.y() + spanY / 2.0);
+    const double spanX = std::max(boundsCm.width() * margin, minSpanCm);
+    const double spanY = std::max(boundsCm.height() * margin, minSpanCm);
+    return std::max(spanX / rect.width(), spanY / rect.height());
+}
+
+QSize showAtScale(QCustomPlot& plot, const QPointF& centreCm, double cmPerPixel)
+{
+    const QSize rect = axisRectSize(plot);
+    const double spanX = cmPerPixel * rect.width();
+    const double spanY = cmPerPixel * rect.height();
+    plot.xAxis->setRange(centreCm.x() - spanX / 2.0, centreCm.x() + spanX / 2.0);
+    plot.yAxis->setRange(centreCm.y() - spanY / 2.0, centreCm.y() + spanY / 2.0);
     return rect;
+}
+
+QSize fitEqualScales(QCustomPlot& plot, const QRectF& boundsCm, double minSpanCm)
+{
+    return showAtScale(plot, boundsCm.center(), centimetresPerPixelToShow(boundsCm, axisRectSize(plot), minSpanCm));
 }
 
 bool needsRefit(const QCustomPlot& plot, const QSize& fittedRect)

@@ -45,6 +45,13 @@ void setupPlanView(QCustomPlot& plot, const QString& title);
 /// minSpanCm), so a circle is round and a diagonal is 45°. Returns the axis-rect size it
 /// fitted for; the layout may change it, see needsRefit.
 QSize fitEqualScales(QCustomPlot& plot, const QRectF& boundsCm, double minSpanCm);
+/// The axis rect's size from the last layout (estimated from the widget before the first).
+[[nodiscard]] QSize axisRectSize(const QCustomPlot& plot);
+/// The cm per pixel at which boundsCm, with a margin and never under minSpanCm either way, fits a rect this size.
+[[nodiscard]] double centimetresPerPixelToShow(const QRectF& boundsCm, const QSize& rect, double minSpanCm);
+/// Equal scales of cmPerPixel around centreCm (so views shown at one scale compare at a glance);
+/// returns the axis-rect size it fitted for.
+QSize showAtScale(QCustomPlot& plot, const QPointF& centreCm, double cmPerPixel);
 /// True when the axis rect is no longer the size the ranges were fitted for.
 [[nodiscard]] bool needsRefit(const QCustomPlot& plot, const QSize& fittedRect);
 
