@@ -155,6 +155,23 @@ private slots:
         QVERIFY(review.grab().save(path));
         checkPicture(path, review.size());
     }
+
+    void sessionReviewOfAWalk()
+    {
+        // x-io's short walk (data/xio-gait, MIT): a 6-axis session, preset imu, the last stride.
+        ui::SessionReviewWindow review(*m_settings);
+        review.resize(1500, 900);
+        review.show();
+        QSignalSpy finished(&review, &ui::SessionReviewWindow::runFinished);
+        review.openSession(QStringLiteral(ACCELNAV_DATA_DIR "/xio-gait/short_walk.csv"));
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(review.choice().preset, dsp::Preset::Imu);
+        review.selectStroke(review.strokeModel()->rowCount() - 1);
+        QCoreApplication::processEvents();
+        const QString path = shotPath(QStringLiteral("session_review_walk.png"));
+        QVERIFY(review.grab().save(path));
+        checkPicture(path, review.size());
+    }
 };
 
 QTEST_MAIN(TestScreenshots)

@@ -7,9 +7,11 @@
 #include "io/calibration_file.h"
 #include "io/session_reader.h"
 #include "ui/app_settings.h"
+#include "ui/review/imu_review_panel.h"
 #include "ui/review/review_figures.h"
 #include "ui/review/review_job.h"
 #include "ui/review/session_review.h"
+#include "ui/widgets/chained_path_view.h"
 #include "ui/widgets/stroke_table_model.h"
 #include "ui/widgets/trajectory_view.h"
 #include "console_test_support.h"
@@ -18,6 +20,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <qcustomplot.h>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -286,6 +289,29 @@ private slots:
         const QJsonArray last = mine.at(strokes - 1).toObject().value(QStringLiteral("position_cm")).toArray();
         QVERIFY(std::abs(path.endPointCm().x() - last.at(0).toDouble()) < 1e-3);
         QVERIFY(std::abs(path.endPointCm().y() - last.at(1).toDouble()) < 1e-3);
+
+        // The 6-axis panel: the stroke's readings, the rates among them, and the top and side
+        // views numbering every stroke, the tip at the last one's position with its heading.
+        const ui::ImuReviewPanel& panel = *review.imuPanel();
+        QVERIFY(panel.isVisible());
+        const QJsonObject lastStroke = mine.at(strokes - 1).toObject();
+        const double durationS = lastStroke.value(QStringLiteral("end_s")).toDouble() - lastStroke.value(QStringLiteral("start_s")).toDouble();
+        // x-io's walk is 400 Hz: the readings of the motion and 0.5 s either side.
+        QVERIFY2(std::abs(panel.ratePlot()->graph(2)->dataCount() - (durationS + 1.0) * 400.0) < 10.0,
+                 qPrintable(QString::number(panel.ratePlot()->graph(2)->dataCount())));
+        bool rangeFound = false;
+        const QCPRange rates = panel.ratePlot()->graph(2)->getValueRange(rangeFound);
+        QVERIFY(rangeFound && rates.size() > 50.0);   // a foot swings at hundreds of °/s
+        const ui::ChainedPathView& views = *panel.pathView();
+        QCOMPARE(views.strokeCount(), strokes);
+        QCOMPARE(views.numberLabels(ui::ChainedPathView::Projection::Side).size(), strokes);
+        for (int axis = 0; axis < 3; ++axis)
+            QVERIFY(std::abs(views.tipCm()[axis] - last.at(axis).toDouble()) < 1e-3);
+        QVERIFY2(views.readoutText().contains(QLocale().toString(lastStroke.value(QStringLiteral("heading_deg")).toDouble(), 'f', 1)),
+                 qPrintable(views.readoutText()));
+        const QString png = dir.filePath(QStringLiteral("walk.png"));
+        QVERIFY2(review.exportFigures(png, error), qPrintable(error));
+        QCOMPARE(QImage(png).size(), panel.size());
     }
 
     void accelerometerSessionDoesNotOfferImu()

@@ -6,9 +6,8 @@ add_library(accelnav_ui STATIC
     app_icon.cpp
     app_settings.cpp
     translations.cpp
-    # live/: the main window, its source panel, plots, readout, chained path, OpenIGTLink settings
+    # live/: the main window, its source panel, plots, readout, OpenIGTLink settings
     live/calibration_status.cpp
-    live/chained_path_view.cpp
     live/controller_sample_feed.cpp
     live/igtl_settings_dialog.cpp
     live/live_plots.cpp
@@ -25,14 +24,17 @@ add_library(accelnav_ui STATIC
     calibration/pose_capture.cpp
     calibration/pose_picture.cpp
     calibration/raw_sample_feed.cpp
-    # review/: the session review window and its background job
+    # review/: the session review window, its 6-axis panel and its background job
+    review/imu_review_panel.cpp
     review/review_figures.cpp
     review/review_job.cpp
     review/session_review.cpp
     # report/: the experiment report window
     report/experiment_report_window.cpp
-    # widgets/: shared by the windows: plot helpers, trajectory view, stroke table, choosers
+    # widgets/: shared by the windows: plot helpers, trajectory and chained path views, stroke table, choosers
+    widgets/chained_path_view.cpp
     widgets/file_choosers.cpp
+    widgets/plot_export.cpp
     widgets/plot_refresher.cpp
     widgets/plot_style.cpp
     widgets/stroke_table_model.cpp

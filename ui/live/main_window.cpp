@@ -9,7 +9,7 @@
 #include "ui/app_icon.h"
 #include "ui/app_settings.h"
 #include "ui/calibration/calibration_wizard.h"
-#include "ui/live/chained_path_view.h"
+#include "ui/widgets/chained_path_view.h"
 #include "ui/live/controller_sample_feed.h"
 #include "ui/live/igtl_settings_dialog.h"
 #include "ui/live/live_plots.h"
@@ -208,7 +208,9 @@ void MainWindow::connectAcquisition()
 void MainWindow::connectViews()
 {
     connect(m_navigation, &acquisition::LiveNavigation::strokeChained, m_chain,
-            [this](const dsp::StrokeResult&, const dsp::ChainedStroke& chained) { m_chain->addStroke(chained); });
+            [this](const dsp::StrokeResult& stroke, const dsp::ChainedStroke& chained) {
+                m_chain->addStroke(chained, stroke.positionNavM);
+            });
     connect(m_navigation, &acquisition::LiveNavigation::poseChanged, this, [this](const acquisition::TipPose& pose) {
         m_chain->showTip(pose);
         m_tipLabel->setText(tr("tip %1 ± %2 cm from the reference")

@@ -1,13 +1,12 @@
 #include "ui/review/review_figures.h"
 
+#include "ui/widgets/plot_export.h"
 #include "ui/widgets/plot_style.h"
 #include "ui/widgets/trajectory_view.h"
 
 #include <qcustomplot.h>
 
 #include <QGridLayout>
-#include <QPdfWriter>
-#include <QPixmap>
 
 #include <array>
 #include <numbers>
@@ -172,44 +171,22 @@ void ReviewFigures::showStroke(const dsp::StrokeResult& stroke, const dsp::Strok
     m_trajectory->plot()->replot();
 }
 
+std::vector<QCustomPlot*> ReviewFigures::figures() const
+{
+    std::vector<QCustomPlot*> all;
+    for (int k = 0; k < kFigureCount; ++k)
+        all.push_back(figure(k));
+    return all;
+}
+
 bool ReviewFigures::exportPng(const QString& path, QString& error)
 {
-    for (QCustomPlot* plot : m_plots)
-        plot->replot(QCustomPlot::rpImmediateRefresh);
-    m_trajectory->plot()->replot(QCustomPlot::rpImmediateRefresh);
-    const QPixmap picture = grab();
-    if (picture.isNull() || !picture.save(path, "PNG")) {
-        error = tr("%1: the picture could not be written").arg(path);
-        return false;
-    }
-    return true;
+    return savePlotsPng(*this, figures(), path, error);
 }
 
 bool ReviewFigures::exportPdf(const QString& path, QString& error)
 {
-    QPdfWriter writer(path);
-    writer.setPageSize(QPageSize(QPageSize::A4));
-    writer.setPageOrientation(QPageLayout::Landscape);
-    writer.setResolution(96);
-    writer.setTitle(tr("accelnav stroke figures"));
-    writer.setCreator(QStringLiteral("accelnav"));
-    QCPPainter painter;
-    if (!painter.begin(&writer)) {
-        error = tr("%1: the PDF could not be written").arg(path);
-        return false;
-    }
-    painter.setMode(QCPPainter::pmVectorized);
-    painter.setMode(QCPPainter::pmNoCaching);
-    const QRect page = writer.pageLayout().paintRectPixels(writer.resolution());
-    for (int k = 0; k < kFigureCount; ++k) {
-        if (k > 0 && !writer.newPage()) {
-            error = tr("%1: the PDF could not be written").arg(path);
-            return false;
-        }
-        figure(k)->toPainter(&painter, page.width(), page.height());
-    }
-    painter.end();
-    return true;
+    return savePlotsPdf(figures(), path, tr("accelnav stroke figures"), error);
 }
 
 } // namespace accelnav::ui

@@ -10,6 +10,7 @@
 #include <QWidget>
 
 #include <array>
+#include <vector>
 
 class QCustomPlot;
 
@@ -42,6 +43,8 @@ public:
     [[nodiscard]] bool exportPdf(const QString& path, QString& error);
 
 private:
+    [[nodiscard]] std::vector<QCustomPlot*> figures() const;
+
     std::array<QCustomPlot*, 8> m_plots{};
     TrajectoryView* m_trajectory;
 };

@@ -4,6 +4,7 @@
 #include "io/result_file.h"
 #include "ui/app_icon.h"
 #include "ui/app_settings.h"
+#include "ui/review/imu_review_panel.h"
 #include "ui/review/review_figures.h"
 #include "ui/widgets/enum_combo.h"
 #include "ui/widgets/file_choosers.h"
@@ -22,6 +23,7 @@
 #include <QProgressDialog>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QTableView>
 #include <QToolBar>
@@ -72,6 +74,7 @@ SessionReviewWindow::SessionReviewWindow(AppSettings& settings, QWidget* parent)
     , m_model(new StrokeTableModel(this))
     , m_table(new QTableView(this))
     , m_figures(new ReviewFigures(this))
+    , m_imuPanel(new ImuReviewPanel(this))
     , m_summary(new QLabel(this))
     , m_calibrationLabel(new QLabel(this))
     , m_preset(new QComboBox(this))
@@ -100,9 +103,12 @@ SessionReviewWindow::SessionReviewWindow(AppSettings& settings, QWidget* parent)
     auto* scroll = new QScrollArea(this);
     scroll->setWidget(m_figures);
     scroll->setWidgetResizable(true);
+    m_views = new QStackedWidget(this);
+    m_views->addWidget(scroll);
+    m_views->addWidget(m_imuPanel);
     auto* splitter = new QSplitter(Qt::Horizontal, this);
     splitter->addWidget(left);
-    splitter->addWidget(scroll);
+    splitter->addWidget(m_views);
     splitter->setStretchFactor(0, 2);
     splitter->setStretchFactor(1, 5);
     splitter->setSizes({600, 900});
@@ -390,13 +396,17 @@ void SessionReviewWindow::selectStroke(int row)
             previous = &m_previous->strokes[*match];
     }
     m_figures->showStroke(*stroke, previous, m_previous ? m_previous->choice.label() : QString());
+    m_views->setCurrentIndex(0);
 }
 
 void SessionReviewWindow::showImuStroke(std::size_t row)
 {
-    // Preset imu keeps the tip's path, not the accelerometer pipeline's traces: figures
-    // 4.1–4.8 stay empty and the trajectory shows the tip since the reference (top view).
+    // Preset imu keeps the tip's path, not the accelerometer pipeline's traces: the panel
+    // shows the stroke's readings and the path views; the figures' trajectory (the top
+    // view alone) is kept up to date for an export of the figures.
     m_figures->clear();
+    m_imuPanel->showStroke(*m_session, *m_run, row);
+    m_views->setCurrentWidget(m_imuPanel);
     const dsp::ChainedStroke& chained = m_run->chained[row];
     const dsp::StrokeResult& stroke = m_run->strokes[row];
     const QLocale locale;
@@ -486,9 +496,10 @@ bool SessionReviewWindow::exportFigures(const QString& path, QString& error)
         error = tr("Select a stroke first");
         return false;
     }
-    if (path.endsWith(QStringLiteral(".pdf"), Qt::CaseInsensitive))
-        return m_figures->exportPdf(path, error);
-    return m_figures->exportPng(path, error);
+    const bool pdf = path.endsWith(QStringLiteral(".pdf"), Qt::CaseInsensitive);
+    if (m_views->currentWidget() == m_imuPanel)
+        return pdf ? m_imuPanel->exportPdf(path, error) : m_imuPanel->exportPng(path, error);
+    return pdf ? m_figures->exportPdf(path, error) : m_figures->exportPng(path, error);
 }
 
 void SessionReviewWindow::chooseSession()

@@ -17,11 +17,13 @@
 class QComboBox;
 class QLabel;
 class QProgressDialog;
+class QStackedWidget;
 class QTableView;
 
 namespace accelnav::ui {
 
 class AppSettings;
+class ImuReviewPanel;
 class ReviewFigures;
 class StrokeTableModel;
 
@@ -43,6 +45,8 @@ public:
     [[nodiscard]] bool isBusy() const;
     [[nodiscard]] StrokeTableModel* strokeModel() const { return m_model; }
     [[nodiscard]] ReviewFigures* figures() const { return m_figures; }
+    /// A 6-axis run's stroke: its readings and the path views (shown instead of the figures).
+    [[nodiscard]] ImuReviewPanel* imuPanel() const { return m_imuPanel; }
     [[nodiscard]] QTableView* strokeView() const { return m_table; }
     [[nodiscard]] const ReviewSession* session() const { return m_session.get(); }
     [[nodiscard]] const ReviewRun* currentRun() const { return m_run.get(); }
@@ -95,6 +99,8 @@ private:
     StrokeTableModel* m_model;
     QTableView* m_table;
     ReviewFigures* m_figures;
+    ImuReviewPanel* m_imuPanel;
+    QStackedWidget* m_views = nullptr;   ///< the figures, or the 6-axis panel
     QLabel* m_summary;
     QLabel* m_calibrationLabel;
     QComboBox* m_preset;

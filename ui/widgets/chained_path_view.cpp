@@ -1,4 +1,4 @@
-#include "ui/live/chained_path_view.h"
+#include "ui/widgets/chained_path_view.h"
 
 #include "dsp/inertial/strapdown.h"
 #include "ui/widgets/plot_refresher.h"
@@ -20,6 +20,7 @@ namespace {
 constexpr double kMToCm = 100.0;
 constexpr double kMinSpanCm = 4.0;
 constexpr int kMaxNumbers = 200;   ///< numbered ends drawn; a longer chain numbers its newest
+constexpr std::size_t kMaxPathPointsPerStroke = 60;   ///< a stroke's drawn path, thinned to this many points
 
 const QColor kPathColour(0x1f, 0x77, 0xb4);
 const QColor kTipColour(0xd6, 0x27, 0x28);
@@ -71,10 +72,14 @@ public:
         m_ellipse->setVisible(false);
     }
 
-    void addEnd(const dsp::Vec3& endCm, int strokes, int number)
+    void addStroke(const std::vector<dsp::Vec3>& pathCm, const dsp::Vec3& endCm, int number)
     {
+        for (const dsp::Vec3& point : pathCm) {
+            const QPointF q = project(point);
+            m_path->addData(static_cast<double>(m_path->dataCount()), q.x(), q.y());
+        }
         const QPointF p = project(endCm);
-        m_path->addData(static_cast<double>(strokes), p.x(), p.y());
+        m_path->addData(static_cast<double>(m_path->dataCount()), p.x(), p.y());
         m_ends->addData(p.x(), p.y());
         auto* text = new QCPItemText(m_plot);
         text->setObjectName(QStringLiteral("strokeNumber"));
@@ -211,13 +216,18 @@ void ChainedPathView::clear()
     showTip(acquisition::TipPose{});
 }
 
-void ChainedPathView::addStroke(const dsp::ChainedStroke& chained)
+void ChainedPathView::addStroke(const dsp::ChainedStroke& chained, const std::vector<dsp::Vec3>& pathM)
 {
     if (chained.chainedBeforeReference)
         return;
     ++m_strokes;
+    // The tip's own path, thinned (a long session stays bounded), placed at the stroke's start.
+    std::vector<dsp::Vec3> pathCm;
+    const std::size_t step = std::max<std::size_t>(1, (pathM.size() + kMaxPathPointsPerStroke - 1) / kMaxPathPointsPerStroke);
+    for (std::size_t k = 0; k < pathM.size(); k += step)
+        pathCm.push_back((chained.startPositionM + pathM[k]) * kMToCm);
     for (const auto& view : m_views)
-        view->addEnd(chained.positionM * kMToCm, m_strokes, chained.number);
+        view->addStroke(pathCm, chained.positionM * kMToCm, chained.number);
     changed();
 }
 

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 class QCustomPlot;
 class QLabel;
@@ -42,8 +43,10 @@ public:
 
     /// A new reference: the path starts again at the origin.
     void clear();
-    /// A stroke chained since the reference (a stroke placed on an ended chain is ignored).
-    void addStroke(const dsp::ChainedStroke& chained);
+    /// A stroke chained since the reference (a stroke placed on an ended chain is ignored);
+    /// pathM, when given, is the tip's path during it from its start (StrokeResult::positionNavM),
+    /// drawn thinned; without it the stroke is a straight line from its start to its end.
+    void addStroke(const dsp::ChainedStroke& chained, const std::vector<dsp::Vec3>& pathM = {});
     /// Where the tip is now.
     void showTip(const acquisition::TipPose& pose);
 
