@@ -1,17 +1,20 @@
 // The simulated pointer as a live source: the simulator's samples with its own time and
 // button, paced in real time or as fast as possible, strokes of the simulated length through
 // the worker, its factory calibration only when none was chosen, and the default source
-// when no port is configured.
+// when no port is configured; the 6-axis pointer with its gyro, its factory calibration (gyro
+// bias and tip offset), its calibration poses and its pivot recordings.
 
 #include "acquisition/acquisition_controller.h"
 #include "acquisition/acquisition_worker.h"
 #include "acquisition/serial_source.h"
 #include "acquisition/simulated_source.h"
 #include "acquisition_test_support.h"
+#include "dsp/inertial/pivot_calibration.h"
 
 #include <QElapsedTimer>
 #include <QTest>
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 
@@ -32,6 +35,43 @@ namespace {
     config.simulatorRealTime = realTime;
     config.simulatorSeed = seed;
     return config;
+}
+
+[[nodiscard]] SourceConfig sixAxis(int strokes, std::uint64_t seed)
+{
+    SourceConfig config = simulated(strokes, false, seed);
+    config.simulatorSixAxis = true;
+    return config;
+}
+
+/// The first `count` samples a source gives (as fast as possible), or all of them if it ends first.
+[[nodiscard]] std::vector<dsp::Sample> firstSamples(SimulatedSource& source, std::size_t count)
+{
+    std::vector<dsp::Sample> got;
+    bool finished = false;
+    QObject::connect(&source, &acquisition::SampleSource::samplesCaptured, &source,
+                     [&](const std::vector<dsp::Sample>& s, acquisition::SteadyTime) { got.insert(got.end(), s.begin(), s.end()); });
+    QObject::connect(&source, &acquisition::SampleSource::stateChanged, &source,
+                     [&](LinkHealth::State state, const QString&) { finished = finished || state == LinkHealth::State::Finished; });
+    source.start();
+    static_cast<void>(QTest::qWaitFor([&] { return finished || got.size() >= count; }, 20000));
+    source.stop();
+    got.resize(std::min(got.size(), count));
+    return got;
+}
+
+/// Per-axis median of the gyro readings.
+[[nodiscard]] dsp::Vec3 medianGyroDps(const std::vector<dsp::Sample>& samples)
+{
+    dsp::Vec3 m = dsp::Vec3::Zero();
+    for (int axis = 0; axis < 3; ++axis) {
+        std::vector<double> v;
+        for (const dsp::Sample& s : samples)
+            v.push_back(s.gyroDps[axis]);
+        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+        m[axis] = v[v.size() / 2];
+    }
+    return m;
 }
 
 } // namespace
@@ -149,6 +189,155 @@ private slots:
         SourceConfig replay;
         replay.kind = SourceConfig::Kind::Replay;
         QVERIFY(!SimulatedSource::factoryCalibrationFor(replay, dsp::Calibration{}));
+    }
+
+    void theSixAxisPointerGivesTheImuSimulatorsSamplesAtFileResolution()
+    {
+        const SourceConfig config = sixAxis(2, 5);
+        const SimulatedSource::Settings settings = SimulatedSource::settingsFrom(config);
+        SimulatedSource source(settings);
+        const std::vector<dsp::Sample> got = firstSamples(source, 1u << 20);
+
+        dsp::ImuPointerSimulator reference(settings.imu);
+        std::vector<dsp::Sample> expected;
+        dsp::Sample s;
+        while (reference.next(s))
+            expected.push_back(s);
+        QCOMPARE(got.size(), expected.size());
+        QCOMPARE(reference.strokes().size(), std::size_t{2});
+        double largestG = 0.0;
+        double largestDps = 0.0;
+        std::size_t pressed = 0;
+        for (std::size_t i = 0; i < got.size(); ++i) {
+            // 200 Hz (its own rate, not SourceConfig's 120 Hz), the time exact at 6 decimals.
+            QCOMPARE(got[i].tS, static_cast<double>(i) / 200.0);
+            QVERIFY(got[i].hasGyro);
+            QCOMPARE(got[i].button, expected[i].button);
+            largestG = std::max(largestG, (got[i].accelG - expected[i].accelG).cwiseAbs().maxCoeff());
+            largestDps = std::max(largestDps, (got[i].gyroDps - expected[i].gyroDps).cwiseAbs().maxCoeff());
+            pressed += got[i].button ? 1 : 0;
+        }
+        // Rounded to the session file's 6 decimals: within half of 1e-6, and not left exact.
+        QVERIFY2(largestG <= 0.5e-6 + 1e-12, qPrintable(QString::number(largestG)));
+        QVERIFY2(largestDps <= 0.5e-6 + 1e-12, qPrintable(QString::number(largestDps)));
+        QVERIFY(largestG > 0.0 && largestDps > 0.0);
+        QVERIFY(pressed > 0);
+        // Its gyro turns it: the largest rate is that of a turn (up to 180° in 1–2 s), not noise.
+        double largestRateDps = 0.0;
+        for (const dsp::Sample& g : got)
+            largestRateDps = std::max(largestRateDps, g.gyroDps.norm());
+        QVERIFY2(largestRateDps > 20.0, qPrintable(QString::number(largestRateDps)));
+
+        const io::SessionMetadata m = source.sessionMetadata();
+        QCOMPARE(m.sampleRateHz.value_or(0.0), 200.0);
+        QCOMPARE(m.gyroRangeDps.value_or(0.0), 2000.0);
+        QCOMPARE(m.rangeG.value_or(0.0), 4.0);
+        QCOMPARE(m.device, std::string(SimulatedSource::sixAxisDeviceName()));
+        const std::string* seed = m.find("simulator_seed");
+        QVERIFY(seed != nullptr);
+        QCOMPARE(*seed, std::string("5"));
+        QCOMPARE(source.nominalRateHz(), 200.0);
+        // A rate set on purpose is kept.
+        SourceConfig fast = config;
+        fast.sampleRateHz = 400.0;
+        QCOMPARE(SimulatedSource::settingsFrom(fast).imu.base.sampleRateHz, 400.0);
+    }
+
+    void theSixAxisFactoryCalibrationHasItsGyroBiasAndTipOffset()
+    {
+        const SourceConfig config = sixAxis(0, 9);
+        const std::optional<dsp::Calibration> factory = SimulatedSource::factoryCalibrationFor(config, dsp::Calibration{});
+        QVERIFY(factory.has_value());
+        const dsp::ImuPointerSimulator truth(SimulatedSource::settingsFrom(config).imu);
+        const dsp::Calibration accel = truth.device().trueCalibration();
+        QVERIFY((factory->biasG - accel.biasG).norm() == 0.0);
+        QVERIFY((factory->matrix - accel.matrix).norm() == 0.0);
+        QVERIFY(factory->gyroBiasDps && (*factory->gyroBiasDps - truth.gyro().biasDps).norm() == 0.0);
+        QVERIFY(factory->tipOffsetCm && (*factory->tipOffsetCm - truth.tipOffsetCm()).norm() == 0.0);
+        // 8–15 cm from the sensor (docs/simulator.md §5).
+        QVERIFY(factory->tipOffsetCm->norm() >= 8.0 && factory->tipOffsetCm->norm() <= 15.0);
+        QCOMPARE(factory->device, std::string(SimulatedSource::sixAxisDeviceName()));
+        QCOMPARE(factory->rangeG, 4.0);
+        QCOMPARE(factory->resolutionMode, std::string("16-bit"));
+        // The accelerometer-only pointer of the same seed has neither.
+        const auto accelOnly = SimulatedSource::factoryCalibrationFor(simulated(0, true, 9), dsp::Calibration{});
+        QVERIFY(accelOnly && !accelOnly->gyroBiasDps && !accelOnly->tipOffsetCm);
+    }
+
+    void theSixAxisPosesAlsoGiveTheGyroBias()
+    {
+        SourceConfig config = sixAxis(0, 4);
+        config.simulatorPoseHoldS = 6.0;
+        const SimulatedSource::Settings settings = SimulatedSource::settingsFrom(config);
+        SimulatedSource source(settings);
+        // Two rounds of 14 poses (6 s still, 1.5 s turning each) and the start of a third.
+        const std::vector<dsp::Sample> got = firstSamples(source, 2 * 15 * 8 * 200);
+        QCOMPARE(got.size(), std::size_t{2 * 15 * 8 * 200});
+        for (std::size_t i = 1; i < got.size(); ++i) {
+            QVERIFY(got[i].hasGyro);
+            // Time runs on across the rounds: one period (1e-6 s of file resolution) per sample.
+            QVERIFY2(std::abs(got[i].tS - got[i - 1].tS - 0.005) <= 1.01e-6, qPrintable(QString::number(got[i].tS)));
+        }
+        // Still 80 % of the time: the median reading is the gyro's turn-on bias (noise 0.07 deg/s,
+        // one count 0.061 deg/s, walk 0.003 deg/s/√s).
+        const dsp::Vec3 biasDps = dsp::ImuPointerSimulator(settings.imu).gyro().biasDps;
+        const double errorDps = (medianGyroDps(got) - biasDps).cwiseAbs().maxCoeff();
+        QVERIFY2(errorDps < 0.1, qPrintable(QString::number(errorDps)));
+        QVERIFY(biasDps.cwiseAbs().maxCoeff() > 0.2);   // a bias large enough that the check means something
+    }
+
+    void theSixAxisPivotRecordingsGiveItsTipOffset_data()
+    {
+        QTest::addColumn<bool>("scaleErrors");
+        QTest::addColumn<double>("toleranceMm");
+        // Measured over five rounds of seed 6: 1.4–6.3 mm with the gyro's ±1 % scale and ±0.2 %
+        // cross-axis errors (the factory calibration knows only its bias: a 1 % scale error on a
+        // 30° sweep tilts the gravity the fit subtracts by 0.3°), 0.4–1.0 mm without them.
+        QTest::newRow("gyro with scale errors") << true << 8.0;
+        QTest::newRow("gyro without scale errors") << false << 2.0;
+    }
+
+    void theSixAxisPivotRecordingsGiveItsTipOffset()
+    {
+        QFETCH(bool, scaleErrors);
+        QFETCH(double, toleranceMm);
+        SourceConfig config = sixAxis(0, 6);
+        config.simulatorPivoting = true;
+        SimulatedSource::Settings settings = SimulatedSource::settingsFrom(config);
+        if (!scaleErrors) {
+            settings.imu.gyro.scaleErrorMax = 0.0;
+            settings.imu.gyro.crossAxisMax = 0.0;
+        }
+        SimulatedSource source(settings);
+        // Each round: 2 s still, 15 s of sweeps, 2 s still, at 200 Hz; five of them.
+        constexpr std::size_t kRound = 3800;
+        const std::vector<dsp::Sample> got = firstSamples(source, 5 * kRound);
+        QCOMPARE(got.size(), 5 * kRound);
+        QCOMPARE(got[kRound].tS, 19.0);   // the second round goes on one period after the first ended
+        const dsp::Calibration factory = SimulatedSource::factoryCalibration(settings);
+        for (std::size_t r = 0; r < 5; ++r) {
+            const std::vector<dsp::Sample> round(got.begin() + static_cast<std::ptrdiff_t>(r * kRound),
+                                                 got.begin() + static_cast<std::ptrdiff_t>((r + 1) * kRound));
+            QVERIFY(std::all_of(round.begin(), round.end(), [](const dsp::Sample& s) { return s.hasGyro && !s.button; }));
+            const dsp::PivotCalibrationResult fit = dsp::fitPivotCalibration(round, factory);
+            QVERIFY2(fit.accepted, fit.reasons.empty() ? "" : fit.reasons.front().message.c_str());
+            const double errorMm = 10.0 * (fit.tipOffsetCm - *factory.tipOffsetCm).norm();
+            QVERIFY2(errorMm < toleranceMm, qPrintable(QStringLiteral("round %1: %2 mm").arg(r).arg(errorMm)));
+        }
+    }
+
+    void theAccelerometerOnlyPointerPivotsWithoutAGyro()
+    {
+        // The same motion with no gyro to read it: the pivot step can show why it refuses it.
+        SourceConfig config = simulated(0, false, 6);
+        config.simulatorPivoting = true;
+        SimulatedSource source(SimulatedSource::settingsFrom(config));
+        const std::vector<dsp::Sample> got = firstSamples(source, 120 * 19);
+        QCOMPARE(got.size(), std::size_t{120 * 19});
+        QVERIFY(std::none_of(got.begin(), got.end(), [](const dsp::Sample& s) { return s.hasGyro; }));
+        const dsp::PivotCalibrationResult fit = dsp::fitPivotCalibration(got, dsp::Calibration{});
+        QVERIFY(!fit.accepted);
+        QVERIFY(fit.refusedFor(dsp::FindingCode::PivotNoGyro));
     }
 
     void theSimulatedPointerIsTheDefaultWithoutAPort()

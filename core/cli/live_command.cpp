@@ -121,6 +121,8 @@ constexpr int kConnectTimeoutMs = 5000;
         config.kind = SourceConfig::Kind::Simulated;
         config.simulatorSeed = options.seed;
         config.simulatorRealTime = options.realTime;
+        config.simulatorSixAxis = options.sixAxis;
+        config.simulatorStrokes = options.strokesGiven ? options.strokes : 0;
     }
     return config;
 }

@@ -59,12 +59,14 @@ const std::map<std::string, std::string>& commandUsage()
          "    by default both presets and every integrator on the thesis preset), with the seed's\n"
          "    Appendix A beside them. Exits 1 when a session was skipped.\n"},
         {"live",
-         "accelnav-cli live (--port DEV | --replay FILE [--fast] | --simulate [--seed S] [--fast])\n"
+         "accelnav-cli live (--port DEV | --replay FILE [--fast] | --simulate [--six-axis] [--seed S] [--strokes N] [--fast])\n"
          "             [--protocol " + enumChoices<Protocol>() + "] [--baud N] [--duration S] [--calibration CAL.json]\n"
          "             [--preset " + enumChoices<dsp::Preset>() + "] [--reference-at-start] [--igtl [ADDR:]PORT] [--igtl-rate-hz HZ]\n"
          "    Runs the live pipeline and prints one JSON line per finished stroke, then a summary line.\n"
          "    --simulate is the console's simulated pointer (seed S, 1 by default) with its factory\n"
-         "    calibration unless --calibration is given.\n"
+         "    calibration unless --calibration is given; --six-axis makes it the 6-axis pointer\n"
+         "    (accelerometer and gyroscope at 200 Hz, its factory calibration with the gyro bias and\n"
+         "    the tip offset; docs/simulator.md §5); --strokes N ends it after N strokes.\n"
          "    --igtl serves the chained tip position over OpenIGTLink (127.0.0.1 unless ADDR is given;\n"
          "    18944 is the usual port), TRANSFORM StylusTipToReference at HZ (30) and STRING StrokeResult.\n"},
         {"pivot",
@@ -265,6 +267,11 @@ void CommandParser::addSourceOptions(Command c)
         choose(LiveSource::Replay);
     });
     addFlag("--simulate", [choose] { choose(LiveSource::Simulate); });
+    addFlag("--six-axis", [&o] { o.sixAxis = true; });
+    addRange<long long>("--strokes", 1, 100000, [&o](long long n) {
+        o.strokes = static_cast<int>(n);
+        o.strokesGiven = true;
+    });
     addRange<long long>("--seed", 0, 1LL << 62, into(o.seed));
     addFlag("--fast", [&o] { o.realTime = false; });
     addValue("--igtl", [&o](const std::string& v) {
@@ -373,6 +380,8 @@ std::string CommandParser::missingPart() const
         return "live takes only one of --port, --replay and --simulate";
     if (c == Command::Live && m_options.source == LiveSource::None)
         return "live needs one of --port DEV, --replay FILE or --simulate";
+    if (c == Command::Live && m_options.source != LiveSource::Simulate && (m_options.sixAxis || m_options.strokesGiven))
+        return std::string("live ") + (m_options.sixAxis ? "--six-axis" : "--strokes") + " is an option of --simulate";
     return {};
 }
 

@@ -64,6 +64,8 @@ struct Options {
     int baud = 0;                          ///< 0: the protocol's default
     double durationS = 0.0;                ///< 0: until interrupted
     bool realTime = true;                  ///< replay at recorded speed
+    bool sixAxis = false;                  ///< live --simulate --six-axis: the 6-axis simulated pointer
+    bool strokesGiven = false;             ///< live --simulate --strokes N (else strokes forever)
     // report (also input-free -o: the PDF; --calibration; --json)
     std::vector<std::string> inputs;       ///< SESSION... files or folders
     std::optional<double> expectedLengthCm;
