@@ -1,9 +1,11 @@
 // accelnav-cli live and record, run in-process: one JSON line per stroke and a summary line,
 // the same distances as `process` on the recorded file, exit codes, and Ctrl-C.
 
+#include "acquisition/simulated_source.h"
 #include "acquisition_test_support.h"
 #include "cli/cli.h"
 #include "dsp/simulator.h"
+#include "dsp/simulator_imu.h"
 #include "fake_zstar3_stick.h"
 #include "igtl_test_client.h"
 #include "io/calibration_file.h"
@@ -497,6 +499,63 @@ private slots:
         struct sigaction after {};
         QCOMPARE(::sigaction(SIGINT, nullptr, &after), 0);
         QVERIFY(after.sa_handler == before.sa_handler);
+    }
+
+    void liveSimulateSixAxisGivesTheStrokesOfProcessOnItsRecording()
+    {
+        QTemporaryDir dir;
+        const std::string recorded = dir.filePath(QStringLiteral("sim6.csv")).toStdString();
+        const CliRun run = runCli({"live", "--simulate", "--six-axis", "--seed", "5", "--strokes", "4", "--fast", "-o", recorded});
+        QVERIFY2(run.exitCode == 0, run.err.c_str());
+        QVERIFY(run.err.find("factory calibration") != std::string::npos);
+        const QList<QByteArray> lines = run.lines();
+        QCOMPARE(lines.size(), 5);   // four strokes and the summary
+
+        // The factory calibration the run applied is the one place that decides it; as a file
+        // (JSON keeps every double), for process.
+        acquisition::SourceConfig config;
+        config.simulatorSeed = 5;
+        config.simulatorStrokes = 4;
+        config.simulatorSixAxis = true;
+        const std::optional<dsp::Calibration> factory = acquisition::SimulatedSource::factoryCalibrationFor(config, dsp::Calibration{});
+        QVERIFY(factory && factory->tipOffsetCm && factory->gyroBiasDps);
+        const dsp::ImuPointerSimulator truth(acquisition::SimulatedSource::settingsFrom(config).imu);
+        QVERIFY((*factory->tipOffsetCm - truth.tipOffsetCm()).norm() == 0.0);   // the simulator's own tip offset
+        const std::string calibration = dir.filePath(QStringLiteral("factory.json")).toStdString();
+        QVERIFY(!io::writeCalibration(calibration, *factory));
+
+        const io::SessionData session = io::readSession(recorded);
+        QVERIFY(!session.error);
+        QCOMPARE(session.metadata.sampleRateHz.value_or(0.0), 200.0);
+        QCOMPARE(session.metadata.gyroRangeDps.value_or(0.0), 2000.0);
+        QVERIFY(!session.samples.empty() && session.samples.front().hasGyro);
+        QCOMPARE(run.summary().value(QStringLiteral("samples")).toInteger(), qint64(session.samples.size()));
+
+        const QJsonArray processed = processedStrokes(recorded, calibration);
+        QCOMPARE(processed.size(), 4);
+        dsp::ImuPointerSimulator lengths(acquisition::SimulatedSource::settingsFrom(config).imu);
+        dsp::Sample s;
+        while (lengths.next(s)) {
+        }
+        QCOMPARE(lengths.strokes().size(), std::size_t{4});
+        for (int i = 0; i < 4; ++i) {
+            const QJsonObject stroke = QJsonDocument::fromJson(lines[i]).object();
+            // The same pipeline on the same samples (the source gives them at the file's resolution):
+            // equal field for field, the filter's heading and orientation included.
+            QCOMPARE(stroke, processed[i].toObject());
+            QVERIFY(stroke.contains(QStringLiteral("heading_deg")));
+            QCOMPARE(stroke.value(QStringLiteral("orientation_end")).toArray().size(), 4);
+            // 2–5 cm strokes measured through the tip's lever arm (issue acceptance: none off by 0.5 cm).
+            const double errorCm = stroke.value(QStringLiteral("distance_cm")).toDouble() - lengths.strokes()[static_cast<std::size_t>(i)].lengthCm;
+            QVERIFY2(std::abs(errorCm) < 0.5, qPrintable(QStringLiteral("stroke %1: %2 cm").arg(i).arg(errorCm)));
+        }
+    }
+
+    void liveSimulateSixAxisNeedsTheSimulator()
+    {
+        const CliRun run = runCli({"live", "--replay", "x.csv", "--six-axis"});
+        QCOMPARE(run.exitCode, cli::kExitUsage);
+        QVERIFY2(run.err.find("--six-axis is an option of --simulate") != std::string::npos, run.err.c_str());
     }
 
     void liveSimulateRunsForTheGivenDuration()
