@@ -10,7 +10,7 @@
 #include "cli/cli.h"
 #include "dsp/position_tracker.h"
 #include "igtl/igtl_server.h"
-#include "ui/live/chained_path_view.h"
+#include "ui/widgets/chained_path_view.h"
 #include "dsp/stroke_pipeline.h"
 #include "io/calibration_file.h"
 #include "io/session_reader.h"
@@ -28,10 +28,15 @@
 #include "igtl_test_client.h"
 
 #include <QAction>
+#include <qcustomplot.h>
 #include <QDir>
+#include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
+#include <QLabel>
 #include <QJsonObject>
 #include <QSettings>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QStandardPaths>
 #include <QTcpServer>
@@ -422,6 +427,115 @@ private slots:
             QVERIFY(std::abs(static_cast<double>(end->matrix[axis][3]) - live.positionM()[axis] * 1000.0) < 0.01);
         client.abort();
         QTRY_VERIFY_WITH_TIMEOUT(window.igtlStatusText().contains(QStringLiteral("clients: 0")), 10000);
+    }
+
+    void sixAxisPointerShowsRatesHeadingPathViewsAndServesProcessPose()
+    {
+        // The simulated 6-axis pointer (docs/simulator.md §5) with its factory calibration, tip
+        // offset included: rates and heading in the plots, the path views, the gyro bias, and
+        // at each stroke's end an OpenIGTLink pose that is process --json's on the recording.
+        constexpr int kStrokes = 3;
+        QTemporaryDir dir;
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        settings.setRecordDirectory(dir.path());
+        quint16 port = 0;
+        {
+            QTcpServer probe;
+            QVERIFY(probe.listen(QHostAddress::LocalHost, 0));
+            port = probe.serverPort();
+        }
+        settings.setIgtlEnabled(true);
+        settings.setIgtlPort(port);
+        MainWindow window(settings);
+        window.show();
+        testing::IgtlTestClient client;
+        client.connectTo(port);
+        QVERIFY(client.waitConnected());
+        QTRY_VERIFY_WITH_TIMEOUT(window.igtlStatusText().contains(QStringLiteral("clients: 1")), 10000);
+        window.findChild<QAction*>(QStringLiteral("recordAction"))->setChecked(true);
+        SourceConfig simulated;
+        simulated.simulatorSixAxis = true;
+        simulated.simulatorSeed = 11;
+        simulated.simulatorStrokes = kStrokes;
+        simulated.simulatorRealTime = false;
+        window.connectSource(simulated);
+        QTRY_VERIFY_WITH_TIMEOUT(!window.isConnected(), 60000);
+        QCOMPARE(window.strokesFinished(), kStrokes);
+        QTRY_VERIFY_WITH_TIMEOUT(window.recordingText().startsWith(QStringLiteral("saved")), 5000);
+        const dsp::Calibration factory = window.activeCalibration();
+        QVERIFY(factory.tipOffsetCm && factory.gyroBiasDps);
+
+        // The plots, the status bar and the path views.
+        QVERIFY(window.livePlots()->showsRates());
+        QVERIFY(window.livePlots()->ratePlot()->isVisible());
+        QVERIFY(window.livePlots()->ratePlot()->graph(0)->dataCount() > 100);
+        QVERIFY(window.livePlots()->headingPoints() >= 1);
+        const auto* gyro = window.findChild<QLabel*>(QStringLiteral("gyroBiasStatus"));
+        QVERIFY(gyro != nullptr && gyro->isVisible());
+        QVERIFY2(gyro->text().startsWith(QStringLiteral("gyro bias x ")), qPrintable(gyro->text()));
+        ui::ChainedPathView* view = window.chainedPathView();
+        QCOMPARE(view->strokeCount(), kStrokes);
+        const QStringList numbers{QStringLiteral("1"), QStringLiteral("2"), QStringLiteral("3")};
+        QCOMPARE(view->numberLabels(ui::ChainedPathView::Projection::Top), numbers);
+        QCOMPARE(view->numberLabels(ui::ChainedPathView::Projection::Side), numbers);
+        QVERIFY2(view->readoutText().contains(QStringLiteral("heading ")) && !view->readoutText().contains(QStringLiteral("not observed")),
+                 qPrintable(view->readoutText()));
+        // One scale across and within both views, once shown and laid out.
+        window.findChild<QTabWidget*>(QStringLiteral("trajectoryTabs"))->setCurrentWidget(view);
+        QTest::qWait(300);
+        const QPointF top = view->centimetresPerPixel(ui::ChainedPathView::Projection::Top);
+        const QPointF side = view->centimetresPerPixel(ui::ChainedPathView::Projection::Side);
+        QVERIFY2(std::abs(top.x() - top.y()) < 1e-3 * top.x() && std::abs(top.x() - side.x()) < 1e-3 * top.x()
+                     && std::abs(side.x() - side.y()) < 1e-3 * top.x(),
+                 qPrintable(QStringLiteral("%1 %2 %3 %4").arg(top.x()).arg(top.y()).arg(side.x()).arg(side.y())));
+
+        // process --json on the recording, with the calibration the console applied.
+        const QStringList files = QDir(dir.path()).entryList({QStringLiteral("accelnav-*.csv")});
+        QCOMPARE(files.size(), 1);
+        const std::string calibrationPath = dir.filePath(QStringLiteral("factory.json")).toStdString();
+        QVERIFY(!io::writeCalibration(calibrationPath, factory));
+        std::ostringstream out;
+        std::ostringstream err;
+        const QString resultPath = dir.filePath(QStringLiteral("result.json"));
+        const int code = cli::run({"process", QDir(dir.path()).filePath(files.front()).toStdString(), "--calibration",
+                                   calibrationPath, "--json", "-o", resultPath.toStdString()}, out, err);
+        QVERIFY2(code == 0, err.str().c_str());
+        QFile result(resultPath);
+        QVERIFY(result.open(QIODevice::ReadOnly));
+        const QJsonArray strokes = QJsonDocument::fromJson(result.readAll()).object().value(QStringLiteral("strokes")).toArray();
+        QCOMPARE(strokes.size(), kStrokes);
+        // The heading plot ends where the pointer rests after its last stroke: that stroke's heading.
+        const QCPGraph* heading = window.livePlots()->tiltPlot()->graph(window.livePlots()->tiltPlot()->graphCount() - 1);
+        QVERIFY(heading->valueAxis() == window.livePlots()->tiltPlot()->yAxis2);
+        const double lastHeadingDeg = (heading->data()->constEnd() - 1)->value;
+        const double strokeHeadingDeg = strokes.at(kStrokes - 1).toObject().value(QStringLiteral("heading_deg")).toDouble();
+        QVERIFY2(std::abs(std::remainder(lastHeadingDeg - strokeHeadingDeg, 360.0)) < 0.5,
+                 qPrintable(QStringLiteral("plot %1°, stroke %2°").arg(lastHeadingDeg).arg(strokeHeadingDeg)));
+
+        // Each stroke's result string is preceded by the tip's pose at its end.
+        QTRY_COMPARE_WITH_TIMEOUT(client.strings.size(), std::size_t{kStrokes}, 10000);
+        for (int k = 0; k < kStrokes; ++k) {
+            const std::size_t stringIndex = client.strings[static_cast<std::size_t>(k)].messageIndex;
+            const auto end = std::find_if(client.transforms.begin(), client.transforms.end(),
+                                          [&](const auto& t) { return t.messageIndex + 1 == stringIndex; });
+            QVERIFY(end != client.transforms.end());
+            const QJsonObject stroke = strokes.at(k).toObject();
+            const QJsonArray position = stroke.value(QStringLiteral("position_cm")).toArray();
+            const QJsonArray q = stroke.value(QStringLiteral("orientation_end")).toArray();
+            QCOMPARE(q.size(), 4);
+            const dsp::Mat3 rotation =
+                Eigen::Quaterniond(q.at(0).toDouble(), q.at(1).toDouble(), q.at(2).toDouble(), q.at(3).toDouble()).toRotationMatrix();
+            for (int row = 0; row < 3; ++row) {
+                QVERIFY2(std::abs(static_cast<double>(end->matrix[static_cast<std::size_t>(row)][3]) - position.at(row).toDouble() * 10.0) < 0.01,
+                         qPrintable(QStringLiteral("stroke %1 axis %2: %3 mm vs %4 cm").arg(k).arg(row)
+                                        .arg(static_cast<double>(end->matrix[static_cast<std::size_t>(row)][3])).arg(position.at(row).toDouble())));
+                for (int column = 0; column < 3; ++column)
+                    QVERIFY2(std::abs(static_cast<double>(end->matrix[static_cast<std::size_t>(row)][static_cast<std::size_t>(column)]) - rotation(row, column)) < 1e-6,
+                             qPrintable(QStringLiteral("stroke %1 R(%2,%3)").arg(k).arg(row).arg(column)));
+            }
+        }
+        client.abort();
     }
 
     void sourceAndSettingsAreRemembered()

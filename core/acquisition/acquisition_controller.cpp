@@ -134,6 +134,14 @@ void AcquisitionController::start(const SourceConfig& config)
     post([config](AcquisitionWorker& worker) { worker.start(config); });
 }
 
+void AcquisitionController::startRecordingFromTheFirstSample(const SourceConfig& config, const QString& path)
+{
+    post([config, path](AcquisitionWorker& worker) {
+        worker.start(config);
+        worker.startRecording(path);
+    });
+}
+
 void AcquisitionController::stop()
 {
     post([](AcquisitionWorker& worker) { worker.stop(); });

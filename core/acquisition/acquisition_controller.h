@@ -39,6 +39,9 @@ public:
     // the worker's result on the GUI thread; the worker's header documents them.
 public slots:
     void start(const accelnav::acquisition::SourceConfig& config);
+    /// start, then startRecording in the same command: the worker runs no event in between, so
+    /// the recording has the source's first sample even when it streams as fast as it can.
+    void startRecordingFromTheFirstSample(const accelnav::acquisition::SourceConfig& config, const QString& path);
     void stop();
     void startRecording(const QString& path, bool recordRawBytes = false);
     void stopRecording();

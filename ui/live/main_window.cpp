@@ -447,9 +447,13 @@ void MainWindow::connectSource(const SourceConfig& config)
         m_igtl->setAcquiring(true);
     applyLiveCalibration();
     m_controller->setPipelineSettings(livePipelineSettings());
-    m_controller->start(config);
-    if (m_recordAction->isChecked())
-        toggleRecording(true);
+    const QString recordPath = m_recordAction->isChecked() ? newRecordingPath() : QString();
+    if (recordPath.isEmpty()) {
+        m_controller->start(config);
+    } else {
+        m_controller->startRecordingFromTheFirstSample(config, recordPath);
+        showRecordingTo(recordPath);
+    }
     m_connected = true;
     m_sourcePanel->setConnected(true);
     m_connectAction->setText(tr("&Disconnect"));
@@ -654,16 +658,28 @@ void MainWindow::toggleRecording(bool on)
         m_controller->stopRecording();
         return;
     }
+    const QString path = newRecordingPath();
+    if (path.isEmpty())
+        return;
+    m_controller->startRecording(path);
+    showRecordingTo(path);
+}
+
+QString MainWindow::newRecordingPath()
+{
     const QString directory = m_settings.recordDirectory();
     if (!QDir().mkpath(directory)) {
         statusBar()->showMessage(tr("%1: the folder cannot be created").arg(directory), 8000);
         const QSignalBlocker block(m_recordAction);
         m_recordAction->setChecked(false);
-        return;
+        return {};
     }
-    const QString path = QDir(directory).filePath(
+    return QDir(directory).filePath(
         QStringLiteral("accelnav-%1.csv").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
-    m_controller->startRecording(path);
+}
+
+void MainWindow::showRecordingTo(const QString& path)
+{
     m_recordLabel->setText(tr("● %1").arg(QDir::toNativeSeparators(path)));
 }
 

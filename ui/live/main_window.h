@@ -133,6 +133,9 @@ private:
     void holdSimulatedPoses(double wizardHoldS);
     void sourceStopped();
     void toggleRecording(bool on);
+    /// A new session file in the recording folder; empty (and Record unchecked) when the folder cannot be made.
+    [[nodiscard]] QString newRecordingPath();
+    void showRecordingTo(const QString& path);
     void chooseCalibrationFile();
     void chooseReplay();
     void chooseReview();
