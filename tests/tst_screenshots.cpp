@@ -9,6 +9,7 @@
 #include "ui/calibration/raw_sample_feed.h"
 #include "ui/live/main_window.h"
 #include "ui/review/session_review.h"
+#include "ui/widgets/chained_path_view.h"
 #include "ui/widgets/stroke_table_model.h"
 #include "console_test_support.h"
 
@@ -18,6 +19,7 @@
 #include <QSet>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTest>
 
 using namespace accelnav;
@@ -83,6 +85,25 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(window.strokesFinished() >= 2, 15000);
         QTest::qWait(700);   // into the next stroke's rest, so the plots show some of it
         const QString path = shotPath(QStringLiteral("main_window.png"));
+        QVERIFY(window.saveScreenshot(path));
+        checkPicture(path, window.size());
+        window.disconnectSource();
+    }
+
+    void mainWindowOnASixAxisPointer()
+    {
+        // The simulated 6-axis pointer with its factory calibration: rates, heading, the path views.
+        ui::MainWindow window(*m_settings);
+        window.resize(1360, 860);
+        window.show();
+        acquisition::SourceConfig sixAxis;
+        sixAxis.simulatorSixAxis = true;
+        sixAxis.simulatorSeed = 3;
+        window.connectSource(sixAxis);
+        window.findChild<QTabWidget*>(QStringLiteral("trajectoryTabs"))->setCurrentWidget(window.chainedPathView());
+        QTRY_VERIFY_WITH_TIMEOUT(window.strokesFinished() >= 3, 30000);
+        QTest::qWait(700);
+        const QString path = shotPath(QStringLiteral("main_window_six_axis.png"));
         QVERIFY(window.saveScreenshot(path));
         checkPicture(path, window.size());
         window.disconnectSource();

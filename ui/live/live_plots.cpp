@@ -17,6 +17,8 @@ namespace accelnav::ui {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr int kLeftMarginPx = 62;    ///< room for the value axis's label and ticks
+constexpr int kRightMarginPx = 58;   ///< room for the heading axis
 
 } // namespace
 
@@ -88,6 +90,12 @@ LivePlots::LivePlots(PlotRefresher& refresher, QWidget* parent)
     placeLegendBelow(*m_accel);
     placeLegendBelow(*m_rate);
     placeLegendBelow(*m_tilt);
+    // One time axis under another: equal margins keep a second at the same place in all three
+    // (the attitude plot's heading axis takes the right margin the others leave empty).
+    for (QCustomPlot* plot : plots()) {
+        plot->axisRect()->setAutoMargins(QCP::msTop | QCP::msBottom);
+        plot->axisRect()->setMargins(QMargins(kLeftMarginPx, 0, kRightMarginPx, 0));
+    }
     setShowFiltered(true);
 }
 

@@ -381,7 +381,7 @@ void MainWindow::buildStatusBar()
     statusBar()->addPermanentWidget(m_tipLabel);
     statusBar()->addPermanentWidget(m_igtlLabel);
     statusBar()->addPermanentWidget(m_presetLabel);
-    m_presetLabel->setText(tr("preset: %1").arg(QString::fromLatin1(dsp::toString(m_settings.livePreset()))));
+    showPreset();
 }
 
 dsp::PipelineSettings MainWindow::livePipelineSettings() const
@@ -437,6 +437,8 @@ void MainWindow::connectSource(const SourceConfig& config)
     m_sourcePanel->setConfig(config);
     m_plots->clear();
     m_gyroLabel->setVisible(false);
+    m_sixAxis = false;
+    showPreset();
     m_trajectory->clear();
     m_readout->clear();
     m_provisionalShown = false;
@@ -569,6 +571,10 @@ QString MainWindow::gyroBiasText(const acquisition::FilterPose& pose)
 void MainWindow::showGyroBias(const acquisition::LiveBlock& block)
 {
     // A 6-axis pointer only; until the filter has levelled at the first rest there is no estimate yet.
+    if (!block.rateDps.empty() && !m_sixAxis) {
+        m_sixAxis = true;
+        showPreset();
+    }
     if (block.filterPose)
         m_gyroLabel->setText(gyroBiasText(*block.filterPose));
     else if (!block.rateDps.empty() && !m_gyroLabel->isVisible())
@@ -576,6 +582,15 @@ void MainWindow::showGyroBias(const acquisition::LiveBlock& block)
     else
         return;
     m_gyroLabel->setVisible(true);
+}
+
+void MainWindow::showPreset()
+{
+    // A 6-axis pointer runs preset imu whatever the accelerometer preset is, unless it is the
+    // thesis's (acquisition/live_pipeline.h): the label says what runs.
+    const dsp::Preset chosen = m_settings.livePreset();
+    const dsp::Preset running = m_sixAxis && chosen != dsp::Preset::Thesis ? dsp::Preset::Imu : chosen;
+    m_presetLabel->setText(tr("preset: %1").arg(QString::fromLatin1(dsp::toString(running))));
 }
 
 void MainWindow::takeBlock(const acquisition::LiveBlock& block)
@@ -924,7 +939,7 @@ void MainWindow::chooseRecordDirectory()
 void MainWindow::setLivePreset(dsp::Preset preset)
 {
     m_settings.setLivePreset(preset);
-    m_presetLabel->setText(tr("preset: %1").arg(QString::fromLatin1(dsp::toString(preset))));
+    showPreset();
     m_controller->setPipelineSettings(livePipelineSettings());
 }
 

@@ -147,6 +147,7 @@ private:
     void showSelectedStroke();
     void showHealth();
     void showGyroBias(const acquisition::LiveBlock& block);
+    void showPreset();
     void chooseIgtlSettings();
     void showIgtlClients(int clients);
     /// The link state as the status bar names it.
@@ -180,6 +181,7 @@ private:
     QTabWidget* m_views = nullptr;
     QLabel* m_tipLabel = nullptr;
     QLabel* m_gyroLabel = nullptr;
+    bool m_sixAxis = false;   ///< the source's samples carry a gyro
     QLabel* m_igtlLabel = nullptr;
     openigtlink::IgtlServer* m_igtl = nullptr;
     QTimer* m_watchdog;
