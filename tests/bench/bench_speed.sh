@@ -80,28 +80,19 @@ if ! "$python" "$here/process_numpy.py" --compare "$work/hour1/numpy.json" "$wor
   agreement=1
 fi
 
-# The timing harness: wall time with a monotonic clock and each child's own peak RSS
-# from wait4(), so one process's memory is never mixed with another's.
-BENCH_CLI="$cli" BENCH_CLI_BEFORE="${ACCELNAV_CLI_BEFORE:-}" BENCH_PY="$python" BENCH_SCRIPT="$here/process_numpy.py" BENCH_WORK="$work" \
+# The timing harness (bench_harness.py): wall time on a monotonic clock and each child's
+# own peak RSS from wait4(), so one process's memory is never mixed with another's.
+BENCH_HERE="$here" BENCH_CLI="$cli" BENCH_CLI_BEFORE="${ACCELNAV_CLI_BEFORE:-}" BENCH_PY="$python" BENCH_SCRIPT="$here/process_numpy.py" BENCH_WORK="$work" \
 BENCH_REPS="$reps" BENCH_GNU_TIME="$gnu_time" "$python" - <<'EOF'
-import os, re, statistics, subprocess, sys, time
+import os, re, statistics, subprocess, sys
+
+sys.path.insert(0, os.environ["BENCH_HERE"])
+from bench_harness import run
 
 cli, py, script, work = (os.environ[k] for k in ("BENCH_CLI", "BENCH_PY", "BENCH_SCRIPT", "BENCH_WORK"))
 cli_before = os.environ.get("BENCH_CLI_BEFORE", "")
 reps = int(os.environ["BENCH_REPS"])
 gnu_time = os.environ["BENCH_GNU_TIME"]
-
-def run(argv):
-    """Wall seconds, peak RSS in KiB, stderr text, CPU seconds (user + system) of one run."""
-    began = time.perf_counter()
-    child = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    err = child.stderr.read().decode()
-    _, status, usage = os.wait4(child.pid, 0)
-    wall = time.perf_counter() - began
-    child.returncode = os.waitstatus_to_exitcode(status)
-    if child.returncode != 0:
-        sys.exit(f"bench_speed: {' '.join(argv)} failed ({child.returncode}): {err}")
-    return wall, usage.ru_maxrss, err, usage.ru_utime + usage.ru_stime
 
 def cli_argv(session, binary=None):
     d = os.path.join(work, session)

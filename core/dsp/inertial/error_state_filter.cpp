@@ -15,6 +15,26 @@ constexpr double kRadPerDeg = M_PI / 180.0;
     return Eigen::AngleAxisd(angleRad, Vec3::UnitZ()).toRotationMatrix();
 }
 
+/// The transition's blocks beside the identity (predict), and Φ X computed from them.
+struct TransitionBlocks {
+    double dt = 0.0;
+    Mat3 velocityFromAttitude;   ///< B_vθ = −[f_n]× dt
+    Mat3 fromBias;               ///< B_va = B_θg = −C dt
+
+    template <int Cols>
+    [[nodiscard]] Eigen::Matrix<double, kErrorStates, Cols> timesRows(const Eigen::Matrix<double, kErrorStates, Cols>& x) const
+    {
+        using namespace error_index;
+        Eigen::Matrix<double, kErrorStates, Cols> y = x;
+        // lazyProduct: these small fixed-size products run unrolled, not through the general GEMM.
+        y.template middleRows<3>(kPosition) += dt * x.template middleRows<3>(kVelocity);
+        y.template middleRows<3>(kVelocity) += velocityFromAttitude.lazyProduct(x.template middleRows<3>(kAttitude))
+            + fromBias.lazyProduct(x.template middleRows<3>(kAccelBias));
+        y.template middleRows<3>(kAttitude) += fromBias.lazyProduct(x.template middleRows<3>(kGyroBias));
+        return y;
+    }
+};
+
 } // namespace
 
 Mat3 skew(const Vec3& v)
@@ -52,42 +72,70 @@ const ErrorStateFilter::Step& ErrorStateFilter::predict(const ImuReading& curren
     m_lastAccelNavMs2 = m_step.strapdown.accelNavMs2;
     m_last = current;
 
-    // Solà eq. 270 with the angle error in the navigation frame, first order in dt.
+    // Solà eq. 270 with the angle error in the navigation frame, first order in dt:
+    // Φ = I + B, B's only blocks B_pv = I dt, B_vθ = −[f_n]× dt, B_va = −C dt, B_θg = −C dt.
     const double dt = m_step.strapdown.dtS;
-    const Mat3 bodyToNav = m_state.qBodyToNav.toRotationMatrix();
+    const TransitionBlocks b{dt, -skew(m_step.strapdown.specificForceNavMs2) * dt,
+                             -m_state.qBodyToNav.toRotationMatrix() * dt};
     ErrorCovariance& phi = m_step.transition;
     phi.setIdentity();
     phi.block<3, 3>(kPosition, kVelocity) = Mat3::Identity() * dt;
-    phi.block<3, 3>(kVelocity, kAttitude) = -skew(m_step.strapdown.specificForceNavMs2) * dt;
-    phi.block<3, 3>(kVelocity, kAccelBias) = -bodyToNav * dt;
-    phi.block<3, 3>(kAttitude, kGyroBias) = -bodyToNav * dt;
+    phi.block<3, 3>(kVelocity, kAttitude) = b.velocityFromAttitude;
+    phi.block<3, 3>(kVelocity, kAccelBias) = b.fromBias;
+    phi.block<3, 3>(kAttitude, kGyroBias) = b.fromBias;
 
-    ErrorCovariance q = ErrorCovariance::Zero();
-    q.diagonal().segment<3>(kVelocity).setConstant(std::pow(m_settings.accelNoiseMs2PerRtHz, 2) * dt);
-    q.diagonal().segment<3>(kAttitude).setConstant(std::pow(m_settings.gyroNoiseDpsPerRtHz * kRadPerDeg, 2) * dt);
-    q.diagonal().segment<3>(kAccelBias).setConstant(std::pow(m_settings.accelBiasWalkMs2PerRtS, 2) * dt);
-    q.diagonal().segment<3>(kGyroBias).setConstant(std::pow(m_settings.gyroBiasWalkDpsPerRtS * kRadPerDeg, 2) * dt);
-
-    m_covariance = phi * m_covariance * phi.transpose() + q;
-    m_strokeStartCross = phi * m_strokeStartCross;
+    // Φ P Φᵀ from B's blocks (a few 3×3 products instead of two dense 15×15 ones).
+    const ErrorCovariance phiP = b.timesRows(m_covariance);
+    m_covariance = b.timesRows(ErrorCovariance(phiP.transpose())).transpose();
+    m_covariance.diagonal().segment<3>(kVelocity).array() += std::pow(m_settings.accelNoiseMs2PerRtHz, 2) * dt;
+    m_covariance.diagonal().segment<3>(kAttitude).array() += std::pow(m_settings.gyroNoiseDpsPerRtHz * kRadPerDeg, 2) * dt;
+    m_covariance.diagonal().segment<3>(kAccelBias).array() += std::pow(m_settings.accelBiasWalkMs2PerRtS, 2) * dt;
+    m_covariance.diagonal().segment<3>(kGyroBias).array() += std::pow(m_settings.gyroBiasWalkDpsPerRtS * kRadPerDeg, 2) * dt;
+    m_strokeStartCross = b.timesRows(m_strokeStartCross);
     m_step.predictedCovariance = m_covariance;
     return m_step;
 }
 
-template <int Rows>
-ErrorVector ErrorStateFilter::update(const Eigen::Matrix<double, Rows, kErrorStates>& h,
-                                     const Eigen::Matrix<double, Rows, 1>& innovation, double sigma)
+void ErrorStateFilter::BlockMeasurement::add(int index, const Mat3& b)
 {
-    using RowsMatrix = Eigen::Matrix<double, Rows, Rows>;
-    const RowsMatrix r = RowsMatrix::Identity() * sigma * sigma;
-    const RowsMatrix s = h * m_covariance * h.transpose() + r;
-    const Eigen::Matrix<double, kErrorStates, Rows> gain = (s.ldlt().solve(h * m_covariance)).transpose();
+    at[static_cast<std::size_t>(count)] = index;
+    block[static_cast<std::size_t>(count)] = b;
+    ++count;
+}
+
+template <int Cols>
+Eigen::Matrix<double, 3, Cols> ErrorStateFilter::BlockMeasurement::times(const Eigen::Matrix<double, kErrorStates, Cols>& x) const
+{
+    Eigen::Matrix<double, 3, Cols> y = Eigen::Matrix<double, 3, Cols>::Zero();
+    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k)
+        y += block[k].lazyProduct(x.template middleRows<3>(at[k]));
+    return y;
+}
+
+template <int Rows>
+Eigen::Matrix<double, Rows, 3> ErrorStateFilter::BlockMeasurement::transposedTimes(const Eigen::Matrix<double, Rows, kErrorStates>& x) const
+{
+    Eigen::Matrix<double, Rows, 3> y = Eigen::Matrix<double, Rows, 3>::Zero();
+    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k)
+        y += x.template middleCols<3>(at[k]).lazyProduct(block[k].transpose());
+    return y;
+}
+
+ErrorVector ErrorStateFilter::update(const BlockMeasurement& h, const Vec3& innovation, double sigma)
+{
+    const double variance = sigma * sigma;
+    const Eigen::Matrix<double, 3, kErrorStates> hp = h.times(m_covariance);
+    const Mat3 s = h.transposedTimes(hp) + Mat3::Identity() * variance;
+    const Eigen::Matrix<double, kErrorStates, 3> gain = s.ldlt().solve(hp).transpose();
     const ErrorVector correction = gain * innovation;
-    // Joseph form: stays symmetric and positive under round-off over hours of rests.
-    const ErrorCovariance iMinusKh = ErrorCovariance::Identity() - gain * h;
-    m_covariance = iMinusKh * m_covariance * iMinusKh.transpose() + gain * r * gain.transpose();
-    m_covariance = 0.5 * (m_covariance + m_covariance.transpose()).eval();
-    m_strokeStartCross = iMinusKh * m_strokeStartCross;
+    // Joseph form: stays symmetric and positive under round-off over hours of rests. Factored,
+    // (I − K H) P (I − K H)ᵀ + K R Kᵀ = A − (A Hᵀ − K R) Kᵀ with A = P − K (H P), so that no
+    // 15 × 15 product but one is formed.
+    const ErrorCovariance a = m_covariance - gain.lazyProduct(hp);
+    const Eigen::Matrix<double, kErrorStates, 3> aHtMinusKr = h.transposedTimes(a) - gain * variance;
+    const ErrorCovariance joseph = a - aHtMinusKr.lazyProduct(gain.transpose());
+    m_covariance = 0.5 * (joseph + joseph.transpose());
+    m_strokeStartCross -= gain.lazyProduct(h.times(m_strokeStartCross));
     inject(correction);
     return correction;
 }
@@ -97,20 +145,19 @@ ErrorVector ErrorStateFilter::zeroVelocityUpdate(const Vec3& tipOffsetBodyM)
     using namespace error_index;
     const Mat3 bodyToNav = m_state.qBodyToNav.toRotationMatrix();
     const Vec3 leverVelocity = bodyToNav * correctedRateRadps().cross(tipOffsetBodyM);
-    Eigen::Matrix<double, 3, kErrorStates> h = Eigen::Matrix<double, 3, kErrorStates>::Zero();
-    h.block<3, 3>(0, kVelocity) = Mat3::Identity();
-    h.block<3, 3>(0, kAttitude) = -skew(leverVelocity);
-    h.block<3, 3>(0, kGyroBias) = bodyToNav * skew(tipOffsetBodyM);
+    BlockMeasurement h;
+    h.add(kVelocity, Mat3::Identity());
+    h.add(kAttitude, -skew(leverVelocity));
+    h.add(kGyroBias, bodyToNav * skew(tipOffsetBodyM));
     const Vec3 innovation = -(m_state.velocityMps + leverVelocity);
-    return update<3>(h, innovation, m_settings.zeroVelocitySigmaMps);
+    return update(h, innovation, m_settings.zeroVelocitySigmaMps);
 }
 
 ErrorVector ErrorStateFilter::zeroRateUpdate()
 {
-    Eigen::Matrix<double, 3, kErrorStates> h = Eigen::Matrix<double, 3, kErrorStates>::Zero();
-    h.block<3, 3>(0, error_index::kGyroBias) = Mat3::Identity();
-    const Vec3 innovation = correctedRateRadps();
-    return update<3>(h, innovation, m_settings.zeroRateSigmaDps * kRadPerDeg);
+    BlockMeasurement h;
+    h.add(error_index::kGyroBias, Mat3::Identity());
+    return update(h, correctedRateRadps(), m_settings.zeroRateSigmaDps * kRadPerDeg);
 }
 
 void ErrorStateFilter::inject(const ErrorVector& correction)
@@ -149,8 +196,8 @@ void ErrorStateFilter::setReferenceHere(const Vec3& tipOffsetBodyM)
 void ErrorStateFilter::markStrokeStart(const Vec3& tipOffsetBodyM)
 {
     const TipJacobian j = tipPositionJacobian(tipOffsetBodyM);
-    m_strokeStartCross = m_covariance * j.transpose();
-    m_strokeStartTipCovariance = j * m_covariance * j.transpose();
+    m_strokeStartCross = m_covariance.lazyProduct(j.transpose());
+    m_strokeStartTipCovariance = j.lazyProduct(m_strokeStartCross);
     m_strokeStartTipOffset = tipOffsetBodyM;
 }
 

@@ -12,6 +12,8 @@
 
 #include <Eigen/Core>
 
+#include <array>
+
 namespace accelnav::dsp::inertial {
 
 inline constexpr int kErrorStates = 15;
@@ -88,9 +90,22 @@ public:
 private:
     using TipJacobian = Eigen::Matrix<double, 3, kErrorStates>;
     [[nodiscard]] TipJacobian tipPositionJacobian(const Vec3& tipOffsetBodyM) const;
-    template <int Rows>
-    ErrorVector update(const Eigen::Matrix<double, Rows, kErrorStates>& h, const Eigen::Matrix<double, Rows, 1>& innovation,
-                       double sigma);
+    /// A three-row measurement whose H is a few 3 × 3 blocks, each over one part of the error
+    /// state (a zero-velocity update has three, a zero-rate update one): the update works on
+    /// the blocks, never on a dense H.
+    struct BlockMeasurement {
+        std::array<int, 3> at{};        ///< error_index of each block's columns
+        std::array<Mat3, 3> block{};
+        int count = 0;
+        void add(int index, const Mat3& b);
+        /// H X for X with kErrorStates rows.
+        template <int Cols>
+        [[nodiscard]] Eigen::Matrix<double, 3, Cols> times(const Eigen::Matrix<double, kErrorStates, Cols>& x) const;
+        /// X Hᵀ for X with kErrorStates columns.
+        template <int Rows>
+        [[nodiscard]] Eigen::Matrix<double, Rows, 3> transposedTimes(const Eigen::Matrix<double, Rows, kErrorStates>& x) const;
+    };
+    ErrorVector update(const BlockMeasurement& h, const Vec3& innovation, double sigma);
     void inject(const ErrorVector& correction);
 
     Settings m_settings;

@@ -422,9 +422,8 @@ void ImuPipeline::smoothPath(const ErrorVector& endCorrection, StrokeResult& r) 
     ErrorCovariance nextPredicted = last.predictedCovariance;
     for (std::size_t j = n; j-- > 0;) {
         const StepRecord& s = steps[j];
-        const ErrorCovariance gainT =
-            nextPredicted.ldlt().solve(nextTransition * s.covariance);   // (P Φᵀ P⁻¹_pred)ᵀ
-        error = gainT.transpose() * error;
+        // The smoother's gain P Φᵀ P⁻¹_pred applied to the error alone (no 15 × 15 gain is formed).
+        error = s.covariance * (nextTransition.transpose() * nextPredicted.ldlt().solve(error));
         const Quat q = (quaternionFromRotationVector(error.segment<3>(error_index::kAttitude)) * s.state.qBodyToNav);
         tip[j] = s.state.positionM + error.segment<3>(error_index::kPosition) + q * m_tipOffsetM;
         nextTransition = s.transition;

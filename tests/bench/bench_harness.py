@@ -1,0 +1,20 @@
+"""Timing of one command as the speed benchmarks measure it: wall time on a monotonic clock
+and the child's own peak RSS and CPU time from wait4(), so one process's memory is never
+mixed with another's. Used by bench_speed.sh and bench_imu_speed.py."""
+import os
+import subprocess
+import sys
+import time
+
+
+def run(argv):
+    """Wall seconds, peak RSS in KiB, stderr text, CPU seconds (user + system) of one run."""
+    began = time.perf_counter()
+    child = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    err = child.stderr.read().decode()
+    _, status, usage = os.wait4(child.pid, 0)
+    wall = time.perf_counter() - began
+    child.returncode = os.waitstatus_to_exitcode(status)
+    if child.returncode != 0:
+        sys.exit(f"{os.path.basename(argv[0])}: {' '.join(argv)} failed ({child.returncode}): {err}")
+    return wall, usage.ru_maxrss, err, usage.ru_utime + usage.ru_stime
