@@ -103,7 +103,7 @@ if(ACCELNAV_BUILD_GUI)
     accelnav_add_test(NAME tst_pose_capture SOURCES tst_pose_capture.cpp console_test_support.h LIBS accelnav_ui LABELS ui)
     accelnav_add_test(NAME tst_trajectory_view SOURCES tst_trajectory_view.cpp console_test_support.h
         LIBS accelnav_ui GUI LABELS ui)
-    accelnav_add_test(NAME tst_calibration_wizard SOURCES tst_calibration_wizard.cpp console_test_support.h
+    accelnav_add_test(NAME tst_calibration_wizard SOURCES tst_calibration_wizard.cpp console_test_support.h pivot_test_recording.h
         LIBS accelnav_ui GUI LABELS ui TIMEOUT 120)
     target_compile_definitions(tst_calibration_wizard PRIVATE ACCELNAV_CLI="$<TARGET_FILE:accelnav-cli>")
     add_dependencies(tst_calibration_wizard accelnav-cli)

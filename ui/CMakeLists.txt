@@ -16,12 +16,15 @@ add_library(accelnav_ui STATIC
     live/source_messages.cpp
     live/source_panel.cpp
     live/stroke_readout.cpp
-    # calibration/: the calibration wizard: its pages and live pose recognition
+    # calibration/: the calibration wizard: its pages, live pose recognition and the pivot step
     calibration/calibration_check_page.cpp
     calibration/calibration_intro_page.cpp
+    calibration/calibration_pivot_page.cpp
     calibration/calibration_poses_page.cpp
     calibration/calibration_result_page.cpp
     calibration/calibration_wizard.cpp
+    calibration/pivot_capture.cpp
+    calibration/pivot_coverage.cpp
     calibration/pose_capture.cpp
     calibration/pose_picture.cpp
     calibration/raw_sample_feed.cpp

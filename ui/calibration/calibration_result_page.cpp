@@ -77,27 +77,46 @@ void CalibrationResultPage::initializePage()
 {
     m_wizard.refit();
     const dsp::CalibrationFitResult& fit = m_wizard.fit();
-    const dsp::Calibration& c = fit.calibration;
-    const QLocale locale;
-    auto num = [&](double v, int decimals) { return locale.toString(v, 'f', decimals); };
+    showVerdict(fit);
+    m_parameters->setText(parametersHtml(fit));
+    fillPoses(fit.calibration);
+    showFindings(fit);
+    setButtonText(QWizard::NextButton, m_wizard.hasGyro() ? tr("Save and pivot >") : tr("Save and check >"));
+    emit completeChanged();
+}
 
+int CalibrationResultPage::nextId() const
+{
+    return m_wizard.hasGyro() ? CalibrationWizard::PivotPageId : CalibrationWizard::CheckPageId;
+}
+
+void CalibrationResultPage::showVerdict(const dsp::CalibrationFitResult& fit)
+{
     if (fit.verdict.accepted) {
-        m_verdict->setText(tr("✓ Accepted — RMS residual %1 mg").arg(num(c.residualMg, 2)));
+        m_verdict->setText(tr("✓ Accepted — RMS residual %1 mg").arg(QLocale().toString(fit.calibration.residualMg, 'f', 2)));
         m_verdict->setStyleSheet(QStringLiteral("color: #1e7a1e;"));
     } else {
         m_verdict->setText(tr("✗ Refused — go back and retake the poses named below"));
         m_verdict->setStyleSheet(QStringLiteral("color: #b01e1e;"));
     }
+}
 
+QString CalibrationResultPage::parametersHtml(const dsp::CalibrationFitResult& fit) const
+{
+    const dsp::Calibration& c = fit.calibration;
+    const QLocale locale;
+    auto num = [&](double v, int decimals) { return locale.toString(v, 'f', decimals); };
     QString html = QStringLiteral("<table cellspacing='4'>");
     auto row = [&](const QString& name, const dsp::Vec3& v, int decimals) {
         html += QStringLiteral("<tr><td><b>%1</b></td><td align='right'>%2</td><td align='right'>%3</td>"
                                "<td align='right'>%4</td></tr>")
                     .arg(name, num(v.x(), decimals), num(v.y(), decimals), num(v.z(), decimals));
     };
-    html += QStringLiteral("<tr><td><b>%1</b></td><td colspan='3'>%2</td></tr>")
-                .arg(tr("model"), c.model == dsp::CalibrationModel::Full ? tr("full (matrix · (raw − bias))")
-                                                                         : tr("six-position ((raw − bias) / scale)"));
+    auto line = [&](const QString& name, const QString& value) {
+        html += QStringLiteral("<tr><td><b>%1</b></td><td colspan='3'>%2</td></tr>").arg(name, value);
+    };
+    line(tr("model"), c.model == dsp::CalibrationModel::Full ? tr("full (matrix · (raw − bias))")
+                                                             : tr("six-position ((raw − bias) / scale)"));
     html += QStringLiteral("<tr><td></td><td align='right'>x</td><td align='right'>y</td><td align='right'>z</td></tr>");
     row(tr("bias (g)"), c.biasG, 5);
     row(tr("scale (g/g)"), c.scale, 5);
@@ -106,13 +125,21 @@ void CalibrationResultPage::initializePage()
             row(r == 0 ? tr("matrix") : QString(), c.matrix.row(r).transpose(), 5);
     }
     row(tr("misalignment (°)"), c.misalignmentDeg, 3);
-    html += QStringLiteral("<tr><td><b>%1</b></td><td colspan='3'>%2</td></tr>")
-                .arg(tr("RMS residual"), tr("%1 mg").arg(num(c.residualMg, 2)));
-    html += QStringLiteral("<tr><td><b>%1</b></td><td colspan='3'>%2</td></tr>")
-                .arg(tr("poses"), QString::number(fit.fit.posesUsed));
+    if (c.gyroBiasDps) {
+        // The mean gyro reading over the still poses (dsp/calibration_fit.h), with its σ/√n.
+        row(tr("gyro bias (°/s)"), *c.gyroBiasDps, 4);
+        row(tr("± (°/s, 1σ)"), fit.fit.gyroBiasStandardErrorDps, 4);
+    }
+    line(tr("RMS residual"), tr("%1 mg").arg(num(c.residualMg, 2)));
+    line(tr("poses"), QString::number(fit.fit.posesUsed));
     html += QStringLiteral("</table>");
-    m_parameters->setText(html);
+    return html;
+}
 
+void CalibrationResultPage::fillPoses(const dsp::Calibration& c)
+{
+    const QLocale locale;
+    auto num = [&](double v, int decimals) { return locale.toString(v, 'f', decimals); };
     m_poses->setRowCount(static_cast<int>(c.poses.size()));
     for (std::size_t i = 0; i < c.poses.size(); ++i) {
         const dsp::CalibrationPose& p = c.poses[i];
@@ -125,7 +152,10 @@ void CalibrationResultPage::initializePage()
             m_poses->setItem(r, col, item);
         }
     }
+}
 
+void CalibrationResultPage::showFindings(const dsp::CalibrationFitResult& fit)
+{
     QString findings;
     for (const dsp::Finding& f : fit.verdict.reasons)
         findings += QStringLiteral("<p style='color:#b01e1e'>✗ <b>%1</b>: %2</p>")
@@ -135,7 +165,6 @@ void CalibrationResultPage::initializePage()
                         .arg(CalibrationWizard::issueTitle(f.code), QString::fromStdString(f.message).toHtmlEscaped());
     m_findings->setText(findings);
     m_findings->setVisible(!findings.isEmpty());
-    emit completeChanged();
 }
 
 bool CalibrationResultPage::isComplete() const

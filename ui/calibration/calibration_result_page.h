@@ -1,8 +1,10 @@
 #pragma once
 
 // The result page of the calibration wizard: bias, scale or matrix, per-pose residuals,
-// the verdict with its reasons and warnings; saving the calibration JSON and making it
-// the active calibration.
+// the gyro bias of a pointer with a gyroscope, the verdict with its reasons and warnings;
+// saving the calibration JSON and making it the active calibration.
+
+#include "dsp/calibration_fit.h"
 
 #include <QWizardPage>
 
@@ -24,12 +26,18 @@ public:
     void initializePage() override;
     bool validatePage() override;
     [[nodiscard]] bool isComplete() const override;
+    /// The pivot step for a pointer with a gyroscope, else the check.
+    [[nodiscard]] int nextId() const override;
 
     void setSavePath(const QString& path);
     [[nodiscard]] QString verdictText() const;
 
 private:
     void browse();
+    void showVerdict(const dsp::CalibrationFitResult& fit);
+    [[nodiscard]] QString parametersHtml(const dsp::CalibrationFitResult& fit) const;
+    void fillPoses(const dsp::Calibration& calibration);
+    void showFindings(const dsp::CalibrationFitResult& fit);
 
     CalibrationWizard& m_wizard;
     QLabel* m_verdict;

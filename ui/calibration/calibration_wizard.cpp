@@ -3,6 +3,7 @@
 #include "io/calibration_file.h"
 #include "ui/calibration/calibration_check_page.h"
 #include "ui/calibration/calibration_intro_page.h"
+#include "ui/calibration/calibration_pivot_page.h"
 #include "ui/calibration/calibration_poses_page.h"
 #include "ui/calibration/calibration_result_page.h"
 #include "ui/calibration/raw_sample_feed.h"
@@ -37,6 +38,7 @@ CalibrationWizard::CalibrationWizard(RawSampleFeed& feed, const CalibrationWizar
     , m_introPage(new CalibrationIntroPage(*this))
     , m_posesPage(new CalibrationPosesPage(*this))
     , m_resultPage(new CalibrationResultPage(*this))
+    , m_pivotPage(new CalibrationPivotPage(*this))
     , m_checkPage(new CalibrationCheckPage(*this))
 {
     setWindowTitle(tr("Calibration wizard"));
@@ -50,12 +52,14 @@ CalibrationWizard::CalibrationWizard(RawSampleFeed& feed, const CalibrationWizar
     setPage(IntroPageId, m_introPage);
     setPage(PosesPageId, m_posesPage);
     setPage(ResultPageId, m_resultPage);
+    setPage(PivotPageId, m_pivotPage);
     setPage(CheckPageId, m_checkPage);
     setStartId(IntroPageId);
     m_capture.setSettings({});
     m_model = dsp::CalibrationModel::Identity;   // so that configure() applies the options
     configure(options.model, options.holdS);
     connect(&m_feed, &RawSampleFeed::samplesArrived, this, &CalibrationWizard::takeSamples);
+    connect(this, &QWizard::currentIdChanged, this, &CalibrationWizard::notePage);
     resize(1000, 700);
 }
 
@@ -115,6 +119,13 @@ QString CalibrationWizard::posesMissingText() const
 void CalibrationWizard::refit()
 {
     m_fit = dsp::fitCalibration(m_capture.poses(), m_fitSettings);
+    // A 6-axis pointer: the still poses' mean gyro reading is the gyro bias, as
+    // fitCalibrationFromRecording gives it to `accelnav-cli calibrate`.
+    if (const std::optional<dsp::GyroBiasEstimate> gyro = m_capture.gyroBias()) {
+        m_fit.calibration.gyroBiasDps = gyro->biasDps;
+        m_fit.fit.gyroBiasStandardErrorDps = gyro->standardErrorDps;
+        m_fit.fit.gyroSamples = gyro->samples;
+    }
     m_posesAtLastFit = m_capture.poses().size();
 }
 
@@ -136,35 +147,76 @@ bool CalibrationWizard::saveCalibration(const QString& path, bool activate, QStr
     }
     m_saved = c;
     m_savedPath = path;
+    m_savedActivate = activate;
     emit calibrationSaved(c, path, activate);
     return true;
+}
+
+bool CalibrationWizard::saveTipOffset(const dsp::PivotCalibrationResult& pivot, QString& error)
+{
+    if (!pivot.accepted || m_savedPath.isEmpty()) {
+        error = tr("The pivot was refused, or no calibration was saved; the tip offset cannot be saved.");
+        return false;
+    }
+    dsp::Calibration c = m_saved;
+    c.tipOffsetCm = pivot.tipOffsetCm;
+    c.pivotResidualMm = pivot.residualMm;
+    if (const auto failure = io::writeCalibration(m_savedPath.toStdString(), c)) {
+        error = QString::fromStdString(failure->toString());
+        return false;
+    }
+    m_saved = c;
+    emit calibrationSaved(c, m_savedPath, m_savedActivate);
+    return true;
+}
+
+void CalibrationWizard::done(int result)
+{
+    notePage(-1);
+    QWizard::done(result);
+}
+
+void CalibrationWizard::notePage(int id)
+{
+    const bool pivot = id == PivotPageId;
+    if (pivot == m_pivotActive)
+        return;
+    m_pivotActive = pivot;
+    emit pivotStepActive(pivot);
 }
 
 void CalibrationWizard::takeSamples(const std::vector<dsp::Sample>& samples)
 {
     if (samples.empty())
         return;
-    // Poses are taken only on the poses page, so nothing is captured while the user reads.
-    if (currentId() == PosesPageId) {
-        m_capture.push(samples);
-        const std::vector<PoseEvent> events = m_capture.takeEvents();
-        for (const PoseEvent& e : events) {
-            const auto pose = std::find_if(m_capture.poses().begin(), m_capture.poses().end(),
-                                           [&](const dsp::CalibrationPose& p) { return p.label == e.label; });
-            emit poseMessage(QString::fromStdString(e.label),
-                             describe(e, m_capture.settings(), pose != m_capture.poses().end() ? &*pose : nullptr),
-                             e.kind == PoseEvent::Kind::Refused);
-        }
-        const double nowS = samples.back().tS;
-        const bool changed = m_capture.poses().size() != m_posesAtLastFit
-            || std::any_of(events.begin(), events.end(), [](const PoseEvent& e) { return e.kind != PoseEvent::Kind::Refused; });
-        if (changed || (m_capture.refining() && nowS - m_lastRefitS >= 0.5)) {
-            refit();
-            m_lastRefitS = nowS;
-            emit posesChanged();
-        }
-    }
+    // Poses are taken only on the poses page and the pivot only on its page, so nothing
+    // is captured while the user reads.
+    if (currentId() == PosesPageId)
+        takePoseSamples(samples);
+    else if (currentId() == PivotPageId)
+        m_pivot.push(samples);
     emit samplesProcessed(samples);
+}
+
+void CalibrationWizard::takePoseSamples(const std::vector<dsp::Sample>& samples)
+{
+    m_capture.push(samples);
+    const std::vector<PoseEvent> events = m_capture.takeEvents();
+    for (const PoseEvent& e : events) {
+        const auto pose = std::find_if(m_capture.poses().begin(), m_capture.poses().end(),
+                                       [&](const dsp::CalibrationPose& p) { return p.label == e.label; });
+        emit poseMessage(QString::fromStdString(e.label),
+                         describe(e, m_capture.settings(), pose != m_capture.poses().end() ? &*pose : nullptr),
+                         e.kind == PoseEvent::Kind::Refused);
+    }
+    const double nowS = samples.back().tS;
+    const bool changed = m_capture.poses().size() != m_posesAtLastFit
+        || std::any_of(events.begin(), events.end(), [](const PoseEvent& e) { return e.kind != PoseEvent::Kind::Refused; });
+    if (changed || (m_capture.refining() && nowS - m_lastRefitS >= 0.5)) {
+        refit();
+        m_lastRefitS = nowS;
+        emit posesChanged();
+    }
 }
 
 QString CalibrationWizard::describe(const PoseEvent& event, const PoseCaptureSettings& settings,
@@ -218,6 +270,10 @@ QString CalibrationWizard::issueTitle(dsp::FindingCode issue)
     case I::LowRedundancy: return tr("Few spare poses");
     case I::DuplicatePose: return tr("Repeated pose");
     case I::DetectionWarning: return tr("Detection");
+    case I::PivotTooFewSamples: return tr("Too short a pivot");
+    case I::PivotSingleAxis: return tr("Turned about one axis only");
+    case I::PivotSweepTooSmall: return tr("Sweep too small");
+    case I::PivotNoGyro: return tr("No gyroscope");
     default: break;   // an issue newer than this console: its stable code
     }
     return QString::fromLatin1(dsp::toString(issue));

@@ -2,12 +2,16 @@
 
 // The calibration wizard (QWizard) on live raw data: an introduction, the six poses (any
 // order, recognised automatically, captured after the hold time), the fitted model with
-// its verdict, saving it as the active calibration, and a live check that |a| reads 1 g.
-// It drives core/dsp/calibration_fit.h; samples come from a RawSampleFeed.
+// its verdict (and, for a pointer with a gyroscope, the gyro bias the still poses give),
+// saving it as the active calibration, for a pointer with a gyroscope the pivot step that
+// adds the tip's offset, and a live check that |a| reads 1 g. It drives
+// core/dsp/calibration_fit.h and core/dsp/inertial/pivot_calibration.h; samples come from
+// a RawSampleFeed.
 
 #include "acquisition/live_types.h"   // the metatype of dsp::Calibration, before any signal uses it
 #include "dsp/calibration.h"
 #include "dsp/calibration_fit.h"
+#include "ui/calibration/pivot_capture.h"
 #include "ui/calibration/pose_capture.h"
 
 #include <QString>
@@ -22,6 +26,7 @@ class RawSampleFeed;
 class CalibrationIntroPage;
 class CalibrationPosesPage;
 class CalibrationResultPage;
+class CalibrationPivotPage;
 class CalibrationCheckPage;
 
 /// A pose label as the user reads it: "x−" with a minus sign, "pose 7".
@@ -43,7 +48,7 @@ struct CalibrationWizardOptions {
 class CalibrationWizard final : public QWizard {
     Q_OBJECT
 public:
-    enum PageId { IntroPageId, PosesPageId, ResultPageId, CheckPageId };
+    enum PageId { IntroPageId, PosesPageId, ResultPageId, PivotPageId, CheckPageId };
 
     CalibrationWizard(RawSampleFeed& feed, const CalibrationWizardOptions& options, QWidget* parent = nullptr);
     ~CalibrationWizard() override;
@@ -62,16 +67,26 @@ public:
     [[nodiscard]] const dsp::CalibrationFitResult& fit() const { return m_fit; }
     [[nodiscard]] const dsp::CalibrationFitSettings& fitSettings() const { return m_fitSettings; }
     void refit();
+    /// The pointer has a gyroscope: the poses gave a gyro bias, and the pivot step is offered.
+    [[nodiscard]] bool hasGyro() const { return m_fit.calibration.gyroBiasDps.has_value(); }
+    [[nodiscard]] PivotCapture& pivotCapture() { return m_pivot; }
+    [[nodiscard]] const PivotCapture& pivotCapture() const { return m_pivot; }
 
     /// Writes the fitted calibration (accepted only) and, if activate, makes it active.
     [[nodiscard]] bool saveCalibration(const QString& path, bool activate, QString& error);
     [[nodiscard]] const dsp::Calibration& savedCalibration() const { return m_saved; }
     [[nodiscard]] const QString& savedPath() const { return m_savedPath; }
     [[nodiscard]] bool saved() const { return !m_savedPath.isEmpty(); }
+    /// Adds an accepted pivot's tip offset and residual to the saved calibration and writes it again.
+    [[nodiscard]] bool saveTipOffset(const dsp::PivotCalibrationResult& pivot, QString& error);
 
     [[nodiscard]] CalibrationPosesPage* posesPage() const { return m_posesPage; }
     [[nodiscard]] CalibrationResultPage* resultPage() const { return m_resultPage; }
+    [[nodiscard]] CalibrationPivotPage* pivotPage() const { return m_pivotPage; }
     [[nodiscard]] CalibrationCheckPage* checkPage() const { return m_checkPage; }
+
+    /// Closes the wizard; the pivot step, if shown, ends first (pivotStepActive(false)).
+    void done(int result) override;
 
     /// A pose event as the user reads it; `pose` is the pose concerned, when captured.
     [[nodiscard]] static QString describe(const PoseEvent& event, const PoseCaptureSettings& settings,
@@ -91,23 +106,31 @@ signals:
     void replayRequested(const QString& path);
     /// The model or the hold time changed (the capture starts afresh with this hold time).
     void captureConfigured(double holdS);
+    /// The pivot page was shown (true) or left (false): a simulated pointer should pivot meanwhile.
+    void pivotStepActive(bool active);
 
 private:
     void takeSamples(const std::vector<dsp::Sample>& samples);
+    void takePoseSamples(const std::vector<dsp::Sample>& samples);
+    void notePage(int id);
 
     RawSampleFeed& m_feed;
     CalibrationWizardOptions m_options;
     dsp::CalibrationModel m_model = dsp::CalibrationModel::SixPosition;
     PoseCapture m_capture;
+    PivotCapture m_pivot;
     dsp::CalibrationFitSettings m_fitSettings;
     dsp::CalibrationFitResult m_fit;
     dsp::Calibration m_saved;
     QString m_savedPath;
+    bool m_savedActivate = false;
+    bool m_pivotActive = false;
     std::size_t m_posesAtLastFit = 0;
     double m_lastRefitS = 0.0;
     CalibrationIntroPage* m_introPage;
     CalibrationPosesPage* m_posesPage;
     CalibrationResultPage* m_resultPage;
+    CalibrationPivotPage* m_pivotPage;
     CalibrationCheckPage* m_checkPage;
 };
 

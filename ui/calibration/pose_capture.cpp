@@ -254,10 +254,24 @@ void PoseCapture::summariseRun(bool trimEnd)
         used = std::span<const dsp::Sample>(&*first, static_cast<std::size_t>(last - first));
     const std::size_t index = *m_run.capturedIndex;
     m_poses[index] = dsp::summarisePose(used, m_run.label, m_settings.gravityG);
-    if (m_settings.unquantisedMean) {
-        m_poseSamples[index].assign(used.begin(), used.end());
+    m_poseSamples[index].assign(used.begin(), used.end());
+    if (m_settings.unquantisedMean)
         unquantiseMeans();
+}
+
+std::optional<dsp::GyroBiasEstimate> PoseCapture::gyroBias() const
+{
+    // The poses' windows laid end to end, each a still pose of the recording they make.
+    std::vector<dsp::Sample> samples;
+    std::vector<dsp::StillPose> poses;
+    for (const std::vector<dsp::Sample>& window : m_poseSamples) {
+        dsp::StillPose pose;
+        pose.range.begin = samples.size();
+        samples.insert(samples.end(), window.begin(), window.end());
+        pose.range.end = samples.size();
+        poses.push_back(pose);
     }
+    return dsp::gyroBiasFromStillPoses(samples, poses);
 }
 
 void PoseCapture::endRun(bool finalise)

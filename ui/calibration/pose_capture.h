@@ -7,6 +7,7 @@
 // pose is refused with a reason. Plain C++: tests feed it simulated recordings.
 
 #include "dsp/calibration.h"
+#include "dsp/calibration_fit.h"
 #include "dsp/types.h"
 
 #include <deque>
@@ -81,6 +82,10 @@ public:
     [[nodiscard]] bool hasPose(const std::string& label) const;
     /// True while the pose just captured is still held and averaging.
     [[nodiscard]] bool refining() const { return m_run.capturedIndex.has_value(); }
+    /// A 6-axis pointer's gyro bias: the mean gyro reading over the captured poses' samples
+    /// (dsp::gyroBiasFromStillPoses, as `accelnav-cli calibrate` takes it); nothing when a
+    /// sample has no gyro or no pose is captured.
+    [[nodiscard]] std::optional<dsp::GyroBiasEstimate> gyroBias() const;
     /// Forgets one pose so it can be taken again.
     void removePose(const std::string& label);
     void reset();
@@ -125,7 +130,7 @@ private:
     Run m_run;
     Episode m_episode;
     std::vector<dsp::CalibrationPose> m_poses;
-    std::vector<std::vector<dsp::Sample>> m_poseSamples;   ///< the samples behind each pose
+    std::vector<std::vector<dsp::Sample>> m_poseSamples;   ///< the samples behind each pose (its mean's window)
     std::vector<PoseEvent> m_events;
     int m_freePoseCount = 0;
     double m_smallestStep = 0.0;   ///< smallest change seen between readings, raw units

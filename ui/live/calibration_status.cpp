@@ -29,6 +29,17 @@ QString calibrationMismatch(const dsp::Calibration& calibration, const Connected
     return problems.join(QStringLiteral("; "));
 }
 
+QString sixAxisSummary(const dsp::Calibration& calibration)
+{
+    const QLocale locale;
+    if (calibration.tipOffsetCm) {
+        const QString tip = CalibrationStatus::tr("tip %1 cm").arg(locale.toString(calibration.tipOffsetCm->norm(), 'f', 2));
+        return calibration.gyroBiasDps ? CalibrationStatus::tr("%1 · gyro bias").arg(tip)
+                                       : CalibrationStatus::tr("%1 · no gyro bias").arg(tip);
+    }
+    return calibration.gyroBiasDps ? CalibrationStatus::tr("gyro bias, no tip offset") : QString();
+}
+
 CalibrationStatus::CalibrationStatus(QWidget* parent)
     : QWidget(parent)
     , m_summary(new QLabel(this))
@@ -103,9 +114,13 @@ void CalibrationStatus::refresh()
         date = tr("undated");
     const QString device =
         m_calibration.device.empty() ? tr("unknown device") : QString::fromStdString(m_calibration.device);
-    m_summary->setText(tr("%1, %2 · %3 · ±%4 g · residual %5 mg")
-                           .arg(model, date, device, locale.toString(m_calibration.rangeG),
-                                locale.toString(m_calibration.residualMg, 'f', 2)));
+    QString summary = tr("%1, %2 · %3 · ±%4 g · residual %5 mg")
+                          .arg(model, date, device, locale.toString(m_calibration.rangeG),
+                               locale.toString(m_calibration.residualMg, 'f', 2));
+    const QString sixAxis = sixAxisSummary(m_calibration);
+    if (!sixAxis.isEmpty())
+        summary += QStringLiteral(" · ") + sixAxis;
+    m_summary->setText(summary);
     m_summary->setToolTip(m_path.isEmpty() ? QString() : QFileInfo(m_path).absoluteFilePath());
     const QString mismatch = calibrationMismatch(m_calibration, m_device);
     m_warning->setText(mismatch.isEmpty() ? QString() : tr("⚠ Calibration %1").arg(mismatch));
@@ -116,8 +131,12 @@ void CalibrationStatus::showFactoryCalibration()
 {
     // Said plainly: these numbers are the simulator's own, not a measurement; a real
     // pointer never gets them.
-    m_summary->setText(tr("factory calibration of the simulated pointer (full model, ±%1 g)")
-                           .arg(QLocale().toString(m_calibration.rangeG)));
+    QString summary = tr("factory calibration of the simulated pointer (full model, ±%1 g)")
+                          .arg(QLocale().toString(m_calibration.rangeG));
+    const QString sixAxis = sixAxisSummary(m_calibration);
+    if (!sixAxis.isEmpty())
+        summary += QStringLiteral(" · ") + sixAxis;
+    m_summary->setText(summary);
     m_summary->setToolTip(tr("The simulated pointer comes with the calibration of its own simulated device, as a "
                              "factory calibration would. A real pointer needs a calibration of its own: load one "
                              "or run the wizard (Calibrate…)."));

@@ -1,8 +1,8 @@
 #pragma once
 
-// The active calibration, always in view: model, date, device and range, with a
-// warning when there is none or it was made for another device or range than the
-// connected one.
+// The active calibration, always in view: model, date, device and range, the tip offset
+// and whether there is a gyro bias for a pointer with a gyroscope, with a warning when
+// there is none or it was made for another device or range than the connected one.
 
 #include "dsp/calibration.h"
 
@@ -23,6 +23,10 @@ struct ConnectedDevice {
 /// Whether a calibration fits a device: an empty text when it does (or cannot be told),
 /// else the translated reason.
 [[nodiscard]] QString calibrationMismatch(const dsp::Calibration& calibration, const ConnectedDevice& device);
+
+/// The 6-axis part of a calibration as the bar shows it ("tip 12.35 cm · gyro bias"); empty
+/// when it has neither a tip offset nor a gyro bias.
+[[nodiscard]] QString sixAxisSummary(const dsp::Calibration& calibration);
 
 /// Where the active calibration comes from.
 enum class CalibrationOrigin {

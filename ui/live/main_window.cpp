@@ -738,6 +738,17 @@ void MainWindow::holdSimulatedPoses(double wizardHoldS)
     connectSource(c);
 }
 
+void MainWindow::pivotSimulatedPointer(bool pivoting)
+{
+    // While the wizard's pivot page is shown the simulated pointer pivots about its still
+    // tip; it goes back to what it did before once the page is left.
+    if (!m_connected || m_source.kind != SourceConfig::Kind::Simulated || m_source.simulatorPivoting == pivoting)
+        return;
+    SourceConfig c = m_source;
+    c.simulatorPivoting = pivoting;
+    connectSource(c);
+}
+
 CalibrationWizard* MainWindow::openCalibrationWizard()
 {
     if (m_wizard) {
@@ -776,6 +787,7 @@ CalibrationWizard* MainWindow::openCalibrationWizard()
         holdSimulatedPoses(0.0);
     });
     connect(wizard, &CalibrationWizard::captureConfigured, this, &MainWindow::holdSimulatedPoses);
+    connect(wizard, &CalibrationWizard::pivotStepActive, this, &MainWindow::pivotSimulatedPointer);
     m_wizard = wizard;
     holdSimulatedPoses(wizard->capture().settings().holdS);
     wizard->show();

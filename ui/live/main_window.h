@@ -131,6 +131,8 @@ private:
     void applyLiveCalibration();
     /// Restarts the simulated pointer holding calibration poses (wizardHoldS > 0) or making strokes.
     void holdSimulatedPoses(double wizardHoldS);
+    /// Restarts the simulated pointer pivoting about its tip (the wizard's pivot step) or not.
+    void pivotSimulatedPointer(bool pivoting);
     void sourceStopped();
     void toggleRecording(bool on);
     void chooseCalibrationFile();

@@ -1,0 +1,77 @@
+#pragma once
+
+// The wizard's pivot step on live raw samples (docs/pipeline.md §15): the tip rests in a
+// divot while the hand swings the pointer about it. PivotCapture keeps the recording for
+// dsp::fitPivotCalibration, integrates the attitude from the gyro for the live picture of
+// the directions covered, and tells when a sweep has ended (the pointer still again after
+// turning), which is when the wizard fits the tip. Plain C++: tests feed it recordings.
+
+#include "dsp/calibration.h"
+#include "dsp/inertial/pivot_calibration.h"
+#include "dsp/types.h"
+
+#include <Eigen/Geometry>
+
+#include <span>
+#include <vector>
+
+namespace accelnav::ui {
+
+/// How the pivot step records and when it judges a sweep to be over.
+struct PivotCaptureSettings {
+    double maxRecordingS = 90.0;   ///< samples past this long are not kept (the fit needs 10–20 s), s
+    double levelS = 0.25;          ///< the attitude starts level from the mean force over this, s
+    double pointSpacingS = 0.02;   ///< one direction of the picture per this much time, s
+    double turningDps = 2.0;       ///< turning while |ω − gyro bias| exceeds this, deg/s
+    double settleS = 1.0;          ///< still this long after turning: the sweep is over, s
+    dsp::PivotCalibrationSettings fit;
+};
+
+/// Records a pivot and follows the pointer's axis for the picture.
+class PivotCapture final {
+public:
+    explicit PivotCapture(const PivotCaptureSettings& settings = {});
+
+    /// The calibration applied to the picture's attitude and to the fit (accelerometer, gyro bias).
+    void setCalibration(const dsp::Calibration& calibration);
+    [[nodiscard]] const dsp::Calibration& calibration() const { return m_calibration; }
+    /// Feeds raw samples in time order; time running backwards starts a new recording.
+    void push(std::span<const dsp::Sample> samples);
+    /// Forgets the recording (a new pivot begins).
+    void reset();
+
+    [[nodiscard]] const std::vector<dsp::Sample>& recording() const { return m_recording; }
+    [[nodiscard]] bool full() const { return m_full; }
+    /// The pointer's axis (body z, the tip is along −z) in the levelled frame (z up), one per pointSpacingS.
+    [[nodiscard]] const std::vector<dsp::Vec3>& axisDirections() const { return m_axisDirections; }
+    /// Time spent turning so far, s.
+    [[nodiscard]] double turningS() const { return m_turningS; }
+    /// Largest angle of the axis from its direction at the start, deg.
+    [[nodiscard]] double largestLeanDeg() const { return m_largestLeanDeg; }
+    /// Turned for the fit's minimum time and still for settleS since: a sweep is ready to fit.
+    [[nodiscard]] bool sweepEnded() const;
+    /// Time of the last turning sample (a new sweep changes it), s.
+    [[nodiscard]] double lastTurningS() const { return m_lastTurningS; }
+
+    /// The tip offset fitted to the recording with the calibration.
+    [[nodiscard]] dsp::PivotCalibrationResult fit() const;
+
+private:
+    void follow(const dsp::Sample& sample);
+    void level();
+
+    PivotCaptureSettings m_settings;
+    dsp::Calibration m_calibration;
+    std::vector<dsp::Sample> m_recording;
+    std::vector<dsp::Vec3> m_axisDirections;
+    Eigen::Quaterniond m_qBodyToNav = Eigen::Quaterniond::Identity();
+    bool m_levelled = false;
+    bool m_full = false;
+    dsp::Vec3 m_previousRateDps = dsp::Vec3::Zero();
+    double m_lastPointS = 0.0;
+    double m_turningS = 0.0;
+    double m_lastTurningS = -1.0;
+    double m_largestLeanDeg = 0.0;
+};
+
+} // namespace accelnav::ui
