@@ -132,7 +132,7 @@ void CalibrationPivotPage::refreshLive()
     const PivotCapture& capture = m_wizard.pivotCapture();
     m_coverage->setDirections(capture.axisDirections());
     const QLocale locale;
-    QString text = tr("Turning %1 s · swung %2° at most · %3 of %4 directions")
+    QString text = tr("Turning %1 s · the axis up to %2° from the start · %3 of %4 directions")
                        .arg(locale.toString(capture.turningS(), 'f', 1), locale.toString(capture.largestLeanDeg(), 'f', 0))
                        .arg(m_coverage->coveredSectors())
                        .arg(PivotCoverage::kSectors);
@@ -176,16 +176,19 @@ QString CalibrationPivotPage::resultHtml(const dsp::PivotCalibrationResult& fit)
                               "<td align='right'>%4</td></tr>")
             .arg(name, num(v.x(), decimals), num(v.y(), decimals), num(v.z(), decimals));
     };
+    auto line = [&](const QString& name, const QString& value) {
+        return QStringLiteral("<tr><td><b>%1</b></td><td colspan='3'>%2</td></tr>").arg(name, value);
+    };
     QString html = QStringLiteral("<table cellspacing='4'>");
-    html += QStringLiteral("<tr><td></td><td align='right'>x</td><td align='right'>y</td><td align='right'>z</td></tr>");
-    html += row(tr("tip offset (cm)"), fit.tipOffsetCm, 2);
-    html += row(tr("1σ (mm)"), fit.tipOffsetSigmaMm, 2);
-    html += QStringLiteral("<tr><td><b>%1</b></td><td colspan='3'>%2</td></tr>")
-                .arg(tr("distance"), tr("%1 cm").arg(num(fit.tipOffsetCm.norm(), 2)));
-    html += QStringLiteral("<tr><td><b>%1</b></td><td colspan='3'>%2</td></tr>")
-                .arg(tr("residual"), tr("%1 mm").arg(num(fit.residualMm, 2)));
-    html += QStringLiteral("<tr><td><b>%1</b></td><td colspan='3'>%2</td></tr>")
-                .arg(tr("sweep"), tr("%1° at most, %2 s turning").arg(num(fit.sweptDeg, 0), num(fit.movingS, 1)));
+    // A refused fit's numbers would only mislead: the sweep alone says what was recorded.
+    if (fit.accepted) {
+        html += QStringLiteral("<tr><td></td><td align='right'>x</td><td align='right'>y</td><td align='right'>z</td></tr>");
+        html += row(tr("tip offset (cm)"), fit.tipOffsetCm, 2);
+        html += row(tr("1σ (mm)"), fit.tipOffsetSigmaMm, 2);
+        html += line(tr("distance"), tr("%1 cm").arg(num(fit.tipOffsetCm.norm(), 2)));
+        html += line(tr("residual"), tr("%1 mm").arg(num(fit.residualMm, 2)));
+    }
+    html += line(tr("sweep"), tr("%1° at most, %2 s turning").arg(num(fit.sweptDeg, 0), num(fit.movingS, 1)));
     html += QStringLiteral("</table>");
     return html;
 }
@@ -194,7 +197,7 @@ QString CalibrationPivotPage::findingsHtml(const dsp::PivotCalibrationResult& fi
 {
     QString html;
     for (const dsp::Finding& f : fit.reasons)
-        html += QStringLiteral("<p style='color:#b01e1e'>✗ <b>%1</b>: %2<br/>%3</p>")
+        html += QStringLiteral("<p><span style='color:#b01e1e'>✗ <b>%1</b>: %2</span><br/>%3</p>")
                     .arg(CalibrationWizard::issueTitle(f.code), QString::fromStdString(f.message).toHtmlEscaped(),
                          advice(f.code).toHtmlEscaped());
     for (const dsp::Finding& f : fit.warnings)

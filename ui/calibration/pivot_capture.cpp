@@ -82,7 +82,7 @@ void PivotCapture::follow(const dsp::Sample& sample)
     const dsp::Vec3 turnRad = 0.5 * (rateDps + m_previousRateDps) * kDegToRad * dtS;
     m_qBodyToNav = (m_qBodyToNav * dsp::inertial::quaternionFromRotationVector(turnRad)).normalized();
     m_previousRateDps = rateDps;
-    if (rateDps.norm() > m_settings.turningDps) {
+    if (rateDps.norm() > m_settings.fit.restGyroDps) {   // as the fit counts its time turning
         m_turningS += dtS;
         m_lastTurningS = sample.tS;
     }

@@ -22,9 +22,8 @@ struct PivotCaptureSettings {
     double maxRecordingS = 90.0;   ///< samples past this long are not kept (the fit needs 10–20 s), s
     double levelS = 0.25;          ///< the attitude starts level from the mean force over this, s
     double pointSpacingS = 0.02;   ///< one direction of the picture per this much time, s
-    double turningDps = 2.0;       ///< turning while |ω − gyro bias| exceeds this, deg/s
     double settleS = 1.0;          ///< still this long after turning: the sweep is over, s
-    dsp::PivotCalibrationSettings fit;
+    dsp::PivotCalibrationSettings fit;   ///< its restGyroDps also tells turning from still here
 };
 
 /// Records a pivot and follows the pointer's axis for the picture.

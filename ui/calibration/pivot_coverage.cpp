@@ -1,5 +1,6 @@
 #include "ui/calibration/pivot_coverage.h"
 
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
 #include <QPolygonF>
@@ -82,6 +83,7 @@ void PivotCoverage::paintEvent(QPaintEvent*)
     drawGrid(painter, centre, pixelsPerDeg);
     drawCoverage(painter, centre, pixelsPerDeg);
     drawPath(painter, centre, pixelsPerDeg);
+    drawRingLabels(painter, centre, pixelsPerDeg);
 }
 
 void PivotCoverage::drawGrid(QPainter& painter, const QPointF& centre, double pixelsPerDeg) const
@@ -92,11 +94,26 @@ void PivotCoverage::drawGrid(QPainter& painter, const QPointF& centre, double pi
     for (int ringDeg = 15; ringDeg <= static_cast<int>(kOuterLeanDeg); ringDeg += 15) {
         const double r = ringDeg * pixelsPerDeg;
         painter.drawEllipse(centre, r, r);
-        painter.drawText(QPointF(centre.x() + 3.0, centre.y() - r + 12.0), QStringLiteral("%1°").arg(ringDeg));
     }
     const double outer = kOuterLeanDeg * pixelsPerDeg;
     painter.drawLine(QPointF(centre.x() - outer, centre.y()), QPointF(centre.x() + outer, centre.y()));
     painter.drawLine(QPointF(centre.x(), centre.y() - outer), QPointF(centre.x(), centre.y() + outer));
+}
+
+void PivotCoverage::drawRingLabels(QPainter& painter, const QPointF& centre, double pixelsPerDeg) const
+{
+    // Drawn last on a patch of the background, on the lower right diagonal, so the path never hides them.
+    const QFontMetricsF metrics(painter.font());
+    const double diagonal = std::numbers::sqrt2 / 2.0;
+    for (int ringDeg = 15; ringDeg <= static_cast<int>(kOuterLeanDeg); ringDeg += 15) {
+        const QString text = QStringLiteral("%1°").arg(ringDeg);
+        const double r = ringDeg * pixelsPerDeg;
+        QRectF box = metrics.boundingRect(text).adjusted(-2.0, 0.0, 2.0, 0.0);
+        box.moveCenter(QPointF(centre.x() + r * diagonal, centre.y() + r * diagonal));
+        painter.fillRect(box, palette().base());
+        painter.setPen(palette().color(QPalette::Dark));
+        painter.drawText(box, Qt::AlignCenter, text);
+    }
 }
 
 void PivotCoverage::drawCoverage(QPainter& painter, const QPointF& centre, double pixelsPerDeg) const

@@ -44,6 +44,7 @@ private:
     void drawGrid(QPainter& painter, const QPointF& centre, double pixelsPerDeg) const;
     void drawCoverage(QPainter& painter, const QPointF& centre, double pixelsPerDeg) const;
     void drawPath(QPainter& painter, const QPointF& centre, double pixelsPerDeg) const;
+    void drawRingLabels(QPainter& painter, const QPointF& centre, double pixelsPerDeg) const;
 
     std::vector<QPointF> m_pointsDeg;
     std::array<double, kSectors> m_reachDeg{};   ///< farthest swing from the start per sector, deg
