@@ -20,11 +20,13 @@
 #include "ui/calibration/calibration_wizard.h"
 #include "ui/calibration/pivot_coverage.h"
 #include "ui/calibration/raw_sample_feed.h"
+#include "ui/live/calibration_status.h"
 #include "console_test_support.h"
 #include "pivot_test_recording.h"
 
 #include <QAbstractButton>
 #include <QFile>
+#include <QLocale>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -353,7 +355,10 @@ private slots:
         options.savePath = dir.filePath(QStringLiteral("calibration.json"));
         CalibrationWizard wizard(feed, options);
         QVERIFY(reachPivotPage(wizard, feed, pointer.calibration.samples));
-        QVERIFY(wizard.resultPage() != nullptr);
+        // The result page showed it, to 4 decimals.
+        const QString shown = wizard.resultPage()->parametersText();
+        const QString biasX = QLocale().toString(wizard.fit().calibration.gyroBiasDps->x(), 'f', 4);
+        QVERIFY2(shown.contains(QStringLiteral("gyro bias")) && shown.contains(biasX), qPrintable(shown));
         wizard.next();   // the pivot step skipped
         QCOMPARE(wizard.currentId(), int(CalibrationWizard::CheckPageId));
         dsp::Calibration read;
@@ -407,6 +412,26 @@ private slots:
         QVERIFY(!io::readCalibration(options.savePath.toStdString(), read));
         QVERIFY(!read.tipOffsetCm.has_value());
         wizard.reject();
+    }
+
+    void calibrationBarShowsTheTipOffset()
+    {
+        ui::CalibrationStatus bar;
+        dsp::Calibration c = test::randomTestDevice(24).trueCalibration();
+        c.device = "pointer";
+        bar.setCalibration(c, {});
+        QVERIFY(!bar.summaryText().contains(QStringLiteral("tip")));
+        QVERIFY(!bar.summaryText().contains(QStringLiteral("gyro")));
+        c.gyroBiasDps = dsp::Vec3(0.5, -0.2, 1.0);
+        bar.setCalibration(c, {});
+        QVERIFY2(bar.summaryText().endsWith(QStringLiteral(" · gyro bias, no tip offset")), qPrintable(bar.summaryText()));
+        // |r| of (3, 4, 12) cm is 13 cm.
+        c.tipOffsetCm = dsp::Vec3(3.0, 4.0, 12.0);
+        bar.setCalibration(c, {});
+        QVERIFY2(bar.summaryText().endsWith(QStringLiteral(" · tip 13.00 cm · gyro bias")), qPrintable(bar.summaryText()));
+        c.gyroBiasDps.reset();
+        bar.setCalibration(c, {}, ui::CalibrationOrigin::SimulatedFactory);
+        QVERIFY2(bar.summaryText().endsWith(QStringLiteral(" · tip 13.00 cm · no gyro bias")), qPrintable(bar.summaryText()));
     }
 
     void accelerometerOnlyPointerHasNoPivotStep()

@@ -192,6 +192,11 @@ QString CalibrationResultPage::verdictText() const
     return m_verdict->text();
 }
 
+QString CalibrationResultPage::parametersText() const
+{
+    return m_parameters->text();
+}
+
 void CalibrationResultPage::browse()
 {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save the calibration"), m_path->text(),

@@ -31,6 +31,8 @@ public:
 
     void setSavePath(const QString& path);
     [[nodiscard]] QString verdictText() const;
+    /// The fitted parameters as shown (rich text).
+    [[nodiscard]] QString parametersText() const;
 
 private:
     void browse();

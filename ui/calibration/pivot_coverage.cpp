@@ -59,7 +59,8 @@ void PivotCoverage::setDirections(const std::vector<dsp::Vec3>& directions)
             if (angle < 0.0)
                 angle += 2.0 * std::numbers::pi;
             const int sector = std::min(kSectors - 1, static_cast<int>(angle / kSectorRad));
-            m_reachDeg[static_cast<std::size_t>(sector)] = std::max(m_reachDeg[static_cast<std::size_t>(sector)], reach);
+            double& sectorReach = m_reachDeg[static_cast<std::size_t>(sector)];
+            sectorReach = std::max(sectorReach, reach);
         }
     }
     update();
