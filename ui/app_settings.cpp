@@ -48,6 +48,7 @@ SourceConfig AppSettings::sourceConfig() const
     c.replayPath = m_settings.value(QStringLiteral("source/replay_path")).toString();
     c.replayRealTime = m_settings.value(QStringLiteral("source/replay_real_time"), true).toBool();
     c.simulatorSeed = m_settings.value(QStringLiteral("source/simulator_seed"), 1).toULongLong();
+    c.simulatorSixAxis = m_settings.value(QStringLiteral("source/simulator_six_axis"), false).toBool();
     if (c.kind == SourceConfig::Kind::Serial && c.portName.isEmpty())
         c.kind = SourceConfig::Kind::Simulated;
     if (c.kind == SourceConfig::Kind::Replay && c.replayPath.isEmpty())
@@ -64,6 +65,7 @@ void AppSettings::setSourceConfig(const SourceConfig& config)
     m_settings.setValue(QStringLiteral("source/replay_path"), config.replayPath);
     m_settings.setValue(QStringLiteral("source/replay_real_time"), config.replayRealTime);
     m_settings.setValue(QStringLiteral("source/simulator_seed"), QVariant::fromValue(config.simulatorSeed));
+    m_settings.setValue(QStringLiteral("source/simulator_six_axis"), config.simulatorSixAxis);
 }
 
 QString AppSettings::calibrationPath() const

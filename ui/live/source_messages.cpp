@@ -19,6 +19,7 @@ constexpr std::array kTemplates{
     QT_TRANSLATE_NOOP("accelnav::ui::SourceMessages", "simulated pointer"),
     QT_TRANSLATE_NOOP("accelnav::ui::SourceMessages", "simulated pointer (seed %1)"),
     QT_TRANSLATE_NOOP("accelnav::ui::SourceMessages", "simulated pointer holding calibration poses (seed %1)"),
+    QT_TRANSLATE_NOOP("accelnav::ui::SourceMessages", "simulated pointer pivoting about its tip (seed %1)"),
     QT_TRANSLATE_NOOP("accelnav::ui::SourceMessages", "simulated pointer: %1 strokes done"),
     QT_TRANSLATE_NOOP("accelnav::ui::SourceMessages", "%1: data again"),
     QT_TRANSLATE_NOOP("accelnav::ui::SourceMessages", "%1: no data for %2 s"),

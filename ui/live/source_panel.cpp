@@ -25,6 +25,7 @@ SourcePanel::SourcePanel(QWidget* parent)
     , m_kind(new QComboBox(this))
     , m_pages(new QStackedWidget(this))
     , m_seed(new QSpinBox(this))
+    , m_sixAxis(new QCheckBox(tr("6-axis pointer (gyroscope)"), this))
     , m_port(new QComboBox(this))
     , m_refresh(new QToolButton(this))
     , m_protocol(new QComboBox(this))
@@ -56,7 +57,7 @@ SourcePanel::SourcePanel(QWidget* parent)
     refreshPorts();
 }
 
-/// Simulated pointer: the seed picks the device and the strokes.
+/// Simulated pointer: the seed picks the device and the strokes; 6-axis adds a gyroscope and a tip offset.
 QWidget* SourcePanel::buildSimulatedPage()
 {
     auto* simulated = new QWidget(this);
@@ -66,6 +67,10 @@ QWidget* SourcePanel::buildSimulatedPage()
     m_seed->setRange(1, 1000000);
     m_seed->setToolTip(tr("The simulated device and its strokes follow from the seed"));
     simLayout->addWidget(m_seed);
+    m_sixAxis->setObjectName(QStringLiteral("simulatorSixAxis"));
+    m_sixAxis->setToolTip(tr("A simulated pointer with an accelerometer and a gyroscope at 200 Hz, its tip a few "
+                             "centimetres from the sensor; it turns while drawing and about its tip between strokes"));
+    simLayout->addWidget(m_sixAxis);
     simLayout->addStretch();
     return simulated;
 }
@@ -122,6 +127,7 @@ SourceConfig SourcePanel::config() const
     SourceConfig c;
     c.kind = static_cast<SourceConfig::Kind>(m_kind->currentData().toInt());
     c.simulatorSeed = static_cast<quint64>(m_seed->value());
+    c.simulatorSixAxis = m_sixAxis->isChecked();
     const QVariant portData = m_port->currentData();
     c.portName = portData.isValid() && m_port->currentText() == m_port->itemText(m_port->currentIndex())
         ? portData.toString()
@@ -139,6 +145,7 @@ void SourcePanel::setConfig(const SourceConfig& config)
 {
     m_kind->setCurrentIndex(std::max(0, m_kind->findData(static_cast<int>(config.kind))));
     m_seed->setValue(static_cast<int>(std::clamp<quint64>(config.simulatorSeed, 1, 1000000)));
+    m_sixAxis->setChecked(config.simulatorSixAxis);
     if (!config.portName.isEmpty()) {
         int i = m_port->findData(config.portName);
         if (i < 0) {

@@ -1,6 +1,6 @@
 #pragma once
 
-// The source picker: the simulated pointer (the default), a serial port with its
+// The source picker: the simulated pointer (the default; accelerometer only or 6-axis), a serial port with its
 // protocol and baud rate (the port list refreshes on demand), or the replay of a session
 // file; and the connect/disconnect button.
 
@@ -49,6 +49,7 @@ private:
     QComboBox* m_kind;
     QStackedWidget* m_pages;
     QSpinBox* m_seed;
+    QCheckBox* m_sixAxis;
     QComboBox* m_port;
     QToolButton* m_refresh;
     QComboBox* m_protocol;
