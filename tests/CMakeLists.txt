@@ -135,7 +135,8 @@ if(ACCELNAV_BUILD_GUI)
     target_compile_definitions(tst_screenshots PRIVATE ACCELNAV_SCREENSHOT_DIR="${CMAKE_CURRENT_BINARY_DIR}/screenshots")
     if(ACCELNAV_BUILD_BENCHMARKS)
         # GUI event-loop latency at 120 Hz x 16 boards (a benchmark, not a test).
-        add_executable(bench_console_latency bench/bench_console_latency.cpp)
+        # --six-axis-line: a 6-axis line-protocol pointer at 400 Hz instead.
+        add_executable(bench_console_latency bench/bench_console_latency.cpp bench/line_pointer_pty.cpp bench/line_pointer_pty.h)
         target_link_libraries(bench_console_latency PRIVATE accelnav_ui accelnav_fake_zstar3_stick accelnav_warnings)
     endif()
 endif()
