@@ -178,6 +178,8 @@ std::vector<std::pair<std::string, std::string>> fields(const Options& o)
         {"baud", std::to_string(o.baud)},
         {"durationS", number(o.durationS)},
         {"realTime", o.realTime ? "true" : "false"},
+        {"sixAxis", o.sixAxis ? "true" : "false"},
+        {"strokesGiven", o.strokesGiven ? "true" : "false"},
         {"inputs", listText(o.inputs)},
         {"expectedLengthCm", optionalText(o.expectedLengthCm, number)},
         {"groundTruth", text(o.groundTruth)},
