@@ -555,6 +555,144 @@ Modelo %2, dispositivo %3, creada %4, residuo %5 mg.</translation>
     </message>
 </context>
 <context>
+    <name>accelnav::ui::CalibrationPivotPage</name>
+    <message>
+        <location filename="../../ui/calibration/calibration_pivot_page.cpp" line="+24"/>
+        <source>Fit now</source>
+        <translation>Ajustar ahora</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Start again</source>
+        <translation>Empezar de nuevo</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pivot about the tip</source>
+        <translation>Pivotar sobre la punta</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Put the tip in a divot and hold the pointer still for 2 s. Then swing it about the tip in every direction for 10–20 s, keeping the tip in place, and hold still again: the tip&apos;s offset is fitted then. You may skip this step.</source>
+        <translation>Apoye la punta en una muesca y mantenga quieto el apuntador durante 2 s. Luego gírelo sobre la punta en todas las direcciones durante 10–20 s, sin mover la punta, y vuelva a mantenerlo quieto: entonces se ajusta el desplazamiento de la punta. Puede omitir este paso.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Seen from above: the centre is straight up, each ring 15° more lean. The line is the pointer&apos;s axis, the green area the directions covered.</source>
+        <translation>Visto desde arriba: el centro es la vertical, cada anillo 15° más de inclinación. La línea es el eje del apuntador; el área verde, las direcciones cubiertas.</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Fit the tip to the pivot recorded so far</source>
+        <translation>Ajustar la punta con el pivote registrado hasta ahora</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Forget the pivot recorded so far and begin a new one</source>
+        <translation>Olvidar el pivote registrado hasta ahora y empezar otro</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Tip offset not saved</source>
+        <translation>Desplazamiento de la punta no guardado</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>Turning %1 s · the axis up to %2° from the start · %3 of %4 directions</source>
+        <translation>Girando %1 s · el eje hasta %2° desde el inicio · %3 de %4 direcciones</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The recording is full: fit it or start again.</source>
+        <translation>El registro está lleno: ajústelo o empiece de nuevo.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Waiting for the pivot…</source>
+        <translation>Esperando el pivote…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>✓ Tip fitted — %1 cm from the sensor, residual %2 mm</source>
+        <translation>✓ Punta ajustada — a %1 cm del sensor, residuo %2 mm</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>✗ Refused — pivot again as said below, or skip this step</source>
+        <translation>✗ Rechazado — pivote de nuevo como se indica abajo, u omita este paso</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>tip offset (cm)</source>
+        <translation>desplazamiento de la punta (cm)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>1σ (mm)</source>
+        <translation>1σ (mm)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>distance</source>
+        <translation>distancia</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>residual</source>
+        <translation>residuo</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>sweep</source>
+        <translation>barrido</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1° at most, %2 s turning</source>
+        <translation>%1° como máximo, %2 s girando</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Save the tip and check &gt;</source>
+        <translation>Guardar la punta y comprobar &gt;</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Skip &gt;</source>
+        <translation>Omitir &gt;</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Swing the pointer in every direction about the tip, not only back and forth.</source>
+        <translation>Gire el apuntador sobre la punta en todas las direcciones, no solo adelante y atrás.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Swing it further from where it started, keeping the tip in the divot.</source>
+        <translation>Gírelo más lejos de donde empezó, sin sacar la punta de la muesca.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Hold still for 2 s first, then swing for longer: 10 to 20 s.</source>
+        <translation>Manténgalo quieto 2 s primero y luego gírelo durante más tiempo: de 10 a 20 s.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>This pointer has no gyroscope: its tip offset cannot be fitted.</source>
+        <translation>Este apuntador no tiene giroscopio: no se puede ajustar el desplazamiento de su punta.</translation>
+    </message>
+</context>
+<context>
     <name>accelnav::ui::CalibrationPosesPage</name>
     <message>
         <location filename="../../ui/calibration/calibration_poses_page.cpp" line="+39"/>
@@ -742,11 +880,17 @@ z %3 g
     </message>
     <message>
         <location line="+5"/>
+        <location line="+15"/>
         <source>Save and check &gt;</source>
         <translation>Guardar y comprobar &gt;</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+0"/>
+        <source>Save and pivot &gt;</source>
+        <translation>Guardar y pivotar &gt;</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>✓ Accepted — RMS residual %1 mg</source>
         <translation>✓ Aceptada — residuo RMS %1 mg</translation>
     </message>
@@ -756,7 +900,7 @@ z %3 g
         <translation>✗ Rechazada — vuelva atrás y repita las posiciones indicadas abajo</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+19"/>
         <source>model</source>
         <translation>modelo</translation>
     </message>
@@ -791,6 +935,16 @@ z %3 g
         <translation>desalineación (°)</translation>
     </message>
     <message>
+        <location line="+3"/>
+        <source>gyro bias (°/s)</source>
+        <translation>sesgo del giroscopio (°/s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>± (°/s, 1σ)</source>
+        <translation>± (°/s, 1σ)</translation>
+    </message>
+    <message>
         <location line="+2"/>
         <source>RMS residual</source>
         <translation>residuo RMS</translation>
@@ -801,17 +955,17 @@ z %3 g
         <translation>%1 mg</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>poses</source>
         <translation>posiciones</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+45"/>
         <source>Calibration not saved</source>
         <translation>Calibración no guardada</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+23"/>
         <source>Save the calibration</source>
         <translation>Guardar la calibración</translation>
     </message>
@@ -834,7 +988,27 @@ z %3 g
         <translation>hecha a ±%1 g, el apuntador trabaja a ±%2 g</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+9"/>
+        <source>tip %1 cm</source>
+        <translation>punta a %1 cm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 · gyro bias</source>
+        <translation>%1 · sesgo del giroscopio</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 · no gyro bias</source>
+        <translation>%1 · sin sesgo del giroscopio</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>gyro bias, no tip offset</source>
+        <translation>sesgo del giroscopio, sin desplazamiento de la punta</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>&lt;b&gt;Calibration:&lt;/b&gt;</source>
         <translation>&lt;b&gt;Calibración:&lt;/b&gt;</translation>
     </message>
@@ -894,7 +1068,7 @@ z %3 g
         <translation>%1, %2 · %3 · ±%4 g · residuo %5 mg</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+9"/>
         <source>⚠ Calibration %1</source>
         <translation>⚠ Calibración %1</translation>
     </message>
@@ -904,7 +1078,7 @@ z %3 g
         <translation>calibración de fábrica del apuntador simulado (modelo completo, ±%1 g)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>The simulated pointer comes with the calibration of its own simulated device, as a factory calibration would. A real pointer needs a calibration of its own: load one or run the wizard (Calibrate…).</source>
         <translation>El apuntador simulado trae la calibración de su propio dispositivo simulado, como lo haría una calibración de fábrica. Un apuntador real necesita su propia calibración: cargue una o use el asistente (Calibrar…).</translation>
     </message>
@@ -912,7 +1086,7 @@ z %3 g
 <context>
     <name>accelnav::ui::CalibrationWizard</name>
     <message>
-        <location filename="../../ui/calibration/calibration_wizard.cpp" line="+42"/>
+        <location filename="../../ui/calibration/calibration_wizard.cpp" line="+44"/>
         <source>Calibration wizard</source>
         <translation>Asistente de calibración</translation>
     </message>
@@ -937,7 +1111,7 @@ z %3 g
         <translation>Terminar</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+58"/>
         <source>%1 of %2 poses: add tilted poses between the axes too</source>
         <translation>%1 de %2 posiciones: añada también posiciones inclinadas entre los ejes</translation>
     </message>
@@ -947,12 +1121,17 @@ z %3 g
         <translation>faltan: %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+19"/>
         <source>The calibration was refused; it cannot be saved.</source>
         <translation>La calibración fue rechazada; no se puede guardar.</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+23"/>
+        <source>The pivot was refused, or no calibration was saved; the tip offset cannot be saved.</source>
+        <translation>El pivote fue rechazado o no se guardó ninguna calibración; no se puede guardar el desplazamiento de la punta.</translation>
+    </message>
+    <message>
+        <location line="+71"/>
         <source>%1 captured. Keep still to refine it, or turn to the next pose.</source>
         <translation>%1 tomada. Siga quieto para afinarla o gire a la siguiente posición.</translation>
     </message>
@@ -1061,41 +1240,81 @@ z %3 g
         <source>Detection</source>
         <translation>Detección</translation>
     </message>
+    <message>
+        <location line="+1"/>
+        <source>Too short a pivot</source>
+        <translation>Pivote demasiado corto</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Turned about one axis only</source>
+        <translation>Giro sobre un solo eje</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sweep too small</source>
+        <translation>Barrido demasiado pequeño</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No gyroscope</source>
+        <translation>Sin giroscopio</translation>
+    </message>
 </context>
 <context>
     <name>accelnav::ui::ChainedPathView</name>
     <message>
-        <location filename="../../ui/live/chained_path_view.cpp" line="+42"/>
-        <source>Path since the reference (Pnx against Pny)</source>
-        <translation>Recorrido desde la referencia (Pnx frente a Pny)</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location filename="../../ui/widgets/chained_path_view.cpp" line="+44"/>
         <source>strokes</source>
         <translation>trazos</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>reference</source>
         <translation>referencia</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>tip ± 1σ</source>
         <translation>punta ± 1σ</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+106"/>
+        <source>Top view (Pnx against Pny)</source>
+        <translation>Vista superior (Pnx contra Pny)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Side view (Pnx against Pnz)</source>
+        <translation>Vista lateral (Pnx contra Pnz)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pnz (cm)</source>
+        <translation>Pnz (cm)</translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>Tip x %1  y %2  z %3 cm · %4 ± %5 cm from the reference</source>
         <translation>Punta x %1  y %2  z %3 cm · %4 ± %5 cm de la referencia</translation>
     </message>
     <message>
         <location line="+4"/>
+        <source>heading %1°</source>
+        <translation>rumbo %1°</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>heading not observed (accelerometer only)</source>
+        <translation>rumbo no observado (solo acelerómetro)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source> (stroke in progress)</source>
         <translation> (trazo en curso)</translation>
     </message>
     <message numerus="yes">
-        <location line="+52"/>
+        <location line="+38"/>
         <source>%n stroke(s) since the reference</source>
         <translation>
             <numerusform>%n trazo desde la referencia</numerusform>
@@ -1563,20 +1782,54 @@ z %3 g
     </message>
 </context>
 <context>
+    <name>accelnav::ui::ImuReviewPanel</name>
+    <message>
+        <location filename="../../ui/review/imu_review_panel.cpp" line="+44"/>
+        <source>Acceleration, raw</source>
+        <translation>Aceleración en bruto</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Angular rate, raw</source>
+        <translation>Velocidad angular en bruto</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>g</source>
+        <translation>g</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°/s</source>
+        <translation>°/s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>time (s)</source>
+        <translation>tiempo (s)</translation>
+    </message>
+    <message>
+        <location line="+95"/>
+        <source>accelnav stroke of a 6-axis pointer</source>
+        <translation>trazo de accelnav de un apuntador de 6 ejes</translation>
+    </message>
+</context>
+<context>
     <name>accelnav::ui::LivePlots</name>
     <message>
-        <location filename="../../ui/live/live_plots.cpp" line="+36"/>
+        <location filename="../../ui/live/live_plots.cpp" line="+42"/>
         <source>Acceleration</source>
         <translation>Aceleración</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+17"/>
+        <location line="+18"/>
+        <location line="+8"/>
         <source>time (s)</source>
         <translation>tiempo (s)</translation>
     </message>
     <message>
-        <location line="-16"/>
+        <location line="-25"/>
         <source>acceleration (g)</source>
         <translation>aceleración (g)</translation>
     </message>
@@ -1594,6 +1847,21 @@ z %3 g
         <location line="+2"/>
         <source>%1 filtered</source>
         <translation>%1 filtrada</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Angular rate</source>
+        <translation>Velocidad angular</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rate (°/s)</source>
+        <translation>velocidad (°/s)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>ω%1</source>
+        <translation>ω%1</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1621,7 +1889,22 @@ z %3 g
         <translation>estimación de %1</translation>
     </message>
     <message>
-        <location line="+103"/>
+        <location line="+5"/>
+        <source>heading ψ (right)</source>
+        <translation>rumbo ψ (dcha.)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>heading (°)</source>
+        <translation>rumbo (°)</translation>
+    </message>
+    <message>
+        <location line="+79"/>
+        <source>Roll, pitch and heading</source>
+        <translation>Roll, pitch y rumbo</translation>
+    </message>
+    <message>
+        <location line="+76"/>
         <source>calibrated, filtered (g)</source>
         <translation>calibrada, filtrada (g)</translation>
     </message>
@@ -1659,18 +1942,18 @@ z %3 g
         <translation>Calibración</translation>
     </message>
     <message>
-        <location line="+93"/>
+        <location line="+95"/>
         <source>Calibration not loaded: %1</source>
         <translation>Calibración no cargada: %1</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+371"/>
+        <location line="+420"/>
         <source>not recording</source>
         <translation>sin grabar</translation>
     </message>
     <message>
-        <location line="-335"/>
+        <location line="-384"/>
         <source>&amp;File</source>
         <translation>&amp;Archivo</translation>
     </message>
@@ -1696,13 +1979,13 @@ z %3 g
     </message>
     <message>
         <location line="+1"/>
-        <location line="+174"/>
+        <location line="+185"/>
         <location line="+8"/>
         <source>&amp;Connect</source>
         <translation>&amp;Conectar</translation>
     </message>
     <message>
-        <location line="-170"/>
+        <location line="-181"/>
         <source>Recording &amp;folder…</source>
         <translation>&amp;Carpeta de grabaciones…</translation>
     </message>
@@ -1797,13 +2080,12 @@ z %3 g
         <translation>&amp;Acerca de accelnav</translation>
     </message>
     <message>
-        <location line="+108"/>
-        <location line="+501"/>
+        <location line="+321"/>
         <source>preset: %1</source>
         <translation>preajuste: %1</translation>
     </message>
     <message>
-        <location line="-460"/>
+        <location line="-168"/>
         <source>Choose a serial port first</source>
         <translation>Elija primero un puerto serie</translation>
     </message>
@@ -1813,12 +2095,27 @@ z %3 g
         <translation>%1: no existe el archivo</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+32"/>
         <source>&amp;Disconnect</source>
         <translation>&amp;Desconectar</translation>
     </message>
     <message>
-        <location line="+156"/>
+        <location line="+102"/>
+        <source>gyro bias x %1 y %2 z %3 °/s</source>
+        <translation>sesgo del giroscopio x %1 y %2 z %3 °/s</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>(settling, ±%1 °/s)</source>
+        <translation>(estabilizándose, ±%1 °/s)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>gyro bias: waiting for the first rest</source>
+        <translation>sesgo del giroscopio: esperando el primer reposo</translation>
+    </message>
+    <message>
+        <location line="+74"/>
         <source>⚠ %1</source>
         <translation>⚠ %1</translation>
     </message>
@@ -1833,12 +2130,12 @@ z %3 g
         <translation>guardado %1</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+25"/>
         <source>%1: the folder cannot be created</source>
         <translation>%1: no se puede crear la carpeta</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+11"/>
         <source>● %1</source>
         <translation>● %1</translation>
     </message>
@@ -1883,12 +2180,12 @@ z %3 g
         <translation>⚠ SIN DATOS desde hace %1 s</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+101"/>
         <source>Calibration saved to %1</source>
         <translation>Calibración guardada en %1</translation>
     </message>
     <message>
-        <location line="+79"/>
+        <location line="+80"/>
         <source>Load a calibration</source>
         <translation>Cargar una calibración</translation>
     </message>
@@ -1928,7 +2225,7 @@ z %3 g
         <translation>&lt;h3&gt;accelnav %1&lt;/h3&gt;&lt;p&gt;Consola de navegación para un apuntador quirúrgico de mano con un acelerómetro MEMS de 3 ejes: calibración, trazos en vivo con su longitud e incertidumbre, y revisión posterior.&lt;/p&gt;&lt;p&gt;Basada en la tesis «Localizador espacial para cirugía basado en acelerometría MEMS».&lt;/p&gt;&lt;p&gt;Cómo se mide un trazo, con las ecuaciones de la tesis: docs/pipeline.md; los archivos de sesión y de calibración: docs/formats.md.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="-810"/>
+        <location line="-885"/>
         <source>Stopped</source>
         <translation>Detenido</translation>
     </message>
@@ -1958,12 +2255,12 @@ z %3 g
         <translation>Terminado</translation>
     </message>
     <message>
-        <location line="+190"/>
+        <location line="+192"/>
         <source>New &amp;experiment report…</source>
         <translation>Nuevo informe de &amp;experimento…</translation>
     </message>
     <message>
-        <location line="-105"/>
+        <location line="-107"/>
         <source>Stroke</source>
         <translation>Trazo</translation>
     </message>
@@ -1973,7 +2270,7 @@ z %3 g
         <translation>Recorrido desde la referencia</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+42"/>
         <source>tip %1 ± %2 cm from the reference</source>
         <translation>punta a %1 ± %2 cm de la referencia</translation>
     </message>
@@ -1998,7 +2295,7 @@ z %3 g
         <translation>&amp;OpenIGTLink…</translation>
     </message>
     <message>
-        <location line="+142"/>
+        <location line="+153"/>
         <source>OpenIGTLink off</source>
         <translation>OpenIGTLink apagado</translation>
     </message>
@@ -2029,7 +2326,7 @@ z %3 g
 <context>
     <name>accelnav::ui::ReviewFigures</name>
     <message>
-        <location filename="../../ui/review/review_figures.cpp" line="+63"/>
+        <location filename="../../ui/review/review_figures.cpp" line="+62"/>
         <source>Fig. 4.1 Acceleration, calibrated</source>
         <translation>Fig. 4.1 Aceleración calibrada</translation>
     </message>
@@ -2084,23 +2381,12 @@ z %3 g
         <translation>estimación de %1</translation>
     </message>
     <message>
-        <location line="+46"/>
-        <source>%1: the picture could not be written</source>
-        <translation>%1: no se pudo escribir la imagen</translation>
-    </message>
-    <message>
-        <location line="+12"/>
+        <location line="+54"/>
         <source>accelnav stroke figures</source>
         <translation>figuras de trazos de accelnav</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <location line="+8"/>
-        <source>%1: the PDF could not be written</source>
-        <translation>%1: no se pudo escribir el PDF</translation>
-    </message>
-    <message>
-        <location line="-143"/>
+        <location line="-127"/>
         <source>Fig. 4.2 Acceleration, filtered</source>
         <translation>Fig. 4.2 Aceleración filtrada</translation>
     </message>
@@ -2141,12 +2427,12 @@ z %3 g
 <context>
     <name>accelnav::ui::SessionReviewWindow</name>
     <message>
-        <location filename="../../ui/review/session_review.cpp" line="+82"/>
+        <location filename="../../ui/review/session_review.cpp" line="+85"/>
         <source>accelnav — session review</source>
         <translation>accelnav — revisión de sesiones</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+54"/>
         <source>Session not read</source>
         <translation>Sesión no leída</translation>
     </message>
@@ -2176,7 +2462,7 @@ z %3 g
         <translation> Preajuste </translation>
     </message>
     <message>
-        <location line="-96"/>
+        <location line="-100"/>
         <location line="+3"/>
         <source>improved</source>
         <translation>mejorado</translation>
@@ -2187,7 +2473,7 @@ z %3 g
         <translation>tesis</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+108"/>
         <source> Integrator </source>
         <translation> Integrador </translation>
     </message>
@@ -2257,7 +2543,7 @@ z %3 g
         <translation>No se pudieron recalcular las señales de este trazo</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+24"/>
         <source>Stroke %1: %2 ± %3 cm; tip %4 cm from the reference</source>
         <translation>Trazo %1: %2 ± %3 cm; punta a %4 cm de la referencia</translation>
     </message>
@@ -2287,23 +2573,23 @@ z %3 g
         <translation>seis posiciones</translation>
     </message>
     <message>
-        <location line="-88"/>
-        <location line="+89"/>
+        <location line="-92"/>
+        <location line="+93"/>
         <source>Calibration: %1</source>
         <translation>Calibración: %1</translation>
     </message>
     <message>
-        <location line="-365"/>
+        <location line="-373"/>
         <source>imu</source>
         <translation>imu</translation>
     </message>
     <message>
-        <location line="+98"/>
+        <location line="+102"/>
         <source>thesis: the seed&apos;s pipeline as printed; improved: what the benchmark shows is better; imu: the error-state filter of a pointer with a gyroscope (sessions with gyro columns)</source>
         <translation>tesis: el proceso de la tesis tal como está impreso; mejorado: lo que la evaluación muestra que es mejor; imu: el filtro de estado de error de un apuntador con giróscopo (sesiones con columnas de giróscopo)</translation>
     </message>
     <message>
-        <location line="+269"/>
+        <location line="+273"/>
         <source>Reading…</source>
         <translation>Leyendo…</translation>
     </message>
@@ -2349,7 +2635,7 @@ z %3 g
         <translation>Seleccione primero un trazo</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Open a session</source>
         <translation>Abrir una sesión</translation>
     </message>
@@ -2394,7 +2680,7 @@ z %3 g
         <translation>Figuras escritas en %1</translation>
     </message>
     <message>
-        <location line="-98"/>
+        <location line="-99"/>
         <source>Open a session file with “Open session…”.</source>
         <translation>Abra un archivo de sesión con «Abrir sesión…».</translation>
     </message>
@@ -2423,6 +2709,11 @@ z %3 g
         <location line="+1"/>
         <source>simulated pointer holding calibration poses (seed %1)</source>
         <translation>apuntador simulado en las posiciones de calibración (semilla %1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>simulated pointer pivoting about its tip (seed %1)</source>
+        <translation>apuntador simulado pivotando sobre su punta (semilla %1)</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2508,18 +2799,23 @@ z %3 g
 <context>
     <name>accelnav::ui::SourcePanel</name>
     <message>
-        <location filename="../../ui/live/source_panel.cpp" line="+33"/>
+        <location filename="../../ui/live/source_panel.cpp" line="+28"/>
+        <source>6-axis pointer (gyroscope)</source>
+        <translation>apuntador de 6 ejes (giroscopio)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>real time</source>
         <translation>tiempo real</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+129"/>
+        <location line="+135"/>
         <source>Connect</source>
         <translation>Conectar</translation>
     </message>
     <message>
-        <location line="-125"/>
+        <location line="-131"/>
         <source>Source:</source>
         <translation>Fuente:</translation>
     </message>
@@ -2549,7 +2845,12 @@ z %3 g
         <translation>El dispositivo simulado y sus trazos dependen de la semilla</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+3"/>
+        <source>A simulated pointer with an accelerometer and a gyroscope at 200 Hz, its tip a few centimetres from the sensor; it turns while drawing and about its tip between strokes</source>
+        <translation>Un apuntador simulado con acelerómetro y giroscopio a 200 Hz, con la punta a unos centímetros del sensor; gira mientras traza y alrededor de su punta entre trazos</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>Serial device; a path such as /dev/ttyACM0 or a symbolic link may be typed</source>
         <translation>Dispositivo serie; se puede escribir una ruta como /dev/ttyACM0 o un enlace simbólico</translation>
     </message>
@@ -2599,7 +2900,7 @@ z %3 g
         <translation>Reproducir a la velocidad grabada; desmarcado: lo más rápido posible</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+50"/>
         <source>Disconnect</source>
         <translation>Desconectar</translation>
     </message>
@@ -2748,7 +3049,8 @@ z %3 g
         <translation>Pnx (cm)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../../ui/widgets/chained_path_view.cpp" line="-75"/>
+        <location filename="../../ui/widgets/plot_style.cpp" line="+1"/>
         <source>Pny (cm)</source>
         <translation>Pny (cm)</translation>
     </message>
