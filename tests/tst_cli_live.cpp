@@ -56,20 +56,31 @@ struct CliRun {
     return run;
 }
 
-/// A simulated session and its device's true calibration, as files.
-void writeSimulation(const QTemporaryDir& dir, int strokes, std::string& session, std::string& calibrationPath)
+/// A simulated session and its device's true calibration, as files; with shortPress, a
+/// 33 ms press of the button alone half way between the first two strokes' presses.
+void writeSimulation(const QTemporaryDir& dir, int strokes, std::string& session, std::string& calibrationPath,
+                     bool shortPress = false)
 {
     session = dir.filePath(QStringLiteral("session.csv")).toStdString();
     calibrationPath = dir.filePath(QStringLiteral("calibration.json")).toStdString();
     dsp::PointerSimulator simulator(testing::shortSimulation(strokes, 31));
+    std::vector<dsp::Sample> samples;
+    dsp::Sample s;
+    while (simulator.next(s))
+        samples.push_back(s);
+    if (shortPress) {
+        QVERIFY(simulator.strokes().size() >= 2);
+        const double pressS = 0.5 * (simulator.strokes()[0].releaseS + simulator.strokes()[1].pressS);
+        for (dsp::Sample& sample : samples)
+            sample.button = sample.button || (sample.tS >= pressS && sample.tS < pressS + 0.033);
+    }
     io::SessionWriter writer;
     io::SessionMetadata metadata;
     metadata.sampleRateHz = 120.0;
     metadata.rangeG = 2.0;
     QVERIFY(!writer.open(session, metadata));
-    dsp::Sample s;
-    while (simulator.next(s))
-        QVERIFY(!writer.write(s));
+    for (const dsp::Sample& sample : samples)
+        QVERIFY(!writer.write(sample));
     QVERIFY(!writer.close());
     dsp::Calibration calibration = simulator.device().trueCalibration();
     QVERIFY(!io::writeCalibration(calibrationPath, calibration));
@@ -172,6 +183,36 @@ private slots:
         const double streamS = summary.value(QStringLiteral("stream_duration_s")).toDouble();
         const std::vector<dsp::Sample> samples = io::readSession(session).samples;
         QVERIFY(std::abs(streamS - (samples.back().tS - samples.front().tS)) < 1e-6);
+    }
+
+    void aPressTooShortToMeasureIsCountedInTheSummaryAsProcessWarns()
+    {
+        // Issue: a 33 ms press gave no stroke and no word. live's summary counts it, process warns.
+        QTemporaryDir dir;
+        std::string session;
+        std::string calibration;
+        writeSimulation(dir, 3, session, calibration, true);
+        const CliRun run = runCli({"live", "--replay", session, "--fast", "--calibration", calibration});
+        QVERIFY2(run.exitCode == 0, run.err.c_str());
+        QCOMPARE(run.summary().value(QStringLiteral("strokes")).toInt(), 3);
+        QCOMPARE(run.summary().value(QStringLiteral("press_too_short")).toInt(), 1);
+        const std::string result = dir.filePath(QStringLiteral("result.json")).toStdString();
+        const CliRun processed = runCli({"process", session, "--calibration", calibration, "--json", "-o", result});
+        QVERIFY2(processed.exitCode == 0, processed.err.c_str());
+        QFile file(QString::fromStdString(result));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QJsonObject document = QJsonDocument::fromJson(file.readAll()).object();
+        QCOMPARE(document.value(QStringLiteral("strokes")).toArray().size(), 3);
+        const QJsonArray warnings = document.value(QStringLiteral("warnings")).toArray();
+        QVERIFY2(std::any_of(warnings.begin(), warnings.end(),
+                             [](const QJsonValue& w) { return w.toString().startsWith(QStringLiteral("press-too-short: 1 button press ")); }),
+                 qPrintable(QJsonDocument(warnings).toJson()));
+
+        // Without the short press the count is 0, not absent.
+        QTemporaryDir clean;
+        writeSimulation(clean, 3, session, calibration);
+        const CliRun cleanRun = runCli({"live", "--replay", session, "--fast", "--calibration", calibration});
+        QCOMPARE(cleanRun.summary().value(QStringLiteral("press_too_short")).toInt(-1), 0);
     }
 
     void liveIgtlServesTheChainedPositionsOfProcessToIndependentClients()

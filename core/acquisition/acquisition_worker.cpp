@@ -100,6 +100,7 @@ void AcquisitionWorker::start(const SourceConfig& config)
     // again, so the pipeline and the recording below see the first sample.
     m_source->start();
     rebuildPipeline();
+    m_pressesTooShortBefore = 0;   // the last source's presses are not this one's
     if (m_recordingRequested && !m_source->failed())
         openRecording();
 }
@@ -155,6 +156,9 @@ void AcquisitionWorker::rebuildPipeline()
         traits.gyroRangeDps = metadata.gyroRangeDps.value_or(0.0);
         traits.hasButton = m_source->hasButton();
     }
+    // A new pipeline (new settings or calibration) counts afresh; the source's total goes on.
+    if (m_pipeline)
+        m_pressesTooShortBefore += m_pipeline->pressesTooShort();
     m_pipeline.emplace(s, m_calibration, traits);
     m_displayFilter = dsp::FirFilter(s.lowPass);
     m_block.filterDelayS = m_displayFilter.diagnostics().groupDelayS;
@@ -358,6 +362,7 @@ void AcquisitionWorker::refreshHealth(SteadyTime now)
         m_health.reconnects = c.reconnects;
     }
     m_health.lastSampleAgeS = std::max(0.0, secondsOf(now - m_lastSample));
+    m_health.pressesTooShort = m_pressesTooShortBefore + (m_pipeline ? m_pipeline->pressesTooShort() : 0);
 }
 
 void AcquisitionWorker::scheduleBlock(SteadyTime now)

@@ -112,6 +112,7 @@ private:
     dsp::Calibration m_calibration;
     dsp::PipelineSettings m_pipelineSettings;
     std::optional<LivePipeline> m_pipeline;
+    std::size_t m_pressesTooShortBefore = 0;   ///< counted by this source's earlier pipelines (rebuilt on new settings)
     dsp::FirFilter m_displayFilter;
 
     LiveBlock m_block;

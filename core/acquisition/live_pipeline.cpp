@@ -108,6 +108,12 @@ bool LivePipeline::inStroke() const
     return false;
 }
 
+std::size_t LivePipeline::pressesTooShort() const
+{
+    const auto* strokes = std::get_if<dsp::StrokePipeline>(&m_pipeline);
+    return strokes ? strokes->diagnostics().pressesTooShort : 0;
+}
+
 bool LivePipeline::awaitingRestAfter() const
 {
     const auto* strokes = std::get_if<dsp::StrokePipeline>(&m_pipeline);

@@ -41,6 +41,8 @@ public:
     /// Calibrated acceleration of the last sample pushed, g.
     [[nodiscard]] const dsp::Vec3& lastCalibratedG() const { return m_lastCalibratedG; }
     [[nodiscard]] bool inStroke() const;
+    /// Accelerometer only: button presses too short to measure, no stroke made (finding press-too-short).
+    [[nodiscard]] std::size_t pressesTooShort() const;
     /// Accelerometer only: released, waiting for the rest after it (the filter has no such state).
     [[nodiscard]] bool awaitingRestAfter() const;
     /// Accelerometer only: the stroke in progress estimated so far (imu: the filter pose says it).

@@ -76,6 +76,7 @@ struct LinkHealth {
     quint64 droppedSamples = 0;    ///< samples missing in the time line (receive counter or time stamps)
     double lastSampleAgeS = 0.0;   ///< steady-clock time since the last sample arrived (since connecting before any)
     int reconnects = 0;            ///< times the link came back after a disconnect
+    quint64 pressesTooShort = 0;   ///< button presses too short to measure a stroke from (finding press-too-short)
     QString message;               ///< last error or note, human readable
     bool sourceFailed = false;     ///< the source ended on an error (a replay file that stopped parsing); message says why
 };

@@ -164,6 +164,8 @@ struct RunTotals {
     json.value(static_cast<std::int64_t>(totals.health.droppedSamples));
     json.key("reconnects");
     json.value(totals.health.reconnects);
+    json.key("press_too_short");
+    json.value(static_cast<std::int64_t>(totals.health.pressesTooShort));
     json.key("duration_s");
     json.value(wallS, 3);
     json.key("stream_duration_s");
