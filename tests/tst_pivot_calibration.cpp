@@ -132,11 +132,13 @@ void TestPivotCalibration::gyroBiasIsTakenFromTheFirstRest()
 }
 
 // A raw recording with a 30 mg accelerometer bias and its calibration gives the tip the
-// calibrated one gives.
+// calibrated one gives (both with an accelerometer model, so b_a has the same prior).
 void TestPivotCalibration::calibrationIsAppliedFirst()
 {
     PivotRecordingSpec spec;
-    const PivotCalibrationResult clean = accelnav::dsp::fitPivotCalibration(pivotRecording(spec), Calibration{});
+    Calibration none;
+    none.model = CalibrationModel::SixPosition;   // bias 0, scale 1: the readings as they are
+    const PivotCalibrationResult clean = accelnav::dsp::fitPivotCalibration(pivotRecording(spec), none);
     spec.accelBiasG = Vec3(0.03, -0.02, 0.025);
     Calibration calibration;
     calibration.model = CalibrationModel::SixPosition;

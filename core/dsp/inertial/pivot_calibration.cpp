@@ -18,12 +18,39 @@ namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-// Unknowns: r (m), u0 (m/s²), b_a (m/s²), the tilt drift c (rad/s, two components).
-constexpr int kUnknowns = 11;
+// Unknowns, in this order: r (m), u0 (m/s²), b_a (m/s²), the tilt drift c (rad/s, two
+// components) and its rate d (rad/s², two), the gyro scale errors s (three) and the
+// accelerometer-to-gyro rotation δq (rad, three).
+constexpr int kUnknowns = 19;
+constexpr int kTip = 0;
+constexpr int kRestGravity = 3;
+constexpr int kAccelBias = 6;
+constexpr int kDrift = 9;
+constexpr int kDriftRate = 11;
+constexpr int kGyroScale = 13;
+constexpr int kAccelRotation = 16;
 using MatX = Eigen::Matrix<double, kUnknowns, kUnknowns>;
 using VecX = Eigen::Matrix<double, kUnknowns, 1>;
 using Mat3X = Eigen::Matrix<double, 3, kUnknowns>;
 using Mat32 = Eigen::Matrix<double, 3, 2>;
+
+/// A block of unknowns: where it starts, how many, whether this fit has it.
+struct Block {
+    int first;
+    int size;
+    bool fitted;
+};
+
+std::array<Block, 7> blocksOf(const PivotCalibrationSettings& settings)
+{
+    return {{{kTip, 3, true},
+             {kRestGravity, 3, settings.fitRestGravity},
+             {kAccelBias, 3, settings.fitAccelBias},
+             {kDrift, 2, settings.fitTiltDrift},
+             {kDriftRate, 2, settings.fitTiltDrift && settings.fitTiltDriftRate},
+             {kGyroScale, 3, settings.fitGyroScale},
+             {kAccelRotation, 3, settings.fitAccelRotation}}};
+}
 
 /// [v]×: v × x = [v]× x.
 Mat3 skew(const Vec3& v)
@@ -123,13 +150,15 @@ std::size_t firstRestLength(const Calibrated& c, double rateHz, const PivotCalib
 }
 
 /// Orientation of each sample relative to the first, q_b0b (body now → body at the
-/// start), by the midpoint rule on the bias-free rate (Solà eq. 224, zeroth order).
-std::vector<Eigen::Quaterniond> integrateOrientation(const Calibrated& c)
+/// start), by the midpoint rule on the bias-free rate (Solà eq. 224, zeroth order), the
+/// reading divided by 1 + the scale error.
+std::vector<Eigen::Quaterniond> integrateOrientation(const Calibrated& c, const Vec3& gyroScaleError = Vec3::Zero())
 {
     std::vector<Eigen::Quaterniond> q(c.tS.size(), Eigen::Quaterniond::Identity());
+    const Vec3 scale = Vec3::Ones() + gyroScaleError;
     for (std::size_t k = 1; k < q.size(); ++k) {
         const double dtS = c.tS[k] - c.tS[k - 1];
-        const Vec3 meanRateRad = 0.5 * (c.gyroDps[k] + c.gyroDps[k - 1]) * kDegToRad;
+        const Vec3 meanRateRad = 0.5 * (c.gyroDps[k] + c.gyroDps[k - 1]).cwiseQuotient(scale) * kDegToRad;
         q[k] = (q[k - 1] * quaternionExp(meanRateRad * dtS)).normalized();
     }
     return q;
@@ -156,15 +185,26 @@ void describeSweep(const std::vector<Eigen::Quaterniond>& q, PivotCalibrationRes
     result.sweptDeg = largest;
 }
 
+/// The corrections of one fit that the next applies to the data before integrating again.
+struct Corrections {
+    Vec3 gyroScaleError = Vec3::Zero();     ///< reading = (1 + s)·rate: the rate is reading / (1 + s)
+    Vec3 accelRotationRad = Vec3::Zero();   ///< accelerometer reading = Exp(δq)·f: f = Exp(δq)ᵀ·reading
+    Vec3 restGravityMs2 = Vec3::Zero();     ///< the guess of u0 the columns below are built on
+};
+
 /// The least-squares problem of the header's equation, accumulated as normal equations
-/// over the smoothed samples. Unknowns: r (m), then where they are fitted u0 (the
-/// gravity reading at the first rest, m/s²), b_a (m/s²) and the tilt drift c.
+/// over the smoothed samples (docs/pipeline.md §15.2). Unknowns: r (m), then where they
+/// are fitted u0 (the gravity reading at the first rest, m/s²), b_a (m/s²) and the
+/// errors of the integrated orientation R(t), each a small rotation δφ(t) of the body
+/// frame that makes the predicted gravity g_b = R(t)ᵀ u0 err by g_b × δφ:
 ///
-/// The tilt drift: a gyro bias left over after the rest's (its standard error) turns the
-/// integrated orientation away from the true one at a steady rate, so the gravity the
-/// fit predicts leans by an angle c·t about an axis of the first rest's frame; the
-/// prediction's error is then Rᵀ(t)·(c t × u0), linear in c. Its component along u0
-/// turns gravity about itself and is not seen, so c has two components, across u0.
+/// - the tilt drift: a gyro bias left over after the rest's (its standard error), and the
+///   bias's drift over the recording, lean the orientation by c·t + d·t² about an axis of
+///   the first rest's frame; only the two components across u0 are seen;
+/// - the gyro's scale errors s: the rate read is (1 + s)·ω, so to first order
+///   δφ = diag(θ(t))·s with θ(t) = ∫ω dt per body axis (Groves 2013, §4.4.2 and §14.2.1);
+/// - the accelerometer's axes turned by δq from the gyro's (what an upper-triangular
+///   calibration matrix cannot remove): its reading is f + δq × g_b to first order.
 struct NormalEquations {
     MatX ata = MatX::Zero();
     VecX atb = VecX::Zero();
@@ -174,33 +214,56 @@ struct NormalEquations {
 };
 
 NormalEquations accumulate(const Calibrated& c, const std::vector<Eigen::Quaterniond>& q, std::size_t width,
-                           const Vec3& restGravityMs2, const PivotCalibrationSettings& settings)
+                           const Corrections& corrections, const PivotCalibrationSettings& settings)
 {
     const std::size_t n = c.tS.size();
     std::vector<Vec3> forceMs2(n);
     std::vector<Vec3> rateRad(n);
     std::vector<Mat3> centripetal(n);
-    std::vector<Mat3> startToBody(n);   // C_b b0 = R(t)ᵀ: a vector of the first rest's frame in today's body frame
-    std::vector<Mat32> drift(n);
+    std::vector<Vec3> knownGravityMs2(n, Vec3::Zero());   // R(t)ᵀ u0 where u0 is not fitted
+    std::vector<Mat3X> columns(n, Mat3X::Zero());
+    const Vec3& restGravityMs2 = corrections.restGravityMs2;
     const Vec3 up = restGravityMs2.normalized();
     Mat32 across;
     across.col(0) = up.unitOrthogonal();
     across.col(1) = up.cross(across.col(0));
-    const Mat3 leanOfGravity = -skew(restGravityMs2);   // c × u0 = −[u0]× c
+    const Mat32 leanOfGravity = -skew(restGravityMs2) * across;   // c × u0 = −[u0]× c
+    const Mat3 accelToGyro = quaternionExp(corrections.accelRotationRad).toRotationMatrix().transpose();
+    Vec3 angleRad = Vec3::Zero();   // θ(t) = ∫ω dt per body axis
     for (std::size_t k = 0; k < n; ++k) {
-        forceMs2[k] = c.accelG[k] * kStandardGravityMs2;
-        rateRad[k] = c.gyroDps[k] * kDegToRad;
+        forceMs2[k] = accelToGyro * c.accelG[k] * kStandardGravityMs2;
+        rateRad[k] = c.gyroDps[k].cwiseQuotient(Vec3::Ones() + corrections.gyroScaleError) * kDegToRad;
+        if (k > 0)
+            angleRad += 0.5 * (rateRad[k] + rateRad[k - 1]) * (c.tS[k] - c.tS[k - 1]);
         const Mat3 w = skew(rateRad[k]);
         centripetal[k] = w * w;
-        startToBody[k] = q[k].toRotationMatrix().transpose();
-        drift[k] = (c.tS[k] - c.tS.front()) * startToBody[k] * leanOfGravity * across;
+        const Mat3 startToBody = q[k].toRotationMatrix().transpose();   // C_b b0 = R(t)ᵀ
+        const Vec3 gravityBody = startToBody * restGravityMs2;
+        const double tS = c.tS[k] - c.tS.front();
+        Mat3X& a = columns[k];
+        if (settings.fitRestGravity)
+            a.block<3, 3>(0, kRestGravity) = startToBody;
+        else
+            knownGravityMs2[k] = gravityBody;
+        if (settings.fitAccelBias)
+            a.block<3, 3>(0, kAccelBias).setIdentity();
+        if (settings.fitTiltDrift) {
+            a.block<3, 2>(0, kDrift) = tS * startToBody * leanOfGravity;
+            if (settings.fitTiltDriftRate)
+                a.block<3, 2>(0, kDriftRate) = tS * tS * startToBody * leanOfGravity;
+        }
+        // The reading is corrected by the last fit's s and δq; these columns fit what is left.
+        if (settings.fitGyroScale)
+            a.block<3, 3>(0, kGyroScale) = -skew(gravityBody) * angleRad.asDiagonal();
+        if (settings.fitAccelRotation)
+            a.block<3, 3>(0, kAccelRotation) = -skew(gravityBody);
     }
     // One moving average on every term: the equation is linear in each, so it still holds.
     const std::vector<Vec3> forceSmooth = movingAverage(forceMs2, width);
     const std::vector<Vec3> rateSmooth = movingAverage(rateRad, width);
     const std::vector<Mat3> centripetalSmooth = movingAverage(centripetal, width);
-    const std::vector<Mat3> startToBodySmooth = movingAverage(startToBody, width);
-    const std::vector<Mat32> driftSmooth = movingAverage(drift, width);
+    const std::vector<Vec3> knownGravitySmooth = movingAverage(knownGravityMs2, width);
+    const std::vector<Mat3X> columnsSmooth = movingAverage(columns, width);
 
     NormalEquations eq;
     const std::size_t half = width / 2;
@@ -210,17 +273,9 @@ NormalEquations accumulate(const Calibrated& c, const std::vector<Eigen::Quatern
             continue;
         const Vec3 accelRad = (rateSmooth[k + 1] - rateSmooth[k - 1]) / spanS;   // α of the smoothed rate
         const Mat3 lever = skew(accelRad) + centripetalSmooth[k];                // α×r + ω×(ω×r) = lever·r
-        Mat3X a = Mat3X::Zero();
-        Vec3 b = forceSmooth[k];
-        a.block<3, 3>(0, 0) = -lever;
-        if (settings.fitRestGravity)
-            a.block<3, 3>(0, 3) = startToBodySmooth[k];
-        else
-            b -= startToBodySmooth[k] * restGravityMs2;
-        if (settings.fitAccelBias)
-            a.block<3, 3>(0, 6) = Mat3::Identity();
-        if (settings.fitTiltDrift)
-            a.block<3, 2>(0, 9) = driftSmooth[k];
+        Mat3X a = columnsSmooth[k];
+        a.block<3, 3>(0, kTip) = -lever;
+        const Vec3 b = forceSmooth[k] - knownGravitySmooth[k];
         eq.ata += a.transpose() * a;
         eq.atb += a.transpose() * b;
         eq.btb += b.squaredNorm();
@@ -235,40 +290,89 @@ void refuse(PivotCalibrationResult& result, FindingCode code, std::string messag
     result.reasons.push_back({code, std::move(message), {}});
 }
 
-void solve(const NormalEquations& eq, std::size_t width, const PivotCalibrationSettings& settings,
-           PivotCalibrationResult& result)
+/// 1/σ² of each unknown's prior (0: none). The gyro's scale errors and the accelerometer's
+/// rotation have the spread of the parts' tolerances; b_a, when a calibration has already
+/// removed the accelerometer's bias, that of a day's change. They keep an unknown that the
+/// recording does not show (the scale of an axis it hardly turned about) at its prior
+/// instead of leaving the normal equations singular, and enter the covariance.
+VecX priorPrecision(const PivotCalibrationSettings& settings, bool calibratedAccelerometer)
+{
+    VecX precision = VecX::Zero();
+    const auto set = [&](int first, double sigma) {
+        if (sigma > 0.0)
+            precision.segment<3>(first).setConstant(1.0 / (sigma * sigma));
+    };
+    if (settings.fitAccelBias && calibratedAccelerometer)
+        set(kAccelBias, settings.accelBiasPriorMg * 1e-3 * kStandardGravityMs2);
+    if (settings.fitGyroScale)
+        set(kGyroScale, settings.gyroScalePriorPercent / 100.0);
+    if (settings.fitAccelRotation)
+        set(kAccelRotation, settings.accelRotationPriorDeg * kDegToRad);
+    return precision;
+}
+
+/// The fit's solution and covariance (its variance from the residual).
+struct Solution {
+    VecX x = VecX::Zero();
+    MatX covariance = MatX::Zero();
+    double rss = 0.0;
+};
+
+Solution solve(const NormalEquations& eq, std::size_t width, const PivotCalibrationSettings& settings,
+               const VecX& prior)
 {
     // Unknowns not fitted have zero columns: pin them with a unit diagonal.
     MatX ata = eq.ata;
-    int unknowns = 3;
-    const std::array<std::pair<bool, int>, 3> blocks = {
-        {{settings.fitRestGravity, 3}, {settings.fitAccelBias, 6}, {settings.fitTiltDrift, 9}}};
-    for (const auto& [fitted, first] : blocks) {
-        const int size = first == 9 ? 2 : 3;
-        if (fitted)
-            unknowns += size;
+    int unknowns = 0;
+    for (const Block& block : blocksOf(settings)) {
+        if (block.fitted)
+            unknowns += block.size;
         else
-            ata.block(first, first, size, size).setIdentity();
+            ata.block(block.first, block.first, block.size, block.size).setIdentity();
     }
-    const Eigen::LDLT<MatX> ldlt(ata);
-    const VecX x = ldlt.solve(eq.atb);
-    const double rss = std::max(0.0, eq.btb - 2.0 * x.dot(eq.atb) + x.dot(eq.ata * x));
     const double observations = 3.0 * static_cast<double>(eq.rows);
-    // The moving average makes the residuals of `width` neighbours one observation's worth.
-    const double variance = static_cast<double>(width) * rss / std::max(1.0, observations - unknowns);
-    const MatX covariance = variance * ldlt.solve(MatX::Identity());
+    const auto residualSquares = [&](const VecX& x) {
+        return std::max(0.0, eq.btb - 2.0 * x.dot(eq.atb) + x.dot(eq.ata * x));
+    };
+    // The moving average makes the residuals of `width` neighbours one observation's worth,
+    // so the data's information is AᵀA / variance with the variance scaled by the width.
+    const auto varianceOf = [&](double rss) {
+        return static_cast<double>(width) * rss / std::max(1.0, observations - unknowns);
+    };
+    // First with the priors alone as weights (they pin what the data cannot see), which
+    // gives the variance the priors are weighed against; then weighed properly.
+    MatX weighted = ata;
+    weighted.diagonal() += prior * (1e-6 * (eq.btb / std::max(1.0, observations)));
+    Solution s;
+    s.x = Eigen::LDLT<MatX>(weighted).solve(eq.atb);
+    const double variance = varianceOf(residualSquares(s.x));
+    weighted = ata;
+    weighted.diagonal() += variance * prior;
+    const Eigen::LDLT<MatX> ldlt(weighted);
+    s.x = ldlt.solve(eq.atb);
+    s.rss = residualSquares(s.x);
+    s.covariance = varianceOf(s.rss) * ldlt.solve(MatX::Identity());
+    return s;
+}
 
-    result.tipOffsetCm = 100.0 * x.head<3>();
+void describe(const Solution& s, const NormalEquations& eq, const PivotCalibrationSettings& settings,
+              const Corrections& corrections, PivotCalibrationResult& result)
+{
+    result.tipOffsetCm = 100.0 * s.x.segment<3>(kTip);
     for (int i = 0; i < 3; ++i)
-        result.tipOffsetSigmaMm[i] = 1000.0 * std::sqrt(std::max(0.0, covariance(i, i)));
+        result.tipOffsetSigmaMm[i] = 1000.0 * std::sqrt(std::max(0.0, s.covariance(kTip + i, kTip + i)));
+    result.restGravityG = corrections.restGravityMs2 / kStandardGravityMs2;
     if (settings.fitRestGravity)
-        result.restGravityG = x.segment<3>(3) / kStandardGravityMs2;
+        result.restGravityG = s.x.segment<3>(kRestGravity) / kStandardGravityMs2;
     if (settings.fitAccelBias)
-        result.accelBiasG = x.segment<3>(6) / kStandardGravityMs2;
+        result.accelBiasG = s.x.segment<3>(kAccelBias) / kStandardGravityMs2;
+    result.gyroScaleError = corrections.gyroScaleError;
+    result.accelRotationDeg = corrections.accelRotationRad * kRadToDeg;
     // The lever arm whose apparent acceleration |K r|, averaged over directions of r
     // (E‖K r‖² = ‖K‖²_F/3 for a unit r) and over the samples, equals the RMS residual.
-    const double meanLever = std::sqrt(eq.leverSquares / observations);
-    const double rmsResidual = std::sqrt(rss / static_cast<double>(std::max<std::size_t>(eq.rows, 1)));
+    const double observations = 3.0 * static_cast<double>(eq.rows);
+    const double meanLever = std::sqrt(eq.leverSquares / std::max(1.0, observations));
+    const double rmsResidual = std::sqrt(s.rss / static_cast<double>(std::max<std::size_t>(eq.rows, 1)));
     result.residualMm = meanLever > 0.0 ? 1000.0 * rmsResidual / meanLever : 0.0;
 }
 
@@ -348,7 +452,32 @@ PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Ca
     describeSweep(q, result);
 
     const std::size_t width = std::max<std::size_t>(3, 2 * static_cast<std::size_t>(std::lround(settings.smoothingS * result.sampleRateHz / 2.0)) + 1);
-    const NormalEquations eq = accumulate(c, q, width, result.restGravityG * kStandardGravityMs2, fit);
+    const VecX prior = priorPrecision(fit, calibration.model != CalibrationModel::Identity);
+    Corrections corrections;
+    corrections.restGravityMs2 = result.restGravityG * kStandardGravityMs2;
+    // Gauss–Newton on the orientation's errors: each fit's scale and rotation are applied to
+    // the readings, the orientation integrated again, and what is left fitted anew.
+    std::vector<Eigen::Quaterniond> corrected = q;
+    NormalEquations eq;
+    Solution solution;
+    const int iterations = (fit.fitGyroScale || fit.fitAccelRotation) ? std::max(1, settings.iterations) : 1;
+    for (int iteration = 0; iteration < iterations; ++iteration) {
+        if (iteration > 0)
+            corrected = integrateOrientation(c, corrections.gyroScaleError);
+        eq = accumulate(c, corrected, width, corrections, fit);
+        solution = solve(eq, width, fit, prior);
+        const bool last = iteration + 1 == iterations;
+        if (!last) {
+            if (fit.fitGyroScale)
+                corrections.gyroScaleError = (Vec3::Ones() + corrections.gyroScaleError)
+                                                 .cwiseProduct(Vec3::Ones() + solution.x.segment<3>(kGyroScale))
+                    - Vec3::Ones();
+            if (fit.fitAccelRotation)
+                corrections.accelRotationRad += solution.x.segment<3>(kAccelRotation);
+            if (fit.fitRestGravity)
+                corrections.restGravityMs2 = solution.x.segment<3>(kRestGravity);
+        }
+    }
     result.samplesUsed = eq.rows;
     if (eq.rows < settings.minSamples || result.movingS < settings.minMovingS) {
         refuse(result, FindingCode::PivotTooFewSamples,
@@ -356,7 +485,7 @@ PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Ca
                    + " s of turning: a pivot calibration needs at least " + std::to_string(settings.minSamples)
                    + " samples and " + fixedText(settings.minMovingS, 1) + " s of turning");
     }
-    solve(eq, width, fit, result);
+    describe(solution, eq, fit, corrections, result);
     judge(settings, result);
     result.accepted = result.reasons.empty() && result.tipOffsetCm.allFinite();
     return result;

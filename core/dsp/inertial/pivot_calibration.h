@@ -9,15 +9,22 @@
 //     f_b = −(α × r + ω × (ω × r)) − C_nbᵀ g_n  (+ b_a)
 //
 // which is linear in r once the orientation C_nb is integrated from the gyro. The fit is
-// linear least squares in r, the accelerometer bias b_a and (optionally) the gravity
-// reading at the first rest; everything is smoothed by one moving average, so the
-// smoothing scales both sides of the equation alike. The verdict refuses a recording
-// the fit cannot trust: no gyro, too few samples, a turn about one axis only, too small
-// a sweep. Pure C++ and Eigen.
+// linear least squares in r, the accelerometer bias b_a, the gravity reading at the first
+// rest and the errors of the integrated orientation: a lean growing with time (the gyro
+// bias left over, and its drift), the gyro's scale errors and the rotation of the
+// accelerometer's axes from the gyro's, each of which tilts the gravity the fit predicts
+// by an amount linear in it (docs/pipeline.md §15.2). The orientation is then integrated
+// again with the corrections and the fit repeated (Gauss–Newton). Everything is smoothed by
+// one moving average, so the smoothing scales both sides of the equation alike. The verdict
+// refuses a recording the fit cannot trust: no gyro, too few samples, a turn about one axis
+// only, too small a sweep. Pure C++ and Eigen.
 //
 // Sources: the PLUS toolkit's and SlicerIGT's pivot calibration of tracked styluses (the
 // same unknown tip offset, there from tracker poses); J. Solà, "Quaternion kinematics for
-// the error-state Kalman filter" (2017), eqs. for q̇ = ½ q ⊗ ω and the exponential map.
+// the error-state Kalman filter" (2017), eqs. for q̇ = ½ q ⊗ ω and the exponential map;
+// P. D. Groves, "Principles of GNSS, Inertial, and Multisensor Integrated Navigation
+// Systems", 2nd ed. (2013), §4.4 (the IMU error model: biases, scale factors,
+// misalignments) and §14.2 (attitude error growth from them).
 
 #include "dsp/calibration.h"
 #include "dsp/finding.h"
@@ -39,6 +46,13 @@ struct PivotCalibrationSettings {
     bool fitAccelBias = true;         ///< fit a constant accelerometer bias b_a beside r
     bool fitRestGravity = true;       ///< fit the gravity reading at the rest (true) or take the accelerometer's (false: ~1 mm of tip per mg of accelerometer bias)
     bool fitTiltDrift = true;         ///< fit a steady lean of the integrated orientation (the gyro bias's error)
+    bool fitTiltDriftRate = true;     ///< and its growth as t² (the gyro bias drifting over the recording)
+    bool fitGyroScale = true;         ///< fit the gyro's scale error per axis (its lean grows with the angle turned)
+    bool fitAccelRotation = true;     ///< fit the rotation of the accelerometer's axes from the gyro's
+    int iterations = 4;               ///< fits, each integrating the orientation with the last one's corrections
+    double accelBiasPriorMg = 1.0;    ///< 1σ of b_a when the calibration has an accelerometer model (a day's bias change), mg; none without one
+    double gyroScalePriorPercent = 3.0;   ///< 1σ of each gyro scale error (MEMS gyros' sensitivity tolerance, e.g. ±3 % for the MPU-6050), %
+    double accelRotationPriorDeg = 2.0;   ///< 1σ of each component of the accelerometer-to-gyro rotation, deg
     std::size_t minSamples = 400;     ///< fewer samples in the fit are refused
     double minMovingS = 3.0;          ///< and less time turning than this (|ω| above restGyroDps), s
     double minSweepDeg = 15.0;        ///< the largest turn from the first rest must reach this, deg
@@ -58,6 +72,8 @@ struct PivotCalibrationResult {
     Vec3 sweepAxesDeg = Vec3::Zero();      ///< RMS turn about the swept rotation's principal axes, largest first, deg
     Vec3 gyroBiasDps = Vec3::Zero();       ///< the gyro bias removed (calibration's plus the rest's), deg/s
     Vec3 accelBiasG = Vec3::Zero();        ///< the fitted accelerometer bias b_a (0 when not fitted), g
+    Vec3 gyroScaleError = Vec3::Zero();    ///< fitted gyro scale error per axis: reading = (1 + s)·rate + bias (0 when not fitted)
+    Vec3 accelRotationDeg = Vec3::Zero();  ///< rotation vector of the accelerometer's axes from the gyro's, deg (0 when not fitted)
     Vec3 restGravityG = Vec3::Zero();      ///< the gravity reading at the first rest (body frame), g
     double restS = 0.0;                    ///< length of the first rest, s
     double movingS = 0.0;                  ///< time spent turning, s
