@@ -205,12 +205,43 @@ struct Corrections {
 ///   δφ = diag(θ(t))·s with θ(t) = ∫ω dt per body axis (Groves 2013, §4.4.2 and §14.2.1);
 /// - the accelerometer's axes turned by δq from the gyro's (what an upper-triangular
 ///   calibration matrix cannot remove): its reading is f + δq × g_b to first order.
-struct NormalEquations {
+struct LeastSquares {
     MatX ata = MatX::Zero();
     VecX atb = VecX::Zero();
     double btb = 0.0;
+
+    [[nodiscard]] double residualSquares(const VecX& x) const
+    {
+        return std::max(0.0, btb - 2.0 * x.dot(atb) + x.dot(ata * x));
+    }
+};
+
+/// The normal equations of each accelerometer axis apart, so that they can be weighed by
+/// the inverse of that axis's residual variance (its noise: 1–5 mg, different per axis).
+struct NormalEquations {
+    std::array<LeastSquares, 3> axis;
     double leverSquares = 0.0;   ///< Σ‖K‖²_F, 1/s⁴
     std::size_t rows = 0;
+
+    [[nodiscard]] LeastSquares weighed(const Vec3& weight) const
+    {
+        LeastSquares sum;
+        for (int i = 0; i < 3; ++i) {
+            sum.ata += weight[i] * axis[i].ata;
+            sum.atb += weight[i] * axis[i].atb;
+            sum.btb += weight[i] * axis[i].btb;
+        }
+        return sum;
+    }
+
+    /// 1 / (mean squared residual) of each axis at x, scaled to a mean of 1.
+    [[nodiscard]] Vec3 inverseVariances(const VecX& x) const
+    {
+        Vec3 inverse;
+        for (int i = 0; i < 3; ++i)
+            inverse[i] = 1.0 / std::max(axis[i].residualSquares(x), 1e-30);
+        return 3.0 * inverse / inverse.sum();
+    }
 };
 
 NormalEquations accumulate(const Calibrated& c, const std::vector<Eigen::Quaterniond>& q, std::size_t width,
@@ -276,9 +307,11 @@ NormalEquations accumulate(const Calibrated& c, const std::vector<Eigen::Quatern
         Mat3X a = columnsSmooth[k];
         a.block<3, 3>(0, kTip) = -lever;
         const Vec3 b = forceSmooth[k] - knownGravitySmooth[k];
-        eq.ata += a.transpose() * a;
-        eq.atb += a.transpose() * b;
-        eq.btb += b.squaredNorm();
+        for (int i = 0; i < 3; ++i) {
+            eq.axis[i].ata += a.row(i).transpose() * a.row(i);
+            eq.axis[i].atb += a.row(i).transpose() * b[i];
+            eq.axis[i].btb += b[i] * b[i];
+        }
         eq.leverSquares += lever.squaredNorm();
         ++eq.rows;
     }
@@ -318,7 +351,7 @@ struct Solution {
     double rss = 0.0;
 };
 
-Solution solve(const NormalEquations& eq, std::size_t width, const PivotCalibrationSettings& settings,
+Solution solve(const LeastSquares& eq, std::size_t rows, std::size_t width, const PivotCalibrationSettings& settings,
                const VecX& prior)
 {
     // Unknowns not fitted have zero columns: pin them with a unit diagonal.
@@ -330,10 +363,8 @@ Solution solve(const NormalEquations& eq, std::size_t width, const PivotCalibrat
         else
             ata.block(block.first, block.first, block.size, block.size).setIdentity();
     }
-    const double observations = 3.0 * static_cast<double>(eq.rows);
-    const auto residualSquares = [&](const VecX& x) {
-        return std::max(0.0, eq.btb - 2.0 * x.dot(eq.atb) + x.dot(eq.ata * x));
-    };
+    const double observations = 3.0 * static_cast<double>(rows);
+    const auto residualSquares = [&](const VecX& x) { return eq.residualSquares(x); };
     // The moving average makes the residuals of `width` neighbours one observation's worth,
     // so the data's information is AᵀA / variance with the variance scaled by the width.
     const auto varianceOf = [&](double rss) {
@@ -372,7 +403,8 @@ void describe(const Solution& s, const NormalEquations& eq, const PivotCalibrati
     // (E‖K r‖² = ‖K‖²_F/3 for a unit r) and over the samples, equals the RMS residual.
     const double observations = 3.0 * static_cast<double>(eq.rows);
     const double meanLever = std::sqrt(eq.leverSquares / std::max(1.0, observations));
-    const double rmsResidual = std::sqrt(s.rss / static_cast<double>(std::max<std::size_t>(eq.rows, 1)));
+    const double rss = eq.weighed(Vec3::Ones()).residualSquares(s.x);
+    const double rmsResidual = std::sqrt(rss / static_cast<double>(std::max<std::size_t>(eq.rows, 1)));
     result.residualMm = meanLever > 0.0 ? 1000.0 * rmsResidual / meanLever : 0.0;
 }
 
@@ -460,12 +492,17 @@ PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Ca
     std::vector<Eigen::Quaterniond> corrected = q;
     NormalEquations eq;
     Solution solution;
+    Vec3 axisWeight = Vec3::Ones();
     const int iterations = (fit.fitGyroScale || fit.fitAccelRotation) ? std::max(1, settings.iterations) : 1;
     for (int iteration = 0; iteration < iterations; ++iteration) {
         if (iteration > 0)
             corrected = integrateOrientation(c, corrections.gyroScaleError);
         eq = accumulate(c, corrected, width, corrections, fit);
-        solution = solve(eq, width, fit, prior);
+        solution = solve(eq.weighed(axisWeight), eq.rows, width, fit, prior);
+        if (settings.weighAxes) {
+            axisWeight = eq.inverseVariances(solution.x);
+            solution = solve(eq.weighed(axisWeight), eq.rows, width, fit, prior);
+        }
         const bool last = iteration + 1 == iterations;
         if (!last) {
             if (fit.fitGyroScale)

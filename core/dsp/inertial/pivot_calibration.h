@@ -49,6 +49,7 @@ struct PivotCalibrationSettings {
     bool fitTiltDriftRate = true;     ///< and its growth as t² (the gyro bias drifting over the recording)
     bool fitGyroScale = true;         ///< fit the gyro's scale error per axis (its lean grows with the angle turned)
     bool fitAccelRotation = true;     ///< fit the rotation of the accelerometer's axes from the gyro's
+    bool weighAxes = true;            ///< weigh each accelerometer axis's equations by the inverse of its residual variance
     int iterations = 4;               ///< fits, each integrating the orientation with the last one's corrections
     double accelBiasPriorMg = 1.0;    ///< 1σ of b_a when the calibration has an accelerometer model (a day's bias change), mg; none without one
     double gyroScalePriorPercent = 3.0;   ///< 1σ of each gyro scale error (MEMS gyros' sensitivity tolerance, e.g. ±3 % for the MPU-6050), %
