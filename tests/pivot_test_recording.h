@@ -4,7 +4,9 @@
 // (docs/pipeline.md §15): the tip is fixed at the origin, the pointer's orientation
 // follows a smooth sweep about two body axes after a rest, and the sensor at −C_nb·r
 // reads the specific force of its position's second derivative (taken numerically, not
-// from the fit's own formula) and the angular rate of the orientation's derivative.
+// from the fit's own formula) and the angular rate of the orientation's derivative. The
+// device's errors: accelerometer bias and noise, its axes turned from the gyro's; gyro
+// bias, its steady drift, scale per axis and noise. The tip offset is in the gyro's axes.
 
 #include "dsp/types.h"
 
@@ -19,7 +21,8 @@ namespace accelnav::test {
 
 struct PivotRecordingSpec {
     double rateHz = 200.0;
-    double restS = 2.0;              ///< still before the sweep (and 1 s after it)
+    double restS = 2.0;              ///< still before the sweep
+    double restEndS = 1.0;           ///< still after it
     double sweepS = 20.0;
     double amplitudeXDeg = 25.0;     ///< about the body x axis
     double amplitudeYDeg = 20.0;     ///< about the body y axis (0: a one-axis sweep)
@@ -30,7 +33,10 @@ struct PivotRecordingSpec {
     double accelNoiseMg = 3.0;
     double gyroNoiseDps = 0.1;
     dsp::Vec3 gyroBiasDps{0.6, -0.4, 0.25};
+    dsp::Vec3 gyroBiasDriftDpsPerS = dsp::Vec3::Zero();   ///< the bias changes by this each second
+    dsp::Vec3 gyroScale = dsp::Vec3::Ones();               ///< reading = scale ⊙ rate + bias
     dsp::Vec3 accelBiasG = dsp::Vec3::Zero();
+    dsp::Vec3 accelRotationDeg = dsp::Vec3::Zero();        ///< rotation vector of the accelerometer's axes from the gyro's
     unsigned seed = 7;
 };
 
@@ -62,7 +68,11 @@ inline std::vector<dsp::Sample> pivotRecording(const PivotRecordingSpec& spec)
     const auto sensorAt = [&](double t) -> dsp::Vec3 {
         return -(pivotOrientation(spec, t).toRotationMatrix() * spec.tipOffsetM);
     };
-    const std::size_t n = static_cast<std::size_t>(std::lround((spec.restS + spec.sweepS + 1.0) * spec.rateHz));
+    const std::size_t n = static_cast<std::size_t>(std::lround((spec.restS + spec.sweepS + spec.restEndS) * spec.rateHz));
+    const double rotationRad = spec.accelRotationDeg.norm() * std::numbers::pi / 180.0;
+    const dsp::Mat3 gyroToAccel = rotationRad > 0.0
+        ? Eigen::AngleAxisd(rotationRad, spec.accelRotationDeg.normalized()).toRotationMatrix()
+        : dsp::Mat3::Identity();
     std::vector<dsp::Sample> samples(n);
     for (std::size_t k = 0; k < n; ++k) {
         const double t = static_cast<double>(k) / spec.rateHz;
@@ -76,15 +86,15 @@ inline std::vector<dsp::Sample> pivotRecording(const PivotRecordingSpec& spec)
         constexpr double kAccelStepS = 1e-3;
         const dsp::Vec3 accelNavMs2 =
             (sensorAt(t + kAccelStepS) - 2.0 * sensorAt(t) + sensorAt(t - kAccelStepS)) / (kAccelStepS * kAccelStepS);
-        const dsp::Vec3 forceBodyMs2 = q.conjugate().toRotationMatrix() * (accelNavMs2 - gravityNavMs2);
+        const dsp::Vec3 forceBodyMs2 = gyroToAccel * (q.conjugate().toRotationMatrix() * (accelNavMs2 - gravityNavMs2));
         dsp::Sample& s = samples[k];
         s.tS = t;
         s.hasGyro = true;
         for (int axis = 0; axis < 3; ++axis) {
             s.accelG[axis] = forceBodyMs2[axis] / kGravityMs2 + spec.accelBiasG[axis]
                 + spec.accelNoiseMg / 1000.0 * unit(random);
-            s.gyroDps[axis] = rateBodyRad[axis] * 180.0 / std::numbers::pi + spec.gyroBiasDps[axis]
-                + spec.gyroNoiseDps * unit(random);
+            s.gyroDps[axis] = spec.gyroScale[axis] * rateBodyRad[axis] * 180.0 / std::numbers::pi + spec.gyroBiasDps[axis]
+                + spec.gyroBiasDriftDpsPerS[axis] * t + spec.gyroNoiseDps * unit(random);
         }
     }
     return samples;

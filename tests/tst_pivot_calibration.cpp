@@ -13,6 +13,7 @@
 using accelnav::dsp::Calibration;
 using accelnav::dsp::CalibrationModel;
 using accelnav::dsp::FindingCode;
+using accelnav::dsp::hasFinding;
 using accelnav::dsp::PivotCalibrationResult;
 using accelnav::dsp::PivotCalibrationSettings;
 using accelnav::dsp::Sample;
@@ -48,6 +49,9 @@ class TestPivotCalibration final : public QObject {
 private slots:
     void findsTheTipWithin2mm_data();
     void findsTheTipWithin2mm();
+    void smallSlowSweepsWithGyroScaleErrors_data();
+    void smallSlowSweepsWithGyroScaleErrors();
+    void smallSlowSweepsNeedTheOrientationErrors();
     void exactDataGiveTheExactTip();
     void gyroBiasIsTakenFromTheFirstRest();
     void calibrationIsAppliedFirst();
@@ -100,6 +104,120 @@ void TestPivotCalibration::findsTheTipWithin2mm()
         QVERIFY2(r.tipOffsetSigmaMm[axis] < 1.0, qPrintable(describe(r, spec)));
     }
     QVERIFY2(r.sweptDeg > amplitudeDeg * 0.9, qPrintable(describe(r, spec)));
+}
+
+namespace {
+
+/// One of the small, slow sweeps below.
+struct SmallSweep {
+    const char* name;
+    Vec3 tipM;
+    double amplitudeXDeg, amplitudeYDeg, frequencyXHz, frequencyYHz;
+    Vec3 gyroScale;
+    Vec3 accelRotationDeg;
+    unsigned seed;
+    bool within2mm;   ///< false: the sweep carries too little for 2 mm, and the fit must say so
+};
+
+/// The sweeps a hand makes when it is not told to sweep wide: ±10–20° at 0.25–0.45 Hz about
+/// one axis and 1.3–1.7 times that about the other, for 15 s between rests of 2.5 s, with
+/// the project's simulated gyro (docs/simulator.md §5: scale 1 ± 1 %, 0.07 deg/s of noise,
+/// a drifting bias) and accelerometer (2 mg of noise, its axes turned by up to 1° from the
+/// gyro's, which an upper-triangular calibration cannot remove).
+const std::vector<SmallSweep>& smallSweeps()
+{
+    static const std::vector<SmallSweep> sweeps = {
+        {"11 cm along z, ±18°/±13° at 0.30/0.45 Hz, scale +0.8 %", Vec3(0.005, 0.006, 0.11), 18.0, 13.0, 0.30, 0.45,
+         Vec3(1.008, 1.0076, 1.0089), Vec3(0.4, -0.5, 0.2), 11u, true},
+        {"12 cm along −x, ±10°/±17° at 0.40/0.56 Hz, scale ∓0.5 %", Vec3(-0.1186, -0.0013, 0.0001), 10.0, 17.0, 0.40, 0.56,
+         Vec3(1.0022, 0.9949, 0.9941), Vec3(-0.3, 0.6, -0.2), 12u, true},
+        {"14 cm along −x, ±20°/±15° at 0.45/0.65 Hz, scale −1 %", Vec3(-0.138, 0.02, -0.015), 20.0, 15.0, 0.45, 0.65,
+         Vec3(0.99, 0.99, 0.99), Vec3(0.0, -0.8, 0.5), 14u, true},
+        {"10 cm along z, ±15°/±15° at 0.35/0.50 Hz, scale ±1 %", Vec3(0.015, -0.01, 0.098), 15.0, 15.0, 0.35, 0.50,
+         Vec3(1.01, 0.99, 1.005), Vec3(0.5, 0.5, 0.5), 15u, true},
+        {"9 cm along z, ±12°/±12° at 0.25/0.40 Hz, scale ±1 %", Vec3(-0.01, 0.012, 0.088), 12.0, 12.0, 0.25, 0.40,
+         Vec3(0.99, 1.01, 0.995), Vec3(0.7, 0.5, -0.3), 13u, false},
+    };
+    return sweeps;
+}
+
+PivotRecordingSpec specOf(const SmallSweep& sweep)
+{
+    PivotRecordingSpec spec;
+    spec.restS = 2.5;
+    spec.restEndS = 2.5;
+    spec.sweepS = 15.0;
+    spec.tipOffsetM = sweep.tipM;
+    spec.amplitudeXDeg = sweep.amplitudeXDeg;
+    spec.amplitudeYDeg = sweep.amplitudeYDeg;
+    spec.frequencyXHz = sweep.frequencyXHz;
+    spec.frequencyYHz = sweep.frequencyYHz;
+    spec.gyroScale = sweep.gyroScale;
+    spec.accelRotationDeg = sweep.accelRotationDeg;
+    spec.accelNoiseMg = 2.0;
+    spec.gyroNoiseDps = 0.07;
+    spec.gyroBiasDriftDpsPerS = Vec3(0.004, -0.003, 0.002);
+    spec.seed = sweep.seed;
+    return spec;
+}
+
+} // namespace
+
+void TestPivotCalibration::smallSlowSweepsWithGyroScaleErrors_data()
+{
+    QTest::addColumn<int>("index");
+    for (std::size_t i = 0; i < smallSweeps().size(); ++i)
+        QTest::newRow(smallSweeps()[i].name) << static_cast<int>(i);
+}
+
+// A 1 % scale error on a ±15° sweep leans the integrated orientation by 0.15°, which
+// tilts the gravity the fit subtracts by 2.6 cm/s²: at 0.35 Hz that is the apparent
+// acceleration of a 5 mm lever arm. Fitted with the tip, the scale errors and the
+// accelerometer's rotation cost a little of the noise instead; where the sweep carries
+// too little for 2 mm, the stated 1σ says so and the fit warns.
+void TestPivotCalibration::smallSlowSweepsWithGyroScaleErrors()
+{
+    QFETCH(int, index);
+    const SmallSweep& sweep = smallSweeps()[static_cast<std::size_t>(index)];
+    const PivotRecordingSpec spec = specOf(sweep);
+    const PivotCalibrationResult r = accelnav::dsp::fitPivotCalibration(pivotRecording(spec), Calibration{});
+    qInfo("%s; gyro scale error %.2f %.2f %.2f %%, accelerometer rotation %.2f %.2f %.2f deg", qPrintable(describe(r, spec)),
+          100.0 * r.gyroScaleError.x(), 100.0 * r.gyroScaleError.y(), 100.0 * r.gyroScaleError.z(), r.accelRotationDeg.x(),
+          r.accelRotationDeg.y(), r.accelRotationDeg.z());
+    QVERIFY2(r.accepted, qPrintable(describe(r, spec)));
+    for (int axis = 0; axis < 3; ++axis) {
+        const double errorMm = std::abs(r.tipOffsetCm[axis] * 10.0 - spec.tipOffsetM[axis] * 1000.0);
+        QVERIFY2(errorMm < 4.0 * r.tipOffsetSigmaMm[axis] + 0.3, qPrintable(describe(r, spec)));
+    }
+    if (sweep.within2mm) {
+        QVERIFY2(tipErrorMm(r, spec) < 2.0, qPrintable(describe(r, spec)));
+    } else {
+        QVERIFY2(hasFinding(r.warnings, FindingCode::PivotSweepTooSmall), qPrintable(describe(r, spec)));
+        QVERIFY2(r.tipOffsetSigmaMm.norm() > 2.0, qPrintable(describe(r, spec)));
+    }
+    // The scale errors of the two axes it turned about, to a percent (not run away into the
+    // other unknowns; their prior is 3 %).
+    for (int axis = 0; axis < 2; ++axis)
+        QVERIFY2(std::abs(r.gyroScaleError[axis] - (spec.gyroScale[axis] - 1.0)) < 0.01,
+                 qPrintable(QStringLiteral("axis %1: %2 %").arg(axis).arg(100.0 * r.gyroScaleError[axis])));
+}
+
+// The same recordings without the orientation's errors among the unknowns (the fit as it
+// was: tip, gravity at the rest, b_a and a linear tilt drift): the tip is off by more than
+// the 2 mm on every one, which is what the regression above guards against.
+void TestPivotCalibration::smallSlowSweepsNeedTheOrientationErrors()
+{
+    PivotCalibrationSettings plain;
+    plain.fitTiltDriftRate = false;
+    plain.fitGyroScale = false;
+    plain.fitAccelRotation = false;
+    plain.weighAxes = false;
+    for (const SmallSweep& sweep : smallSweeps()) {
+        const PivotRecordingSpec spec = specOf(sweep);
+        const PivotCalibrationResult r = accelnav::dsp::fitPivotCalibration(pivotRecording(spec), Calibration{}, plain);
+        qInfo("%s: %s", sweep.name, qPrintable(describe(r, spec)));
+        QVERIFY2(tipErrorMm(r, spec) > 2.0, qPrintable(describe(r, spec)));
+    }
 }
 
 // Without noise and bias the only error left is that of the numerical derivatives and the

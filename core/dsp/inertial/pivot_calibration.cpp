@@ -344,6 +344,16 @@ VecX priorPrecision(const PivotCalibrationSettings& settings, bool calibratedAcc
     return precision;
 }
 
+/// Where the priors centre the unknowns of one fit: the scale and rotation unknowns are
+/// increments on the corrections already applied, and it is their sum that has the prior.
+VecX priorMeanOf(const Corrections& corrections)
+{
+    VecX mean = VecX::Zero();
+    mean.segment<3>(kGyroScale) = -corrections.gyroScaleError;
+    mean.segment<3>(kAccelRotation) = -corrections.accelRotationRad;
+    return mean;
+}
+
 /// The fit's solution and covariance (its variance from the residual).
 struct Solution {
     VecX x = VecX::Zero();
@@ -352,7 +362,7 @@ struct Solution {
 };
 
 Solution solve(const LeastSquares& eq, std::size_t rows, std::size_t width, const PivotCalibrationSettings& settings,
-               const VecX& prior)
+               const VecX& prior, const VecX& priorMean)
 {
     // Unknowns not fitted have zero columns: pin them with a unit diagonal.
     MatX ata = eq.ata;
@@ -373,14 +383,15 @@ Solution solve(const LeastSquares& eq, std::size_t rows, std::size_t width, cons
     // First with the priors alone as weights (they pin what the data cannot see), which
     // gives the variance the priors are weighed against; then weighed properly.
     MatX weighted = ata;
-    weighted.diagonal() += prior * (1e-6 * (eq.btb / std::max(1.0, observations)));
+    const VecX firstWeight = prior * (1e-6 * (eq.btb / std::max(1.0, observations)));
+    weighted.diagonal() += firstWeight;
     Solution s;
-    s.x = Eigen::LDLT<MatX>(weighted).solve(eq.atb);
+    s.x = Eigen::LDLT<MatX>(weighted).solve(eq.atb + firstWeight.cwiseProduct(priorMean));
     const double variance = varianceOf(residualSquares(s.x));
     weighted = ata;
     weighted.diagonal() += variance * prior;
     const Eigen::LDLT<MatX> ldlt(weighted);
-    s.x = ldlt.solve(eq.atb);
+    s.x = ldlt.solve(eq.atb + variance * prior.cwiseProduct(priorMean));
     s.rss = residualSquares(s.x);
     s.covariance = varianceOf(s.rss) * ldlt.solve(MatX::Identity());
     return s;
@@ -417,6 +428,15 @@ void judge(const PivotCalibrationSettings& settings, PivotCalibrationResult& res
                    + fixedText(result.sweepAxesDeg[1], 1) + "° about the second; the second must reach "
                    + fixedText(100.0 * settings.minAxisRatio, 0)
                    + " % of the first): the tip's offset along that axis cannot be seen");
+    if (result.tipOffsetSigmaMm.norm() > settings.warnTipSigmaMm)
+        result.warnings.push_back({FindingCode::PivotSweepTooSmall,
+                                   "the sweep gives the tip to " + fixedText(result.tipOffsetSigmaMm.norm(), 1)
+                                       + " mm RMS (1σ of each axis " + fixedText(result.tipOffsetSigmaMm.x(), 1) + ", "
+                                       + fixedText(result.tipOffsetSigmaMm.y(), 1) + ", "
+                                       + fixedText(result.tipOffsetSigmaMm.z(), 1)
+                                       + " mm): turn it wider (±20–30°) or faster (0.5–1 Hz) for a tip within "
+                                       + fixedText(settings.warnTipSigmaMm, 0) + " mm",
+                                   {}});
     if (result.sweptDeg < settings.minSweepDeg)
         refuse(result, FindingCode::PivotSweepTooSmall,
                "the pointer turned by " + fixedText(result.sweptDeg, 1) + "° at most, less than "
@@ -498,10 +518,11 @@ PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Ca
         if (iteration > 0)
             corrected = integrateOrientation(c, corrections.gyroScaleError);
         eq = accumulate(c, corrected, width, corrections, fit);
-        solution = solve(eq.weighed(axisWeight), eq.rows, width, fit, prior);
+        const VecX priorMean = priorMeanOf(corrections);
+        solution = solve(eq.weighed(axisWeight), eq.rows, width, fit, prior, priorMean);
         if (settings.weighAxes) {
             axisWeight = eq.inverseVariances(solution.x);
-            solution = solve(eq.weighed(axisWeight), eq.rows, width, fit, prior);
+            solution = solve(eq.weighed(axisWeight), eq.rows, width, fit, prior, priorMean);
         }
         const bool last = iteration + 1 == iterations;
         if (!last) {
