@@ -47,6 +47,8 @@ QJsonObject pivotToJson(const dsp::PivotCalibrationResult& fit)
     o[QStringLiteral("sweep_axes_deg")] = numbers(fit.sweepAxesDeg);
     o[QStringLiteral("gyro_bias_dps")] = numbers(fit.gyroBiasDps);
     o[QStringLiteral("accel_bias_g")] = numbers(fit.accelBiasG);
+    o[QStringLiteral("gyro_scale_error")] = numbers(fit.gyroScaleError);
+    o[QStringLiteral("accel_rotation_deg")] = numbers(fit.accelRotationDeg);
     o[QStringLiteral("rest_gravity_g")] = numbers(fit.restGravityG);
     o[QStringLiteral("rest_s")] = fit.restS;
     o[QStringLiteral("turning_s")] = fit.movingS;
@@ -73,6 +75,10 @@ void printSummary(const dsp::PivotCalibrationResult& fit, const std::string& inp
     std::snprintf(line, sizeof line, "  gyro bias dps %8.4f %8.4f %8.4f, accelerometer bias mg %7.2f %7.2f %7.2f\n",
                   fit.gyroBiasDps.x(), fit.gyroBiasDps.y(), fit.gyroBiasDps.z(), 1000.0 * fit.accelBiasG.x(),
                   1000.0 * fit.accelBiasG.y(), 1000.0 * fit.accelBiasG.z());
+    out << line;
+    std::snprintf(line, sizeof line, "  gyro scale error %% %7.3f %7.3f %7.3f, accelerometer axes turned from the gyro's deg %6.2f %6.2f %6.2f\n",
+                  100.0 * fit.gyroScaleError.x(), 100.0 * fit.gyroScaleError.y(), 100.0 * fit.gyroScaleError.z(),
+                  fit.accelRotationDeg.x(), fit.accelRotationDeg.y(), fit.accelRotationDeg.z());
     out << line;
     for (const dsp::Finding& f : fit.warnings)
         out << "  warning: " << f.message << '\n';

@@ -193,7 +193,7 @@ struct Corrections {
 };
 
 /// The least-squares problem of the header's equation, accumulated as normal equations
-/// over the smoothed samples (docs/pipeline.md §15.2). Unknowns: r (m), then where they
+/// over the smoothed samples (docs/pipeline.md §15.1). Unknowns: r (m), then where they
 /// are fitted u0 (the gravity reading at the first rest, m/s²), b_a (m/s²) and the
 /// errors of the integrated orientation R(t), each a small rotation δφ(t) of the body
 /// frame that makes the predicted gravity g_b = R(t)ᵀ u0 err by g_b × δφ:
@@ -323,7 +323,7 @@ void refuse(PivotCalibrationResult& result, FindingCode code, std::string messag
     result.reasons.push_back({code, std::move(message), {}});
 }
 
-/// 1/σ² of each unknown's prior (0: none). The gyro's scale errors and the accelerometer's
+/// 1/σ² of each unknown's prior (0: none; docs/pipeline.md §15.2). The gyro's scale errors and the accelerometer's
 /// rotation have the spread of the parts' tolerances; b_a, when a calibration has already
 /// removed the accelerometer's bias, that of a day's change. They keep an unknown that the
 /// recording does not show (the scale of an axis it hardly turned about) at its prior
@@ -358,7 +358,6 @@ VecX priorMeanOf(const Corrections& corrections)
 struct Solution {
     VecX x = VecX::Zero();
     MatX covariance = MatX::Zero();
-    double rss = 0.0;
 };
 
 Solution solve(const LeastSquares& eq, std::size_t rows, std::size_t width, const PivotCalibrationSettings& settings,
@@ -392,8 +391,7 @@ Solution solve(const LeastSquares& eq, std::size_t rows, std::size_t width, cons
     weighted.diagonal() += variance * prior;
     const Eigen::LDLT<MatX> ldlt(weighted);
     s.x = ldlt.solve(eq.atb + variance * prior.cwiseProduct(priorMean));
-    s.rss = residualSquares(s.x);
-    s.covariance = varianceOf(s.rss) * ldlt.solve(MatX::Identity());
+    s.covariance = varianceOf(residualSquares(s.x)) * ldlt.solve(MatX::Identity());
     return s;
 }
 
@@ -408,8 +406,13 @@ void describe(const Solution& s, const NormalEquations& eq, const PivotCalibrati
         result.restGravityG = s.x.segment<3>(kRestGravity) / kStandardGravityMs2;
     if (settings.fitAccelBias)
         result.accelBiasG = s.x.segment<3>(kAccelBias) / kStandardGravityMs2;
-    result.gyroScaleError = corrections.gyroScaleError;
-    result.accelRotationDeg = corrections.accelRotationRad * kRadToDeg;
+    // The corrections the last fit was made with, and its increments on them.
+    if (settings.fitGyroScale)
+        result.gyroScaleError = (Vec3::Ones() + corrections.gyroScaleError)
+                                    .cwiseProduct(Vec3::Ones() + s.x.segment<3>(kGyroScale))
+            - Vec3::Ones();
+    if (settings.fitAccelRotation)
+        result.accelRotationDeg = (corrections.accelRotationRad + s.x.segment<3>(kAccelRotation)) * kRadToDeg;
     // The lever arm whose apparent acceleration |K r|, averaged over directions of r
     // (E‖K r‖² = ‖K‖²_F/3 for a unit r) and over the samples, equals the RMS residual.
     const double observations = 3.0 * static_cast<double>(eq.rows);

@@ -13,7 +13,7 @@
 // rest and the errors of the integrated orientation: a lean growing with time (the gyro
 // bias left over, and its drift), the gyro's scale errors and the rotation of the
 // accelerometer's axes from the gyro's, each of which tilts the gravity the fit predicts
-// by an amount linear in it (docs/pipeline.md §15.2). The orientation is then integrated
+// by an amount linear in it (docs/pipeline.md §15.1). The orientation is then integrated
 // again with the corrections and the fit repeated (Gauss–Newton). Everything is smoothed by
 // one moving average, so the smoothing scales both sides of the equation alike. The verdict
 // refuses a recording the fit cannot trust: no gyro, too few samples, a turn about one axis
