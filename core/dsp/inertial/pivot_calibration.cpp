@@ -431,7 +431,12 @@ void judge(const PivotCalibrationSettings& settings, PivotCalibrationResult& res
                    + fixedText(result.sweepAxesDeg[1], 1) + "° about the second; the second must reach "
                    + fixedText(100.0 * settings.minAxisRatio, 0)
                    + " % of the first): the tip's offset along that axis cannot be seen");
-    if (result.tipOffsetSigmaMm.norm() > settings.warnTipSigmaMm)
+    if (result.sweptDeg < settings.minSweepDeg)
+        refuse(result, FindingCode::PivotSweepTooSmall,
+               "the pointer turned by " + fixedText(result.sweptDeg, 1) + "° at most, less than "
+                   + fixedText(settings.minSweepDeg, 0) + "°");
+    // Only of a recording that is not refused: a refusal says more.
+    if (result.reasons.empty() && result.tipOffsetSigmaMm.norm() > settings.warnTipSigmaMm)
         result.warnings.push_back({FindingCode::PivotSweepTooSmall,
                                    "the sweep gives the tip to " + fixedText(result.tipOffsetSigmaMm.norm(), 1)
                                        + " mm RMS (1σ of each axis " + fixedText(result.tipOffsetSigmaMm.x(), 1) + ", "
@@ -440,10 +445,6 @@ void judge(const PivotCalibrationSettings& settings, PivotCalibrationResult& res
                                        + " mm): turn it wider (±20–30°) or faster (0.5–1 Hz) for a tip within "
                                        + fixedText(settings.warnTipSigmaMm, 0) + " mm",
                                    {}});
-    if (result.sweptDeg < settings.minSweepDeg)
-        refuse(result, FindingCode::PivotSweepTooSmall,
-               "the pointer turned by " + fixedText(result.sweptDeg, 1) + "° at most, less than "
-                   + fixedText(settings.minSweepDeg, 0) + "°");
 }
 
 } // namespace
