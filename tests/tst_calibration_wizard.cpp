@@ -33,7 +33,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 
 using namespace accelnav;
@@ -74,7 +76,7 @@ struct SixAxisPointer {
         , simulator(settings)
         , calibration(dsp::simulateImuCalibrationSession(
               simulator.device(), simulator.gyro(), settings.gyro,
-              dsp::imuCalibrationRecordingSettings(settings, dsp::CalibrationModel::SixPosition)))
+              dsp::imuCalibrationRecordingSettings(settings, dsp::CalibrationModel::Full)))
         , pivot(dsp::simulatePivotRecording(simulator.device(), simulator.gyro(), settings.gyro, simulator.tipOffsetCm(),
                                             dsp::imuPivotRecordingSettings(settings)))
     {
@@ -100,6 +102,31 @@ bool reachPivotPage(CalibrationWizard& wizard, ui::RawSampleFeed& feed, const st
         return false;
     wizard.next();   // saves the calibration
     return wizard.currentId() == CalibrationWizard::PivotPageId;
+}
+
+/// The wizard's options for a 6-axis pointer: the full model, as the console chooses it (the
+/// six-position model leaves the accelerometer's cross-axis coupling, which biases the tip).
+ui::CalibrationWizardOptions sixAxisOptions(const QTemporaryDir& dir)
+{
+    ui::CalibrationWizardOptions options;
+    options.savePath = dir.filePath(QStringLiteral("calibration.json"));
+    options.model = dsp::CalibrationModel::Full;
+    return options;
+}
+
+/// The wizard's tip after its poses and pivot step on one simulated 6-axis device, mm from the device's.
+double wizardTipErrorMm(const SixAxisPointer& pointer)
+{
+    QTemporaryDir dir;
+    ui::RawSampleFeed feed;
+    CalibrationWizard wizard(feed, sixAxisOptions(dir));
+    if (!reachPivotPage(wizard, feed, pointer.calibration.samples))
+        return std::numeric_limits<double>::infinity();
+    publish(feed, pointer.pivot);
+    const auto& result = wizard.pivotPage()->result();
+    if (!result || !result->accepted)
+        return std::numeric_limits<double>::infinity();
+    return 10.0 * (result->tipOffsetCm - pointer.simulator.tipOffsetCm()).norm();
 }
 
 } // namespace
@@ -278,15 +305,10 @@ private slots:
     void sixAxisPointerGivesGyroBiasAndTipOffset()
     {
         QTemporaryDir dir;
-        // Device 19. The pivot fit's own accuracy on simulated devices depends on the gyro's
-        // uncalibrated scale and cross-axis errors and on how well the six-position model
-        // corrects the accelerometer (devices 1–30: median 4.5 mm, some over 10 mm, with
-        // `calibrate` and `pivot`; 0.02 mm with ideal sensors): this device is one the
-        // six-position model calibrates well enough for the 2 mm of the 6-axis console.
+        // Device 19: one of the thirty of pivotStepOnThirtyDevices, checked here in every detail.
         const SixAxisPointer pointer(19);
         ui::RawSampleFeed feed;
-        ui::CalibrationWizardOptions options;
-        options.savePath = dir.filePath(QStringLiteral("calibration.json"));
+        const ui::CalibrationWizardOptions options = sixAxisOptions(dir);
         CalibrationWizard wizard(feed, options);
         QSignalSpy saved(&wizard, &CalibrationWizard::calibrationSaved);
         QSignalSpy pivoting(&wizard, &CalibrationWizard::pivotStepActive);
@@ -338,6 +360,26 @@ private slots:
         wizard.accept();
     }
 
+    void pivotStepOnThirtyDevices()
+    {
+        // Thirty simulated 6-axis devices, none left out, each through the poses (full model)
+        // and the pivot step. Measured: median 0.8 mm, 29 of 30 within 2 mm (device 13: 2.15 mm,
+        // 2.04 mm with its exact calibration: what its sweep carries). The fit's own limit is in
+        // docs/pipeline.md §15.
+        std::vector<double> errorsMm;
+        for (std::uint64_t device = 1; device <= 30; ++device)
+            errorsMm.push_back(wizardTipErrorMm(SixAxisPointer(device)));
+        std::vector<double> sorted = errorsMm;
+        std::sort(sorted.begin(), sorted.end());
+        QString all;
+        for (std::size_t k = 0; k < errorsMm.size(); ++k)
+            all += QStringLiteral("%1:%2 ").arg(k + 1).arg(errorsMm[k], 0, 'f', 2);
+        const auto within = std::count_if(errorsMm.begin(), errorsMm.end(), [](double e) { return e < 2.0; });
+        QVERIFY2(within >= 29, qPrintable(all));
+        QVERIFY2(0.5 * (sorted[14] + sorted[15]) < 1.2, qPrintable(all));
+        QVERIFY2(sorted.back() < 3.0, qPrintable(all));
+    }
+
     void savedGyroBiasIsTheSimulatedBias_data()
     {
         QTest::addColumn<quint64>("seed");
@@ -351,8 +393,7 @@ private slots:
         QTemporaryDir dir;
         const SixAxisPointer pointer(seed);
         ui::RawSampleFeed feed;
-        ui::CalibrationWizardOptions options;
-        options.savePath = dir.filePath(QStringLiteral("calibration.json"));
+        const ui::CalibrationWizardOptions options = sixAxisOptions(dir);
         CalibrationWizard wizard(feed, options);
         QVERIFY(reachPivotPage(wizard, feed, pointer.calibration.samples));
         // The result page showed it, to 4 decimals.
@@ -386,8 +427,7 @@ private slots:
         QTemporaryDir dir;
         const SixAxisPointer pointer(54);
         ui::RawSampleFeed feed;
-        ui::CalibrationWizardOptions options;
-        options.savePath = dir.filePath(QStringLiteral("calibration.json"));
+        const ui::CalibrationWizardOptions options = sixAxisOptions(dir);
         CalibrationWizard wizard(feed, options);
         QVERIFY(reachPivotPage(wizard, feed, pointer.calibration.samples));
         // Swung back and forth about the body x axis only, by the same gyro.

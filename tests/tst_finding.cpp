@@ -63,7 +63,8 @@ void TestFinding::everyCodeKeepsItsStableText_data()
         {FindingCode::NonFiniteSample, "non-finite-sample"}, {FindingCode::UnknownSampleRate, "unknown-sample-rate"},
         {FindingCode::NoisyRest, "noisy-rest"}, {FindingCode::PivotTooFewSamples, "pivot-too-few-samples"},
         {FindingCode::PivotSingleAxis, "pivot-single-axis"}, {FindingCode::PivotSweepTooSmall, "pivot-sweep-too-small"},
-        {FindingCode::PivotNoGyro, "pivot-no-gyro"}, {FindingCode::FirDesignRefused, "fir-design-refused"},
+        {FindingCode::PivotNoGyro, "pivot-no-gyro"}, {FindingCode::PivotPartialCalibration, "pivot-partial-calibration"},
+        {FindingCode::FirDesignRefused, "fir-design-refused"},
     };
     QCOMPARE(rows.size(), allCodes().size());
     for (const auto& [code, text] : rows)

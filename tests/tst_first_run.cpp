@@ -7,6 +7,8 @@
 #include "acquisition/simulated_source.h"
 #include "dsp/simulator.h"
 #include "ui/app_settings.h"
+#include "ui/calibration/calibration_pivot_page.h"
+#include "ui/calibration/pivot_capture.h"
 #include "ui/calibration/calibration_result_page.h"
 #include "ui/calibration/calibration_wizard.h"
 #include "ui/live/calibration_status.h"
@@ -177,6 +179,73 @@ private slots:
         wizard->accept();
         // With the wizard closed the simulated pointer makes strokes again.
         QTRY_VERIFY_WITH_TIMEOUT(window.linkHealth().message == QStringLiteral("simulated pointer (seed 1)"), 5000);
+        window.disconnectSource();
+    }
+
+    void wizardCompletesOnTheSimulatedSixAxisPointerPivotIncluded()
+    {
+        // The console's own simulated 6-axis pointer: the wizard takes the full model (the pivot
+        // needs it), the poses give the gyro bias, the pointer pivots while the pivot page is
+        // shown, and the tip offset is the simulated device's within 2 mm.
+        test::TestSettings store;
+        ui::AppSettings settings(*store.store);
+        MainWindow window(settings);
+        window.show();
+        SourceConfig config;
+        config.simulatorSixAxis = true;
+        config.simulatorRealTime = false;
+        window.connectSource(config);
+        CalibrationWizard* wizard = window.openCalibrationWizard();
+        QVERIFY(wizard != nullptr);
+        QCOMPARE(int(wizard->model()), int(dsp::CalibrationModel::Full));
+        wizard->next();
+        QTRY_VERIFY_WITH_TIMEOUT(wizard->posesComplete(), 60000);
+        wizard->next();
+        QCOMPARE(wizard->currentId(), int(CalibrationWizard::ResultPageId));
+        QVERIFY2(wizard->fit().verdict.accepted, qPrintable(wizard->resultPage()->verdictText()));
+        QVERIFY(wizard->fit().calibration.gyroBiasDps.has_value());
+        wizard->next();   // saved; the pivot step
+        QCOMPARE(wizard->currentId(), int(CalibrationWizard::PivotPageId));
+        QTRY_VERIFY_WITH_TIMEOUT(window.linkHealth().message.contains(QStringLiteral("pivoting about its tip")), 5000);
+        // Fast, the pose rounds still in flight reach the page before the pivoting pointer's first
+        // sample (its time starts at 0 again, and the page starts over): its own recording is awaited.
+        const auto pivotState = [&] {
+            const ui::PivotCapture& capture = wizard->pivotCapture();
+            double largestStepS = 0.0;
+            for (std::size_t k = 1; k < capture.recording().size(); ++k)
+                largestStepS = std::max(largestStepS, capture.recording()[k].tS - capture.recording()[k - 1].tS);
+            const dsp::Vec3 bias = capture.calibration().gyroBiasDps.value_or(dsp::Vec3::Zero());
+            return QStringLiteral("largest step %1 s, gyro bias %2 %3 %4; ").arg(largestStepS).arg(bias.x()).arg(bias.y()).arg(bias.z())
+                + QStringLiteral("recording %1 samples from %2 s to %3 s%4, turning %5 s, result %6, source: %7")
+                .arg(capture.recording().size())
+                .arg(capture.recording().empty() ? -1.0 : capture.recording().front().tS)
+                .arg(capture.recording().empty() ? -1.0 : capture.recording().back().tS)
+                .arg(capture.full() ? QStringLiteral(" (full)") : QString())
+                .arg(QStringLiteral("%1 (last turning %2 s, ended %3, fitted %4)").arg(capture.turningS()).arg(capture.lastTurningS())
+                         .arg(capture.sweepEnded()).arg(wizard->pivotPage()->fittedSamples()))
+                .arg(wizard->pivotPage()->result().has_value() ? QStringLiteral("yes") : QStringLiteral("no"), window.linkHealth().message);
+        };
+        QTRY_VERIFY2_WITH_TIMEOUT(wizard->pivotPage()->result().has_value() && !wizard->pivotCapture().recording().empty()
+                                      && wizard->pivotCapture().recording().front().tS < 0.1,
+                                  qPrintable(pivotState()), 60000);
+        const auto& result = *wizard->pivotPage()->result();
+        QVERIFY2(result.accepted, qPrintable(wizard->pivotPage()->findingsText()));
+        const dsp::Calibration factory = SimulatedSource::factoryCalibration(SimulatedSource::settingsFrom(config));
+        QVERIFY(factory.tipOffsetCm.has_value());
+        const double errorMm = 10.0 * (result.tipOffsetCm - *factory.tipOffsetCm).norm();
+        qInfo("tip offset %.3f %.3f %.3f cm, the device's %.3f %.3f %.3f cm: %.2f mm off", result.tipOffsetCm.x(),
+              result.tipOffsetCm.y(), result.tipOffsetCm.z(), factory.tipOffsetCm->x(), factory.tipOffsetCm->y(),
+              factory.tipOffsetCm->z(), errorMm);
+        QVERIFY2(errorMm < 2.0, qPrintable(QStringLiteral("tip off by %1 mm").arg(errorMm)));
+        const double biasErrorDps = (*wizard->fit().calibration.gyroBiasDps - *factory.gyroBiasDps).cwiseAbs().maxCoeff();
+        QVERIFY2(biasErrorDps < 0.15, qPrintable(QString::number(biasErrorDps)));
+
+        wizard->next();   // the tip saved with the calibration, which is active
+        QCOMPARE(wizard->currentId(), int(CalibrationWizard::CheckPageId));
+        QVERIFY(window.activeCalibration().tipOffsetCm.has_value());
+        QVERIFY(((*window.activeCalibration().tipOffsetCm - result.tipOffsetCm).cwiseAbs().maxCoeff()) < 1e-9);
+        QVERIFY(window.calibrationStatus()->summaryText().contains(QStringLiteral("tip ")));
+        wizard->accept();
         window.disconnectSource();
     }
 };

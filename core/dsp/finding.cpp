@@ -55,6 +55,7 @@ constexpr std::array kCodeNames{
     CodeName{FindingCode::PivotSingleAxis, "pivot-single-axis"},
     CodeName{FindingCode::PivotSweepTooSmall, "pivot-sweep-too-small"},
     CodeName{FindingCode::PivotNoGyro, "pivot-no-gyro"},
+    CodeName{FindingCode::PivotPartialCalibration, "pivot-partial-calibration"},
     CodeName{FindingCode::FirDesignRefused, "fir-design-refused"},
 };
 

@@ -59,6 +59,7 @@ enum class FindingCode {
     PivotSingleAxis,    ///< the pointer turned about fewer than two independent axes
     PivotSweepTooSmall, ///< the pointer turned by less than the minimum angle
     PivotNoGyro,        ///< the recording has no gyroscope columns
+    PivotPartialCalibration, ///< the accelerometer's calibration leaves its cross-axis coupling (six-position or none)
     // A filter design (FirFilter::check)
     FirDesignRefused,   ///< order or cut-off outside what the windowed-sinc design can build
 };

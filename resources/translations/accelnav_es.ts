@@ -597,7 +597,7 @@ Modelo %2, dispositivo %3, creada %4, residuo %5 mg.</translation>
         <translation>Desplazamiento de la punta no guardado</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+49"/>
         <source>Turning %1 s · the axis up to %2° from the start · %3 of %4 directions</source>
         <translation>Girando %1 s · el eje hasta %2° desde el inicio · %3 de %4 direcciones</translation>
     </message>
@@ -1259,6 +1259,11 @@ z %3 g
         <location line="+1"/>
         <source>No gyroscope</source>
         <translation>Sin giroscopio</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Accelerometer partly calibrated</source>
+        <translation>Acelerómetro calibrado en parte</translation>
     </message>
 </context>
 <context>
@@ -2180,7 +2185,7 @@ z %3 g
         <translation>⚠ SIN DATOS desde hace %1 s</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+105"/>
         <source>Calibration saved to %1</source>
         <translation>Calibración guardada en %1</translation>
     </message>
@@ -2225,7 +2230,7 @@ z %3 g
         <translation>&lt;h3&gt;accelnav %1&lt;/h3&gt;&lt;p&gt;Consola de navegación para un apuntador quirúrgico de mano con un acelerómetro MEMS de 3 ejes: calibración, trazos en vivo con su longitud e incertidumbre, y revisión posterior.&lt;/p&gt;&lt;p&gt;Basada en la tesis «Localizador espacial para cirugía basado en acelerometría MEMS».&lt;/p&gt;&lt;p&gt;Cómo se mide un trazo, con las ecuaciones de la tesis: docs/pipeline.md; los archivos de sesión y de calibración: docs/formats.md.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="-885"/>
+        <location line="-889"/>
         <source>Stopped</source>
         <translation>Detenido</translation>
     </message>

@@ -109,9 +109,16 @@ void CalibrationPivotPage::startAgain()
 void CalibrationPivotPage::fitNow()
 {
     const PivotCapture& capture = m_wizard.pivotCapture();
-    m_result = capture.fit();
-    m_fittedAtTurningS = capture.lastTurningS();
-    m_fittedSamples = capture.recording().size();
+    fitFirst(capture.recording().size(), capture.lastTurningS());
+}
+
+void CalibrationPivotPage::fitFirst(std::size_t samples, double lastTurningS)
+{
+    const PivotCapture& capture = m_wizard.pivotCapture();
+    m_result = capture.fit(samples);
+    m_fittedRecording = capture.recordingNumber();
+    m_fittedAtTurningS = lastTurningS;
+    m_fittedSamples = std::min(samples, capture.recording().size());
     showResult();
 }
 
@@ -120,9 +127,15 @@ void CalibrationPivotPage::takeSamples()
     if (m_wizard.currentId() != CalibrationWizard::PivotPageId)
         return;
     const PivotCapture& capture = m_wizard.pivotCapture();
+    // The source started over (its time ran backwards): the result shown was of another recording.
+    if (m_result && capture.recordingNumber() != m_fittedRecording) {
+        m_result.reset();
+        m_fittedAtTurningS = -1.0;
+        showResult();
+    }
     // A sweep that has come to rest is fitted once; swinging again makes a new one.
-    if (capture.sweepEnded() && capture.lastTurningS() != m_fittedAtTurningS)
-        fitNow();
+    if (const auto& ended = capture.endedSweep(); ended && ended->lastTurningS != m_fittedAtTurningS)
+        fitFirst(ended->samples, ended->lastTurningS);
     if (!m_refreshTimer->isActive())
         m_refreshTimer->start();
 }

@@ -50,6 +50,8 @@ public:
     [[nodiscard]] static QString advice(dsp::FindingCode code);
 
 private:
+    /// Fits the first `samples` of the recording, the sweep whose last turn was at lastTurningS.
+    void fitFirst(std::size_t samples, double lastTurningS);
     void takeSamples();
     void refreshLive();
     void showResult();
@@ -69,6 +71,7 @@ private:
     std::optional<dsp::PivotCalibrationResult> m_result;
     double m_fittedAtTurningS = -1.0;   ///< the sweep the last automatic fit was of
     std::size_t m_fittedSamples = 0;
+    int m_fittedRecording = -1;   ///< PivotCapture::recordingNumber of the shown result
 };
 
 } // namespace accelnav::ui

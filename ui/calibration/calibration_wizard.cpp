@@ -274,6 +274,7 @@ QString CalibrationWizard::issueTitle(dsp::FindingCode issue)
     case I::PivotSingleAxis: return tr("Turned about one axis only");
     case I::PivotSweepTooSmall: return tr("Sweep too small");
     case I::PivotNoGyro: return tr("No gyroscope");
+    case I::PivotPartialCalibration: return tr("Accelerometer partly calibrated");
     default: break;   // an issue newer than this console: its stable code
     }
     return QString::fromLatin1(dsp::toString(issue));

@@ -38,6 +38,8 @@ void PivotCapture::reset()
     m_turningS = 0.0;
     m_lastTurningS = -1.0;
     m_largestLeanDeg = 0.0;
+    ++m_recordingNumber;
+    m_endedSweep.reset();
 }
 
 void PivotCapture::push(std::span<const dsp::Sample> samples)
@@ -86,6 +88,8 @@ void PivotCapture::follow(const dsp::Sample& sample)
         m_turningS += dtS;
         m_lastTurningS = sample.tS;
     }
+    if (sweepEnded() && (!m_endedSweep || m_endedSweep->lastTurningS != m_lastTurningS))
+        m_endedSweep = EndedSweep{m_recording.size(), m_lastTurningS};
     if (sample.tS - m_lastPointS < m_settings.pointSpacingS)
         return;
     m_lastPointS = sample.tS;
@@ -101,9 +105,10 @@ bool PivotCapture::sweepEnded() const
         && m_recording.back().tS - m_lastTurningS >= m_settings.settleS;
 }
 
-dsp::PivotCalibrationResult PivotCapture::fit() const
+dsp::PivotCalibrationResult PivotCapture::fit(std::size_t samples) const
 {
-    return dsp::fitPivotCalibration(m_recording, m_calibration, m_settings.fit);
+    const std::span<const dsp::Sample> all(m_recording);
+    return dsp::fitPivotCalibration(all.first(std::min(samples, all.size())), m_calibration, m_settings.fit);
 }
 
 } // namespace accelnav::ui

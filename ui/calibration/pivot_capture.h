@@ -12,6 +12,8 @@
 
 #include <Eigen/Geometry>
 
+#include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -38,6 +40,8 @@ public:
     void push(std::span<const dsp::Sample> samples);
     /// Forgets the recording (a new pivot begins).
     void reset();
+    /// Recordings begun so far (reset, or the source's time running backwards): a result of an earlier one is stale.
+    [[nodiscard]] int recordingNumber() const { return m_recordingNumber; }
 
     [[nodiscard]] const std::vector<dsp::Sample>& recording() const { return m_recording; }
     [[nodiscard]] bool full() const { return m_full; }
@@ -49,11 +53,18 @@ public:
     [[nodiscard]] double largestLeanDeg() const { return m_largestLeanDeg; }
     /// Turned for the fit's minimum time and still for settleS since: a sweep is ready to fit.
     [[nodiscard]] bool sweepEnded() const;
+    /// The last sweep that ended, as the recording stood at that moment: latched as the samples
+    /// go by, so a block of many seconds (a fast replay) cannot carry a sweep's end past unseen.
+    struct EndedSweep {
+        std::size_t samples = 0;    ///< recording length when it ended
+        double lastTurningS = 0.0;  ///< its last turning sample, s (a new sweep changes it)
+    };
+    [[nodiscard]] const std::optional<EndedSweep>& endedSweep() const { return m_endedSweep; }
     /// Time of the last turning sample (a new sweep changes it), s.
     [[nodiscard]] double lastTurningS() const { return m_lastTurningS; }
 
-    /// The tip offset fitted to the recording with the calibration.
-    [[nodiscard]] dsp::PivotCalibrationResult fit() const;
+    /// The tip offset fitted to the recording (its first `samples`, all by default) with the calibration.
+    [[nodiscard]] dsp::PivotCalibrationResult fit(std::size_t samples = std::numeric_limits<std::size_t>::max()) const;
 
 private:
     void follow(const dsp::Sample& sample);
@@ -71,6 +82,8 @@ private:
     double m_turningS = 0.0;
     double m_lastTurningS = -1.0;
     double m_largestLeanDeg = 0.0;
+    int m_recordingNumber = 0;
+    std::optional<EndedSweep> m_endedSweep;
 };
 
 } // namespace accelnav::ui

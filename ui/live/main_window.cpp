@@ -822,7 +822,11 @@ CalibrationWizard* MainWindow::openCalibrationWizard()
     CalibrationWizardOptions options;
     options.deviceName = m_device.name;
     options.rangeG = m_device.rangeG > 0.0 ? m_device.rangeG : 2.0;
-    options.model = m_settings.wizardModel();
+    // A 6-axis pointer's pivot step reads the tip against gravity: the full model, whose
+    // cross-axis terms the six-position one lacks (docs/pipeline.md §15), unless chosen otherwise there.
+    options.model = m_sixAxis || (m_source.kind == SourceConfig::Kind::Simulated && m_source.simulatorSixAxis)
+        ? dsp::CalibrationModel::Full
+        : m_settings.wizardModel();
     options.holdS = m_settings.wizardHoldS();
     const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
     QDir().mkpath(folder);

@@ -499,6 +499,17 @@ PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Ca
                                    {}});
     }
 
+    // The lever arm is read against gravity: a cross-axis coupling the calibration leaves (the
+    // six-position model has none) tilts it by up to a few mm (the wizard's thirty devices:
+    // median 3 mm with six-position, 0.8 mm with the full model).
+    if (calibration.model != CalibrationModel::Full)
+        result.warnings.push_back({FindingCode::PivotPartialCalibration,
+                                   std::string("the accelerometer's calibration is ")
+                                       + (calibration.model == CalibrationModel::Identity ? "none" : "the six-position model")
+                                       + ", which leaves its cross-axis coupling: the tip may be off by a few mm; "
+                                         "calibrate with the full model (tilted poses too) for a tip within 2 mm",
+                                   {}});
+
     std::size_t moving = 0;
     for (const Vec3& w : c.gyroDps)
         moving += w.norm() > settings.restGyroDps ? 1 : 0;
