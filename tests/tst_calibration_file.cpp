@@ -10,9 +10,12 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <random>
 #include <string>
+#include <thread>
 
 using accelnav::dsp::Calibration;
 using accelnav::dsp::CalibrationModel;
@@ -131,6 +134,7 @@ private slots:
     void tipOnlyCalibrationIsAnIdentityWithATip();
     void refusesBadPointerFieldsNamingTheLine_data();
     void refusesBadPointerFieldsNamingTheLine();
+    void aPipeIsWrittenIntoNotReplaced();
 };
 
 void TestCalibrationFile::sixPositionJsonHoldsTheSeedTable41Values()
@@ -510,6 +514,35 @@ void TestCalibrationFile::refusesBadPointerFieldsNamingTheLine()
     QCOMPARE(text(failure->toString()), message);
     QCOMPARE(failure->kind, kind);
     QVERIFY(!out.gyroBiasDps && !out.tipOffsetCm);
+}
+
+void TestCalibrationFile::aPipeIsWrittenIntoNotReplaced()
+{
+    // `-o /dev/null` or a FIFO: the document goes through it, and the pipe stays a pipe (an
+    // atomic rename over it would leave a regular file where the device or the FIFO was).
+    QTemporaryDir dir;
+    const std::string fifo = dir.filePath(QStringLiteral("pipe")).toStdString();
+    QCOMPARE(::mkfifo(fifo.c_str(), 0600), 0);
+    QByteArray received;
+    std::thread reader([&] {
+        QFile in(QString::fromStdString(fifo));
+        if (in.open(QIODevice::ReadOnly))
+            received = in.readAll();
+    });
+    const auto error = accelnav::io::writeCalibration(fifo, seedCalibration());
+    reader.join();
+    QVERIFY2(!error, error ? error->toString().c_str() : "");
+    struct stat info {};
+    QCOMPARE(::stat(fifo.c_str(), &info), 0);
+    QVERIFY(S_ISFIFO(info.st_mode));
+    Calibration back;
+    const QString copy = dir.filePath(QStringLiteral("copy.json"));
+    QFile out(copy);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(received);
+    out.close();
+    QVERIFY(!accelnav::io::readCalibration(copy.toStdString(), back));
+    QCOMPARE(back.biasG, seedCalibration().biasG);
 }
 
 #include "tst_calibration_file.moc"

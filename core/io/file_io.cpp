@@ -1,6 +1,7 @@
 #include "io/file_io.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QSaveFile>
 
 namespace accelnav::io {
@@ -20,8 +21,28 @@ std::optional<FileError> readFileBytes(const std::string& path, qint64 maxBytes,
     return std::nullopt;
 }
 
+namespace {
+
+/// Into a device or a pipe, as it is: there is nothing to replace atomically.
+std::optional<FileError> writeInto(const std::string& path, const QByteArray& bytes)
+{
+    QFile file(QString::fromStdString(path));
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
+        return makeFileError(FileErrorKind::OpenFailed, path, 0, "cannot open: " + file.errorString().toStdString());
+    if (file.write(bytes) != bytes.size())
+        return makeFileError(FileErrorKind::WriteFailed, path, 0, "cannot write: " + file.errorString().toStdString());
+    return std::nullopt;
+}
+
+} // namespace
+
 std::optional<FileError> writeFileBytes(const std::string& path, const QByteArray& bytes)
 {
+    // QSaveFile renames a finished temporary file over the target: right for a regular file,
+    // wrong for /dev/null or a FIFO, which (as root) it would replace by a regular file.
+    const QFileInfo target(QString::fromStdString(path));
+    if (target.exists() && !target.isFile() && !target.isDir())
+        return writeInto(path, bytes);
     QSaveFile file(QString::fromStdString(path));
     if (!file.open(QIODevice::WriteOnly))
         return makeFileError(FileErrorKind::OpenFailed, path, 0, "cannot create: " + file.errorString().toStdString());
