@@ -79,6 +79,21 @@ const QString kDemoCalibration = QStringLiteral(ACCELNAV_DATA_DIR "/demo/calibra
     return strokes;
 }
 
+/// Settings that record into `dir` and serve OpenIGTLink on a free loopback port.
+[[nodiscard]] bool recordAndServe(ui::AppSettings& settings, const QTemporaryDir& dir, quint16& port)
+{
+    settings.setRecordDirectory(dir.path());
+    {
+        QTcpServer probe;
+        if (!probe.listen(QHostAddress::LocalHost, 0))
+            return false;
+        port = probe.serverPort();
+    }
+    settings.setIgtlEnabled(true);
+    settings.setIgtlPort(port);
+    return true;
+}
+
 } // namespace
 
 class TestMainWindow final : public QObject {
@@ -343,15 +358,8 @@ private slots:
         QTemporaryDir dir;
         test::TestSettings store;
         ui::AppSettings settings(*store.store);
-        settings.setRecordDirectory(dir.path());
         quint16 port = 0;
-        {
-            QTcpServer probe;
-            QVERIFY(probe.listen(QHostAddress::LocalHost, 0));
-            port = probe.serverPort();
-        }
-        settings.setIgtlEnabled(true);
-        settings.setIgtlPort(port);
+        QVERIFY(recordAndServe(settings, dir, port));
         MainWindow window(settings);
         window.show();
         QVERIFY(window.igtlServer() != nullptr);
@@ -438,15 +446,8 @@ private slots:
         QTemporaryDir dir;
         test::TestSettings store;
         ui::AppSettings settings(*store.store);
-        settings.setRecordDirectory(dir.path());
         quint16 port = 0;
-        {
-            QTcpServer probe;
-            QVERIFY(probe.listen(QHostAddress::LocalHost, 0));
-            port = probe.serverPort();
-        }
-        settings.setIgtlEnabled(true);
-        settings.setIgtlPort(port);
+        QVERIFY(recordAndServe(settings, dir, port));
         MainWindow window(settings);
         window.show();
         testing::IgtlTestClient client;
