@@ -5,6 +5,7 @@
 
 #include "dsp/simulator.h"
 #include "ui/app_settings.h"
+#include "ui/translations.h"
 #include "ui/calibration/calibration_wizard.h"
 #include "ui/calibration/raw_sample_feed.h"
 #include "ui/live/main_window.h"
@@ -72,6 +73,11 @@ private slots:
         QStandardPaths::setTestModeEnabled(true);
         QVERIFY(QDir().mkpath(QStringLiteral(ACCELNAV_SCREENSHOT_DIR)));
         m_settings = std::make_unique<ui::AppSettings>(*m_store.store);
+        // ACCELNAV_SCREENSHOT_LANGUAGE=es: the same pictures in Spanish, to look at them as a
+        // Spanish-speaking user would (the README's are in English).
+        const QString language = qEnvironmentVariable("ACCELNAV_SCREENSHOT_LANGUAGE");
+        if (!language.isEmpty())
+            ui::installTranslations(*QCoreApplication::instance(), language);
     }
 
     void mainWindowOnLiveData()
