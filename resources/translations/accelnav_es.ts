@@ -597,7 +597,7 @@ Modelo %2, dispositivo %3, creada %4, residuo %5 mg.</translation>
         <translation>Desplazamiento de la punta no guardado</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+55"/>
         <source>Turning %1 s · the axis up to %2° from the start · %3 of %4 directions</source>
         <translation>Girando %1 s · el eje hasta %2° desde el inicio · %3 de %4 direcciones</translation>
     </message>
