@@ -43,6 +43,15 @@ struct CliRun {
     std::string err;
     [[nodiscard]] QList<QByteArray> lines() const { return QByteArray::fromStdString(out).trimmed().split('\n'); }
     [[nodiscard]] QJsonObject summary() const { return QJsonDocument::fromJson(lines().back()).object(); }
+    /// The stroke lines (all but the summary), as process's "strokes" array would hold them.
+    [[nodiscard]] QJsonArray strokes() const
+    {
+        QJsonArray objects;
+        const QList<QByteArray> all = lines();
+        for (qsizetype i = 0; i + 1 < all.size(); ++i)
+            objects.append(QJsonDocument::fromJson(all[i]).object());
+        return objects;
+    }
 };
 
 [[nodiscard]] CliRun runCli(const std::vector<std::string>& args)
@@ -168,12 +177,8 @@ private slots:
 
         const CliRun run = runCli({"live", "--replay", session, "--fast", "--calibration", calibration});
         QVERIFY2(run.exitCode == 0, run.err.c_str());
-        const QList<QByteArray> lines = run.lines();
-        QCOMPARE(lines.size(), 4);   // three strokes and the summary
-        for (int i = 0; i < 3; ++i) {
-            const QJsonObject stroke = QJsonDocument::fromJson(lines[i]).object();
-            QCOMPARE(stroke, processed[i].toObject());   // the stroke object of docs/formats.md §5, as `process` prints it
-        }
+        QCOMPARE(run.lines().size(), 4);   // three strokes and the summary
+        QCOMPARE(run.strokes(), processed);   // the stroke objects of docs/formats.md §5, as `process` prints them
         const QJsonObject summary = run.summary();
         QCOMPARE(summary.value(QStringLiteral("format")).toString(), QStringLiteral("accelnav-live-summary"));
         QCOMPARE(summary.value(QStringLiteral("strokes")).toInt(), 3);
@@ -333,11 +338,10 @@ private slots:
         QVERIFY2(run.exitCode == 0, run.err.c_str());
         const QList<QByteArray> lines = run.lines();
         QCOMPARE(lines.size(), 5);   // four strokes and the summary
+        // The same pipeline on the same samples: the printed objects are equal, field for field.
+        QCOMPARE(run.strokes(), processed);
         for (int i = 0; i < 4; ++i) {
-            const QJsonObject stroke = QJsonDocument::fromJson(lines[i]).object();
             const QJsonObject expected = processed[i].toObject();
-            // The same pipeline on the same samples: the printed objects are equal, field for field.
-            QCOMPARE(stroke, expected);
             QVERIFY(expected.contains(QStringLiteral("heading_deg")));
             QCOMPARE(expected.value(QStringLiteral("orientation_end")).toArray().size(), 4);
             QVERIFY(expected.contains(QStringLiteral("position_cm")));

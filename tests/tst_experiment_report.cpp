@@ -49,19 +49,10 @@ SimulatedSession writeSimulated(const QString& dir, std::uint64_t seed, int stro
     io::SessionMetadata metadata;
     metadata.sampleRateHz = settings.sampleRateHz;
     metadata.rangeG = settings.rangeG;
-    io::SessionWriter writer;
     SimulatedSession out;
     out.session = QDir(dir).filePath(QStringLiteral("session.csv")).toStdString();
     out.groundTruth = QDir(dir).filePath(QStringLiteral("ground_truth.json")).toStdString();
-    std::optional<io::FileError> failure = writer.open(out.session, metadata);
-    dsp::Sample sample;
-    while (!failure && simulator.next(sample))
-        failure = writer.write(sample);
-    if (!failure)
-        failure = writer.close();
-    if (!failure)
-        failure = io::writeGroundTruth(out.groundTruth, io::groundTruthOf(simulator));
-    if (failure)
+    if (const auto failure = io::writeSessionAndTruth(simulator, out.session, out.groundTruth, metadata))
         qFatal("%s", failure->toString().c_str());
     out.calibration = simulator.device().trueCalibration();
     return out;
@@ -82,19 +73,10 @@ SimulatedSession writeSimulatedImu(const QString& dir, std::uint64_t seed, int s
     metadata.gyroRangeDps = settings->gyro.rangeDps;
     io::SessionWriter::Settings columns;
     columns.gyroColumns = io::SessionWriter::GyroColumns::Present;
-    io::SessionWriter writer(columns);
     SimulatedSession out;
     out.session = QDir(dir).filePath(QStringLiteral("session.csv")).toStdString();
     out.groundTruth = QDir(dir).filePath(QStringLiteral("ground_truth.json")).toStdString();
-    std::optional<io::FileError> failure = writer.open(out.session, metadata);
-    dsp::Sample sample;
-    while (!failure && simulator.next(sample))
-        failure = writer.write(sample);
-    if (!failure)
-        failure = writer.close();
-    if (!failure)
-        failure = io::writeGroundTruth(out.groundTruth, io::groundTruthOf(simulator));
-    if (failure)
+    if (const auto failure = io::writeSessionAndTruth(simulator, out.session, out.groundTruth, metadata, columns))
         qFatal("%s", failure->toString().c_str());
     out.calibration = simulator.device().trueCalibration();
     out.calibration.gyroBiasDps = simulator.gyro().biasDps;

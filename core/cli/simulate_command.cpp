@@ -26,24 +26,6 @@ namespace accelnav::cli {
 
 namespace {
 
-/// Writes the simulator's whole session as DIR/session.csv and its truth as DIR/ground_truth.json.
-template <typename Simulator>
-[[nodiscard]] std::optional<io::FileError> writeSessionAndTruth(Simulator& simulator, const std::string& dir,
-                                                              const io::SessionMetadata& metadata,
-                                                              const io::SessionWriter::Settings& columns)
-{
-    io::SessionWriter writer(columns);
-    std::optional<io::FileError> failure = writer.open(dir + "session.csv", metadata);
-    dsp::Sample sample;
-    while (!failure && simulator.next(sample))
-        failure = writer.write(sample);
-    if (!failure)
-        failure = writer.close();
-    if (!failure)
-        failure = io::writeGroundTruth(dir + "ground_truth.json", io::groundTruthOf(simulator));
-    return failure;
-}
-
 io::SessionMetadata simulatedMetadata(const dsp::SimulatorSettings& settings, const std::string& scenario)
 {
     io::SessionMetadata m;
@@ -104,7 +86,8 @@ int runSimulateImu(const Options& options, const std::string& dir, std::ostream&
     const io::SessionMetadata metadata = imuMetadata(settings, options.scenario);
     io::SessionWriter::Settings columns;
     columns.gyroColumns = io::SessionWriter::GyroColumns::Present;
-    std::optional<io::FileError> failure = writeSessionAndTruth(simulator, dir, metadata, columns);
+    std::optional<io::FileError> failure =
+        io::writeSessionAndTruth(simulator, dir + "session.csv", dir + "ground_truth.json", metadata, columns);
 
     const dsp::CalibrationRecording calRecording = dsp::simulateImuCalibrationSession(
         simulator.device(), simulator.gyro(), settings.gyro, dsp::imuCalibrationRecordingSettings(settings, dsp::CalibrationModel::Full));
@@ -177,7 +160,8 @@ int runSimulate(const Options& options, std::ostream& out, std::ostream& err)
     dsp::PointerSimulator simulator(settings);
 
     const io::SessionMetadata metadata = simulatedMetadata(settings, options.scenario);
-    std::optional<io::FileError> failure = writeSessionAndTruth(simulator, dir, metadata, {});
+    std::optional<io::FileError> failure =
+        io::writeSessionAndTruth(simulator, dir + "session.csv", dir + "ground_truth.json", metadata);
 
     dsp::CalibrationRecordingSettings calSettings;
     calSettings.seed = settings.seed + 1;

@@ -7,6 +7,7 @@
 #include "dsp/simulator.h"
 #include "dsp/simulator_imu.h"
 #include "io/file_error.h"
+#include "io/session_writer.h"
 
 #include <QByteArray>
 
@@ -46,6 +47,25 @@ struct GroundTruth {
 
 /// The ground truth of a 6-axis simulator after (or while) it ran; `settings` holds its base.
 [[nodiscard]] GroundTruth groundTruthOf(const dsp::ImuPointerSimulator& simulator);
+
+/// Runs a simulator (either pointer) to its end, writing its session to sessionPath and then
+/// its ground truth to truthPath (`accelnav-cli simulate`, the tests' simulated sessions).
+template <typename Simulator>
+[[nodiscard]] std::optional<FileError> writeSessionAndTruth(Simulator& simulator, const std::string& sessionPath,
+                                                          const std::string& truthPath, const SessionMetadata& metadata,
+                                                          const SessionWriter::Settings& columns = {})
+{
+    SessionWriter writer(columns);
+    std::optional<FileError> failure = writer.open(sessionPath, metadata);
+    dsp::Sample sample;
+    while (!failure && simulator.next(sample))
+        failure = writer.write(sample);
+    if (!failure)
+        failure = writer.close();
+    if (!failure)
+        failure = writeGroundTruth(truthPath, groundTruthOf(simulator));
+    return failure;
+}
 
 /// The JSON text of a ground truth (indented, strokes one per line).
 [[nodiscard]] std::optional<FileError> groundTruthToJson(const GroundTruth& truth, QByteArray& json,
