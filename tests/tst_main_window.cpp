@@ -537,6 +537,18 @@ private slots:
             }
         }
         client.abort();
+
+        // An accelerometer-only pointer after it: no rate plot, no heading, no gyro bias.
+        SourceConfig accelerometerOnly;
+        accelerometerOnly.simulatorStrokes = 1;
+        accelerometerOnly.simulatorRealTime = false;
+        window.connectSource(accelerometerOnly);
+        QTRY_VERIFY_WITH_TIMEOUT(!window.isConnected(), 30000);
+        QVERIFY(!window.livePlots()->showsRates());
+        QVERIFY(!window.livePlots()->ratePlot()->isVisible());
+        QCOMPARE(window.livePlots()->headingPoints(), 0);
+        QVERIFY(!gyro->isVisible());
+        QVERIFY2(view->readoutText().contains(QStringLiteral("heading not observed")), qPrintable(view->readoutText()));
     }
 
     void sourceAndSettingsAreRemembered()

@@ -173,8 +173,10 @@ void LivePlots::showRates()
 
 void LivePlots::markAllDirty()
 {
+    // The rate plot stays hidden for an accelerometer-only pointer: nothing to redraw there.
     for (QCustomPlot* plot : plots())
-        m_refresher.markDirty(plot);
+        if (plot != m_rate || m_haveRates)
+            m_refresher.markDirty(plot);
 }
 
 void LivePlots::addStroke(const dsp::StrokeResult& stroke)
@@ -262,6 +264,12 @@ void LivePlots::clear()
     m_haveData = false;
     m_latestS = 0.0;
     m_firstS = 0.0;
+    // The next source may have no gyro: its rates and heading appear again with its first block.
+    m_haveRates = false;
+    m_rate->setVisible(false);
+    m_tilt->yAxis2->setVisible(false);
+    m_heading->removeFromLegend();
+    m_tiltTitle->setText(tr("Roll and pitch"));
     markAllDirty();
 }
 
