@@ -72,20 +72,19 @@ QStringList visibleTexts(const QWidget& window)
     return texts;
 }
 
-/// The main window on the simulated pointer, once the status bar shows the source.
+/// The main window on the simulated pointer, once the source has ended by itself.
 QStringList mainWindowTexts(ui::AppSettings& settings)
 {
     ui::MainWindow window(settings);
     window.show();
+    // A source that ends by itself after two strokes: the window is then in the same
+    // state however fast the machine ran it (a slow, sanitized build included).
     acquisition::SourceConfig simulated;
     simulated.simulatorRealTime = false;
+    simulated.simulatorStrokes = 2;
     window.connectSource(simulated);
-    if (!QTest::qWaitFor([&] { return window.linkHealth().message.contains(QLatin1String("seed")) && window.strokesFinished() >= 1; },
-                         20000))
+    if (!QTest::qWaitFor([&] { return !window.isConnected() && window.strokesFinished() >= 2; }, 60000))
         return {};   // the caller's comparison of the two windows fails
-    window.disconnectSource();
-    if (!QTest::qWaitFor([&] { return !window.isConnected(); }, 5000))
-        return {};
     // The numbers in the status bar differ between two runs; the words must not.
     QStringList texts = visibleTexts(window);
     for (QString& t : texts)
@@ -196,7 +195,11 @@ private slots:
         test::TestSettings spanishStore;
         ui::AppSettings spanishSettings(*spanishStore.store);
         const QStringList spanish = mainWindowTexts(spanishSettings);
-        QCOMPARE(spanish.size(), english.size());
+        QVERIFY2(spanish.size() == english.size(),
+                 qPrintable(QStringLiteral("%1 texts in English, %2 in Spanish\nEnglish: %3\nSpanish: %4")
+                                .arg(english.size())
+                                .arg(spanish.size())
+                                .arg(english.join(QStringLiteral(" | ")), spanish.join(QStringLiteral(" | ")))));
         QStringList untranslated;
         static const QRegularExpression word(QStringLiteral("[A-Za-z]{2,}"));
         for (qsizetype i = 0; i < english.size(); ++i) {
@@ -207,7 +210,7 @@ private slots:
         QVERIFY2(untranslated.isEmpty(), qPrintable(untranslated.join(QStringLiteral(" | "))));
         // The status bar's note from core/acquisition is among the texts compared.
         QVERIFY2(std::any_of(spanish.begin(), spanish.end(),
-                             [](const QString& t) { return t == QStringLiteral("apuntador simulado (semilla #)"); }),
+                             [](const QString& t) { return t == QStringLiteral("apuntador simulado: # trazos hechos"); }),
                  qPrintable(spanish.join(QStringLiteral(" | "))));
         QVERIFY(english.size() > 50);
     }
