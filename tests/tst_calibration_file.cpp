@@ -421,6 +421,8 @@ void TestCalibrationFile::pointerFieldsRoundTrip()
     original.gyroBiasDps = Vec3(0.61234567890123, -0.4, 0.0251);
     original.tipOffsetCm = Vec3(1.9876543210987, -1.5, 11.8);
     original.pivotResidualMm = 2.3456789;
+    original.gyroScaleError = Vec3(0.0123456789, -0.008, 0.0);
+    original.accelRotationDeg = Vec3(0.25, -0.5712345678, 0.3);
     const QByteArray json = toJson(original);
     QVERIFY(!json.isEmpty());
     QVERIFY(json.indexOf("\"sensor_index\"") < json.indexOf("\"gyro_bias_dps\""));
@@ -433,6 +435,8 @@ void TestCalibrationFile::pointerFieldsRoundTrip()
     QVERIFY(read.gyroBiasDps && *read.gyroBiasDps == *original.gyroBiasDps);
     QVERIFY(read.tipOffsetCm && *read.tipOffsetCm == *original.tipOffsetCm);
     QVERIFY(read.pivotResidualMm && *read.pivotResidualMm == *original.pivotResidualMm);
+    QVERIFY(read.gyroScaleError && *read.gyroScaleError == *original.gyroScaleError);
+    QVERIFY(read.accelRotationDeg && *read.accelRotationDeg == *original.accelRotationDeg);
     QCOMPARE(toJson(read), json);
 }
 
@@ -495,6 +499,12 @@ void TestCalibrationFile::refusesBadPointerFieldsNamingTheLine_data()
                                       << "cal.json:3: \"tip_offset_cm[1]\" must be a number";
     QTest::newRow("negative pivot residual") << with(",\n \"pivot_residual_mm\": -0.5}") << FileErrorKind::InvalidValue
                                              << "cal.json:3: \"pivot_residual_mm\" must be zero or positive, found -0.5";
+    QTest::newRow("gyro scale error of 60 %") << with(",\n \"gyro_scale_error\": [0.01, 0.6, 0]}")
+                                              << FileErrorKind::InvalidValue
+                                              << "cal.json:3: \"gyro_scale_error\" must be finite and within ±0.5";
+    QTest::newRow("accelerometer turned 30°") << with(",\n\n \"accel_rotation_deg\": [30, 0, 0]}")
+                                              << FileErrorKind::InvalidValue
+                                              << "cal.json:4: \"accel_rotation_deg\" must be finite and under 20°";
     QTest::newRow("pivot residual as text") << with(",\n \"pivot_residual_mm\": \"1\"}") << FileErrorKind::WrongType
                                             << "cal.json:3: \"pivot_residual_mm\" must be a number";
     QTest::newRow("identity without a tip") << QByteArray(kMinimal).replace("six-position", "identity")

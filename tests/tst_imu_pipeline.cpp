@@ -122,6 +122,7 @@ private slots:
     void detectorSeparatesRestFromMotion();
     void aTurnAboutTheStillTipIsARest();
     void aSquareDrawnWithTurnsCloses();
+    void thePivotsGyroScaleAndAccelRotationAreApplied();
     void rtsPathEndsWhereTheFilterEnds();
     void aSaturatedGyroIsReported();
     void repeatedTimeStampsAreNotIntegrated();
@@ -220,6 +221,37 @@ void TestImuPipeline::aSquareDrawnWithTurnsCloses()
     QVERIFY(last.stroke.orientationEnd->angularDistance(truth) < 0.05 * kDeg);
     // The second side runs along +y, in the reference frame whatever the pointer's heading.
     QVERIFY(std::abs(strokes[1].stroke.displacementM.y() - 0.03) < 1e-4);
+}
+
+void TestImuPipeline::thePivotsGyroScaleAndAccelRotationAreApplied()
+{
+    // The same square read by a gyro whose axes read 1.2 %, −0.8 % and 1.5 % off, and an
+    // accelerometer turned by (0.4°, −0.6°, 0.3°) from the gyro: the pivot fit's two corrections
+    // in the calibration (docs/pipeline.md §15.1) give back the exact readings' result.
+    const Vec3 tipOffset(0.10, 0.0, -0.02);
+    const Vec3 scaleError(0.012, -0.008, 0.015);
+    const Vec3 rotationDeg(0.4, -0.6, 0.3);
+    std::vector<Sample> samples = readingsOf(squareWithTurns, tipOffset, 4 * 3.8 + 1.0, 200.0);
+    const Mat3 accelFromGyro = Eigen::AngleAxisd(rotationDeg.norm() * kDeg, rotationDeg.normalized()).toRotationMatrix();
+    for (Sample& s : samples) {
+        s.gyroDps = s.gyroDps.cwiseProduct(Vec3::Ones() + scaleError);
+        s.accelG = accelFromGyro * s.accelG;
+    }
+    Calibration calibration;
+    calibration.tipOffsetCm = tipOffset * 100.0;
+    const std::vector<ImuStroke> uncorrected = runPipeline(samples, calibration, true);
+    calibration.gyroScaleError = scaleError;
+    calibration.accelRotationDeg = rotationDeg;
+    const std::vector<ImuStroke> corrected = runPipeline(samples, calibration, true);
+    QCOMPARE(corrected.size(), std::size_t{4});
+    QCOMPARE(uncorrected.size(), std::size_t{4});
+    for (const ImuStroke& s : corrected)
+        QVERIFY2(std::abs(s.stroke.distanceCm() - 3.0) < 0.01, qPrintable(QString::number(s.stroke.distanceCm())));
+    QVERIFY2(corrected.back().chained.positionM.norm() < 1e-4, qPrintable(QString::number(corrected.back().chained.positionM.norm())));
+    QVERIFY(std::abs(*corrected.back().stroke.headingDeg - (-90.0)) < 0.05);
+    // Without them the three 90° turns read 1.5 % long: 270° × 1.5 % ≈ 4° of heading.
+    const double uncorrectedHeadingErrorDeg = std::abs(*uncorrected.back().stroke.headingDeg - (-90.0));
+    QVERIFY2(uncorrectedHeadingErrorDeg > 3.5 && uncorrectedHeadingErrorDeg < 4.5, qPrintable(QString::number(uncorrectedHeadingErrorDeg)));
 }
 
 void TestImuPipeline::rtsPathEndsWhereTheFilterEnds()

@@ -110,9 +110,7 @@ int runPivot(const Options& options, std::ostream& out, std::ostream& err)
 
     const dsp::PivotCalibrationResult fit = dsp::fitPivotCalibration(session.samples, calibration);
     // OUT is CAL (or the identity model) with the tip.
-    dsp::Calibration result = calibration;
-    result.tipOffsetCm = fit.tipOffsetCm;
-    result.pivotResidualMm = fit.residualMm;
+    const dsp::Calibration result = dsp::withPivotResult(calibration, fit);
 
     if (options.format == OutputFormat::Json) {
         QJsonObject doc;

@@ -48,6 +48,11 @@ struct Calibration {
     std::optional<Vec3> gyroBiasDps;     ///< gyro reading at rest, deg/s, from the still poses
     std::optional<Vec3> tipOffsetCm;     ///< sensor to tip, body frame, cm, from a pivot calibration
     std::optional<double> pivotResidualMm;///< RMS residual of that pivot fit, mm
+    /// From the pivot fit too (docs/pipeline.md §15.1): the gyro's scale errors, reading =
+    /// (1 + s)·rate + bias, and the rotation vector of the accelerometer's axes from the gyro's
+    /// (deg). Preset imu applies them; the accelerometer-only presets do not.
+    std::optional<Vec3> gyroScaleError;
+    std::optional<Vec3> accelRotationDeg;
 
     /// Raw reading in g to calibrated specific force in g.
     [[nodiscard]] Vec3 apply(const Vec3& rawG) const;

@@ -19,6 +19,8 @@ namespace {
 // A calibration matrix is near the identity (scale errors of a few per cent), so its
 // determinant is near 1; one this small maps distinct readings onto nearly the same one.
 constexpr double kMinAbsDeterminant = 1e-6;
+constexpr double kMaxGyroScaleError = 0.5;   ///< a gyro reading 50 % off its rate is no calibrated gyro
+constexpr double kMaxAccelRotationDeg = 20.0;
 
 [[nodiscard]] std::optional<FileError> refuse(FileErrorKind kind, const std::string& name, std::string reason)
 {
@@ -63,8 +65,11 @@ constexpr double kMinAbsDeterminant = 1e-6;
         error.line = lineOfKey(bytes, key);
         return error;
     };
-    const std::array<std::pair<const char*, std::optional<dsp::Vec3>*>, 2> vectors = {
-        {{"gyro_bias_dps", &calibration.gyroBiasDps}, {"tip_offset_cm", &calibration.tipOffsetCm}}};
+    const std::array<std::pair<const char*, std::optional<dsp::Vec3>*>, 4> vectors = {
+        {{"gyro_bias_dps", &calibration.gyroBiasDps},
+         {"tip_offset_cm", &calibration.tipOffsetCm},
+         {"gyro_scale_error", &calibration.gyroScaleError},
+         {"accel_rotation_deg", &calibration.accelRotationDeg}}};
     for (const auto& [key, field] : vectors) {
         if (!root.contains(QLatin1String(key)))
             continue;
@@ -99,6 +104,12 @@ std::optional<FileError> validateCalibration(const dsp::Calibration& calibration
         return refuse(FileErrorKind::NonFinite, name, "\"gyro_bias_dps\" is not finite");
     if (calibration.tipOffsetCm && !calibration.tipOffsetCm->allFinite())
         return refuse(FileErrorKind::NonFinite, name, "\"tip_offset_cm\" is not finite");
+    // A pivot fit holds them within a few % and a few degrees (its priors); far beyond, the
+    // file is not a calibration of a working pointer.
+    if (calibration.gyroScaleError && !(calibration.gyroScaleError->cwiseAbs().maxCoeff() <= kMaxGyroScaleError))
+        return refuse(FileErrorKind::InvalidValue, name, "\"gyro_scale_error\" must be finite and within ±0.5");
+    if (calibration.accelRotationDeg && !(calibration.accelRotationDeg->norm() <= kMaxAccelRotationDeg))
+        return refuse(FileErrorKind::InvalidValue, name, "\"accel_rotation_deg\" must be finite and under 20°");
     if (calibration.pivotResidualMm) {
         if (std::optional<FileError> problem =
                 requirePositive(*calibration.pivotResidualMm, name, "pivot_residual_mm", true))
@@ -203,6 +214,14 @@ std::optional<FileError> calibrationToJson(const dsp::Calibration& calibration, 
     }
     if (calibration.pivotResidualMm)
         out.field("pivot_residual_mm", *calibration.pivotResidualMm);
+    if (calibration.gyroScaleError) {
+        out.key("gyro_scale_error");
+        out.numbers(*calibration.gyroScaleError);
+    }
+    if (calibration.accelRotationDeg) {
+        out.key("accel_rotation_deg");
+        out.numbers(*calibration.accelRotationDeg);
+    }
     out.endObject();
     json = QByteArray::fromStdString(out.text() + "\n");
     return std::nullopt;
@@ -278,8 +297,13 @@ std::optional<FileError> parseCalibration(const QByteArray& bytes, const std::st
         return read.error();
     if (std::optional<FileError> problem = readPointerFields(root, bytes, name, calibration))
         return problem;
-    if (std::optional<FileError> problem = validateCalibration(calibration, name))
+    if (std::optional<FileError> problem = validateCalibration(calibration, name)) {
+        // A value out of its range is on the line of its key.
+        for (const char* key : {"gyro_scale_error", "accel_rotation_deg"})
+            if (problem->reason.find(std::string("\"") + key + "\"") != std::string::npos)
+                problem->line = lineOfKey(bytes, key);
         return problem;
+    }
     out = std::move(calibration);
     return std::nullopt;
 }

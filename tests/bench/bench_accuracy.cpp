@@ -144,12 +144,16 @@ ImuEstimate imuWithCalibration(const SimulatedImuSession& session, const Calibra
     return out;
 }
 
-/// Preset imu with the tip offset the device's own pivot recording gives (docs/pipeline.md §15).
+/// Preset imu with what the device's own pivot recording gives (docs/pipeline.md §15): the tip
+/// offset, the gyro's scale errors and the accelerometer's rotation from the gyro.
 ImuEstimate imuPreset(const SimulatedImuSession& session)
 {
+    const PivotCalibrationResult pivot = fitPivotCalibration(session.pivotRecording, session.calibration);
     Calibration calibration = session.calibration;
-    const PivotCalibrationResult pivot = fitPivotCalibration(session.pivotRecording, calibration);
-    calibration.tipOffsetCm = pivot.accepted ? std::optional<Vec3>(pivot.tipOffsetCm) : std::nullopt;
+    if (pivot.accepted)
+        calibration = withPivotResult(calibration, pivot);
+    else
+        calibration.tipOffsetCm.reset();
     return imuWithCalibration(session, calibration);
 }
 
@@ -159,12 +163,13 @@ ImuEstimate imuTrueTip(const SimulatedImuSession& session)
     return imuWithCalibration(session, session.calibration);
 }
 
-/// The same with the device's exact accelerometer inverse, its turn-on gyro bias and its tip:
-/// what the calibration fits cost.
+/// The same with the device's exact accelerometer inverse, its turn-on gyro bias, its gyro's
+/// scale errors (the diagonal of its scale matrix) and its tip: what the calibration fits cost.
 ImuEstimate imuExactDevice(const SimulatedImuSession& session)
 {
     Calibration calibration = session.device.trueCalibration();
     calibration.gyroBiasDps = session.gyro.biasDps;
+    calibration.gyroScaleError = Vec3(session.gyro.scaleMatrix.diagonal() - Vec3::Ones());
     calibration.tipOffsetCm = session.tipOffsetCm;
     return imuWithCalibration(session, calibration);
 }

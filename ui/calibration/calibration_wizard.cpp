@@ -158,9 +158,7 @@ bool CalibrationWizard::saveTipOffset(const dsp::PivotCalibrationResult& pivot, 
         error = tr("The pivot was refused, or no calibration was saved; the tip offset cannot be saved.");
         return false;
     }
-    dsp::Calibration c = m_saved;
-    c.tipOffsetCm = pivot.tipOffsetCm;
-    c.pivotResidualMm = pivot.residualMm;
+    const dsp::Calibration c = dsp::withPivotResult(m_saved, pivot);
     if (const auto failure = io::writeCalibration(m_savedPath.toStdString(), c)) {
         error = QString::fromStdString(failure->toString());
         return false;

@@ -395,7 +395,9 @@ void ReviewJob::workerDone()
     delete m_thread;
     m_thread = nullptr;
     const std::shared_ptr<Shared> shared = std::exchange(m_shared, {});
-    if (shared->wasCancelled) {
+    // A cancel that came after the worker's last look at the flag still wins: whoever asked
+    // to stop gets no results.
+    if (shared->wasCancelled || shared->cancel.load()) {
         emit cancelled();
         return;
     }

@@ -34,6 +34,10 @@ ImuPipeline::ImuPipeline(const Settings& settings, const Calibration& calibratio
     , m_calibration(calibration)
     , m_hasButton(hasButton)
     , m_tipOffsetM(calibration.tipOffsetCm.value_or(Vec3::Zero()) / 100.0)
+    , m_gyroScale(Vec3::Ones() + calibration.gyroScaleError.value_or(Vec3::Zero()))
+    , m_accelToGyro(quaternionFromRotationVector(calibration.accelRotationDeg.value_or(Vec3::Zero()) * kRadPerDeg)
+                        .toRotationMatrix()
+                        .transpose())
     , m_detector(settings.detector)
     , m_filter(settings.filter)
 {
@@ -43,8 +47,10 @@ ImuReading ImuPipeline::toReading(const Sample& raw) const
 {
     ImuReading r;
     r.tS = raw.tS;
-    r.specificForceMs2 = m_calibration.apply(raw.accelG) * m_settings.gravityMs2;
-    const Vec3 rateDps = raw.gyroDps - m_calibration.gyroBiasDps.value_or(Vec3::Zero());
+    // The body frame is the gyro's, as the pivot fit's (docs/pipeline.md §15.1): the
+    // accelerometer's axes are turned onto it and the gyro's scale errors divided out.
+    r.specificForceMs2 = m_accelToGyro * m_calibration.apply(raw.accelG) * m_settings.gravityMs2;
+    const Vec3 rateDps = (raw.gyroDps - m_calibration.gyroBiasDps.value_or(Vec3::Zero())).cwiseQuotient(m_gyroScale);
     r.angularRateRadps = rateDps * kRadPerDeg;
     return r;
 }

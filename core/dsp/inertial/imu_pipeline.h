@@ -136,6 +136,8 @@ private:
     Calibration m_calibration;
     bool m_hasButton = false;
     Vec3 m_tipOffsetM = Vec3::Zero();
+    Vec3 m_gyroScale = Vec3::Ones();          ///< 1 + the calibration's gyro scale error
+    Mat3 m_accelToGyro = Mat3::Identity();    ///< Exp(δq)ᵀ: the accelerometer's axes onto the gyro's
     ZeroVelocityDetector m_detector;
     ErrorStateFilter m_filter;
     Diagnostics m_diagnostics;

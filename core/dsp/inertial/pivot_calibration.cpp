@@ -564,4 +564,13 @@ PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Ca
     return result;
 }
 
+Calibration withPivotResult(Calibration calibration, const PivotCalibrationResult& fit)
+{
+    calibration.tipOffsetCm = fit.tipOffsetCm;
+    calibration.pivotResidualMm = fit.residualMm;
+    calibration.gyroScaleError = fit.gyroScaleError;
+    calibration.accelRotationDeg = fit.accelRotationDeg;
+    return calibration;
+}
+
 } // namespace accelnav::dsp

@@ -87,7 +87,13 @@ struct PivotCalibrationResult {
 
 /// Fits the tip offset to a pivot recording of raw samples; `calibration` (accelerometer
 /// model, gyro bias) is applied to them first. An identity calibration takes them as they are.
+/// A gyro scale or accelerometer rotation already in `calibration` is not: the fit finds them
+/// afresh from the readings.
 [[nodiscard]] PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Calibration& calibration,
                                                          const PivotCalibrationSettings& settings = {});
+
+/// `calibration` with what an accepted pivot fit found: the tip and its residual, and the gyro
+/// scale errors and accelerometer-to-gyro rotation (in place of any it had).
+[[nodiscard]] Calibration withPivotResult(Calibration calibration, const PivotCalibrationResult& fit);
 
 } // namespace accelnav::dsp
