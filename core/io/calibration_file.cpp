@@ -204,24 +204,19 @@ std::optional<FileError> calibrationToJson(const dsp::Calibration& calibration, 
     out.field("range_g", calibration.rangeG);
     out.field("resolution_mode", calibration.resolutionMode);
     out.field("sensor_index", calibration.sensorIndex);
-    if (calibration.gyroBiasDps) {
-        out.key("gyro_bias_dps");
-        out.numbers(*calibration.gyroBiasDps);
-    }
-    if (calibration.tipOffsetCm) {
-        out.key("tip_offset_cm");
-        out.numbers(*calibration.tipOffsetCm);
-    }
+    // A 6-axis pointer's fields, each only when present (docs/formats.md §3).
+    const auto vectorIfPresent = [&out](const char* key, const std::optional<dsp::Vec3>& value) {
+        if (value) {
+            out.key(key);
+            out.numbers(*value);
+        }
+    };
+    vectorIfPresent("gyro_bias_dps", calibration.gyroBiasDps);
+    vectorIfPresent("tip_offset_cm", calibration.tipOffsetCm);
     if (calibration.pivotResidualMm)
         out.field("pivot_residual_mm", *calibration.pivotResidualMm);
-    if (calibration.gyroScaleError) {
-        out.key("gyro_scale_error");
-        out.numbers(*calibration.gyroScaleError);
-    }
-    if (calibration.accelRotationDeg) {
-        out.key("accel_rotation_deg");
-        out.numbers(*calibration.accelRotationDeg);
-    }
+    vectorIfPresent("gyro_scale_error", calibration.gyroScaleError);
+    vectorIfPresent("accel_rotation_deg", calibration.accelRotationDeg);
     out.endObject();
     json = QByteArray::fromStdString(out.text() + "\n");
     return std::nullopt;
