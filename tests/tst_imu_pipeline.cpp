@@ -9,6 +9,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <random>
 #include <functional>
 #include <string>
 #include <vector>
@@ -119,6 +120,7 @@ class TestImuPipeline : public QObject {
     Q_OBJECT
 private slots:
     void aStillPointerStaysStill();
+    void aSettledRestUpdatedEvery40MsLearnsWhatEveryReadingTeaches();
     void detectorSeparatesRestFromMotion();
     void aTurnAboutTheStillTipIsARest();
     void aSquareDrawnWithTurnsCloses();
@@ -147,6 +149,48 @@ void TestImuPipeline::aStillPointerStaysStill()
     // Exact rest readings: nothing to integrate, the tip stays at the origin.
     QVERIFY(pipeline.filter().tipPositionM(pipeline.tipOffsetBodyM()).norm() < 1e-9);
     QVERIFY(pipeline.filter().state().velocityMps.norm() < 1e-9);
+}
+
+void TestImuPipeline::aSettledRestUpdatedEvery40MsLearnsWhatEveryReadingTeaches()
+{
+    // 30 s still, with 2 mg and 0.05 deg/s of noise and a gyro bias that drifts by 0.2 deg/s
+    // on z: updates every 40 ms standing for the readings since (the default) and updates at
+    // every reading end with the same bias and the tip as still.
+    const Quat attitude = yawPitch(-20.0 * kDeg, 15.0 * kDeg);
+    auto still = [&](double) {
+        Pose p;
+        p.qBodyToNav = attitude;
+        return p;
+    };
+    std::vector<Sample> samples = readingsOf(still, Vec3(0.12, 0, -0.01), 30.0, 200.0);
+    std::mt19937 rng(7);
+    std::normal_distribution<double> unit;
+    for (Sample& s : samples) {
+        s.accelG += 0.002 * Vec3(unit(rng), unit(rng), unit(rng));
+        s.gyroDps += 0.05 * Vec3(unit(rng), unit(rng), unit(rng)) + Vec3(0.0, 0.0, 0.2 * s.tS / 30.0);
+    }
+    Calibration calibration;
+    calibration.tipOffsetCm = Vec3(12.0, 0.0, -1.0);
+    const auto run = [&](double updateEveryS) {
+        ImuPipeline::Settings settings;
+        settings.settledRestUpdateS = updateEveryS;
+        ImuPipeline pipeline(settings, calibration, true);
+        for (const Sample& s : samples)
+            static_cast<void>(pipeline.push(s));
+        static_cast<void>(pipeline.finish());
+        return std::make_pair(Vec3(pipeline.filter().state().gyroBiasRadps / kDeg),
+                              pipeline.filter().tipPositionM(pipeline.tipOffsetBodyM()));
+    };
+    const auto [settledBiasDps, settledTipM] = run(0.04);
+    const auto [everyBiasDps, everyTipM] = run(0.0);
+    QVERIFY2((settledBiasDps - everyBiasDps).norm() < 0.003,
+             qPrintable(QStringLiteral("%1 vs %2 deg/s").arg(settledBiasDps.z()).arg(everyBiasDps.z())));
+    // Both follow the drift, with the lag of a 1 deg/s zero-rate σ against a bias walk of
+    // 0.001 deg/s/√s (a time constant of about a minute): half way to 0.2 after 30 s.
+    QVERIFY2(settledBiasDps.z() > 0.07 && settledBiasDps.z() < 0.15, qPrintable(QString::number(settledBiasDps.z())));
+    // 30 s of 2 mg noise moves the still tip by a few tenths of a millimetre either way.
+    QVERIFY2(settledTipM.norm() < 5e-4 && everyTipM.norm() < 5e-4,
+             qPrintable(QStringLiteral("%1, %2 m").arg(settledTipM.norm()).arg(everyTipM.norm())));
 }
 
 void TestImuPipeline::detectorSeparatesRestFromMotion()

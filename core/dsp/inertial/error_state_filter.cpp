@@ -1,6 +1,7 @@
 #include "dsp/inertial/error_state_filter.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include <cmath>
 
@@ -14,26 +15,6 @@ constexpr double kRadPerDeg = M_PI / 180.0;
 {
     return Eigen::AngleAxisd(angleRad, Vec3::UnitZ()).toRotationMatrix();
 }
-
-/// The transition's blocks beside the identity (predict), and Φ X computed from them.
-struct TransitionBlocks {
-    double dt = 0.0;
-    Mat3 velocityFromAttitude;   ///< B_vθ = −[f_n]× dt
-    Mat3 fromBias;               ///< B_va = B_θg = −C dt
-
-    template <int Cols>
-    [[nodiscard]] Eigen::Matrix<double, kErrorStates, Cols> timesRows(const Eigen::Matrix<double, kErrorStates, Cols>& x) const
-    {
-        using namespace error_index;
-        Eigen::Matrix<double, kErrorStates, Cols> y = x;
-        // lazyProduct: these small fixed-size products run unrolled, not through the general GEMM.
-        y.template middleRows<3>(kPosition) += dt * x.template middleRows<3>(kVelocity);
-        y.template middleRows<3>(kVelocity) += velocityFromAttitude.lazyProduct(x.template middleRows<3>(kAttitude))
-            + fromBias.lazyProduct(x.template middleRows<3>(kAccelBias));
-        y.template middleRows<3>(kAttitude) += fromBias.lazyProduct(x.template middleRows<3>(kGyroBias));
-        return y;
-    }
-};
 
 } // namespace
 
@@ -62,6 +43,7 @@ void ErrorStateFilter::reset(const NavigationState& initial, const ImuReading& f
     m_covariance.diagonal().segment<3>(kAccelBias).setConstant(std::pow(m_settings.initialAccelBiasSigmaMs2, 2));
     m_covariance.diagonal().segment<3>(kGyroBias).setConstant(std::pow(m_settings.initialGyroBiasSigmaDps * kRadPerDeg, 2));
     m_strokeStartCross.setZero();
+    m_trackingStroke = false;
     m_strokeStartTipCovariance.setZero();
 }
 
@@ -75,24 +57,17 @@ const ErrorStateFilter::Step& ErrorStateFilter::predict(const ImuReading& curren
     // Solà eq. 270 with the angle error in the navigation frame, first order in dt:
     // Φ = I + B, B's only blocks B_pv = I dt, B_vθ = −[f_n]× dt, B_va = −C dt, B_θg = −C dt.
     const double dt = m_step.strapdown.dtS;
-    const TransitionBlocks b{dt, -skew(m_step.strapdown.specificForceNavMs2) * dt,
-                             -m_state.qBodyToNav.toRotationMatrix() * dt};
-    ErrorCovariance& phi = m_step.transition;
-    phi.setIdentity();
-    phi.block<3, 3>(kPosition, kVelocity) = Mat3::Identity() * dt;
-    phi.block<3, 3>(kVelocity, kAttitude) = b.velocityFromAttitude;
-    phi.block<3, 3>(kVelocity, kAccelBias) = b.fromBias;
-    phi.block<3, 3>(kAttitude, kGyroBias) = b.fromBias;
-
-    // Φ P Φᵀ from B's blocks (a few 3×3 products instead of two dense 15×15 ones).
-    const ErrorCovariance phiP = b.timesRows(m_covariance);
-    m_covariance = b.timesRows(ErrorCovariance(phiP.transpose())).transpose();
+    Transition& b = m_step.transition;
+    b.dt = dt;
+    b.velocityFromAttitude = -skew(m_step.strapdown.specificForceNavMs2) * dt;
+    b.fromBias = -m_state.qBodyToNav.toRotationMatrix() * dt;
+    b.propagate(m_covariance);
     m_covariance.diagonal().segment<3>(kVelocity).array() += std::pow(m_settings.accelNoiseMs2PerRtHz, 2) * dt;
     m_covariance.diagonal().segment<3>(kAttitude).array() += std::pow(m_settings.gyroNoiseDpsPerRtHz * kRadPerDeg, 2) * dt;
     m_covariance.diagonal().segment<3>(kAccelBias).array() += std::pow(m_settings.accelBiasWalkMs2PerRtS, 2) * dt;
     m_covariance.diagonal().segment<3>(kGyroBias).array() += std::pow(m_settings.gyroBiasWalkDpsPerRtS * kRadPerDeg, 2) * dt;
-    m_strokeStartCross = b.timesRows(m_strokeStartCross);
-    m_step.predictedCovariance = m_covariance;
+    if (m_trackingStroke)
+        m_strokeStartCross = b.timesRows(m_strokeStartCross);
     return m_step;
 }
 
@@ -126,7 +101,9 @@ ErrorVector ErrorStateFilter::update(const BlockMeasurement& h, const Vec3& inno
     const double variance = sigma * sigma;
     const Eigen::Matrix<double, 3, kErrorStates> hp = h.times(m_covariance);
     const Mat3 s = h.transposedTimes(hp) + Mat3::Identity() * variance;
-    const Eigen::Matrix<double, kErrorStates, 3> gain = s.ldlt().solve(hp).transpose();
+    // S = H P Hᵀ + σ² I is 3 × 3 and far from singular: its closed-form inverse is exact enough
+    // and several times cheaper than a factorisation solved for 15 columns.
+    const Eigen::Matrix<double, kErrorStates, 3> gain = (s.inverse() * hp).transpose();
     const ErrorVector correction = gain * innovation;
     // Joseph form: stays symmetric and positive under round-off over hours of rests. Factored,
     // (I − K H) P (I − K H)ᵀ + K R Kᵀ = A − (A Hᵀ − K R) Kᵀ with A = P − K (H P), so that no
@@ -135,12 +112,13 @@ ErrorVector ErrorStateFilter::update(const BlockMeasurement& h, const Vec3& inno
     const Eigen::Matrix<double, kErrorStates, 3> aHtMinusKr = h.transposedTimes(a) - gain * variance;
     const ErrorCovariance joseph = a - aHtMinusKr.lazyProduct(gain.transpose());
     m_covariance = 0.5 * (joseph + joseph.transpose());
-    m_strokeStartCross -= gain.lazyProduct(h.times(m_strokeStartCross));
+    if (m_trackingStroke)
+        m_strokeStartCross -= gain.lazyProduct(h.times(m_strokeStartCross));
     inject(correction);
     return correction;
 }
 
-ErrorVector ErrorStateFilter::zeroVelocityUpdate(const Vec3& tipOffsetBodyM)
+ErrorVector ErrorStateFilter::zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int samples)
 {
     using namespace error_index;
     const Mat3 bodyToNav = m_state.qBodyToNav.toRotationMatrix();
@@ -150,14 +128,14 @@ ErrorVector ErrorStateFilter::zeroVelocityUpdate(const Vec3& tipOffsetBodyM)
     h.add(kAttitude, -skew(leverVelocity));
     h.add(kGyroBias, bodyToNav * skew(tipOffsetBodyM));
     const Vec3 innovation = -(m_state.velocityMps + leverVelocity);
-    return update(h, innovation, m_settings.zeroVelocitySigmaMps);
+    return update(h, innovation, m_settings.zeroVelocitySigmaMps / std::sqrt(std::max(1, samples)));
 }
 
-ErrorVector ErrorStateFilter::zeroRateUpdate()
+ErrorVector ErrorStateFilter::zeroRateUpdate(int samples)
 {
     BlockMeasurement h;
     h.add(error_index::kGyroBias, Mat3::Identity());
-    return update(h, correctedRateRadps(), m_settings.zeroRateSigmaDps * kRadPerDeg);
+    return update(h, correctedRateRadps(), m_settings.zeroRateSigmaDps * kRadPerDeg / std::sqrt(std::max(1, samples)));
 }
 
 void ErrorStateFilter::inject(const ErrorVector& correction)
@@ -196,6 +174,7 @@ void ErrorStateFilter::setReferenceHere(const Vec3& tipOffsetBodyM)
 void ErrorStateFilter::markStrokeStart(const Vec3& tipOffsetBodyM)
 {
     const TipJacobian j = tipPositionJacobian(tipOffsetBodyM);
+    m_trackingStroke = true;
     m_strokeStartCross = m_covariance.lazyProduct(j.transpose());
     m_strokeStartTipCovariance = j.lazyProduct(m_strokeStartCross);
     m_strokeStartTipOffset = tipOffsetBodyM;

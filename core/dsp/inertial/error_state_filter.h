@@ -29,6 +29,60 @@ inline constexpr int kAccelBias = 9;
 inline constexpr int kGyroBias = 12;
 } // namespace error_index
 
+/// The transition Φ = I + B of one step (docs/pipeline.md §14.3): B's only blocks are
+/// B_pv = I dt, B_vθ = −[f_n]× dt, B_va = B_θg = −C dt, so Φ X and Φᵀ x are a few 3 × 3 products.
+struct Transition {
+    double dt = 0.0;
+    Mat3 velocityFromAttitude = Mat3::Zero();   ///< B_vθ
+    Mat3 fromBias = Mat3::Zero();               ///< B_va = B_θg
+
+    /// Φ X for X with kErrorStates rows.
+    template <int Cols>
+    [[nodiscard]] Eigen::Matrix<double, kErrorStates, Cols> timesRows(const Eigen::Matrix<double, kErrorStates, Cols>& x) const
+    {
+        using namespace error_index;
+        Eigen::Matrix<double, kErrorStates, Cols> y = x;
+        // lazyProduct: these small fixed-size products run unrolled, not through the general GEMM.
+        y.template middleRows<3>(kPosition) += dt * x.template middleRows<3>(kVelocity);
+        y.template middleRows<3>(kVelocity) += velocityFromAttitude.lazyProduct(x.template middleRows<3>(kAttitude))
+            + fromBias.lazyProduct(x.template middleRows<3>(kAccelBias));
+        y.template middleRows<3>(kAttitude) += fromBias.lazyProduct(x.template middleRows<3>(kGyroBias));
+        return y;
+    }
+
+    /// P ← Φ P Φᵀ for a symmetric P, as P + R + Rᵀ + R Bᵀ with R = B P: R has three block
+    /// rows (B's), and R Bᵀ lives in the 9 × 9 corner of position, velocity and attitude.
+    void propagate(Eigen::Matrix<double, kErrorStates, kErrorStates>& p) const
+    {
+        using namespace error_index;
+        Eigen::Matrix<double, 9, kErrorStates> r;
+        r.middleRows<3>(kPosition) = dt * p.middleRows<3>(kVelocity);
+        r.middleRows<3>(kVelocity) = velocityFromAttitude.lazyProduct(p.middleRows<3>(kAttitude))
+            + fromBias.lazyProduct(p.middleRows<3>(kAccelBias));
+        r.middleRows<3>(kAttitude) = fromBias.lazyProduct(p.middleRows<3>(kGyroBias));
+        Eigen::Matrix<double, 9, 9> rbt;
+        rbt.middleCols<3>(kPosition) = dt * r.middleCols<3>(kVelocity);
+        rbt.middleCols<3>(kVelocity) = r.middleCols<3>(kAttitude).lazyProduct(velocityFromAttitude.transpose())
+            + r.middleCols<3>(kAccelBias).lazyProduct(fromBias.transpose());
+        rbt.middleCols<3>(kAttitude) = r.middleCols<3>(kGyroBias).lazyProduct(fromBias.transpose());
+        p.topRows<9>() += r;
+        p.leftCols<9>() += r.transpose();
+        p.topLeftCorner<9, 9>() += 0.5 * (rbt + rbt.transpose());
+    }
+
+    /// Φᵀ x.
+    [[nodiscard]] ErrorVector transposeTimes(const ErrorVector& x) const
+    {
+        using namespace error_index;
+        ErrorVector y = x;
+        y.segment<3>(kVelocity) += dt * x.segment<3>(kPosition);
+        y.segment<3>(kAttitude) += velocityFromAttitude.transpose() * x.segment<3>(kVelocity);
+        y.segment<3>(kAccelBias) += fromBias.transpose() * x.segment<3>(kVelocity);
+        y.segment<3>(kGyroBias) += fromBias.transpose() * x.segment<3>(kAttitude);
+        return y;
+    }
+};
+
 class ErrorStateFilter final {
 public:
     /// Noise model and initial uncertainty; defaults in docs/pipeline.md §14.3.
@@ -45,11 +99,10 @@ public:
         double gravityMs2 = kStandardGravityMs2;
     };
 
-    /// What a step did, for the smoother: the transition and the prediction's covariance.
+    /// What a step did, for the smoother: the strapdown's step and its transition.
     struct Step {
         StrapdownStep strapdown;
-        ErrorCovariance transition = ErrorCovariance::Identity();   ///< Φ
-        ErrorCovariance predictedCovariance = ErrorCovariance::Zero();
+        Transition transition;   ///< Φ
     };
 
     ErrorStateFilter();
@@ -61,15 +114,20 @@ public:
 
     /// Propagates the nominal state and the covariance to `current`.
     const Step& predict(const ImuReading& current);
-    /// The tip, tipOffsetBodyM from the sensor, is still: v + C_nb(ω × r) = 0. Returns the correction applied.
-    ErrorVector zeroVelocityUpdate(const Vec3& tipOffsetBodyM);
+    /// The tip, tipOffsetBodyM from the sensor, is still: v + C_nb(ω × r) = 0. Returns the
+    /// correction applied. `samples`: how many still readings the one update stands for (their
+    /// noise averages: σ/√samples).
+    ErrorVector zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int samples = 1);
     /// The pointer does not turn: the gyro reads its bias. Returns the correction applied.
-    ErrorVector zeroRateUpdate();
+    ErrorVector zeroRateUpdate(int samples = 1);
 
     /// The tip, at rest, becomes the origin and the frame turns to its heading (docs/pipeline.md §14.1).
     void setReferenceHere(const Vec3& tipOffsetBodyM);
     /// Remembers the tip's error now, so tipDisplacementCovariance can give the stroke's.
     void markStrokeStart(const Vec3& tipOffsetBodyM);
+    /// The stroke's displacement covariance is no longer wanted (until the next markStrokeStart):
+    /// its cross-covariance stops being carried at every step.
+    void endStroke() { m_trackingStroke = false; }
 
     [[nodiscard]] Vec3 tipPositionM(const Vec3& tipOffsetBodyM) const;
     [[nodiscard]] Vec3 tipVelocityMps(const Vec3& tipOffsetBodyM) const;
@@ -82,7 +140,7 @@ public:
     [[nodiscard]] const ErrorCovariance& covariance() const { return m_covariance; }
     [[nodiscard]] const ImuReading& lastReading() const { return m_last; }
     [[nodiscard]] const Settings& settings() const { return m_settings; }
-    /// The last predict()'s transition and predicted covariance.
+    /// The last predict()'s strapdown step and transition.
     [[nodiscard]] const Step& lastStep() const { return m_step; }
     /// The bias-corrected rate of the last reading, rad/s.
     [[nodiscard]] Vec3 correctedRateRadps() const { return m_last.angularRateRadps - m_state.gyroBiasRadps; }
@@ -117,6 +175,7 @@ private:
     // Cov(δx, δp_tip at the stroke's start) and Var(δp_tip at the start), for the displacement.
     Eigen::Matrix<double, kErrorStates, 3> m_strokeStartCross = Eigen::Matrix<double, kErrorStates, 3>::Zero();
     Mat3 m_strokeStartTipCovariance = Mat3::Zero();
+    bool m_trackingStroke = false;
     Vec3 m_strokeStartTipOffset = Vec3::Zero();
 };
 

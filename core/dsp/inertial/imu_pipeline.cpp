@@ -240,14 +240,30 @@ void ImuPipeline::process(const Labelled& sample, std::vector<ImuStroke>& out)
         align(sample);
         return;
     }
+    if (sample.motion && !m_inMotion)
+        m_filter.markStrokeStart(m_tipOffsetM);   // the tip as the last rest left it
     const ErrorStateFilter::Step& step = m_filter.predict(sample.reading);
     if (sample.motion) {
+        m_readingsSinceRestUpdate = 0;
         if (!m_inMotion)
             startStroke(sample);
         motionStep(sample, step);
         return;
     }
+    ++m_readingsSinceRestUpdate;
+    if (settledRest(sample) && sample.reading.tS - m_lastRestUpdateS < m_settings.settledRestUpdateS) {
+        applyReferences(sample.reading.tS);
+        return;
+    }
     restStep(sample, out);
+}
+
+bool ImuPipeline::settledRest(const Labelled& sample) const
+{
+    // Not the closing rest's first readings: the stroke is reported after its first update, and
+    // the hand is still settling.
+    return !sample.motion && !m_inMotion && m_settings.settledRestUpdateS > 0.0
+        && sample.reading.tS - m_restStartS >= m_settings.fullRateRestS;
 }
 
 void ImuPipeline::align(const Labelled& sample)
@@ -281,6 +297,8 @@ void ImuPipeline::align(const Labelled& sample)
     m_filter.markStrokeStart(m_tipOffsetM);
     m_alignmentRest.clear();
     m_diagnostics.aligned = true;
+    m_restStartS = sample.reading.tS;
+    m_lastRestUpdateS = sample.reading.tS;
     // The levelled frame is the first reference (docs/pipeline.md §14.1).
     while (!m_references.empty() && m_references.front() <= sample.reading.tS)
         m_references.pop_front();
@@ -308,21 +326,27 @@ void ImuPipeline::applyReferences(double tS)
 
 void ImuPipeline::restStep(const Labelled& sample, std::vector<ImuStroke>& out)
 {
-    ErrorVector correction = m_filter.zeroVelocityUpdate(m_tipOffsetM);
+    if (m_inMotion)
+        m_closingRestPredicted = m_filter.covariance();   // the smoother starts from it
+    const int readings = std::max(1, m_readingsSinceRestUpdate);
+    ErrorVector correction = m_filter.zeroVelocityUpdate(m_tipOffsetM, readings);
     if (m_filter.correctedRateRadps().norm() * kDegPerRad < m_settings.zeroRateMaxDps)
-        correction += m_filter.zeroRateUpdate();
+        correction += m_filter.zeroRateUpdate(readings);
+    m_readingsSinceRestUpdate = 0;
+    m_lastRestUpdateS = sample.reading.tS;
     m_diagnostics.gyroBiasDps = m_filter.state().gyroBiasRadps * kDegPerRad;
     if (m_inMotion) {
         m_inMotion = false;
+        m_restStartS = sample.reading.tS;
         // Without a button a brief motion is the detector's doubt, not a stroke: the filter has
         // integrated it (the position holds it), it is only not reported.
         if (!m_hasButton && sample.reading.tS - m_stroke.startS < m_settings.minStrokeS)
             ++m_diagnostics.unreportedMotions;
         else
             out.push_back(finishStroke(correction, false));
+        m_filter.endStroke();
     }
     applyReferences(sample.reading.tS);
-    m_filter.markStrokeStart(m_tipOffsetM);
 }
 
 void ImuPipeline::startStroke(const Labelled& sample)
@@ -344,7 +368,7 @@ void ImuPipeline::motionStep(const Labelled& sample, const ErrorStateFilter::Ste
         std::vector<StepRecord>().swap(m_stroke.steps);
     }
     if (m_stroke.smoothable)
-        m_stroke.steps.push_back({m_filter.state(), m_filter.covariance(), step.transition, step.predictedCovariance});
+        m_stroke.steps.push_back({m_filter.state(), m_filter.covariance(), step.transition});
     if (m_settings.keepTrajectory || m_stroke.smoothable)
         m_stroke.stepTimesS.push_back(sample.reading.tS);
 }
@@ -417,23 +441,25 @@ void ImuPipeline::smoothPath(const ErrorVector& endCorrection, StrokeResult& r) 
 {
     // Rauch–Tung–Striebel backwards from the rest that ended the stroke (Groves §3.4.5): the
     // correction the zero-velocity update made there is spread over the stroke as the
-    // filter's own model says the errors grew.
+    // filter's own model says the errors grew. δx_j = P_j Φ_{j+1}ᵀ P⁻¹_{j+1|j} δx_{j+1}; inside
+    // a stroke nothing is measured, so P_{j+1|j} is the P_{j+1} that gave δx_{j+1} = P_{j+1} λ_{j+1}
+    // and the recursion is λ_j = Φ_{j+1}ᵀ λ_{j+1}, δx_j = P_j λ_j (the same smoother in the
+    // Bryson–Frazier form): one solve per stroke, at the closing rest, not one per sample.
     const std::vector<StepRecord>& steps = m_stroke.steps;
     const std::size_t n = steps.size();
     std::vector<Vec3> tip(n + 1);
     tip[n] = m_filter.tipPositionM(m_tipOffsetM);
-    ErrorVector error = endCorrection;
-    const ErrorStateFilter::Step& last = m_filter.lastStep();
-    ErrorCovariance nextTransition = last.transition;
-    ErrorCovariance nextPredicted = last.predictedCovariance;
+    ErrorVector lambda = ErrorVector::Zero();
+    if (!endCorrection.isZero())   // a stroke cut by the end of the data has no closing rest
+        lambda = m_closingRestPredicted.ldlt().solve(endCorrection);
+    const Transition* nextTransition = &m_filter.lastStep().transition;
     for (std::size_t j = n; j-- > 0;) {
         const StepRecord& s = steps[j];
-        // The smoother's gain P Φᵀ P⁻¹_pred applied to the error alone (no 15 × 15 gain is formed).
-        error = s.covariance * (nextTransition.transpose() * nextPredicted.ldlt().solve(error));
+        lambda = nextTransition->transposeTimes(lambda);
+        const ErrorVector error = s.covariance * lambda;
         const Quat q = (quaternionFromRotationVector(error.segment<3>(error_index::kAttitude)) * s.state.qBodyToNav);
         tip[j] = s.state.positionM + error.segment<3>(error_index::kPosition) + q * m_tipOffsetM;
-        nextTransition = s.transition;
-        nextPredicted = s.predictedCovariance;
+        nextTransition = &s.transition;
     }
     r.pathLengthM = 0.0;
     Vec3 previous = m_stroke.tipStartM;

@@ -38,6 +38,11 @@ public:
         double restForceTimeConstantS = 1.0;   ///< how fast the rest's force follows a still hand
         double minStrokeS = 0.1;           ///< no button: shorter motions are integrated but not reported
         double zeroRateMaxDps = 0.5;       ///< zero-rate update at rests turning slower than this
+        /// A rest that has lasted fullRateRestS is updated every settledRestUpdateS, each update
+        /// standing for the readings since the last (docs/pipeline.md §14.3); the covariance still
+        /// steps at every reading. settledRestUpdateS = 0 updates at every reading.
+        double fullRateRestS = 0.25;
+        double settledRestUpdateS = 0.04;
         double alignmentS = 0.5;           ///< rest levelled on before the first stroke
         double minAlignmentS = 0.1;        ///< least rest to level on when motion comes early
         double gyroRangeDps = 0.0;         ///< full scale, for gyro-saturated (0 = unknown: not checked)
@@ -86,11 +91,12 @@ private:
         bool motion = false;
     };
     /// What the smoother needs of one step inside a stroke.
+    /// A motion sample's filter state for the smoother; nothing is measured in motion, so its
+    /// covariance is both the filtered and the predicted one.
     struct StepRecord {
         NavigationState state;
         ErrorCovariance covariance;
-        ErrorCovariance transition;
-        ErrorCovariance predictedCovariance;
+        Transition transition;
     };
     struct OpenStroke {
         double startS = 0.0;
@@ -124,6 +130,7 @@ private:
     void align(const Labelled& sample);
     void applyReferences(double tS);
     void restStep(const Labelled& sample, std::vector<ImuStroke>& out);
+    [[nodiscard]] bool settledRest(const Labelled& sample) const;
     void motionStep(const Labelled& sample, const ErrorStateFilter::Step& step);
     void checkMotionSample(const Labelled& sample, double dtS);
     void startStroke(const Labelled& sample);
@@ -155,6 +162,10 @@ private:
 
     std::vector<Labelled> m_alignmentRest;
     bool m_inMotion = false;
+    double m_restStartS = 0.0;            ///< when the current rest began
+    double m_lastRestUpdateS = 0.0;
+    int m_readingsSinceRestUpdate = 0;    ///< rest readings the next rest update stands for
+    ErrorCovariance m_closingRestPredicted = ErrorCovariance::Zero();   ///< P before the closing rest's updates
     OpenStroke m_stroke;
     int m_strokeIndex = 0;
     int m_strokesSinceReference = 0;
