@@ -236,7 +236,8 @@ private slots:
         qInfo("tip offset %.3f %.3f %.3f cm, the device's %.3f %.3f %.3f cm: %.2f mm off", result.tipOffsetCm.x(),
               result.tipOffsetCm.y(), result.tipOffsetCm.z(), factory.tipOffsetCm->x(), factory.tipOffsetCm->y(),
               factory.tipOffsetCm->z(), errorMm);
-        QVERIFY2(errorMm < 2.0, qPrintable(QStringLiteral("tip off by %1 mm").arg(errorMm)));
+        QVERIFY2(errorMm < 2.0, qPrintable(QStringLiteral("tip off by %1 mm (residual %2 mm, %3 samples fitted; %4)")
+                                               .arg(errorMm).arg(result.residualMm).arg(result.samplesUsed).arg(pivotState())));
         const double biasErrorDps = (*wizard->fit().calibration.gyroBiasDps - *factory.gyroBiasDps).cwiseAbs().maxCoeff();
         QVERIFY2(biasErrorDps < 0.15, qPrintable(QString::number(biasErrorDps)));
 

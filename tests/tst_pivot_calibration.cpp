@@ -59,6 +59,7 @@ private slots:
     void smallSweepIsRefused();
     void recordingWithoutGyroIsRefused();
     void shortRecordingIsRefused();
+    void recordingWithAHoleIsRefused();
 };
 
 // The acceptance: offsets of 8–15 cm, ±20–30° about two axes, 2–5 mg and
@@ -325,6 +326,22 @@ void TestPivotCalibration::shortRecordingIsRefused()
     samples.resize(static_cast<std::size_t>(3.0 * 200.0));
     const PivotCalibrationResult brief = accelnav::dsp::fitPivotCalibration(samples, Calibration{});
     QVERIFY(brief.refusedFor(FindingCode::PivotTooFewSamples));
+}
+
+void TestPivotCalibration::recordingWithAHoleIsRefused()
+{
+    // Two seconds of the sweep missing (a link that dropped them): the turn across them is
+    // unknown, so the fit would put the tip anywhere. A few missing samples are not a hole.
+    std::vector<Sample> samples = pivotRecording(PivotRecordingSpec{});
+    std::vector<Sample> few = samples;
+    few.erase(few.begin() + 2000, few.begin() + 2005);
+    const PivotCalibrationResult kept = accelnav::dsp::fitPivotCalibration(few, Calibration{});
+    QVERIFY2(kept.accepted, qPrintable(QString::fromStdString(accelnav::dsp::joinedCodes(kept.reasons, ","))));
+    samples.erase(samples.begin() + 2000, samples.begin() + 2400);
+    const PivotCalibrationResult r = accelnav::dsp::fitPivotCalibration(samples, Calibration{});
+    QVERIFY(!r.accepted);
+    QVERIFY(r.refusedFor(FindingCode::TimeGap));
+    QVERIFY2(r.reasons.front().message.find("jump by 2.005 s") != std::string::npos, r.reasons.front().message.c_str());
 }
 
 QTEST_APPLESS_MAIN(TestPivotCalibration)

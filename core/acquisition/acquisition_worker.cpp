@@ -264,18 +264,12 @@ void AcquisitionWorker::onSamples(const std::vector<dsp::Sample>& samples, Stead
         m_block.button.push_back(sample.button);
         if (!finished.empty())
             emitStrokes(finished);
-    }
-    // A bounded window: a fast replay must not grow one block without limit.
-    if (m_block.tS.size() > m_settings.maxBlockSamples) {
-        const auto excess = static_cast<std::ptrdiff_t>(m_block.tS.size() - m_settings.maxBlockSamples);
-        m_block.tS.erase(m_block.tS.begin(), m_block.tS.begin() + excess);
-        m_block.rawG.erase(m_block.rawG.begin(), m_block.rawG.begin() + excess);
-        if (m_block.rateDps.size() > m_settings.maxBlockSamples)
-            m_block.rateDps.erase(m_block.rateDps.begin(),
-                                  m_block.rateDps.end() - static_cast<std::ptrdiff_t>(m_settings.maxBlockSamples));
-        m_block.filteredG.erase(m_block.filteredG.begin(), m_block.filteredG.begin() + excess);
-        m_block.tilt.erase(m_block.tilt.begin(), m_block.tilt.begin() + excess);
-        m_block.button.erase(m_block.button.begin(), m_block.button.begin() + excess);
+        // A full block goes out at once: a fast replay does not grow one without limit, and
+        // the wizard's poses and pivot sweep, fed from the blocks, miss no sample.
+        if (m_block.tS.size() >= m_settings.maxBlockSamples) {
+            m_lastSample = capturedAt;
+            emitBlock();
+        }
     }
     m_lastSample = capturedAt;
     if (m_health.state == LinkHealth::State::Stale && m_sourceState == LinkHealth::State::Connected) {

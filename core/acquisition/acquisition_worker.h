@@ -43,7 +43,7 @@ public:
         std::chrono::milliseconds maxBlockInterval{50};    ///< and at least 20 Hz while running (empty ones carry the health)
         std::chrono::milliseconds flushInterval{200};      ///< the recording reaches the OS at least this often (docs/architecture.md §5: at most 250 ms)
         std::chrono::milliseconds healthInterval{1000};    ///< measured-rate window and linkHealthChanged/recorderStatusChanged period
-        std::size_t maxBlockSamples = 8192;  ///< a block keeps at most the newest this many samples (fast replay)
+        std::size_t maxBlockSamples = 8192;  ///< a block this full goes out at once (fast replay)
     };
 
     /// Created without a parent, then moved to its thread.

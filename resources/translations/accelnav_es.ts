@@ -632,6 +632,16 @@ Modelo %2, dispositivo %3, creada %4, residuo %5 mg.</translation>
         <translation>1σ (mm)</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>gyro scale error (%)</source>
+        <translation>error de escala del giroscopio (%)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>accelerometer turned from the gyro (°)</source>
+        <translation>giro del acelerómetro respecto al giroscopio (°)</translation>
+    </message>
+    <message>
         <location line="+1"/>
         <source>distance</source>
         <translation>distancia</translation>
@@ -1131,7 +1141,7 @@ z %3 g
         <translation>El pivote fue rechazado o no se guardó ninguna calibración; no se puede guardar el desplazamiento de la punta.</translation>
     </message>
     <message>
-        <location line="+71"/>
+        <location line="+69"/>
         <source>%1 captured. Keep still to refine it, or turn to the next pose.</source>
         <translation>%1 tomada. Siga quieto para afinarla o gire a la siguiente posición.</translation>
     </message>
@@ -1870,11 +1880,12 @@ z %3 g
     </message>
     <message>
         <location line="+3"/>
+        <location line="+204"/>
         <source>Roll and pitch</source>
         <translation>Roll y pitch</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-202"/>
         <source>angle (°)</source>
         <translation>ángulo (°)</translation>
     </message>
@@ -1909,7 +1920,7 @@ z %3 g
         <translation>Roll, pitch y rumbo</translation>
     </message>
     <message>
-        <location line="+76"/>
+        <location line="+78"/>
         <source>calibrated, filtered (g)</source>
         <translation>calibrada, filtrada (g)</translation>
     </message>

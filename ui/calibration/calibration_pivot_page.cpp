@@ -198,6 +198,9 @@ QString CalibrationPivotPage::resultHtml(const dsp::PivotCalibrationResult& fit)
         html += QStringLiteral("<tr><td></td><td align='right'>x</td><td align='right'>y</td><td align='right'>z</td></tr>");
         html += row(tr("tip offset (cm)"), fit.tipOffsetCm, 2);
         html += row(tr("1σ (mm)"), fit.tipOffsetSigmaMm, 2);
+        // Saved with the tip; preset imu applies them to every reading.
+        html += row(tr("gyro scale error (%)"), 100.0 * fit.gyroScaleError, 2);
+        html += row(tr("accelerometer turned from the gyro (°)"), fit.accelRotationDeg, 2);
         html += line(tr("distance"), tr("%1 cm").arg(num(fit.tipOffsetCm.norm(), 2)));
         html += line(tr("residual"), tr("%1 mm").arg(num(fit.residualMm, 2)));
     }

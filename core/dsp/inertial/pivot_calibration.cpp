@@ -467,6 +467,18 @@ PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Ca
         return result;
     }
     result.sampleRateHz = 1.0 / periodS;
+    // The orientation is integrated from sample to sample: across a hole in the recording the
+    // turn is not known, and the fit would take the wrong orientation for the right one.
+    const double gapS = std::max(settings.maxGapPeriods * periodS, settings.maxGapS);
+    for (std::size_t k = 1; k < raw.size(); ++k) {
+        const double stepS = raw[k].tS - raw[k - 1].tS;
+        if (stepS > gapS) {
+            refuse(result, FindingCode::TimeGap,
+                   "the time stamps jump by " + fixedText(stepS, 3) + " s at " + fixedText(raw[k - 1].tS, 3)
+                       + " s: the turn across the gap is unknown; record the sweep again without it");
+            return result;
+        }
+    }
     Calibrated c = applyCalibration(raw, calibration);
 
     // The gyro bias left after the calibration's, and the gravity reading, from the first rest.

@@ -58,6 +58,8 @@ struct PivotCalibrationSettings {
     double minMovingS = 3.0;          ///< and less time turning than this (|ω| above restGyroDps), s
     double minSweepDeg = 15.0;        ///< the largest turn from the first rest must reach this, deg
     double minAxisRatio = 0.2;        ///< √(λ2/λ1) of the swept rotation vectors' scatter must reach this
+    double maxGapPeriods = 10.0;      ///< a step between samples over this many periods …
+    double maxGapS = 0.1;             ///< … and over this long refuses the recording (time-gap)
     double warnTipSigmaMm = 2.0;      ///< the tip's RMS distance error √(σx² + σy² + σz²) above this is warned about: too small or slow a sweep, mm
 };
 
