@@ -248,6 +248,29 @@ private slots:
         QVERIFY(!log.health.back().sourceFailed);
     }
 
+    void aFastSourceOverrunningABlockLosesNoSample()
+    {
+        // As fast as possible with blocks of at most 64 samples: a full block goes out at once,
+        // so every sample reaches the blocks (the wizard's poses and pivot sweep read them).
+        AcquisitionWorker::Settings settings;
+        settings.maxBlockSamples = 64;
+        AcquisitionController controller(settings);
+        ControllerLog log;
+        log.attach(controller, this);
+        const SourceConfig config = simulatedConfig(2, false);
+        controller.setCalibration(simulatorFor(config).device().trueCalibration());
+        controller.start(config);
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 20000);
+        dsp::PointerSimulator simulator = simulatorFor(config);
+        std::size_t expected = 0;
+        dsp::Sample s;
+        while (simulator.next(s))
+            ++expected;
+        QCOMPARE(log.blockSamples, expected);
+        QVERIFY(log.blocks >= expected / 64);
+        QCOMPARE(log.strokes.size(), std::size_t{2});
+    }
+
     void pipelineSettingsWithoutAFilterDesignAreRefusedAndReported_data()
     {
         QTest::addColumn<int>("order");
