@@ -62,6 +62,17 @@ namespace {
     return dsp::PointerSimulator(acquisition::SimulatedSource::settingsFrom(config).simulator);
 }
 
+/// How many samples the simulated source makes for a config, from its own simulator.
+[[nodiscard]] std::size_t samplesOf(const SourceConfig& config)
+{
+    dsp::PointerSimulator simulator = simulatorFor(config);
+    std::size_t count = 0;
+    dsp::Sample s;
+    while (simulator.next(s))
+        ++count;
+    return count;
+}
+
 /// A simulated 6-axis pointer session (docs/simulator.md §5) as a file; its tip offset.
 [[nodiscard]] dsp::Vec3 writeSixAxisSession(const std::string& path, int strokes)
 {
@@ -225,22 +236,11 @@ private slots:
     {
         AcquisitionWorker::Settings settings;
         settings.maxBlockSamples = 1'000'000;
-        AcquisitionController controller(settings);
         ControllerLog log;
-        log.attach(controller, this);
         // In real time, so that blocks go out while the stroke is in progress.
         const SourceConfig config = simulatedConfig(1, true);
-        controller.setCalibration(simulatorFor(config).device().trueCalibration());
-        controller.start(config);
-        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 20000);
-
-        // Count the simulator's samples for the same settings.
-        dsp::PointerSimulator simulator = simulatorFor(config);
-        std::size_t expected = 0;
-        dsp::Sample s;
-        while (simulator.next(s))
-            ++expected;
-        QCOMPARE(log.blockSamples, expected);
+        runToTheEnd(settings, config, log);
+        QCOMPARE(log.blockSamples, samplesOf(config));
         QCOMPARE(log.strokes.size(), std::size_t{1});
         QVERIFY(log.blocksInStroke > 0);
         QVERIFY(log.blocksWithTrajectory > 0);
@@ -254,18 +254,10 @@ private slots:
         // so every sample reaches the blocks (the wizard's poses and pivot sweep read them).
         AcquisitionWorker::Settings settings;
         settings.maxBlockSamples = 64;
-        AcquisitionController controller(settings);
         ControllerLog log;
-        log.attach(controller, this);
         const SourceConfig config = simulatedConfig(2, false);
-        controller.setCalibration(simulatorFor(config).device().trueCalibration());
-        controller.start(config);
-        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 20000);
-        dsp::PointerSimulator simulator = simulatorFor(config);
-        std::size_t expected = 0;
-        dsp::Sample s;
-        while (simulator.next(s))
-            ++expected;
+        runToTheEnd(settings, config, log);
+        const std::size_t expected = samplesOf(config);
         QCOMPARE(log.blockSamples, expected);
         QVERIFY(log.blocks >= expected / 64);
         QCOMPARE(log.strokes.size(), std::size_t{2});
@@ -658,6 +650,17 @@ private slots:
         const io::SessionData data = io::readSession(session.toStdString());
         QVERIFY(!data.error);
         QVERIFY(data.samples.size() >= log.blockSamples);
+    }
+
+private:
+    /// Runs a simulated source to its end through a controller with these worker settings.
+    void runToTheEnd(const AcquisitionWorker::Settings& settings, const SourceConfig& config, ControllerLog& log)
+    {
+        AcquisitionController controller(settings);
+        log.attach(controller, this);
+        controller.setCalibration(simulatorFor(config).device().trueCalibration());
+        controller.start(config);
+        QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 20000);
     }
 };
 

@@ -55,6 +55,18 @@ constexpr double kMaxAccelRotationDeg = 20.0;
     return 1 + static_cast<std::int64_t>(std::count(bytes.cbegin(), bytes.cbegin() + at, '\n'));
 }
 
+/// The key and the reason when a pivot fit's gyro scale or accelerometer rotation is out of
+/// range: a pivot fit holds them within a few % and a few degrees (its priors); far beyond,
+/// the file is not a calibration of a working pointer.
+[[nodiscard]] std::optional<std::pair<const char*, std::string>> pivotCorrectionProblem(const dsp::Calibration& calibration)
+{
+    if (calibration.gyroScaleError && !(calibration.gyroScaleError->cwiseAbs().maxCoeff() <= kMaxGyroScaleError))
+        return std::pair{"gyro_scale_error", std::string("\"gyro_scale_error\" must be finite and within ±0.5")};
+    if (calibration.accelRotationDeg && !(calibration.accelRotationDeg->norm() <= kMaxAccelRotationDeg))
+        return std::pair{"accel_rotation_deg", std::string("\"accel_rotation_deg\" must be finite and under 20°")};
+    return std::nullopt;
+}
+
 /// A 6-axis pointer's fields (docs/formats.md §3): each read only when present, and a
 /// problem names the line of its key.
 [[nodiscard]] std::optional<FileError> readPointerFields(const QJsonObject& root, const QByteArray& bytes,
@@ -87,6 +99,8 @@ constexpr double kMaxAccelRotationDeg = 20.0;
             return located(read, "pivot_residual_mm");
         calibration.pivotResidualMm = value;
     }
+    if (const auto problem = pivotCorrectionProblem(calibration))
+        return makeFileError(FileErrorKind::InvalidValue, name, lineOfKey(bytes, problem->first), problem->second);
     return std::nullopt;
 }
 
@@ -104,12 +118,8 @@ std::optional<FileError> validateCalibration(const dsp::Calibration& calibration
         return refuse(FileErrorKind::NonFinite, name, "\"gyro_bias_dps\" is not finite");
     if (calibration.tipOffsetCm && !calibration.tipOffsetCm->allFinite())
         return refuse(FileErrorKind::NonFinite, name, "\"tip_offset_cm\" is not finite");
-    // A pivot fit holds them within a few % and a few degrees (its priors); far beyond, the
-    // file is not a calibration of a working pointer.
-    if (calibration.gyroScaleError && !(calibration.gyroScaleError->cwiseAbs().maxCoeff() <= kMaxGyroScaleError))
-        return refuse(FileErrorKind::InvalidValue, name, "\"gyro_scale_error\" must be finite and within ±0.5");
-    if (calibration.accelRotationDeg && !(calibration.accelRotationDeg->norm() <= kMaxAccelRotationDeg))
-        return refuse(FileErrorKind::InvalidValue, name, "\"accel_rotation_deg\" must be finite and under 20°");
+    if (const auto problem = pivotCorrectionProblem(calibration))
+        return refuse(FileErrorKind::InvalidValue, name, problem->second);
     if (calibration.pivotResidualMm) {
         if (std::optional<FileError> problem =
                 requirePositive(*calibration.pivotResidualMm, name, "pivot_residual_mm", true))
@@ -292,13 +302,8 @@ std::optional<FileError> parseCalibration(const QByteArray& bytes, const std::st
         return read.error();
     if (std::optional<FileError> problem = readPointerFields(root, bytes, name, calibration))
         return problem;
-    if (std::optional<FileError> problem = validateCalibration(calibration, name)) {
-        // A value out of its range is on the line of its key.
-        for (const char* key : {"gyro_scale_error", "accel_rotation_deg"})
-            if (problem->reason.find(std::string("\"") + key + "\"") != std::string::npos)
-                problem->line = lineOfKey(bytes, key);
+    if (std::optional<FileError> problem = validateCalibration(calibration, name))
         return problem;
-    }
     out = std::move(calibration);
     return std::nullopt;
 }
