@@ -17,6 +17,7 @@ accelnav_add_test(NAME tst_segmentation SOURCES tst_segmentation.cpp LIBS acceln
 accelnav_add_test(NAME tst_stroke_estimator SOURCES tst_stroke_estimator.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_position_tracker SOURCES tst_position_tracker.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_pivot_calibration SOURCES tst_pivot_calibration.cpp pivot_test_recording.h LIBS accelnav_dsp LABELS dsp calibration)
+accelnav_add_test(NAME tst_gyro_alignment SOURCES tst_gyro_alignment.cpp LIBS accelnav_dsp LABELS dsp calibration)
 
 # --- simulator ---
 accelnav_add_test(NAME tst_simulator SOURCES tst_simulator.cpp LIBS accelnav_dsp LABELS dsp)

@@ -423,6 +423,9 @@ void TestCalibrationFile::pointerFieldsRoundTrip()
     original.pivotResidualMm = 2.3456789;
     original.gyroScaleError = Vec3(0.0123456789, -0.008, 0.0);
     original.accelRotationDeg = Vec3(0.25, -0.5712345678, 0.3);
+    original.gyroScaleErrorSigma = Vec3(0.00049, 0.0006, 0.00123456789);
+    original.accelRotationSigmaDeg = Vec3(0.031, 0.0276543, 0.04);
+    original.biasSigmaMg = Vec3(0.29, 0.2612345, 0.3);
     const QByteArray json = toJson(original);
     QVERIFY(!json.isEmpty());
     QVERIFY(json.indexOf("\"sensor_index\"") < json.indexOf("\"gyro_bias_dps\""));
@@ -437,6 +440,11 @@ void TestCalibrationFile::pointerFieldsRoundTrip()
     QVERIFY(read.pivotResidualMm && *read.pivotResidualMm == *original.pivotResidualMm);
     QVERIFY(read.gyroScaleError && *read.gyroScaleError == *original.gyroScaleError);
     QVERIFY(read.accelRotationDeg && *read.accelRotationDeg == *original.accelRotationDeg);
+    QVERIFY(read.gyroScaleErrorSigma && *read.gyroScaleErrorSigma == *original.gyroScaleErrorSigma);
+    QVERIFY(read.accelRotationSigmaDeg && *read.accelRotationSigmaDeg == *original.accelRotationSigmaDeg);
+    QVERIFY(read.biasSigmaMg && *read.biasSigmaMg == *original.biasSigmaMg);
+    QVERIFY(json.indexOf("\"gyro_scale_error\"") < json.indexOf("\"gyro_scale_error_sigma\""));
+    QVERIFY(json.indexOf("\"accel_rotation_sigma_deg\"") < json.indexOf("\"bias_sigma_mg\""));
     QCOMPARE(toJson(read), json);
 }
 
@@ -505,6 +513,14 @@ void TestCalibrationFile::refusesBadPointerFieldsNamingTheLine_data()
     QTest::newRow("accelerometer turned 30°") << with(",\n\n \"accel_rotation_deg\": [30, 0, 0]}")
                                               << FileErrorKind::InvalidValue
                                               << "cal.json:4: \"accel_rotation_deg\" must be finite and under 20°";
+    QTest::newRow("negative gyro scale 1σ") << with(",\n \"gyro_scale_error_sigma\": [0.001, -0.002, 0.001]}")
+                                            << FileErrorKind::InvalidValue
+                                            << "cal.json:3: \"gyro_scale_error_sigma\" must be finite and zero or positive";
+    QTest::newRow("rotation 1σ of two numbers") << with(",\n\n \"accel_rotation_sigma_deg\": [0.02, 0.03]}")
+                                                << FileErrorKind::WrongArrayLength
+                                                << "cal.json:4: \"accel_rotation_sigma_deg\" must have 3 elements, found 2";
+    QTest::newRow("bias 1σ not a number") << with(",\n \"bias_sigma_mg\": [0.3, \"0.2\", 0.3]}") << FileErrorKind::WrongType
+                                          << "cal.json:3: \"bias_sigma_mg[1]\" must be a number";
     QTest::newRow("pivot residual as text") << with(",\n \"pivot_residual_mm\": \"1\"}") << FileErrorKind::WrongType
                                             << "cal.json:3: \"pivot_residual_mm\" must be a number";
     QTest::newRow("identity without a tip") << QByteArray(kMinimal).replace("six-position", "identity")

@@ -52,6 +52,7 @@ private slots:
     void smallSlowSweepsWithGyroScaleErrors_data();
     void smallSlowSweepsWithGyroScaleErrors();
     void smallSlowSweepsNeedTheOrientationErrors();
+    void theCalibrationsAlignmentPinsTheSmallSweeps();
     void exactDataGiveTheExactTip();
     void gyroBiasIsTakenFromTheFirstRest();
     void calibrationIsAppliedFirst();
@@ -218,6 +219,45 @@ void TestPivotCalibration::smallSlowSweepsNeedTheOrientationErrors()
         const PivotCalibrationResult r = accelnav::dsp::fitPivotCalibration(pivotRecording(spec), Calibration{}, plain);
         qInfo("%s: %s", sweep.name, qPrintable(describe(r, spec)));
         QVERIFY2(tipErrorMm(r, spec) > 2.0, qPrintable(describe(r, spec)));
+    }
+}
+
+// What `calibrate` found from the turns between its poses (docs/pipeline.md §3.1: the gyro's
+// scale to ~0.1 %, the accelerometer's rotation to a few hundredths of a degree, the bias to
+// ~0.3 mg) given as the calibration's values and 1σ, each a little off the truth: the fit
+// starts there and keeps them within their 1σ, which separates the tip's sideways offset from
+// the rotation it is collinear with. The four small sweeps that gave 0.5–1.1 mm alone then give
+// the tip within 1 mm, the slowest (2.6 mm alone, and warned about) within 2 mm, and each states
+// a smaller 1σ than from the sweep alone.
+void TestPivotCalibration::theCalibrationsAlignmentPinsTheSmallSweeps()
+{
+    for (const SmallSweep& sweep : smallSweeps()) {
+        const PivotRecordingSpec spec = specOf(sweep);
+        const std::vector<Sample> recording = pivotRecording(spec);
+        Calibration plain;
+        plain.model = CalibrationModel::Full;   // bias 0, matrix I: the readings as they are
+        Calibration aligned = plain;
+        aligned.gyroScaleError = spec.gyroScale - Vec3::Ones() + Vec3(0.0008, -0.0005, 0.0006);
+        aligned.gyroScaleErrorSigma = Vec3::Constant(0.001);
+        aligned.accelRotationDeg = spec.accelRotationDeg + Vec3(0.02, -0.015, 0.01);
+        aligned.accelRotationSigmaDeg = Vec3::Constant(0.03);
+        aligned.biasSigmaMg = Vec3::Constant(0.3);
+        const PivotCalibrationResult alone = accelnav::dsp::fitPivotCalibration(recording, plain);
+        const PivotCalibrationResult r = accelnav::dsp::fitPivotCalibration(recording, aligned);
+        qInfo("%s: %s; from the sweep alone %.2f mm, σ %.2f mm", sweep.name, qPrintable(describe(r, spec)),
+              tipErrorMm(alone, spec), alone.tipOffsetSigmaMm.norm());
+        QVERIFY2(r.accepted, qPrintable(describe(r, spec)));
+        QVERIFY2(tipErrorMm(r, spec) < (sweep.within2mm ? 1.0 : 2.0), qPrintable(describe(r, spec)));
+        QVERIFY2(r.tipOffsetSigmaMm.norm() < 0.8 * alone.tipOffsetSigmaMm.norm(), qPrintable(describe(r, spec)));
+        for (int axis = 0; axis < 3; ++axis) {
+            const double errorMm = std::abs(r.tipOffsetCm[axis] * 10.0 - spec.tipOffsetM[axis] * 1000.0);
+            QVERIFY2(errorMm < 4.0 * r.tipOffsetSigmaMm[axis] + 0.1, qPrintable(describe(r, spec)));
+            // Kept within a few of their 1σ of where the calibration put them.
+            QVERIFY2(std::abs(r.accelRotationDeg[axis] - (*aligned.accelRotationDeg)[axis]) < 0.1,
+                     qPrintable(QStringLiteral("rotation %1: %2°").arg(axis).arg(r.accelRotationDeg[axis])));
+            QVERIFY2(r.accelRotationSigmaDeg[axis] > 0.0 && r.accelRotationSigmaDeg[axis] < 0.0315,
+                     qPrintable(QString::number(r.accelRotationSigmaDeg[axis])));
+        }
     }
 }
 

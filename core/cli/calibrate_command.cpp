@@ -81,6 +81,22 @@ void printSummary(const dsp::CalibrationFitResult& fit, const std::string& input
                       b.z(), e.x(), e.y(), e.z(), fit.fit.gyroSamples);
         out << line;
     }
+    if (c.gyroScaleError && c.gyroScaleErrorSigma && c.accelRotationDeg && c.accelRotationSigmaDeg) {
+        const dsp::Vec3 s = 100.0 * *c.gyroScaleError;
+        const dsp::Vec3 se = 100.0 * *c.gyroScaleErrorSigma;
+        const dsp::Vec3& r = *c.accelRotationDeg;
+        const dsp::Vec3& re = *c.accelRotationSigmaDeg;
+        std::snprintf(line, sizeof line, "  gyro scale error %% %7.3f %7.3f %7.3f (± %.3f %.3f %.3f)\n", s.x(), s.y(), s.z(),
+                      se.x(), se.y(), se.z());
+        out << line;
+        std::snprintf(line, sizeof line,
+                      "  accelerometer axes turned from the gyro's deg %6.3f %6.3f %6.3f (± %.3f %.3f %.3f)\n", r.x(),
+                      r.y(), r.z(), re.x(), re.y(), re.z());
+        out << line;
+        std::snprintf(line, sizeof line, "  from %zu turns between the poses: gravity matched to %.3f deg RMS (%.3f before)\n",
+                      fit.fit.gyroAlignmentTurns, fit.fit.gyroAlignmentResidualDeg, fit.fit.gyroAlignmentResidualBeforeDeg);
+        out << line;
+    }
     for (const dsp::Finding& f : fit.verdict.warnings)
         out << "  warning: " << f.message << '\n';
     if (fit.verdict.accepted) {
@@ -154,6 +170,11 @@ int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
             const dsp::Vec3& e = fit.fit.gyroBiasStandardErrorDps;
             doc[QStringLiteral("gyro_bias_standard_error_dps")] = QJsonArray{e.x(), e.y(), e.z()};
             doc[QStringLiteral("gyro_samples")] = static_cast<qint64>(fit.fit.gyroSamples);
+        }
+        if (c.gyroScaleError) {
+            doc[QStringLiteral("gyro_alignment_turns")] = static_cast<qint64>(fit.fit.gyroAlignmentTurns);
+            doc[QStringLiteral("gyro_alignment_residual_deg")] = fit.fit.gyroAlignmentResidualDeg;
+            doc[QStringLiteral("gyro_alignment_residual_before_deg")] = fit.fit.gyroAlignmentResidualBeforeDeg;
         }
         out << QJsonDocument(doc).toJson(QJsonDocument::Indented).toStdString();
     } else {

@@ -48,7 +48,9 @@ QJsonObject pivotToJson(const dsp::PivotCalibrationResult& fit)
     o[QStringLiteral("gyro_bias_dps")] = numbers(fit.gyroBiasDps);
     o[QStringLiteral("accel_bias_g")] = numbers(fit.accelBiasG);
     o[QStringLiteral("gyro_scale_error")] = numbers(fit.gyroScaleError);
+    o[QStringLiteral("gyro_scale_error_sigma")] = numbers(fit.gyroScaleErrorSigma);
     o[QStringLiteral("accel_rotation_deg")] = numbers(fit.accelRotationDeg);
+    o[QStringLiteral("accel_rotation_sigma_deg")] = numbers(fit.accelRotationSigmaDeg);
     o[QStringLiteral("rest_gravity_g")] = numbers(fit.restGravityG);
     o[QStringLiteral("rest_s")] = fit.restS;
     o[QStringLiteral("turning_s")] = fit.movingS;

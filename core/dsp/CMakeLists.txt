@@ -30,6 +30,7 @@ add_library(accelnav_dsp STATIC
     inertial/zero_velocity_detector.cpp
     inertial/imu_pipeline.cpp
     inertial/pivot_calibration.cpp
+    inertial/gyro_alignment.cpp
 )
 target_include_directories(accelnav_dsp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(accelnav_dsp PUBLIC Eigen3::Eigen PRIVATE accelnav_warnings)

@@ -48,11 +48,18 @@ struct Calibration {
     std::optional<Vec3> gyroBiasDps;     ///< gyro reading at rest, deg/s, from the still poses
     std::optional<Vec3> tipOffsetCm;     ///< sensor to tip, body frame, cm, from a pivot calibration
     std::optional<double> pivotResidualMm;///< RMS residual of that pivot fit, mm
-    /// From the pivot fit too (docs/pipeline.md §15.1): the gyro's scale errors, reading =
-    /// (1 + s)·rate + bias, and the rotation vector of the accelerometer's axes from the gyro's
-    /// (deg). Preset imu applies them; the accelerometer-only presets do not.
+    /// The gyro's scale errors, reading = (1 + s)·rate + bias, and the rotation vector of the
+    /// accelerometer's axes from the gyro's (deg): from the turns between a 6-axis calibration's
+    /// still poses (docs/pipeline.md §3.1), refined by a pivot fit (§15.1). Preset imu applies
+    /// them; the accelerometer-only presets do not. Each with its 1σ, which the pivot fit takes
+    /// as its prior.
     std::optional<Vec3> gyroScaleError;
+    std::optional<Vec3> gyroScaleErrorSigma;
     std::optional<Vec3> accelRotationDeg;
+    std::optional<Vec3> accelRotationSigmaDeg;
+    /// 1σ of the fitted accelerometer bias, mg (the full model's covariance): how far the pivot
+    /// fit may move the bias.
+    std::optional<Vec3> biasSigmaMg;
 
     /// Raw reading in g to calibrated specific force in g.
     [[nodiscard]] Vec3 apply(const Vec3& rawG) const;

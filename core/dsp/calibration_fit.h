@@ -28,7 +28,9 @@
 //
 // A 6-axis recording also gives the gyro bias: the mean gyro reading over the still
 // poses' windows (the pointer does not turn there; the Earth's rate, 0.004 deg/s, is
-// left in), which the accelerometer models ignore.
+// left in), which the accelerometer models ignore; and, from the turns between the poses,
+// the gyro's scale errors and the accelerometer's rotation from the gyro
+// (dsp/inertial/gyro_alignment.h), with the bias's 1σ of the full model beside them.
 
 #include "dsp/calibration.h"
 #include "dsp/finding.h"
@@ -89,6 +91,9 @@ struct CalibrationFitDiagnostics {
     double maxAbsResidualMg = 0.0;
     Vec3 gyroBiasStandardErrorDps = Vec3::Zero();  ///< 6-axis recordings: σ/√n of the gyro bias per axis
     std::size_t gyroSamples = 0;                   ///< samples the gyro bias is the mean of
+    std::size_t gyroAlignmentTurns = 0;            ///< 6-axis recordings: turns between poses the gyro's alignment was fitted to
+    double gyroAlignmentResidualDeg = 0.0;         ///< RMS gravity mismatch of those turns after the fit, deg
+    double gyroAlignmentResidualBeforeDeg = 0.0;   ///< and before it
 };
 
 /// Everything a caller (CLI, wizard) shows: the model, the verdict and how it was found.

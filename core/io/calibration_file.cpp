@@ -55,15 +55,23 @@ constexpr double kMaxAccelRotationDeg = 20.0;
     return 1 + static_cast<std::int64_t>(std::count(bytes.cbegin(), bytes.cbegin() + at, '\n'));
 }
 
-/// The key and the reason when a pivot fit's gyro scale or accelerometer rotation is out of
-/// range: a pivot fit holds them within a few % and a few degrees (its priors); far beyond,
-/// the file is not a calibration of a working pointer.
-[[nodiscard]] std::optional<std::pair<const char*, std::string>> pivotCorrectionProblem(const dsp::Calibration& calibration)
+/// The key and the reason when the gyro scale or accelerometer rotation is out of range (the
+/// fits hold them within a few % and a few degrees, their priors; far beyond, the file is not
+/// a calibration of a working pointer), or a 1σ of them or of the bias is negative.
+[[nodiscard]] std::optional<std::pair<const char*, std::string>> pointerCorrectionProblem(const dsp::Calibration& calibration)
 {
     if (calibration.gyroScaleError && !(calibration.gyroScaleError->cwiseAbs().maxCoeff() <= kMaxGyroScaleError))
         return std::pair{"gyro_scale_error", std::string("\"gyro_scale_error\" must be finite and within ±0.5")};
     if (calibration.accelRotationDeg && !(calibration.accelRotationDeg->norm() <= kMaxAccelRotationDeg))
         return std::pair{"accel_rotation_deg", std::string("\"accel_rotation_deg\" must be finite and under 20°")};
+    // A 1σ is zero or positive; NaN fails both comparisons.
+    const std::array<std::pair<const char*, const std::optional<dsp::Vec3>*>, 3> sigmas = {
+        {{"gyro_scale_error_sigma", &calibration.gyroScaleErrorSigma},
+         {"accel_rotation_sigma_deg", &calibration.accelRotationSigmaDeg},
+         {"bias_sigma_mg", &calibration.biasSigmaMg}}};
+    for (const auto& [key, sigma] : sigmas)
+        if (*sigma && !((*sigma)->minCoeff() >= 0.0 && (*sigma)->allFinite()))
+            return std::pair{key, "\"" + std::string(key) + "\" must be finite and zero or positive"};
     return std::nullopt;
 }
 
@@ -77,11 +85,14 @@ constexpr double kMaxAccelRotationDeg = 20.0;
         error.line = lineOfKey(bytes, key);
         return error;
     };
-    const std::array<std::pair<const char*, std::optional<dsp::Vec3>*>, 4> vectors = {
+    const std::array<std::pair<const char*, std::optional<dsp::Vec3>*>, 7> vectors = {
         {{"gyro_bias_dps", &calibration.gyroBiasDps},
          {"tip_offset_cm", &calibration.tipOffsetCm},
          {"gyro_scale_error", &calibration.gyroScaleError},
-         {"accel_rotation_deg", &calibration.accelRotationDeg}}};
+         {"gyro_scale_error_sigma", &calibration.gyroScaleErrorSigma},
+         {"accel_rotation_deg", &calibration.accelRotationDeg},
+         {"accel_rotation_sigma_deg", &calibration.accelRotationSigmaDeg},
+         {"bias_sigma_mg", &calibration.biasSigmaMg}}};
     for (const auto& [key, field] : vectors) {
         if (!root.contains(QLatin1String(key)))
             continue;
@@ -99,7 +110,7 @@ constexpr double kMaxAccelRotationDeg = 20.0;
             return located(read, "pivot_residual_mm");
         calibration.pivotResidualMm = value;
     }
-    if (const auto problem = pivotCorrectionProblem(calibration))
+    if (const auto problem = pointerCorrectionProblem(calibration))
         return makeFileError(FileErrorKind::InvalidValue, name, lineOfKey(bytes, problem->first), problem->second);
     return std::nullopt;
 }
@@ -118,7 +129,7 @@ std::optional<FileError> validateCalibration(const dsp::Calibration& calibration
         return refuse(FileErrorKind::NonFinite, name, "\"gyro_bias_dps\" is not finite");
     if (calibration.tipOffsetCm && !calibration.tipOffsetCm->allFinite())
         return refuse(FileErrorKind::NonFinite, name, "\"tip_offset_cm\" is not finite");
-    if (const auto problem = pivotCorrectionProblem(calibration))
+    if (const auto problem = pointerCorrectionProblem(calibration))
         return refuse(FileErrorKind::InvalidValue, name, problem->second);
     if (calibration.pivotResidualMm) {
         if (std::optional<FileError> problem =
@@ -226,7 +237,10 @@ std::optional<FileError> calibrationToJson(const dsp::Calibration& calibration, 
     if (calibration.pivotResidualMm)
         out.field("pivot_residual_mm", *calibration.pivotResidualMm);
     vectorIfPresent("gyro_scale_error", calibration.gyroScaleError);
+    vectorIfPresent("gyro_scale_error_sigma", calibration.gyroScaleErrorSigma);
     vectorIfPresent("accel_rotation_deg", calibration.accelRotationDeg);
+    vectorIfPresent("accel_rotation_sigma_deg", calibration.accelRotationSigmaDeg);
+    vectorIfPresent("bias_sigma_mg", calibration.biasSigmaMg);
     out.endObject();
     json = QByteArray::fromStdString(out.text() + "\n");
     return std::nullopt;

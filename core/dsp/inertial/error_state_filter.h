@@ -87,14 +87,14 @@ class ErrorStateFilter final {
 public:
     /// Noise model and initial uncertainty; defaults in docs/pipeline.md §14.3.
     struct Settings {
-        double accelNoiseMs2PerRtHz = 0.015;      ///< velocity random walk (accelerometer noise and model error)
+        double accelNoiseMs2PerRtHz = 0.002;      ///< velocity random walk: a calibrated accelerometer's noise (200 µg/√Hz)
         double gyroNoiseDpsPerRtHz = 0.01;        ///< angle random walk
         double accelBiasWalkMs2PerRtS = 1e-3;     ///< accelerometer bias instability
         double gyroBiasWalkDpsPerRtS = 1e-3;      ///< gyro bias instability
         double initialTiltSigmaDeg = 1.0;         ///< roll and pitch after levelling
         double initialAccelBiasSigmaMs2 = 0.02;
         double initialGyroBiasSigmaDps = 1.0;
-        double zeroVelocitySigmaMps = 0.01;       ///< how still a rest is
+        double zeroVelocitySigmaMps = 0.01;       ///< how still a rest is: one the detector finds (a foot rolls in its stance)
         double zeroRateSigmaDps = 1.0;            ///< how still a still hand turns: tremor, not only gyro noise
         double gravityMs2 = kStandardGravityMs2;
     };

@@ -27,6 +27,19 @@ constexpr double kDegPerRad = 180.0 / M_PI;
     return std::sqrt(std::max(0.0, u.dot(covariance * u)));
 }
 
+/// The filter's noise for this session: its defaults are those of a calibrated accelerometer
+/// and of rests the detector finds.
+ErrorStateFilter::Settings filterSettingsFor(const ImuPipeline::Settings& settings, const Calibration& calibration,
+                                             bool hasButton)
+{
+    ErrorStateFilter::Settings filter = settings.filter;
+    if (calibration.model == CalibrationModel::Identity)
+        filter.accelNoiseMs2PerRtHz = std::max(filter.accelNoiseMs2PerRtHz, settings.uncalibratedAccelNoiseMs2PerRtHz);
+    if (hasButton)
+        filter.zeroVelocitySigmaMps = settings.buttonRestVelocitySigmaMps;
+    return filter;
+}
+
 } // namespace
 
 ImuPipeline::ImuPipeline(const Settings& settings, const Calibration& calibration, bool hasButton)
@@ -39,7 +52,7 @@ ImuPipeline::ImuPipeline(const Settings& settings, const Calibration& calibratio
                         .toRotationMatrix()
                         .transpose())
     , m_detector(settings.detector)
-    , m_filter(settings.filter)
+    , m_filter(filterSettingsFor(settings, calibration, hasButton))
 {
 }
 

@@ -29,6 +29,13 @@ public:
     /// Defaults and their sources in docs/pipeline.md §14.
     struct Settings {
         ErrorStateFilter::Settings filter;
+        /// Where a session says more than the filter's defaults (docs/pipeline.md §14.3): an
+        /// accelerometer without a calibration also carries its bias, scale and cross-axis
+        /// errors, which the velocity random walk has to cover …
+        double uncalibratedAccelNoiseMs2PerRtHz = 0.015;
+        /// … and a rest the button marks is the tip held on a surface, stiller than a rest the
+        /// detector finds.
+        double buttonRestVelocitySigmaMps = 0.001;
         ZeroVelocityDetector::Settings detector;
         double minStillS = 0.05;           ///< no button: still runs shorter than this are motion
         double pressLeadS = 0.4;           ///< button: the tip may start this long before the press (seed §5.5)

@@ -323,34 +323,46 @@ void refuse(PivotCalibrationResult& result, FindingCode code, std::string messag
     result.reasons.push_back({code, std::move(message), {}});
 }
 
-/// 1/σ² of each unknown's prior (0: none; docs/pipeline.md §15.2). The gyro's scale errors and the accelerometer's
-/// rotation have the spread of the parts' tolerances; b_a, when a calibration has already
-/// removed the accelerometer's bias, that of a day's change. They keep an unknown that the
-/// recording does not show (the scale of an axis it hardly turned about) at its prior
+/// 1/σ² of each unknown's prior (0: none; docs/pipeline.md §15.2). They keep an unknown that
+/// the recording does not show (the scale of an axis it hardly turned about) at its prior
 /// instead of leaving the normal equations singular, and enter the covariance.
-VecX priorPrecision(const PivotCalibrationSettings& settings, bool calibratedAccelerometer)
+///
+/// - The gyro's scale errors and the accelerometer's rotation: the 1σ the calibration gives
+///   them (calibrate's, from the turns between its poses, §3.1), not under a floor for what
+///   may have changed since; without one, the spread of the parts' tolerances.
+/// - b_a: the calibration's 1σ of its bias (the full model), not under a floor; a
+///   calibration without one, that of a day's change; none without a calibration.
+VecX priorPrecision(const PivotCalibrationSettings& settings, const Calibration& calibration)
 {
     VecX precision = VecX::Zero();
-    const auto set = [&](int first, double sigma) {
-        if (sigma > 0.0)
-            precision.segment<3>(first).setConstant(1.0 / (sigma * sigma));
+    const auto set = [&](int first, const Vec3& sigma) {
+        for (int i = 0; i < 3; ++i)
+            if (sigma[i] > 0.0)
+                precision[first + i] = 1.0 / (sigma[i] * sigma[i]);
     };
-    if (settings.fitAccelBias && calibratedAccelerometer)
-        set(kAccelBias, settings.accelBiasPriorMg * 1e-3 * kStandardGravityMs2);
+    const auto stated = [](const std::optional<Vec3>& sigma, double floor, double fallback) {
+        return sigma ? sigma->cwiseMax(floor).eval() : Vec3::Constant(fallback);
+    };
+    if (settings.fitAccelBias && calibration.model != CalibrationModel::Identity)
+        set(kAccelBias, stated(calibration.biasSigmaMg, settings.calibratedAccelBiasFloorMg, settings.accelBiasPriorMg)
+                            * (1e-3 * kStandardGravityMs2));
     if (settings.fitGyroScale)
-        set(kGyroScale, settings.gyroScalePriorPercent / 100.0);
+        set(kGyroScale, stated(calibration.gyroScaleErrorSigma, settings.calibratedGyroScaleFloorPercent / 100.0,
+                               settings.gyroScalePriorPercent / 100.0));
     if (settings.fitAccelRotation)
-        set(kAccelRotation, settings.accelRotationPriorDeg * kDegToRad);
+        set(kAccelRotation, stated(calibration.accelRotationSigmaDeg, settings.calibratedAccelRotationFloorDeg,
+                                   settings.accelRotationPriorDeg)
+                                * kDegToRad);
     return precision;
 }
 
 /// Where the priors centre the unknowns of one fit: the scale and rotation unknowns are
 /// increments on the corrections already applied, and it is their sum that has the prior.
-VecX priorMeanOf(const Corrections& corrections)
+VecX priorMeanOf(const Corrections& corrections, const Corrections& centre)
 {
     VecX mean = VecX::Zero();
-    mean.segment<3>(kGyroScale) = -corrections.gyroScaleError;
-    mean.segment<3>(kAccelRotation) = -corrections.accelRotationRad;
+    mean.segment<3>(kGyroScale) = centre.gyroScaleError - corrections.gyroScaleError;
+    mean.segment<3>(kAccelRotation) = centre.accelRotationRad - corrections.accelRotationRad;
     return mean;
 }
 
@@ -413,6 +425,10 @@ void describe(const Solution& s, const NormalEquations& eq, const PivotCalibrati
             - Vec3::Ones();
     if (settings.fitAccelRotation)
         result.accelRotationDeg = (corrections.accelRotationRad + s.x.segment<3>(kAccelRotation)) * kRadToDeg;
+    for (int i = 0; i < 3; ++i) {
+        result.gyroScaleErrorSigma[i] = std::sqrt(std::max(0.0, s.covariance(kGyroScale + i, kGyroScale + i)));
+        result.accelRotationSigmaDeg[i] = kRadToDeg * std::sqrt(std::max(0.0, s.covariance(kAccelRotation + i, kAccelRotation + i)));
+    }
     // The lever arm whose apparent acceleration |K r|, averaged over directions of r
     // (E‖K r‖² = ‖K‖²_F/3 for a unit r) and over the samples, equals the RMS residual.
     const double observations = 3.0 * static_cast<double>(eq.rows);
@@ -531,12 +547,17 @@ PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Ca
     describeSweep(q, result);
 
     const std::size_t width = std::max<std::size_t>(3, 2 * static_cast<std::size_t>(std::lround(settings.smoothingS * result.sampleRateHz / 2.0)) + 1);
-    const VecX prior = priorPrecision(fit, calibration.model != CalibrationModel::Identity);
-    Corrections corrections;
+    const VecX prior = priorPrecision(fit, calibration);
+    // The fit starts from the calibration's gyro scale and accelerometer rotation, and its
+    // priors are centred there.
+    Corrections centre;
+    centre.gyroScaleError = calibration.gyroScaleError.value_or(Vec3::Zero());
+    centre.accelRotationRad = calibration.accelRotationDeg.value_or(Vec3::Zero()) * kDegToRad;
+    Corrections corrections = centre;
     corrections.restGravityMs2 = result.restGravityG * kStandardGravityMs2;
     // Gauss–Newton on the orientation's errors: each fit's scale and rotation are applied to
     // the readings, the orientation integrated again, and what is left fitted anew.
-    std::vector<Eigen::Quaterniond> corrected = q;
+    std::vector<Eigen::Quaterniond> corrected = integrateOrientation(c, corrections.gyroScaleError);
     NormalEquations eq;
     Solution solution;
     Vec3 axisWeight = Vec3::Ones();
@@ -545,7 +566,7 @@ PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Ca
         if (iteration > 0)
             corrected = integrateOrientation(c, corrections.gyroScaleError);
         eq = accumulate(c, corrected, width, corrections, fit);
-        const VecX priorMean = priorMeanOf(corrections);
+        const VecX priorMean = priorMeanOf(corrections, centre);
         solution = solve(eq.weighed(axisWeight), eq.rows, width, fit, prior, priorMean);
         if (settings.weighAxes) {
             axisWeight = eq.inverseVariances(solution.x);
@@ -581,7 +602,9 @@ Calibration withPivotResult(Calibration calibration, const PivotCalibrationResul
     calibration.tipOffsetCm = fit.tipOffsetCm;
     calibration.pivotResidualMm = fit.residualMm;
     calibration.gyroScaleError = fit.gyroScaleError;
+    calibration.gyroScaleErrorSigma = fit.gyroScaleErrorSigma;
     calibration.accelRotationDeg = fit.accelRotationDeg;
+    calibration.accelRotationSigmaDeg = fit.accelRotationSigmaDeg;
     return calibration;
 }
 

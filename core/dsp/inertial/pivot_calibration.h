@@ -51,9 +51,12 @@ struct PivotCalibrationSettings {
     bool fitAccelRotation = true;     ///< fit the rotation of the accelerometer's axes from the gyro's
     bool weighAxes = true;            ///< weigh each accelerometer axis's equations by the inverse of its residual variance
     int iterations = 4;               ///< fits, each integrating the orientation with the last one's corrections
-    double accelBiasPriorMg = 1.0;    ///< 1σ of b_a when the calibration has an accelerometer model (a day's bias change), mg; none without one
-    double gyroScalePriorPercent = 3.0;   ///< 1σ of each gyro scale error (MEMS gyros' sensitivity tolerance, e.g. ±3 % for the MPU-6050), %
-    double accelRotationPriorDeg = 2.0;   ///< 1σ of each component of the accelerometer-to-gyro rotation, deg
+    double accelBiasPriorMg = 1.0;    ///< 1σ of b_a when the calibration has an accelerometer model but no 1σ of its bias (a day's bias change), mg; none without a model
+    double gyroScalePriorPercent = 3.0;   ///< 1σ of each gyro scale error without the calibration's (MEMS gyros' sensitivity tolerance, e.g. ±3 % for the MPU-6050), %
+    double accelRotationPriorDeg = 2.0;   ///< 1σ of each component of the accelerometer-to-gyro rotation without the calibration's, deg
+    double calibratedAccelBiasFloorMg = 0.1;        ///< the least 1σ taken of the calibration's bias, mg
+    double calibratedGyroScaleFloorPercent = 0.1;  ///< … of its gyro scale errors (a scale drifts ~0.01 %/°C), %
+    double calibratedAccelRotationFloorDeg = 0.02;  ///< … of its accelerometer rotation, deg
     std::size_t minSamples = 400;     ///< fewer samples in the fit are refused
     double minMovingS = 3.0;          ///< and less time turning than this (|ω| above restGyroDps), s
     double minSweepDeg = 15.0;        ///< the largest turn from the first rest must reach this, deg
@@ -77,7 +80,9 @@ struct PivotCalibrationResult {
     Vec3 gyroBiasDps = Vec3::Zero();       ///< the gyro bias removed (calibration's plus the rest's), deg/s
     Vec3 accelBiasG = Vec3::Zero();        ///< the fitted accelerometer bias b_a (0 when not fitted), g
     Vec3 gyroScaleError = Vec3::Zero();    ///< fitted gyro scale error per axis: reading = (1 + s)·rate + bias (0 when not fitted)
+    Vec3 gyroScaleErrorSigma = Vec3::Zero();
     Vec3 accelRotationDeg = Vec3::Zero();  ///< rotation vector of the accelerometer's axes from the gyro's, deg (0 when not fitted)
+    Vec3 accelRotationSigmaDeg = Vec3::Zero();
     Vec3 restGravityG = Vec3::Zero();      ///< the gravity reading at the first rest (body frame), g
     double restS = 0.0;                    ///< length of the first rest, s
     double movingS = 0.0;                  ///< time spent turning, s
@@ -89,13 +94,13 @@ struct PivotCalibrationResult {
 
 /// Fits the tip offset to a pivot recording of raw samples; `calibration` (accelerometer
 /// model, gyro bias) is applied to them first. An identity calibration takes them as they are.
-/// A gyro scale or accelerometer rotation already in `calibration` is not: the fit finds them
-/// afresh from the readings.
+/// A gyro scale or accelerometer rotation in `calibration` is where the fit starts, and with
+/// its 1σ the prior it refines (docs/pipeline.md §15.2).
 [[nodiscard]] PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Calibration& calibration,
                                                          const PivotCalibrationSettings& settings = {});
 
 /// `calibration` with what an accepted pivot fit found: the tip and its residual, and the gyro
-/// scale errors and accelerometer-to-gyro rotation (in place of any it had).
+/// scale errors and accelerometer-to-gyro rotation with their 1σ (in place of any it had).
 [[nodiscard]] Calibration withPivotResult(Calibration calibration, const PivotCalibrationResult& fit);
 
 } // namespace accelnav::dsp
