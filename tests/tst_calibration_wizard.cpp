@@ -313,6 +313,15 @@ private slots:
         QSignalSpy saved(&wizard, &CalibrationWizard::calibrationSaved);
         QSignalSpy pivoting(&wizard, &CalibrationWizard::pivotStepActive);
         QVERIFY(reachPivotPage(wizard, feed, pointer.calibration.samples));
+        // The turns between the poses gave the gyro's scale (the simulated 1 ± 1 %, with
+        // ±0.2 % of cross-axis coupling the fit does not model) and its 1σ.
+        const dsp::Calibration& poses = wizard.fit().calibration;
+        QVERIFY(poses.gyroScaleError && poses.gyroScaleErrorSigma && poses.accelRotationDeg && poses.accelRotationSigmaDeg);
+        const dsp::Vec3 trueScaleError = pointer.simulator.gyro().scaleMatrix.diagonal() - dsp::Vec3::Ones();
+        QVERIFY2((*poses.gyroScaleError - trueScaleError).cwiseAbs().maxCoeff() < 0.003,
+                 qPrintable(QStringLiteral("%1 %2 %3 (true %4 %5 %6)").arg(poses.gyroScaleError->x()).arg(poses.gyroScaleError->y())
+                                .arg(poses.gyroScaleError->z()).arg(trueScaleError.x()).arg(trueScaleError.y()).arg(trueScaleError.z())));
+        QVERIFY(poses.gyroScaleErrorSigma->maxCoeff() < 0.003 && poses.accelRotationSigmaDeg->maxCoeff() < 0.2);
         QCOMPARE(pivoting.count(), 1);
         QCOMPARE(pivoting.at(0).at(0).toBool(), true);
         QCOMPARE(wizard.button(QWizard::NextButton)->text(), QStringLiteral("Skip >"));
@@ -363,9 +372,11 @@ private slots:
     void pivotStepOnThirtyDevices()
     {
         // Thirty simulated 6-axis devices, none left out, each through the poses (full model)
-        // and the pivot step. Measured: median 0.8 mm, 29 of 30 within 2 mm (device 13: 2.15 mm,
-        // 2.04 mm with its exact calibration: what its sweep carries). The fit's own limit is in
-        // docs/pipeline.md §15.
+        // and the pivot step, which takes the gyro's scale and the accelerometer's rotation
+        // found from the turns between the poses as its priors (docs/pipeline.md §3.1, §15.2).
+        // Measured: median 0.57 mm, all 30 within 2 mm, 28 within 1 mm, the largest 1.96 mm
+        // (device 6); from the sweep alone, as before those priors: median 0.8 mm, 29 of 30
+        // within 2 mm, device 13 at 2.15 mm.
         std::vector<double> errorsMm;
         for (std::uint64_t device = 1; device <= 30; ++device)
             errorsMm.push_back(wizardTipErrorMm(SixAxisPointer(device)));
@@ -375,9 +386,10 @@ private slots:
         for (std::size_t k = 0; k < errorsMm.size(); ++k)
             all += QStringLiteral("%1:%2 ").arg(k + 1).arg(errorsMm[k], 0, 'f', 2);
         const auto within = std::count_if(errorsMm.begin(), errorsMm.end(), [](double e) { return e < 2.0; });
+        qInfo("tip errors, mm: %s", qPrintable(all));
         QVERIFY2(within >= 29, qPrintable(all));
-        QVERIFY2(0.5 * (sorted[14] + sorted[15]) < 1.2, qPrintable(all));
-        QVERIFY2(sorted.back() < 3.0, qPrintable(all));
+        QVERIFY2(0.5 * (sorted[14] + sorted[15]) < 0.8, qPrintable(all));
+        QVERIFY2(sorted.back() < 2.5, qPrintable(all));
     }
 
     void savedGyroBiasIsTheSimulatedBias_data()

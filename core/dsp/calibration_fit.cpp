@@ -236,39 +236,6 @@ double quantisationAccuracyMg(const std::vector<StillPose>& poses, double step, 
     return 1000.0 * gravityG * std::sqrt(sumSquares / static_cast<double>(poses.size()));
 }
 
-namespace {
-
-/// A 6-axis recording's gyro scale errors and accelerometer rotation, from the turns between
-/// its poses, and the 1σ of the full model's bias in calibrated mg: what the pivot fit takes
-/// as its priors (docs/pipeline.md §3.1, §15.2).
-void fitGyroAlignment(std::span<const Sample> samples, CalibrationFitResult& result)
-{
-    Calibration& c = result.calibration;
-    if (c.model == CalibrationModel::Identity)
-        return;
-    if (c.model == CalibrationModel::Full) {
-        // The bias is in raw units; the pivot fit's is after the matrix.
-        const Vec3& rawSigma = result.fit.predictedBiasErrorMg;
-        Vec3 sigma;
-        for (int i = 0; i < 3; ++i)
-            sigma[i] = c.matrix.row(i).cwiseProduct(rawSigma.transpose()).norm();
-        c.biasSigmaMg = sigma;
-    }
-    const std::optional<inertial::GyroAlignment> alignment
-        = inertial::gyroAlignmentFromStillPoses(samples, result.detectedPoses, c);
-    if (!alignment)
-        return;
-    c.gyroScaleError = alignment->gyroScaleError;
-    c.gyroScaleErrorSigma = alignment->gyroScaleErrorSigma;
-    c.accelRotationDeg = alignment->accelRotationDeg;
-    c.accelRotationSigmaDeg = alignment->accelRotationSigmaDeg;
-    result.fit.gyroAlignmentTurns = alignment->turns;
-    result.fit.gyroAlignmentResidualDeg = alignment->residualDeg;
-    result.fit.gyroAlignmentResidualBeforeDeg = alignment->residualBeforeDeg;
-}
-
-} // namespace
-
 std::optional<GyroBiasEstimate> gyroBiasFromStillPoses(std::span<const Sample> samples,
                                                        const std::vector<StillPose>& poses)
 {
@@ -299,6 +266,34 @@ std::optional<GyroBiasEstimate> gyroBiasFromStillPoses(std::span<const Sample> s
     return out;
 }
 
+void addGyroAlignment(std::span<const Sample> samples, const std::vector<StillPose>& poses, CalibrationFitResult& result)
+{
+    Calibration& c = result.calibration;
+    const bool gyro = !samples.empty()
+        && std::all_of(samples.begin(), samples.end(), [](const Sample& s) { return s.hasGyro; });
+    if (!gyro || c.model == CalibrationModel::Identity)
+        return;
+    if (c.model == CalibrationModel::Full) {
+        // The bias is in raw units; the pivot fit's is after the matrix.
+        const Vec3& rawSigma = result.fit.predictedBiasErrorMg;
+        Vec3 sigma;
+        for (int i = 0; i < 3; ++i)
+            sigma[i] = c.matrix.row(i).cwiseProduct(rawSigma.transpose()).norm();
+        c.biasSigmaMg = sigma;
+    }
+    const std::optional<inertial::GyroAlignment> alignment
+        = inertial::gyroAlignmentFromStillPoses(samples, poses, c);
+    if (!alignment)
+        return;
+    c.gyroScaleError = alignment->gyroScaleError;
+    c.gyroScaleErrorSigma = alignment->gyroScaleErrorSigma;
+    c.accelRotationDeg = alignment->accelRotationDeg;
+    c.accelRotationSigmaDeg = alignment->accelRotationSigmaDeg;
+    result.fit.gyroAlignmentTurns = alignment->turns;
+    result.fit.gyroAlignmentResidualDeg = alignment->residualDeg;
+    result.fit.gyroAlignmentResidualBeforeDeg = alignment->residualBeforeDeg;
+}
+
 CalibrationFitResult fitCalibrationFromRecording(std::span<const Sample> samples, const CalibrationFitSettings& settings)
 {
     StillPoseDetector detector(settings.detector);
@@ -323,7 +318,7 @@ CalibrationFitResult fitCalibrationFromRecording(std::span<const Sample> samples
         result.calibration.gyroBiasDps = gyro->biasDps;
         result.fit.gyroBiasStandardErrorDps = gyro->standardErrorDps;
         result.fit.gyroSamples = gyro->samples;
-        fitGyroAlignment(samples, result);
+        addGyroAlignment(samples, result.detectedPoses, result);
     }
     return result;
 }

@@ -139,6 +139,15 @@ struct GyroBiasEstimate {
 [[nodiscard]] std::optional<GyroBiasEstimate> gyroBiasFromStillPoses(std::span<const Sample> samples,
                                                                       const std::vector<StillPose>& poses);
 
+/// What the turns between a 6-axis recording's still poses give (docs/pipeline.md §3.1): the
+/// gyro's scale errors and the accelerometer's rotation from the gyro, each with its 1σ, and
+/// the full model's bias 1σ in calibrated mg, written into result.calibration (the pivot fit's
+/// priors, §15.2) with the turns' figures into result.fit. result.calibration is the model
+/// fitted to those poses. Nothing is added without a gyro or with too few turns.
+/// fitCalibrationFromRecording calls it; the wizard calls it on the stream behind its poses.
+void addGyroAlignment(std::span<const Sample> samples, const std::vector<StillPose>& poses,
+                      CalibrationFitResult& result);
+
 /// Per-pose residual, mg of gravity: 1000 · (|corrected| − g) / g.
 [[nodiscard]] double poseResidualMg(const Calibration& calibration, const Vec3& rawReading, double gravityG);
 

@@ -955,6 +955,26 @@ z %3 g
         <translation>± (°/s, 1σ)</translation>
     </message>
     <message>
+        <location line="+4"/>
+        <source>gyro scale error (%)</source>
+        <translation>error de escala del giroscopio (%)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>± (%, 1σ)</source>
+        <translation>± (%, 1σ)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>accelerometer turned from the gyro (°)</source>
+        <translation>giro del acelerómetro respecto al giroscopio (°)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>± (°, 1σ)</source>
+        <translation>± (°, 1σ)</translation>
+    </message>
+    <message>
         <location line="+2"/>
         <source>RMS residual</source>
         <translation>residuo RMS</translation>
@@ -1131,7 +1151,7 @@ z %3 g
         <translation>faltan: %1</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+26"/>
         <source>The calibration was refused; it cannot be saved.</source>
         <translation>La calibración fue rechazada; no se puede guardar.</translation>
     </message>

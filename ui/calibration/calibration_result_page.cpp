@@ -130,6 +130,13 @@ QString CalibrationResultPage::parametersHtml(const dsp::CalibrationFitResult& f
         row(tr("gyro bias (°/s)"), *c.gyroBiasDps, 4);
         row(tr("± (°/s, 1σ)"), fit.fit.gyroBiasStandardErrorDps, 4);
     }
+    if (c.gyroScaleError && c.gyroScaleErrorSigma && c.accelRotationDeg && c.accelRotationSigmaDeg) {
+        // From the turns between the poses (docs/pipeline.md §3.1): the pivot step's priors.
+        row(tr("gyro scale error (%)"), 100.0 * *c.gyroScaleError, 2);
+        row(tr("± (%, 1σ)"), 100.0 * *c.gyroScaleErrorSigma, 2);
+        row(tr("accelerometer turned from the gyro (°)"), *c.accelRotationDeg, 3);
+        row(tr("± (°, 1σ)"), *c.accelRotationSigmaDeg, 3);
+    }
     line(tr("RMS residual"), tr("%1 mg").arg(num(c.residualMg, 2)));
     line(tr("poses"), QString::number(fit.fit.posesUsed));
     html += QStringLiteral("</table>");

@@ -125,6 +125,13 @@ void CalibrationWizard::refit()
         m_fit.calibration.gyroBiasDps = gyro->biasDps;
         m_fit.fit.gyroBiasStandardErrorDps = gyro->standardErrorDps;
         m_fit.fit.gyroSamples = gyro->samples;
+        // And, from the turns between the still poses of the stream, found as `calibrate`
+        // finds them (the capture's holds are judged more loosely, and a turn's first
+        // moments would read as a scale error), the gyro's scale and the accelerometer's
+        // rotation from it, which the pivot step takes as its priors (docs/pipeline.md §3.1).
+        const std::span<const dsp::Sample> stream = m_capture.gyroStream();
+        dsp::StillPoseDetector detector(m_fitSettings.detector);
+        dsp::addGyroAlignment(stream, detector.process(stream), m_fit);
     }
     m_posesAtLastFit = m_capture.poses().size();
 }

@@ -44,6 +44,7 @@ void PoseCapture::reset()
     m_episode = {};
     m_poses.clear();
     m_poseSamples.clear();
+    m_stream.clear();
     m_events.clear();
     m_freePoseCount = 0;
     m_smallestStep = 0.0;
@@ -56,9 +57,11 @@ void PoseCapture::push(std::span<const dsp::Sample> samples)
         // replay began): the hold in progress ends there, the poses taken stay.
         if (!m_window.empty() && s.tS < m_window.back().tS) {
             m_window.clear();
+            m_stream.clear();
             m_run = {};
             m_episode = {};
         }
+        keepInStream(s);
         update(s);
     }
 }
@@ -257,6 +260,22 @@ void PoseCapture::summariseRun(bool trimEnd)
     m_poseSamples[index].assign(used.begin(), used.end());
     if (m_settings.unquantisedMean)
         unquantiseMeans();
+}
+
+void PoseCapture::keepInStream(const dsp::Sample& sample)
+{
+    if (!sample.hasGyro) {
+        m_stream.clear();   // the turns need the gyro all along
+        return;
+    }
+    m_stream.push_back(sample);
+    // Trimmed a tenth at a time, so that the copy is rare.
+    if (sample.tS - m_stream.front().tS > m_settings.keptStreamS) {
+        const double keepFromS = sample.tS - 0.9 * m_settings.keptStreamS;
+        const auto first = std::lower_bound(m_stream.begin(), m_stream.end(), keepFromS,
+                                            [](const dsp::Sample& s, double t) { return s.tS < t; });
+        m_stream.erase(m_stream.begin(), first);
+    }
 }
 
 std::optional<dsp::GyroBiasEstimate> PoseCapture::gyroBias() const

@@ -31,6 +31,7 @@ struct PoseCaptureSettings {
     bool freePoses = false;            ///< accept orientations far from every axis as "pose N" (full model)
     bool unquantisedMean = false;      ///< full model: the mean freed of the quantiser's bias
     double gravityG = 1.0;             ///< local gravity, g (the unit of stdMg)
+    double keptStreamS = 600.0;        ///< a 6-axis pointer: this much of the stream is kept for the turns between poses, s
 };
 
 /// Why a pose was not taken.
@@ -86,6 +87,10 @@ public:
     /// (dsp::gyroBiasFromStillPoses, as `accelnav-cli calibrate` takes it); nothing when a
     /// sample has no gyro or no pose is captured.
     [[nodiscard]] std::optional<dsp::GyroBiasEstimate> gyroBias() const;
+    /// A 6-axis pointer's stream, turns and holds alike (its last keptStreamS), for what the
+    /// turns between its still poses give (dsp::addGyroAlignment, as `accelnav-cli calibrate`
+    /// has it). Empty without a gyro.
+    [[nodiscard]] std::span<const dsp::Sample> gyroStream() const { return m_stream; }
     /// Forgets one pose so it can be taken again.
     void removePose(const std::string& label);
     void reset();
@@ -115,6 +120,7 @@ private:
     };
 
     void update(const dsp::Sample& sample);
+    void keepInStream(const dsp::Sample& sample);
     void endRun(bool finalise);
     void decide(double nowS);
     void summariseRun(bool trimEnd);
@@ -131,6 +137,7 @@ private:
     Episode m_episode;
     std::vector<dsp::CalibrationPose> m_poses;
     std::vector<std::vector<dsp::Sample>> m_poseSamples;   ///< the samples behind each pose (its mean's window)
+    std::vector<dsp::Sample> m_stream;   ///< a 6-axis pointer's samples, turns and holds alike (gyroStream)
     std::vector<PoseEvent> m_events;
     int m_freePoseCount = 0;
     double m_smallestStep = 0.0;   ///< smallest change seen between readings, raw units
