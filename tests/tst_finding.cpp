@@ -28,7 +28,7 @@ private slots:
 namespace {
 
 // The enum's last code: one added after it must move this, and then needs a row below.
-constexpr FindingCode kLastCode = FindingCode::FirDesignRefused;
+constexpr FindingCode kLastCode = FindingCode::GyroAlignmentNotFitted;
 
 [[nodiscard]] std::vector<FindingCode> allCodes()
 {
@@ -65,6 +65,7 @@ void TestFinding::everyCodeKeepsItsStableText_data()
         {FindingCode::PivotSingleAxis, "pivot-single-axis"}, {FindingCode::PivotSweepTooSmall, "pivot-sweep-too-small"},
         {FindingCode::PivotNoGyro, "pivot-no-gyro"}, {FindingCode::PivotPartialCalibration, "pivot-partial-calibration"},
         {FindingCode::FirDesignRefused, "fir-design-refused"},
+        {FindingCode::GyroAlignmentNotFitted, "gyro-alignment-not-fitted"},
     };
     QCOMPARE(rows.size(), allCodes().size());
     for (const auto& [code, text] : rows)

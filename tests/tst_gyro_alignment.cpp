@@ -106,6 +106,7 @@ private slots:
     void exactTurnsGiveTheExactAlignment();
     void noisyTurnsGiveItWithinItsStatedSigma_data();
     void noisyTurnsGiveItWithinItsStatedSigma();
+    void turnsTheGyroClippedInAreLeftOut();
     void anAccelerometerOnlyRecordingGivesNone();
     void tooFewTurnsGiveNone();
 };
@@ -169,6 +170,48 @@ void TestGyroAlignment::noisyTurnsGiveItWithinItsStatedSigma()
     }
 }
 
+// A gyro of ±70 deg/s clips in most turns (90° in 1.5 s peaks near 110 deg/s): read as they
+// are, those turns would put their lost angle into the scale. With the range known (the
+// session's gyro_range_dps) they are left out and the four left give what they can, within
+// its 1σ; without it, the turns disagree with gravity by tens of degrees and nothing is
+// written, with a warning, rather than a scale preset imu would apply.
+void TestGyroAlignment::turnsTheGyroClippedInAreLeftOut()
+{
+    const KnownDevice d = knownDevice(Vec3(0.4, -0.6, 0.3), Vec3(0.012, -0.008, 0.015));
+    GyroSettings gyro;
+    gyro.rangeDps = 70.0;
+    ImuPointerSettings pointer;
+    pointer.base.seed = 21;
+    accelnav::dsp::CalibrationRecordingSettings recording =
+        accelnav::dsp::imuCalibrationRecordingSettings(pointer, CalibrationModel::Full);
+    const CalibrationRecording rec = accelnav::dsp::simulateImuCalibrationSession(d.accel, d.gyro, gyro, recording);
+    for (const double rangeDps : {70.0, 0.0}) {
+        CalibrationFitSettings settings;
+        settings.model = CalibrationModel::Full;
+        settings.detector.sampleRateHz = recording.sampleRateHz;
+        settings.gyroRangeDps = rangeDps;
+        const CalibrationFitResult fit = accelnav::dsp::fitCalibrationFromRecording(rec.samples, settings);
+        qInfo("range %g: %s, %zu left out", rangeDps, qPrintable(describe(fit, d)), fit.fit.gyroAlignmentTurnsLeftOut);
+        QVERIFY2(fit.verdict.accepted, qPrintable(describe(fit, d)));
+        if (rangeDps == 0.0) {
+            QVERIFY2(!fit.calibration.gyroScaleError && !fit.calibration.accelRotationDeg, qPrintable(describe(fit, d)));
+            QVERIFY(fit.verdict.warned(accelnav::dsp::FindingCode::GyroAlignmentNotFitted));
+            continue;
+        }
+        QVERIFY2(fit.fit.gyroAlignmentTurnsLeftOut > 0, qPrintable(describe(fit, d)));
+        QVERIFY2(fit.calibration.gyroScaleError, qPrintable(describe(fit, d)));
+        // What is left may say little (four turns), but what it says is so within its 1σ.
+        for (int axis = 0; axis < 3; ++axis) {
+            QVERIFY2(std::abs((*fit.calibration.gyroScaleError)[axis] - d.gyroScaleError[axis])
+                         < 4.0 * (*fit.calibration.gyroScaleErrorSigma)[axis],
+                     qPrintable(describe(fit, d)));
+            QVERIFY2(std::abs((*fit.calibration.accelRotationDeg)[axis] - d.accelRotationDeg[axis])
+                         < 4.0 * (*fit.calibration.accelRotationSigmaDeg)[axis],
+                     qPrintable(describe(fit, d)));
+        }
+    }
+}
+
 // Without a gyro there are no turns to read, and the calibration is the accelerometer's
 // alone: none of the 6-axis fields, so it is written as before.
 void TestGyroAlignment::anAccelerometerOnlyRecordingGivesNone()
@@ -192,7 +235,7 @@ void TestGyroAlignment::anAccelerometerOnlyRecordingGivesNone()
 }
 
 // Three poses give two turns: fewer than the four it needs, so nothing is fitted rather than
-// six unknowns from four equations.
+// six unknowns from four equations (and a calibration gets none of the fields).
 void TestGyroAlignment::tooFewTurnsGiveNone()
 {
     const KnownDevice d = knownDevice(Vec3(0.4, -0.6, 0.3), Vec3(0.012, -0.008, 0.015));
@@ -208,7 +251,9 @@ void TestGyroAlignment::tooFewTurnsGiveNone()
     QCOMPARE(poses.size(), std::size_t(3));
     const auto alignment =
         accelnav::dsp::inertial::gyroAlignmentFromStillPoses(rec.samples, poses, d.accel.trueCalibration());
-    QVERIFY(!alignment.has_value());
+    QVERIFY(alignment.has_value());
+    QVERIFY(alignment->outcome == accelnav::dsp::inertial::GyroAlignment::Outcome::TooFewTurns);
+    QCOMPARE(alignment->turns, std::size_t(2));
 }
 
 QTEST_GUILESS_MAIN(TestGyroAlignment)

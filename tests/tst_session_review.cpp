@@ -373,7 +373,9 @@ private slots:
 
     void longSessionCanBeCancelled()
     {
-        // 300 000 samples (42 min at 120 Hz): long enough that the cancel lands mid-read.
+        // 300 000 samples (42 min at 120 Hz): reading them takes far longer than the cancel
+        // right after the start, so it lands mid-read. (Waiting for the first progress report
+        // first let a fast machine finish the whole job within that wait: no cancel then.)
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("long.csv"));
         std::FILE* out = std::fopen(path.toLocal8Bit().constData(), "w");
@@ -385,10 +387,8 @@ private slots:
         ui::ReviewJob job;
         QSignalSpy cancelled(&job, &ui::ReviewJob::cancelled);
         QSignalSpy finished(&job, &ui::ReviewJob::finished);
-        QSignalSpy progress(&job, &ui::ReviewJob::progressChanged);
         job.load(path, {}, {});
         QVERIFY(job.busy());
-        QTRY_VERIFY_WITH_TIMEOUT(progress.count() >= 1, 5000);   // the first report, 50 ms in
         job.cancel();
         QTRY_COMPARE_WITH_TIMEOUT(cancelled.count(), 1, 10000);
         QCOMPARE(finished.count(), 0);

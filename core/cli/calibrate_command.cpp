@@ -93,8 +93,10 @@ void printSummary(const dsp::CalibrationFitResult& fit, const std::string& input
                       "  accelerometer axes turned from the gyro's deg %6.3f %6.3f %6.3f (± %.3f %.3f %.3f)\n", r.x(),
                       r.y(), r.z(), re.x(), re.y(), re.z());
         out << line;
-        std::snprintf(line, sizeof line, "  from %zu turns between the poses: gravity matched to %.3f deg RMS (%.3f before)\n",
-                      fit.fit.gyroAlignmentTurns, fit.fit.gyroAlignmentResidualDeg, fit.fit.gyroAlignmentResidualBeforeDeg);
+        std::snprintf(line, sizeof line,
+                      "  from %zu turns between the poses (%zu left out): gravity matched to %.3f deg RMS (%.3f before)\n",
+                      fit.fit.gyroAlignmentTurns, fit.fit.gyroAlignmentTurnsLeftOut, fit.fit.gyroAlignmentResidualDeg,
+                      fit.fit.gyroAlignmentResidualBeforeDeg);
         out << line;
     }
     for (const dsp::Finding& f : fit.verdict.warnings)
@@ -136,6 +138,7 @@ int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
     settings.model = options.model;
     settings.gravityG = options.gravityG;
     settings.detector.sampleRateHz = session.sampleRateHz;
+    settings.gyroRangeDps = session.metadata.gyroRangeDps.value_or(0.0);
     // A recording exported in raw counts (a foreign IMU, a logger that skipped the
     // scaling) still calibrates: the plausibility band is then taken around its own
     // gravity magnitude, and bias and scale come out in counts.
@@ -173,6 +176,7 @@ int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
         }
         if (c.gyroScaleError) {
             doc[QStringLiteral("gyro_alignment_turns")] = static_cast<qint64>(fit.fit.gyroAlignmentTurns);
+            doc[QStringLiteral("gyro_alignment_turns_left_out")] = static_cast<qint64>(fit.fit.gyroAlignmentTurnsLeftOut);
             doc[QStringLiteral("gyro_alignment_residual_deg")] = fit.fit.gyroAlignmentResidualDeg;
             doc[QStringLiteral("gyro_alignment_residual_before_deg")] = fit.fit.gyroAlignmentResidualBeforeDeg;
         }

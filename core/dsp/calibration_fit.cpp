@@ -266,7 +266,8 @@ std::optional<GyroBiasEstimate> gyroBiasFromStillPoses(std::span<const Sample> s
     return out;
 }
 
-void addGyroAlignment(std::span<const Sample> samples, const std::vector<StillPose>& poses, CalibrationFitResult& result)
+void addGyroAlignment(std::span<const Sample> samples, const std::vector<StillPose>& poses, CalibrationFitResult& result,
+                      double gyroRangeDps)
 {
     Calibration& c = result.calibration;
     const bool gyro = !samples.empty()
@@ -281,15 +282,34 @@ void addGyroAlignment(std::span<const Sample> samples, const std::vector<StillPo
             sigma[i] = c.matrix.row(i).cwiseProduct(rawSigma.transpose()).norm();
         c.biasSigmaMg = sigma;
     }
+    inertial::GyroAlignmentSettings settings;
+    settings.gyroRangeDps = gyroRangeDps;
     const std::optional<inertial::GyroAlignment> alignment
-        = inertial::gyroAlignmentFromStillPoses(samples, poses, c);
+        = inertial::gyroAlignmentFromStillPoses(samples, poses, c, settings);
     if (!alignment)
         return;
+    using Outcome = inertial::GyroAlignment::Outcome;
+    if (alignment->outcome == Outcome::TurnsDisagree) {
+        warn(result, FindingCode::GyroAlignmentNotFitted,
+             "the gyro's turns between the poses disagree with the gravity read by " + fixedText(alignment->residualDeg, 2)
+                 + "° RMS after the fit: its scale and alignment are not written (a gyro that clipped in the turns? "
+                   "turn more slowly, or give the recording's gyro_range_dps)");
+        return;
+    }
+    if (alignment->outcome == Outcome::TooFewTurns) {
+        if (alignment->clippedTurns + alignment->outlierTurns > 0)
+            warn(result, FindingCode::GyroAlignmentNotFitted,
+                 std::to_string(alignment->clippedTurns) + " turns between the poses reached the gyro's range and "
+                     + std::to_string(alignment->outlierTurns)
+                     + " disagreed with gravity: too few are left for its scale and alignment; turn more slowly");
+        return;
+    }
     c.gyroScaleError = alignment->gyroScaleError;
     c.gyroScaleErrorSigma = alignment->gyroScaleErrorSigma;
     c.accelRotationDeg = alignment->accelRotationDeg;
     c.accelRotationSigmaDeg = alignment->accelRotationSigmaDeg;
     result.fit.gyroAlignmentTurns = alignment->turns;
+    result.fit.gyroAlignmentTurnsLeftOut = alignment->clippedTurns + alignment->outlierTurns;
     result.fit.gyroAlignmentResidualDeg = alignment->residualDeg;
     result.fit.gyroAlignmentResidualBeforeDeg = alignment->residualBeforeDeg;
 }
@@ -318,7 +338,7 @@ CalibrationFitResult fitCalibrationFromRecording(std::span<const Sample> samples
         result.calibration.gyroBiasDps = gyro->biasDps;
         result.fit.gyroBiasStandardErrorDps = gyro->standardErrorDps;
         result.fit.gyroSamples = gyro->samples;
-        addGyroAlignment(samples, result.detectedPoses, result);
+        addGyroAlignment(samples, result.detectedPoses, result, settings.gyroRangeDps);
     }
     return result;
 }

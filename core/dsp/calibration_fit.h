@@ -78,6 +78,7 @@ struct CalibrationFitSettings {
     /// means, as the seed does (§3.3.1: "el promedio de las mediciones").
     bool unquantisedMeansForFull = true;
     StillPoseDetector::Settings detector;  ///< used by fitCalibrationFromRecording only
+    double gyroRangeDps = 0.0;         ///< a 6-axis recording's gyro full scale: a turn between poses that reaches it is left out (0: unknown)
 };
 
 /// Numbers of the fit itself, for the user who wants to know how it went.
@@ -92,6 +93,7 @@ struct CalibrationFitDiagnostics {
     Vec3 gyroBiasStandardErrorDps = Vec3::Zero();  ///< 6-axis recordings: σ/√n of the gyro bias per axis
     std::size_t gyroSamples = 0;                   ///< samples the gyro bias is the mean of
     std::size_t gyroAlignmentTurns = 0;            ///< 6-axis recordings: turns between poses the gyro's alignment was fitted to
+    std::size_t gyroAlignmentTurnsLeftOut = 0;     ///< and those left out: the gyro clipped, or a mismatch out of proportion
     double gyroAlignmentResidualDeg = 0.0;         ///< RMS gravity mismatch of those turns after the fit, deg
     double gyroAlignmentResidualBeforeDeg = 0.0;   ///< and before it
 };
@@ -146,7 +148,7 @@ struct GyroBiasEstimate {
 /// fitted to those poses. Nothing is added without a gyro or with too few turns.
 /// fitCalibrationFromRecording calls it; the wizard calls it on the stream behind its poses.
 void addGyroAlignment(std::span<const Sample> samples, const std::vector<StillPose>& poses,
-                      CalibrationFitResult& result);
+                      CalibrationFitResult& result, double gyroRangeDps = 0.0);
 
 /// Per-pose residual, mg of gravity: 1000 · (|corrected| − g) / g.
 [[nodiscard]] double poseResidualMg(const Calibration& calibration, const Vec3& rawReading, double gravityG);

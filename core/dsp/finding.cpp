@@ -57,6 +57,7 @@ constexpr std::array kCodeNames{
     CodeName{FindingCode::PivotNoGyro, "pivot-no-gyro"},
     CodeName{FindingCode::PivotPartialCalibration, "pivot-partial-calibration"},
     CodeName{FindingCode::FirDesignRefused, "fir-design-refused"},
+    CodeName{FindingCode::GyroAlignmentNotFitted, "gyro-alignment-not-fitted"},
 };
 
 } // namespace

@@ -62,6 +62,8 @@ enum class FindingCode {
     PivotPartialCalibration, ///< the accelerometer's calibration leaves its cross-axis coupling (six-position or none)
     // A filter design (FirFilter::check)
     FirDesignRefused,   ///< order or cut-off outside what the windowed-sinc design can build
+    // A calibration again (CalibrationVerdict warnings)
+    GyroAlignmentNotFitted, ///< a 6-axis recording's turns between poses gave no gyro scale and alignment (clipped, or disagreeing with gravity)
 };
 
 /// One warning or refusal of a stage.

@@ -1272,6 +1272,11 @@ z %3 g
     </message>
     <message>
         <location line="+1"/>
+        <source>Gyro alignment not fitted</source>
+        <translation>Alineación del giroscopio no ajustada</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Too short a pivot</source>
         <translation>Pivote demasiado corto</translation>
     </message>

@@ -275,6 +275,7 @@ QString CalibrationWizard::issueTitle(dsp::FindingCode issue)
     case I::LowRedundancy: return tr("Few spare poses");
     case I::DuplicatePose: return tr("Repeated pose");
     case I::DetectionWarning: return tr("Detection");
+    case I::GyroAlignmentNotFitted: return tr("Gyro alignment not fitted");
     case I::PivotTooFewSamples: return tr("Too short a pivot");
     case I::PivotSingleAxis: return tr("Turned about one axis only");
     case I::PivotSweepTooSmall: return tr("Sweep too small");

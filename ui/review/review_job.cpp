@@ -373,7 +373,10 @@ void ReviewJob::start(std::shared_ptr<Shared> shared)
             shared->error = shared->path + QStringLiteral(": not enough memory for this session");
         }
     });
-    connect(m_thread, &QThread::finished, this, &ReviewJob::workerDone);
+    // QThread::finished comes from the worker just before it ends, so the thread may not read
+    // as finished yet when this runs: workerDone waits for it instead of asking.
+    const std::uint64_t generation = ++m_generation;
+    connect(m_thread, &QThread::finished, this, [this, generation] { workerDone(generation); });
     m_poll->start();
     m_thread->start();
 }
@@ -386,10 +389,10 @@ void ReviewJob::poll()
     emit progressChanged(m_shared->fraction.load(), stage);
 }
 
-void ReviewJob::workerDone()
+void ReviewJob::workerDone(std::uint64_t generation)
 {
-    if (m_thread == nullptr || !m_thread->isFinished())
-        return;
+    if (m_thread == nullptr || generation != m_generation)
+        return;   // a worker that start() or the destructor has already waited for
     m_poll->stop();
     m_thread->wait();
     delete m_thread;

@@ -17,6 +17,7 @@
 #include <QString>
 
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -112,11 +113,13 @@ signals:
 private:
     struct Shared;
     void start(std::shared_ptr<Shared> shared);
-    void workerDone();
+    /// The worker of job `generation` has ended (its QThread::finished, queued).
+    void workerDone(std::uint64_t generation);
     void poll();
 
     std::shared_ptr<Shared> m_shared;
     QThread* m_thread = nullptr;
+    std::uint64_t m_generation = 0;   ///< counts the jobs started, so that an earlier worker's end is told apart
     QTimer* m_poll;
 };
 

@@ -78,10 +78,15 @@ struct Turn {
     }
 };
 
-/// The turn between poses a and b (a earlier), or nothing across a hole in the time stamps.
+/// Why a turn between two poses cannot be used.
+enum class TurnProblem { None, Gap, Clipped };
+
+/// The turn between poses a and b (a earlier), or the problem (a hole in the time stamps, a
+/// reading at the gyro's range).
 std::optional<Turn> turnBetween(std::span<const Sample> raw, const StillPose& a, const StillPose& b, const PoseMeans& ma,
-                                const PoseMeans& mb, double maxGapS)
+                                const PoseMeans& mb, const GyroAlignmentSettings& settings, TurnProblem& problem)
 {
+    problem = TurnProblem::Gap;
     if (a.range.end == 0 || b.range.begin < a.range.end || b.range.begin >= raw.size())
         return std::nullopt;
     Turn turn;
@@ -95,13 +100,18 @@ std::optional<Turn> turnBetween(std::span<const Sample> raw, const StillPose& a,
     };
     for (std::size_t k = a.range.end; k <= b.range.begin; ++k) {
         const double stepS = raw[k].tS - raw[k - 1].tS;
-        if (stepS > maxGapS)
+        if (stepS > settings.maxGapS)
             return std::nullopt;
+        if (settings.gyroRangeDps > 0.0 && raw[k].gyroDps.cwiseAbs().maxCoeff() >= 0.99 * settings.gyroRangeDps) {
+            problem = TurnProblem::Clipped;
+            return std::nullopt;
+        }
         if (!(stepS > 0.0))
             continue;   // a repeated time stamp turns nothing
         turn.stepS.push_back(stepS);
         turn.stepRateDps.push_back(0.5 * (raw[k].gyroDps + raw[k - 1].gyroDps) - biasAt(raw[k].tS - 0.5 * stepS));
     }
+    problem = TurnProblem::None;
     return turn;
 }
 
@@ -139,6 +149,54 @@ double rmsAngleDeg(const Eigen::VectorXd& e, std::size_t turns)
     return kRadToDeg * std::sqrt(e.squaredNorm() / static_cast<double>(std::max<std::size_t>(turns, 1)));
 }
 
+/// The unknowns and their covariance: Gauss–Newton from zero with the priors.
+struct Fit {
+    Vec6 x = Vec6::Zero();
+    Mat6 covariance = Mat6::Zero();
+};
+
+Fit solve(const std::vector<Turn>& turns, const GyroAlignmentSettings& settings)
+{
+    Vec6 prior;
+    prior.segment<3>(kScale).setConstant(1.0 / std::pow(settings.gyroScalePriorPercent / 100.0, 2));
+    prior.segment<3>(kRotation).setConstant(1.0 / std::pow(settings.accelRotationPriorDeg * kDegToRad, 2));
+    const double dof = std::max(1.0, 2.0 * static_cast<double>(turns.size()) - 6.0);
+    const double floorVariance = std::pow(settings.minMeasurementSigmaDeg * kDegToRad, 2);
+    Fit fit;
+    double variance = std::max(floorVariance, std::pow(rmsAngleDeg(residuals(turns, fit.x), turns.size()) * kDegToRad, 2));
+    for (int iteration = 0; iteration < settings.iterations; ++iteration) {
+        const Eigen::VectorXd e = residuals(turns, fit.x);
+        const Eigen::Matrix<double, Eigen::Dynamic, 6> j = jacobian(turns, fit.x);
+        Mat6 information = j.transpose() * j / variance;
+        information.diagonal() += prior;
+        const Vec6 gradient = j.transpose() * e / variance + prior.cwiseProduct(fit.x);
+        fit.x -= Eigen::LDLT<Mat6>(information).solve(gradient);
+        variance = std::max(floorVariance, residuals(turns, fit.x).squaredNorm() / dof);
+    }
+    const Eigen::Matrix<double, Eigen::Dynamic, 6> j = jacobian(turns, fit.x);
+    Mat6 information = j.transpose() * j / variance;
+    information.diagonal() += prior;
+    fit.covariance = Eigen::LDLT<Mat6>(information).solve(Mat6::Identity());
+    return fit;
+}
+
+/// The turn whose mismatch at x is out of all proportion to the others', if there is one.
+std::optional<std::size_t> outlier(const std::vector<Turn>& turns, const Vec6& x, const GyroAlignmentSettings& settings)
+{
+    const Eigen::VectorXd e = residuals(turns, x);
+    const auto n = static_cast<Eigen::Index>(turns.size());
+    Eigen::Index worst = 0;
+    for (Eigen::Index i = 1; i < n; ++i)
+        if (e.segment<3>(3 * i).squaredNorm() > e.segment<3>(3 * worst).squaredNorm())
+            worst = i;
+    const double worstDeg = kRadToDeg * e.segment<3>(3 * worst).norm();
+    const double othersSquares = e.squaredNorm() - e.segment<3>(3 * worst).squaredNorm();
+    const double othersRmsDeg = kRadToDeg * std::sqrt(othersSquares / static_cast<double>(std::max<Eigen::Index>(n - 1, 1)));
+    if (worstDeg > settings.outlierFloorDeg && worstDeg > settings.outlierFactor * othersRmsDeg)
+        return static_cast<std::size_t>(worst);
+    return std::nullopt;
+}
+
 } // namespace
 
 std::optional<GyroAlignment> gyroAlignmentFromStillPoses(std::span<const Sample> raw, const std::vector<StillPose>& poses,
@@ -156,48 +214,54 @@ std::optional<GyroAlignment> gyroAlignmentFromStillPoses(std::span<const Sample>
 
     GyroAlignment out;
     std::vector<Turn> turns;
+    std::vector<double> turnAnglesDeg;
     for (std::size_t i = 0; i + 1 < ordered.size(); ++i) {
         const PoseMeans a = meansOf(raw, ordered[i], calibration, settings.edgeS);
         const PoseMeans b = meansOf(raw, ordered[i + 1], calibration, settings.edgeS);
-        std::optional<Turn> turn = turnBetween(raw, ordered[i], ordered[i + 1], a, b, settings.maxGapS);
+        TurnProblem problem = TurnProblem::None;
+        std::optional<Turn> turn = turnBetween(raw, ordered[i], ordered[i + 1], a, b, settings, problem);
+        out.clippedTurns += problem == TurnProblem::Clipped ? 1 : 0;
         if (!turn)
             continue;
-        const double angleDeg = Eigen::AngleAxisd(turn->rotation(Vec3::Zero())).angle() * kRadToDeg;
-        out.informativeTurns += angleDeg >= settings.minTurnDeg ? 1 : 0;
+        turnAnglesDeg.push_back(Eigen::AngleAxisd(turn->rotation(Vec3::Zero())).angle() * kRadToDeg);
         turns.push_back(std::move(*turn));
     }
-    out.turns = turns.size();
-    if (out.informativeTurns < settings.minTurns)
-        return std::nullopt;
-
-    Vec6 prior;
-    prior.segment<3>(kScale).setConstant(1.0 / std::pow(settings.gyroScalePriorPercent / 100.0, 2));
-    prior.segment<3>(kRotation).setConstant(1.0 / std::pow(settings.accelRotationPriorDeg * kDegToRad, 2));
-    const double dof = std::max(1.0, 2.0 * static_cast<double>(turns.size()) - 6.0);
-    const double floorVariance = std::pow(settings.minMeasurementSigmaDeg * kDegToRad, 2);
-    Vec6 x = Vec6::Zero();
-    out.residualBeforeDeg = rmsAngleDeg(residuals(turns, x), turns.size());
-    double variance = std::max(floorVariance, std::pow(out.residualBeforeDeg * kDegToRad, 2));
-    Mat6 information = Mat6::Zero();
-    for (int iteration = 0; iteration < settings.iterations; ++iteration) {
-        const Eigen::VectorXd e = residuals(turns, x);
-        const Eigen::Matrix<double, Eigen::Dynamic, 6> j = jacobian(turns, x);
-        information = j.transpose() * j / variance;
-        information.diagonal() += prior;
-        const Vec6 gradient = j.transpose() * e / variance + prior.cwiseProduct(x);
-        x -= Eigen::LDLT<Mat6>(information).solve(gradient);
-        variance = std::max(floorVariance, residuals(turns, x).squaredNorm() / dof);
+    const auto informative = [&] {
+        return static_cast<std::size_t>(std::count_if(turnAnglesDeg.begin(), turnAnglesDeg.end(),
+                                                      [&](double a) { return a >= settings.minTurnDeg; }));
+    };
+    const auto tooFew = [&] {
+        out.outcome = GyroAlignment::Outcome::TooFewTurns;
+        out.turns = turns.size();
+        out.informativeTurns = informative();
+        return out;
+    };
+    if (informative() < settings.minTurns)
+        return tooFew();
+    out.residualBeforeDeg = rmsAngleDeg(residuals(turns, Vec6::Zero()), turns.size());
+    Fit fit = solve(turns, settings);
+    // One turn at a time, while enough are left to fit.
+    while (turns.size() > settings.minTurns) {
+        const std::optional<std::size_t> worst = outlier(turns, fit.x, settings);
+        if (!worst)
+            break;
+        turns.erase(turns.begin() + static_cast<std::ptrdiff_t>(*worst));
+        turnAnglesDeg.erase(turnAnglesDeg.begin() + static_cast<std::ptrdiff_t>(*worst));
+        ++out.outlierTurns;
+        if (informative() < settings.minTurns)
+            return tooFew();
+        fit = solve(turns, settings);
     }
-    const Eigen::Matrix<double, Eigen::Dynamic, 6> j = jacobian(turns, x);
-    information = j.transpose() * j / variance;
-    information.diagonal() += prior;
-    const Vec6 sigma = Eigen::LDLT<Mat6>(information).solve(Mat6::Identity()).diagonal().cwiseMax(0.0).cwiseSqrt();
-
-    out.gyroScaleError = x.segment<3>(kScale);
+    out.turns = turns.size();
+    out.informativeTurns = informative();
+    const Vec6 sigma = fit.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+    out.gyroScaleError = fit.x.segment<3>(kScale);
     out.gyroScaleErrorSigma = sigma.segment<3>(kScale);
-    out.accelRotationDeg = x.segment<3>(kRotation) * kRadToDeg;
+    out.accelRotationDeg = fit.x.segment<3>(kRotation) * kRadToDeg;
     out.accelRotationSigmaDeg = sigma.segment<3>(kRotation) * kRadToDeg;
-    out.residualDeg = rmsAngleDeg(residuals(turns, x), turns.size());
+    out.residualDeg = rmsAngleDeg(residuals(turns, fit.x), turns.size());
+    if (out.residualDeg > settings.maxResidualDeg)
+        out.outcome = GyroAlignment::Outcome::TurnsDisagree;
     return out;
 }
 
