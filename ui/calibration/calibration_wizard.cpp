@@ -129,9 +129,13 @@ void CalibrationWizard::refit()
         // finds them (the capture's holds are judged more loosely, and a turn's first
         // moments would read as a scale error), the gyro's scale and the accelerometer's
         // rotation from it, which the pivot step takes as its priors (docs/pipeline.md §3.1).
-        const std::span<const dsp::Sample> stream = m_capture.gyroStream();
-        dsp::StillPoseDetector detector(m_fitSettings.detector);
-        dsp::addGyroAlignment(stream, detector.process(stream), m_fit);
+        // Not while a pose is still averaging: the refits every 0.5 s of a hold would run the
+        // detector over the whole stream each time, and nothing shows the alignment then.
+        if (!m_capture.refining()) {
+            const std::span<const dsp::Sample> stream = m_capture.gyroStream();
+            dsp::StillPoseDetector detector(m_fitSettings.detector);
+            dsp::addGyroAlignment(stream, detector.process(stream), m_fit);
+        }
     }
     m_posesAtLastFit = m_capture.poses().size();
 }
