@@ -79,14 +79,14 @@ struct Turn {
 };
 
 /// Why a turn between two poses cannot be used.
-enum class TurnProblem { None, Gap, Clipped };
+enum class TurnProblem { None, GapOrOverlap, Clipped };
 
-/// The turn between poses a and b (a earlier), or the problem (a hole in the time stamps, a
-/// reading at the gyro's range).
+/// The turn between poses a and b (a earlier), or the problem (a hole in the time stamps or
+/// windows that overlap, a reading at the gyro's range).
 std::optional<Turn> turnBetween(std::span<const Sample> raw, const StillPose& a, const StillPose& b, const PoseMeans& ma,
                                 const PoseMeans& mb, const GyroAlignmentSettings& settings, TurnProblem& problem)
 {
-    problem = TurnProblem::Gap;
+    problem = TurnProblem::GapOrOverlap;
     if (a.range.end == 0 || b.range.begin < a.range.end || b.range.begin >= raw.size())
         return std::nullopt;
     Turn turn;
