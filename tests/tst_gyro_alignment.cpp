@@ -200,6 +200,9 @@ void TestGyroAlignment::turnsTheGyroClippedInAreLeftOut()
         }
         QVERIFY2(fit.fit.gyroAlignmentTurnsLeftOut > 0, qPrintable(describe(fit, d)));
         QVERIFY2(fit.calibration.gyroScaleError, qPrintable(describe(fit, d)));
+        // Four turns cannot pin all six unknowns, and the 1σ says so instead of claiming the
+        // eleven turns' precision (a few hundredths of a per cent).
+        QVERIFY2(fit.calibration.gyroScaleErrorSigma->maxCoeff() > 0.005, qPrintable(describe(fit, d)));
         // What is left may say little (four turns), but what it says is so within its 1σ.
         for (int axis = 0; axis < 3; ++axis) {
             QVERIFY2(std::abs((*fit.calibration.gyroScaleError)[axis] - d.gyroScaleError[axis])
