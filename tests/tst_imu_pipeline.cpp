@@ -3,6 +3,7 @@
 
 #include "dsp/calibration.h"
 #include "dsp/inertial/imu_pipeline.h"
+#include "dsp/inertial/tip_stillness_detector.h"
 #include "dsp/inertial/zero_velocity_detector.h"
 #include "io/session_reader.h"
 
@@ -124,6 +125,9 @@ private slots:
     void detectorSeparatesRestFromMotion();
     void aTurnAboutTheStillTipIsARest();
     void aSquareDrawnWithTurnsCloses();
+    void theTipStaysStillWhileThePointerTurnsAboutIt();
+    void aPenWithoutAButtonIsCutWhereItsTipIsStill();
+    void aTipGlidingAtConstantSpeedStaysInItsStroke();
     void thePivotsGyroScaleAndAccelRotationAreApplied();
     void rtsPathEndsWhereTheFilterEnds();
     void aSaturatedGyroIsReported();
@@ -265,6 +269,113 @@ void TestImuPipeline::aSquareDrawnWithTurnsCloses()
     QVERIFY(last.stroke.orientationEnd->angularDistance(truth) < 0.05 * kDeg);
     // The second side runs along +y, in the reference frame whatever the pointer's heading.
     QVERIFY(std::abs(strokes[1].stroke.displacementM.y() - 0.03) < 1e-4);
+}
+
+void TestImuPipeline::theTipStaysStillWhileThePointerTurnsAboutIt()
+{
+    // 180° about the vertical in 1.2 s on the still tip (peak 280 deg/s, the sensor 13 cm away
+    // swinging at 0.6 m/s with 2 m/s² of centripetal force), then pitched 30° and back: the tip
+    // reads still throughout. The same tip pushed at 0.1 m/s² does not.
+    const Vec3 tipOffset(0.12, 0.02, -0.04);
+    auto turning = [](double t) {
+        Pose p;
+        const double pitch = 30.0 * kDeg * std::sin(M_PI * minimumJerk(t, 2.0, 1.0));
+        p.qBodyToNav = yawPitch(M_PI * minimumJerk(t, 0.5, 1.2), -40.0 * kDeg + pitch);
+        return p;
+    };
+    auto readingOf = [](const Sample& s) {
+        ImuReading r;
+        r.tS = s.tS;
+        r.specificForceMs2 = s.accelG * kG;
+        r.angularRateRadps = s.gyroDps * kDeg;
+        return r;
+    };
+    TipStillnessDetector turningDetector(tipOffset, {});
+    int stillTurning = 0;
+    const std::vector<Sample> turnSamples = readingsOf(turning, tipOffset, 3.5, 200.0);
+    for (const Sample& s : turnSamples)
+        stillTurning += turningDetector.push(readingOf(s)) ? 1 : 0;
+    QCOMPARE(stillTurning, static_cast<int>(turnSamples.size()));
+
+    auto pushed = [](double t) {
+        Pose p;
+        p.qBodyToNav = yawPitch(0.0, -40.0 * kDeg);
+        const double moving = std::max(0.0, t - 1.0);
+        p.tipM = Vec3(0.5 * 0.1 * moving * moving, 0.0, 0.0);   // 0.1 m/s² from t = 1 s
+        return p;
+    };
+    TipStillnessDetector pushedDetector(tipOffset, {});
+    const std::vector<Sample> pushSamples = readingsOf(pushed, tipOffset, 1.5, 200.0);
+    for (const Sample& s : pushSamples) {
+        const bool still = pushedDetector.push(readingOf(s));
+        // Still before the push; moving once the 60 ms window is mostly past its start.
+        if (s.tS < 0.999)
+            QVERIFY2(still, qPrintable(QString::number(s.tS)));
+        if (s.tS > 1.05)
+            QVERIFY2(!still, qPrintable(QString::number(s.tS)));
+    }
+}
+
+void TestImuPipeline::aPenWithoutAButtonIsCutWhereItsTipIsStill()
+{
+    // The square of aSquareDrawnWithTurnsCloses without its button column: the three 90° turns
+    // about the still tip are rests, each side is one stroke.
+    const Vec3 tipOffset(0.10, 0.0, -0.02);
+    Calibration calibration;
+    calibration.tipOffsetCm = tipOffset * 100.0;
+    auto noButton = [](double t) {
+        Pose p = squareWithTurns(t);
+        p.button = false;
+        return p;
+    };
+    const std::vector<Sample> samples = readingsOf(noButton, tipOffset, 4 * 3.8 + 1.0, 200.0);
+    const std::vector<ImuStroke> strokes = runPipeline(samples, calibration, false);
+    QCOMPARE(strokes.size(), std::size_t{4});
+    for (const ImuStroke& s : strokes)
+        // The gentle first and last readings of a side fall inside its rests (the tip moves
+        // 10 µm there).
+        QVERIFY2(std::abs(s.stroke.distanceCm() - 3.0) < 0.01, qPrintable(QString::number(s.stroke.distanceCm())));
+    QVERIFY2(strokes.back().chained.positionM.norm() < 2e-4,
+             qPrintable(QString::number(strokes.back().chained.positionM.norm())));
+    QVERIFY2(std::abs(*strokes.back().stroke.headingDeg - (-90.0)) < 0.1,
+             qPrintable(QString::number(*strokes.back().stroke.headingDeg)));
+}
+
+void TestImuPipeline::aTipGlidingAtConstantSpeedStaysInItsStroke()
+{
+    // A 4 cm stroke: 0.2 s accelerating, 0.5 s gliding at 6.7 cm/s, 0.2 s braking. The glide
+    // reads as still as a rest; the filter's moving tip keeps it in the stroke.
+    const Vec3 tipOffset(0.11, 0.0, -0.03);
+    Calibration calibration;
+    calibration.tipOffsetCm = tipOffset * 100.0;
+    const double rampS = 0.2, glideS = 0.5, lengthM = 0.04, startS = 1.0;
+    const double speed = lengthM / (rampS + glideS);
+    auto glide = [=](double t) {
+        Pose p;
+        p.qBodyToNav = yawPitch(0.3, -35.0 * kDeg);
+        const double u = std::clamp(t - startS, 0.0, 2.0 * rampS + glideS);
+        double x = 0.0;
+        if (u < rampS)
+            x = 0.5 * speed / rampS * u * u;
+        else if (u < rampS + glideS)
+            x = 0.5 * speed * rampS + speed * (u - rampS);
+        else
+            x = lengthM - 0.5 * speed / rampS * std::pow(2.0 * rampS + glideS - u, 2);
+        p.tipM = Vec3(x, 0.0, 0.0);
+        return p;
+    };
+    const std::vector<Sample> samples = readingsOf(glide, tipOffset, 3.0, 200.0);
+    const std::vector<ImuStroke> strokes = runPipeline(samples, calibration, false);
+    QCOMPARE(strokes.size(), std::size_t{1});
+    QVERIFY2(std::abs(strokes[0].stroke.distanceCm() - 4.0) < 0.01, qPrintable(QString::number(strokes[0].stroke.distanceCm())));
+    // Without coasting the glide is a rest: its zero-velocity updates stop the tip mid-stroke.
+    ImuPipeline::Settings noCoasting;
+    noCoasting.maxCoastS = 0.0;
+    const std::vector<ImuStroke> cut = runPipeline(samples, calibration, false, noCoasting);
+    double total = 0.0;
+    for (const ImuStroke& s : cut)
+        total += s.stroke.distanceCm();
+    QVERIFY2(cut.size() == 2 && total < 2.0, qPrintable(QStringLiteral("%1 strokes, %2 cm").arg(cut.size()).arg(total)));
 }
 
 void TestImuPipeline::thePivotsGyroScaleAndAccelRotationAreApplied()

@@ -28,6 +28,7 @@ add_library(accelnav_dsp STATIC
     inertial/strapdown.cpp
     inertial/error_state_filter.cpp
     inertial/zero_velocity_detector.cpp
+    inertial/tip_stillness_detector.cpp
     inertial/imu_pipeline.cpp
     inertial/pivot_calibration.cpp
     inertial/gyro_alignment.cpp

@@ -27,16 +27,26 @@ constexpr double kDegPerRad = 180.0 / M_PI;
     return std::sqrt(std::max(0.0, u.dot(covariance * u)));
 }
 
+/// Without a button, a pointer whose tip is known (a pen) finds its rests by the tip's
+/// stillness; a foot-mounted IMU, whose "tip" is the sensor, by SHOE.
+[[nodiscard]] std::optional<TipStillnessDetector> tipStillnessFor(const ImuPipeline::Settings& settings,
+                                                                  const Calibration& calibration, bool hasButton)
+{
+    if (hasButton || !calibration.tipOffsetCm)
+        return std::nullopt;
+    return TipStillnessDetector(*calibration.tipOffsetCm / 100.0, settings.tipStillness);
+}
+
 /// The filter's noise for this session: its defaults are those of a calibrated accelerometer
-/// and of rests the detector finds.
+/// and of rests SHOE finds.
 ErrorStateFilter::Settings filterSettingsFor(const ImuPipeline::Settings& settings, const Calibration& calibration,
-                                             bool hasButton)
+                                             bool hasButton, const std::optional<TipStillnessDetector>& tipStillness)
 {
     ErrorStateFilter::Settings filter = settings.filter;
     if (calibration.model == CalibrationModel::Identity)
         filter.accelNoiseMs2PerRtHz = std::max(filter.accelNoiseMs2PerRtHz, settings.uncalibratedAccelNoiseMs2PerRtHz);
-    if (hasButton)
-        filter.zeroVelocitySigmaMps = settings.buttonRestVelocitySigmaMps;
+    if (hasButton || tipStillness)
+        filter.zeroVelocitySigmaMps = settings.tipRestVelocitySigmaMps;
     return filter;
 }
 
@@ -52,7 +62,8 @@ ImuPipeline::ImuPipeline(const Settings& settings, const Calibration& calibratio
                         .toRotationMatrix()
                         .transpose())
     , m_detector(settings.detector)
-    , m_filter(filterSettingsFor(settings, calibration, hasButton))
+    , m_tipStillness(tipStillnessFor(settings, calibration, hasButton))
+    , m_filter(filterSettingsFor(settings, calibration, hasButton, m_tipStillness))
 {
 }
 
@@ -138,7 +149,9 @@ void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, bool butto
             widenReleaseForwards();
         }
     } else {
-        s.motion = !s.detectorStill;
+        s.motion = m_tipStillness ? !m_tipStillness->push(s.reading) : !s.detectorStill;
+        if (s.motion && m_tipStillness)
+            widenTipMotionBackwards(s.reading.tS);
         if (s.motion)
             dropShortStillRun();
     }
@@ -212,6 +225,16 @@ void ImuPipeline::widenReleaseForwards()
             it->motion = true;
 }
 
+void ImuPipeline::widenTipMotionBackwards(double movingS)
+{
+    // The tip test averages over a trailing window, so it sees a stroke's gentle start up to a
+    // window late: the readings of that window are the stroke's (a rest integrated as motion
+    // costs nothing, a motion held still by a rest's update loses its distance).
+    const double windowS = m_settings.tipStillness.windowS;
+    for (auto it = m_pending.rbegin(); it != m_pending.rend() && movingS - it->reading.tS <= windowS; ++it)
+        it->motion = true;
+}
+
 void ImuPipeline::dropShortStillRun()
 {
     auto it = m_pending.rbegin();
@@ -256,7 +279,7 @@ void ImuPipeline::process(const Labelled& sample, std::vector<ImuStroke>& out)
     if (sample.motion && !m_inMotion)
         m_filter.markStrokeStart(m_tipOffsetM);   // the tip as the last rest left it
     const ErrorStateFilter::Step& step = m_filter.predict(sample.reading);
-    if (sample.motion) {
+    if (sample.motion || coasting(sample)) {
         m_readingsSinceRestUpdate = 0;
         if (!m_inMotion)
             startStroke(sample);
@@ -269,6 +292,22 @@ void ImuPipeline::process(const Labelled& sample, std::vector<ImuStroke>& out)
         return;
     }
     restStep(sample, out);
+}
+
+bool ImuPipeline::coasting(const Labelled& sample)
+{
+    // A tip gliding at constant speed reads as still as a resting one (the middle of a slow
+    // stroke, the cruise of a trapezoidal one): while the filter has it moving, the stroke goes
+    // on, but not for longer than a hand glides, lest a velocity error hold a rest off for good.
+    if (!m_tipStillness || !m_inMotion || sample.motion) {
+        m_coasting = false;
+        return false;
+    }
+    if (!m_coasting)
+        m_coastStartS = sample.reading.tS;
+    m_coasting = m_filter.tipVelocityMps(m_tipOffsetM).norm() > m_settings.coastSpeedMps
+        && sample.reading.tS - m_coastStartS < m_settings.maxCoastS;
+    return m_coasting;
 }
 
 bool ImuPipeline::settledRest(const Labelled& sample) const
@@ -353,13 +392,20 @@ void ImuPipeline::restStep(const Labelled& sample, std::vector<ImuStroke>& out)
         m_restStartS = sample.reading.tS;
         // Without a button a brief motion is the detector's doubt, not a stroke: the filter has
         // integrated it (the position holds it), it is only not reported.
-        if (!m_hasButton && sample.reading.tS - m_stroke.startS < m_settings.minStrokeS)
+        if (!m_hasButton && sample.reading.tS - m_stroke.startS < minReportedStrokeS())
             ++m_diagnostics.unreportedMotions;
         else
             out.push_back(finishStroke(correction, false));
         m_filter.endStroke();
     }
     applyReferences(sample.reading.tS);
+}
+
+double ImuPipeline::minReportedStrokeS() const
+{
+    // A pen's motions start a tip window early (widenTipMotionBackwards): a blip of the
+    // detector is not a stroke for that.
+    return m_settings.minStrokeS + (m_tipStillness ? m_settings.tipStillness.windowS : 0.0);
 }
 
 void ImuPipeline::startStroke(const Labelled& sample)

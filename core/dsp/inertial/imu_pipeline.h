@@ -9,11 +9,13 @@
 
 #include "dsp/calibration.h"
 #include "dsp/inertial/error_state_filter.h"
+#include "dsp/inertial/tip_stillness_detector.h"
 #include "dsp/inertial/zero_velocity_detector.h"
 #include "dsp/position_tracker.h"
 #include "dsp/stroke_estimator.h"
 
 #include <deque>
+#include <optional>
 #include <vector>
 
 namespace accelnav::dsp::inertial {
@@ -33,10 +35,14 @@ public:
         /// accelerometer without a calibration also carries its bias, scale and cross-axis
         /// errors, which the velocity random walk has to cover …
         double uncalibratedAccelNoiseMs2PerRtHz = 0.015;
-        /// … and a rest the button marks is the tip held on a surface, stiller than a rest the
-        /// detector finds.
-        double buttonRestVelocitySigmaMps = 0.001;
+        /// … and a rest the button marks, or the tip test finds, is the tip held on a surface,
+        /// stiller than a rest SHOE finds (a foot rolls through its stance).
+        double tipRestVelocitySigmaMps = 0.001;
         ZeroVelocityDetector::Settings detector;
+        /// No button but a tip offset (a pen): the rests are where the tip is still …
+        TipStillnessDetector::Settings tipStillness;
+        double coastSpeedMps = 0.02;       ///< … unless the filter has the tip gliding faster than this …
+        double maxCoastS = 0.7;            ///< … for at most this long (a hand's stroke does not glide longer)
         double minStillS = 0.05;           ///< no button: still runs shorter than this are motion
         double pressLeadS = 0.4;           ///< button: the tip may start this long before the press (seed §5.5)
         double releaseLagS = 0.2;          ///< button: … and stop this long after the release
@@ -131,6 +137,7 @@ private:
     [[nodiscard]] bool movingNearAPress(const ZeroVelocityDetector::Verdict& verdict, bool button);
     void widenPressBackwards(double pressS);
     void widenReleaseForwards();
+    void widenTipMotionBackwards(double movingS);
     void dropShortStillRun();
     void releaseSettled(std::vector<ImuStroke>& out, bool all);
     void process(const Labelled& sample, std::vector<ImuStroke>& out);
@@ -138,8 +145,10 @@ private:
     void applyReferences(double tS);
     void restStep(const Labelled& sample, std::vector<ImuStroke>& out);
     [[nodiscard]] bool settledRest(const Labelled& sample) const;
+    [[nodiscard]] bool coasting(const Labelled& sample);
     void motionStep(const Labelled& sample, const ErrorStateFilter::Step& step);
     void checkMotionSample(const Labelled& sample, double dtS);
+    [[nodiscard]] double minReportedStrokeS() const;
     void startStroke(const Labelled& sample);
     [[nodiscard]] ImuStroke finishStroke(const ErrorVector& endCorrection, bool truncated);
     void smoothPath(const ErrorVector& endCorrection, StrokeResult& r) const;
@@ -153,6 +162,7 @@ private:
     Vec3 m_gyroScale = Vec3::Ones();          ///< 1 + the calibration's gyro scale error
     Mat3 m_accelToGyro = Mat3::Identity();    ///< Exp(δq)ᵀ: the accelerometer's axes onto the gyro's
     ZeroVelocityDetector m_detector;
+    std::optional<TipStillnessDetector> m_tipStillness;   ///< no button, a known tip: a pen's rests
     ErrorStateFilter m_filter;
     Diagnostics m_diagnostics;
 
@@ -169,6 +179,8 @@ private:
 
     std::vector<Labelled> m_alignmentRest;
     bool m_inMotion = false;
+    bool m_coasting = false;              ///< a still-labelled stretch kept in the stroke (coasting)
+    double m_coastStartS = 0.0;
     double m_restStartS = 0.0;            ///< when the current rest began
     double m_lastRestUpdateS = 0.0;
     int m_readingsSinceRestUpdate = 0;    ///< rest readings the next rest update stands for

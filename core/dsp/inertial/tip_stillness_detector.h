@@ -1,0 +1,59 @@
+#pragma once
+
+// The rest detector of a pointer without a button (docs/pipeline.md §14.4): the tip is still
+// when it does not accelerate, however the body turns about it. Through the lever arm r
+// (body frame, sensor to tip) the tip reads the specific force
+//
+//   f_tip = f + ω̇ × r + ω × (ω × r),
+//
+// which for a still tip is gravity, fixed in the navigation frame and so turning in the body
+// frame with the gyro (ġ_b = −ω × g_b). The test compares the mean tip force over a short
+// window, every reading turned into the newest one's frame, with that turning gravity; the
+// gravity is the rests' own reading (it carries the accelerometer's residual bias) and follows
+// them. SHOE (zero_velocity_detector.h), a foot's test, reads a turn about the still tip as
+// motion and does not see a pointer's 0.1–0.6 m/s² strokes; this test does both.
+//
+// What no accelerometer can see is a tip gliding at constant speed: the pipeline keeps such
+// a stretch in the stroke while its filter still has the tip moving (ImuPipeline, coasting).
+
+#include "dsp/inertial/strapdown.h"
+
+#include <deque>
+#include <utility>
+
+namespace accelnav::dsp::inertial {
+
+class TipStillnessDetector final {
+public:
+    /// Defaults in docs/pipeline.md §14.4.
+    struct Settings {
+        double windowS = 0.06;                 ///< the tip force is averaged over this
+        double thresholdMs2 = 0.07;            ///< still below this tip acceleration
+        double gravityTimeConstantS = 1.0;     ///< how fast the rests' gravity follows a long rest
+        double regainS = 0.5;                  ///< a tip force held this long is a rest again …
+        double regainSpreadMs2 = 0.05;         ///< … when it stays within this
+    };
+
+    TipStillnessDetector(const Vec3& tipOffsetBodyM, const Settings& settings);
+
+    /// Feeds one reading, in time order; true when the tip is still at it.
+    [[nodiscard]] bool push(const ImuReading& reading);
+
+private:
+    [[nodiscard]] Vec3 tipForce(const Vec3& forceMs2, const Vec3& rateRadps, const Vec3& angularAccelRadps2) const;
+    void turnWindow(const Mat3& previousToNew);
+    [[nodiscard]] Vec3 windowMean() const;
+    void followDrift(const Vec3& meanForce, double dt);
+
+    Settings m_settings;
+    Vec3 m_tipOffsetM;
+    std::deque<std::pair<double, Vec3>> m_window;   ///< (time, tip force in the newest reading's frame)
+    ImuReading m_previous;
+    bool m_havePrevious = false;
+    Vec3 m_gravityBody = Vec3::Zero();   ///< what a still tip reads now
+    bool m_haveGravity = false;
+    Vec3 m_holdingForce = Vec3::Zero();  ///< the tip force the window has held for m_holdingForS
+    double m_holdingForS = 0.0;
+};
+
+} // namespace accelnav::dsp::inertial
