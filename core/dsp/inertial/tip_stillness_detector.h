@@ -28,7 +28,8 @@ public:
     /// Defaults in docs/pipeline.md §14.4.
     struct Settings {
         double windowS = 0.06;                 ///< the tip force is averaged over this
-        double thresholdMs2 = 0.07;            ///< still below this tip acceleration
+        double thresholdMs2 = 0.07;            ///< still below this tip acceleration …
+        double leverArmTolerance = 0.04;       ///< … plus this share of the lever arm's terms (a 2 mm error in 10 cm)
         double gravityTimeConstantS = 1.0;     ///< how fast the rests' gravity follows a long rest
         double regainS = 0.5;                  ///< a tip force held this long is a rest again …
         double regainSpreadMs2 = 0.05;         ///< … when it stays within this
@@ -40,14 +41,21 @@ public:
     [[nodiscard]] bool push(const ImuReading& reading);
 
 private:
-    [[nodiscard]] Vec3 tipForce(const Vec3& forceMs2, const Vec3& rateRadps, const Vec3& angularAccelRadps2) const;
+    /// One step's tip force, in the newest reading's frame, and the size of its lever-arm terms.
+    struct Entry {
+        double tS = 0.0;
+        Vec3 tipForceMs2 = Vec3::Zero();
+        double leverArmMs2 = 0.0;
+    };
+    [[nodiscard]] Entry entryAt(double tS, const Vec3& forceMs2, const Vec3& rateRadps, const Vec3& angularAccelRadps2) const;
     void turnWindow(const Mat3& previousToNew);
     [[nodiscard]] Vec3 windowMean() const;
+    [[nodiscard]] double threshold() const;
     void followDrift(const Vec3& meanForce, double dt);
 
     Settings m_settings;
     Vec3 m_tipOffsetM;
-    std::deque<std::pair<double, Vec3>> m_window;   ///< (time, tip force in the newest reading's frame)
+    std::deque<Entry> m_window;
     ImuReading m_previous;
     bool m_havePrevious = false;
     Vec3 m_gravityBody = Vec3::Zero();   ///< what a still tip reads now
