@@ -9,6 +9,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <functional>
@@ -115,6 +116,32 @@ std::string walkPath(const char* name)
     return std::string(ACCELNAV_DATA_DIR) + "/xio-gait/" + name;
 }
 
+/// One of x-io's walks through preset imu's defaults, each raw sample changed by `change` first.
+std::vector<ImuStroke> walkStrokes(const char* name, const std::function<void(Sample&)>& change = {})
+{
+    io::SessionReader reader;
+    if (!reader.open(walkPath(name)) || !reader.hasGyroColumns() || reader.hasButtonColumn())
+        return {};
+    ImuPipeline pipeline({}, Calibration{}, false);
+    std::vector<ImuStroke> strokes;
+    Sample s;
+    while (reader.next(s)) {
+        if (change)
+            change(s);
+        for (ImuStroke& d : pipeline.push(s))
+            strokes.push_back(std::move(d));
+    }
+    for (ImuStroke& d : pipeline.finish())
+        strokes.push_back(std::move(d));
+    return reader.error() ? std::vector<ImuStroke>{} : strokes;
+}
+
+int strokesWith(const std::vector<ImuStroke>& strokes, FindingCode code)
+{
+    return static_cast<int>(std::count_if(strokes.begin(), strokes.end(),
+                                          [&](const ImuStroke& s) { return hasFinding(s.stroke.warnings, code); }));
+}
+
 } // namespace
 
 class TestImuPipeline : public QObject {
@@ -131,6 +158,7 @@ private slots:
     void thePivotsGyroScaleAndAccelRotationAreApplied();
     void rtsPathEndsWhereTheFilterEnds();
     void aSaturatedGyroIsReported();
+    void aGyroClippingBelowAnyStatedRangeIsReported();
     void repeatedTimeStampsAreNotIntegrated();
     void xioWalksEndNearTheirStart_data();
     void xioWalksEndNearTheirStart();
@@ -448,6 +476,21 @@ void TestImuPipeline::aSaturatedGyroIsReported()
     QVERIFY(hasFinding(strokes[0].stroke.warnings, FindingCode::GyroSaturated));
 }
 
+void TestImuPipeline::aGyroClippingBelowAnyStatedRangeIsReported()
+{
+    // x-io's short walk states no gyro range; its foot pitches at up to 629 deg/s. Clipped at
+    // ±300 deg/s, as a gyro set to a smaller range than the file says would be, the strides
+    // that swing faster are reported; read as recorded, none is.
+    const std::vector<ImuStroke> recorded = walkStrokes("short_walk.csv");
+    QVERIFY(recorded.size() >= 13);
+    QCOMPARE(strokesWith(recorded, FindingCode::GyroSaturated), 0);
+    const std::vector<ImuStroke> clipped =
+        walkStrokes("short_walk.csv", [](Sample& s) { s.gyroDps = s.gyroDps.cwiseMax(-300.0).cwiseMin(300.0); });
+    QVERIFY(clipped.size() >= 13);
+    const int reported = strokesWith(clipped, FindingCode::GyroSaturated);
+    QVERIFY2(reported * 2 >= static_cast<int>(clipped.size()), qPrintable(QStringLiteral("%1 of %2").arg(reported).arg(clipped.size())));
+}
+
 void TestImuPipeline::repeatedTimeStampsAreNotIntegrated()
 {
     const Vec3 tipOffset(0.10, 0.0, -0.02);
@@ -493,19 +536,7 @@ void TestImuPipeline::xioWalksEndNearTheirStart()
     QFETCH(QString, file);
     QFETCH(int, strides);
     QFETCH(double, maxHorizontalMm);
-    io::SessionReader reader;
-    QVERIFY(reader.open(walkPath(qPrintable(file))));
-    QVERIFY(reader.hasGyroColumns());
-    QVERIFY(!reader.hasButtonColumn());
-    ImuPipeline pipeline({}, Calibration{}, false);
-    std::vector<ImuStroke> strokes;
-    Sample s;
-    while (reader.next(s))
-        for (ImuStroke& d : pipeline.push(s))
-            strokes.push_back(std::move(d));
-    for (ImuStroke& d : pipeline.finish())
-        strokes.push_back(std::move(d));
-    QVERIFY(!reader.error());
+    const std::vector<ImuStroke> strokes = walkStrokes(qPrintable(file));
     QVERIFY(static_cast<int>(strokes.size()) * 5 >= strides * 4);
     QVERIFY(static_cast<int>(strokes.size()) <= strides + 4);
     const Vec3 endMm = strokes.back().chained.positionM * 1000.0;

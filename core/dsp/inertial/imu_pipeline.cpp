@@ -449,6 +449,7 @@ void ImuPipeline::checkMotionSample(const Labelled& sample, double dtS)
         addFindingOnce(m_stroke.warnings, FindingCode::GyroSaturated,
                        "the angular rate reached " + fixedText(rate.cwiseAbs().maxCoeff(), 0) + " deg/s of a "
                            + fixedText(m_settings.gyroRangeDps, 0) + " deg/s range");
+    checkClippedAxes(rate);
     // Only while the accelerometer sees motion: a still tip before a late press reads one rate.
     if (sample.edgeMoving) {
         m_stroke.sameGyroRun = rate == m_stroke.lastRawGyroDps ? m_stroke.sameGyroRun + 1 : 0;
@@ -458,6 +459,23 @@ void ImuPipeline::checkMotionSample(const Labelled& sample, double dtS)
         addFindingOnce(m_stroke.warnings, FindingCode::GyroStuck,
                        "the gyro repeated one reading " + std::to_string(m_stroke.sameGyroRun + 1)
                            + " times while the pointer moved");
+}
+
+void ImuPipeline::checkClippedAxes(const Vec3& rateDps)
+{
+    // Real rates this fast change from one reading to the next by far more than a count; a
+    // flat top is the gyro at the end of its range, whatever range the file states.
+    for (int axis = 0; axis < 3; ++axis) {
+        const double rate = rateDps[axis];
+        const bool held = std::abs(rate) >= m_settings.clippedFloorDps && rate == m_stroke.lastAxisRateDps[axis];
+        m_stroke.sameAxisRun[axis] = held ? m_stroke.sameAxisRun[axis] + 1 : 0;
+        m_stroke.lastAxisRateDps[axis] = rate;
+        if (m_stroke.sameAxisRun[axis] + 1 >= m_settings.clippedRunSamples)
+            addFindingOnce(m_stroke.warnings, FindingCode::GyroSaturated,
+                           "the " + std::string(1, static_cast<char>('x' + axis)) + " rate held at "
+                               + fixedText(rate, 1) + " deg/s for " + std::to_string(m_stroke.sameAxisRun[axis] + 1)
+                               + " readings: the gyro clips there");
+    }
 }
 
 ImuStroke ImuPipeline::finishStroke(const ErrorVector& endCorrection, bool truncated)

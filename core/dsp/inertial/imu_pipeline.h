@@ -60,6 +60,10 @@ public:
         double minAlignmentS = 0.1;        ///< least rest to level on when motion comes early
         double gyroRangeDps = 0.0;         ///< full scale, for gyro-saturated (0 = unknown: not checked)
         int stuckGyroSamples = 20;         ///< identical gyro readings in motion that mean gyro-stuck
+        /// A gyro that clips below the range it states, or states none, holds its last reading on
+        /// the clipped axis: this many identical readings of one axis beyond clippedFloorDps.
+        int clippedRunSamples = 5;
+        double clippedFloorDps = 100.0;
         double gapFactor = 3.0;            ///< a step over this many nominal periods is a gap
         double maxSmoothedS = 30.0;        ///< longer motions keep the forward path (memory bound)
         bool smooth = true;                ///< Rauch–Tung–Striebel over each stroke (offline)
@@ -124,6 +128,8 @@ private:
         std::vector<Finding> warnings;
         Vec3 lastRawGyroDps = Vec3::Constant(std::nan(""));
         int sameGyroRun = 0;
+        Vec3 lastAxisRateDps = Vec3::Constant(std::nan(""));   ///< for the clipped-axis runs
+        Eigen::Array3i sameAxisRun = Eigen::Array3i::Zero();
     };
 
     [[nodiscard]] ImuReading toReading(const Sample& raw) const;
@@ -148,6 +154,7 @@ private:
     [[nodiscard]] bool coasting(const Labelled& sample);
     void motionStep(const Labelled& sample, const ErrorStateFilter::Step& step);
     void checkMotionSample(const Labelled& sample, double dtS);
+    void checkClippedAxes(const Vec3& rateDps);
     [[nodiscard]] double minReportedStrokeS() const;
     void startStroke(const Labelled& sample);
     [[nodiscard]] ImuStroke finishStroke(const ErrorVector& endCorrection, bool truncated);
