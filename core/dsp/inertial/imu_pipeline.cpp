@@ -27,14 +27,15 @@ constexpr double kDegPerRad = 180.0 / M_PI;
     return std::sqrt(std::max(0.0, u.dot(covariance * u)));
 }
 
-/// Without a button, a pointer whose tip is known (a pen) finds its rests by the tip's
-/// stillness; a foot-mounted IMU, whose "tip" is the sensor, by SHOE.
+/// A pointer's motion is its tip's (a button's edges, or a pen's rests); a foot-mounted IMU,
+/// a session without a button or a tip offset, finds its rests by SHOE. With a button and no
+/// tip offset the sensor is the tip.
 [[nodiscard]] std::optional<TipStillnessDetector> tipStillnessFor(const ImuPipeline::Settings& settings,
                                                                   const Calibration& calibration, bool hasButton)
 {
-    if (hasButton || !calibration.tipOffsetCm)
+    if (!hasButton && !calibration.tipOffsetCm)
         return std::nullopt;
-    return TipStillnessDetector(*calibration.tipOffsetCm / 100.0, settings.tipStillness);
+    return TipStillnessDetector(calibration.tipOffsetCm.value_or(Vec3::Zero()) / 100.0, settings.tipStillness);
 }
 
 /// The filter's noise for this session: its defaults are those of a calibrated accelerometer
@@ -135,7 +136,9 @@ void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, bool butto
     s.rawGyroDps = rawGyroDps;
     s.button = button;
     s.detectorStill = verdict.still;
-    s.edgeMoving = movingNearAPress(verdict, button);
+    s.edgeMoving = m_tipStillness && !m_tipStillness->push(s.reading);
+    if (s.edgeMoving)
+        widenTipMotionBackwards(s.reading.tS);
     if (m_hasButton) {
         s.motion = button;
         if (button) {
@@ -149,39 +152,12 @@ void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, bool butto
             widenReleaseForwards();
         }
     } else {
-        s.motion = m_tipStillness ? !m_tipStillness->push(s.reading) : !s.detectorStill;
-        if (s.motion && m_tipStillness)
-            widenTipMotionBackwards(s.reading.tS);
+        s.motion = m_tipStillness ? s.edgeMoving : !s.detectorStill;
         if (s.motion)
             dropShortStillRun();
     }
     m_lastLabelledS = s.reading.tS;
     m_pending.push_back(s);
-}
-
-bool ImuPipeline::movingNearAPress(const ZeroVelocityDetector::Verdict& verdict, bool button)
-{
-    // A stroke starts and ends far more gently than a step: the rest detector's test, which
-    // compares each reading with its own window's direction, finds a 3 cm stroke's first 0.2 s
-    // still. Next to a press the window's mean force is compared with the rest's instead.
-    const bool turning = verdict.rateRmsDps > m_settings.edgeRateDps;
-    if (turning) {
-        m_restForceSamples = 0;   // a turn about the tip: the rest after it has its own level
-        return true;
-    }
-    if (m_restForceSamples == 0)
-        m_restForceMs2 = verdict.meanForceMs2;
-    const bool moving = (verdict.meanForceMs2 - m_restForceMs2).norm() > m_settings.edgeAccelMs2;
-    // The rest detector's still is blind to a slow push, not to a hand that settles: the level
-    // is the mean of the rest since the last turn, then follows a drifting hand.
-    if (!button && verdict.still) {
-        const double dt = m_nominalPeriodS > 0.0 ? m_nominalPeriodS : 0.01;
-        ++m_restForceSamples;
-        const double share = std::max(1.0 / static_cast<double>(m_restForceSamples),
-                                      std::min(1.0, dt / m_settings.restForceTimeConstantS));
-        m_restForceMs2 += share * (verdict.meanForceMs2 - m_restForceMs2);
-    }
-    return moving;
 }
 
 void ImuPipeline::widenPressBackwards(double pressS)
@@ -229,10 +205,14 @@ void ImuPipeline::widenTipMotionBackwards(double movingS)
 {
     // The tip test averages over a trailing window, so it sees a stroke's gentle start up to a
     // window late: the readings of that window are the stroke's (a rest integrated as motion
-    // costs nothing, a motion held still by a rest's update loses its distance).
+    // costs nothing, a motion held still by a rest's update loses its distance). Without a
+    // button they are motion; with one, motion next to a press.
     const double windowS = m_settings.tipStillness.windowS;
-    for (auto it = m_pending.rbegin(); it != m_pending.rend() && movingS - it->reading.tS <= windowS; ++it)
-        it->motion = true;
+    for (auto it = m_pending.rbegin(); it != m_pending.rend() && movingS - it->reading.tS <= windowS; ++it) {
+        it->edgeMoving = true;
+        if (!m_hasButton)
+            it->motion = true;
+    }
 }
 
 void ImuPipeline::dropShortStillRun()
@@ -299,7 +279,7 @@ bool ImuPipeline::coasting(const Labelled& sample)
     // A tip gliding at constant speed reads as still as a resting one (the middle of a slow
     // stroke, the cruise of a trapezoidal one): while the filter has it moving, the stroke goes
     // on, but not for longer than a hand glides, lest a velocity error hold a rest off for good.
-    if (!m_tipStillness || !m_inMotion || sample.motion) {
+    if (!m_tipStillness || m_hasButton || !m_inMotion || sample.motion) {
         m_coasting = false;
         return false;
     }
@@ -349,6 +329,8 @@ void ImuPipeline::align(const Labelled& sample)
     m_filter.markStrokeStart(m_tipOffsetM);
     m_alignmentRest.clear();
     m_diagnostics.aligned = true;
+    if (m_tipStillness)
+        m_detector.setJudging(false);   // a pointer's rests are its button's or its tip's from here
     m_restStartS = sample.reading.tS;
     m_lastRestUpdateS = sample.reading.tS;
     // The levelled frame is the first reference (docs/pipeline.md §14.1).
@@ -405,7 +387,7 @@ double ImuPipeline::minReportedStrokeS() const
 {
     // A pen's motions start a tip window early (widenTipMotionBackwards): a blip of the
     // detector is not a stroke for that.
-    return m_settings.minStrokeS + (m_tipStillness ? m_settings.tipStillness.windowS : 0.0);
+    return m_settings.minStrokeS + (m_tipStillness && !m_hasButton ? m_settings.tipStillness.windowS : 0.0);
 }
 
 void ImuPipeline::startStroke(const Labelled& sample)

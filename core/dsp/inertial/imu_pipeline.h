@@ -39,16 +39,14 @@ public:
         /// stiller than a rest SHOE finds (a foot rolls through its stance).
         double tipRestVelocitySigmaMps = 0.001;
         ZeroVelocityDetector::Settings detector;
-        /// No button but a tip offset (a pen): the rests are where the tip is still …
+        /// A pointer's motion is its tip's: next to a press, and without a button (a pen, with a
+        /// tip offset) its rests are where the tip is still …
         TipStillnessDetector::Settings tipStillness;
         double coastSpeedMps = 0.02;       ///< … unless the filter has the tip gliding faster than this …
         double maxCoastS = 0.7;            ///< … for at most this long (a hand's stroke does not glide longer)
         double minStillS = 0.05;           ///< no button: still runs shorter than this are motion
         double pressLeadS = 0.4;           ///< button: the tip may start this long before the press (seed §5.5)
         double releaseLagS = 0.2;          ///< button: … and stop this long after the release
-        double edgeAccelMs2 = 0.1;         ///< button: motion next to a press moves the window's mean force this far from the rest's (4σ of a 3 mg noise)
-        double edgeRateDps = 3.0;          ///< … or turns at an RMS rate over this
-        double restForceTimeConstantS = 1.0;   ///< how fast the rest's force follows a still hand
         double minStrokeS = 0.1;           ///< no button: shorter motions are integrated but not reported
         double zeroRateMaxDps = 0.5;       ///< zero-rate update at rests turning slower than this
         /// A rest that has lasted fullRateRestS is updated every settledRestUpdateS, each update
@@ -104,7 +102,7 @@ private:
         Vec3 rawGyroDps = Vec3::Zero();
         bool button = false;
         bool detectorStill = false;
-        bool edgeMoving = false;   ///< moving by the finer test used next to a press
+        bool edgeMoving = false;   ///< the tip moves (TipStillnessDetector): a pen's motion, motion next to a press
         bool motion = false;
     };
     /// What the smoother needs of one step inside a stroke.
@@ -140,7 +138,6 @@ private:
     };
     void labelNextVerdict(const ZeroVelocityDetector::Verdict& verdict);
     void label(const ZeroVelocityDetector::Verdict& verdict, bool button, const Vec3& rawGyroDps);
-    [[nodiscard]] bool movingNearAPress(const ZeroVelocityDetector::Verdict& verdict, bool button);
     void widenPressBackwards(double pressS);
     void widenReleaseForwards();
     void widenTipMotionBackwards(double movingS);
@@ -169,7 +166,7 @@ private:
     Vec3 m_gyroScale = Vec3::Ones();          ///< 1 + the calibration's gyro scale error
     Mat3 m_accelToGyro = Mat3::Identity();    ///< Exp(δq)ᵀ: the accelerometer's axes onto the gyro's
     ZeroVelocityDetector m_detector;
-    std::optional<TipStillnessDetector> m_tipStillness;   ///< no button, a known tip: a pen's rests
+    std::optional<TipStillnessDetector> m_tipStillness;   ///< a pointer's (button, or a known tip): its tip's motion
     ErrorStateFilter m_filter;
     Diagnostics m_diagnostics;
 
@@ -180,8 +177,6 @@ private:
     double m_nominalPeriodS = 0.0;
     double m_lastButtonS = -1.0e300;
     double m_lastLabelledS = -1.0e300;
-    Vec3 m_restForceMs2 = Vec3::Zero();   ///< the force of the latest rest, body frame (edge test)
-    std::size_t m_restForceSamples = 0;   ///< rest readings in that level since the last turn (0: none yet)
     bool m_releasePending = false;   ///< the samples after a release still await widenReleaseForwards
 
     std::vector<Labelled> m_alignmentRest;

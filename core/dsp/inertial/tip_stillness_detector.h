@@ -41,24 +41,29 @@ public:
     [[nodiscard]] bool push(const ImuReading& reading);
 
 private:
-    /// One step's tip force, in the newest reading's frame, and the size of its lever-arm terms.
+    /// One step's tip force, in the window's frame, and the size of its lever-arm terms.
     struct Entry {
         double tS = 0.0;
         Vec3 tipForceMs2 = Vec3::Zero();
         double leverArmMs2 = 0.0;
     };
-    [[nodiscard]] Entry entryAt(double tS, const Vec3& forceMs2, const Vec3& rateRadps, const Vec3& angularAccelRadps2) const;
-    void turnWindow(const Mat3& previousToNew);
-    [[nodiscard]] Vec3 windowMean() const;
-    [[nodiscard]] double threshold() const;
+    void add(const Entry& entry);
+    /// Whether a tip acceleration this large is still within the test's threshold.
+    [[nodiscard]] bool within(double deviationMs2) const;
     void followDrift(const Vec3& meanForce, double dt);
 
     Settings m_settings;
     Vec3 m_tipOffsetM;
+    // Every vector is kept in one frame that does not turn with the body: the body's at the
+    // first reading, carried by the gyro. A still tip's gravity is then a constant there, and
+    // no reading of the window is turned again at every step.
+    Quat m_bodyToWindow = Quat::Identity();   ///< the newest reading's body frame in that frame
     std::deque<Entry> m_window;
+    Vec3 m_windowSum = Vec3::Zero();   ///< of the window's tip forces
     ImuReading m_previous;
+    Vec3 m_previousForceInWindow = Vec3::Zero();
     bool m_havePrevious = false;
-    Vec3 m_gravityBody = Vec3::Zero();   ///< what a still tip reads now
+    Vec3 m_gravity = Vec3::Zero();       ///< what a still tip reads
     bool m_haveGravity = false;
     Vec3 m_holdingForce = Vec3::Zero();  ///< the tip force the window has held for m_holdingForS
     double m_holdingForS = 0.0;

@@ -20,6 +20,10 @@ void ZeroVelocityDetector::reset()
 
 ZeroVelocityDetector::Verdict ZeroVelocityDetector::judge(std::size_t centre, std::size_t begin, std::size_t end) const
 {
+    Verdict verdict;
+    verdict.reading = m_window[centre];
+    if (!m_judging)
+        return verdict;
     Vec3 meanForce = Vec3::Zero();
     for (std::size_t j = begin; j < end; ++j)
         meanForce += m_window[j].specificForceMs2;
@@ -35,12 +39,7 @@ ZeroVelocityDetector::Verdict ZeroVelocityDetector::judge(std::size_t centre, st
         rateSum += m_window[j].angularRateRadps.squaredNorm();
     }
     const auto count = static_cast<double>(end - begin);
-    Verdict verdict;
-    verdict.reading = m_window[centre];
     verdict.statistic = (accelSum / accelVariance + rateSum / gyroVariance) / count;
-    verdict.accelDeviationRmsMs2 = std::sqrt(accelSum / count);
-    verdict.rateRmsDps = std::sqrt(rateSum / count) * 180.0 / M_PI;
-    verdict.meanForceMs2 = meanForce / count;
     verdict.still = verdict.statistic < m_settings.threshold;
     return verdict;
 }

@@ -1,13 +1,13 @@
 #pragma once
 
-// The zero-velocity detector for a session without a button (docs/pipeline.md §14.4): the
-// stance hypothesis test of Skog, Händel, Nilsson and Rantakokko, "Zero-velocity detection —
+// The zero-velocity detector of a foot-mounted IMU, and the one that finds a pointer's first
+// rest to level on (docs/pipeline.md §14.4): the stance hypothesis test of Skog, Händel, Nilsson and Rantakokko, "Zero-velocity detection —
 // an algorithm evaluation", IEEE TBME 57(11), 2010 (SHOE, eq. 12):
 //
 //   T_k = 1/W Σ_{j∈window} ( |f_j − g·f̄/|f̄||² / σ_a² + |ω_j|² / σ_ω² ),   still when T_k < γ,
 //
 // over a window of W readings centred on k, then still runs shorter than minStillS are taken
-// as motion (a foot or a pen passes through zero velocity without resting).
+// as motion (a foot passes through zero velocity without resting).
 
 #include "dsp/inertial/strapdown.h"
 
@@ -32,9 +32,6 @@ public:
         ImuReading reading;
         double statistic = 0.0;
         bool still = false;
-        double accelDeviationRmsMs2 = 0.0;   ///< √(mean |f − g f̄/|f̄||²) over the window
-        double rateRmsDps = 0.0;             ///< √(mean |ω|²) over the window
-        Vec3 meanForceMs2 = Vec3::Zero();    ///< f̄ over the window
     };
 
     ZeroVelocityDetector();
@@ -46,6 +43,10 @@ public:
     /// End of data: the verdicts of the readings still in the window (shorter windows).
     [[nodiscard]] std::vector<Verdict> finish();
 
+    /// Off: verdicts carry their reading only. A pointer's rests come from its button or its
+    /// tip's stillness, and SHOE only finds the first rest to level on.
+    void setJudging(bool judging) { m_judging = judging; }
+
     [[nodiscard]] const Settings& settings() const { return m_settings; }
 
 private:
@@ -53,6 +54,7 @@ private:
 
     Settings m_settings;
     std::deque<ImuReading> m_window;
+    bool m_judging = true;
     std::size_t m_judged = 0;   ///< readings of m_window already given a verdict (at its front)
 };
 
