@@ -154,6 +154,7 @@ private slots:
     void aSquareDrawnWithTurnsCloses();
     void theTipStaysStillWhileThePointerTurnsAboutIt();
     void aPenWithoutAButtonIsCutWhereItsTipIsStill();
+    void aPensGyroBiasNeedNotBeTheCalibrations();
     void aTipGlidingAtConstantSpeedStaysInItsStroke();
     void thePivotsGyroScaleAndAccelRotationAreApplied();
     void rtsPathEndsWhereTheFilterEnds();
@@ -367,6 +368,30 @@ void TestImuPipeline::aPenWithoutAButtonIsCutWhereItsTipIsStill()
              qPrintable(QString::number(strokes.back().chained.positionM.norm())));
     QVERIFY2(std::abs(*strokes.back().stroke.headingDeg - (-90.0)) < 0.1,
              qPrintable(QString::number(*strokes.back().stroke.headingDeg)));
+}
+
+void TestImuPipeline::aPensGyroBiasNeedNotBeTheCalibrations()
+{
+    // The same square with a turn-on gyro bias 1.5 deg/s away from the calibration's (a
+    // calibration from another day): the tip test takes the bias its first rest measures, or a
+    // still tip's gravity would turn past its threshold in a third of a second and no rest would
+    // ever be found.
+    const Vec3 tipOffset(0.10, 0.0, -0.02);
+    Calibration calibration;
+    calibration.tipOffsetCm = tipOffset * 100.0;
+    calibration.gyroBiasDps = Vec3::Zero();
+    auto noButton = [](double t) {
+        Pose p = squareWithTurns(t);
+        p.button = false;
+        return p;
+    };
+    std::vector<Sample> samples = readingsOf(noButton, tipOffset, 4 * 3.8 + 1.0, 200.0);
+    for (Sample& s : samples)
+        s.gyroDps += Vec3(1.0, -0.8, 0.7);
+    const std::vector<ImuStroke> strokes = runPipeline(samples, calibration, false);
+    QCOMPARE(strokes.size(), std::size_t{4});
+    for (const ImuStroke& s : strokes)
+        QVERIFY2(std::abs(s.stroke.distanceCm() - 3.0) < 0.02, qPrintable(QString::number(s.stroke.distanceCm())));
 }
 
 void TestImuPipeline::aTipGlidingAtConstantSpeedStaysInItsStroke()

@@ -68,6 +68,16 @@ ImuPipeline::ImuPipeline(const Settings& settings, const Calibration& calibratio
 {
 }
 
+ImuReading ImuPipeline::withTipTestBias(ImuReading reading) const
+{
+    // The turn-on gyro bias the levelled rest measured: the calibration's may be a day old, and
+    // 1 deg/s turns a still tip's gravity past the test's threshold in half a second. Not the
+    // filter's later estimates: at a trembling hand's rests they wander more than the bias does
+    // (held-out imu-tremor without its button: 0.102 cm RMS with them, 0.053 without).
+    reading.angularRateRadps -= m_tipTestGyroBiasRadps;
+    return reading;
+}
+
 ImuReading ImuPipeline::toReading(const Sample& raw) const
 {
     ImuReading r;
@@ -136,7 +146,7 @@ void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, bool butto
     s.rawGyroDps = rawGyroDps;
     s.button = button;
     s.detectorStill = verdict.still;
-    s.edgeMoving = m_tipStillness && !m_tipStillness->push(s.reading);
+    s.edgeMoving = m_tipStillness && !m_tipStillness->push(withTipTestBias(s.reading));
     if (s.edgeMoving)
         widenTipMotionBackwards(s.reading.tS);
     if (m_hasButton) {
@@ -203,15 +213,34 @@ void ImuPipeline::widenReleaseForwards()
 
 void ImuPipeline::widenTipMotionBackwards(double movingS)
 {
+    markTipMotionBefore(m_pending.rbegin(), movingS);
+}
+
+void ImuPipeline::markTipMotionBefore(std::deque<Labelled>::reverse_iterator from, double movingS)
+{
     // The tip test averages over a trailing window, so it sees a stroke's gentle start up to a
     // window late: the readings of that window are the stroke's (a rest integrated as motion
     // costs nothing, a motion held still by a rest's update loses its distance). Without a
     // button they are motion; with one, motion next to a press.
     const double windowS = m_settings.tipStillness.windowS;
-    for (auto it = m_pending.rbegin(); it != m_pending.rend() && movingS - it->reading.tS <= windowS; ++it) {
+    for (auto it = from; it != m_pending.rend() && movingS - it->reading.tS <= windowS; ++it) {
         it->edgeMoving = true;
         if (!m_hasButton)
             it->motion = true;
+    }
+}
+
+void ImuPipeline::relabelWithTipTest()
+{
+    // The readings labelled ahead of the filter had only the calibration's gyro bias: the tip
+    // test starts again on them with the bias the levelled rest measured.
+    m_tipStillness->reset();
+    for (auto it = m_pending.begin(); it != m_pending.end(); ++it) {
+        it->edgeMoving = !m_tipStillness->push(withTipTestBias(it->reading));
+        if (!m_hasButton)
+            it->motion = it->edgeMoving;
+        if (it->edgeMoving)
+            markTipMotionBefore(std::make_reverse_iterator(it), it->reading.tS);
     }
 }
 
@@ -280,14 +309,14 @@ bool ImuPipeline::coasting(const Labelled& sample)
     // stroke, the cruise of a trapezoidal one): while the filter has it moving, the stroke goes
     // on, but not for longer than a hand glides, lest a velocity error hold a rest off for good.
     if (!m_tipStillness || m_hasButton || !m_inMotion || sample.motion) {
-        m_coasting = false;
+        m_stillInStroke = false;
         return false;
     }
-    if (!m_coasting)
-        m_coastStartS = sample.reading.tS;
-    m_coasting = m_filter.tipVelocityMps(m_tipOffsetM).norm() > m_settings.coastSpeedMps
-        && sample.reading.tS - m_coastStartS < m_settings.maxCoastS;
-    return m_coasting;
+    if (!m_stillInStroke)
+        m_stillInStrokeSinceS = sample.reading.tS;
+    m_stillInStroke = true;
+    return m_filter.tipVelocityMps(m_tipOffsetM).norm() > m_settings.coastSpeedMps
+        && sample.reading.tS - m_stillInStrokeSinceS < m_settings.maxCoastS;
 }
 
 bool ImuPipeline::settledRest(const Labelled& sample) const
@@ -300,8 +329,10 @@ bool ImuPipeline::settledRest(const Labelled& sample) const
 
 void ImuPipeline::align(const Labelled& sample)
 {
-    // Levelled on readings the detector finds still as well: a button up is not enough.
-    const bool moving = sample.motion || !sample.detectorStill;
+    // Levelled on readings SHOE finds still as well: a button up is not enough. Not on the tip
+    // test's: until the filter has a gyro bias, the tip test has only the calibration's, and a
+    // turn-on bias a degree per second away from it turns a still tip's gravity past its threshold.
+    const bool moving = (m_hasButton && sample.motion) || !sample.detectorStill;
     const double restS = m_alignmentRest.empty() ? 0.0 : sample.reading.tS - m_alignmentRest.front().reading.tS;
     const bool ready = moving ? restS >= m_settings.minAlignmentS : restS >= m_settings.alignmentS;
     if (!ready) {
@@ -327,10 +358,20 @@ void ImuPipeline::align(const Labelled& sample)
     initial.positionM = -(initial.qBodyToNav * m_tipOffsetM);   // the tip at the origin
     m_filter.reset(initial, m_alignmentRest.back().reading);
     m_filter.markStrokeStart(m_tipOffsetM);
+    if (m_tipStillness) {
+        m_detector.setJudging(false);   // a pointer's rests are its button's or its tip's from here
+        // The rest's mean rate is the gyro's bias only if the rest does not turn: SHOE lets a
+        // slow turn's start (up to 17 deg/s) or a hand's tremor in.
+        double spread = 0.0;
+        for (const Labelled& s : m_alignmentRest)
+            spread = std::max(spread, (s.reading.angularRateRadps - meanRate).norm());
+        if (spread * kDegPerRad < m_settings.zeroRateMaxDps) {
+            m_tipTestGyroBiasRadps = meanRate;
+            relabelWithTipTest();
+        }
+    }
     m_alignmentRest.clear();
     m_diagnostics.aligned = true;
-    if (m_tipStillness)
-        m_detector.setJudging(false);   // a pointer's rests are its button's or its tip's from here
     m_restStartS = sample.reading.tS;
     m_lastRestUpdateS = sample.reading.tS;
     // The levelled frame is the first reference (docs/pipeline.md §14.1).

@@ -131,6 +131,7 @@ private:
     };
 
     [[nodiscard]] ImuReading toReading(const Sample& raw) const;
+    [[nodiscard]] ImuReading withTipTestBias(ImuReading reading) const;
     /// What a raw sample carries beside its reading, kept until the detector judges the reading.
     struct RawExtras {
         bool button = false;
@@ -141,6 +142,8 @@ private:
     void widenPressBackwards(double pressS);
     void widenReleaseForwards();
     void widenTipMotionBackwards(double movingS);
+    void relabelWithTipTest();
+    void markTipMotionBefore(std::deque<Labelled>::reverse_iterator from, double movingS);
     void dropShortStillRun();
     void releaseSettled(std::vector<ImuStroke>& out, bool all);
     void process(const Labelled& sample, std::vector<ImuStroke>& out);
@@ -167,6 +170,7 @@ private:
     Mat3 m_accelToGyro = Mat3::Identity();    ///< Exp(δq)ᵀ: the accelerometer's axes onto the gyro's
     ZeroVelocityDetector m_detector;
     std::optional<TipStillnessDetector> m_tipStillness;   ///< a pointer's (button, or a known tip): its tip's motion
+    Vec3 m_tipTestGyroBiasRadps = Vec3::Zero();   ///< the levelled rest's gyro bias, for the tip test
     ErrorStateFilter m_filter;
     Diagnostics m_diagnostics;
 
@@ -181,8 +185,8 @@ private:
 
     std::vector<Labelled> m_alignmentRest;
     bool m_inMotion = false;
-    bool m_coasting = false;              ///< a still-labelled stretch kept in the stroke (coasting)
-    double m_coastStartS = 0.0;
+    bool m_stillInStroke = false;         ///< the tip reads still inside a stroke (coasting) …
+    double m_stillInStrokeSinceS = 0.0;   ///< … since then
     double m_restStartS = 0.0;            ///< when the current rest began
     double m_lastRestUpdateS = 0.0;
     int m_readingsSinceRestUpdate = 0;    ///< rest readings the next rest update stands for

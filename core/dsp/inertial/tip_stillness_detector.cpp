@@ -10,6 +10,11 @@ TipStillnessDetector::TipStillnessDetector(const Vec3& tipOffsetBodyM, const Set
 {
 }
 
+void TipStillnessDetector::reset()
+{
+    *this = TipStillnessDetector(m_tipOffsetM, m_settings);
+}
+
 bool TipStillnessDetector::within(double deviationMs2) const
 {
     if (deviationMs2 < m_settings.thresholdMs2)
@@ -78,6 +83,8 @@ bool TipStillnessDetector::push(const ImuReading& reading)
     m_havePrevious = true;
 
     const Vec3 mean = m_windowSum / static_cast<double>(m_window.size());
+    if (!m_haveGravity && reading.tS - m_window.front().tS < 0.9 * m_settings.windowS)
+        return true;   // not a window yet, and one reading's ω̇ is all noise: nothing to judge on
     followDrift(mean, dt);
     const bool still = within((mean - m_gravity).norm());
     if (still)

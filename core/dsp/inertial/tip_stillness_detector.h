@@ -37,8 +37,11 @@ public:
 
     TipStillnessDetector(const Vec3& tipOffsetBodyM, const Settings& settings);
 
-    /// Feeds one reading, in time order; true when the tip is still at it.
+    /// Feeds one reading, in time order, its rate free of the gyro's bias; true when the tip is
+    /// still at it.
     [[nodiscard]] bool push(const ImuReading& reading);
+    /// Forgets every reading (the next one starts a new window and a new gravity).
+    void reset();
 
 private:
     /// One step's tip force, in the window's frame, and the size of its lever-arm terms.
