@@ -73,7 +73,7 @@ ImuReading ImuPipeline::withTipTestBias(ImuReading reading) const
     // The turn-on gyro bias the levelled rest measured: the calibration's may be a day old, and
     // 1 deg/s turns a still tip's gravity past the test's threshold in half a second. Not the
     // filter's later estimates: at a trembling hand's rests they wander more than the bias does
-    // (held-out imu-tremor without its button: 0.102 cm RMS with them, 0.053 without).
+    // (held-out imu-tremor without its button: 0.102 cm RMS with them, 0.057 without).
     reading.angularRateRadps -= m_tipTestGyroBiasRadps;
     return reading;
 }
