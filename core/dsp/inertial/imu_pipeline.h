@@ -3,7 +3,9 @@
 // Preset imu (docs/pipeline.md §14): the whole 6-axis pipeline, raw samples in, strokes of the
 // TIP out, each with its place in one navigation frame fixed at the reference.
 //
-//   calibrate → zero-velocity detector → rest/motion labels (button, widened by the detector)
+//   calibrate → rest/motion labels: a pointer's from its button, widened where the tip test
+//   (tip_stillness_detector.h) has the tip moving, or from the tip test alone without a button;
+//   a foot's from SHOE (zero_velocity_detector.h)
 //   → error-state filter (strapdown; zero tip velocity and zero rate at rests)
 //   → per stroke: RTS smoothing of the path, the tip's displacement and its covariance.
 
