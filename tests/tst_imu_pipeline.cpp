@@ -70,7 +70,7 @@ std::vector<Sample> readingsOf(const Motion& motion, const Vec3& tipOffsetM, dou
 }
 
 std::vector<ImuStroke> runPipeline(const std::vector<Sample>& samples, const Calibration& calibration, bool button,
-                                   ImuPipeline::Settings settings = {})
+                                   ImuPipeline::Settings settings = {}, ImuPipeline::Diagnostics* diagnostics = nullptr)
 {
     ImuPipeline pipeline(settings, calibration, button);
     std::vector<ImuStroke> strokes;
@@ -79,6 +79,8 @@ std::vector<ImuStroke> runPipeline(const std::vector<Sample>& samples, const Cal
             strokes.push_back(std::move(done));
     for (ImuStroke& done : pipeline.finish())
         strokes.push_back(std::move(done));
+    if (diagnostics)
+        *diagnostics = pipeline.diagnostics();
     return strokes;
 }
 
@@ -109,6 +111,19 @@ Pose squareWithTurns(double t)
     p.qBodyToNav = yawPitch(yaw, pitch) * p.qBodyToNav;
     p.button = local > drawStart + 0.05 && local < drawStart + sideS - 0.02;
     return p;
+}
+
+/// The square of squareWithTurns as strokes: four sides of 3.000 ± 0.01 cm, the tip back within
+/// 0.2 mm of where it started, the heading the three turns (270° = −90°).
+void verifySquare(const std::vector<ImuStroke>& strokes)
+{
+    QCOMPARE(strokes.size(), std::size_t{4});
+    for (const ImuStroke& s : strokes)
+        QVERIFY2(std::abs(s.stroke.distanceCm() - 3.0) < 0.01, qPrintable(QString::number(s.stroke.distanceCm())));
+    QVERIFY2(strokes.back().chained.positionM.norm() < 2e-4,
+             qPrintable(QString::number(strokes.back().chained.positionM.norm())));
+    QVERIFY2(std::abs(*strokes.back().stroke.headingDeg - (-90.0)) < 0.1,
+             qPrintable(QString::number(*strokes.back().stroke.headingDeg)));
 }
 
 std::string walkPath(const char* name)
@@ -161,6 +176,7 @@ private slots:
     void aSaturatedGyroIsReported();
     void aGyroClippingBelowAnyStatedRangeIsReported();
     void repeatedTimeStampsAreNotIntegrated();
+    void aHostsBurstsOfStampsAreTheSensorsEvenClock();
     void xioWalksEndNearTheirStart_data();
     void xioWalksEndNearTheirStart();
 };
@@ -358,16 +374,9 @@ void TestImuPipeline::aPenWithoutAButtonIsCutWhereItsTipIsStill()
         return p;
     };
     const std::vector<Sample> samples = readingsOf(noButton, tipOffset, 4 * 3.8 + 1.0, 200.0);
-    const std::vector<ImuStroke> strokes = runPipeline(samples, calibration, false);
-    QCOMPARE(strokes.size(), std::size_t{4});
-    for (const ImuStroke& s : strokes)
-        // The gentle first and last readings of a side fall inside its rests (the tip moves
-        // 10 µm there).
-        QVERIFY2(std::abs(s.stroke.distanceCm() - 3.0) < 0.01, qPrintable(QString::number(s.stroke.distanceCm())));
-    QVERIFY2(strokes.back().chained.positionM.norm() < 2e-4,
-             qPrintable(QString::number(strokes.back().chained.positionM.norm())));
-    QVERIFY2(std::abs(*strokes.back().stroke.headingDeg - (-90.0)) < 0.1,
-             qPrintable(QString::number(*strokes.back().stroke.headingDeg)));
+    // The gentle first and last readings of a side fall inside its rests (the tip moves 10 µm
+    // there).
+    verifySquare(runPipeline(samples, calibration, false));
 }
 
 void TestImuPipeline::aPensGyroBiasNeedNotBeTheCalibrations()
@@ -540,6 +549,30 @@ void TestImuPipeline::repeatedTimeStampsAreNotIntegrated()
     QCOMPARE(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i)
         QVERIFY((a[i].chained.positionM - b[i].chained.positionM).norm() < 1e-12);
+}
+
+void TestImuPipeline::aHostsBurstsOfStampsAreTheSensorsEvenClock()
+{
+    // The square of aSquareDrawnWithTurnsCloses stamped by a host that reads the port every
+    // 16 ms: three or four rows share each stamp. Taken as stamped, most rows would add no time
+    // and the rest a poll's worth; on the sensor's clock (docs/pipeline.md §14.1) the square is
+    // the one its own stamps give.
+    const Vec3 tipOffset(0.10, 0.0, -0.02);
+    Calibration calibration;
+    calibration.tipOffsetCm = tipOffset * 100.0;
+    // A sensor's noise, far too small to move the tip, keeps its still rows apart.
+    std::vector<Sample> samples = readingsOf(squareWithTurns, tipOffset, 4 * 3.8 + 1.0, 200.0);
+    std::mt19937 rng(13);
+    std::normal_distribution<double> unit;
+    for (Sample& s : samples) {
+        s.tS = std::floor(s.tS / 0.016) * 0.016;
+        s.accelG += 1e-6 * Vec3(unit(rng), unit(rng), unit(rng));
+        s.gyroDps += 1e-4 * Vec3(unit(rng), unit(rng), unit(rng));
+    }
+    ImuPipeline::Diagnostics diagnostics;
+    verifySquare(runPipeline(samples, calibration, true, {}, &diagnostics));
+    // Only the rows under the first stamp, before there is a period to place them by, add no time.
+    QCOMPARE(diagnostics.repeatedTimeStamps, std::size_t{3});
 }
 
 void TestImuPipeline::xioWalksEndNearTheirStart_data()

@@ -8,6 +8,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 using accelnav::dsp::Calibration;
@@ -61,6 +62,8 @@ private slots:
     void recordingWithoutGyroIsRefused();
     void shortRecordingIsRefused();
     void recordingWithAHoleIsRefused();
+    void hostStampsGiveTheSensorsTip_data();
+    void hostStampsGiveTheSensorsTip();
 };
 
 // The acceptance: offsets of 8–15 cm, ±20–30° about two axes, 2–5 mg and
@@ -382,6 +385,44 @@ void TestPivotCalibration::recordingWithAHoleIsRefused()
     QVERIFY(!r.accepted);
     QVERIFY(r.refusedFor(FindingCode::TimeGap));
     QVERIFY2(r.reasons.front().message.find("jump by 2.005 s") != std::string::npos, r.reasons.front().message.c_str());
+}
+
+void TestPivotCalibration::hostStampsGiveTheSensorsTip_data()
+{
+    QTest::addColumn<QString>("stamps");
+    QTest::newRow("jittered by ±1.5 ms") << QStringLiteral("jitter");
+    QTest::newRow("a 16 ms poll's bursts") << QStringLiteral("burst");
+    QTest::newRow("one row in 80 written twice") << QStringLiteral("repeat");
+}
+
+void TestPivotCalibration::hostStampsGiveTheSensorsTip()
+{
+    // The sweep's angular acceleration comes from neighbouring rows: taken from stamps a host
+    // wrote (jittered, in bursts of one stamp, a row twice) it reads as a jerk of the hand that
+    // moved the tip by 8–10 mm. On the sensor's clock (docs/pipeline.md §14.1) the tip is the one
+    // the sensor's own stamps give.
+    QFETCH(QString, stamps);
+    PivotRecordingSpec spec;
+    const std::vector<Sample> exact = pivotRecording(spec);
+    std::vector<Sample> hosted;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> jitter(-0.0015, 0.0015);
+    for (std::size_t k = 0; k < exact.size(); ++k) {
+        hosted.push_back(exact[k]);
+        if (stamps == QLatin1String("jitter"))
+            hosted.back().tS += jitter(rng);
+        else if (stamps == QLatin1String("burst"))
+            hosted.back().tS = std::floor(exact[k].tS / 0.016) * 0.016;
+        else if (k % 80 == 40)
+            hosted.push_back(exact[k]);
+    }
+    const PivotCalibrationResult reference = accelnav::dsp::fitPivotCalibration(exact, Calibration{});
+    const PivotCalibrationResult r = accelnav::dsp::fitPivotCalibration(hosted, Calibration{});
+    qInfo("%s", qPrintable(describe(r, spec)));
+    QVERIFY2(r.accepted, qPrintable(describe(r, spec)));
+    const double fromReferenceMm = (r.tipOffsetCm - reference.tipOffsetCm).norm() * 10.0;
+    QVERIFY2(tipErrorMm(r, spec) < 2.0, qPrintable(describe(r, spec)));
+    QVERIFY2(fromReferenceMm < 0.5, qPrintable(QStringLiteral("%1 mm from the sensor's stamps' tip").arg(fromReferenceMm)));
 }
 
 QTEST_APPLESS_MAIN(TestPivotCalibration)

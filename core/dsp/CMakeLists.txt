@@ -25,6 +25,7 @@ add_library(accelnav_dsp STATIC
     stroke_pipeline.cpp
     accuracy.cpp
     position_tracker.cpp
+    inertial/sample_clock.cpp
     inertial/strapdown.cpp
     inertial/error_state_filter.cpp
     inertial/zero_velocity_detector.cpp

@@ -4,6 +4,7 @@
 #include "dsp/statistics.h"
 #include "dsp/calibration_verdict.h"
 #include "dsp/inertial/gyro_alignment.h"
+#include "dsp/inertial/sample_clock.h"
 
 #include <algorithm>
 #include <array>
@@ -284,8 +285,11 @@ void addGyroAlignment(std::span<const Sample> samples, const std::vector<StillPo
     }
     inertial::GyroAlignmentSettings settings;
     settings.gyroRangeDps = gyroRangeDps;
+    // The turns are integrated step by step on the sensor's clock (docs/pipeline.md §14.1); the
+    // poses are index ranges into the recording, so its repeated rows keep their places.
+    const std::vector<Sample> onClock = inertial::onSampleClock(samples, inertial::RepeatedRows::KeepInPlace);
     const std::optional<inertial::GyroAlignment> alignment
-        = inertial::gyroAlignmentFromStillPoses(samples, poses, c, settings);
+        = inertial::gyroAlignmentFromStillPoses(onClock, poses, c, settings);
     if (!alignment)
         return;
     using Outcome = inertial::GyroAlignment::Outcome;

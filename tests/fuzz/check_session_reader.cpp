@@ -3,15 +3,19 @@
 // values and a gyro reading exactly when the header has gyro columns, a refusal is a typed
 // error naming the file and the line (or byte offset) unless the problem has no line (an
 // empty file, a file ending before its header), the warning list stays bounded, and the
-// size of the read buffer changes nothing for lines that fit it.
+// size of the read buffer changes nothing for lines that fit it. What it hands out goes on
+// through the 6-axis sample clock (docs/pipeline.md §14.1): every row placed at a finite time
+// no earlier than the one before, or counted as a repeat, and a sensor's stamps kept.
 
 #include "fuzz_checks.h"
 #include "fuzz_support.h"
 
+#include "dsp/inertial/sample_clock.h"
 #include "io/session_reader.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace accelnav::fuzz {
@@ -152,6 +156,30 @@ void compareReads(const Read& a, const Read& b, FuzzVerdict& verdict, const std:
     verdict.expect(sameBits(a.sampleRateHz, b.sampleRateHz), what + ": the sample rate differs");
 }
 
+void checkSampleClock(const std::vector<dsp::Sample>& samples, FuzzVerdict& verdict)
+{
+    dsp::inertial::SampleClock clock;
+    double lastS = -std::numeric_limits<double>::infinity();
+    std::size_t placed = 0;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        const std::optional<double> tS = clock.place(samples[i]);
+        if (!tS)
+            continue;
+        ++placed;
+        if (!std::isfinite(*tS) || *tS < lastS) {
+            verdict.violate("sample clock: row " + std::to_string(i) + " placed at " + std::to_string(*tS) + " after "
+                            + std::to_string(lastS));
+            return;
+        }
+        if (!clock.hostStamps() && !sameBits(*tS, samples[i].tS)) {
+            verdict.violate("sample clock: the sensor's stamp of row " + std::to_string(i) + " was moved");
+            return;
+        }
+        lastS = *tS;
+    }
+    verdict.expect(placed + clock.repeats() == samples.size(), "sample clock: rows neither placed nor repeats");
+}
+
 } // namespace
 
 FuzzVerdict checkSessionReader(std::span<const std::uint8_t> input)
@@ -189,6 +217,8 @@ FuzzVerdict checkSessionReader(std::span<const std::uint8_t> input)
     // Skipping can only add samples after the point where the strict read stopped.
     if (lenient.samples.size() < strict.samples.size() && lenient.opened && longestLine + 3 <= 64)
         verdict.violate("the skip policy gave fewer samples than the stop policy");
+
+    checkSampleClock(strict.samples, verdict);
 
     verdict.accepted = strict.samples.size();
     if (strict.error)

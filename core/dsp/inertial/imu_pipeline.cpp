@@ -65,6 +65,7 @@ ImuPipeline::ImuPipeline(const Settings& settings, const Calibration& calibratio
     , m_detector(settings.detector)
     , m_tipStillness(tipStillnessFor(settings, calibration, hasButton))
     , m_filter(filterSettingsFor(settings, calibration, hasButton, m_tipStillness))
+    , m_clock(settings.clock)
 {
 }
 
@@ -94,20 +95,19 @@ std::vector<ImuStroke> ImuPipeline::push(const Sample& raw)
 {
     std::vector<ImuStroke> out;
     ++m_diagnostics.samples;
-    if (m_haveInput && !(raw.tS > m_lastInputS)) {
+    // The steps are the sensor's clock's, not the stamps' (docs/pipeline.md §14.1).
+    const std::optional<double> placedS = m_clock.place(raw);
+    if (!placedS || (m_haveInput && !(*placedS > m_lastInputS))) {
         ++m_diagnostics.repeatedTimeStamps;   // a repeated row adds no time to integrate over
         return out;
     }
-    if (m_haveInput) {
-        const double dt = raw.tS - m_lastInputS;
-        m_nominalPeriodS = m_nominalPeriodS > 0.0 ? std::min(m_nominalPeriodS * 1.001, std::max(dt, 0.999 * m_nominalPeriodS))
-                                                  : dt;
-    }
-    m_lastInputS = raw.tS;
+    m_lastInputS = *placedS;
     m_haveInput = true;
+    Sample onClock = raw;
+    onClock.tS = *placedS;
     // The detector gives a reading's verdict half a window later: its button and raw rate wait.
     m_awaitingVerdict.push_back({raw.button, raw.gyroDps});
-    if (auto verdict = m_detector.push(toReading(raw)))
+    if (auto verdict = m_detector.push(toReading(onClock)))
         labelNextVerdict(*verdict);
     releaseSettled(out, false);
     return out;
@@ -462,7 +462,7 @@ void ImuPipeline::checkMotionSample(const Labelled& sample, double dtS)
             m_stroke.buttonStartS = sample.reading.tS;
         m_stroke.buttonEndS = sample.reading.tS;
     }
-    if (m_nominalPeriodS > 0.0 && dtS > m_settings.gapFactor * m_nominalPeriodS) {
+    if (m_clock.periodS() > 0.0 && dtS > m_settings.gapFactor * m_clock.periodS()) {
         ++m_diagnostics.timeGaps;
         addFindingOnce(m_stroke.warnings, FindingCode::TimeGap,
                        "the time stamps jump by " + fixedText(dtS * 1000.0, 1) + " ms inside the stroke");

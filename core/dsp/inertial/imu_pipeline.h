@@ -11,6 +11,7 @@
 
 #include "dsp/calibration.h"
 #include "dsp/inertial/error_state_filter.h"
+#include "dsp/inertial/sample_clock.h"
 #include "dsp/inertial/tip_stillness_detector.h"
 #include "dsp/inertial/zero_velocity_detector.h"
 #include "dsp/position_tracker.h"
@@ -32,6 +33,7 @@ class ImuPipeline final {
 public:
     /// Defaults and their sources in docs/pipeline.md §14.
     struct Settings {
+        SampleClock::Settings clock;       ///< the steps integrated over are the sensor's clock's
         ErrorStateFilter::Settings filter;
         /// Where a session says more than the filter's defaults (docs/pipeline.md §14.3): an
         /// accelerometer without a calibration also carries its bias, scale and cross-axis
@@ -64,7 +66,7 @@ public:
         /// the clipped axis: this many identical readings of one axis beyond clippedFloorDps.
         int clippedRunSamples = 5;
         double clippedFloorDps = 100.0;
-        double gapFactor = 3.0;            ///< a step over this many nominal periods is a gap
+        double gapFactor = 3.0;            ///< a step over this many periods of the clock is a gap
         double maxSmoothedS = 30.0;        ///< longer motions keep the forward path (memory bound)
         bool smooth = true;                ///< Rauch–Tung–Striebel over each stroke (offline)
         bool keepTrajectory = false;       ///< keep the per-sample tip path of each stroke
@@ -73,7 +75,7 @@ public:
 
     struct Diagnostics {
         std::size_t samples = 0;
-        std::size_t repeatedTimeStamps = 0;   ///< rows whose time does not advance: not integrated
+        std::size_t repeatedTimeStamps = 0;   ///< rows that repeat the one before, stamp and readings: not integrated
         std::size_t samplesBeforeAlignment = 0;
         std::size_t strokes = 0;
         std::size_t unreportedMotions = 0;    ///< motions shorter than minStrokeS
@@ -176,11 +178,11 @@ private:
     ErrorStateFilter m_filter;
     Diagnostics m_diagnostics;
 
+    SampleClock m_clock;
     std::deque<RawExtras> m_awaitingVerdict;   ///< in step with the detector's window
     std::deque<Labelled> m_pending;       ///< labelled, waiting for the labels around them
     double m_lastInputS = 0.0;
     bool m_haveInput = false;
-    double m_nominalPeriodS = 0.0;
     double m_lastButtonS = -1.0e300;
     double m_lastLabelledS = -1.0e300;
     bool m_releasePending = false;   ///< the samples after a release still await widenReleaseForwards

@@ -1,5 +1,6 @@
 #include "dsp/inertial/pivot_calibration.h"
 
+#include "dsp/inertial/sample_clock.h"
 #include "dsp/statistics.h"
 
 #include <Eigen/Dense>
@@ -465,16 +466,21 @@ void judge(const PivotCalibrationSettings& settings, PivotCalibrationResult& res
 
 } // namespace
 
-PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Calibration& calibration,
+PivotCalibrationResult fitPivotCalibration(std::span<const Sample> recording, const Calibration& calibration,
                                            const PivotCalibrationSettings& settings)
 {
     PivotCalibrationResult result;
-    const bool gyro = !raw.empty() && std::all_of(raw.begin(), raw.end(), [](const Sample& s) { return s.hasGyro; });
+    const bool gyro = !recording.empty()
+        && std::all_of(recording.begin(), recording.end(), [](const Sample& s) { return s.hasGyro; });
     if (!gyro) {
         refuse(result, FindingCode::PivotNoGyro,
                "the recording has no gyroscope columns: a pivot calibration needs the angular rate");
         return result;
     }
+    // The angular acceleration comes from neighbouring rows: a jittered stamp, or a row counted
+    // twice, would read as a jerk of the hand (docs/pipeline.md §14.1).
+    const std::vector<Sample> onClock = inertial::onSampleClock(recording, inertial::RepeatedRows::Drop);
+    const std::span<const Sample> raw = onClock;
     const double periodS = medianSamplePeriodS(raw);
     if (raw.size() < settings.minSamples || !(periodS > 0.0)) {
         refuse(result, FindingCode::PivotTooFewSamples,

@@ -96,7 +96,7 @@ struct PivotCalibrationResult {
 /// model, gyro bias) is applied to them first. An identity calibration takes them as they are.
 /// A gyro scale or accelerometer rotation in `calibration` is where the fit starts, and with
 /// its 1σ the prior it refines (docs/pipeline.md §15.2).
-[[nodiscard]] PivotCalibrationResult fitPivotCalibration(std::span<const Sample> raw, const Calibration& calibration,
+[[nodiscard]] PivotCalibrationResult fitPivotCalibration(std::span<const Sample> recording, const Calibration& calibration,
                                                          const PivotCalibrationSettings& settings = {});
 
 /// `calibration` with what an accepted pivot fit found: the tip and its residual, and the gyro
