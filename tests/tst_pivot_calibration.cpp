@@ -393,14 +393,15 @@ void TestPivotCalibration::hostStampsGiveTheSensorsTip_data()
     QTest::newRow("jittered by ±1.5 ms") << QStringLiteral("jitter");
     QTest::newRow("a 16 ms poll's bursts") << QStringLiteral("burst");
     QTest::newRow("one row in 80 written twice") << QStringLiteral("repeat");
+    QTest::newRow("one row in 97 lost") << QStringLiteral("lost");
 }
 
 void TestPivotCalibration::hostStampsGiveTheSensorsTip()
 {
     // The sweep's angular acceleration comes from neighbouring rows: taken from stamps a host
     // wrote (jittered, in bursts of one stamp, a row twice) it reads as a jerk of the hand that
-    // moved the tip by 8–10 mm. On the sensor's clock (docs/pipeline.md §14.1) the tip is the one
-    // the sensor's own stamps give.
+    // moved the tip by 8–10 mm. On the sensor's clock (docs/pipeline.md §14.1), and with a lost
+    // row put back between its neighbours, the tip is the one the sensor's own stamps give.
     QFETCH(QString, stamps);
     PivotRecordingSpec spec;
     const std::vector<Sample> exact = pivotRecording(spec);
@@ -413,8 +414,10 @@ void TestPivotCalibration::hostStampsGiveTheSensorsTip()
             hosted.back().tS += jitter(rng);
         else if (stamps == QLatin1String("burst"))
             hosted.back().tS = std::floor(exact[k].tS / 0.016) * 0.016;
-        else if (k % 80 == 40)
+        else if (stamps == QLatin1String("repeat") && k % 80 == 40)
             hosted.push_back(exact[k]);
+        else if (stamps == QLatin1String("lost") && k % 97 == 50)
+            hosted.pop_back();
     }
     const PivotCalibrationResult reference = accelnav::dsp::fitPivotCalibration(exact, Calibration{});
     const PivotCalibrationResult r = accelnav::dsp::fitPivotCalibration(hosted, Calibration{});

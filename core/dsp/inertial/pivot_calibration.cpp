@@ -100,6 +100,35 @@ std::vector<T> movingAverage(const std::vector<T>& values, std::size_t width)
     return out;
 }
 
+/// The recording with the rows a short gap lost put back, their readings on the line between
+/// the rows either side: the fit's moving averages and its angular acceleration count rows, and
+/// a row missing reads there as a jerk of the hand. Gaps long enough to refuse are left.
+std::vector<Sample> withLostRowsRestored(std::span<const Sample> raw, double periodS, double maxGapS)
+{
+    std::vector<Sample> out;
+    out.reserve(raw.size() + raw.size() / 16);
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+        if (k > 0) {
+            const Sample& a = raw[k - 1];
+            const Sample& b = raw[k];
+            const double stepS = b.tS - a.tS;
+            const double periods = std::round(stepS / periodS);
+            if (periods >= 2.0 && stepS <= maxGapS) {
+                for (double i = 1.0; i < periods; i += 1.0) {
+                    const double w = i / periods;
+                    Sample between = a;
+                    between.tS = a.tS + w * stepS;
+                    between.accelG = (1.0 - w) * a.accelG + w * b.accelG;
+                    between.gyroDps = (1.0 - w) * a.gyroDps + w * b.gyroDps;
+                    out.push_back(between);
+                }
+            }
+        }
+        out.push_back(raw[k]);
+    }
+    return out;
+}
+
 /// The recording with the calibration applied: accelerometer in g, gyro in deg/s with
 /// the calibration's bias removed.
 struct Calibrated {
@@ -501,7 +530,7 @@ PivotCalibrationResult fitPivotCalibration(std::span<const Sample> recording, co
             return result;
         }
     }
-    Calibrated c = applyCalibration(raw, calibration);
+    Calibrated c = applyCalibration(withLostRowsRestored(raw, periodS, gapS), calibration);
 
     // The gyro bias left after the calibration's, and the gravity reading, from the first rest.
     PivotCalibrationSettings fit = settings;
