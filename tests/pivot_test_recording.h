@@ -5,7 +5,8 @@
 // follows a smooth sweep about two body axes after a rest, and the sensor at −C_nb·r
 // reads the specific force of its position's second derivative (taken numerically, not
 // from the fit's own formula) and the angular rate of the orientation's derivative. The
-// device's errors: accelerometer bias and noise, its axes turned from the gyro's; gyro
+// device's errors: accelerometer bias and noise, its axes turned from the gyro's and coupled
+// to each other; gyro
 // bias, its steady drift, scale per axis and noise. The tip offset is in the gyro's axes.
 
 #include "dsp/types.h"
@@ -37,6 +38,7 @@ struct PivotRecordingSpec {
     dsp::Vec3 gyroScale = dsp::Vec3::Ones();               ///< reading = scale ⊙ rate + bias
     dsp::Vec3 accelBiasG = dsp::Vec3::Zero();
     dsp::Vec3 accelRotationDeg = dsp::Vec3::Zero();        ///< rotation vector of the accelerometer's axes from the gyro's
+    dsp::Vec3 accelCouplingXyXzYz = dsp::Vec3::Zero();     ///< symmetric cross-axis coupling of the accelerometer's axes
     unsigned seed = 7;
 };
 
@@ -73,6 +75,9 @@ inline std::vector<dsp::Sample> pivotRecording(const PivotRecordingSpec& spec)
     const dsp::Mat3 gyroToAccel = rotationRad > 0.0
         ? Eigen::AngleAxisd(rotationRad, spec.accelRotationDeg.normalized()).toRotationMatrix()
         : dsp::Mat3::Identity();
+    const dsp::Vec3& m = spec.accelCouplingXyXzYz;
+    dsp::Mat3 coupling;
+    coupling << 1.0, m.x(), m.y(), m.x(), 1.0, m.z(), m.y(), m.z(), 1.0;
     std::vector<dsp::Sample> samples(n);
     for (std::size_t k = 0; k < n; ++k) {
         const double t = static_cast<double>(k) / spec.rateHz;
@@ -86,7 +91,8 @@ inline std::vector<dsp::Sample> pivotRecording(const PivotRecordingSpec& spec)
         constexpr double kAccelStepS = 1e-3;
         const dsp::Vec3 accelNavMs2 =
             (sensorAt(t + kAccelStepS) - 2.0 * sensorAt(t) + sensorAt(t - kAccelStepS)) / (kAccelStepS * kAccelStepS);
-        const dsp::Vec3 forceBodyMs2 = gyroToAccel * (q.conjugate().toRotationMatrix() * (accelNavMs2 - gravityNavMs2));
+        const dsp::Vec3 forceBodyMs2
+            = coupling * (gyroToAccel * (q.conjugate().toRotationMatrix() * (accelNavMs2 - gravityNavMs2)));
         dsp::Sample& s = samples[k];
         s.tS = t;
         s.hasGyro = true;

@@ -62,6 +62,7 @@ private slots:
     void recordingWithoutGyroIsRefused();
     void shortRecordingIsRefused();
     void recordingWithAHoleIsRefused();
+    void aSixPositionCalibrationsCouplingIsFitted();
     void hostStampsGiveTheSensorsTip_data();
     void hostStampsGiveTheSensorsTip();
 };
@@ -385,6 +386,30 @@ void TestPivotCalibration::recordingWithAHoleIsRefused()
     QVERIFY(!r.accepted);
     QVERIFY(r.refusedFor(FindingCode::TimeGap));
     QVERIFY2(r.reasons.front().message.find("jump by 2.005 s") != std::string::npos, r.reasons.front().message.c_str());
+}
+
+void TestPivotCalibration::aSixPositionCalibrationsCouplingIsFitted()
+{
+    // An accelerometer whose axes are coupled by 1.5, −1 and 0.8 % (a MEMS part's cross-axis
+    // sensitivity), calibrated with the six-position model, which has no such terms: read
+    // against gravity the coupling tilts the lever arm by millimetres, unless the fit takes it
+    // as three more unknowns (docs/pipeline.md §15.1).
+    PivotRecordingSpec spec;
+    spec.accelCouplingXyXzYz = Vec3(0.015, -0.010, 0.008);
+    Calibration sixPosition;
+    sixPosition.model = CalibrationModel::SixPosition;
+    const std::vector<Sample> recording = pivotRecording(spec);
+    const PivotCalibrationResult fitted = accelnav::dsp::fitPivotCalibration(recording, sixPosition);
+    PivotCalibrationSettings without;
+    without.fitAccelShear = false;
+    const PivotCalibrationResult left = accelnav::dsp::fitPivotCalibration(recording, sixPosition, without);
+    qInfo("coupling fitted: %s", qPrintable(describe(fitted, spec)));
+    qInfo("coupling left:   %s", qPrintable(describe(left, spec)));
+    QVERIFY2(fitted.accepted, qPrintable(describe(fitted, spec)));
+    QVERIFY2(tipErrorMm(fitted, spec) < 1.0, qPrintable(describe(fitted, spec)));
+    QVERIFY2(tipErrorMm(left, spec) > 2.0 * tipErrorMm(fitted, spec), qPrintable(describe(left, spec)));
+    // The warning that the model leaves the coupling stays: fitted, it costs less, not nothing.
+    QVERIFY(hasFinding(fitted.warnings, FindingCode::PivotPartialCalibration));
 }
 
 void TestPivotCalibration::hostStampsGiveTheSensorsTip_data()

@@ -49,10 +49,13 @@ struct PivotCalibrationSettings {
     bool fitTiltDriftRate = true;     ///< and its growth as t² (the gyro bias drifting over the recording)
     bool fitGyroScale = true;         ///< fit the gyro's scale error per axis (its lean grows with the angle turned)
     bool fitAccelRotation = true;     ///< fit the rotation of the accelerometer's axes from the gyro's
+    /// fit the accelerometer's cross-axis coupling where the calibration leaves it (six-position)
+    bool fitAccelShear = true;
     bool weighAxes = true;            ///< weigh each accelerometer axis's equations by the inverse of its residual variance
     int iterations = 4;               ///< fits, each integrating the orientation with the last one's corrections
     double accelBiasPriorMg = 1.0;    ///< 1σ of b_a when the calibration has an accelerometer model but no 1σ of its bias (a day's bias change), mg; none without a model
     double gyroScalePriorPercent = 3.0;   ///< 1σ of each gyro scale error without the calibration's (MEMS gyros' sensitivity tolerance, e.g. ±3 % for the MPU-6050), %
+    double accelShearPriorPercent = 1.0;  ///< 1σ of each cross-axis coupling a six-position calibration leaves, %
     double accelRotationPriorDeg = 2.0;   ///< 1σ of each component of the accelerometer-to-gyro rotation without the calibration's, deg
     double calibratedAccelBiasFloorMg = 0.1;        ///< the least 1σ taken of the calibration's bias, mg
     double calibratedGyroScaleFloorPercent = 0.1;  ///< … of its gyro scale errors (a scale drifts ~0.01 %/°C), %
