@@ -281,7 +281,20 @@ void TestXioReader::refusesBrokenXioFilesWithFileLineAndReason_data()
            "Accelerometer Y (g),Accelerometer Z (g)\n5000,0,0,0,0,0,1\n2500,0,0,0,0,0,1\n"
         << FileErrorKind::DecreasingTime << ":3: time goes backwards: Timestamp (us) 2500 after 5000" << 1;
     QTest::newRow("neither layout") << "Time (ms),Accelerometer X (g)\n0,1\n" << FileErrorKind::MissingColumn
-                                    << ":1: missing required column 't_s'" << 0;
+                                    << ":1: missing required column 't_s': x-io's sensor columns without its time, "
+                                       "'Time (s)' or 'Timestamp (us)' (an x-IMU's 'Packet number' counts packets, "
+                                       "not time)"
+                                    << 0;
+    QTest::newRow("an x-IMU's packet numbers")
+        << "Packet number,Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),Accelerometer X (g),"
+           "Accelerometer Y (g),Accelerometer Z (g),Magnetometer X (G),Magnetometer Y (G),Magnetometer Z (G)\n"
+           "3,-0.0625,-0.25,-0.0625,-0.01513672,0.03076172,0.9711914,0.02685547,0.02587891,-0.3237305\n"
+        << FileErrorKind::MissingColumn
+        << ":1: missing required column 't_s': x-io's sensor columns without its time, 'Time (s)' or "
+           "'Timestamp (us)' (an x-IMU's 'Packet number' counts packets, not time)"
+        << 0;
+    QTest::newRow("not x-io's either") << "Time (ms),ax\n0,1\n" << FileErrorKind::MissingColumn
+                                       << ":1: missing required column 't_s'" << 0;
 }
 
 void TestXioReader::refusesBrokenXioFilesWithFileLineAndReason()

@@ -259,6 +259,19 @@ bool SessionReader::assignRoles()
     return true;
 }
 
+std::string SessionReader::missingTimeHint(std::size_t missing) const
+{
+    // x-io's sensor columns under neither of its time columns: an older x-IMU export, whose
+    // first column counts packets (several kinds share the counter), or a file cut down.
+    const bool xioSensors = std::any_of(m_columnNames.begin(), m_columnNames.end(), [](const std::string& name) {
+        return name == xio_column::kAccelX || name == xio_column::kGyroX;
+    });
+    if (missing != 0 || m_layout != SessionLayout::Accelnav || !xioSensors)
+        return {};
+    return std::string(": x-io's sensor columns without its time, ") + quotedForMessage(xio_column::kNgimuTimeS) + " or "
+        + quotedForMessage(xio_column::kXimu3TimeUs) + " (an x-IMU's 'Packet number' counts packets, not time)";
+}
+
 bool SessionReader::checkRequiredColumns(std::string_view line)
 {
     // m_known holds time, ax, ay, az, gx, gy, gz, then the optional columns.
@@ -272,7 +285,7 @@ bool SessionReader::checkRequiredColumns(std::string_view line)
                  "missing header line: found a data row where the column names should be");
         } else {
             fail(FileErrorKind::MissingColumn, m_diagnostics.lines,
-                 "missing required column " + quotedForMessage(m_known[k].name));
+                 "missing required column " + quotedForMessage(m_known[k].name) + missingTimeHint(k));
         }
         return false;
     }

@@ -103,6 +103,8 @@ private:
     bool assignRoles();
     /// Refuses a header without the time and the three accelerations, or with only some gyro axes.
     bool checkRequiredColumns(std::string_view line);
+    /// Why the time column may be missing, for its refusal (empty when nothing more is known).
+    [[nodiscard]] std::string missingTimeHint(std::size_t missing) const;
     RowStatus parseRow(std::string_view line, dsp::Sample& out);
     /// A row with too many or too few fields: a truncated last line ends the data.
     RowStatus wrongFieldCount(std::size_t fieldCount);
