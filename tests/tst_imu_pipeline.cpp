@@ -131,13 +131,15 @@ std::string walkPath(const char* name)
     return std::string(ACCELNAV_DATA_DIR) + "/xio-gait/" + name;
 }
 
-/// One of x-io's walks through preset imu's defaults, each raw sample changed by `change` first.
-std::vector<ImuStroke> walkStrokes(const char* name, const std::function<void(Sample&)>& change = {})
+/// One of x-io's walks through preset imu (its defaults unless `settings`), each raw sample
+/// changed by `change` first.
+std::vector<ImuStroke> walkStrokes(const char* name, const std::function<void(Sample&)>& change = {},
+                                   const ImuPipeline::Settings& settings = {})
 {
     io::SessionReader reader;
     if (!reader.open(walkPath(name)) || !reader.hasGyroColumns() || reader.hasButtonColumn())
         return {};
-    ImuPipeline pipeline({}, Calibration{}, false);
+    ImuPipeline pipeline(settings, Calibration{}, false);
     std::vector<ImuStroke> strokes;
     Sample s;
     while (reader.next(s)) {
@@ -175,6 +177,7 @@ private slots:
     void rtsPathEndsWhereTheFilterEnds();
     void aSaturatedGyroIsReported();
     void aGyroClippingBelowAnyStatedRangeIsReported();
+    void anAccelerometerAtTheEndOfItsRangeIsReported();
     void repeatedTimeStampsAreNotIntegrated();
     void aHostsBurstsOfStampsAreTheSensorsEvenClock();
     void xioWalksEndNearTheirStart_data();
@@ -508,6 +511,24 @@ void TestImuPipeline::aSaturatedGyroIsReported()
     const std::vector<ImuStroke> strokes = runPipeline(samples, calibration, true, settings);
     QCOMPARE(strokes.size(), std::size_t{1});
     QVERIFY(hasFinding(strokes[0].stroke.warnings, FindingCode::GyroSaturated));
+}
+
+void TestImuPipeline::anAccelerometerAtTheEndOfItsRangeIsReported()
+{
+    // x-io's short walk lands at up to 4.8 g. Stated as a ±16 g part (the NGIMU's), no stride
+    // is reported; as a ±2 g part clipped there, those that land harder are.
+    ImuPipeline::Settings wide;
+    wide.accelRangeG = 16.0;
+    const std::vector<ImuStroke> recorded = walkStrokes("short_walk.csv", {}, wide);
+    QVERIFY(recorded.size() >= 13);
+    QCOMPARE(strokesWith(recorded, FindingCode::Saturated), 0);
+    ImuPipeline::Settings narrow;
+    narrow.accelRangeG = 2.0;
+    const std::vector<ImuStroke> clipped = walkStrokes(
+        "short_walk.csv", [](Sample& s) { s.accelG = s.accelG.cwiseMax(-2.0).cwiseMin(2.0); }, narrow);
+    QVERIFY(clipped.size() >= 13);
+    const int reported = strokesWith(clipped, FindingCode::Saturated);
+    QVERIFY2(reported * 2 >= static_cast<int>(clipped.size()), qPrintable(QStringLiteral("%1 of %2").arg(reported).arg(clipped.size())));
 }
 
 void TestImuPipeline::aGyroClippingBelowAnyStatedRangeIsReported()

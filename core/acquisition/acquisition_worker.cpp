@@ -154,6 +154,7 @@ void AcquisitionWorker::rebuildPipeline()
         if (metadata.rangeG && *metadata.rangeG > 0.0)
             s.rangeG = *metadata.rangeG;
         traits.gyroRangeDps = metadata.gyroRangeDps.value_or(0.0);
+        traits.accelRangeG = metadata.rangeG.value_or(0.0);
         traits.hasButton = m_source->hasButton();
     }
     // A new pipeline (new settings or calibration) counts afresh; the source's total goes on.

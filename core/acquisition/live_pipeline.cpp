@@ -42,6 +42,7 @@ dsp::inertial::ImuPipeline::Settings LivePipeline::imuSettings(const SourceTrait
     // the smoother runs at each stroke's end, when the rest after it has come.
     dsp::inertial::ImuPipeline::Settings s;
     s.gyroRangeDps = traits.gyroRangeDps;
+    s.accelRangeG = traits.accelRangeG;
     s.keepTrajectory = true;
     return s;
 }

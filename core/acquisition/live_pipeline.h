@@ -24,6 +24,7 @@ public:
     struct SourceTraits {
         bool hasButton = true;        ///< strokes from the button; false: cut at the detector's rests
         double gyroRangeDps = 0.0;    ///< full scale, for gyro-saturated (0: unknown, not checked)
+        double accelRangeG = 0.0;     ///< the accelerometer's, for saturation (0: unknown, not checked)
     };
     enum class Kind { Undecided, Accelerometer, Imu };
 

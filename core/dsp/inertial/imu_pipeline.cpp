@@ -106,7 +106,7 @@ std::vector<ImuStroke> ImuPipeline::push(const Sample& raw)
     Sample onClock = raw;
     onClock.tS = *placedS;
     // The detector gives a reading's verdict half a window later: its button and raw rate wait.
-    m_awaitingVerdict.push_back({raw.button, raw.gyroDps});
+    m_awaitingVerdict.push_back({raw.button, raw.gyroDps, raw.accelG});
     if (auto verdict = m_detector.push(toReading(onClock)))
         labelNextVerdict(*verdict);
     releaseSettled(out, false);
@@ -136,14 +136,16 @@ void ImuPipeline::labelNextVerdict(const ZeroVelocityDetector::Verdict& verdict)
 {
     const RawExtras extras = m_awaitingVerdict.front();
     m_awaitingVerdict.pop_front();
-    label(verdict, extras.button, extras.gyroDps);
+    label(verdict, extras);
 }
 
-void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, bool button, const Vec3& rawGyroDps)
+void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, const RawExtras& raw)
 {
+    const bool button = raw.button;
     Labelled s;
     s.reading = verdict.reading;
-    s.rawGyroDps = rawGyroDps;
+    s.rawGyroDps = raw.gyroDps;
+    s.rawAccelG = raw.accelG;
     s.button = button;
     s.detectorStill = verdict.still;
     s.edgeMoving = m_tipStillness && !m_tipStillness->push(withTipTestBias(s.reading));
@@ -473,6 +475,11 @@ void ImuPipeline::checkMotionSample(const Labelled& sample, double dtS)
                        "the angular rate reached " + fixedText(rate.cwiseAbs().maxCoeff(), 0) + " deg/s of a "
                            + fixedText(m_settings.gyroRangeDps, 0) + " deg/s range");
     checkClippedAxes(rate);
+    const double accelReadG = sample.rawAccelG.cwiseAbs().maxCoeff();
+    if (m_settings.accelRangeG > 0.0 && accelReadG >= 0.99 * m_settings.accelRangeG)
+        addFindingOnce(m_stroke.warnings, FindingCode::Saturated,
+                       "a reading reached " + fixedText(accelReadG, 2) + " g of a ±" + fixedText(m_settings.accelRangeG, 0)
+                           + " g range at " + fixedText(sample.reading.tS, 3) + " s");
     // Only while the accelerometer sees motion: a still tip before a late press reads one rate.
     if (sample.edgeMoving) {
         m_stroke.sameGyroRun = rate == m_stroke.lastRawGyroDps ? m_stroke.sameGyroRun + 1 : 0;

@@ -61,6 +61,7 @@ public:
         double alignmentS = 0.5;           ///< rest levelled on before the first stroke
         double minAlignmentS = 0.1;        ///< least rest to level on when motion comes early
         double gyroRangeDps = 0.0;         ///< full scale, for gyro-saturated (0 = unknown: not checked)
+        double accelRangeG = 0.0;          ///< the accelerometer's, for saturation (0 = unknown: not checked)
         int stuckGyroSamples = 20;         ///< identical gyro readings in motion that mean gyro-stuck
         /// A gyro that clips below the range it states, or states none, holds its last reading on
         /// the clipped axis: this many identical readings of one axis beyond clippedFloorDps.
@@ -104,6 +105,7 @@ private:
     struct Labelled {
         ImuReading reading;
         Vec3 rawGyroDps = Vec3::Zero();
+        Vec3 rawAccelG = Vec3::Zero();
         bool button = false;
         bool detectorStill = false;
         bool edgeMoving = false;   ///< the tip moves (TipStillnessDetector): a pen's motion, motion next to a press
@@ -140,9 +142,10 @@ private:
     struct RawExtras {
         bool button = false;
         Vec3 gyroDps = Vec3::Zero();
+        Vec3 accelG = Vec3::Zero();
     };
     void labelNextVerdict(const ZeroVelocityDetector::Verdict& verdict);
-    void label(const ZeroVelocityDetector::Verdict& verdict, bool button, const Vec3& rawGyroDps);
+    void label(const ZeroVelocityDetector::Verdict& verdict, const RawExtras& raw);
     void widenPressBackwards(double pressS);
     void widenReleaseForwards();
     void widenTipMotionBackwards(double movingS);
