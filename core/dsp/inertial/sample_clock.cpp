@@ -71,8 +71,8 @@ void SampleClock::judgeStamps()
         return;
     }
     startClock();
-    // The stamps' own scatter, robustly (the median absolute deviation; a lost row among the
-    // steps does not move it), from the steps': each the difference of two stamps' jitters.
+    // The stamps' own scatter, robustly (from the median distance; a lost row among the steps
+    // does not move it), and from the steps': each the difference of two stamps' jitters.
     m_scatterSquaredS2 = std::pow(1.4826 * median(offWhole) / std::sqrt(2.0), 2);
     m_scatterKnown = true;
 }
@@ -93,13 +93,13 @@ void SampleClock::startClock()
         m_learntPeriodS = 0.0;   // learnt from one row per stamp: not the sensor's
 }
 
-double SampleClock::periodsSince(double lateS) const
+double SampleClock::periodsSince(double lateS, double periodS, double scatterS) const
 {
     // One period per row, unless the row comes later than the stamps' scatter explains: the
     // rows between were lost.
-    if (!(m_periodS > 0.0) || !(lateS > std::max(m_settings.minGapPeriods * m_periodS, m_settings.gapScatters * scatterS())))
+    if (!(periodS > 0.0) || !(lateS > std::max(m_settings.minGapPeriods * periodS, m_settings.gapScatters * scatterS)))
         return 1.0;
-    return 1.0 + std::max(1.0, std::round(lateS / m_periodS));
+    return 1.0 + std::max(1.0, std::round(lateS / periodS));
 }
 
 double SampleClock::periodsInLine(double sinceStartS) const
@@ -111,13 +111,11 @@ double SampleClock::periodsInLine(double sinceStartS) const
     // few rows would count a jitter as a lost row, and learn a period from its own count.
     if (m_line.n >= m_settings.learningSteps / 2) {
         if (const std::optional<LineFit::Line> line = m_line.fit(); line && line->slope > 0.0)
-            return periodsSince(sinceStartS - (line->intercept + line->slope * (m_clockPeriods + 1.0)));
+            return periodsSince(sinceStartS - (line->intercept + line->slope * (m_clockPeriods + 1.0)), m_periodS,
+                                scatterS());
     }
-    const double lateS = sinceStartS - (m_lastStampSinceStartS + m_learntPeriodS);
-    if (!(m_learntPeriodS > 0.0)
-        || !(lateS > std::max(m_settings.minGapPeriods * m_learntPeriodS, m_settings.gapScatters * std::sqrt(2.0) * scatterS())))
-        return 1.0;
-    return 1.0 + std::max(1.0, std::round(lateS / m_learntPeriodS));
+    return periodsSince(sinceStartS - (m_lastStampSinceStartS + m_learntPeriodS), m_learntPeriodS,
+                        std::sqrt(2.0) * scatterS());
 }
 
 double SampleClock::onClock(double stampS)
@@ -145,7 +143,7 @@ double SampleClock::onClock(double stampS)
     }
     // Then an α–β tracker. The scatter stays the one learnt: a host's jitter does not change,
     // and leads measured against a clock that missed a lost row would hide the next ones.
-    const double periods = periodsSince(stampS - (m_placedS + m_periodS));
+    const double periods = periodsSince(stampS - (m_placedS + m_periodS), m_periodS, scatterS());
     const double predictedS = m_placedS + periods * m_periodS;
     const double leadS = stampS - predictedS;
     // Bounded for stamps that stall for seconds: time does not go back, nor the period turn.

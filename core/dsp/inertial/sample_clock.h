@@ -75,8 +75,8 @@ private:
     void judgeStamps();
     void startClock();
     [[nodiscard]] double onClock(double stampS);
-    /// The periods a row this late after its predecessor's time plus one period stands for.
-    [[nodiscard]] double periodsSince(double lateS) const;
+    /// The periods a row stands for that comes lateS after the time one period would give it.
+    [[nodiscard]] double periodsSince(double lateS, double periodS, double scatterS) const;
     /// The same while the clock still fits its line.
     [[nodiscard]] double periodsInLine(double sinceStartS) const;
 
