@@ -87,7 +87,6 @@ void SampleClock::startClock()
     m_line.add(0.0, 0.0);
     m_clockPeriods = 0.0;
     m_lastStampSinceStartS = 0.0;
-    m_clockRows = 1;
     m_scatterKnown = false;
     if (m_bursts)
         m_learntPeriodS = 0.0;   // learnt from one row per stamp: not the sensor's
@@ -121,16 +120,15 @@ double SampleClock::periodsInLine(double sinceStartS) const
 double SampleClock::onClock(double stampS)
 {
     const double sinceStartS = stampS - m_clockStartS;
-    if (m_clockRows < m_settings.clockLearningRows || !(m_linePeriodS > 0.0)) {
+    if (m_line.n < m_settings.clockLearningRows || !(m_linePeriodS > 0.0)) {
         // A least-squares line through the stamps against the periods counted, every row one
         // period on: a host's jitter and bursts average out over the rows.
         m_clockPeriods += periodsInLine(sinceStartS);
-        ++m_clockRows;
         m_line.add(m_clockPeriods, sinceStartS);
         m_lastStampSinceStartS = sinceStartS;
         if (const std::optional<LineFit::Line> line = m_line.fit(); line && line->slope > 0.0) {
             m_periodS = m_linePeriodS = line->slope;
-            if (!m_scatterKnown && m_clockRows >= m_settings.learningSteps) {
+            if (!m_scatterKnown && m_line.n >= m_settings.learningSteps) {
                 // Bursts: their scatter is the line's.
                 m_scatterSquaredS2 = line->residualVariance;
                 m_scatterKnown = true;

@@ -90,13 +90,12 @@ private:
     double m_periodS = 0.0;
     double m_scatterSquaredS2 = 0.0;
     double m_clockStartS = 0.0;          ///< the stamp of the clock's first row
-    std::size_t m_clockRows = 0;         ///< rows the clock has placed since it started …
-    double m_clockPeriods = 0.0;         ///< … and the periods they span (rows lost between included)
+    double m_clockPeriods = 0.0;         ///< the periods the clock's rows span (rows lost between included)
     double m_lastStampSinceStartS = 0.0;
     double m_learntPeriodS = 0.0;        ///< the median step of the first steps
     double m_linePeriodS = 0.0;          ///< the line's, which the tracker stays within a factor 2 of
     bool m_scatterKnown = false;         ///< whether m_scatterSquaredS2 is the stamps' yet
-    LineFit m_line;
+    LineFit m_line;                      ///< one point per row the clock has placed
     std::size_t m_repeats = 0;
 };
 
