@@ -27,6 +27,7 @@ accelnav_add_test(NAME tst_session_reader SOURCES tst_session_reader.cpp LIBS ac
 accelnav_add_test(NAME tst_session_writer SOURCES tst_session_writer.cpp LIBS accelnav_core LABELS io)
 accelnav_add_test(NAME tst_xio_reader SOURCES tst_xio_reader.cpp LIBS accelnav_core LABELS io)
 accelnav_add_test(NAME tst_sample_clock SOURCES tst_sample_clock.cpp LIBS accelnav_dsp LABELS dsp)
+accelnav_add_test(NAME tst_zero_velocity_detector SOURCES tst_zero_velocity_detector.cpp LIBS accelnav_dsp LABELS dsp)
 accelnav_add_test(NAME tst_imu_pipeline SOURCES tst_imu_pipeline.cpp LIBS accelnav_core LABELS dsp)
 accelnav_add_test(NAME tst_calibration_file SOURCES tst_calibration_file.cpp LIBS accelnav_core LABELS io)
 accelnav_add_test(NAME tst_result_file SOURCES tst_result_file.cpp LIBS accelnav_core LABELS io)

@@ -180,6 +180,7 @@ private slots:
     void anAccelerometerAtTheEndOfItsRangeIsReported();
     void repeatedTimeStampsAreNotIntegrated();
     void aHostsBurstsOfStampsAreTheSensorsEvenClock();
+    void aFootsRestsHoldTheCalibrationsBiases();
     void xioWalksEndNearTheirStart_data();
     void xioWalksEndNearTheirStart();
 };
@@ -596,18 +597,51 @@ void TestImuPipeline::aHostsBurstsOfStampsAreTheSensorsEvenClock()
     QCOMPARE(diagnostics.repeatedTimeStamps, std::size_t{3});
 }
 
+void TestImuPipeline::aFootsRestsHoldTheCalibrationsBiases()
+{
+    // A foot's stance rolls and its standing sways (x-io's short walk: its quiet standing
+    // seconds read −0.05 to −0.18 deg/s about y), so its rests do not measure the biases: the
+    // filter keeps the calibration's, however long the walk (docs/pipeline.md §14.4).
+    io::SessionReader reader;
+    QVERIFY(reader.open(walkPath("short_walk.csv")));
+    Calibration calibration;
+    calibration.gyroBiasDps = Vec3(0.05, -0.1, 0.02);
+    ImuPipeline pipeline({}, calibration, false);
+    Sample s;
+    std::size_t strokes = 0;
+    while (reader.next(s))
+        strokes += pipeline.push(s).size();
+    strokes += pipeline.finish().size();
+    QVERIFY(strokes >= 13);
+    QCOMPARE(pipeline.diagnostics().gyroBiasDps, Vec3::Zero().eval());
+    QCOMPARE(pipeline.filter().state().gyroBiasRadps, Vec3::Zero().eval());
+    QCOMPARE(pipeline.filter().state().accelBiasMs2, Vec3::Zero().eval());
+    // A pointer's rests (the same readings with a button held up between strides) do move it.
+    io::SessionReader again;
+    QVERIFY(again.open(walkPath("short_walk.csv")));
+    ImuPipeline pointer({}, calibration, true);
+    while (again.next(s)) {
+        s.button = false;
+        (void)pointer.push(s);
+    }
+    (void)pointer.finish();
+    QVERIFY(pointer.filter().state().gyroBiasRadps.norm() > 0.0);
+}
+
 void TestImuPipeline::xioWalksEndNearTheirStart_data()
 {
     QTest::addColumn<QString>("file");
     QTest::addColumn<int>("strides");   // x-io's count of strides
     QTest::addColumn<double>("maxHorizontalMm");
+    QTest::addColumn<double>("max3dMm");
     // x-io's README: 16 and 38 strides, both walks end where they began. x-io's own method ends
-    // 59 and 362 mm away horizontally. These bounds are what preset imu reaches today with a
-    // small margin (docs/pipeline.md §14.6): 50 and 220 mm; the vertical is not yet solved.
+    // 59 / 82 mm (horizontal / 3D) and 362 / 421 mm away. The lines: within 40 and
+    // 200 mm horizontally, under 82 and 421 mm in 3D. The short walk's 3D line is not met
+    // (docs/pipeline.md §14.6: 18 / 243 mm): its bound is what preset imu reaches, with a margin.
     // The detector misses a few short stances, so some strides come as one motion: at least
     // 80 % of x-io's stride count, never more strokes than strides plus a few.
-    QTest::newRow("short_walk") << "short_walk.csv" << 16 << 80.0;
-    QTest::newRow("long_walk") << "long_walk.csv" << 38 << 240.0;
+    QTest::newRow("short_walk") << "short_walk.csv" << 16 << 40.0 << 260.0;
+    QTest::newRow("long_walk") << "long_walk.csv" << 38 << 200.0 << 421.0;
 }
 
 void TestImuPipeline::xioWalksEndNearTheirStart()
@@ -615,6 +649,7 @@ void TestImuPipeline::xioWalksEndNearTheirStart()
     QFETCH(QString, file);
     QFETCH(int, strides);
     QFETCH(double, maxHorizontalMm);
+    QFETCH(double, max3dMm);
     const std::vector<ImuStroke> strokes = walkStrokes(qPrintable(file));
     QVERIFY(static_cast<int>(strokes.size()) * 5 >= strides * 4);
     QVERIFY(static_cast<int>(strokes.size()) <= strides + 4);
@@ -623,6 +658,7 @@ void TestImuPipeline::xioWalksEndNearTheirStart()
     qInfo("%s: %zu strides, end %.1f %.1f %.1f mm (horizontal %.1f mm)", qPrintable(file), strokes.size(), endMm.x(),
           endMm.y(), endMm.z(), horizontalMm);
     QVERIFY2(horizontalMm < maxHorizontalMm, qPrintable(QString::number(horizontalMm)));
+    QVERIFY2(endMm.norm() < max3dMm, qPrintable(QString::number(endMm.norm())));
     // The stated horizontal 1σ covers the horizontal end error within 3σ.
     const Vec3 sigmaMm = strokes.back().chained.positionSigmaM * 1000.0;
     QVERIFY(horizontalMm < 3.0 * std::hypot(sigmaMm.x(), sigmaMm.y()));

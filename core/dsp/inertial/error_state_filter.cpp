@@ -118,7 +118,7 @@ ErrorVector ErrorStateFilter::update(const BlockMeasurement& h, const Vec3& inno
     return correction;
 }
 
-ErrorVector ErrorStateFilter::zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int samples)
+ErrorVector ErrorStateFilter::zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int samples, double sigmaScale)
 {
     using namespace error_index;
     const Mat3 bodyToNav = m_state.qBodyToNav.toRotationMatrix();
@@ -128,7 +128,7 @@ ErrorVector ErrorStateFilter::zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int
     h.add(kAttitude, -skew(leverVelocity));
     h.add(kGyroBias, bodyToNav * skew(tipOffsetBodyM));
     const Vec3 innovation = -(m_state.velocityMps + leverVelocity);
-    return update(h, innovation, m_settings.zeroVelocitySigmaMps / std::sqrt(std::max(1, samples)));
+    return update(h, innovation, sigmaScale * m_settings.zeroVelocitySigmaMps / std::sqrt(std::max(1, samples)));
 }
 
 ErrorVector ErrorStateFilter::zeroRateUpdate(int samples)

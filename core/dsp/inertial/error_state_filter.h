@@ -116,8 +116,9 @@ public:
     const Step& predict(const ImuReading& current);
     /// The tip, tipOffsetBodyM from the sensor, is still: v + C_nb(ω × r) = 0. Returns the
     /// correction applied. `samples`: how many still readings the one update stands for (their
-    /// noise averages: σ/√samples).
-    ErrorVector zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int samples = 1);
+    /// noise averages: σ/√samples); `sigmaScale`: how much less still this rest is than the
+    /// settings' σ says.
+    ErrorVector zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int samples = 1, double sigmaScale = 1.0);
     /// The pointer does not turn: the gyro reads its bias. Returns the correction applied.
     ErrorVector zeroRateUpdate(int samples = 1);
 

@@ -38,16 +38,33 @@ constexpr double kDegPerRad = 180.0 / M_PI;
     return TipStillnessDetector(calibration.tipOffsetCm.value_or(Vec3::Zero()) / 100.0, settings.tipStillness);
 }
 
+/// SHOE follows a runner's gait only on a foot: a pointer's SHOE finds only its first rest,
+/// which a gait's looser γ must not find in a hand's motion.
+ZeroVelocityDetector::Settings detectorSettingsFor(const ImuPipeline::Settings& settings, bool foot)
+{
+    ZeroVelocityDetector::Settings detector = settings.detector;
+    if (!foot)
+        detector.adaptiveFactor = 0.0;
+    return detector;
+}
+
 /// The filter's noise for this session: its defaults are those of a calibrated accelerometer
 /// and of rests SHOE finds.
 ErrorStateFilter::Settings filterSettingsFor(const ImuPipeline::Settings& settings, const Calibration& calibration,
-                                             bool hasButton, const std::optional<TipStillnessDetector>& tipStillness)
+                                             bool foot)
 {
     ErrorStateFilter::Settings filter = settings.filter;
     if (calibration.model == CalibrationModel::Identity)
         filter.accelNoiseMs2PerRtHz = std::max(filter.accelNoiseMs2PerRtHz, settings.uncalibratedAccelNoiseMs2PerRtHz);
-    if (hasButton || tipStillness)
+    if (!foot) {
         filter.zeroVelocitySigmaMps = settings.tipRestVelocitySigmaMps;
+        return filter;
+    }
+    filter.accelNoiseMs2PerRtHz = std::max(filter.accelNoiseMs2PerRtHz, settings.footAccelNoiseMs2PerRtHz);
+    filter.initialAccelBiasSigmaMs2 = 0.0;
+    filter.accelBiasWalkMs2PerRtS = 0.0;
+    filter.initialGyroBiasSigmaDps = 0.0;
+    filter.gyroBiasWalkDpsPerRtS = 0.0;
     return filter;
 }
 
@@ -57,14 +74,15 @@ ImuPipeline::ImuPipeline(const Settings& settings, const Calibration& calibratio
     : m_settings(settings)
     , m_calibration(calibration)
     , m_hasButton(hasButton)
+    , m_foot(!hasButton && !calibration.tipOffsetCm)
     , m_tipOffsetM(calibration.tipOffsetCm.value_or(Vec3::Zero()) / 100.0)
     , m_gyroScale(Vec3::Ones() + calibration.gyroScaleError.value_or(Vec3::Zero()))
     , m_accelToGyro(quaternionFromRotationVector(calibration.accelRotationDeg.value_or(Vec3::Zero()) * kRadPerDeg)
                         .toRotationMatrix()
                         .transpose())
-    , m_detector(settings.detector)
+    , m_detector(detectorSettingsFor(settings, m_foot))
     , m_tipStillness(tipStillnessFor(settings, calibration, hasButton))
-    , m_filter(filterSettingsFor(settings, calibration, hasButton, m_tipStillness))
+    , m_filter(filterSettingsFor(settings, calibration, m_foot))
     , m_clock(settings.clock)
 {
 }
@@ -148,6 +166,10 @@ void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, const RawE
     s.rawAccelG = raw.accelG;
     s.button = button;
     s.detectorStill = verdict.still;
+    // A stance the gait's γ found and the fixed one did not is less still: σ grows as the
+    // statistic's root (the statistic is a sum of squares).
+    if (m_foot)
+        s.restSigmaScale = std::sqrt(std::max(1.0, verdict.statistic / m_settings.detector.threshold));
     s.edgeMoving = m_tipStillness && !m_tipStillness->push(withTipTestBias(s.reading));
     if (s.edgeMoving)
         widenTipMotionBackwards(s.reading.tS);
@@ -356,7 +378,9 @@ void ImuPipeline::align(const Labelled& sample)
     meanRate /= static_cast<double>(m_alignmentRest.size());
     NavigationState initial;
     initial.qBodyToNav = levelledAttitude(meanForce);
-    initial.gyroBiasRadps = meanRate;   // the bias now, whatever the calibration said
+    // A pointer's levelled rest measures the gyro's bias now, whatever the calibration said; a
+    // standing foot sways by a tenth of a degree per second, and keeps the calibration's.
+    initial.gyroBiasRadps = m_foot ? Vec3::Zero() : meanRate;
     initial.positionM = -(initial.qBodyToNav * m_tipOffsetM);   // the tip at the origin
     m_filter.reset(initial, m_alignmentRest.back().reading);
     m_filter.markStrokeStart(m_tipOffsetM);
@@ -406,8 +430,8 @@ void ImuPipeline::restStep(const Labelled& sample, std::vector<ImuStroke>& out)
     if (m_inMotion)
         m_closingRestPredicted = m_filter.covariance();   // the smoother starts from it
     const int readings = std::max(1, m_readingsSinceRestUpdate);
-    ErrorVector correction = m_filter.zeroVelocityUpdate(m_tipOffsetM, readings);
-    if (m_filter.correctedRateRadps().norm() * kDegPerRad < m_settings.zeroRateMaxDps)
+    ErrorVector correction = m_filter.zeroVelocityUpdate(m_tipOffsetM, readings, sample.restSigmaScale);
+    if (!m_foot && m_filter.correctedRateRadps().norm() * kDegPerRad < m_settings.zeroRateMaxDps)
         correction += m_filter.zeroRateUpdate(readings);
     m_readingsSinceRestUpdate = 0;
     m_lastRestUpdateS = sample.reading.tS;

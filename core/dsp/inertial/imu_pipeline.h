@@ -42,6 +42,11 @@ public:
         /// … and a rest the button marks, or the tip test finds, is the tip held on a surface,
         /// stiller than a rest SHOE finds (a foot rolls through its stance).
         double tipRestVelocitySigmaMps = 0.001;
+        /// A foot (no button, no tip offset: SHOE's rests) rolls through its stance and sways
+        /// as it stands, so its rests do not measure the sensors' biases (docs/pipeline.md
+        /// §14.4): the filter takes the calibration's (none: the sensor's own) and holds them,
+        /// with no zero-rate updates; and a foot's impacts ask for more velocity noise.
+        double footAccelNoiseMs2PerRtHz = 0.035;
         ZeroVelocityDetector::Settings detector;
         /// A pointer's motion is its tip's: next to a press, and without a button (a pen, with a
         /// tip offset) its rests are where the tip is still …
@@ -108,6 +113,7 @@ private:
         Vec3 rawAccelG = Vec3::Zero();
         bool button = false;
         bool detectorStill = false;
+        double restSigmaScale = 1.0;   ///< SHOE's rests above its fixed γ are trusted less (§14.4)
         bool edgeMoving = false;   ///< the tip moves (TipStillnessDetector): a pen's motion, motion next to a press
         bool motion = false;
     };
@@ -172,6 +178,7 @@ private:
     Settings m_settings;
     Calibration m_calibration;
     bool m_hasButton = false;
+    bool m_foot = false;   ///< no button, no tip offset: SHOE's rests, biases held (Settings)
     Vec3 m_tipOffsetM = Vec3::Zero();
     Vec3 m_gyroScale = Vec3::Ones();          ///< 1 + the calibration's gyro scale error
     Mat3 m_accelToGyro = Mat3::Identity();    ///< Exp(δq)ᵀ: the accelerometer's axes onto the gyro's

@@ -1,0 +1,163 @@
+// SHOE and the gait's threshold (docs/pipeline.md §14.4): a stance a walk's fixed γ finds is
+// judged as before; a runner's stance, which never gets that still, is found once the fixed γ
+// has found nothing for a stride window; a slow continuous motion is never cut into rests.
+
+#include "dsp/inertial/zero_velocity_detector.h"
+
+#include <QtTest>
+
+#include <cmath>
+#include <vector>
+
+using namespace accelnav::dsp;
+using accelnav::dsp::inertial::ImuReading;
+using accelnav::dsp::inertial::ZeroVelocityDetector;
+
+namespace {
+
+constexpr double kPeriodS = 0.005;   // 200 Hz
+constexpr double kGravityMs2 = 9.80665;
+
+/// A reading at rest on its face that turns at `rateDps` about z: SHOE's statistic is then
+/// exactly (rate / σ_ω)², the accelerometer adding nothing.
+ImuReading turning(int k, double rateDps)
+{
+    ImuReading r;
+    r.tS = k * kPeriodS;
+    r.specificForceMs2 = Vec3(0.0, 0.0, kGravityMs2);
+    r.angularRateRadps = Vec3(0.0, 0.0, rateDps * M_PI / 180.0);
+    return r;
+}
+
+double statisticOf(double rateDps, const ZeroVelocityDetector::Settings& s)
+{
+    const double ratio = rateDps / s.gyroSigmaDps;
+    return ratio * ratio;
+}
+
+/// A gait: `stanceS` turning at stanceDps, then `swingS` at swingDps, from reading `first` on.
+struct Gait {
+    double stanceS = 0.1;
+    double stanceDps = 30.0;
+    double swingS = 0.3;
+    double swingDps = 400.0;
+    [[nodiscard]] double periodS() const { return stanceS + swingS; }
+    [[nodiscard]] bool inStance(double sinceStartS) const { return std::fmod(sinceStartS, periodS()) < stanceS; }
+    [[nodiscard]] double rateDps(double sinceStartS) const { return inStance(sinceStartS) ? stanceDps : swingDps; }
+};
+
+/// Every verdict of a session: `restS` still (rate 0), then `gaitS` of the gait.
+std::vector<ZeroVelocityDetector::Verdict> judge(ZeroVelocityDetector& detector, double restS, const Gait& gait,
+                                                 double gaitS)
+{
+    std::vector<ZeroVelocityDetector::Verdict> out;
+    const int restReadings = static_cast<int>(std::lround(restS / kPeriodS));
+    const int total = restReadings + static_cast<int>(std::lround(gaitS / kPeriodS));
+    for (int k = 0; k < total; ++k) {
+        const double rate = k < restReadings ? 0.0 : gait.rateDps((k - restReadings) * kPeriodS);
+        if (auto v = detector.push(turning(k, rate)))
+            out.push_back(*v);
+    }
+    for (const ZeroVelocityDetector::Verdict& v : detector.finish())
+        out.push_back(v);
+    return out;
+}
+
+} // namespace
+
+class TestZeroVelocityDetector final : public QObject {
+    Q_OBJECT
+
+private slots:
+    void aWalksStancesAreJudgedByTheFixedThreshold();
+    void aRunnersStancesAreFoundOnceTheFixedThresholdFindsNone();
+    void aSlowContinuousTurnIsNeverARest();
+    void aSessionThatStartsInMotionHasNoGaitToFollow();
+};
+
+void TestZeroVelocityDetector::aWalksStancesAreJudgedByTheFixedThreshold()
+{
+    // A walking stance turns at 5 deg/s: statistic 2500, under γ = 3·10⁴.
+    ZeroVelocityDetector detector;
+    Gait walk;
+    walk.stanceS = 0.4;
+    walk.stanceDps = 5.0;
+    walk.swingS = 0.7;
+    const std::vector<ZeroVelocityDetector::Verdict> verdicts = judge(detector, 1.0, walk, 10.0);
+    int stillInGait = 0;
+    for (const ZeroVelocityDetector::Verdict& v : verdicts) {
+        QCOMPARE(v.threshold, detector.settings().threshold);
+        QCOMPARE(v.still, v.statistic < detector.settings().threshold);
+        stillInGait += v.reading.tS > 1.1 && v.still ? 1 : 0;
+    }
+    QVERIFY(stillInGait > 0);
+}
+
+void TestZeroVelocityDetector::aRunnersStancesAreFoundOnceTheFixedThresholdFindsNone()
+{
+    // A running stance turns at 30 deg/s (statistic 9·10⁴, three times γ) for 0.1 s in every
+    // 0.4 s; the swing at 400 deg/s (1.6·10⁷).
+    ZeroVelocityDetector detector;
+    const ZeroVelocityDetector::Settings& s = detector.settings();
+    const Gait run;
+    const double restS = 1.0;
+    const std::vector<ZeroVelocityDetector::Verdict> verdicts = judge(detector, restS, run, 10.0);
+    const double stanceStatistic = statisticOf(run.stanceDps, s);
+    QVERIFY(stanceStatistic > 2.0 * s.threshold);
+    // From one window after the last fixed rest: the gait's γ is adaptiveFactor times the
+    // stance's statistic (the window's median, the swing's, is far above it).
+    const double expected = s.adaptiveFactor * stanceStatistic;
+    QVERIFY(expected < statisticOf(run.swingDps, s) / s.adaptiveContrast && expected < s.maxThreshold);
+    const double halfWindowS = (s.windowSamples / 2 + 1) * kPeriodS;   // readings a window's edge reaches
+    int stances = 0;
+    int stancesFound = 0;
+    for (const ZeroVelocityDetector::Verdict& v : verdicts) {
+        const double sinceGaitS = v.reading.tS - restS;
+        if (sinceGaitS < s.adaptiveWindowS + run.periodS())
+            continue;
+        const double phaseS = std::fmod(sinceGaitS, run.periodS());
+        const bool deepInStance = phaseS > halfWindowS && phaseS < run.stanceS - halfWindowS;
+        const bool deepInSwing = phaseS > run.stanceS + halfWindowS && phaseS < run.periodS() - halfWindowS;
+        if (deepInStance) {
+            ++stances;
+            stancesFound += v.still ? 1 : 0;
+            QCOMPARE(v.threshold, expected);
+        }
+        if (deepInSwing)
+            QVERIFY2(!v.still, qPrintable(QString::number(v.reading.tS)));
+    }
+    QVERIFY(stances > 100);
+    QCOMPARE(stancesFound, stances);
+}
+
+void TestZeroVelocityDetector::aSlowContinuousTurnIsNeverARest()
+{
+    // 8 s turning steadily at 30 deg/s after a rest: the statistic is flat at three times γ,
+    // its median no deeper than its minimum, so the gait's γ never rises above the fixed one.
+    ZeroVelocityDetector detector;
+    Gait steady;
+    steady.stanceDps = 30.0;
+    steady.swingDps = 30.0;
+    const std::vector<ZeroVelocityDetector::Verdict> verdicts = judge(detector, 1.0, steady, 8.0);
+    for (const ZeroVelocityDetector::Verdict& v : verdicts) {
+        if (v.reading.tS < 1.1)
+            continue;
+        QVERIFY2(!v.still, qPrintable(QString::number(v.reading.tS)));
+        QCOMPARE(v.threshold, detector.settings().threshold);
+    }
+}
+
+void TestZeroVelocityDetector::aSessionThatStartsInMotionHasNoGaitToFollow()
+{
+    // The running gait from the first reading: no rest has been seen, so there is no gait to
+    // follow, and nothing is still.
+    ZeroVelocityDetector detector;
+    const std::vector<ZeroVelocityDetector::Verdict> verdicts = judge(detector, 0.0, Gait{}, 5.0);
+    for (const ZeroVelocityDetector::Verdict& v : verdicts) {
+        QVERIFY(!v.still);
+        QCOMPARE(v.threshold, detector.settings().threshold);
+    }
+}
+
+QTEST_APPLESS_MAIN(TestZeroVelocityDetector)
+#include "tst_zero_velocity_detector.moc"
