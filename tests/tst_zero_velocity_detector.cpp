@@ -73,6 +73,7 @@ private slots:
     void aRunnersStancesAreFoundOnceTheFixedThresholdFindsNone();
     void aSlowContinuousTurnIsNeverARest();
     void aSessionThatStartsInMotionHasNoGaitToFollow();
+    void readingsTooLargeToSquareAreMotion();
 };
 
 void TestZeroVelocityDetector::aWalksStancesAreJudgedByTheFixedThreshold()
@@ -156,6 +157,29 @@ void TestZeroVelocityDetector::aSessionThatStartsInMotionHasNoGaitToFollow()
     for (const ZeroVelocityDetector::Verdict& v : verdicts) {
         QVERIFY(!v.still);
         QCOMPARE(v.threshold, detector.settings().threshold);
+    }
+}
+
+void TestZeroVelocityDetector::readingsTooLargeToSquareAreMotion()
+{
+    // After a rest, 2 s whose force overflows the statistic (inf, and NaN once the mean force's
+    // direction is inf / inf): motion, and the gait's γ stays a number.
+    ZeroVelocityDetector detector;
+    std::vector<ZeroVelocityDetector::Verdict> verdicts;
+    for (int k = 0; k < 600; ++k) {
+        ImuReading r = turning(k, 0.0);
+        if (k >= 200)
+            r.specificForceMs2 = Vec3(1e200 * (k % 2 == 0 ? 1.0 : -1.0), 0.0, 1e300);
+        if (auto v = detector.push(r))
+            verdicts.push_back(*v);
+    }
+    for (const ZeroVelocityDetector::Verdict& v : detector.finish())
+        verdicts.push_back(v);
+    QCOMPARE(verdicts.size(), std::size_t{600});
+    for (const ZeroVelocityDetector::Verdict& v : verdicts) {
+        QVERIFY(std::isfinite(v.threshold));
+        if (v.reading.tS > 200 * kPeriodS)
+            QVERIFY(!v.still);
     }
 }
 

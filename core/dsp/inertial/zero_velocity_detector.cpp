@@ -46,8 +46,10 @@ void ZeroVelocityDetector::RecentStatistics::clear()
 
 int ZeroVelocityDetector::RecentStatistics::binOf(double statistic)
 {
-    const double bin = std::floor(std::log10(std::max(statistic, 1.0)) * kBinsPerDecade);
-    return static_cast<int>(std::clamp(bin, 0.0, static_cast<double>(kBins - 1)));
+    if (!(statistic > 1.0))   // also NaN, from readings too large to square
+        return 0;
+    const double bin = std::floor(std::log10(statistic) * kBinsPerDecade);
+    return bin < kBins - 1 ? static_cast<int>(bin) : kBins - 1;   // also infinite
 }
 
 double ZeroVelocityDetector::RecentStatistics::median() const
@@ -91,7 +93,7 @@ ZeroVelocityDetector::Verdict ZeroVelocityDetector::judge(std::size_t centre, st
 
 ZeroVelocityDetector::Verdict ZeroVelocityDetector::withGaitThreshold(Verdict verdict)
 {
-    if (!m_judging)
+    if (!m_judging || m_settings.adaptiveFactor <= 0.0)
         return verdict;
     const double tS = verdict.reading.tS;
     m_recent.add(tS, verdict.statistic, m_settings.adaptiveWindowS);
