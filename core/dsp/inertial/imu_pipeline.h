@@ -44,7 +44,7 @@ public:
         double tipRestVelocitySigmaMps = 0.001;
         /// A foot (no button, no tip offset: SHOE's rests) rolls through its stance and sways
         /// as it stands, so its rests do not measure the sensors' biases (docs/pipeline.md
-        /// §14.4): the filter takes the calibration's (none: the sensor's own) and holds them,
+        /// §14.3): the filter takes the calibration's (none: the sensor's own) and holds them,
         /// with no zero-rate updates; and a foot's impacts ask for more velocity noise.
         double footAccelNoiseMs2PerRtHz = 0.035;
         ZeroVelocityDetector::Settings detector;
