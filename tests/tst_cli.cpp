@@ -334,6 +334,67 @@ private slots:
         QVERIFY(r.out.isEmpty());
     }
 
+    void aButtonNeverPressedIsReported_data()
+    {
+        QTest::addColumn<QString>("source");
+        QTest::addColumn<QStringList>("extra");
+        QTest::addColumn<bool>("warned");
+        // The demo session (accelerometer only) and x-io's short walk (6-axis, preset imu),
+        // each with its button column held up throughout.
+        QTest::newRow("improved") << QStringLiteral("demo/session.csv") << QStringList{} << true;
+        QTest::newRow("imu") << QStringLiteral("xio-gait/short_walk.csv") << QStringList{} << true;
+        QTest::newRow("auto segmentation needs no button")
+            << QStringLiteral("demo/session.csv") << QStringList{QStringLiteral("--segmentation"), QStringLiteral("auto")}
+            << false;
+    }
+
+    void aButtonNeverPressedIsReported()
+    {
+        QFETCH(QString, source);
+        QFETCH(QStringList, extra);
+        QFETCH(bool, warned);
+        QFile in(data(qPrintable(source)));
+        QVERIFY(in.open(QIODevice::ReadOnly | QIODevice::Text));
+        QTemporaryDir dir;
+        QFile out(dir.filePath(QStringLiteral("never_pressed.csv")));
+        QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Text));
+        bool header = true;
+        while (!in.atEnd()) {
+            QByteArray line = in.readLine().trimmed();
+            if (line.startsWith('#')) {
+                out.write(line + '\n');
+                continue;
+            }
+            if (header) {   // x-io's columns, in their order, under accelnav's names and a button
+                header = false;
+                out.write(line.endsWith(",button") ? line + '\n' : QByteArray("t_s,gx_dps,gy_dps,gz_dps,ax_g,ay_g,az_g,button\n"));
+                continue;
+            }
+            if (source.startsWith(QLatin1String("demo/")))
+                line.chop(1);   // its button column's last digit
+            else
+                line.append(',');
+            out.write(line + "0\n");
+        }
+        out.close();
+        const Result r = run(QStringList{QStringLiteral("process"), out.fileName(), QStringLiteral("--json")} + extra);
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject doc = QJsonDocument::fromJson(r.out).object();
+        bool found = false;
+        for (const QJsonValue& w : doc[QStringLiteral("warnings")].toArray())
+            found = found || w.toString().contains(QLatin1String("the button is never pressed"));
+        QCOMPARE(found, warned);
+        if (warned)
+            QCOMPARE(doc[QStringLiteral("strokes")].toArray().size(), 0);
+        else
+            QVERIFY(!doc[QStringLiteral("strokes")].toArray().isEmpty());
+        // As recorded, the demo session's presses cut strokes and raise no such warning.
+        if (source.startsWith(QLatin1String("demo/"))) {
+            const Result recorded = run({QStringLiteral("process"), data(qPrintable(source)), QStringLiteral("--json")});
+            QVERIFY(!recorded.out.contains("the button is never pressed"));
+        }
+    }
+
     void truncatedLastLineIsAWarningAndTheRestIsProcessed()
     {
         const QString path = fixture("truncated_last_line.csv");

@@ -68,6 +68,15 @@ int writeResults(const Options& options, const std::string& preset, double sampl
     return kExitOk;
 }
 
+/// A button column that is never pressed cuts no stroke: say so, or the run reads as a session
+/// without motion (docs/formats.md §5).
+void warnIfNeverPressed(const io::SessionReader& reader, bool pressed, std::vector<std::string>& runWarnings)
+{
+    if (reader.hasButtonColumn() && !pressed)
+        runWarnings.emplace_back("the button is never pressed in this session, so no stroke is cut by it "
+                                 "(a session without a button column is cut at its rests)");
+}
+
 /// Preset imu over the whole session: the strokes and their places in the reference's frame.
 int runImuProcess(const Options& options, io::SessionReader& reader, const dsp::Calibration& calibration,
                   std::vector<std::string> runWarnings, std::ostream& out, std::ostream& err)
@@ -76,8 +85,11 @@ int runImuProcess(const Options& options, io::SessionReader& reader, const dsp::
                               reader.hasButtonColumn());
     const std::vector<double> none;
     dsp::Sample sample;
-    while (reader.next(sample))
+    bool pressed = false;
+    while (reader.next(sample)) {
+        pressed = pressed || sample.button;
         run.push(sample, options.referenceAtStart ? none : reader.referenceTimesS());
+    }
     if (reader.error()) {
         err << "accelnav-cli: " << reader.error()->toString() << '\n';
         return kExitUsage;
@@ -89,6 +101,7 @@ int runImuProcess(const Options& options, io::SessionReader& reader, const dsp::
     }
     for (std::string& w : run.warnings())
         runWarnings.push_back(std::move(w));
+    warnIfNeverPressed(reader, pressed, runWarnings);
     std::vector<dsp::StrokeResult>& strokes = run.strokes();
     if (options.format == OutputFormat::Text && options.output.empty()) {
         printTable(strokes, dsp::toString(dsp::Preset::Imu), out);
@@ -143,9 +156,12 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
         strokes.push_back(std::move(r));
     };
     dsp::Sample sample;
-    while (reader.next(sample))
+    bool pressed = false;
+    while (reader.next(sample)) {
+        pressed = pressed || sample.button;
         if (auto r = pipeline.push(sample))
             keep(std::move(*r));
+    }
     if (reader.error()) {
         err << "accelnav-cli: " << reader.error()->toString() << '\n';
         return kExitUsage;
@@ -159,6 +175,8 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
     }
     if (pipeline.diagnostics().timeGaps > 0)
         runWarnings.push_back(std::to_string(pipeline.diagnostics().timeGaps) + " gaps in the time stamps");
+    if (settings.segmentation != dsp::SegmentationMode::Auto)   // auto finds motion without the button
+        warnIfNeverPressed(reader, pressed, runWarnings);
     if (const std::size_t shortPresses = pipeline.diagnostics().pressesTooShort; shortPresses > 0) {
         // docs/formats.md §5: a press too short to measure is never lost without a trace.
         std::string times;
