@@ -32,6 +32,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -312,6 +313,34 @@ private slots:
         const QString png = dir.filePath(QStringLiteral("walk.png"));
         QVERIFY2(review.exportFigures(png, error), qPrintable(error));
         QCOMPARE(QImage(png).size(), panel.size());
+    }
+
+    void aButtonNeverPressedIsReportedAsTheCommandLineReportsIt()
+    {
+        // The demo session with its button held up throughout: no stroke, and the run says
+        // why, in accelnav-cli's words; as recorded, its presses cut its strokes and say nothing.
+        ui::ReviewSession session;
+        session.hasButton = true;
+        session.sampleRateHz = 120.0;
+        io::SessionReader reader;
+        QVERIFY(reader.open(std::string(ACCELNAV_DATA_DIR) + "/demo/session.csv"));
+        dsp::Sample s;
+        while (reader.next(s))
+            session.samples.push_back(s);
+        const auto neverPressed = [](const ui::ReviewRun& run) {
+            return std::any_of(run.warnings.begin(), run.warnings.end(), [](const std::string& w) {
+                return w.find("the button is never pressed") != std::string::npos;
+            });
+        };
+        const ReviewChoice improved;
+        const ui::ReviewRun recorded = ui::ReviewJob::runNow(session, improved, dsp::Calibration{});
+        QVERIFY(!recorded.strokes.empty());
+        QVERIFY(!neverPressed(recorded));
+        for (dsp::Sample& sample : session.samples)
+            sample.button = false;
+        const ui::ReviewRun held = ui::ReviewJob::runNow(session, improved, dsp::Calibration{});
+        QVERIFY(held.strokes.empty());
+        QVERIFY(neverPressed(held));
     }
 
     void accelerometerSessionDoesNotOfferImu()

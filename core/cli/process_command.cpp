@@ -8,6 +8,7 @@
 #include "io/result_file.h"
 #include "io/session_reader.h"
 #include "report/imu_session_run.h"
+#include "report/session_inputs.h"
 
 #include <cstdio>
 #include <ostream>
@@ -69,12 +70,11 @@ int writeResults(const Options& options, const std::string& preset, double sampl
 }
 
 /// A button column that is never pressed cuts no stroke: say so, or the run reads as a session
-/// without motion (docs/formats.md §5).
+/// without motion.
 void warnIfNeverPressed(const io::SessionReader& reader, bool pressed, std::vector<std::string>& runWarnings)
 {
-    if (reader.hasButtonColumn() && !pressed)
-        runWarnings.emplace_back("the button is never pressed in this session, so no stroke is cut by it "
-                                 "(a session without a button column is cut at its rests)");
+    if (auto w = report::neverPressedWarning(reader.hasButtonColumn(), pressed))
+        runWarnings.push_back(std::move(*w));
 }
 
 /// Preset imu over the whole session: the strokes and their places in the reference's frame.

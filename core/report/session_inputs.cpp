@@ -88,4 +88,12 @@ std::vector<Configuration> defaultConfigurationsFor(const std::vector<std::strin
     return configurations;
 }
 
+std::optional<std::string> neverPressedWarning(bool hasButtonColumn, bool pressed)
+{
+    if (!hasButtonColumn || pressed)
+        return std::nullopt;
+    return "the button is never pressed in this session, so no stroke is cut by it "
+           "(a session without a button column is cut at its rests)";
+}
+
 } // namespace accelnav::report

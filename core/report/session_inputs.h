@@ -5,6 +5,7 @@
 
 #include "report/experiment_report.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,5 +33,10 @@ struct SessionInputs {
 /// The report's configurations when the user names none: defaultConfigurations(), with
 /// preset imu beside improved when any of the sessions has a gyroscope (docs/formats.md §8).
 [[nodiscard]] std::vector<Configuration> defaultConfigurationsFor(const std::vector<std::string>& inputs);
+
+/// The run's warning for a session whose button column is never pressed, so that its button
+/// cuts no stroke (docs/formats.md §5); none when it is pressed or there is no such column.
+/// Not for a run that cuts its strokes without the button (--segmentation auto).
+[[nodiscard]] std::optional<std::string> neverPressedWarning(bool hasButtonColumn, bool pressed);
 
 } // namespace accelnav::report

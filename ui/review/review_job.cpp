@@ -3,6 +3,7 @@
 #include "dsp/stroke_pipeline.h"
 #include "io/session_reader.h"
 #include "report/imu_session_run.h"
+#include "report/session_inputs.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -148,6 +149,15 @@ void addInputWarnings(const ReviewSession& session, const dsp::Calibration& cali
         run.warnings.push_back(w.toString());
 }
 
+/// A button column never pressed cuts no stroke (unless the run cuts without it).
+void addNeverPressedWarning(const ReviewSession& session, ReviewRun& run)
+{
+    const bool pressed = std::any_of(session.samples.begin(), session.samples.end(),
+                                     [](const dsp::Sample& s) { return s.button; });
+    if (auto w = report::neverPressedWarning(session.hasButton, pressed))
+        run.warnings.push_back(std::move(*w));
+}
+
 /// Preset imu over the session, through the loop accelnav-cli process runs
 /// (report/imu_session_run.h), so the review lists the strokes process --json writes.
 ReviewRun runImuPipeline(const ReviewSession& session, const ReviewChoice& choice, const dsp::Calibration& calibration,
@@ -181,6 +191,7 @@ ReviewRun runImuPipeline(const ReviewSession& session, const ReviewChoice& choic
     run.spans.assign(run.strokes.size(), StrokeSpan{});
     for (std::string& w : imu.warnings())
         run.warnings.push_back(std::move(w));
+    addNeverPressedWarning(session, run);
     run.elapsedS = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
     return run;
 }
@@ -241,6 +252,8 @@ ReviewRun runPipeline(const ReviewSession& session, const ReviewChoice& choice, 
     addInputWarnings(session, calibration, run);
     if (pipeline.diagnostics().timeGaps > 0)
         run.warnings.push_back(std::to_string(pipeline.diagnostics().timeGaps) + " gaps in the time stamps");
+    if (settings.segmentation != dsp::SegmentationMode::Auto)
+        addNeverPressedWarning(session, run);
     run.elapsedS = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
     return run;
 }
