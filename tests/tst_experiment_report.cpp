@@ -26,6 +26,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace accelnav;
@@ -328,6 +329,42 @@ private slots:
         QCOMPARE(rows.size(), std::size_t(24));
         QCOMPARE(rows.front().session, m_sessions[0].session);
         QCOMPARE(rows.back().session, m_sessions[3].session);
+    }
+
+    void aButtonNeverPressedIsInTheSessionsWarnings()
+    {
+        // A copy of a good session with its button column held at 0: no stroke, and the
+        // session's summary says why, in accelnav-cli's words.
+        const QString held = m_dir.filePath(QStringLiteral("held/session.csv"));
+        QVERIFY(QDir().mkpath(QFileInfo(held).path()));
+        QList<QByteArray> lines = readAll(QString::fromStdString(m_sessions[2].session)).split('\n');
+        bool header = true;
+        for (QByteArray& line : lines) {
+            if (line.isEmpty() || line.startsWith('#'))
+                continue;
+            if (header) {
+                QVERIFY(line.endsWith(",button"));
+                header = false;
+                continue;
+            }
+            line[line.size() - 1] = '0';
+        }
+        QFile out(held);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(lines.join('\n'));
+        out.close();
+        report::ExperimentSettings s = settingsFor({m_sessions[2].session, held.toStdString()});
+        s.truth.kind = report::TruthKind::ExpectedLength;
+        s.configurations = {configuration("improved")};
+        const report::ExperimentReport r = report::runExperiment(s);
+        QCOMPARE(r.sessions.size(), std::size_t(2));
+        const auto neverPressed = [](const report::SessionSummary& summary) {
+            return std::any_of(summary.warnings.begin(), summary.warnings.end(), [](const std::string& w) {
+                return w.find("the button is never pressed") != std::string::npos;
+            });
+        };
+        QVERIFY(!neverPressed(r.sessions[0]));
+        QVERIFY(neverPressed(r.sessions[1]));
     }
 
     void sessionWithoutGroundTruthIsSkipped()

@@ -115,7 +115,7 @@ struct SessionSummary {
     std::string groundTruth;             ///< the file its truth came from, if any
     double sampleRateHz = 0.0;
     std::int64_t samples = 0;
-    std::vector<std::string> warnings;   ///< "file:line: reason" the reader reported
+    std::vector<std::string> warnings;   ///< "file:line: reason" the reader reported; a button never pressed
 };
 
 /// The whole report.

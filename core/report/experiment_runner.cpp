@@ -121,6 +121,7 @@ std::vector<std::vector<Estimate>> runPipelines(io::SessionReader& reader, const
 {
     const double rangeG = reader.metadata().rangeG.value_or(0.0);
     std::vector<ConfigurationPipeline> pipelines(settings.configurations.size());
+    bool cutByButton = false;   // some configuration's strokes are cut by the button
     for (std::size_t k = 0; k < pipelines.size(); ++k) {
         const Configuration& c = settings.configurations[k];
         if (!canRun(c, reader)) {
@@ -132,15 +133,19 @@ std::vector<std::vector<Estimate>> runPipelines(io::SessionReader& reader, const
         } else if (c.choice.preset == dsp::Preset::Imu) {
             pipelines[k].imu.emplace(imuSettingsFor(reader.metadata(), false), settings.calibration,
                                      reader.hasButtonColumn());
+            cutByButton = true;
         } else {
             dsp::PipelineSettings s = c.choice.settingsFor(reader.sampleRateHz(), rangeG);
             s.keepTraces = true;   // for the acceleration columns; dropped stroke by stroke
+            cutByButton = cutByButton || s.segmentation != dsp::SegmentationMode::Auto;
             pipelines[k].strokes.emplace(s, settings.calibration);
         }
     }
     dsp::Sample sample;
     std::int64_t count = 0;
+    bool pressed = false;
     while (reader.next(sample)) {
+        pressed = pressed || sample.button;
         if (++count % kCancelCheckSamples == 0 && cancel && cancel->load()) {
             outcome.cancelled = true;
             return {};
@@ -167,6 +172,9 @@ std::vector<std::vector<Estimate>> runPipelines(io::SessionReader& reader, const
         estimates.push_back(std::move(p.estimates));
     }
     outcome.summary.samples = count;
+    if (cutByButton)
+        if (auto w = neverPressedWarning(reader.hasButtonColumn(), pressed))
+            outcome.summary.warnings.push_back(std::move(*w));
     return estimates;
 }
 
