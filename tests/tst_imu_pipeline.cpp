@@ -601,7 +601,7 @@ void TestImuPipeline::aFootsRestsHoldTheCalibrationsBiases()
 {
     // A foot's stance rolls and its standing sways (x-io's short walk: its quiet standing
     // seconds read −0.05 to −0.18 deg/s about y), so its rests do not measure the biases: the
-    // filter keeps the calibration's, however long the walk (docs/pipeline.md §14.4).
+    // filter keeps the calibration's, however long the walk (docs/pipeline.md §14.3).
     io::SessionReader reader;
     QVERIFY(reader.open(walkPath("short_walk.csv")));
     Calibration calibration;
@@ -616,7 +616,8 @@ void TestImuPipeline::aFootsRestsHoldTheCalibrationsBiases()
     QCOMPARE(pipeline.diagnostics().gyroBiasDps, Vec3::Zero().eval());
     QCOMPARE(pipeline.filter().state().gyroBiasRadps, Vec3::Zero().eval());
     QCOMPARE(pipeline.filter().state().accelBiasMs2, Vec3::Zero().eval());
-    // A pointer's rests (the same readings with a button held up between strides) do move it.
+    // The same readings as a pointer's whose button stays up (every reading a rest): its
+    // rests do move the bias.
     io::SessionReader again;
     QVERIFY(again.open(walkPath("short_walk.csv")));
     ImuPipeline pointer({}, calibration, true);
