@@ -11,6 +11,7 @@
 #include "report/session_inputs.h"
 
 #include <cstdio>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -77,6 +78,42 @@ void warnIfNeverPressed(const io::SessionReader& reader, bool pressed, std::vect
         runWarnings.push_back(std::move(*w));
 }
 
+/// The reader's warnings: on stderr as they are, and among the run's.
+void takeReaderWarnings(const io::SessionReader& reader, std::vector<std::string>& runWarnings, std::ostream& err)
+{
+    for (const io::FileWarning& w : reader.warnings()) {
+        err << "accelnav-cli: warning: " << w.toString() << '\n';
+        runWarnings.push_back(w.toString());
+    }
+}
+
+/// The text table to stdout, when no -o and no --json/--csv asked for a file format.
+bool printedAsText(const Options& options, const std::vector<dsp::StrokeResult>& strokes, const std::string& preset,
+                   const std::vector<std::string>& runWarnings, std::ostream& out)
+{
+    if (options.format != OutputFormat::Text || !options.output.empty())
+        return false;
+    printTable(strokes, preset, out);
+    for (const std::string& w : runWarnings)
+        out << "warning: " << w << '\n';
+    return true;
+}
+
+/// docs/formats.md §5: a press too short to measure is never lost without a trace.
+std::optional<std::string> pressTooShortWarning(const dsp::StrokePipeline& pipeline,
+                                                const dsp::PipelineSettings& settings)
+{
+    const std::size_t shortPresses = pipeline.diagnostics().pressesTooShort;
+    if (shortPresses == 0)
+        return std::nullopt;
+    std::string times;
+    for (const double t : pipeline.diagnostics().pressTooShortS)
+        times += (times.empty() ? "" : ", ") + dsp::fixedText(t, 3) + " s";
+    return std::string(dsp::toString(dsp::FindingCode::PressTooShort)) + ": " + std::to_string(shortPresses)
+        + " button press" + (shortPresses == 1 ? "" : "es") + " shorter than "
+        + dsp::fixedText(dsp::segmenterSettingsFor(settings).minStrokeS, 2) + " s gave no stroke (at " + times + ")";
+}
+
 /// Preset imu over the whole session: the strokes and their places in the reference's frame.
 int runImuProcess(const Options& options, io::SessionReader& reader, const dsp::Calibration& calibration,
                   std::vector<std::string> runWarnings, std::ostream& out, std::ostream& err)
@@ -95,23 +132,62 @@ int runImuProcess(const Options& options, io::SessionReader& reader, const dsp::
         return kExitUsage;
     }
     run.finish();
-    for (const io::FileWarning& w : reader.warnings()) {
-        err << "accelnav-cli: warning: " << w.toString() << '\n';
-        runWarnings.push_back(w.toString());
-    }
+    takeReaderWarnings(reader, runWarnings, err);
     for (std::string& w : run.warnings())
         runWarnings.push_back(std::move(w));
     warnIfNeverPressed(reader, pressed, runWarnings);
     std::vector<dsp::StrokeResult>& strokes = run.strokes();
-    if (options.format == OutputFormat::Text && options.output.empty()) {
-        printTable(strokes, dsp::toString(dsp::Preset::Imu), out);
-        for (const std::string& w : runWarnings)
-            out << "warning: " << w << '\n';
+    if (printedAsText(options, strokes, dsp::toString(dsp::Preset::Imu), runWarnings, out))
         return kExitOk;
-    }
     for (dsp::StrokeResult& r : strokes)
         dropTrajectoryUnlessAsked(options, r);
     return writeResults(options, dsp::toString(dsp::Preset::Imu), reader.sampleRateHz(), strokes, run.chained(),
+                        runWarnings, out, err);
+}
+
+/// An accelerometer-only preset over the whole session, one stroke at a time.
+int runAccelerometerProcess(const Options& options, io::SessionReader& reader, const dsp::Calibration& calibration,
+                            std::vector<std::string> runWarnings, std::ostream& out, std::ostream& err)
+{
+    const double rangeG = reader.metadata().rangeG.value_or(0.0);
+    const dsp::PipelineSettings settings = options.pipeline.settingsFor(reader.sampleRateHz(), rangeG);
+    dsp::StrokePipeline pipeline(settings, calibration);
+
+    // Only the per-stroke results are kept, so memory follows the number of strokes,
+    // not the length of the session.
+    std::vector<dsp::StrokeResult> strokes;
+    auto keep = [&](dsp::StrokeResult&& r) {
+        dropTrajectoryUnlessAsked(options, r);
+        strokes.push_back(std::move(r));
+    };
+    dsp::Sample sample;
+    bool pressed = false;
+    while (reader.next(sample)) {
+        pressed = pressed || sample.button;
+        if (auto r = pipeline.push(sample))
+            keep(std::move(*r));
+    }
+    if (reader.error()) {
+        err << "accelnav-cli: " << reader.error()->toString() << '\n';
+        return kExitUsage;
+    }
+    if (auto r = pipeline.finish())
+        keep(std::move(*r));
+
+    takeReaderWarnings(reader, runWarnings, err);
+    if (pipeline.diagnostics().timeGaps > 0)
+        runWarnings.push_back(std::to_string(pipeline.diagnostics().timeGaps) + " gaps in the time stamps");
+    if (settings.segmentation != dsp::SegmentationMode::Auto)   // auto finds motion without the button
+        warnIfNeverPressed(reader, pressed, runWarnings);
+    if (auto w = pressTooShortWarning(pipeline, settings))
+        runWarnings.push_back(std::move(*w));
+
+    if (printedAsText(options, strokes, dsp::toString(options.pipeline.preset), runWarnings, out))
+        return kExitOk;
+    // docs/pipeline.md §11: the session's own "# reference:" lines, unless told to chain from the start.
+    const std::vector<dsp::ChainedStroke> chained =
+        dsp::chainStrokes(strokes, options.referenceAtStart ? std::vector<double>{} : reader.referenceTimesS());
+    return writeResults(options, dsp::toString(options.pipeline.preset), settings.sampleRateHz, strokes, chained,
                         runWarnings, out, err);
 }
 
@@ -143,62 +219,7 @@ int runProcess(const Options& options, std::ostream& out, std::ostream& err)
     }
     if (imu)
         return runImuProcess(options, reader, calibration, runWarnings, out, err);
-
-    const double rangeG = reader.metadata().rangeG.value_or(0.0);
-    const dsp::PipelineSettings settings = options.pipeline.settingsFor(reader.sampleRateHz(), rangeG);
-    dsp::StrokePipeline pipeline(settings, calibration);
-
-    // Only the per-stroke results are kept, so memory follows the number of strokes,
-    // not the length of the session.
-    std::vector<dsp::StrokeResult> strokes;
-    auto keep = [&](dsp::StrokeResult&& r) {
-        dropTrajectoryUnlessAsked(options, r);
-        strokes.push_back(std::move(r));
-    };
-    dsp::Sample sample;
-    bool pressed = false;
-    while (reader.next(sample)) {
-        pressed = pressed || sample.button;
-        if (auto r = pipeline.push(sample))
-            keep(std::move(*r));
-    }
-    if (reader.error()) {
-        err << "accelnav-cli: " << reader.error()->toString() << '\n';
-        return kExitUsage;
-    }
-    if (auto r = pipeline.finish())
-        keep(std::move(*r));
-
-    for (const io::FileWarning& w : reader.warnings()) {
-        err << "accelnav-cli: warning: " << w.toString() << '\n';
-        runWarnings.push_back(w.toString());
-    }
-    if (pipeline.diagnostics().timeGaps > 0)
-        runWarnings.push_back(std::to_string(pipeline.diagnostics().timeGaps) + " gaps in the time stamps");
-    if (settings.segmentation != dsp::SegmentationMode::Auto)   // auto finds motion without the button
-        warnIfNeverPressed(reader, pressed, runWarnings);
-    if (const std::size_t shortPresses = pipeline.diagnostics().pressesTooShort; shortPresses > 0) {
-        // docs/formats.md §5: a press too short to measure is never lost without a trace.
-        std::string times;
-        for (const double t : pipeline.diagnostics().pressTooShortS)
-            times += (times.empty() ? "" : ", ") + dsp::fixedText(t, 3) + " s";
-        runWarnings.push_back(std::string(dsp::toString(dsp::FindingCode::PressTooShort)) + ": "
-                              + std::to_string(shortPresses) + " button press" + (shortPresses == 1 ? "" : "es")
-                              + " shorter than " + dsp::fixedText(dsp::segmenterSettingsFor(settings).minStrokeS, 2)
-                              + " s gave no stroke (at " + times + ")");
-    }
-
-    if (options.format == OutputFormat::Text && options.output.empty()) {
-        printTable(strokes, dsp::toString(options.pipeline.preset), out);
-        for (const std::string& w : runWarnings)
-            out << "warning: " << w << '\n';
-        return kExitOk;
-    }
-    // docs/pipeline.md §11: the session's own "# reference:" lines, unless told to chain from the start.
-    const std::vector<dsp::ChainedStroke> chained =
-        dsp::chainStrokes(strokes, options.referenceAtStart ? std::vector<double>{} : reader.referenceTimesS());
-    return writeResults(options, dsp::toString(options.pipeline.preset), settings.sampleRateHz, strokes, chained,
-                        runWarnings, out, err);
+    return runAccelerometerProcess(options, reader, calibration, runWarnings, out, err);
 }
 
 } // namespace accelnav::cli
