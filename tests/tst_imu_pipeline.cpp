@@ -181,6 +181,8 @@ private slots:
     void repeatedTimeStampsAreNotIntegrated();
     void aHostsBurstsOfStampsAreTheSensorsEvenClock();
     void aFootsRestsHoldTheCalibrationsBiases();
+    void aRestSaysOnlyWhatItIsToldOfTheVertical();
+    void aFootStillComingDownWhenSHOECallsItStillIsNotLifted();
     void xioWalksEndNearTheirStart_data();
     void xioWalksEndNearTheirStart();
 };
@@ -629,6 +631,98 @@ void TestImuPipeline::aFootsRestsHoldTheCalibrationsBiases()
     QVERIFY(pointer.filter().state().gyroBiasRadps.norm() > 0.0);
 }
 
+void TestImuPipeline::aRestSaysOnlyWhatItIsToldOfTheVertical()
+{
+    // A level filter whose velocity has grown uncertain at rest (no reading couples its vertical
+    // to its horizontal: the force is gravity along z, the biases' priors are diagonal).
+    ErrorStateFilter::Settings settings;
+    settings.accelNoiseMs2PerRtHz = 0.05;
+    ImuReading reading;
+    reading.specificForceMs2 = Vec3(0.0, 0.0, settings.gravityMs2);
+    NavigationState initial;
+    initial.velocityMps = Vec3(0.04, -0.02, -0.03);
+    const auto levelFilter = [&] {
+        ErrorStateFilter filter(settings);
+        reading.tS = 0.0;
+        filter.reset(initial, reading);
+        for (int k = 1; k <= 100; ++k) {
+            reading.tS = k * 0.005;
+            (void)filter.predict(reading);
+        }
+        return filter;
+    };
+    using error_index::kVelocity;
+    const double sigma = settings.zeroVelocitySigmaMps;
+
+    // Nothing of the vertical: its velocity and variance are as they were, the horizontal is
+    // pulled to rest as always.
+    ErrorStateFilter unmeasured = levelFilter();
+    const Vec3 before = unmeasured.state().velocityMps;
+    const double verticalVariance = unmeasured.covariance()(kVelocity + 2, kVelocity + 2);
+    const double horizontalVariance = unmeasured.covariance()(kVelocity, kVelocity);
+    QVERIFY(verticalVariance > 1e-4);
+    (void)unmeasured.zeroVelocityUpdate(Vec3::Zero(), 1, 1.0, RestVertical{false, 0.0, 0.0});
+    QCOMPARE(unmeasured.state().velocityMps.z(), before.z());
+    QCOMPARE(unmeasured.covariance()(kVelocity + 2, kVelocity + 2), verticalVariance);
+    const double pulled = horizontalVariance / (horizontalVariance + sigma * sigma);
+    QVERIFY(std::abs(unmeasured.state().velocityMps.x() - before.x() * (1.0 - pulled)) < 1e-12);
+
+    // A vertical velocity to be: the scalar Kalman step towards it, with the extra σ in
+    // quadrature.
+    ErrorStateFilter landing = levelFilter();
+    const double target = -0.025, extra = 0.02;
+    (void)landing.zeroVelocityUpdate(Vec3::Zero(), 1, 1.0, RestVertical{true, target, extra});
+    const double gain = verticalVariance / (verticalVariance + sigma * sigma + extra * extra);
+    QVERIFY(std::abs(landing.state().velocityMps.z() - (before.z() + gain * (target - before.z()))) < 1e-12);
+    QVERIFY(std::abs(landing.covariance()(kVelocity + 2, kVelocity + 2) - (1.0 - gain) * verticalVariance) < 1e-12);
+}
+
+namespace {
+
+/// A foot's stride (docs/pipeline.md §14.4): 2 s standing, then 1.2 m forward in 1 s
+/// (minimum jerk) lifted by up to 8 cm (sin² of the stride's share) and pitched by up to
+/// 30° and back, then standing again. At the stride's end the foot still comes down at
+/// 0.08·π·|sin 2πs| m/s, with so little acceleration and rotation that SHOE calls it still.
+Pose footStride(double t)
+{
+    const double s = std::clamp(t - 2.0, 0.0, 1.0);
+    Pose p;
+    p.tipM = Vec3(1.2 * minimumJerk(t, 2.0, 1.0), 0.0, 0.08 * std::pow(std::sin(M_PI * s), 2));
+    const double pitch = 30.0 * kDeg * std::sin(2.0 * M_PI * s) * std::pow(std::sin(M_PI * s), 2);
+    p.qBodyToNav = Quat(Eigen::AngleAxisd(pitch, Vec3::UnitY()));
+    return p;
+}
+
+} // namespace
+
+void TestImuPipeline::aFootStillComingDownWhenSHOECallsItStillIsNotLifted()
+{
+    const std::vector<Sample> samples = readingsOf(footStride, Vec3::Zero(), 5.0, 400.0);
+    // No button, no tip offset: a foot.
+    const std::vector<ImuStroke> landed = runPipeline(samples, {}, false);
+    QCOMPARE(landed.size(), std::size_t{1});
+    // SHOE ends the stride before the foot is down, while it still descends at over 2 cm/s.
+    const double endS = landed.front().stroke.endS;
+    QVERIFY(endS < 2.995);
+    const double descentMps = 0.08 * M_PI * std::sin(2.0 * M_PI * (endS - 2.0));
+    QVERIFY2(descentMps < -0.02, qPrintable(QString::number(descentMps)));
+    // The landing's rests let the strapdown bring it down: the foot ends on the floor it left.
+    const Vec3 endMm = landed.front().chained.positionM * 1000.0;
+    qInfo("landing foot: stride ends at %.3f s, foot coming down at %.1f cm/s; end %.2f %.2f %.2f mm", endS,
+          descentMps * 100.0, endMm.x(), endMm.y(), endMm.z());
+    QVERIFY2(std::abs(endMm.z()) < 2.0, qPrintable(QString::number(endMm.z())));
+    QVERIFY(std::abs(endMm.x() - 1200.0) < 15.0);
+    // Every reading SHOE calls still taken as still: the stride is lifted by the descent it
+    // was told never happened, about half the stride's time times that speed.
+    ImuPipeline::Settings plain;
+    plain.footLandingS = 0.0;
+    const std::vector<ImuStroke> lifted = runPipeline(samples, {}, false, plain);
+    QCOMPARE(lifted.size(), std::size_t{1});
+    const double liftedMm = lifted.front().chained.positionM.z() * 1000.0;
+    qInfo("every still reading a rest: end height %.2f mm", liftedMm);
+    QVERIFY2(liftedMm > 10.0, qPrintable(QString::number(liftedMm)));
+}
+
 void TestImuPipeline::xioWalksEndNearTheirStart_data()
 {
     QTest::addColumn<QString>("file");
@@ -638,10 +732,10 @@ void TestImuPipeline::xioWalksEndNearTheirStart_data()
     // x-io's README: 16 and 38 strides, both walks end where they began. x-io's own method ends
     // 59 / 82 mm (horizontal / 3D) and 362 / 421 mm away. The lines: within 40 and
     // 200 mm horizontally, under 82 and 421 mm in 3D. The short walk's 3D line is not met
-    // (docs/pipeline.md §14.6: 18 / 243 mm): its bound is what preset imu reaches, with a margin.
+    // (docs/pipeline.md §14.6: 18 / 194 mm): its bound is what preset imu reaches, with a margin.
     // The detector misses a few short stances, so some strides come as one motion: at least
     // 80 % of x-io's stride count, never more strokes than strides plus a few.
-    QTest::newRow("short_walk") << "short_walk.csv" << 16 << 40.0 << 260.0;
+    QTest::newRow("short_walk") << "short_walk.csv" << 16 << 40.0 << 210.0;
     QTest::newRow("long_walk") << "long_walk.csv" << 38 << 200.0 << 421.0;
 }
 

@@ -71,6 +71,17 @@ def truth_at(t_s, times, positions):
     return np.array([np.interp(t_s, times, positions[:, axis]) for axis in range(3)])
 
 
+def truth_at_landings(strokes, trial):
+    """The truth where each stroke has landed (where the next one starts), from the first
+    stroke's start."""
+    times = trial["ts"].ravel() - trial["ts"].ravel()[0]
+    truth = trial["gt"]
+    landed = [strokes[i + 1]["start_s"] if i + 1 < len(strokes) else strokes[i]["end_s"] + 0.2
+              for i in range(len(strokes))]
+    origin = truth_at(strokes[0]["start_s"], times, truth)
+    return np.array([truth_at(t, times, truth) - origin for t in landed])
+
+
 def score(args):
     mat, cli = args
     name = os.path.splitext(os.path.basename(mat))[0]
@@ -84,12 +95,7 @@ def score(args):
     strokes = json.loads(run.stdout)["strokes"]
     if not strokes:
         return name, None, "no strokes"
-    times = trial["ts"].ravel() - trial["ts"].ravel()[0]
-    truth = trial["gt"]
-    landed = [strokes[i + 1]["start_s"] if i + 1 < len(strokes) else strokes[i]["end_s"] + 0.2
-              for i in range(len(strokes))]
-    origin = truth_at(strokes[0]["start_s"], times, truth)
-    want = np.array([truth_at(t, times, truth) - origin for t in landed])
+    want = truth_at_landings(strokes, trial)
     got = np.array([s["position_cm"] for s in strokes]) / 100.0
     got[:, 1] *= -1.0
     angle = math.atan2(float(np.sum(got[:, 0] * want[:, 1] - got[:, 1] * want[:, 0])),

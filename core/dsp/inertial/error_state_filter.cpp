@@ -96,13 +96,20 @@ Eigen::Matrix<double, Rows, 3> ErrorStateFilter::BlockMeasurement::transposedTim
     return y;
 }
 
-ErrorVector ErrorStateFilter::update(const BlockMeasurement& h, const Vec3& innovation, double sigma)
+void ErrorStateFilter::BlockMeasurement::dropRow(int row)
 {
-    const double variance = sigma * sigma;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k)
+        block[k].row(row).setZero();
+}
+
+ErrorVector ErrorStateFilter::update(const BlockMeasurement& h, const Vec3& innovation, const Vec3& sigma)
+{
+    const Mat3 variance = sigma.cwiseProduct(sigma).asDiagonal();
     const Eigen::Matrix<double, 3, kErrorStates> hp = h.times(m_covariance);
-    const Mat3 s = h.transposedTimes(hp) + Mat3::Identity() * variance;
-    // S = H P Hᵀ + σ² I is 3 × 3 and far from singular: its closed-form inverse is exact enough
-    // and several times cheaper than a factorisation solved for 15 columns.
+    const Mat3 s = h.transposedTimes(hp) + variance;
+    // S = H P Hᵀ + R is 3 × 3 and far from singular (a dropped row is R's alone): its
+    // closed-form inverse is exact enough and several times cheaper than a factorisation
+    // solved for 15 columns.
     const Eigen::Matrix<double, kErrorStates, 3> gain = (s.inverse() * hp).transpose();
     const ErrorVector correction = gain * innovation;
     // Joseph form: stays symmetric and positive under round-off over hours of rests. Factored,
@@ -118,7 +125,8 @@ ErrorVector ErrorStateFilter::update(const BlockMeasurement& h, const Vec3& inno
     return correction;
 }
 
-ErrorVector ErrorStateFilter::zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int samples, double sigmaScale)
+ErrorVector ErrorStateFilter::zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int samples, double sigmaScale,
+                                                  const RestVertical& vertical)
 {
     using namespace error_index;
     const Mat3 bodyToNav = m_state.qBodyToNav.toRotationMatrix();
@@ -127,15 +135,25 @@ ErrorVector ErrorStateFilter::zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int
     h.add(kVelocity, Mat3::Identity());
     h.add(kAttitude, -skew(leverVelocity));
     h.add(kGyroBias, bodyToNav * skew(tipOffsetBodyM));
-    const Vec3 innovation = -(m_state.velocityMps + leverVelocity);
-    return update(h, innovation, sigmaScale * m_settings.zeroVelocitySigmaMps / std::sqrt(std::max(1, samples)));
+    Vec3 innovation = -(m_state.velocityMps + leverVelocity);
+    const double restSigma = sigmaScale * m_settings.zeroVelocitySigmaMps / std::sqrt(std::max(1, samples));
+    Vec3 sigma = Vec3::Constant(restSigma);
+    if (!vertical.measured) {
+        h.dropRow(2);
+        innovation.z() = 0.0;
+    } else {
+        innovation.z() += vertical.velocityMps;
+        sigma.z() = std::hypot(restSigma, vertical.extraSigmaMps);
+    }
+    return update(h, innovation, sigma);
 }
 
 ErrorVector ErrorStateFilter::zeroRateUpdate(int samples)
 {
     BlockMeasurement h;
     h.add(error_index::kGyroBias, Mat3::Identity());
-    return update(h, correctedRateRadps(), m_settings.zeroRateSigmaDps * kRadPerDeg / std::sqrt(std::max(1, samples)));
+    return update(h, correctedRateRadps(),
+                  Vec3::Constant(m_settings.zeroRateSigmaDps * kRadPerDeg / std::sqrt(std::max(1, samples))));
 }
 
 void ErrorStateFilter::inject(const ErrorVector& correction)

@@ -83,6 +83,15 @@ struct Transition {
     }
 };
 
+/// What a rest's update says of the tip's vertical (navigation z) velocity: zero by default; a
+/// landing foot's, the velocity that brings it to rest (with that velocity's own uncertainty);
+/// or nothing while the foot settles (docs/pipeline.md §14.4).
+struct RestVertical {
+    bool measured = true;
+    double velocityMps = 0.0;
+    double extraSigmaMps = 0.0;   ///< added in quadrature to the rest's σ
+};
+
 class ErrorStateFilter final {
 public:
     /// Noise model and initial uncertainty; defaults in docs/pipeline.md §14.3.
@@ -114,11 +123,12 @@ public:
 
     /// Propagates the nominal state and the covariance to `current`.
     const Step& predict(const ImuReading& current);
-    /// The tip, tipOffsetBodyM from the sensor, is still: v + C_nb(ω × r) = 0. Returns the
-    /// correction applied. `samples`: how many still readings the one update stands for (their
-    /// noise averages: σ/√samples); `sigmaScale`: how much less still this rest is than the
-    /// settings' σ says.
-    ErrorVector zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int samples = 1, double sigmaScale = 1.0);
+    /// The tip, tipOffsetBodyM from the sensor, is still: v + C_nb(ω × r) = 0 (its vertical
+    /// component as `vertical` says). Returns the correction applied. `samples`: how many still
+    /// readings the one update stands for (their noise averages: σ/√samples); `sigmaScale`: how
+    /// much less still this rest is than the settings' σ says.
+    ErrorVector zeroVelocityUpdate(const Vec3& tipOffsetBodyM, int samples = 1, double sigmaScale = 1.0,
+                                   const RestVertical& vertical = {});
     /// The pointer does not turn: the gyro reads its bias. Returns the correction applied.
     ErrorVector zeroRateUpdate(int samples = 1);
 
@@ -163,8 +173,11 @@ private:
         /// X Hᵀ for X with kErrorStates columns.
         template <int Rows>
         [[nodiscard]] Eigen::Matrix<double, Rows, 3> transposedTimes(const Eigen::Matrix<double, Rows, kErrorStates>& x) const;
+        /// The measurement's row `row` says nothing (its innovation must be 0 too).
+        void dropRow(int row);
     };
-    ErrorVector update(const BlockMeasurement& h, const Vec3& innovation, double sigma);
+    /// One update; `sigma` is each row's measurement noise (uncorrelated).
+    ErrorVector update(const BlockMeasurement& h, const Vec3& innovation, const Vec3& sigma);
     void inject(const ErrorVector& correction);
 
     Settings m_settings;

@@ -168,8 +168,10 @@ void ImuPipeline::label(const ZeroVelocityDetector::Verdict& verdict, const RawE
     s.detectorStill = verdict.still;
     // A stance the gait's γ found and the fixed one did not is less still: σ grows as the
     // statistic's root (the statistic is a sum of squares).
-    if (m_foot)
+    if (m_foot) {
         s.restSigmaScale = std::sqrt(std::max(1.0, verdict.statistic / m_settings.detector.threshold));
+        s.stillOnlyForGait = verdict.still && verdict.statistic >= m_settings.detector.threshold;
+    }
     s.edgeMoving = m_tipStillness && !m_tipStillness->push(withTipTestBias(s.reading));
     if (s.edgeMoving)
         widenTipMotionBackwards(s.reading.tS);
@@ -290,7 +292,7 @@ void ImuPipeline::dropShortStillRun()
 void ImuPipeline::releaseSettled(std::vector<ImuStroke>& out, bool all)
 {
     const double lookaheadS =
-        std::max({m_settings.minStillS, m_settings.pressLeadS, m_settings.releaseLagS}) + 0.05;
+        std::max({m_settings.minStillS, m_settings.pressLeadS, m_settings.releaseLagS, m_settings.footLandingS}) + 0.05;
     while (!m_pending.empty()
            && (all || m_pending.back().reading.tS - m_pending.front().reading.tS > lookaheadS)) {
         const Labelled s = m_pending.front();
@@ -430,7 +432,8 @@ void ImuPipeline::restStep(const Labelled& sample, std::vector<ImuStroke>& out)
     if (m_inMotion)
         m_closingRestPredicted = m_filter.covariance();   // the smoother starts from it
     const int readings = std::max(1, m_readingsSinceRestUpdate);
-    ErrorVector correction = m_filter.zeroVelocityUpdate(m_tipOffsetM, readings, sample.restSigmaScale);
+    ErrorVector correction =
+        m_filter.zeroVelocityUpdate(m_tipOffsetM, readings, sample.restSigmaScale, restVertical(sample));
     if (!m_foot && m_filter.correctedRateRadps().norm() * kDegPerRad < m_settings.zeroRateMaxDps)
         correction += m_filter.zeroRateUpdate(readings);
     m_readingsSinceRestUpdate = 0;
@@ -448,6 +451,64 @@ void ImuPipeline::restStep(const Labelled& sample, std::vector<ImuStroke>& out)
         m_filter.endStroke();
     }
     applyReferences(sample.reading.tS);
+}
+
+RestVertical ImuPipeline::restVertical(const Labelled& sample)
+{
+    // A walking foot lands heel first and is still coming down, the forefoot onto the floor,
+    // when SHOE first calls it still (docs/pipeline.md §14.4): a zero vertical velocity there
+    // tells the filter its stride ended too low, and it lifts the stride. The landing's first
+    // rest says instead that the vertical velocity is the one the accelerometer's next readings
+    // bring to rest by the landing's end; the rests before that end say nothing of it.
+    if (!m_foot || m_settings.footLandingS <= 0.0)
+        return {};
+    if (m_inMotion) {
+        if (sample.stillOnlyForGait) {   // a runner's short stance: its middle is all there is
+            m_landedS = -1.0e300;
+            return {};
+        }
+        m_landedS = sample.reading.tS
+            + std::min(m_settings.footLandingS, m_settings.footLandingShare * stillAheadS(sample));
+        // The readings' noise over the landing, as the filter's velocity random walk has it.
+        const double noise = m_filter.settings().accelNoiseMs2PerRtHz * std::sqrt(m_landedS - sample.reading.tS);
+        return {true, velocityToRestMps(sample, m_landedS), noise};
+    }
+    if (sample.reading.tS < m_landedS)
+        return {false, 0.0, 0.0};
+    return {};
+}
+
+double ImuPipeline::stillAheadS(const Labelled& sample) const
+{
+    double lastStillS = sample.reading.tS;
+    for (const Labelled& next : m_pending) {
+        if (next.motion)
+            break;
+        lastStillS = next.reading.tS;
+    }
+    return lastStillS - sample.reading.tS;
+}
+
+double ImuPipeline::velocityToRestMps(const Labelled& sample, double restS) const
+{
+    // The strapdown from this reading to restS, from the filter's attitude and zero velocity:
+    // minus the vertical velocity it gains is the one that ends at rest. Only the vertical is
+    // asked of it: a tilt error of δ turns gravity into δ·g horizontally but changes the
+    // vertical by g·δ²/2.
+    NavigationState state = m_filter.state();
+    state.velocityMps.setZero();
+    const double gravity = m_filter.settings().gravityMs2;
+    ImuReading previous = sample.reading;
+    Vec3 previousAccel = navigationAcceleration(state, previous, gravity);
+    for (const Labelled& next : m_pending) {
+        if (next.reading.tS > restS)
+            break;
+        if (next.reading.tS <= previous.tS)   // a repeated stamp: no step
+            continue;
+        previousAccel = propagate(state, previousAccel, previous, next.reading, gravity).accelNavMs2;
+        previous = next.reading;
+    }
+    return -state.velocityMps.z();
 }
 
 double ImuPipeline::minReportedStrokeS() const

@@ -47,6 +47,12 @@ public:
         /// §14.3): the filter takes the calibration's (none: the sensor's own) and holds them,
         /// with no zero-rate updates; and a foot's impacts ask for more velocity noise.
         double footAccelNoiseMs2PerRtHz = 0.035;
+        /// A walking foot is still coming down when SHOE first calls it still (docs/pipeline.md
+        /// §14.4): for footLandingS, and at most footLandingShare of the stance, its rests do not
+        /// say that the vertical velocity is zero; the first says it is the one that brings the
+        /// foot to rest by then. 0: every rest reading is still.
+        double footLandingS = 0.1;
+        double footLandingShare = 0.5;
         ZeroVelocityDetector::Settings detector;
         /// A pointer's motion is its tip's: next to a press, and without a button (a pen, with a
         /// tip offset) its rests are where the tip is still …
@@ -114,6 +120,7 @@ private:
         bool button = false;
         bool detectorStill = false;
         double restSigmaScale = 1.0;   ///< SHOE's rests above its fixed γ are trusted less (§14.4)
+        bool stillOnlyForGait = false; ///< still by the gait's γ, not by the fixed one (a runner's stance)
         bool edgeMoving = false;   ///< the tip moves (TipStillnessDetector): a pen's motion, motion next to a press
         bool motion = false;
     };
@@ -163,6 +170,9 @@ private:
     void align(const Labelled& sample);
     void applyReferences(double tS);
     void restStep(const Labelled& sample, std::vector<ImuStroke>& out);
+    [[nodiscard]] RestVertical restVertical(const Labelled& sample);
+    [[nodiscard]] double stillAheadS(const Labelled& sample) const;
+    [[nodiscard]] double velocityToRestMps(const Labelled& sample, double restS) const;
     [[nodiscard]] bool settledRest(const Labelled& sample) const;
     [[nodiscard]] bool coasting(const Labelled& sample);
     void motionStep(const Labelled& sample, const ErrorStateFilter::Step& step);
@@ -202,6 +212,7 @@ private:
     bool m_stillInStroke = false;         ///< the tip reads still inside a stroke (coasting) …
     double m_stillInStrokeSinceS = 0.0;   ///< … since then
     double m_restStartS = 0.0;            ///< when the current rest began
+    double m_landedS = -1.0e300;          ///< a landing foot's rest says nothing of its vertical velocity before this
     double m_lastRestUpdateS = 0.0;
     int m_readingsSinceRestUpdate = 0;    ///< rest readings the next rest update stands for
     ErrorCovariance m_closingRestPredicted = ErrorCovariance::Zero();   ///< P before the closing rest's updates
