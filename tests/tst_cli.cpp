@@ -43,6 +43,7 @@ private:
     }
 
     static QString data(const char* path) { return QStringLiteral(ACCELNAV_DATA_DIR "/") + QLatin1String(path); }
+    static QString data(const QString& path) { return QStringLiteral(ACCELNAV_DATA_DIR "/") + path; }
 
     /// Writes samples as a session file, with the gyro columns when they have a gyro.
     static bool writeSession(const QString& path, const std::vector<accelnav::dsp::Sample>& samples, double rateHz)
@@ -581,6 +582,93 @@ private slots:
                                     dir.filePath(QStringLiteral("tip.json"))});
         QCOMPARE(missing.exitCode, 2);
         QVERIFY(missing.err.contains("none.csv"));
+    }
+
+    void closedWalkCalibratesOneWalkForTheOther_data()
+    {
+        // x-io's two walks (data/xio-gait), one NGIMU on one foot: the accelerometer rotation
+        // fitted on one walk's closure, the other walk processed with it. The issue's lines:
+        // within 40 / 200 mm horizontally, under 82 / 421 mm in 3D (docs/pipeline.md §14.7).
+        QTest::addColumn<QString>("fittedOn");
+        QTest::addColumn<QString>("appliedTo");
+        QTest::addColumn<double>("maxHorizontalMm");
+        QTest::addColumn<double>("max3dMm");
+        QTest::newRow("long for short") << QStringLiteral("long_walk.csv") << QStringLiteral("short_walk.csv") << 40.0 << 82.0;
+        QTest::newRow("short for long") << QStringLiteral("short_walk.csv") << QStringLiteral("long_walk.csv") << 200.0 << 421.0;
+    }
+
+    void closedWalkCalibratesOneWalkForTheOther()
+    {
+        QFETCH(QString, fittedOn);
+        QFETCH(QString, appliedTo);
+        QFETCH(double, maxHorizontalMm);
+        QFETCH(double, max3dMm);
+        QTemporaryDir dir;
+        const QString calibration = dir.filePath(QStringLiteral("foot.json"));
+        const Result fit = run({QStringLiteral("closed-walk"), data("xio-gait/" + fittedOn), QStringLiteral("--json"),
+                                QStringLiteral("-o"), calibration});
+        QVERIFY2(fit.exitCode == 0, fit.err.constData());
+        const QJsonObject doc = QJsonDocument::fromJson(fit.out).object();
+        QVERIFY(doc[QStringLiteral("verdict")].toObject()[QStringLiteral("accepted")].toBool());
+        const QJsonObject walk = doc[QStringLiteral("closed_walk")].toObject();
+        // The fit closes its own walk in height, and turns by a fraction of a degree.
+        QVERIFY(std::abs(walk[QStringLiteral("end_after_mm")].toArray()[2].toDouble()) < 10.0);
+        QVERIFY(std::abs(walk[QStringLiteral("end_before_mm")].toArray()[2].toDouble()) > 150.0);
+        const double rotationDeg = walk[QStringLiteral("rotation_deg")].toDouble();
+        QVERIFY2(std::abs(rotationDeg) > 0.2 && std::abs(rotationDeg) < 1.0, qPrintable(QString::number(rotationDeg)));
+        accelnav::dsp::Calibration written;
+        QVERIFY(!accelnav::io::readCalibration(calibration.toStdString(), written));
+        QCOMPARE(written.model, accelnav::dsp::CalibrationModel::Identity);
+        QVERIFY(written.accelRotationDeg.has_value());
+
+        const Result other = run({QStringLiteral("process"), data("xio-gait/" + appliedTo), QStringLiteral("--calibration"),
+                                  calibration, QStringLiteral("--json")});
+        QVERIFY2(other.exitCode == 0, other.err.constData());
+        const QJsonArray strokes = QJsonDocument::fromJson(other.out).object()[QStringLiteral("strokes")].toArray();
+        const QJsonArray end = strokes.last().toObject()[QStringLiteral("position_cm")].toArray();
+        const double horizontalMm = 10.0 * std::hypot(end[0].toDouble(), end[1].toDouble());
+        const double endMm = 10.0 * std::sqrt(std::pow(end[0].toDouble(), 2) + std::pow(end[1].toDouble(), 2)
+                                              + std::pow(end[2].toDouble(), 2));
+        qInfo("%s calibrated on %s: end %.1f mm horizontally, %.1f mm in 3D", qPrintable(appliedTo), qPrintable(fittedOn),
+              horizontalMm, endMm);
+        QVERIFY2(horizontalMm < maxHorizontalMm, qPrintable(QString::number(horizontalMm)));
+        QVERIFY2(endMm < max3dMm, qPrintable(QString::number(endMm)));
+    }
+
+    void closedWalkRefusesWhatIsNotAFootsClosedWalk_data()
+    {
+        QTest::addColumn<QString>("session");
+        QTest::addColumn<int>("rows");   // the first rows only (0: all)
+        QTest::addColumn<QString>("code");
+        QTest::newRow("accelerometer only") << QStringLiteral("demo/session.csv") << 0 << QStringLiteral("closed-walk-not-a-foot");
+        QTest::newRow("four strides") << QStringLiteral("xio-gait/short_walk.csv") << 8000 << QStringLiteral("closed-walk-too-short");
+    }
+
+    void closedWalkRefusesWhatIsNotAFootsClosedWalk()
+    {
+        QFETCH(QString, session);
+        QFETCH(int, rows);
+        QFETCH(QString, code);
+        QTemporaryDir dir;
+        QString input = data(session);
+        if (rows > 0) {
+            QFile whole(input);
+            QVERIFY(whole.open(QIODevice::ReadOnly));
+            input = dir.filePath(QStringLiteral("part.csv"));
+            QFile part(input);
+            QVERIFY(part.open(QIODevice::WriteOnly));
+            for (int k = 0; k <= rows && !whole.atEnd(); ++k)
+                part.write(whole.readLine());
+        }
+        const QString out = dir.filePath(QStringLiteral("foot.json"));
+        const Result r = run({QStringLiteral("closed-walk"), input, QStringLiteral("--json"), QStringLiteral("-o"), out});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.err.contains("closed-walk calibration refused"));
+        QVERIFY(!QFile::exists(out));
+        const QJsonArray reasons =
+            QJsonDocument::fromJson(r.out).object()[QStringLiteral("verdict")].toObject()[QStringLiteral("reasons")].toArray();
+        QVERIFY(!reasons.isEmpty());
+        QCOMPARE(reasons[0].toObject()[QStringLiteral("issue")].toString(), code);
     }
 
     void calibrateAddsTheGyroBiasOfASixAxisRecording()

@@ -97,6 +97,7 @@ const char* commandName(Command c)
     case Command::Live: return "live";
     case Command::Report: return "report";
     case Command::Pivot: return "pivot";
+    case Command::ClosedWalk: return "closed-walk";
     }
     return "?";
 }

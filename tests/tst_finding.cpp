@@ -28,7 +28,7 @@ private slots:
 namespace {
 
 // The enum's last code: one added after it must move this, and then needs a row below.
-constexpr FindingCode kLastCode = FindingCode::GyroAlignmentNotFitted;
+constexpr FindingCode kLastCode = FindingCode::ClosedWalkImplausible;
 
 [[nodiscard]] std::vector<FindingCode> allCodes()
 {
@@ -66,6 +66,8 @@ void TestFinding::everyCodeKeepsItsStableText_data()
         {FindingCode::PivotNoGyro, "pivot-no-gyro"}, {FindingCode::PivotPartialCalibration, "pivot-partial-calibration"},
         {FindingCode::FirDesignRefused, "fir-design-refused"},
         {FindingCode::GyroAlignmentNotFitted, "gyro-alignment-not-fitted"},
+        {FindingCode::ClosedWalkNotAFoot, "closed-walk-not-a-foot"}, {FindingCode::ClosedWalkTooShort, "closed-walk-too-short"},
+        {FindingCode::ClosedWalkImplausible, "closed-walk-implausible"},
     };
     QCOMPARE(rows.size(), allCodes().size());
     for (const auto& [code, text] : rows)

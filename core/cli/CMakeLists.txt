@@ -9,4 +9,5 @@ target_sources(accelnav_core PRIVATE
     live_command.cpp
     report_command.cpp
     pivot_command.cpp
+    closed_walk_command.cpp
 )

@@ -21,20 +21,6 @@ namespace accelnav::cli {
 
 namespace {
 
-QJsonArray findingsToJson(const std::vector<dsp::Finding>& findings)
-{
-    QJsonArray a;
-    for (const dsp::Finding& f : findings) {
-        QJsonObject o;
-        o[QStringLiteral("issue")] = QString::fromLatin1(dsp::toString(f.code));
-        o[QStringLiteral("message")] = QString::fromStdString(f.message);
-        if (!f.subject.empty())
-            o[QStringLiteral("pose")] = QString::fromStdString(f.subject);
-        a.append(o);
-    }
-    return a;
-}
-
 void printSummary(const dsp::CalibrationFitResult& fit, const std::string& input, double rawPerG, std::ostream& out)
 {
     const dsp::Calibration& c = fit.calibration;
@@ -163,11 +149,7 @@ int runCalibrate(const Options& options, std::ostream& out, std::ostream& err)
         QByteArray calibrationJson;
         if (!io::calibrationToJson(c, calibrationJson))
             doc[QStringLiteral("calibration")] = QJsonDocument::fromJson(calibrationJson).object();
-        QJsonObject verdict;
-        verdict[QStringLiteral("accepted")] = fit.verdict.accepted;
-        verdict[QStringLiteral("reasons")] = findingsToJson(fit.verdict.reasons);
-        verdict[QStringLiteral("warnings")] = findingsToJson(fit.verdict.warnings);
-        doc[QStringLiteral("verdict")] = verdict;
+        doc[QStringLiteral("verdict")] = verdictToJson(fit.verdict.accepted, fit.verdict.reasons, fit.verdict.warnings);
         doc[QStringLiteral("poses_found")] = static_cast<int>(fit.detectedPoses.size());
         if (c.gyroBiasDps) {
             const dsp::Vec3& e = fit.fit.gyroBiasStandardErrorDps;

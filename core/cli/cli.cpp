@@ -32,6 +32,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         case Command::Live: return runLive(o, out, err);
         case Command::Report: return runReport(o, out, err);
         case Command::Pivot: return runPivot(o, out, err);
+        case Command::ClosedWalk: return runClosedWalk(o, out, err);
         }
     } catch (const std::exception& e) {
         // A last guard: commands report their own errors, nothing should reach here.

@@ -15,5 +15,6 @@ namespace accelnav::cli {
 [[nodiscard]] int runLive(const Options& options, std::ostream& out, std::ostream& err);
 [[nodiscard]] int runReport(const Options& options, std::ostream& out, std::ostream& err);
 [[nodiscard]] int runPivot(const Options& options, std::ostream& out, std::ostream& err);
+[[nodiscard]] int runClosedWalk(const Options& options, std::ostream& out, std::ostream& err);
 
 } // namespace accelnav::cli

@@ -74,6 +74,11 @@ const std::map<std::string, std::string>& commandUsage()
          "    Fits the tip's offset from the sensor to a 6-axis recording of the pointer turned about its\n"
          "    tip held in a divot (a rest first, then turns about two axes); OUT is CAL with tip_offset_cm\n"
          "    and pivot_residual_mm. Exits 1 when the recording is refused.\n"},
+        {"closed-walk",
+         "accelnav-cli closed-walk WALK.csv [--calibration CAL.json] [--json] -o OUT.json\n"
+         "    Fits a foot-mounted sensor's accelerometer rotation from its gyro about the foot's lateral\n"
+         "    axis to a 6-axis walk without a button that ends where it began (its end height);\n"
+         "    OUT is CAL with accel_rotation_deg. Exits 1 when the walk is refused.\n"},
     };
     return usage;
 }
@@ -211,11 +216,13 @@ void CommandParser::addOptions(Command c)
     Options& o = m_options;
     addFlag("-h,--help", [] { throw CLI::CallForHelp(); });
     addValue("-o,--output", into(o.output));
-    if (c == Command::Process || c == Command::Live || c == Command::Report || c == Command::Pivot)
+    if (c == Command::Process || c == Command::Live || c == Command::Report || c == Command::Pivot
+        || c == Command::ClosedWalk)
         addValue("--calibration", into(o.calibration));
     if (c == Command::Process || c == Command::Live)
         addPipelineOptions();
-    if (c == Command::Process || c == Command::Calibrate || c == Command::Report || c == Command::Pivot)
+    if (c == Command::Process || c == Command::Calibrate || c == Command::Report || c == Command::Pivot
+        || c == Command::ClosedWalk)
         addFlag("--json", [&o] { o.format = OutputFormat::Json; });
     if (c == Command::Process) {
         addFlag("--csv", [&o] { o.format = OutputFormat::Csv; });
@@ -371,7 +378,8 @@ std::string CommandParser::missingPart() const
         return "report needs at least one session file or folder (try accelnav-cli report --help)";
     if (c == Command::Report && m_options.expectedLengthCm.has_value() == !m_options.groundTruth.empty())
         return "report needs one of --expected-length-cm L and --ground-truth DIR";
-    if ((c == Command::Calibrate || c == Command::Simulate || c == Command::Record || c == Command::Pivot)
+    if ((c == Command::Calibrate || c == Command::Simulate || c == Command::Record || c == Command::Pivot
+         || c == Command::ClosedWalk)
         && m_options.output.empty())
         return m_name + " needs -o " + (c == Command::Simulate ? "DIR" : "FILE");
     if (c == Command::Record && m_options.port.empty())
@@ -396,11 +404,12 @@ ParseResult CommandParser::finish()
     std::string problem;
     if (c == Command::Report) {
         m_options.inputs = std::move(positional);
-    } else if (c == Command::Process || c == Command::Calibrate || c == Command::Pivot) {
+    } else if (c == Command::Process || c == Command::Calibrate || c == Command::Pivot || c == Command::ClosedWalk) {
         if (positional.size() == 1)
             m_options.input = positional.front();
         else
-            problem = m_name + " needs exactly one " + (c == Command::Pivot ? "pivot recording" : "session file")
+            problem = m_name + " needs exactly one "
+                + (c == Command::Pivot ? "pivot recording" : c == Command::ClosedWalk ? "walk" : "session file")
                 + " (try accelnav-cli " + m_name + " --help)";
     } else if (!positional.empty()) {
         problem = "unexpected argument '" + positional.front() + "' for " + m_name;

@@ -15,10 +15,10 @@
 
 namespace accelnav::cli {
 
-enum class Command { Help, Version, Process, Calibrate, Simulate, Record, Live, Report, Pivot };
+enum class Command { Help, Version, Process, Calibrate, Simulate, Record, Live, Report, Pivot, ClosedWalk };
 
 /// The subcommands by the name they are typed with (Help and Version are options, not names).
-inline constexpr dsp::EnumNames<Command, 7> kCommandNames = {{
+inline constexpr dsp::EnumNames<Command, 8> kCommandNames = {{
     {Command::Process, "process"},
     {Command::Calibrate, "calibrate"},
     {Command::Simulate, "simulate"},
@@ -26,6 +26,7 @@ inline constexpr dsp::EnumNames<Command, 7> kCommandNames = {{
     {Command::Live, "live"},
     {Command::Report, "report"},
     {Command::Pivot, "pivot"},
+    {Command::ClosedWalk, "closed-walk"},
 }};
 constexpr const auto& enumNames(Command) { return kCommandNames; }
 
@@ -38,7 +39,7 @@ struct Options {
     Command command = Command::Help;
     std::string helpTopic;                 ///< `accelnav-cli help process`, `process --help`
     // process / calibrate / record
-    std::string input;                     ///< SESSION.csv (pivot: PIVOT.csv)
+    std::string input;                     ///< SESSION.csv (pivot: PIVOT.csv, closed-walk: WALK.csv)
     std::string output;                    ///< -o: file or directory; empty = stdout
     std::string calibration;               ///< --calibration CAL.json
     dsp::PipelineChoice pipeline;          ///< --preset and the --integrator/--segmentation/--zvc overrides

@@ -5,11 +5,8 @@
 #include "cli/commands.h"
 #include "cli/pipeline_options.h"
 #include "dsp/inertial/pivot_calibration.h"
-#include "io/calibration_file.h"
-#include "io/session_reader.h"
 
 #include <QJsonArray>
-#include <QJsonDocument>
 #include <QJsonObject>
 
 #include <cstdio>
@@ -23,18 +20,6 @@ namespace {
 QJsonArray numbers(const dsp::Vec3& v)
 {
     return QJsonArray{v.x(), v.y(), v.z()};
-}
-
-QJsonArray findingsToJson(const std::vector<dsp::Finding>& findings)
-{
-    QJsonArray a;
-    for (const dsp::Finding& f : findings) {
-        QJsonObject o;
-        o[QStringLiteral("issue")] = QString::fromLatin1(dsp::toString(f.code));
-        o[QStringLiteral("message")] = QString::fromStdString(f.message);
-        a.append(o);
-    }
-    return a;
 }
 
 QJsonObject pivotToJson(const dsp::PivotCalibrationResult& fit)
@@ -84,51 +69,28 @@ void printSummary(const dsp::PivotCalibrationResult& fit, const std::string& inp
     out << line;
     for (const dsp::Finding& f : fit.warnings)
         out << "  warning: " << f.message << '\n';
-    if (fit.accepted) {
-        out << "verdict: accepted\n";
-    } else {
-        out << "verdict: refused\n";
-        for (const dsp::Finding& f : fit.reasons)
-            out << "  reason: " << f.message << '\n';
-    }
+    printVerdictLines(out, fit.accepted, fit.reasons);
 }
 
 } // namespace
 
 int runPivot(const Options& options, std::ostream& out, std::ostream& err)
 {
-    const std::optional<io::SessionData> read = readInputSession(options, err);
-    if (!read)
+    const std::optional<FitInputs> inputs = readFitInputs(options, err);
+    if (!inputs)
         return kExitUsage;
-    const io::SessionData& session = *read;
-    dsp::Calibration calibration;
-    std::string error;
-    if (!loadCalibration(options, calibration, error)) {
-        err << "accelnav-cli: " << error << '\n';
-        return kExitUsage;
-    }
+    const dsp::Calibration& calibration = inputs->calibration;
     if (options.calibration.empty())
         err << "accelnav-cli: warning: no calibration given: the accelerometer's bias is fitted, its scale taken as 1\n";
 
-    const dsp::PivotCalibrationResult fit = dsp::fitPivotCalibration(session.samples, calibration);
+    const dsp::PivotCalibrationResult fit = dsp::fitPivotCalibration(inputs->session.samples, calibration);
     // OUT is CAL (or the identity model) with the tip.
     const dsp::Calibration result = dsp::withPivotResult(calibration, fit);
 
-    if (options.format == OutputFormat::Json) {
-        QJsonObject doc;
-        QByteArray calibrationJson;
-        if (fit.accepted && !io::calibrationToJson(result, calibrationJson))
-            doc[QStringLiteral("calibration")] = QJsonDocument::fromJson(calibrationJson).object();
-        doc[QStringLiteral("pivot")] = pivotToJson(fit);
-        QJsonObject verdict;
-        verdict[QStringLiteral("accepted")] = fit.accepted;
-        verdict[QStringLiteral("reasons")] = findingsToJson(fit.reasons);
-        verdict[QStringLiteral("warnings")] = findingsToJson(fit.warnings);
-        doc[QStringLiteral("verdict")] = verdict;
-        out << QJsonDocument(doc).toJson(QJsonDocument::Indented).toStdString();
-    } else {
+    if (options.format == OutputFormat::Json)
+        printFitJson(out, fit.accepted, result, "pivot", pivotToJson(fit), verdictToJson(fit.accepted, fit.reasons, fit.warnings));
+    else
         printSummary(fit, options.input, out);
-    }
 
     return writeFittedCalibration(options, "pivot calibration", fit.accepted, fit.reasons, result, err);
 }

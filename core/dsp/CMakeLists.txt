@@ -31,6 +31,7 @@ add_library(accelnav_dsp STATIC
     inertial/zero_velocity_detector.cpp
     inertial/tip_stillness_detector.cpp
     inertial/imu_pipeline.cpp
+    inertial/closed_walk_calibration.cpp
     inertial/pivot_calibration.cpp
     inertial/gyro_alignment.cpp
 )

@@ -58,6 +58,9 @@ constexpr std::array kCodeNames{
     CodeName{FindingCode::PivotPartialCalibration, "pivot-partial-calibration"},
     CodeName{FindingCode::FirDesignRefused, "fir-design-refused"},
     CodeName{FindingCode::GyroAlignmentNotFitted, "gyro-alignment-not-fitted"},
+    CodeName{FindingCode::ClosedWalkNotAFoot, "closed-walk-not-a-foot"},
+    CodeName{FindingCode::ClosedWalkTooShort, "closed-walk-too-short"},
+    CodeName{FindingCode::ClosedWalkImplausible, "closed-walk-implausible"},
 };
 
 } // namespace

@@ -64,6 +64,10 @@ enum class FindingCode {
     FirDesignRefused,   ///< order or cut-off outside what the windowed-sinc design can build
     // A calibration again (CalibrationVerdict warnings)
     GyroAlignmentNotFitted, ///< a 6-axis recording's turns between poses gave no gyro scale and alignment (clipped, or disagreeing with gravity)
+    // A closed-walk calibration of a foot's accelerometer rotation (ClosedWalkResult)
+    ClosedWalkNotAFoot, ///< the recording has no gyroscope, or a button, or the calibration a tip offset
+    ClosedWalkTooShort, ///< too few strides, or too short a walk, to measure the climb on
+    ClosedWalkImplausible, ///< the rotation that would close the walk is too large for a sensor's misalignment, or does not close it
 };
 
 /// One warning or refusal of a stage.

@@ -119,10 +119,12 @@ constexpr double kMaxAccelRotationDeg = 20.0;
 
 std::optional<FileError> validateCalibration(const dsp::Calibration& calibration, const std::string& name)
 {
-    // An identity model carries nothing but a 6-axis pointer's own fields (a tip found
-    // by `pivot` without an accelerometer calibration); on its own it is no calibration.
-    const bool pointerOnly = calibration.tipOffsetCm.has_value() || calibration.gyroBiasDps.has_value();
-    if (calibration.model == dsp::CalibrationModel::Identity && !pointerOnly)
+    // An identity model carries nothing but a 6-axis sensor's own fields (a tip found by
+    // `pivot`, a foot's accelerometer rotation found by `closed-walk`, without an accelerometer
+    // calibration); on its own it is no calibration.
+    const bool sensorOnly = calibration.tipOffsetCm.has_value() || calibration.gyroBiasDps.has_value()
+        || calibration.accelRotationDeg.has_value();
+    if (calibration.model == dsp::CalibrationModel::Identity && !sensorOnly)
         return refuse(FileErrorKind::InvalidValue, name,
                       "model \"identity\" is not a calibration (expected \"six-position\" or \"full\")");
     if (calibration.gyroBiasDps && !calibration.gyroBiasDps->allFinite())
@@ -267,8 +269,9 @@ std::optional<FileError> parseCalibration(const QByteArray& bytes, const std::st
     std::string model;
     if (!read.string(root, "", "model", model, json::Need::Required))
         return read.error();
-    const bool pointerOnly = root.contains(QLatin1String("tip_offset_cm")) || root.contains(QLatin1String("gyro_bias_dps"));
-    if (model == dsp::toString(dsp::CalibrationModel::Identity) && !pointerOnly)
+    const bool sensorOnly = root.contains(QLatin1String("tip_offset_cm")) || root.contains(QLatin1String("gyro_bias_dps"))
+        || root.contains(QLatin1String("accel_rotation_deg"));
+    if (model == dsp::toString(dsp::CalibrationModel::Identity) && !sensorOnly)
         return refuse(FileErrorKind::InvalidValue, name,
                       "model \"identity\" is not a calibration (expected \"six-position\" or \"full\")");
     if (!dsp::parseCalibrationModel(model, calibration.model))

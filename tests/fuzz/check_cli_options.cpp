@@ -96,6 +96,10 @@ FuzzVerdict checkCliOptions(std::span<const std::uint8_t> input)
         verdict.expect(args.size() >= 2 && !o.input.empty(), "pivot accepted without its recording");
         verdict.expect(!o.output.empty(), "pivot accepted without -o");
         break;
+    case Command::ClosedWalk:
+        verdict.expect(args.size() >= 2 && !o.input.empty(), "closed-walk accepted without its walk");
+        verdict.expect(!o.output.empty(), "closed-walk accepted without -o");
+        break;
     case Command::Simulate:
         verdict.expect(!o.output.empty(), "simulate accepted without -o");
         break;
