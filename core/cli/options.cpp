@@ -402,7 +402,9 @@ ParseResult CommandParser::finish()
         positional.push_back(unmarked(word));
     const Command c = m_options.command;
     std::string problem;
-    if (c == Command::Report) {
+    if (std::find(positional.begin(), positional.end(), std::string()) != positional.end()) {
+        problem = m_name + " was given an empty file name";
+    } else if (c == Command::Report) {
         m_options.inputs = std::move(positional);
     } else if (c == Command::Process || c == Command::Calibrate || c == Command::Pivot || c == Command::ClosedWalk) {
         if (positional.size() == 1)
