@@ -4,9 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 namespace accelnav::dsp {
@@ -67,14 +65,6 @@ void refuse(ClosedWalkResult& result, FindingCode code, const std::string& messa
     result.reasons.push_back({code, message, {}});
 }
 
-/// `value` with `decimals` decimals.
-std::string number(double value, int decimals)
-{
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, value);
-    return text;
-}
-
 } // namespace
 
 ClosedWalkResult fitClosedWalk(std::span<const Sample> samples, const Calibration& calibration, bool hasButton,
@@ -97,26 +87,24 @@ ClosedWalkResult fitClosedWalk(std::span<const Sample> samples, const Calibratio
     result.endBeforeM = given.endM;
     if (given.strides < settings.minStrides || given.walkedM < settings.minWalkedM) {
         refuse(result, FindingCode::ClosedWalkTooShort,
-               std::to_string(given.strides) + " strides over " + number(given.walkedM, 1)
+               std::to_string(given.strides) + " strides over " + fixedText(given.walkedM, 1)
                    + " m: a closed walk needs at least " + std::to_string(settings.minStrides) + " strides and "
-                   + number(settings.minWalkedM, 0) + " m");
+                   + fixedText(settings.minWalkedM, 0) + " m");
         return result;
     }
 
     // The end height is a line in the turn (a stride's climb is the turn times its length).
     const double a = settings.trialAngleDeg;
-    const std::array<double, 3> angles{-a, 0.0, a};
-    std::array<double, 3> heights{};
-    for (std::size_t k = 0; k < angles.size(); ++k)
-        heights[k] = k == 1 ? given.endM.z() : walkWith(samples, turnedAbout(calibration, result.lateralAxisBody, angles[k])).endM.z();
-    const double slope = (heights[2] - heights[0]) / (2.0 * a);
-    const double intercept = (heights[0] + heights[1] + heights[2]) / 3.0;
+    const double below = walkWith(samples, turnedAbout(calibration, result.lateralAxisBody, -a)).endM.z();
+    const double above = walkWith(samples, turnedAbout(calibration, result.lateralAxisBody, a)).endM.z();
+    const double slope = (above - below) / (2.0 * a);                   // least squares over −a, 0, +a
+    const double intercept = (below + given.endM.z() + above) / 3.0;
     result.rotationDeg = slope != 0.0 ? -intercept / slope : 0.0;
     if (!std::isfinite(result.rotationDeg) || std::abs(result.rotationDeg) > settings.maxRotationDeg) {
         refuse(result, FindingCode::ClosedWalkImplausible,
-               "closing the walk's " + number(1000.0 * given.endM.z(), 0) + " mm of height would take "
-                   + number(result.rotationDeg, 2) + " deg about the lateral axis, more than the "
-                   + number(settings.maxRotationDeg, 1) + " deg a sensor's misalignment can be");
+               "closing the walk's " + fixedText(1000.0 * given.endM.z(), 0) + " mm of height would take "
+                   + fixedText(result.rotationDeg, 2) + " deg about the lateral axis, more than the "
+                   + fixedText(settings.maxRotationDeg, 1) + " deg a sensor's misalignment can be");
         return result;
     }
     const Calibration fitted = turnedAbout(calibration, result.lateralAxisBody, result.rotationDeg);
@@ -125,9 +113,9 @@ ClosedWalkResult fitClosedWalk(std::span<const Sample> samples, const Calibratio
     const double closedM = std::max(settings.closingShare * std::abs(given.endM.z()), settings.closedMm / 1000.0);
     if (std::abs(result.endAfterM.z()) > closedM) {
         refuse(result, FindingCode::ClosedWalkImplausible,
-               "turned by " + number(result.rotationDeg, 2) + " deg the walk still ends "
-                   + number(1000.0 * result.endAfterM.z(), 0) + " mm from its start's height ("
-                   + number(1000.0 * given.endM.z(), 0) + " mm before): its climb is not a rotation of the accelerometer");
+               "turned by " + fixedText(result.rotationDeg, 2) + " deg the walk still ends "
+                   + fixedText(1000.0 * result.endAfterM.z(), 0) + " mm from its start's height ("
+                   + fixedText(1000.0 * given.endM.z(), 0) + " mm before): its climb is not a rotation of the accelerometer");
         return result;
     }
     result.accepted = true;

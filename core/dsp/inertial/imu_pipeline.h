@@ -170,8 +170,12 @@ private:
     void align(const Labelled& sample);
     void applyReferences(double tS);
     void restStep(const Labelled& sample, std::vector<ImuStroke>& out);
+    /// What this rest reading says of the vertical velocity: a foot's landing (§14.4) starts at
+    /// the first reading of a walking stance and lasts to m_landedS.
     [[nodiscard]] RestVertical restVertical(const Labelled& sample);
+    /// How long the still run goes on after `sample`, as far as the labelled readings show.
     [[nodiscard]] double stillAheadS(const Labelled& sample) const;
+    /// The vertical velocity at `sample` that the strapdown over the readings up to restS brings to zero.
     [[nodiscard]] double velocityToRestMps(const Labelled& sample, double restS) const;
     [[nodiscard]] bool settledRest(const Labelled& sample) const;
     [[nodiscard]] bool coasting(const Labelled& sample);
