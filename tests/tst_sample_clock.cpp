@@ -47,6 +47,7 @@ private slots:
     void jitteredStampsFallOnAnEvenClock();
     void burstsOfOneStampAreSpreadOverTheirRows();
     void lostRowsAreAGapAmongJitteredStamps();
+    void stampsRoundedCoarserThanATenthOfAPeriodKeepTheirLostRows();
     void aRowRepeatedWholeIsNotAReading();
 };
 
@@ -160,6 +161,32 @@ void TestSampleClock::lostRowsAreAGapAmongJitteredStamps()
             QVERIFY2(std::abs(*placedS - trueS - offsetBeforeS) < 0.5e-3, qPrintable(QStringLiteral("row %1").arg(k)));
     }
     QVERIFY(clock.hostStamps());
+}
+
+void TestSampleClock::stampsRoundedCoarserThanATenthOfAPeriodKeepTheirLostRows()
+{
+    // x-io's NGIMU (398.3 Hz) logged with whole milliseconds: its steps are 2 or 3 ms, never
+    // its 2.51 ms period (their median is 3 ms), and rows 5 and 12, then every 97th, are lost. The clock
+    // learns the period from the steps' mean, so each lost row is a gap of two periods and
+    // every row lands within the stamps' rounding (±0.5 ms) of its instant. Taking the median
+    // for the period (3 ms), the rounding read as 1 ms of scatter, lost rows hid under it, the
+    // clock's period came out 1 % long and its rows up to 1.6 ms off (3 ms on x-io's short walk).
+    constexpr double periodS = 1.0 / 398.3;
+    SampleClock clock;
+    double worstS = 0.0;
+    for (int k = 0; k < 16000; ++k) {
+        if (k == 5 || k == 12 || k % 97 == 50)
+            continue;
+        const double trueS = k * periodS;
+        const std::optional<double> placedS = clock.place(rowAt(k, std::round(trueS * 1000.0) / 1000.0));
+        QVERIFY(placedS);
+        if (k >= 256)
+            worstS = std::max(worstS, std::abs(*placedS - trueS));
+    }
+    qInfo("period %.6f ms, worst row %.3f ms off its instant", clock.periodS() * 1e3, worstS * 1e3);
+    QVERIFY(clock.hostStamps());
+    QVERIFY2(std::abs(clock.periodS() / periodS - 1.0) < 1e-3, qPrintable(QString::number(clock.periodS(), 'g', 8)));
+    QVERIFY2(worstS < 0.6e-3, qPrintable(QString::number(worstS)));
 }
 
 void TestSampleClock::aRowRepeatedWholeIsNotAReading()

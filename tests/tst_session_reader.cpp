@@ -114,6 +114,7 @@ private slots:
     void completeLastLineWithoutNewlineIsRead();
     void badSampleRateMetadataIsAWarningUnderSkip();
     void missingSampleRateIsEstimatedFromTheMedianStep();
+    void missingSampleRateOfMillisecondStampsIsTheSensors();
     void headerWithoutRowsWarnsThatThereAreNoSamples();
     void missingFileIsAnOpenError();
     void directoryIsAReadError();
@@ -435,6 +436,27 @@ void TestSessionReader::badSampleRateMetadataIsAWarningUnderSkip()
     QCOMPARE(text(outcome.warnings[0].toString()),
              text(path) + ":2: sample_rate_hz must be a positive number, found 'fast'");
     QCOMPARE(outcome.warnings[1].kind, FileErrorKind::SampleRateEstimated);
+}
+
+void TestSessionReader::missingSampleRateOfMillisecondStampsIsTheSensors()
+{
+    // A 400 Hz 6-axis logger stamping whole milliseconds, one row lost: the steps are 2, 3 or
+    // 5 ms and their median one of the first two (500 or 333 Hz). The mean of the steps near
+    // it is the period within the rounding over 255 steps (1 ms / 0.64 s, 0.16 %).
+    std::ostringstream session;
+    session << "t_s,ax_g,ay_g,az_g,gx_dps,gy_dps,gz_dps\n";
+    char line[64];
+    for (int i = 0; i < 300; ++i) {
+        if (i == 120)
+            continue;
+        std::snprintf(line, sizeof line, "%.3f,0,0,1,0,0,0\n", 10.0 + i * 0.0025);
+        session << line;
+    }
+    SessionReader reader;
+    const ReadOutcome outcome = readBytes(reader, session.str(), "ms_stamps.csv");
+    QVERIFY(!outcome.error);
+    QVERIFY(reader.sampleRateEstimated());
+    QVERIFY2(std::abs(reader.sampleRateHz() / 400.0 - 1.0) < 0.002, std::to_string(reader.sampleRateHz()).c_str());
 }
 
 void TestSessionReader::missingSampleRateIsEstimatedFromTheMedianStep()

@@ -23,6 +23,7 @@ private slots:
     void percentileFiftyIsTheMedian();
     void readingsGiveThePerAxisSampleStandardDeviation();
     void medianSamplePeriodSkipsStepsThatDoNotGoForward();
+    void thePeriodOfRoundedStepsIsTheirMeanWithoutTheLostRows();
 };
 
 void TestStatistics::medianOfAnEvenCountIsTheMeanOfTheTwoMiddles()
@@ -81,6 +82,19 @@ void TestStatistics::medianSamplePeriodSkipsStepsThatDoNotGoForward()
         samples[i].tS = t[i];
     QVERIFY(qAbs(accelnav::dsp::medianSamplePeriodS(samples) - 0.02) < 1e-12);
     QCOMPARE(accelnav::dsp::medianSamplePeriodS(std::span<const Sample>(samples.data(), 1)), 0.0);
+}
+
+void TestStatistics::thePeriodOfRoundedStepsIsTheirMeanWithoutTheLostRows()
+{
+    // 1 ms stamps of a 400 Hz sensor step 3, 2, 3, 2 … ms; a lost row steps 5 ms, two lost
+    // 7.5 ms. The median is 3 ms, the period the mean of the rest, 2.5 ms.
+    const std::vector<double> stepsS = {0.003, 0.002, 0.003, 0.005, 0.002, 0.003, 0.002, 0.0075};
+    QVERIFY(qAbs(accelnav::dsp::median(stepsS) - 0.003) < 1e-15);
+    QVERIFY(qAbs(accelnav::dsp::periodOfStepsS(stepsS) - 0.0025) < 1e-15);
+    // A clean sensor's steps: the mean of them all.
+    QVERIFY(qAbs(accelnav::dsp::periodOfStepsS(std::vector<double>{0.008333, 0.008334, 0.008333}) - 0.0250000 / 3.0)
+            < 1e-15);
+    QCOMPARE(accelnav::dsp::periodOfStepsS(std::vector<double>{}), 0.0);
 }
 
 QTEST_APPLESS_MAIN(TestStatistics)

@@ -95,6 +95,22 @@ std::vector<double> forwardStepsS(std::span<const Sample> samples)
     return steps;
 }
 
+double periodOfStepsS(std::span<const double> stepsS)
+{
+    if (stepsS.empty())
+        return 0.0;
+    const double medianS = median(std::vector<double>(stepsS.begin(), stepsS.end()));
+    double sumS = 0.0;
+    std::size_t count = 0;
+    for (const double stepS : stepsS) {
+        if (std::abs(stepS - medianS) <= 0.5 * medianS) {
+            sumS += stepS;
+            ++count;
+        }
+    }
+    return count > 0 ? sumS / static_cast<double>(count) : 0.0;
+}
+
 double medianSamplePeriodS(std::span<const Sample> samples)
 {
     return median(forwardStepsS(samples));

@@ -42,6 +42,11 @@ struct MeanStd3 {
 
 /// The steps between consecutive timestamps that go forward (> 0), s, in order.
 [[nodiscard]] std::vector<double> forwardStepsS(std::span<const Sample> samples);
+/// The sampling period that time steps stand for, s: the mean of the steps within half a median
+/// of their median (0 for none). A lost row (two periods) or a doubled one is left out, while
+/// stamps rounded coarser than a tenth of the period, whose steps alternate (1 ms stamps at
+/// 400 Hz step 2 or 3 ms), average to it, where their median is one of the two.
+[[nodiscard]] double periodOfStepsS(std::span<const double> stepsS);
 /// Median of the steps between timestamps that go forward, s; 0 when none does.
 [[nodiscard]] double medianSamplePeriodS(std::span<const Sample> samples);
 

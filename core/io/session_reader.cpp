@@ -306,8 +306,10 @@ bool SessionReader::checkRequiredColumns(std::string_view line)
 
 void SessionReader::probeSampleRate()
 {
-    // seed §3.8 integrates with the sample period, so a missing rate is estimated from
-    // the median step of the first samples (robust to a gap or a duplicated stamp)...
+    // seed §3.8 integrates with the sample period, so a missing rate is estimated from the
+    // first samples' steps: their median, robust to a gap or a duplicated stamp, refined as the
+    // mean of the steps near it (stamps printed to 6 decimals alternate between 8333 and 8334 µs
+    // at 120 Hz; 1 ms stamps at 400 Hz between 2 and 3 ms).
     const std::size_t wanted = std::max<std::size_t>(m_settings.rateProbeSamples, 2);
     m_pending.reserve(wanted);
     dsp::Sample sample;
@@ -320,22 +322,12 @@ void SessionReader::probeSampleRate()
                    "sample_rate_hz missing and too few time steps to estimate it");
         return;
     }
-    const double medianS = dsp::median(stepsS);
-    // ...then refined as the mean of the steps near the median, because stamps printed
-    // to 6 decimals make single steps at 120 Hz alternate between 8333 and 8334 µs.
-    double sumS = 0.0;
-    std::size_t count = 0;
-    for (const double stepS : stepsS) {
-        if (std::abs(stepS - medianS) <= 0.1 * medianS) {
-            sumS += stepS;
-            ++count;
-        }
-    }
-    const double estimateHz = static_cast<double>(count) / sumS;
+    const double periodS = dsp::periodOfStepsS(stepsS);
+    const double estimateHz = periodS > 0.0 ? 1.0 / periodS : 0.0;
     if (!(estimateHz >= kMinSampleRateHz && estimateHz <= kMaxSampleRateHz)) {
         // Steps too small (or stamps too far apart) to stand for a sampling rate.
         addWarning(FileErrorKind::SampleRateEstimated, 0,
-                   "sample_rate_hz missing and the time steps (median " + shortestNumber(medianS)
+                   "sample_rate_hz missing and the time steps (median " + shortestNumber(dsp::median(stepsS))
                        + " s) give no usable rate");
         return;
     }

@@ -53,7 +53,7 @@ std::optional<double> SampleClock::place(const Sample& sample)
 
 void SampleClock::judgeStamps()
 {
-    const double periodS = median(m_learningStepsS);
+    const double periodS = periodOfStepsS(m_learningStepsS);
     // How far each step is from a whole number of periods: a sensor's stamps within a tenth of
     // one; a host's by the difference of two stamps' jitters.
     std::vector<double> offWhole;

@@ -47,8 +47,8 @@ public:
 
     /// Whether the stamps are a host's (the rows are placed on the clock), so far.
     [[nodiscard]] bool hostStamps() const { return m_mode == Mode::Clock; }
-    /// The period, s: the smallest step while the stamps are judged, then their median step or
-    /// the clock's (0 before the second row).
+    /// The period, s: the smallest step while the stamps are judged, then their steps' period
+    /// (periodOfStepsS) or the clock's (0 before the second row).
     [[nodiscard]] double periodS() const { return m_periodS; }
     /// How far a host's stamps scatter about the clock, s (RMS).
     [[nodiscard]] double scatterS() const;
