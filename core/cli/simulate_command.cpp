@@ -26,6 +26,16 @@ namespace accelnav::cli {
 
 namespace {
 
+/// A simulated device's calibration recording is the simulator's own: its refusal is a failure.
+int refusedCalibration(const dsp::CalibrationVerdict& verdict, std::ostream& err)
+{
+    err << "accelnav-cli: the simulated calibration recording was refused:";
+    for (const dsp::Finding& f : verdict.reasons)
+        err << ' ' << f.message << ';';
+    err << '\n';
+    return kExitFailed;
+}
+
 io::SessionMetadata simulatedMetadata(const dsp::SimulatorSettings& settings, const std::string& scenario)
 {
     io::SessionMetadata m;
@@ -106,13 +116,8 @@ int runSimulateImu(const Options& options, const std::string& dir, std::ostream&
     dsp::CalibrationFitSettings fit;
     fit.model = dsp::CalibrationModel::Full;
     dsp::CalibrationFitResult calibration = dsp::fitCalibrationFromRecording(calRecording.samples, fit);
-    if (!calibration.verdict.accepted) {
-        err << "accelnav-cli: the simulated calibration recording was refused:";
-        for (const dsp::Finding& f : calibration.verdict.reasons)
-            err << ' ' << f.message << ';';
-        err << '\n';
-        return kExitFailed;
-    }
+    if (!calibration.verdict.accepted)
+        return refusedCalibration(calibration.verdict, err);
     calibration.calibration.device = metadata.device;
     calibration.calibration.rangeG = settings.base.rangeG;
     calibration.calibration.resolutionMode = "16-bit";
@@ -184,13 +189,8 @@ int runSimulate(const Options& options, std::ostream& out, std::ostream& err)
     calibration.calibration.device = metadata.device;
     calibration.calibration.rangeG = settings.rangeG;
     calibration.calibration.resolutionMode = settings.countsPerG > 64.0 ? "16-bit" : "8-bit";
-    if (!calibration.verdict.accepted) {
-        err << "accelnav-cli: the simulated calibration recording was refused:";
-        for (const dsp::Finding& f : calibration.verdict.reasons)
-            err << ' ' << f.message << ';';
-        err << '\n';
-        return kExitFailed;
-    }
+    if (!calibration.verdict.accepted)
+        return refusedCalibration(calibration.verdict, err);
     if (auto e = io::writeCalibration(dir + "calibration.json", calibration.calibration)) {
         err << "accelnav-cli: " << e->toString() << '\n';
         return kExitFailed;

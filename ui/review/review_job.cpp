@@ -150,6 +150,24 @@ void addInputWarnings(const ReviewSession& session, const dsp::Calibration& cali
 }
 
 /// A button column never pressed cuts no stroke (unless the run cuts without it).
+/// Feeds every sample of the session to `push`, looking at the cancel flag and reporting the
+/// fraction done every kCheckEvery samples.
+template <typename Push>
+void forEachSample(const ReviewSession& session, const std::atomic<bool>* cancel, std::atomic<double>* fraction,
+                   Push&& push)
+{
+    const std::size_t n = session.samples.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i % kCheckEvery == 0) {
+            if (cancel != nullptr && cancel->load())
+                throw Cancelled{};
+            if (fraction != nullptr)
+                fraction->store(static_cast<double>(i) / static_cast<double>(n));
+        }
+        push(session.samples[i]);
+    }
+}
+
 void addNeverPressedWarning(const ReviewSession& session, ReviewRun& run)
 {
     const bool pressed = std::any_of(session.samples.begin(), session.samples.end(),
@@ -175,16 +193,8 @@ ReviewRun runImuPipeline(const ReviewSession& session, const ReviewChoice& choic
         return run;
     }
     report::ImuSessionRun imu(report::imuSettingsFor(session.metadata, true), calibration, session.hasButton);
-    const std::size_t n = session.samples.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        if (i % kCheckEvery == 0) {
-            if (cancel != nullptr && cancel->load())
-                throw Cancelled{};
-            if (fraction != nullptr)
-                fraction->store(static_cast<double>(i) / static_cast<double>(n));
-        }
-        imu.push(session.samples[i], session.referenceTimesS);
-    }
+    forEachSample(session, cancel, fraction,
+                  [&](const dsp::Sample& sample) { imu.push(sample, session.referenceTimesS); });
     imu.finish();
     run.strokes = std::move(imu.strokes());
     run.chained = imu.chained();
@@ -232,17 +242,10 @@ ReviewRun runPipeline(const ReviewSession& session, const ReviewChoice& choice, 
         run.spans.push_back(span);
     };
 
-    const std::size_t n = session.samples.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        if (i % kCheckEvery == 0) {
-            if (cancel != nullptr && cancel->load())
-                throw Cancelled{};
-            if (fraction != nullptr)
-                fraction->store(static_cast<double>(i) / static_cast<double>(n));
-        }
-        if (auto r = pipeline.push(session.samples[i]))
+    forEachSample(session, cancel, fraction, [&](const dsp::Sample& sample) {
+        if (auto r = pipeline.push(sample))
             keep(std::move(*r), false);
-    }
+    });
     if (auto r = pipeline.finish())
         keep(std::move(*r), true);
 
