@@ -1,10 +1,15 @@
-"""Timing of one command as the speed benchmarks measure it: wall time on a monotonic clock
-and the child's own peak RSS and CPU time from wait4(), so one process's memory is never
-mixed with another's. Used by bench_speed.sh and bench_imu_speed.py."""
+"""What the benchmark scripts share: where the project's accelnav-cli is built (DEFAULT_CLI,
+for the scripts that score recordings through it), and the timing of one command as the speed
+benchmarks measure it: wall time on a monotonic clock and the child's own peak RSS and CPU
+time from wait4(), so one process's memory is never mixed with another's (bench_speed.sh and
+bench_imu_speed.py)."""
 import os
 import subprocess
 import sys
 import time
+
+REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+DEFAULT_CLI = os.path.join(REPO, "build", "ci", "app", "accelnav-cli")
 
 
 def run(argv):

@@ -33,7 +33,8 @@ except ImportError as e:
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from score_foot_mocap import DEFAULT_CLI, group_of, truth_at_landings, write_session  # noqa: E402
+from bench_harness import DEFAULT_CLI  # noqa: E402
+from score_foot_mocap import group_of, load_trial, truth_at_landings, write_session  # noqa: E402
 
 TRIAL_ANGLES_DEG = (-0.5, 0.0, 0.5)
 
@@ -120,12 +121,11 @@ def main():
     for session in args.sessions:
         results.append((os.path.basename(session), *analyse(args.cli, session, closed_walk_climb)))
     if args.mocap:
-        import scipy.io
         for mat in sorted(glob.glob(os.path.join(args.mocap, "*.mat"))):
             name = os.path.splitext(os.path.basename(mat))[0]
             if group_of(name) != "walking":
                 continue
-            trial = scipy.io.loadmat(mat)
+            trial = load_trial(mat)
             with tempfile.TemporaryDirectory() as tmp:
                 session = os.path.join(tmp, name + ".csv")
                 write_session(trial, session)

@@ -32,13 +32,11 @@ import tempfile
 
 try:
     import numpy as np
-    import scipy.io
 except ImportError as e:
-    sys.exit(f"score_foot_mocap: needs python3-numpy and python3-scipy ({e})")
+    sys.exit(f"score_foot_mocap: needs python3-numpy ({e})")
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
-DEFAULT_CLI = os.path.join(REPO, "build", "ci", "app", "accelnav-cli")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_harness import DEFAULT_CLI  # noqa: E402
 STANDARD_GRAVITY = 9.80665
 
 # The dataset's trials by what the foot does (from its truth: running trials have stances the
@@ -67,6 +65,15 @@ def write_session(trial, path):
             out.write("%.6f,%.6f,%.6f,%.6f,%.5f,%.5f,%.5f\n" % (t[k] - t[0], *a, *g))
 
 
+def load_trial(mat):
+    """One trial's MATLAB file (scipy is needed only here: foot_climb.py reads walks without it)."""
+    try:
+        import scipy.io
+    except ImportError as e:
+        sys.exit(f"score_foot_mocap: reading {mat} needs python3-scipy ({e})")
+    return scipy.io.loadmat(mat)
+
+
 def truth_at(t_s, times, positions):
     return np.array([np.interp(t_s, times, positions[:, axis]) for axis in range(3)])
 
@@ -85,7 +92,7 @@ def truth_at_landings(strokes, trial):
 def score(args):
     mat, cli = args
     name = os.path.splitext(os.path.basename(mat))[0]
-    trial = scipy.io.loadmat(mat)
+    trial = load_trial(mat)
     with tempfile.TemporaryDirectory() as tmp:
         session = os.path.join(tmp, name + ".csv")
         write_session(trial, session)

@@ -24,9 +24,9 @@ try:
 except ImportError as e:
     sys.exit(f"walks_rewritten: needs python3-numpy ({e})")
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
-DEFAULT_CLI = os.path.join(REPO, "build", "ci", "app", "accelnav-cli")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_harness import DEFAULT_CLI, REPO  # noqa: E402
+
 HEADER = ("Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),"
           "Accelerometer X (g),Accelerometer Y (g),Accelerometer Z (g)")
 
