@@ -292,9 +292,15 @@ private slots:
         controller.setPipelineSettings(refused);
         QTRY_VERIFY_WITH_TIMEOUT(log.stopped, 20000);
 
+        // The message stays in the health until something else is said, so the periodic health
+        // may repeat it: count the times it is newly said (the start clears it in between).
         std::size_t reports = 0;
-        for (const LinkHealth& h : log.health)
-            reports += h.message.startsWith(QStringLiteral("pipeline settings refused")) && h.message.contains(reason);
+        QString previous;
+        for (const LinkHealth& h : log.health) {
+            reports += h.message != previous && h.message.startsWith(QStringLiteral("pipeline settings refused"))
+                       && h.message.contains(reason);
+            previous = h.message;
+        }
         QCOMPARE(reports, std::size_t{2});
         dsp::PointerSimulator run = simulatorFor(config);
         dsp::Sample sample;
