@@ -4,7 +4,8 @@
     walks_rewritten.py [--cli PATH] [--data DIR]
 
 Real recordings come mounted either way up, stamped by a host or rounded to milliseconds,
-from gyros that clip below their range, at lower rates. Each row of the table is the same
+with the gyro's output a period behind or ahead of the accelerometer's, from gyros that clip
+below their range, at lower rates. Each row of the table is the same
 two walks (data/xio-gait) with one such change written into a copy of the file, through
 `accelnav-cli process FILE --json` with the defaults and no calibration. It prints where each
 walk ends from its start, horizontal / vertical in mm, the strokes found, and the strokes
@@ -44,14 +45,27 @@ def stamps_rounded(walk, quantum_s):
     return np.round(t / quantum_s) * quantum_s, gyro, accel
 
 
+def undoubled(walk):
+    """Without the logger's doubled rows (a row repeated whole under its stamp)."""
+    t, gyro, accel = walk
+    sent = np.r_[True, np.diff(t) > 0]
+    return t[sent], gyro[sent], accel[sent]
+
+
 def host_stamped(walk, max_lateness_s, seed=3):
     """Each row stamped when a host took it, 0 to max_lateness_s after the sensor's instant
     (never before the row ahead of it). The logger's doubled rows are not sent."""
-    t, gyro, accel = walk
-    sent = np.r_[True, np.diff(t) > 0]
-    t, gyro, accel = t[sent], gyro[sent], accel[sent]
+    t, gyro, accel = undoubled(walk)
     lateness = np.random.default_rng(seed).uniform(0.0, max_lateness_s, len(t))
     return np.maximum.accumulate(t + lateness), gyro, accel
+
+
+def gyro_lagging(walk, rows):
+    """Each row's gyro reading the one `rows` rows before it (negative: after it), as from a gyro
+    whose output lags the accelerometer's by that many periods. The logger's doubled rows go
+    first: moved apart, a double's two halves would read as two readings."""
+    t, gyro, accel = undoubled(walk)
+    return t, gyro[np.clip(np.arange(len(t)) - rows, 0, len(t) - 1)], accel
 
 
 def gyro_clipped(walk, limit_dps):
@@ -74,6 +88,9 @@ REWRITES = [
     ("stamps rounded to 1 ms", lambda w: stamps_rounded(w, 0.001)),
     ("a host's stamps, 0–1 ms late", lambda w: host_stamped(w, 0.001)),
     ("a host's stamps, 0–2 ms late", lambda w: host_stamped(w, 0.002)),
+    ("the gyro lagging the accelerometer by a period", lambda w: gyro_lagging(w, 1)),
+    ("… leading it by a period", lambda w: gyro_lagging(w, -1)),
+    ("… leading it by two", lambda w: gyro_lagging(w, -2)),
     ("gyro clipped at ±500 deg/s, no range stated", lambda w: gyro_clipped(w, 500.0)),
     ("averaged two to one (199 Hz)", lambda w: averaged(w, 2)),
     ("averaged four to one (100 Hz)", lambda w: averaged(w, 4)),
