@@ -1,6 +1,7 @@
 // SHOE and the gait's threshold (docs/pipeline.md §14.4): a stance a walk's fixed γ finds is
 // judged as before; a runner's stance, which never gets that still, is found once the fixed γ
-// has found nothing for a stride window; a slow continuous motion is never cut into rests.
+// has found no rest a window long for a stride window; a slow continuous motion is never cut
+// into rests.
 
 #include "dsp/inertial/zero_velocity_detector.h"
 
@@ -35,15 +36,28 @@ double statisticOf(double rateDps, const ZeroVelocityDetector::Settings& s)
     return ratio * ratio;
 }
 
-/// A gait: `stanceS` turning at stanceDps, then `swingS` at swingDps, from reading `first` on.
+/// A gait: `stanceS` turning at stanceDps, then `swingS` at swingDps, from reading `first` on;
+/// in the middle of each stance `dipReadings` readings do not turn at all.
 struct Gait {
     double stanceS = 0.1;
     double stanceDps = 30.0;
     double swingS = 0.3;
     double swingDps = 400.0;
+    int dipReadings = 0;
     [[nodiscard]] double periodS() const { return stanceS + swingS; }
     [[nodiscard]] bool inStance(double sinceStartS) const { return std::fmod(sinceStartS, periodS()) < stanceS; }
-    [[nodiscard]] double rateDps(double sinceStartS) const { return inStance(sinceStartS) ? stanceDps : swingDps; }
+    [[nodiscard]] bool inDip(double sinceStartS) const
+    {
+        const long reading = std::lround(std::fmod(sinceStartS, periodS()) / kPeriodS);
+        const long first = std::lround(stanceS / kPeriodS / 2.0) - dipReadings / 2;
+        return reading >= first && reading < first + dipReadings;
+    }
+    [[nodiscard]] double rateDps(double sinceStartS) const
+    {
+        if (!inStance(sinceStartS))
+            return swingDps;
+        return inDip(sinceStartS) ? 0.0 : stanceDps;
+    }
 };
 
 /// Every verdict of a session: `restS` still (rate 0), then `gaitS` of the gait.
@@ -71,6 +85,7 @@ class TestZeroVelocityDetector final : public QObject {
 private slots:
     void aWalksStancesAreJudgedByTheFixedThreshold();
     void aRunnersStancesAreFoundOnceTheFixedThresholdFindsNone();
+    void aRunnersStancesDippingUnderTheFixedThresholdAreFoundToo();
     void aSlowContinuousTurnIsNeverARest();
     void aSessionThatStartsInMotionHasNoGaitToFollow();
     void readingsTooLargeToSquareAreMotion();
@@ -127,6 +142,46 @@ void TestZeroVelocityDetector::aRunnersStancesAreFoundOnceTheFixedThresholdFinds
         if (deepInSwing)
             QVERIFY2(!v.still, qPrintable(QString::number(v.reading.tS)));
     }
+    QVERIFY(stances > 100);
+    QCOMPARE(stancesFound, stances);
+}
+
+void TestZeroVelocityDetector::aRunnersStancesDippingUnderTheFixedThresholdAreFoundToo()
+{
+    // The running gait, each stance holding still for 4 readings in its middle: the windows
+    // centred on the dip's inner two hold one turning reading (statistic 900 / 5 / σ_ω², under
+    // γ), two readings in a row still under the fixed γ, fewer than a window. Such a dip is no
+    // walking rest: the gait's γ follows the stances from one window after the last real rest,
+    // as without the dips, and finds every stance whole.
+    ZeroVelocityDetector detector;
+    const ZeroVelocityDetector::Settings& s = detector.settings();
+    Gait run;
+    run.dipReadings = 4;
+    const double restS = 1.0;
+    const std::vector<ZeroVelocityDetector::Verdict> verdicts = judge(detector, restS, run, 10.0);
+    const double halfWindowS = (s.windowSamples / 2 + 1) * kPeriodS;
+    int dipsUnderFixed = 0;
+    int stances = 0;
+    int stancesFound = 0;
+    for (const ZeroVelocityDetector::Verdict& v : verdicts) {
+        const double sinceGaitS = v.reading.tS - restS;
+        if (sinceGaitS < 0.0)
+            continue;
+        dipsUnderFixed += v.statistic < s.threshold ? 1 : 0;
+        if (sinceGaitS < s.adaptiveWindowS + run.periodS())
+            continue;
+        const double phaseS = std::fmod(sinceGaitS, run.periodS());
+        if (phaseS > halfWindowS && phaseS < run.stanceS - halfWindowS) {
+            ++stances;
+            stancesFound += v.still ? 1 : 0;
+            if (v.statistic >= s.threshold)   // the dip is still under the fixed γ anyway
+                QVERIFY(v.threshold > s.threshold);
+        }
+        if (phaseS > run.stanceS + halfWindowS && phaseS < run.periodS() - halfWindowS)
+            QVERIFY2(!v.still, qPrintable(QString::number(v.reading.tS)));
+    }
+    // Two readings of every one of the 25 strides are under the fixed γ.
+    QCOMPARE(dipsUnderFixed, 2 * static_cast<int>(std::lround(10.0 / run.periodS())));
     QVERIFY(stances > 100);
     QCOMPARE(stancesFound, stances);
 }

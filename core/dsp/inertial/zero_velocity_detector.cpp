@@ -17,6 +17,7 @@ void ZeroVelocityDetector::reset()
     m_window.clear();
     m_recent.clear();
     m_lastRestS.reset();
+    m_stillInARow = 0;
     m_judged = 0;
 }
 
@@ -97,7 +98,10 @@ ZeroVelocityDetector::Verdict ZeroVelocityDetector::withGaitThreshold(Verdict ve
         return verdict;
     const double tS = verdict.reading.tS;
     m_recent.add(tS, verdict.statistic, m_settings.adaptiveWindowS);
-    if (verdict.still)
+    // A runner's stance dips under the walking γ for a few readings: that is the gait's stance
+    // to find, not a walking rest that holds the gait's γ back for the next strides.
+    m_stillInARow = verdict.still ? m_stillInARow + 1 : 0;
+    if (m_stillInARow >= m_settings.windowSamples)
         m_lastRestS = tS;
     // A session that starts in motion has no stance to follow yet; a gait whose stances the
     // fixed γ finds keeps them as they are.

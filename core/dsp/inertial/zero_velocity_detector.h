@@ -13,7 +13,9 @@
 // found no rest for adaptiveWindowS (after a first one) γ follows the gait (docs/pipeline.md
 // §14.4): it is raised to adaptiveFactor times the quietest statistic of that window, but never
 // above 1/adaptiveContrast of the window's median (a stance is a deep valley in a stride; a
-// slow continuous motion has none) nor above maxThreshold.
+// slow continuous motion has none) nor above maxThreshold. A rest that holds the gait's γ back
+// is still under γ for a whole window, W readings in a row: a runner's stance dips under it for
+// fewer.
 
 #include "dsp/inertial/strapdown.h"
 
@@ -88,15 +90,16 @@ private:
     };
 
     [[nodiscard]] Verdict judge(std::size_t centre, std::size_t begin, std::size_t end) const;
-    /// γ for this verdict: the fixed one, or the gait's when the fixed one has found no rest
-    /// for adaptiveWindowS (above).
+    /// γ for this verdict: the fixed one, or the gait's when the fixed one has found no rest a
+    /// window long for adaptiveWindowS (above).
     Verdict withGaitThreshold(Verdict verdict);
 
     Settings m_settings;
     std::deque<ImuReading> m_window;
     RecentStatistics m_recent;
     bool m_judging = true;
-    std::optional<double> m_lastRestS;   ///< the last reading still under the fixed γ
+    std::optional<double> m_lastRestS;   ///< the last reading of a rest under the fixed γ (a window long)
+    int m_stillInARow = 0;               ///< readings still under the fixed γ up to this one
     std::size_t m_judged = 0;   ///< readings of m_window already given a verdict (at its front)
 };
 
