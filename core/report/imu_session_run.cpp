@@ -45,9 +45,13 @@ std::vector<std::string> ImuSessionRun::warnings() const
     if (!d.aligned)
         out.emplace_back("the pointer never rested long enough to level the filter: no strokes");
     if (d.samplesBeforeAlignment > 0)
-        out.push_back(std::to_string(d.samplesBeforeAlignment) + " samples before the first rest were not used");
+        out.push_back(std::to_string(d.samplesBeforeAlignment)
+                      + (d.samplesBeforeAlignment == 1 ? " sample before the first rest was" : " samples before the first rest were")
+                      + " not used");
     if (d.unreportedMotions > 0)
-        out.push_back(std::to_string(d.unreportedMotions) + " motions too short to report were integrated into the position");
+        out.push_back(std::to_string(d.unreportedMotions)
+                      + (d.unreportedMotions == 1 ? " motion too short to report was" : " motions too short to report were")
+                      + " integrated into the position");
     return out;
 }
 
