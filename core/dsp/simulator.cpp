@@ -319,6 +319,18 @@ double minimumJerkAcceleration(double tau)
     return tau * (60.0 + tau * (-180.0 + 120.0 * tau));
 }
 
+StrokeKinematics strokeKinematicsAt(const GroundTruthStroke& stroke, const Vec3& originM, double tS)
+{
+    const double durationS = stroke.motionEndS - stroke.motionStartS;
+    const double tau = (tS - stroke.motionStartS) / durationS;
+    const Vec3 strokeM = stroke.displacementCm / 100.0;
+    StrokeKinematics k;
+    k.positionM = originM + minimumJerkPosition(tau) * strokeM;
+    k.accelMs2 = (minimumJerkAcceleration(tau) / (durationS * durationS)) * strokeM;
+    k.moving = tS >= stroke.motionStartS && tS < stroke.motionEndS;
+    return k;
+}
+
 PointerSimulator::PointerSimulator(const SimulatorSettings& settings)
     : m_settings(settings)
     , m_planRng(settings.seed)
@@ -511,14 +523,12 @@ bool PointerSimulator::next(Sample& out, SampleTruth& truth)
         m_strokeRecorded = true;
     }
 
-    const double durationS = g.motionEndS - g.motionStartS;
-    const double tau = (tS - g.motionStartS) / durationS;
-    const Vec3 strokeM = g.displacementCm / 100.0;
+    const StrokeKinematics tip = strokeKinematicsAt(g, m_cycle.originM, tS);
     truth.tilt = tiltAt(tS);
-    truth.positionNavM = m_cycle.originM + minimumJerkPosition(tau) * strokeM;
-    truth.accelNavMs2 = (minimumJerkAcceleration(tau) / (durationS * durationS)) * strokeM;
+    truth.positionNavM = tip.positionM;
+    truth.accelNavMs2 = tip.accelMs2;
     truth.strokeIndex = g.index;
-    truth.moving = tS >= g.motionStartS && tS < g.motionEndS;
+    truth.moving = tip.moving;
 
     // docs/pipeline.md §1: f_b = (C_b^n)^T (a_n + [0, 0, g]), in g.
     const Mat3 bodyToNavigation = bodyToNav(truth.tilt);

@@ -265,4 +265,12 @@ private:
 /// Largest |s''(τ)| = 10/√3, at τ = (3 ∓ √3)/6.
 inline constexpr double kMinimumJerkPeakAcceleration = 5.773502691896258;
 
+/// A stroke's tip on its minimum-jerk path at tS, starting from originM (navigation frame).
+struct StrokeKinematics {
+    Vec3 positionM = Vec3::Zero();
+    Vec3 accelMs2 = Vec3::Zero();
+    bool moving = false;   ///< within [motionStartS, motionEndS)
+};
+[[nodiscard]] StrokeKinematics strokeKinematicsAt(const GroundTruthStroke& stroke, const Vec3& originM, double tS);
+
 } // namespace accelnav::dsp

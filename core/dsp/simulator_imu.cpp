@@ -436,9 +436,7 @@ bool ImuPointerSimulator::next(Sample& out, ImuSampleTruth& truth)
         m_strokeRecorded = true;
     }
 
-    const double durationS = g.motionEndS - g.motionStartS;
-    const double tau = (tS - g.motionStartS) / durationS;
-    const Vec3 strokeM = g.displacementCm / 100.0;
+    const StrokeKinematics tip = strokeKinematicsAt(g, m_cycle.originM, tS);
     const Turn& a = m_cycle.draw;
     const Turn& b = m_cycle.aboutTip;
 
@@ -446,8 +444,8 @@ bool ImuPointerSimulator::next(Sample& out, ImuSampleTruth& truth)
     // The two turns never overlap, so the body rate is the active one's axis times its rate.
     truth.rateBodyRadS = a.rate(tS) * a.axisBody + b.rate(tS) * b.axisBody;
     truth.angularAccelBodyRadS2 = a.acceleration(tS) * a.axisBody + b.acceleration(tS) * b.axisBody;
-    truth.tipPositionNavM = m_cycle.originM + minimumJerkPosition(tau) * strokeM;
-    truth.tipAccelNavMs2 = (minimumJerkAcceleration(tau) / (durationS * durationS)) * strokeM;
+    truth.tipPositionNavM = tip.positionM;
+    truth.tipAccelNavMs2 = tip.accelMs2;
     const Mat3 c = truth.qBodyToNav.toRotationMatrix();
     const Vec3 rM = m_tipOffsetCm / 100.0;
     truth.sensorPositionNavM = truth.tipPositionNavM - c * rM;
@@ -457,7 +455,7 @@ bool ImuPointerSimulator::next(Sample& out, ImuSampleTruth& truth)
                                                       truth.tipAccelNavMs2, rM, m_settings.base.gravityG);
     truth.gyroBiasDps = m_readout.gyroBiasDps();
     truth.strokeIndex = g.index;
-    truth.moving = tS >= g.motionStartS && tS < g.motionEndS;
+    truth.moving = tip.moving;
     truth.turningAboutTip = tS >= b.startS && tS < b.endS;
 
     out = m_readout.read(tS, truth.specificForceBodyG, truth.rateBodyRadS);
