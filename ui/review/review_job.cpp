@@ -149,7 +149,6 @@ void addInputWarnings(const ReviewSession& session, const dsp::Calibration& cali
         run.warnings.push_back(w.toString());
 }
 
-/// A button column never pressed cuts no stroke (unless the run cuts without it).
 /// Feeds every sample of the session to `push`, looking at the cancel flag and reporting the
 /// fraction done every kCheckEvery samples.
 template <typename Push>
@@ -168,6 +167,7 @@ void forEachSample(const ReviewSession& session, const std::atomic<bool>* cancel
     }
 }
 
+/// A button column never pressed cuts no stroke (unless the run cuts without it).
 void addNeverPressedWarning(const ReviewSession& session, ReviewRun& run)
 {
     const bool pressed = std::any_of(session.samples.begin(), session.samples.end(),
