@@ -635,6 +635,32 @@ private slots:
         QVERIFY2(endMm < max3dMm, qPrintable(QString::number(endMm)));
     }
 
+    void aWalkOnSlopedGroundKeepsItsHeight()
+    {
+        // docs/formats.md §2.1: "# ground: sloped" says a foot did not walk on level floors, so
+        // no stride is taken to land on the floor it left (docs/pipeline.md §14.4). x-io's short
+        // walk, on a level floor, then shows the climb the floor takes out.
+        const auto endHeightMm = [this](const QString& path) {
+            const Result r = run({QStringLiteral("process"), path, QStringLiteral("--json")});
+            const QJsonArray strokes = QJsonDocument::fromJson(r.out).object()[QStringLiteral("strokes")].toArray();
+            return r.exitCode == 0 && !strokes.isEmpty()
+                ? 10.0 * strokes.last().toObject()[QStringLiteral("position_cm")].toArray()[2].toDouble()
+                : std::nan("");
+        };
+        QFile in(data("xio-gait/short_walk.csv"));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QTemporaryDir dir;
+        QFile sloped(dir.filePath(QStringLiteral("sloped.csv")));
+        QVERIFY(sloped.open(QIODevice::WriteOnly));
+        sloped.write("# ground: sloped\n" + in.readAll());
+        sloped.close();
+        const double levelMm = endHeightMm(data("xio-gait/short_walk.csv"));
+        const double slopedMm = endHeightMm(sloped.fileName());
+        qInfo("short walk's end height: %.1f mm on level ground, %.1f mm on sloped", levelMm, slopedMm);
+        QVERIFY2(std::abs(levelMm) < 10.0, qPrintable(QString::number(levelMm)));
+        QVERIFY2(slopedMm > 150.0, qPrintable(QString::number(slopedMm)));
+    }
+
     void closedWalkRefusesWhatIsNotAFootsClosedWalk_data()
     {
         QTest::addColumn<QString>("session");

@@ -183,6 +183,8 @@ private slots:
     void aFootsRestsHoldTheCalibrationsBiases();
     void aRestSaysOnlyWhatItIsToldOfTheVertical();
     void aFootStillComingDownWhenSHOECallsItStillIsNotLifted();
+    void aFootLandsOnTheFloorItLeft();
+    void aStairIsAnotherFloor();
     void xioWalksEndNearTheirStart_data();
     void xioWalksEndNearTheirStart();
 };
@@ -675,6 +677,17 @@ void TestImuPipeline::aRestSaysOnlyWhatItIsToldOfTheVertical()
     const double gain = verticalVariance / (verticalVariance + sigma * sigma + extra * extra);
     QVERIFY(std::abs(landing.state().velocityMps.z() - (before.z() + gain * (target - before.z()))) < 1e-12);
     QVERIFY(std::abs(landing.covariance()(kVelocity + 2, kVelocity + 2) - (1.0 - gain) * verticalVariance) < 1e-12);
+
+    // A foot back on its floor: the scalar Kalman step of the height, the horizontal untouched.
+    ErrorStateFilter floored = levelFilter();
+    const Vec3 position = floored.state().positionM;
+    const double heightVariance = floored.covariance()(error_index::kPosition + 2, error_index::kPosition + 2);
+    QVERIFY(heightVariance > 1e-6);
+    const double floorM = 0.01, floorSigmaM = 0.005;
+    (void)floored.heightUpdate(Vec3::Zero(), floorM, floorSigmaM);
+    const double heightGain = heightVariance / (heightVariance + floorSigmaM * floorSigmaM);
+    QVERIFY(std::abs(floored.state().positionM.z() - (position.z() + heightGain * (floorM - position.z()))) < 1e-12);
+    QCOMPARE(floored.state().positionM.head<2>(), position.head<2>());
 }
 
 namespace {
@@ -698,8 +711,10 @@ Pose footStride(double t)
 void TestImuPipeline::aFootStillComingDownWhenSHOECallsItStillIsNotLifted()
 {
     const std::vector<Sample> samples = readingsOf(footStride, Vec3::Zero(), 5.0, 400.0);
-    // No button, no tip offset: a foot.
-    const std::vector<ImuStroke> landed = runPipeline(samples, {}, false);
+    // No button, no tip offset: a foot. The landing alone: the floor would hide what it does.
+    ImuPipeline::Settings withoutFloor;
+    withoutFloor.footFloorSlope = 0.0;
+    const std::vector<ImuStroke> landed = runPipeline(samples, {}, false, withoutFloor);
     QCOMPARE(landed.size(), std::size_t{1});
     // SHOE ends the stride before the foot is down, while it still descends at over 2 cm/s.
     const double endS = landed.front().stroke.endS;
@@ -714,13 +729,108 @@ void TestImuPipeline::aFootStillComingDownWhenSHOECallsItStillIsNotLifted()
     QVERIFY(std::abs(endMm.x() - 1200.0) < 15.0);
     // Every reading SHOE calls still taken as still: the stride is lifted by the descent it
     // was told never happened, about half the stride's time times that speed.
-    ImuPipeline::Settings plain;
+    ImuPipeline::Settings plain = withoutFloor;
     plain.footLandingS = 0.0;
     const std::vector<ImuStroke> lifted = runPipeline(samples, {}, false, plain);
     QCOMPARE(lifted.size(), std::size_t{1});
     const double liftedMm = lifted.front().chained.positionM.z() * 1000.0;
     qInfo("every still reading a rest: end height %.2f mm", liftedMm);
     QVERIFY2(liftedMm > 10.0, qPrintable(QString::number(liftedMm)));
+}
+
+namespace {
+
+/// One stride of footWalk: how far it goes forward and up.
+struct Stride {
+    double forwardM = 0.0;
+    double riseM = 0.0;
+};
+
+/// A foot's walk along x: standing 2 s, then each stride in 1 s (minimum jerk) lifted by up to
+/// 8 cm over the straight line and pitched as footStride's, then standing 1 s.
+Motion footWalk(std::vector<Stride> strides)
+{
+    return [strides = std::move(strides)](double t) {
+        Pose p;
+        for (std::size_t k = 0; k < strides.size(); ++k) {
+            const double startS = 2.0 + 2.0 * static_cast<double>(k);
+            const Vec3 step(strides[k].forwardM, 0.0, strides[k].riseM);
+            if (t < startS + 1.0) {
+                const double s = std::clamp(t - startS, 0.0, 1.0);
+                p.tipM += step * minimumJerk(t, startS, 1.0) + Vec3(0.0, 0.0, 0.08 * std::pow(std::sin(M_PI * s), 2));
+                const double pitch = 30.0 * kDeg * std::sin(2.0 * M_PI * s) * std::pow(std::sin(M_PI * s), 2);
+                p.qBodyToNav = Quat(Eigen::AngleAxisd(pitch, Vec3::UnitY()));
+                return p;
+            }
+            p.tipM += step;
+        }
+        return p;
+    };
+}
+
+/// The readings of `walk` with the accelerometer turned by angleDeg about body y from the
+/// gyro: the sensor rotation that makes a walking foot climb (docs/pipeline.md §14.6).
+std::vector<Sample> climbingReadingsOf(const Motion& walk, double durationS, double angleDeg)
+{
+    std::vector<Sample> samples = readingsOf(walk, Vec3::Zero(), durationS, 400.0);
+    const Quat turn(Eigen::AngleAxisd(angleDeg * kDeg, Vec3::UnitY()));
+    for (Sample& s : samples)
+        s.accelG = turn * s.accelG;
+    return samples;
+}
+
+} // namespace
+
+void TestImuPipeline::aFootLandsOnTheFloorItLeft()
+{
+    // Six strides of 1.2 m on a level floor, the accelerometer turned 0.5° from the gyro: every
+    // stride ends lower by millimetres that no zero-velocity update sees.
+    const std::vector<Sample> samples = climbingReadingsOf(footWalk(std::vector<Stride>(6, {1.2, 0.0})), 15.0, 0.5);
+    ImuPipeline::Settings withoutFloor;
+    withoutFloor.footFloorSlope = 0.0;
+    const std::vector<ImuStroke> climbing = runPipeline(samples, {}, false, withoutFloor);
+    const std::vector<ImuStroke> floored = runPipeline(samples, {}, false);
+    QCOMPARE(climbing.size(), std::size_t{6});
+    QCOMPARE(floored.size(), std::size_t{6});
+    const Vec3 climbedMm = climbing.back().chained.positionM * 1000.0;
+    const Vec3 flooredMm = floored.back().chained.positionM * 1000.0;
+    qInfo("six strides, accelerometer turned 0.5 deg: end %.1f %.1f %.1f mm without the floor, %.1f %.1f %.1f mm with it",
+          climbedMm.x(), climbedMm.y(), climbedMm.z(), flooredMm.x(), flooredMm.y(), flooredMm.z());
+    QVERIFY2(climbedMm.z() < -20.0, qPrintable(QString::number(climbedMm.z())));
+    // Every stride lands on the floor within its σ (5 mm), and the way along it is unchanged.
+    for (const ImuStroke& s : floored)
+        QVERIFY2(std::abs(s.chained.positionM.z()) < 0.005, qPrintable(QString::number(s.chained.positionM.z())));
+    QVERIFY(std::abs(flooredMm.x() - 7200.0) < 60.0);
+    QVERIFY(std::abs(flooredMm.x() - climbedMm.x()) < 2.0);
+    // Its stated vertical 1σ covers it, and is the floor's, not the walk's.
+    QVERIFY(floored.back().chained.positionSigmaM.z() < 0.0055);
+    QVERIFY(std::abs(flooredMm.z()) < 3.0 * 1000.0 * floored.back().chained.positionSigmaM.z());
+}
+
+void TestImuPipeline::aStairIsAnotherFloor()
+{
+    // Two strides on the floor, three up a stair (two risers of 17 cm a stride over two treads of
+    // 30 cm), two on the landing; the accelerometer turned 0.5° from the gyro as before.
+    const std::vector<Stride> strides = {{1.2, 0.0}, {1.2, 0.0}, {0.6, 0.34}, {0.6, 0.34}, {0.6, 0.34},
+                                         {1.2, 0.0}, {1.2, 0.0}};
+    const std::vector<Sample> samples = climbingReadingsOf(footWalk(strides), 17.0, 0.5);
+    const std::vector<ImuStroke> strokes = runPipeline(samples, {}, false);
+    QCOMPARE(strokes.size(), strides.size());
+    double heightM = 0.0;
+    double floorM = 0.0;
+    for (std::size_t k = 0; k < strides.size(); ++k) {
+        heightM += strides[k].riseM;
+        const double endM = strokes[k].chained.positionM.z();
+        qInfo("stride %zu: end height %.1f mm (true %.0f mm)", k, endM * 1000.0, heightM * 1000.0);
+        if (strides[k].riseM > 0.0) {
+            // A stair's stride climbs what it climbed: no floor holds it.
+            QVERIFY2(std::abs(endM - heightM) < 0.01, qPrintable(QString::number(endM)));
+            floorM = endM;
+        } else {
+            // On the floor and on the landing, each stride lands where the last one stood.
+            QVERIFY2(std::abs(endM - floorM) < 0.005, qPrintable(QString::number(endM)));
+        }
+    }
 }
 
 void TestImuPipeline::xioWalksEndNearTheirStart_data()
@@ -731,11 +841,11 @@ void TestImuPipeline::xioWalksEndNearTheirStart_data()
     QTest::addColumn<double>("max3dMm");
     // x-io's README: 16 and 38 strides, both walks end where they began. x-io's own method ends
     // 59 / 82 mm (horizontal / 3D) and 362 / 421 mm away. The lines: within 40 and
-    // 200 mm horizontally, under 82 and 421 mm in 3D. The short walk's 3D line is not met
-    // (docs/pipeline.md §14.6: 18 / 194 mm): its bound is what preset imu reaches, with a margin.
+    // 200 mm horizontally, under 82 and 421 mm in 3D (docs/pipeline.md §14.6: 18 / 18 mm and
+    // 154 / 155 mm; without the floor of §14.4, 18 / 194 and 154 / 360 mm).
     // The detector misses a few short stances, so some strides come as one motion: at least
     // 80 % of x-io's stride count, never more strokes than strides plus a few.
-    QTest::newRow("short_walk") << "short_walk.csv" << 16 << 40.0 << 210.0;
+    QTest::newRow("short_walk") << "short_walk.csv" << 16 << 40.0 << 82.0;
     QTest::newRow("long_walk") << "long_walk.csv" << 38 << 200.0 << 421.0;
 }
 

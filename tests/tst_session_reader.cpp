@@ -792,6 +792,8 @@ void TestSessionReader::refusesBadGyroFilesWithFileLineAndReason_data()
                                         << ":5: expected 8 fields, found 7" << 1;
     QTest::newRow("bad gyro range") << "# gyro_range_dps: -250\nt_s,ax_g,ay_g,az_g\n" << FileErrorKind::BadMetadata
                                     << ":1: gyro_range_dps must be a positive number, found '-250'" << 0;
+    QTest::newRow("bad ground") << "# ground: hilly\nt_s,ax_g,ay_g,az_g\n" << FileErrorKind::BadMetadata
+                                << ":1: ground must be level or sloped, found 'hilly'" << 0;
 }
 
 void TestSessionReader::refusesBadGyroFilesWithFileLineAndReason()

@@ -155,6 +155,7 @@ void AcquisitionWorker::rebuildPipeline()
             s.rangeG = *metadata.rangeG;
         traits.gyroRangeDps = metadata.gyroRangeDps.value_or(0.0);
         traits.accelRangeG = metadata.rangeG.value_or(0.0);
+        traits.levelGround = metadata.groundIsLevel();
         traits.hasButton = m_source->hasButton();
     }
     // A new pipeline (new settings or calibration) counts afresh; the source's total goes on.

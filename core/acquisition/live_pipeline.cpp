@@ -43,6 +43,8 @@ dsp::inertial::ImuPipeline::Settings LivePipeline::imuSettings(const SourceTrait
     dsp::inertial::ImuPipeline::Settings s;
     s.gyroRangeDps = traits.gyroRangeDps;
     s.accelRangeG = traits.accelRangeG;
+    if (!traits.levelGround)
+        s.footFloorSlope = 0.0;
     s.keepTrajectory = true;
     return s;
 }

@@ -25,6 +25,7 @@ public:
         bool hasButton = true;        ///< strokes from the button; false: cut at the detector's rests
         double gyroRangeDps = 0.0;    ///< full scale, for gyro-saturated (0: unknown, not checked)
         double accelRangeG = 0.0;     ///< the accelerometer's, for saturation (0: unknown, not checked)
+        bool levelGround = true;      ///< a foot's strides land on the floor they left (docs/formats.md §2.1 ground)
     };
     enum class Kind { Undecided, Accelerometer, Imu };
 

@@ -25,6 +25,12 @@ inline constexpr std::string_view kGap = "gap";   ///< "# gap: <from_s> <to_s>" 
 /// "# reference: <t_s>": the user set the chained position's reference at that stream time
 /// (docs/pipeline.md §11); anywhere in the file, as often as it was set.
 inline constexpr std::string_view kReference = "reference";
+/// "# ground: level | sloped": what a foot walked on (docs/pipeline.md §14.4). Level, the
+/// default, lets a stride that lands near the floor it left land on it; sloped (ramps, hills)
+/// does not.
+inline constexpr std::string_view kGround = "ground";
+inline constexpr std::string_view kGroundLevel = "level";
+inline constexpr std::string_view kGroundSloped = "sloped";
 } // namespace session_key
 
 namespace session_column {
@@ -102,6 +108,13 @@ struct SessionMetadata {
             }
         }
         entries.emplace_back(std::string(key), std::move(value));
+    }
+
+    /// A foot walked on level floors (and stairs) unless the file says "# ground: sloped".
+    [[nodiscard]] bool groundIsLevel() const
+    {
+        const std::string* ground = find(session_key::kGround);
+        return ground == nullptr || *ground != session_key::kGroundSloped;
     }
 
     /// True for the keys that have a typed field (written from it, not from entries).

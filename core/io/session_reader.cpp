@@ -169,6 +169,9 @@ bool SessionReader::parseMetadataLine(std::string_view body)
         m_metadata.device = std::string(value);
     } else if (key == session_key::kReference) {
         return noteReference(value);
+    } else if (key == session_key::kGround && value != session_key::kGroundLevel && value != session_key::kGroundSloped) {
+        return reportBadLine(FileErrorKind::BadMetadata,
+                             std::string(key) + " must be level or sloped, found " + quotedForMessage(value));
     }
     return true;
 }

@@ -7,6 +7,8 @@ dsp::inertial::ImuPipeline::Settings imuSettingsFor(const io::SessionMetadata& m
     dsp::inertial::ImuPipeline::Settings settings;
     settings.gyroRangeDps = metadata.gyroRangeDps.value_or(0.0);
     settings.accelRangeG = metadata.rangeG.value_or(0.0);
+    if (!metadata.groundIsLevel())
+        settings.footFloorSlope = 0.0;
     settings.keepTrajectory = keepTrajectory;
     return settings;
 }

@@ -17,10 +17,13 @@ struct Walk {
     Vec3 endM = Vec3::Zero();
 };
 
-/// The walk through preset imu's defaults with `calibration`.
+/// The walk through preset imu's defaults with `calibration`, but for the floor: the climb is
+/// what is measured, and a floor would take it out stride by stride (docs/pipeline.md §14.7).
 Walk walkWith(std::span<const Sample> samples, const Calibration& calibration)
 {
-    inertial::ImuPipeline pipeline({}, calibration, false);
+    inertial::ImuPipeline::Settings settings;
+    settings.footFloorSlope = 0.0;
+    inertial::ImuPipeline pipeline(settings, calibration, false);
     Walk walk;
     const auto add = [&walk](const std::vector<inertial::ImuStroke>& strokes) {
         for (const inertial::ImuStroke& s : strokes) {

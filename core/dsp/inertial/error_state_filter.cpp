@@ -156,6 +156,19 @@ ErrorVector ErrorStateFilter::zeroRateUpdate(int samples)
                   Vec3::Constant(m_settings.zeroRateSigmaDps * kRadPerDeg / std::sqrt(std::max(1, samples))));
 }
 
+ErrorVector ErrorStateFilter::heightUpdate(const Vec3& tipOffsetBodyM, double heightM, double sigmaM)
+{
+    // The tip's z row of δp_tip = δp − [C r]× δθ; the x and y rows say nothing.
+    using namespace error_index;
+    BlockMeasurement h;
+    h.add(kPosition, Mat3::Identity());
+    h.add(kAttitude, -skew(m_state.qBodyToNav * tipOffsetBodyM));
+    h.dropRow(0);
+    h.dropRow(1);
+    const Vec3 innovation(0.0, 0.0, heightM - tipPositionM(tipOffsetBodyM).z());
+    return update(h, innovation, Vec3::Constant(sigmaM));
+}
+
 void ErrorStateFilter::inject(const ErrorVector& correction)
 {
     using namespace error_index;

@@ -131,6 +131,9 @@ public:
                                    const RestVertical& vertical = {});
     /// The pointer does not turn: the gyro reads its bias. Returns the correction applied.
     ErrorVector zeroRateUpdate(int samples = 1);
+    /// The tip's height (navigation z) is heightM, within sigmaM: a foot back on the floor it
+    /// stood on (docs/pipeline.md §14.4). Returns the correction applied.
+    ErrorVector heightUpdate(const Vec3& tipOffsetBodyM, double heightM, double sigmaM);
 
     /// The tip, at rest, becomes the origin and the frame turns to its heading (docs/pipeline.md §14.1).
     void setReferenceHere(const Vec3& tipOffsetBodyM);

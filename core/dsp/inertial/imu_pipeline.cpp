@@ -425,6 +425,8 @@ void ImuPipeline::applyReferences(double tS)
         return;
     m_filter.setReferenceHere(m_tipOffsetM);
     m_strokesSinceReference = 0;
+    m_floorHeightM = 0.0;   // the tip, at rest on it, is the new origin
+    m_onNewFloor = false;
 }
 
 void ImuPipeline::restStep(const Labelled& sample, std::vector<ImuStroke>& out)
@@ -436,6 +438,8 @@ void ImuPipeline::restStep(const Labelled& sample, std::vector<ImuStroke>& out)
         m_filter.zeroVelocityUpdate(m_tipOffsetM, readings, sample.restSigmaScale, restVertical(sample));
     if (!m_foot && m_filter.correctedRateRadps().norm() * kDegPerRad < m_settings.zeroRateMaxDps)
         correction += m_filter.zeroRateUpdate(readings);
+    if (m_inMotion)
+        correction += floorUpdate(sample);
     m_readingsSinceRestUpdate = 0;
     m_lastRestUpdateS = sample.reading.tS;
     m_diagnostics.gyroBiasDps = m_filter.state().gyroBiasRadps * kDegPerRad;
@@ -476,6 +480,25 @@ RestVertical ImuPipeline::restVertical(const Labelled& sample)
     if (sample.reading.tS < m_landedS)
         return {false, 0.0, 0.0};
     return {};
+}
+
+ErrorVector ImuPipeline::floorUpdate(const Labelled& sample)
+{
+    // Zero-velocity updates cannot see what makes a foot climb (an accelerometer turned from
+    // the gyro about the axis the foot pitches about, docs/pipeline.md §14.6); the floor can.
+    if (!m_foot || m_settings.footFloorSlope <= 0.0)
+        return ErrorVector::Zero();
+    const Vec3 tip = m_filter.tipPositionM(m_tipOffsetM);
+    const double strideM = (tip - m_stroke.tipStartM).head<2>().norm();
+    if (strideM < m_settings.footFloorMinStrideM)
+        return ErrorVector::Zero();   // a shuffle, or a hand's stroke: not a stride
+    // A landing foot is still coming down, its vertical velocity falling to zero by m_landedS.
+    const double descentToComeM = 0.5 * m_filter.state().velocityMps.z() * std::max(0.0, m_landedS - sample.reading.tS);
+    if (std::abs(tip.z() + descentToComeM - m_floorHeightM) > m_settings.footFloorSlope * strideM) {
+        m_onNewFloor = true;
+        return ErrorVector::Zero();
+    }
+    return m_filter.heightUpdate(m_tipOffsetM, m_floorHeightM - descentToComeM, m_settings.footFloorSigmaM);
 }
 
 double ImuPipeline::stillAheadS(const Labelled& sample) const
@@ -526,6 +549,10 @@ void ImuPipeline::startStroke(const Labelled& sample)
     // The filter has stepped to this sample: the tip left the rest one sample earlier.
     m_stroke.tipStartM = m_filter.tipPositionM(m_tipOffsetM);
     m_stroke.qStart = m_filter.state().qBodyToNav;
+    if (m_onNewFloor) {
+        m_floorHeightM = m_stroke.tipStartM.z();
+        m_onNewFloor = false;
+    }
 }
 
 void ImuPipeline::motionStep(const Labelled& sample, const ErrorStateFilter::Step& step)

@@ -53,6 +53,14 @@ public:
         /// foot to rest by then. 0: every rest reading is still.
         double footLandingS = 0.1;
         double footLandingShare = 0.5;
+        /// A walking foot comes back down on the floor it left (docs/pipeline.md §14.4): a stride
+        /// of footFloorMinStrideM or more horizontally whose landing is off the floor's height by
+        /// no more than footFloorSlope of the stride lands on it, within footFloorSigmaM; one
+        /// further off has found another floor (a stair, a ramp), which the next strides keep.
+        /// footFloorSlope 0: no floor.
+        double footFloorSlope = 0.08;
+        double footFloorSigmaM = 0.005;
+        double footFloorMinStrideM = 0.25;
         ZeroVelocityDetector::Settings detector;
         /// A pointer's motion is its tip's: next to a press, and without a button (a pen, with a
         /// tip offset) its rests are where the tip is still …
@@ -173,6 +181,8 @@ private:
     /// What this rest reading says of the vertical velocity: a foot's landing (§14.4) starts at
     /// the first reading of a walking stance and lasts to m_landedS.
     [[nodiscard]] RestVertical restVertical(const Labelled& sample);
+    /// A foot's stride that lands back on the floor it left says so (§14.4); the correction applied.
+    [[nodiscard]] ErrorVector floorUpdate(const Labelled& sample);
     /// How long the still run goes on after `sample`, as far as the labelled readings show.
     [[nodiscard]] double stillAheadS(const Labelled& sample) const;
     /// The vertical velocity at `sample` that the strapdown over the readings up to restS brings to zero.
@@ -217,6 +227,8 @@ private:
     double m_stillInStrokeSinceS = 0.0;   ///< … since then
     double m_restStartS = 0.0;            ///< when the current rest began
     double m_landedS = -1.0e300;          ///< a landing foot's rest says nothing of its vertical velocity before this
+    double m_floorHeightM = 0.0;          ///< the floor a foot stands on, navigation z of the tip
+    bool m_onNewFloor = false;            ///< the last stride landed off the floor: its stance is the next floor
     double m_lastRestUpdateS = 0.0;
     int m_readingsSinceRestUpdate = 0;    ///< rest readings the next rest update stands for
     ErrorCovariance m_closingRestPredicted = ErrorCovariance::Zero();   ///< P before the closing rest's updates
