@@ -60,6 +60,15 @@ private:
                 return false;
         return !writer.close();
     }
+    /// A copy of the walk at `from` that says it was on sloped ground (docs/formats.md §2.1).
+    static bool writeSloped(const QString& from, const QString& to)
+    {
+        QFile in(from);
+        QFile out(to);
+        if (!in.open(QIODevice::ReadOnly) || !out.open(QIODevice::WriteOnly))
+            return false;
+        return out.write("# ground: sloped\n" + in.readAll()) > 0;
+    }
     static QString fixture(const char* name)
     {
         return QStringLiteral(ACCELNAV_TEST_FIXTURES "/sessions/") + QLatin1String(name);
@@ -587,8 +596,9 @@ private slots:
     void closedWalkCalibratesOneWalkForTheOther_data()
     {
         // x-io's two walks (data/xio-gait), one NGIMU on one foot: the accelerometer rotation
-        // fitted on one walk's closure, the other walk processed with it. The lines:
-        // within 40 / 200 mm horizontally, under 82 / 421 mm in 3D (docs/pipeline.md §14.7).
+        // fitted on one walk's closure, the other walk processed with it as if on sloped ground
+        // (on level ground the floor of docs/pipeline.md §14.4 holds the height anyway). The
+        // issue's lines: within 40 / 200 mm horizontally, under 82 / 421 mm in 3D (§14.7).
         QTest::addColumn<QString>("fittedOn");
         QTest::addColumn<QString>("appliedTo");
         QTest::addColumn<double>("maxHorizontalMm");
@@ -621,8 +631,10 @@ private slots:
         QCOMPARE(written.model, accelnav::dsp::CalibrationModel::Identity);
         QVERIFY(written.accelRotationDeg.has_value());
 
-        const Result other = run({QStringLiteral("process"), data("xio-gait/" + appliedTo), QStringLiteral("--calibration"),
-                                  calibration, QStringLiteral("--json")});
+        const QString sloped = dir.filePath(QStringLiteral("sloped.csv"));
+        QVERIFY(writeSloped(data("xio-gait/" + appliedTo), sloped));
+        const Result other = run({QStringLiteral("process"), sloped, QStringLiteral("--calibration"), calibration,
+                                  QStringLiteral("--json")});
         QVERIFY2(other.exitCode == 0, other.err.constData());
         const QJsonArray strokes = QJsonDocument::fromJson(other.out).object()[QStringLiteral("strokes")].toArray();
         const QJsonArray end = strokes.last().toObject()[QStringLiteral("position_cm")].toArray();
@@ -647,15 +659,11 @@ private slots:
                 ? 10.0 * strokes.last().toObject()[QStringLiteral("position_cm")].toArray()[2].toDouble()
                 : std::nan("");
         };
-        QFile in(data("xio-gait/short_walk.csv"));
-        QVERIFY(in.open(QIODevice::ReadOnly));
         QTemporaryDir dir;
-        QFile sloped(dir.filePath(QStringLiteral("sloped.csv")));
-        QVERIFY(sloped.open(QIODevice::WriteOnly));
-        sloped.write("# ground: sloped\n" + in.readAll());
-        sloped.close();
+        const QString sloped = dir.filePath(QStringLiteral("sloped.csv"));
+        QVERIFY(writeSloped(data("xio-gait/short_walk.csv"), sloped));
         const double levelMm = endHeightMm(data("xio-gait/short_walk.csv"));
-        const double slopedMm = endHeightMm(sloped.fileName());
+        const double slopedMm = endHeightMm(sloped);
         qInfo("short walk's end height: %.1f mm on level ground, %.1f mm on sloped", levelMm, slopedMm);
         QVERIFY2(std::abs(levelMm) < 10.0, qPrintable(QString::number(levelMm)));
         QVERIFY2(slopedMm > 150.0, qPrintable(QString::number(slopedMm)));

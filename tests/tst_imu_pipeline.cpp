@@ -842,7 +842,7 @@ void TestImuPipeline::xioWalksEndNearTheirStart_data()
     // x-io's README: 16 and 38 strides, both walks end where they began. x-io's own method ends
     // 59 / 82 mm (horizontal / 3D) and 362 / 421 mm away. The lines: within 40 and
     // 200 mm horizontally, under 82 and 421 mm in 3D (docs/pipeline.md §14.6: 18 / 18 mm and
-    // 154 / 155 mm; without the floor of §14.4, 18 / 194 and 154 / 360 mm).
+    // 154 / 154 mm; without the floor of §14.4, 18 / 194 and 154 / 360 mm).
     // The detector misses a few short stances, so some strides come as one motion: at least
     // 80 % of x-io's stride count, never more strokes than strides plus a few.
     QTest::newRow("short_walk") << "short_walk.csv" << 16 << 40.0 << 82.0;

@@ -13,7 +13,9 @@ the foot's lateral axis, which zero-velocity updates cannot see. For each record
 the accelerations by ±0.5° about the gyro's principal axis (the axis the foot pitches about),
 through a calibration's `accel_rotation_deg`, fits the climb against the angle and prints the
 angle that zeroes it, in the lateral sense: a positive angle turns the walking direction up.
-Needs python3-numpy (and python3-scipy for --mocap).
+Every recording is read as a walk on sloped ground (`# ground: sloped`, docs/formats.md §2.1):
+on level ground the floor of §14.4 takes the climb out stride by stride, and there would be
+nothing to measure. Needs python3-numpy (and python3-scipy for --mocap).
 """
 
 import argparse
@@ -54,7 +56,10 @@ def process(cli, session, rotation_deg):
         path = os.path.join(tmp, "calibration.json")
         with open(path, "w") as out:
             json.dump(calibration, out)
-        run = subprocess.run([cli, "process", session, "--json", "--calibration", path],
+        sloped = os.path.join(tmp, "sloped.csv")
+        with open(session) as original, open(sloped, "w") as out:
+            out.write("# ground: sloped\n" + original.read())
+        run = subprocess.run([cli, "process", sloped, "--json", "--calibration", path],
                              capture_output=True, text=True)
     if run.returncode != 0:
         sys.exit(f"foot_climb: {session}: {run.stderr.strip()}")

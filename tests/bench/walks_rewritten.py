@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """x-io's two walks rewritten as other loggers, mounts and rates would give them.
 
-    walks_rewritten.py [--cli PATH] [--data DIR]
+    walks_rewritten.py [--cli PATH] [--data DIR] [--sloped]
 
 Real recordings come mounted either way up, stamped by a host or rounded to milliseconds,
 with the gyro's output a period behind or ahead of the accelerometer's, from gyros that clip
@@ -9,7 +9,9 @@ below their range, at lower rates. Each row of the table is the same
 two walks (data/xio-gait) with one such change written into a copy of the file, through
 `accelnav-cli process FILE --json` with the defaults and no calibration. It prints where each
 walk ends from its start, horizontal / vertical in mm, the strokes found, and the strokes
-that carry a gyro-saturated warning (docs/pipeline.md §14.6). Needs python3-numpy.
+that carry a gyro-saturated warning (docs/pipeline.md §14.6). --sloped writes `# ground:
+sloped` above each copy (docs/formats.md §2.1): no stride lands on the floor it left, and the
+height shows what each change does to the climb. Needs python3-numpy.
 """
 
 import argparse
@@ -102,9 +104,10 @@ def read_walk(path):
     return rows[:, 0], rows[:, 1:4], rows[:, 4:7]
 
 
-def write_walk(walk, path):
+def write_walk(walk, path, sloped=False):
     t, gyro, accel = walk
-    np.savetxt(path, np.c_[t, gyro, accel], delimiter=",", header=HEADER, comments="", fmt="%.6f")
+    header = ("# ground: sloped\n" if sloped else "") + HEADER
+    np.savetxt(path, np.c_[t, gyro, accel], delimiter=",", header=header, comments="", fmt="%.6f")
 
 
 def end_of(cli, path):
@@ -121,6 +124,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--cli", default=DEFAULT_CLI)
     parser.add_argument("--data", default=os.path.join(REPO, "data", "xio-gait"))
+    parser.add_argument("--sloped", action="store_true")
     args = parser.parse_args()
     walks = {name: read_walk(os.path.join(args.data, f"{name}_walk.csv")) for name in ("short", "long")}
     print(f"{'the walks rewritten':46s} | {'short walk: h / v, strokes':38s} | long walk")
@@ -129,7 +133,7 @@ def main():
             ends = []
             for name, walk in walks.items():
                 path = os.path.join(tmp, f"{name}.csv")
-                write_walk(rewrite(walk), path)
+                write_walk(rewrite(walk), path, args.sloped)
                 ends.append(end_of(args.cli, path))
             print(f"{label:46s} | {ends[0]:38s} | {ends[1]}", flush=True)
 
